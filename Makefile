@@ -1,0 +1,62 @@
+# Top-level build. Outputs go to build/ (and out/ for `make run`); both are git-ignored.
+#
+#   make run               install deps, build, simulate the paper's run, plot into out/
+#   make test              install deps, build, run every test
+#   make test SANITIZE=1   the same under AddressSanitizer + UBSan
+#   make generate          regenerate generated/ from models/
+#   make check-generated   fail if generated/ differs from what wheelgen emits now
+#   make bench             benchmarks against SymPy and Simbody (never part of test)
+#   make fuzz              bounded libFuzzer run of the model loader
+
+BUILD ?= build
+OUT   ?= out
+CC    ?= gcc
+CXX   ?= g++
+
+MODELS      := $(wildcard models/*.toml)
+MODEL_NAMES := $(basename $(notdir $(MODELS)))
+
+# Package flags are recursive (=) so they are read when a recipe runs, that is
+# after scripts/deps has had its chance to install the packages.
+GINAC_CFLAGS = $(shell pkg-config --cflags ginac tomlplusplus)
+GINAC_LIBS   = $(shell pkg-config --libs ginac tomlplusplus)
+GSL_CFLAGS   = $(shell pkg-config --cflags gsl)
+GSL_LIBS     = $(shell pkg-config --libs gsl)
+CMOCKA_LIBS  = $(shell pkg-config --libs cmocka)
+
+WARN     := -Wall -Wextra -Werror
+CFLAGS   ?= -O2 -g
+CXXFLAGS ?= -O2 -g
+ifeq ($(SANITIZE),1)
+SAN      := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+BUILD    := build/sanitize
+endif
+ALL_CFLAGS   = -std=c99 $(WARN) -pedantic $(CFLAGS) $(SAN) -Iruntime -Igenerated
+ALL_CXXFLAGS = -std=c++17 $(WARN) $(CXXFLAGS) $(SAN) -Igen $(GINAC_CFLAGS)
+LDFLAGS_SAN  = $(SAN)
+
+.PHONY: all deps run test test-suite bench fuzz generate check-generated clean
+all: $(BUILD)/wheelgen $(BUILD)/wheelsim
+
+deps:
+	@scripts/deps
+
+include gen/build.mk
+include runtime/build.mk
+include tests/build.mk
+
+run: deps
+	@$(MAKE) --no-print-directory $(BUILD)/wheelsim
+	@mkdir -p $(OUT)
+	$(BUILD)/wheelsim --out $(OUT)/hilare.csv
+	scripts/plot $(OUT)/hilare.csv $(OUT)
+
+test: deps
+	@$(MAKE) --no-print-directory test-suite
+
+bench: deps
+	@$(MAKE) --no-print-directory all
+	scripts/bench/run
+
+clean:
+	rm -rf build $(OUT)

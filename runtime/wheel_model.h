@@ -1,0 +1,51 @@
+/* wheel_model.h: the descriptor through which the runtime sees one generated model.
+ *
+ * wheelgen writes generated/<name>_model.c, which fills one `const ws_model`
+ * named <name>_model. The generated <name>.c/.h stay free of this header: the
+ * glue file adapts them (flat double parameter vector -> <name>_params).
+ *
+ * All arrays are flat and row-major; all sizes are given by the fields below.
+ * Parameter vectors hold the model's parameters in model-file order. */
+#ifndef WHEEL_MODEL_H
+#define WHEEL_MODEL_H
+
+typedef struct ws_model {
+    const char *name;          /* model name, the prefix of its generated C */
+    const char *source;        /* model file it was generated from */
+    int nq;                    /* generalised coordinates q = [x y theta beta.. phi..] */
+    int nnu;                   /* independent velocities nu (the mobility) */
+    int ntau;                  /* inputs: one torque per driven wheel */
+    int nc;                    /* constraint rows of A */
+    int nparam;                /* parameters */
+    int ncastor;               /* castors, whose steering angles follow theta in q */
+    const char *const *q_names;      /* nq:     "x", "y", "theta", "beta_castor", "phi_right", ... */
+    const char *const *nu_names;     /* nnu:    "v", "omega" */
+    const char *const *tau_names;    /* ntau:   "tau_right", "tau_left" */
+    const char *const *param_names;  /* nparam: in model-file order */
+    const char *const *param_units;  /* nparam */
+    const double *nu_body;     /* nnu x 3: row k of nu on the body twist (v_x, v_y, omega) */
+    const int *driven_q;       /* ntau: index into q of the wheel angle each input drives */
+    const int *castor_q;       /* ncastor: index into q of each castor's steering angle */
+
+    /* Model defaults, p[nparam]. */
+    void (*params_default)(double p[]);
+    /* Steering angle of each castor when it trails behind its axis while the
+     * platform moves along +nu_body[0]: beta[ncastor]. */
+    void (*castor_trail)(const double p[], double beta[]);
+
+    /* The generated equations; see generated/<name>.h for each one's meaning. */
+    void (*constraint_matrix)(const double q[], const double p[], double A[]);   /* nc x nq */
+    void (*null_space)(const double q[], const double p[], double S[]);          /* nq x nnu */
+    void (*mass_matrix)(const double q[], const double p[], double M[]);         /* nq x nq */
+    void (*bias_forces)(const double q[], const double qdot[], const double p[], double V[]); /* nq */
+    void (*reduced_mass)(const double q[], const double p[], double H[]);        /* nnu x nnu */
+    void (*reduced_bias)(const double q[], const double nu[], const double p[], double h[]); /* nnu */
+    void (*input_map)(const double q[], const double p[], double E[]);           /* nnu x ntau */
+    void (*rhs)(const double x[], const double tau[], const double p[], double xdot[]); /* nq+nnu */
+    double (*kinetic_energy)(const double x[], const double p[]);
+} ws_model;
+
+/* Every model linked into wheelsim, NULL-terminated (build/model_registry.c). */
+extern const ws_model *const ws_models[];
+
+#endif
