@@ -5,7 +5,7 @@
 TEST_BINS :=
 TESTS     :=
 
-include $(sort $(wildcard tests/*.mk))
+include $(sort $(filter-out tests/build.mk,$(wildcard tests/*.mk)))
 
 test-suite: $(TEST_BINS)
 	@BUILD=$(BUILD) tests/run $(TESTS)

@@ -1,0 +1,22 @@
+// emit_c.h: the C files of one model: generated/<name>.h, <name>.c (pure,
+// standalone C99) and <name>_model.c (the glue that fills the runtime's
+// ws_model descriptor).
+#ifndef GEN_EMIT_C_H
+#define GEN_EMIT_C_H
+
+#include "c_printer.h"
+#include "functions.h"
+#include "mechanics.h"
+#include "model.h"
+
+#include <string>
+#include <vector>
+
+struct EmittedC {
+    std::string header, source, glue;
+    std::vector<std::pair<std::string, OpCount>> ops;  // per function, as emitted
+};
+
+EmittedC emit_c(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs);
+
+#endif

@@ -1,0 +1,178 @@
+// expression.cpp: model-file expressions -> exact GiNaC expressions.
+#include "expression.h"
+#include "error.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+using namespace GiNaC;
+
+namespace {
+
+// Limits that keep hostile input away from GiNaC's recursive-descent parser
+// (deep nesting overflows its stack) and from huge exact numbers.
+const size_t max_length = 4096;
+const int max_depth = 64;
+const int max_exponent = 300;
+
+bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// Rewrite every decimal literal as an exact fraction: "0.25" -> "(25/100)",
+// "1.5e-3" -> "(15/10000)". Integers pass through unchanged.
+std::string exact_literals(const std::string &text, const std::string &where)
+{
+    std::string out;
+    size_t i = 0;
+    while (i < text.size()) {
+        char c = text[i];
+        bool starts_number = std::isdigit(static_cast<unsigned char>(c)) ||
+                             (c == '.' && i + 1 < text.size() &&
+                              std::isdigit(static_cast<unsigned char>(text[i + 1])));
+        if (!starts_number || (i > 0 && ident_char(text[i - 1]))) {
+            // Copy identifiers whole so digits inside names (m_1) stay names.
+            if (ident_char(c)) {
+                while (i < text.size() && ident_char(text[i])) out += text[i++];
+            } else {
+                out += text[i++];
+            }
+            continue;
+        }
+        std::string digits;
+        int scale = 0;  // value = digits * 10^scale
+        while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) digits += text[i++];
+        bool decimal = false;
+        if (i < text.size() && text[i] == '.') {
+            decimal = true;
+            ++i;
+            while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) {
+                digits += text[i++];
+                --scale;
+            }
+        }
+        if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+            size_t j = i + 1;
+            int sign = 1;
+            if (j < text.size() && (text[j] == '+' || text[j] == '-')) sign = text[j++] == '-' ? -1 : 1;
+            if (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) {
+                long e = 0;
+                while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) {
+                    e = e * 10 + (text[j++] - '0');
+                    if (e > max_exponent) throw gen_error(where, "number out of range in '" + text + "'");
+                }
+                scale += static_cast<int>(sign * e);
+                decimal = true;
+                i = j;
+            }
+        }
+        if (i < text.size() && ident_char(text[i]))
+            throw gen_error(where, "malformed number in '" + text + "'");
+        if (!decimal) {
+            out += digits;
+            continue;
+        }
+        if (scale >= 0)
+            out += "(" + digits + std::string(scale, '0') + ")";
+        else
+            out += "(" + digits + "/1" + std::string(-scale, '0') + ")";
+    }
+    return out;
+}
+
+void check_shape(const std::string &text, const std::string &where)
+{
+    if (text.size() > max_length)
+        throw gen_error(where, "expression longer than " + std::to_string(max_length) + " characters");
+    int depth = 0;
+    for (char c : text) {
+        if (static_cast<unsigned char>(c) >= 0x80 || (std::iscntrl(static_cast<unsigned char>(c)) && c != ' '))
+            throw gen_error(where, "expression contains a character outside printable ASCII");
+        if (c == '(') depth++;
+        if (c == ')') depth--;
+        if (depth > max_depth)
+            throw gen_error(where, "expression nested deeper than " + std::to_string(max_depth) + " levels");
+    }
+}
+
+// Functions the C printer can write; anything else GiNaC knows is refused here.
+bool supported_function(const std::string &name)
+{
+    static const char *const names[] = {"sin", "cos", "tan", "atan", "atan2", "exp", "log", "sqrt"};
+    for (const char *n : names)
+        if (name == n) return true;
+    return false;
+}
+
+void check_functions(const ex &e, const std::string &text, const std::string &where)
+{
+    if (is_a<function>(e)) {
+        std::string name = ex_to<function>(e).get_name();
+        if (!supported_function(name))
+            throw gen_error(where, "function '" + name + "' is not supported in '" + text + "'");
+    }
+    if (is_a<constant>(e) && !e.is_equal(Pi)) {
+        std::ostringstream name;
+        name << e;
+        throw gen_error(where, "constant '" + name.str() + "' is not supported");
+    }
+    if (e.info(info_flags::numeric) && !e.info(info_flags::real))
+        throw gen_error(where, "complex number in '" + text + "'");
+    for (size_t k = 0; k < e.nops(); ++k) check_functions(e.op(k), text, where);
+}
+
+}  // namespace
+
+ex parse_expression(const std::string &text, const symtab &known, const std::string &where)
+{
+    check_shape(text, where);
+    if (text.find_first_not_of(" \t") == std::string::npos)
+        throw gen_error(where, "empty expression");
+    std::string exact = exact_literals(text, where);
+    symtab table = known;
+    table["pi"] = Pi;
+    parser reader(table, true);
+    ex e;
+    try {
+        e = reader(exact);
+    } catch (const parse_error &err) {
+        throw gen_error(where, "cannot parse '" + text + "': " + err.what());
+    } catch (const std::invalid_argument &err) {
+        std::string what = err.what();
+        if (what.find("unknown symbol") != std::string::npos) {
+            // GiNaC says "unknown symbol 'q' in expression"; name the model's term.
+            throw gen_error(where, "unknown parameter in '" + text + "': " + what);
+        }
+        throw gen_error(where, "cannot parse '" + text + "': " + what);
+    } catch (const std::exception &err) {
+        throw gen_error(where, "cannot evaluate '" + text + "': " + err.what());
+    }
+    check_functions(e, text, where);
+    return e;
+}
+
+std::string shortest_decimal(double v)
+{
+    char buf[64];
+    for (int digits = 1; digits <= 17; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+        if (std::strtod(buf, nullptr) == v) break;
+    }
+    return buf;
+}
+
+double evaluate_number(const ex &e, const std::string &where)
+{
+    ex value;
+    try {
+        value = evalf(e);
+    } catch (const std::exception &err) {
+        throw gen_error(where, std::string("cannot evaluate: ") + err.what());
+    }
+    if (!is_a<numeric>(value) || !value.info(info_flags::real))
+        throw gen_error(where, "does not evaluate to a real number");
+    double v = ex_to<numeric>(value).to_double();
+    if (!std::isfinite(v)) throw gen_error(where, "value is not finite");
+    return v;
+}

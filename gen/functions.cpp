@@ -1,0 +1,95 @@
+// functions.cpp: the generated API, one entry per function of generated/<name>.h.
+#include "functions.h"
+#include "horner.h"
+
+using namespace GiNaC;
+
+namespace {
+
+std::string join(const std::vector<std::string> &names, size_t from = 0)
+{
+    std::string out;
+    for (size_t i = from; i < names.size(); ++i) out += (i > from ? ", " : "") + names[i];
+    return out;
+}
+
+std::vector<std::string> names_of(const std::vector<symbol> &s)
+{
+    std::vector<std::string> n;
+    for (auto &x : s) n.push_back(x.get_name());
+    return n;
+}
+
+void matrix_values(FunctionSpec &f, const matrix &m, const std::vector<symbol> &state)
+{
+    f.rows = m.rows();
+    f.cols = m.cols();
+    for (unsigned i = 0; i < m.rows(); ++i)
+        for (unsigned j = 0; j < m.cols(); ++j)
+            f.values.push_back({f.output + "[" + std::to_string(i * m.cols() + j) + "]", horner(m(i, j), state)});
+}
+
+}  // namespace
+
+std::vector<FunctionSpec> model_functions(const Mechanics &k)
+{
+    std::vector<symbol> qd(k.qdot.begin(), k.qdot.end()), state(k.q.begin(), k.q.end());
+    state.insert(state.end(), k.nu.begin(), k.nu.end());
+    auto qnames = names_of(k.q), nunames = names_of(k.nu);
+    InputArray q{"q", k.q, "q[NQ] = [" + join(qnames) + "]"};
+    InputArray qdot{"qdot", qd, "qdot[NQ] = [" + join(names_of(qd)) + "]"};
+    InputArray nu{"nu", k.nu, "nu[NNU] = [" + join(nunames) + "]"};
+    InputArray x{"state", state, "state[NX] = [q; nu] = [" + join(names_of(state)) + "]"};
+    InputArray tau{"tau", k.tau, "tau[NTAU] = [" + join(names_of(k.tau)) + "]"};
+
+    // Symbols each output is nested on: rates or velocities first, then trig.
+    std::vector<symbol> trig, rates(qd), nus(k.nu);
+    for (auto &a : k.angles) {
+        trig.push_back(a.s);
+        trig.push_back(a.c);
+    }
+    rates.insert(rates.end(), trig.begin(), trig.end());
+    nus.insert(nus.end(), trig.begin(), trig.end());
+
+    std::vector<FunctionSpec> fs;
+    FunctionSpec f;
+
+    f = {"constraint_matrix", "Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then its no-slip row.", {q}, "A", 0, 0, "A[NC*NQ], row-major", {}};
+    matrix_values(f, k.A, trig);
+    fs.push_back(f);
+
+    f = {"null_space", "Null-space matrix S(q) with A S = 0 and qdot = S nu (paper eq. 12).", {q}, "S", 0, 0, "S[NQ*NNU], row-major", {}};
+    matrix_values(f, k.S, trig);
+    fs.push_back(f);
+
+    f = {"mass_matrix", "Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda (paper eq. 2).", {q}, "M", 0, 0, "M[NQ*NQ], row-major, symmetric", {}};
+    matrix_values(f, k.M, trig);
+    fs.push_back(f);
+
+    f = {"bias_forces", "Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no gravity).", {q, qdot}, "V", 0, 0, "V[NQ]", {}};
+    matrix_values(f, k.V, rates);
+    fs.push_back(f);
+
+    f = {"reduced_mass", "Reduced inertia H(q) = S^T M S of the state-space form (paper eq. 3).", {q}, "H", 0, 0, "H[NNU*NNU], row-major, symmetric", {}};
+    matrix_values(f, k.H, trig);
+    fs.push_back(f);
+
+    f = {"reduced_bias", "Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau (paper eq. 3, corrected).", {q, nu}, "h", 0, 0, "h[NNU]", {}};
+    matrix_values(f, k.h, nus);
+    fs.push_back(f);
+
+    f = {"input_map", "Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).", {q}, "E", 0, 0, "E[NNU*NTAU], row-major", {}};
+    matrix_values(f, k.E, trig);
+    fs.push_back(f);
+
+    f = {"rhs", "State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}};
+    matrix snu = k.S.mul(column(k.nu));
+    for (size_t i = 0; i < k.nq(); ++i) f.values.push_back({"state_dot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
+    for (size_t i = 0; i < k.nnu(); ++i) f.values.push_back({"state_dot[" + std::to_string(k.nq() + i) + "]", k.nudot[i]});
+    fs.push_back(f);
+
+    f = {"kinetic_energy", "Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.", {x}, "", 0, 0, "", {}};
+    f.values.push_back({"return", horner(k.energy, nus)});
+    fs.push_back(f);
+    return fs;
+}

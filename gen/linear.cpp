@@ -1,0 +1,105 @@
+// linear.cpp: Gauss-Jordan elimination with Markowitz pivoting. Wheel models
+// are sparse (each rolling row owns one wheel-angle column), and choosing the
+// pivot that creates least fill-in keeps the symbolic entries small.
+#include "linear.h"
+
+using namespace GiNaC;
+
+namespace {
+
+struct Pivot {
+    size_t row, col;
+};
+
+// Among rows not yet used, the nonzero entry with the smallest Markowitz cost
+// (row count - 1)(column count - 1), numeric entries first. Returns false if
+// every remaining entry vanishes.
+bool choose_pivot(Rows &a, const std::vector<bool> &row_used, const std::vector<bool> &col_used,
+                  const std::vector<Angle> &angles, Pivot &best)
+{
+    size_t n = a.size(), m = a.empty() ? 0 : a[0].size();
+    std::vector<size_t> row_count(n, 0), col_count(m, 0);
+    for (size_t i = 0; i < n; ++i) {
+        if (row_used[i]) continue;
+        for (size_t j = 0; j < m; ++j) {
+            if (col_used[j] || a[i][j].is_zero()) continue;
+            if (trig_is_zero(a[i][j], angles)) {
+                a[i][j] = 0;
+                continue;
+            }
+            row_count[i]++;
+            col_count[j]++;
+        }
+    }
+    bool found = false;
+    size_t best_cost = 0;
+    bool best_numeric = false;
+    for (size_t i = 0; i < n; ++i) {
+        if (row_used[i]) continue;
+        for (size_t j = 0; j < m; ++j) {
+            if (col_used[j] || a[i][j].is_zero()) continue;
+            size_t cost = (row_count[i] - 1) * (col_count[j] - 1);
+            bool is_number = is_a<numeric>(a[i][j]);
+            if (!found || (is_number && !best_numeric) || (is_number == best_numeric && cost < best_cost)) {
+                found = true;
+                best = {i, j};
+                best_cost = cost;
+                best_numeric = is_number;
+            }
+        }
+    }
+    return found;
+}
+
+// Eliminate column p.col from every other row, in the augmented rows a | r.
+void eliminate(Rows &a, Rows &r, const Pivot &p, const std::vector<Angle> &angles)
+{
+    ex pivot = a[p.row][p.col];
+    for (size_t i = 0; i < a.size(); ++i) {
+        if (i == p.row || a[i][p.col].is_zero()) continue;
+        ex f = a[i][p.col] / pivot;
+        for (size_t j = 0; j < a[i].size(); ++j)
+            if (!a[p.row][j].is_zero()) a[i][j] = trig_reduce(a[i][j] - f * a[p.row][j], angles);
+        a[i][p.col] = 0;
+        if (!r.empty())
+            for (size_t j = 0; j < r[i].size(); ++j)
+                if (!r[p.row][j].is_zero()) r[i][j] = trig_reduce(r[i][j] - f * r[p.row][j], angles);
+    }
+}
+
+}  // namespace
+
+size_t symbolic_rank(Rows rows, const std::vector<Angle> &angles)
+{
+    if (rows.empty()) return 0;
+    std::vector<bool> row_used(rows.size(), false), col_used(rows[0].size(), false);
+    Rows none;
+    size_t rank = 0;
+    Pivot p;
+    while (choose_pivot(rows, row_used, col_used, angles, p)) {
+        eliminate(rows, none, p, angles);
+        row_used[p.row] = col_used[p.col] = true;
+        ++rank;
+    }
+    return rank;
+}
+
+bool symbolic_solve(Rows K, Rows R, const std::vector<Angle> &angles, Rows &X)
+{
+    size_t n = K.size();
+    std::vector<bool> row_used(n, false), col_used(n, false);
+    std::vector<size_t> row_of_col(n);
+    Pivot p;
+    for (size_t step = 0; step < n; ++step) {
+        if (!choose_pivot(K, row_used, col_used, angles, p)) return false;
+        eliminate(K, R, p, angles);
+        row_used[p.row] = col_used[p.col] = true;
+        row_of_col[p.col] = p.row;
+    }
+    X.assign(n, exvector(R.empty() ? 0 : R[0].size()));
+    for (size_t j = 0; j < n; ++j) {
+        size_t i = row_of_col[j];
+        for (size_t k = 0; k < X[j].size(); ++k) X[j][k] = trig_reduce(R[i][k] / K[i][j], angles);
+    }
+    return true;
+}

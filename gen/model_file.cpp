@@ -1,0 +1,358 @@
+// model_file.cpp: TOML (toml++) -> Model.
+#include "model_file.h"
+#include "error.h"
+#include "expression.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sys/stat.h>
+
+using namespace GiNaC;
+
+namespace {
+
+const long max_file_bytes = 1 << 20;
+// Magnitudes beyond this are no physical quantity in SI units, and would wreck
+// the conditioning of the generated equations.
+const double absurd = 1e12;
+
+long line_of(const toml::node &n) { return static_cast<long>(n.source().begin.line); }
+
+struct Reader {
+    std::string file;
+    symtab params;  // name -> symbol, filled before any expression is read
+
+    std::string where(const toml::node &n) const { return at_line(file, line_of(n)); }
+
+    void only_keys(const toml::table &t, std::initializer_list<const char *> allowed, const std::string &what) const
+    {
+        for (auto &&[key, node] : t) {
+            bool ok = false;
+            for (const char *a : allowed) ok = ok || key.str() == a;
+            if (!ok) throw gen_error(where(node), "unknown key '" + std::string(key.str()) + "' in " + what);
+        }
+    }
+
+    const toml::node &need(const toml::table &t, const char *key, const std::string &what, long line) const
+    {
+        const toml::node *n = t.get(key);
+        if (!n) throw gen_error(at_line(file, line), what + " has no '" + key + "'");
+        return *n;
+    }
+
+    std::string text(const toml::node &n, const std::string &what) const
+    {
+        if (!n.is_string()) throw gen_error(where(n), what + " must be a string");
+        return std::string(*n.value<std::string_view>());
+    }
+
+    // A number, or a string holding an expression of the parameters.
+    ex expression(const toml::node &n, const std::string &what) const
+    {
+        std::string src;
+        if (n.is_string())
+            src = std::string(*n.value<std::string_view>());
+        else if (n.is_integer())
+            src = std::to_string(*n.value<int64_t>());
+        else if (n.is_floating_point())
+            src = shortest_decimal(*n.value<double>());
+        else
+            throw gen_error(where(n), what + " must be a number or an expression string");
+        if (n.is_floating_point() && !std::isfinite(*n.value<double>()))
+            throw gen_error(where(n), what + " is not finite");
+        return parse_expression(src, params, where(n));
+    }
+};
+
+bool is_c_identifier(const std::string &s)
+{
+    if (s.empty() || s.size() > 48) return false;
+    if (!(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+    for (char c : s)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+    return s[0] != '_';
+}
+
+// Tables in file order: toml++ keeps keys sorted, the params struct must not.
+std::vector<std::pair<std::string, const toml::node *>> in_file_order(const toml::table &t)
+{
+    std::vector<std::pair<std::string, const toml::node *>> items;
+    for (auto &&[key, node] : t) items.emplace_back(std::string(key.str()), &node);
+    std::stable_sort(items.begin(), items.end(), [](const auto &a, const auto &b) {
+        const auto &pa = a.second->source().begin, &pb = b.second->source().begin;
+        return pa.line != pb.line ? pa.line < pb.line : pa.column < pb.column;
+    });
+    return items;
+}
+
+void read_parameters(Reader &rd, const toml::table &t, Model &m)
+{
+    auto items = in_file_order(t);
+    for (auto &[name, node] : items) {
+        std::string where = rd.where(*node);
+        check_c_name(name, where);
+        Parameter p;
+        p.name = name;
+        p.line = line_of(*node);
+        p.sym = symbol(name);
+        rd.params[name] = p.sym;
+        m.params.push_back(p);
+    }
+    for (size_t k = 0; k < items.size(); ++k) {
+        const toml::node &node = *items[k].second;
+        const toml::table *entry = node.as_table();
+        std::string what = "parameter '" + items[k].first + "'";
+        if (!entry) throw gen_error(rd.where(node), what + " must be a table {value, unit, doc}");
+        rd.only_keys(*entry, {"value", "unit", "doc"}, what);
+        const toml::node &value = rd.need(*entry, "value", what, m.params[k].line);
+        m.params[k].definition = rd.expression(value, what + " value");
+        m.params[k].text = value.is_string() ? std::string(*value.value<std::string_view>()) : "";
+        m.params[k].unit = rd.text(rd.need(*entry, "unit", what, m.params[k].line), what + " unit");
+        m.params[k].doc = rd.text(rd.need(*entry, "doc", what, m.params[k].line), what + " doc");
+    }
+
+    // Defaults in dependency order; a cycle is reported at the first parameter in it.
+    std::map<std::string, size_t> index;
+    for (size_t k = 0; k < m.params.size(); ++k) index[m.params[k].name] = k;
+    std::vector<int> state(m.params.size(), 0);  // 0 new, 1 on the path, 2 done
+    std::vector<std::string> path;
+    std::function<void(size_t)> visit = [&](size_t k) {
+        Parameter &p = m.params[k];
+        if (state[k] == 2) return;
+        if (state[k] == 1) {
+            std::string cycle;
+            auto start = std::find(path.begin(), path.end(), p.name);
+            for (auto it = start; it != path.end(); ++it) cycle += *it + " -> ";
+            throw gen_error(at_line(rd.file, p.line), "parameter '" + p.name + "' depends on itself (" + cycle + p.name + ")");
+        }
+        state[k] = 1;
+        path.push_back(p.name);
+        exmap values;
+        for (auto &q : m.params)
+            if (p.definition.has(q.sym)) {
+                visit(index[q.name]);
+                values[q.sym] = q.value;
+            }
+        path.pop_back();
+        std::string where = at_line(rd.file, p.line);
+        p.value = evaluate_number(p.definition.subs(values), where + ": parameter '" + p.name + "'");
+        if (std::fabs(p.value) > absurd)
+            throw gen_error(where, "parameter '" + p.name + "' = " + shortest_decimal(p.value) + " is absurd (beyond 1e12)");
+        state[k] = 2;
+    };
+    for (size_t k = 0; k < m.params.size(); ++k) visit(k);
+}
+
+// Check a model quantity at the parameter defaults.
+enum class Sign { Positive, NonNegative, Any };
+void check_value(const Reader &rd, const Model &m, const ex &e, const toml::node &n, const std::string &what, Sign sign)
+{
+    double v = evaluate_number(e.subs(m.defaults()), rd.where(n) + ": " + what);
+    if (std::fabs(v) > absurd) throw gen_error(rd.where(n), what + " = " + shortest_decimal(v) + " is absurd (beyond 1e12)");
+    if (sign == Sign::Positive && !(v > 0)) throw gen_error(rd.where(n), what + " must be positive (is " + shortest_decimal(v) + ")");
+    if (sign == Sign::NonNegative && v < 0) throw gen_error(rd.where(n), what + " must not be negative (is " + shortest_decimal(v) + ")");
+}
+
+ex checked(const Reader &rd, const Model &m, const toml::table &t, const char *key, const std::string &owner, long line, Sign sign)
+{
+    const toml::node &n = rd.need(t, key, owner, line);
+    std::string what = owner + " " + key;
+    ex e = rd.expression(n, what);
+    check_value(rd, m, e, n, what, sign);
+    return e;
+}
+
+void read_platform(const Reader &rd, const toml::table &t, long line, Model &m)
+{
+    rd.only_keys(t, {"mass", "inertia", "com"}, "[platform]");
+    m.platform_mass = checked(rd, m, t, "mass", "platform", line, Sign::Positive);
+    m.platform_inertia = checked(rd, m, t, "inertia", "platform", line, Sign::NonNegative);
+    m.com_x = m.com_y = 0;
+    if (const toml::node *com = t.get("com")) {
+        const toml::array *a = com->as_array();
+        if (!a || a->size() != 2) throw gen_error(rd.where(*com), "platform com must be an array [cx, cy]");
+        m.com_x = rd.expression(*a->get(0), "platform com x");
+        m.com_y = rd.expression(*a->get(1), "platform com y");
+        check_value(rd, m, m.com_x, *a->get(0), "platform com x", Sign::Any);
+        check_value(rd, m, m.com_y, *a->get(1), "platform com y", Sign::Any);
+    }
+}
+
+void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
+{
+    rd.only_keys(t, {"name", "type", "alpha", "l", "beta", "offset", "radius", "mass", "spin_inertia", "yaw_inertia", "driven"}, "[[wheel]]");
+    Wheel w;
+    w.line = line;
+    w.name = rd.text(rd.need(t, "name", "wheel", line), "wheel name");
+    check_c_name(w.name, at_line(rd.file, line));
+    std::string owner = "wheel '" + w.name + "'";
+    std::string type = rd.text(rd.need(t, "type", owner, line), owner + " type");
+    if (type == "fixed")
+        w.type = WheelType::Fixed;
+    else if (type == "castor")
+        w.type = WheelType::Castor;
+    else
+        throw gen_error(rd.where(*t.get("type")), owner + " type must be \"fixed\" or \"castor\", not \"" + type + "\"");
+    w.alpha = checked(rd, m, t, "alpha", owner, line, Sign::Any);
+    w.l = checked(rd, m, t, "l", owner, line, Sign::NonNegative);
+    if (w.type == WheelType::Fixed) {
+        if (t.get("offset")) throw gen_error(rd.where(*t.get("offset")), owner + " is fixed: it takes 'beta', not 'offset'");
+        w.beta = checked(rd, m, t, "beta", owner, line, Sign::Any);
+    } else {
+        if (t.get("beta")) throw gen_error(rd.where(*t.get("beta")), owner + " is a castor: its beta is a coordinate, give 'offset'");
+        w.offset = checked(rd, m, t, "offset", owner, line, Sign::Positive);
+    }
+    w.radius = checked(rd, m, t, "radius", owner, line, Sign::Positive);
+    w.mass = checked(rd, m, t, "mass", owner, line, Sign::NonNegative);
+    w.spin_inertia = checked(rd, m, t, "spin_inertia", owner, line, Sign::NonNegative);
+    w.yaw_inertia = checked(rd, m, t, "yaw_inertia", owner, line, Sign::NonNegative);
+    const toml::node &driven = rd.need(t, "driven", owner, line);
+    if (!driven.is_boolean()) throw gen_error(rd.where(driven), owner + " driven must be true or false");
+    w.driven = *driven.value<bool>();
+    m.wheels.push_back(w);
+}
+
+void read_velocity(const Reader &rd, const toml::table &t, long line, Model &m)
+{
+    rd.only_keys(t, {"name", "body", "doc", "unit"}, "[[velocity]]");
+    Velocity v;
+    v.line = line;
+    v.name = rd.text(rd.need(t, "name", "velocity", line), "velocity name");
+    check_c_name(v.name, at_line(rd.file, line));
+    std::string owner = "velocity '" + v.name + "'";
+    const toml::node &body = rd.need(t, "body", owner, line);
+    const toml::array *a = body.as_array();
+    if (!a || a->size() != 3) throw gen_error(rd.where(body), owner + " body must be an array [a, b, c] on (v_x, v_y, omega)");
+    for (size_t k = 0; k < 3; ++k) {
+        ex e = rd.expression(*a->get(k), owner + " body");
+        for (auto &p : m.params)
+            if (e.has(p.sym)) throw gen_error(rd.where(*a->get(k)), owner + " body entries must be constants, not parameters");
+        v.body[k] = e;
+        v.body_value[k] = evaluate_number(e, rd.where(*a->get(k)) + ": " + owner + " body");
+        if (std::fabs(v.body_value[k]) > absurd) throw gen_error(rd.where(*a->get(k)), owner + " body entry is absurd");
+    }
+    if (const toml::node *n = t.get("doc")) v.doc = rd.text(*n, owner + " doc");
+    if (const toml::node *n = t.get("unit")) v.unit = rd.text(*n, owner + " unit");
+    m.velocities.push_back(v);
+}
+
+template <class F>
+void each_table(const Reader &rd, const toml::table &top, const char *key, F &&read)
+{
+    const toml::node *n = top.get(key);
+    if (!n) return;
+    const toml::array *a = n->as_array();
+    if (!a || !a->is_array_of_tables())
+        throw gen_error(rd.where(*n), std::string("'") + key + "' must be an array of tables ([[" + key + "]])");
+    for (const toml::node &e : *a) read(*e.as_table(), line_of(e));
+}
+
+// Every name the generated code will declare, from every source, must differ:
+// parameters, coordinates and their rates, sines and cosines, inputs, velocities.
+void check_names(const std::string &file, const Model &m)
+{
+    std::map<std::string, std::string> seen;  // name -> what declared it, with its line
+    auto claim = [&](const std::string &name, const std::string &what, long line) {
+        std::string here = line > 0 ? what + " at line " + std::to_string(line) : what;
+        auto it = seen.find(name);
+        if (it != seen.end())
+            throw gen_error(at_line(file, line), "duplicate name '" + name + "': " + what + " clashes with " + it->second);
+        check_c_name(name, at_line(file, line));
+        seen[name] = here;
+    };
+    for (const char *c : {"x", "y", "theta"}) {
+        claim(c, "the pose coordinate", 0);
+        claim(std::string("d") + c, "the pose rate", 0);
+    }
+    claim("s_theta", "the sine of theta", 0);
+    claim("c_theta", "the cosine of theta", 0);
+    for (auto &w : m.wheels) {
+        std::string what = "wheel '" + w.name + "'";
+        if (w.type == WheelType::Castor)
+            for (const char *prefix : {"beta_", "dbeta_", "s_beta_", "c_beta_"}) claim(prefix + w.name, what, w.line);
+        for (const char *prefix : {"phi_", "dphi_"}) claim(prefix + w.name, what, w.line);
+        if (w.driven) claim("tau_" + w.name, what, w.line);
+    }
+    for (auto &v : m.velocities) claim(v.name, "velocity '" + v.name + "'", v.line);
+    for (auto &p : m.params) claim(p.name, "parameter '" + p.name + "'", p.line);
+}
+
+}  // namespace
+
+void check_c_name(const std::string &name, const std::string &where)
+{
+    static const std::set<std::string> reserved = {
+        // C keywords
+        "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else", "enum",
+        "extern", "float", "for", "goto", "if", "inline", "int", "long", "register", "restrict", "return",
+        "short", "signed", "sizeof", "static", "struct", "switch", "typedef", "union", "unsigned", "void",
+        "volatile", "while", "_Bool", "_Complex", "_Imaginary",
+        // math functions the printer may call, and the expression constant
+        "sin", "cos", "tan", "atan", "atan2", "exp", "log", "sqrt", "sinf", "cosf", "tanf", "atanf",
+        "atan2f", "expf", "logf", "sqrtf", "pi",
+        // argument names of the generated functions
+        "q", "qdot", "nu", "state", "state_dot", "tau", "p", "A", "S", "M", "V", "H", "h", "E", "beta"};
+    if (!is_c_identifier(name)) throw gen_error(where, "'" + name + "' is not a valid name (letters, digits, _; a letter first)");
+    if (reserved.count(name)) throw gen_error(where, "'" + name + "' is a reserved name");
+    if (name.size() > 3 && name.compare(0, 3, "tmp") == 0 && name.find_first_not_of("0123456789", 3) == std::string::npos)
+        throw gen_error(where, "'" + name + "' is reserved for generated temporaries");
+}
+
+exmap Model::defaults() const
+{
+    exmap values;
+    for (auto &p : params) values[p.sym] = p.value;
+    return values;
+}
+
+Model load_model(const std::string &path)
+{
+    struct stat st;
+    if (stat(path.c_str(), &st) != 0) throw gen_error(path, "cannot read the model file");
+    if (!S_ISREG(st.st_mode)) throw gen_error(path, "not a regular file");
+    if (st.st_size > max_file_bytes) throw gen_error(path, "model file larger than 1 MiB");
+
+    toml::table top;
+    try {
+        top = toml::parse_file(path);
+    } catch (const toml::parse_error &err) {
+        throw gen_error(at_line(path, static_cast<long>(err.source().begin.line)), std::string(err.description()));
+    }
+
+    Reader rd;
+    rd.file = path;
+    Model m;
+    m.source = path;
+    rd.only_keys(top, {"name", "parameters", "platform", "wheel", "velocity"}, "the model file");
+
+    const toml::node *name = top.get("name");
+    if (!name) throw gen_error(path, "the model has no 'name'");
+    m.name = rd.text(*name, "name");
+    check_c_name(m.name, rd.where(*name));
+    for (char c : m.name)
+        if (std::isupper(static_cast<unsigned char>(c)))
+            throw gen_error(rd.where(*name), "model name '" + m.name + "' must be lower case (it is the C prefix)");
+
+    if (const toml::node *n = top.get("parameters")) {
+        if (!n->is_table()) throw gen_error(rd.where(*n), "'parameters' must be a table");
+        read_parameters(rd, *n->as_table(), m);
+    }
+    const toml::node *platform = top.get("platform");
+    if (!platform || !platform->is_table()) throw gen_error(platform ? rd.where(*platform) : path, "the model needs a [platform] table");
+    read_platform(rd, *platform->as_table(), line_of(*platform), m);
+
+    each_table(rd, top, "wheel", [&](const toml::table &t, long line) { read_wheel(rd, t, line, m); });
+    each_table(rd, top, "velocity", [&](const toml::table &t, long line) { read_velocity(rd, t, line, m); });
+    if (m.wheels.empty()) throw gen_error(path, "the model has no [[wheel]]");
+    if (m.velocities.empty()) throw gen_error(path, "the model has no [[velocity]]");
+    if (std::none_of(m.wheels.begin(), m.wheels.end(), [](const Wheel &w) { return w.driven; }))
+        throw gen_error(path, "no wheel is driven: the robot has no input");
+    check_names(path, m);
+    return m;
+}

@@ -1,0 +1,67 @@
+// trig.cpp: reduction modulo s^2 + c^2 = 1, and derivatives through (s, c).
+#include "trig.h"
+
+using namespace GiNaC;
+
+namespace {
+
+ex reduce_polynomial(const ex &p, const std::vector<Angle> &angles)
+{
+    ex e = p.expand();
+    for (const Angle &a : angles) {
+        if (!e.has(a.s)) continue;
+        int deg = e.degree(a.s);
+        if (deg < 2) continue;
+        ex out = 0;
+        for (int k = 0; k <= deg; ++k) {
+            ex coeff = e.coeff(a.s, k);
+            if (coeff.is_zero()) continue;
+            out += coeff * pow(a.s, k % 2) * pow(1 - a.c * a.c, k / 2);
+        }
+        e = out.expand();
+    }
+    return e;
+}
+
+}  // namespace
+
+ex trig_reduce(const ex &e, const std::vector<Angle> &angles)
+{
+    ex nd = e.normal().numer_denom();
+    ex n = reduce_polynomial(nd.op(0), angles);
+    ex d = reduce_polynomial(nd.op(1), angles);
+    if (n.is_zero()) return 0;
+    return (n / d).normal();
+}
+
+bool trig_is_zero(const ex &e, const std::vector<Angle> &angles)
+{
+    ex n = e.normal().numer();
+    return reduce_polynomial(n, angles).is_zero();
+}
+
+ex partial(const ex &e, size_t k, const std::vector<symbol> &q, const std::vector<Angle> &angles)
+{
+    ex d = e.diff(q[k]);
+    for (const Angle &a : angles)
+        if (a.index == k) d += a.c * e.diff(a.s) - a.s * e.diff(a.c);
+    return d;
+}
+
+ex along(const ex &e, const std::vector<symbol> &q, const std::vector<Angle> &angles, const exvector &qdot)
+{
+    ex d = 0;
+    for (size_t k = 0; k < q.size(); ++k)
+        if (!qdot[k].is_zero()) d += partial(e, k, q, angles) * qdot[k];
+    return d;
+}
+
+exmap trig_functions(const std::vector<Angle> &angles, const std::vector<symbol> &q)
+{
+    exmap m;
+    for (const Angle &a : angles) {
+        m[a.s] = sin(q[a.index]);
+        m[a.c] = cos(q[a.index]);
+    }
+    return m;
+}
