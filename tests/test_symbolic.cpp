@@ -1,0 +1,220 @@
+// test_symbolic: the generator's own tests. Each derives a model file through
+// the same stages as wheelgen and checks a property symbolically, exactly
+// (zero tests modulo s^2 + c^2 = 1), against the paper's printed matrices and
+// the closed forms of NOTES.md and Fierro & Lewis (1997).
+#include "checks.h"
+#include "mechanics.h"
+#include "model_file.h"
+#include "trig.h"
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+extern "C" {  // cmocka 1.1's header declares C linkage only for MSVC
+#include <cmocka.h>
+}
+
+#include <map>
+#include <sstream>
+#include <string>
+
+using namespace GiNaC;
+
+namespace {
+
+struct Derived {
+    Model model;
+    Mechanics k;
+};
+
+// Each model is derived once and shared by the tests that read it.
+const Derived &derived(const std::string &path)
+{
+    static std::map<std::string, Derived> cache;
+    auto it = cache.find(path);
+    if (it == cache.end()) {
+        Derived d;
+        d.model = load_model(path);
+        d.k = derive(d.model);
+        it = cache.emplace(path, d).first;
+    }
+    return it->second;
+}
+
+ex param(const Model &m, const std::string &name)
+{
+    for (auto &p : m.params)
+        if (p.name == name) return p.sym;
+    fail_msg("model has no parameter %s", name.c_str());
+    return 0;
+}
+
+void assert_same(const ex &got, const ex &want, const std::vector<Angle> &angles, const char *what, int i, int j)
+{
+    if (!trig_is_zero(got - want, angles)) {
+        std::ostringstream os;
+        os << what << "(" << i << "," << j << "): derived " << got << ", expected " << want;
+        fail_msg("%s", os.str().c_str());
+    }
+}
+
+// The paper's symbols in our (sin, cos) representation.
+struct Paper {
+    ex st, ct, sb, cb, L, r, d;
+    explicit Paper(const Derived &h)
+    {
+        st = h.k.angles[0].s;
+        ct = h.k.angles[0].c;
+        sb = h.k.angles[1].s;
+        cb = h.k.angles[1].c;
+        L = param(h.model, "L");
+        r = param(h.model, "r");
+        d = param(h.model, "d");
+    }
+    ex cos_sum() const { return ct * cb - st * sb; }  // cos(theta + beta3)
+    ex sin_sum() const { return st * cb + ct * sb; }  // sin(theta + beta3)
+};
+
+const char *hilare = "models/hilare.toml";
+
+void test_A_equals_paper_eq11(void **)
+{
+    const Derived &h = derived(hilare);
+    Paper p(h);
+    ex eq11[6][7] = {
+        {-p.st, p.ct, p.L, 0, p.r, 0, 0},
+        {p.st, -p.ct, p.L, 0, 0, p.r, 0},
+        {p.cos_sum(), p.sin_sum(), p.L * p.cb, 0, 0, 0, p.r},
+        {p.ct, p.st, 0, 0, 0, 0, 0},
+        {-p.ct, -p.st, 0, 0, 0, 0, 0},
+        {p.sin_sum(), -p.cos_sum(), p.d + p.L * p.sb, p.d, 0, 0, 0},
+    };
+    assert_int_equal(h.k.A.rows(), 6);
+    assert_int_equal(h.k.A.cols(), 7);
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 7; ++j) assert_same(h.k.A(i, j), eq11[i][j], h.k.angles, "A", i, j);
+}
+
+void test_S_equals_paper_eq12(void **)
+{
+    const Derived &h = derived(hilare);
+    Paper p(h);
+    ex eq12[7][2] = {
+        {-p.st, 0},
+        {p.ct, 0},
+        {0, 1},
+        {p.cb / p.d, (-p.d - p.L * p.sb) / p.d},
+        {-1 / p.r, -p.L / p.r},
+        {1 / p.r, -p.L / p.r},
+        {-p.sb / p.r, -p.L * p.cb / p.r},
+    };
+    for (int i = 0; i < 7; ++i)
+        for (int j = 0; j < 2; ++j) assert_same(h.k.S(i, j), eq12[i][j], h.k.angles, "S", i, j);
+}
+
+void test_A_times_S_is_zero(void **)
+{
+    for (const char *path : {hilare, "models/diffdrive.toml", "tests/models/diffdrive_massless.toml"}) {
+        const Derived &d = derived(path);
+        matrix as = d.k.A.mul(d.k.S);
+        for (unsigned i = 0; i < as.rows(); ++i)
+            for (unsigned j = 0; j < as.cols(); ++j) assert_same(as(i, j), 0, d.k.angles, "A S", i, j);
+    }
+}
+
+void test_hilare_rank_dependent_rows_mobility(void **)
+{
+    const Derived &h = derived(hilare);
+    assert_int_equal(h.k.rank, 5);
+    assert_int_equal(h.k.mobility, 2);
+    assert_int_equal(h.k.dependent_rows.size(), 2);
+    assert_int_equal(h.k.dependent_rows[0] + 1, 4);
+    assert_int_equal(h.k.dependent_rows[1] + 1, 5);
+}
+
+void test_H_is_symmetric(void **)
+{
+    for (const char *path : {hilare, "models/diffdrive.toml"}) {
+        const Derived &d = derived(path);
+        for (unsigned i = 0; i < d.k.nnu(); ++i)
+            for (unsigned j = 0; j < d.k.nnu(); ++j) assert_same(d.k.H(i, j), d.k.H(j, i), d.k.angles, "H - H^T", i, j);
+    }
+}
+
+void test_H_diagonal_at_trailing_castor(void **)
+{
+    const Derived &h = derived(hilare);
+    Paper p(h);
+    const Model &m = h.model;
+    ex m_c = param(m, "m_c"), m_w = param(m, "m_w"), I_c = param(m, "I_c"), I_w = param(m, "I_w"), I_d = param(m, "I_d");
+    exmap trailing{{h.k.angles[1].s, 1}, {h.k.angles[1].c, 0}};
+    ex L = p.L, r = p.r, d = p.d;
+    ex want[2][2] = {{m_c + 3 * m_w + 3 * I_w / (r * r), 0},
+                     {0, I_c + 2 * I_d + I_d * L * L / (d * d) + 2 * I_w * L * L / (r * r) + 2 * m_w * L * L}};
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) assert_same(h.k.H(i, j).subs(trailing), want[i][j], h.k.angles, "H(beta3=pi/2)", i, j);
+}
+
+void test_input_map_matches_notes(void **)
+{
+    const Derived &h = derived(hilare);
+    Paper p(h);
+    ex want[2][2] = {{-1 / p.r, 1 / p.r}, {-p.L / p.r, -p.L / p.r}};
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) assert_same(h.k.E(i, j), want[i][j], h.k.angles, "E", i, j);
+}
+
+void test_massless_castors_give_fierro_lewis_closed_form(void **)
+{
+    const Derived &f = derived("tests/models/diffdrive_massless.toml");
+    const Model &m = f.model;
+    ex m_c = param(m, "m_c"), m_w = param(m, "m_w"), I_c = param(m, "I_c"), I_w = param(m, "I_w"),
+       I_d = param(m, "I_d"), a = param(m, "a"), L = param(m, "L"), r = param(m, "r");
+    ex H[2][2] = {{m_c + 2 * m_w + 2 * I_w / (r * r), 0},
+                  {0, I_c + m_c * a * a + 2 * m_w * L * L + 2 * I_d + 2 * I_w * L * L / (r * r)}};
+    ex v = f.k.nu[0], w = f.k.nu[1];
+    ex h[2] = {-m_c * a * w * w, m_c * a * v * w};
+    for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 2; ++j) assert_same(f.k.H(i, j), H[i][j], f.k.angles, "H", i, j);
+        assert_same(f.k.h(i, 0), h[i], f.k.angles, "h", i, 0);
+    }
+}
+
+void test_every_model_passes_the_derivation_checks(void **)
+{
+    for (const char *path : {hilare, "models/diffdrive.toml", "tests/models/diffdrive_massless.toml"}) {
+        const Derived &d = derived(path);
+        check_mechanics(d.k, path);  // throws, failing the test, if a proof fails
+        assert_int_equal(d.k.nq() - d.k.rank, d.k.nnu());
+    }
+}
+
+void test_trig_reduce_is_canonical(void **)
+{
+    symbol s("s"), c("c");
+    std::vector<Angle> a{{0, s, c}};
+    assert_true(trig_is_zero(s * s + c * c - 1, a));
+    assert_true(trig_is_zero(pow(s, 4) - pow(c, 4) - s * s + c * c, a));
+    assert_false(trig_is_zero(s * s - c * c, a));
+    assert_false(trig_is_zero(s, a));
+}
+
+}  // namespace
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_A_equals_paper_eq11),
+        cmocka_unit_test(test_S_equals_paper_eq12),
+        cmocka_unit_test(test_A_times_S_is_zero),
+        cmocka_unit_test(test_hilare_rank_dependent_rows_mobility),
+        cmocka_unit_test(test_H_is_symmetric),
+        cmocka_unit_test(test_H_diagonal_at_trailing_castor),
+        cmocka_unit_test(test_input_map_matches_notes),
+        cmocka_unit_test(test_massless_castors_give_fierro_lewis_closed_form),
+        cmocka_unit_test(test_every_model_passes_the_derivation_checks),
+        cmocka_unit_test(test_trig_reduce_is_canonical),
+    };
+    return cmocka_run_group_tests_name("symbolic", tests, nullptr, nullptr);
+}
