@@ -1,0 +1,62 @@
+/* control.h: torque laws for the planned motion.
+ *
+ *   track        Kanayama et al. (1990) tracking law on the pose error,
+ *                backstepped into computed torque (Fierro & Lewis 1997):
+ *                  tau = E^-1 (H (nudot_r + K_v (nu_c - nu)) + h)
+ *   feedforward  the same computed torque on the planned velocities
+ *                (nu_c = nu_r): velocity feedback, no pose feedback
+ *   none         constant torques
+ *
+ * H, h and E come from the model's generated functions, evaluated with the
+ * controller's own parameter vector (which may differ from the plant's). */
+#ifndef WS_CONTROL_H
+#define WS_CONTROL_H
+
+#include "plan.h"
+#include "wheel_model.h"
+
+typedef enum ws_control_kind {
+    WS_CONTROL_TRACK,
+    WS_CONTROL_FEEDFORWARD,
+    WS_CONTROL_NONE
+} ws_control_kind;
+
+typedef struct ws_gains {
+    double kx;     /* 1/s:   longitudinal error to forward speed */
+    double ky;     /* 1/m^2: lateral error to yaw rate, per unit speed */
+    double kth;    /* 1/m:   heading error to yaw rate, per unit speed */
+    double kv[2];  /* 1/s:   velocity loop of the computed torque, per nu */
+} ws_gains;
+
+typedef struct ws_control {
+    ws_control_kind kind;
+    const ws_model *model;
+    const double *p;       /* nparam: the controller's model parameters */
+    const ws_plan *plan;   /* track, feedforward */
+    ws_gains gains;
+    const double *torque;  /* ntau: none */
+} ws_control;
+
+/* The default gains, chosen in control.c (see the comment there). */
+void ws_gains_default(ws_gains *g);
+
+/* Fill *c. track and feedforward need a plan and a model the planner
+ * supports; none needs torque[ntau]. The pointers are kept, not copied.
+ * Returns 0, or GSL_EINVAL (a missing pointer, an unsupported model, or a
+ * gain that is negative or not finite). */
+int ws_control_init(ws_control *c, ws_control_kind kind, const ws_model *m,
+                    const double p[], const ws_plan *plan, const ws_gains *g,
+                    const double torque[]);
+
+/* Kanayama's kinematic law: the commanded nu_c from the state x = [q; nu]
+ * and the reference. For feedforward nu_c = nu_r. Errors are taken in the
+ * robot frame: e_x along the forward axis, e_y along its left normal. */
+void ws_control_kinematic(const ws_control *c, const double x[],
+                          const ws_ref *ref, double nu_c[2]);
+
+/* The torque tau[ntau] at time t in state x = [q; nu]. Returns 0;
+ * GSL_ESING when E is numerically singular; GSL_EBADFUNC when the model's
+ * H, h or E, or the torque, is not finite. tau is unspecified on failure. */
+int ws_control_torque(const ws_control *c, double t, const double x[], double tau[]);
+
+#endif
