@@ -1,0 +1,77 @@
+/* sim.h: integrate a model under a torque law with GSL's odeiv2 driver.
+ *
+ * The ODE state is [q; nu; W]: the model's state x = [q; nu] and the input
+ * work W(t) = integral of tau . phi_dot_driven, integrated alongside so that
+ * the energy balance T(t) - T(0) = W(t) holds to integration accuracy.
+ *
+ * Output rows land exactly on every multiple of dt_out and on the final
+ * time. With a control rate, the torque is computed at every multiple of
+ * 1/rate and held (zero-order hold), and the driver restarts at each of
+ * those instants; it restarts too at the plan's end tf, where the
+ * reference's third derivative jumps. */
+#ifndef WS_SIM_H
+#define WS_SIM_H
+
+#include <gsl/gsl_odeiv2.h>
+
+#include "control.h"
+#include "plan.h"
+#include "wheel_model.h"
+
+/* One output sample. The arrays belong to the simulator and are valid only
+ * during the row callback. */
+typedef struct ws_sim_row {
+    double t;
+    const double *x;     /* nq + nnu: [q; nu] */
+    const double *qdot;  /* nq: S nu */
+    const double *tau;   /* ntau: the torque applied from t on */
+    double ref[3];       /* x_ref, y_ref, theta_ref; NaN without a plan */
+    double energy;       /* kinetic energy T(t) */
+    double work;         /* W(t) */
+} ws_sim_row;
+
+typedef struct ws_sim_config {
+    const ws_model *model;
+    const double *p_plant;      /* nparam: the plant's parameters */
+    const ws_control *control;
+    const ws_plan *plan;        /* for the reference columns; may be NULL */
+    const gsl_odeiv2_step_type *stepper;
+    double rtol, atol;          /* > 0 */
+    double duration;            /* > 0 */
+    double dt_out;              /* > 0 */
+    double control_rate;        /* Hz; 0 for continuous control */
+    unsigned long max_steps;    /* accepted steps over the run; 0: no limit */
+    const double *x0;           /* nq + nnu */
+    /* Called for every output row in time order. A non-zero return stops
+     * the run, and ws_sim_run returns that value. */
+    int (*row)(void *ctx, const ws_sim_row *row);
+    void *row_ctx;
+} ws_sim_config;
+
+typedef struct ws_sim_stats {
+    unsigned long rhs_evals;    /* right-hand side evaluations, failed steps included */
+    unsigned long steps;        /* accepted steps */
+    double t;                   /* time reached: the end, or where it failed */
+    double energy0;             /* T(0) */
+    double energy, work;        /* T and W at the end; 0 after a failure */
+    const char *what;           /* on failure, what failed (static text) */
+} ws_sim_stats;
+
+/* The stepper named name (rk8pd, rkf45, rkck, rk4, msadams), or NULL. */
+const gsl_odeiv2_step_type *ws_sim_stepper(const char *name);
+
+/* Run the simulation from t = 0 to cfg->duration. Returns 0, or:
+ *   GSL_EINVAL    a bad configuration (non-positive time, tolerance, ...)
+ *   GSL_ENOMEM    out of memory
+ *   GSL_EBADFUNC  the model or the controller gave a non-finite or singular
+ *                 value (reduced mass matrix, input map, state derivative)
+ *   GSL_EMAXITER  the step limit was hit
+ *   GSL_FAILURE, GSL_ENOPROG  the step size underflowed: the tolerance
+ *                 cannot be met
+ *   the row callback's non-zero value.
+ * On failure st->t is the time of the last accepted step and st->what says
+ * what failed; every row before st->t has been delivered. GSL's error
+ * handler is switched off during the run and restored afterwards. */
+int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st);
+
+#endif
