@@ -1,0 +1,362 @@
+/* options.c: parse and validate wheelsim's command line (see options.h). */
+#include "options.h"
+
+#include <errno.h>
+#include <float.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim.h"
+
+/* More output rows or control samples than this is a typing error, not a
+ * simulation anyone can use: a CSV of 10^9 rows is over 100 GB. */
+#define MAX_EVENTS 1e9
+
+static const char usage[] =
+    "usage: wheelsim [options]\n"
+    "Simulates a wheeled robot model under a torque law; CSV on stdout (or --out),\n"
+    "a summary on stderr. Without options: the HILARE paper's run.\n"
+    "\n"
+    "  --model NAME           model to simulate (default hilare); --list-models lists them\n"
+    "  --controller KIND      track (default), feedforward or none\n"
+    "  --torque T1,T2,...     constant torques (N m), for --controller none\n"
+    "  --kx K --ky K --ktheta K   Kanayama gains (1/s, 1/m^2, 1/m; default 10, 64, 16)\n"
+    "  --kv K1,K2             velocity-loop gains of the computed torque (1/s; default 50,50)\n"
+    "  --param NAME=VALUE     set a model parameter, for plant and controller\n"
+    "  --plant-param NAME=VALUE   set a parameter of the plant only (a model mismatch)\n"
+    "  --from X,Y,THETA       plan start, and the initial pose at rest (default 0,0,0)\n"
+    "  --to X,Y,THETA         plan goal (default 1.5,-0.4,0)\n"
+    "  --init V1,V2,...       full initial state [q; nu] in model order (overrides --from)\n"
+    "  --tf T                 plan duration in s (default 4)\n"
+    "  --duration T           simulated time in s (default tf)\n"
+    "  --path-gain K          gain of the cubic path (m; default the start-goal distance)\n"
+    "  --stepper NAME         rk8pd (default), rkf45, rkck, rk4 or msadams\n"
+    "  --rtol R --atol A      integration tolerances (default 1e-10, 1e-12)\n"
+    "  --dt-out DT            output interval in s (default 0.01)\n"
+    "  --control-rate HZ      sample the controller with a zero-order hold (default: continuous)\n"
+    "  --max-steps N          fail after N accepted integration steps (default 1000000)\n"
+    "  --out FILE             write the CSV to FILE instead of stdout\n"
+    "\n"
+    "Exit status: 0 success; 1 the integration failed (rows so far are kept);\n"
+    "2 bad input, including an output file that cannot be written.\n";
+
+const char *ws_options_usage(void)
+{
+    return usage;
+}
+
+static int fail(char *err, size_t n, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, n, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+/* ---- numbers and vectors ---------------------------------------------- */
+
+/* A finite number spanning all of [s, end). */
+static int parse_number(const char *s, const char *end, double *v)
+{
+    char buf[128], *stop;
+    size_t len = (size_t)(end - s);
+    if (len == 0 || len >= sizeof buf)
+        return -1;
+    memcpy(buf, s, len);
+    buf[len] = '\0';
+    errno = 0;
+    *v = strtod(buf, &stop);
+    if (stop == buf || *stop != '\0' || !isfinite(*v))
+        return -1;
+    return 0;
+}
+
+/* Exactly n comma-separated finite numbers. Returns the count found when it
+ * is not n (or -1 for a malformed entry). */
+static int parse_vector(const char *s, double *v, int n)
+{
+    int k = 0;
+    for (;;) {
+        const char *c = strchr(s, ',');
+        const char *end = c ? c : s + strlen(s);
+        double x;
+        if (parse_number(s, end, &x))
+            return -1;
+        if (k < n)
+            v[k] = x;
+        k++;
+        if (!c)
+            break;
+        s = c + 1;
+    }
+    return k == n ? n : k;
+}
+
+static int vector_option(const char *opt, const char *val, double *v, int n,
+                         char *err, size_t errlen)
+{
+    int k = parse_vector(val, v, n);
+    if (k < 0)
+        return fail(err, errlen, "%s %s: not a list of %d finite numbers", opt, val, n);
+    if (k != n)
+        return fail(err, errlen, "%s %s: %d values, expected %d", opt, val, k, n);
+    return 0;
+}
+
+/* A number with a lower bound: > 0 (positive) or >= 0. */
+static int number_option(const char *opt, const char *val, double *v, int positive,
+                         char *err, size_t errlen)
+{
+    if (parse_number(val, val + strlen(val), v))
+        return fail(err, errlen, "%s %s: not a finite number", opt, val);
+    if (positive ? !(*v > 0.0) : !(*v >= 0.0))
+        return fail(err, errlen, "%s %s: must be %s", opt, val, positive ? "positive" : "non-negative");
+    return 0;
+}
+
+/* ---- the command line ------------------------------------------------- */
+
+static void defaults(ws_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->model = "hilare";
+    o->controller = WS_CONTROL_TRACK;
+    o->controller_name = "track";
+    /* The paper's scenario (sec. 4): (0, 0, 0) to (1.5 m, -0.4 m, 0) in 4 s. */
+    o->to[0] = 1.5;
+    o->to[1] = -0.4;
+    o->tf = 4.0;
+    o->duration = -1.0;
+    o->stepper_name = "rk8pd";
+    o->stepper = ws_sim_stepper("rk8pd");
+    /* Tolerances. Closed-loop runs hardly depend on them: the tracking
+     * feedback contracts every integration error, and the paper run ends
+     * within 1e-14 m of its goal even at rtol 1e-8. Open-loop runs
+     * (--controller none) have no such help; each step's local error stays
+     * in the state. rtol 1e-10 keeps those states, and so the energy
+     * balance, near 1e-10 relative, two orders inside the 1e-8 the tests
+     * demand, for 12 % more steps than rtol 1e-8 on the paper run (459
+     * against 410). atol 1e-12 takes over where a state passes through 0
+     * (omega, the wheel rates), capping its error at the same level. */
+    o->rtol = 1e-10;
+    o->atol = 1e-12;
+    o->dt_out = 0.01;
+    /* A runaway guard, not a budget: the paper run takes 459 steps, and
+     * 10^6 steps (about 12 s for HILARE) bound the run an absurd tolerance
+     * would otherwise drag on for hours. */
+    o->max_steps = 1000000;
+    o->dt_out_arg = "0.01";
+    ws_gains_default(&o->gains);
+}
+
+int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, size_t errlen)
+{
+    int i;
+    defaults(o);
+    for (i = 1; i < argc; i++) {
+        const char *arg = argv[i], *val = NULL;
+        char name[64];
+        const char *eq;
+        size_t len;
+
+        if (strncmp(arg, "--", 2) != 0)
+            return fail(err, errlen, "unexpected argument '%s' (see --help)", arg);
+        /* --name=value or --name value */
+        eq = strchr(arg, '=');
+        len = eq ? (size_t)(eq - arg) : strlen(arg);
+        if (len >= sizeof name)
+            return fail(err, errlen, "unknown option '%.40s...' (see --help)", arg);
+        memcpy(name, arg, len);
+        name[len] = '\0';
+
+        if (strcmp(name, "--help") == 0 || strcmp(name, "--list-models") == 0) {
+            if (eq)
+                return fail(err, errlen, "%s takes no value", name);
+            if (name[2] == 'h')
+                o->help = 1;
+            else
+                o->list_models = 1;
+            continue;
+        }
+        if (eq) {
+            val = eq + 1;
+        } else if (i + 1 < argc) {
+            val = argv[++i];
+        }
+#define IS(opt) (strcmp(name, opt) == 0)
+        if (!(IS("--model") || IS("--controller") || IS("--torque") || IS("--kx") ||
+              IS("--ky") || IS("--ktheta") || IS("--kv") || IS("--param") ||
+              IS("--plant-param") || IS("--from") || IS("--to") || IS("--init") ||
+              IS("--tf") || IS("--duration") || IS("--path-gain") || IS("--stepper") ||
+              IS("--rtol") || IS("--atol") || IS("--dt-out") || IS("--control-rate") ||
+              IS("--max-steps") || IS("--out")))
+            return fail(err, errlen, "unknown option '%s' (see --help)", name);
+        if (!val)
+            return fail(err, errlen, "%s needs a value", name);
+
+        if (IS("--model")) {
+            o->model = val;
+        } else if (IS("--controller")) {
+            if (strcmp(val, "track") == 0)
+                o->controller = WS_CONTROL_TRACK;
+            else if (strcmp(val, "feedforward") == 0)
+                o->controller = WS_CONTROL_FEEDFORWARD;
+            else if (strcmp(val, "none") == 0)
+                o->controller = WS_CONTROL_NONE;
+            else
+                return fail(err, errlen, "--controller %s: expected track, feedforward or none", val);
+            o->controller_name = val;
+        } else if (IS("--torque")) {
+            o->torque = val;
+        } else if (IS("--init")) {
+            o->init = val;
+        } else if (IS("--kx")) {
+            if (number_option(name, val, &o->gains.kx, 0, err, errlen)) return -1;
+        } else if (IS("--ky")) {
+            if (number_option(name, val, &o->gains.ky, 0, err, errlen)) return -1;
+        } else if (IS("--ktheta")) {
+            if (number_option(name, val, &o->gains.kth, 0, err, errlen)) return -1;
+        } else if (IS("--kv")) {
+            if (vector_option(name, val, o->gains.kv, 2, err, errlen)) return -1;
+            if (!(o->gains.kv[0] >= 0.0 && o->gains.kv[1] >= 0.0))
+                return fail(err, errlen, "--kv %s: gains must be non-negative", val);
+        } else if (IS("--param") || IS("--plant-param")) {
+            if (!strchr(val, '='))
+                return fail(err, errlen, "%s %s: expected NAME=VALUE", name, val);
+            if (o->nsettings == WS_MAX_SETTINGS)
+                return fail(err, errlen, "%s %s: more than %d parameter settings", name, val, WS_MAX_SETTINGS);
+            o->setting[o->nsettings] = val;
+            o->plant_only[o->nsettings] = IS("--plant-param");
+            o->nsettings++;
+        } else if (IS("--from")) {
+            if (vector_option(name, val, o->from, 3, err, errlen)) return -1;
+        } else if (IS("--to")) {
+            if (vector_option(name, val, o->to, 3, err, errlen)) return -1;
+        } else if (IS("--tf")) {
+            if (number_option(name, val, &o->tf, 1, err, errlen)) return -1;
+        } else if (IS("--duration")) {
+            if (number_option(name, val, &o->duration, 1, err, errlen)) return -1;
+        } else if (IS("--path-gain")) {
+            if (number_option(name, val, &o->path_gain, 1, err, errlen)) return -1;
+        } else if (IS("--stepper")) {
+            o->stepper = ws_sim_stepper(val);
+            if (!o->stepper)
+                return fail(err, errlen, "--stepper %s: expected rk8pd, rkf45, rkck, rk4 or msadams", val);
+            o->stepper_name = val;
+        } else if (IS("--rtol")) {
+            if (number_option(name, val, &o->rtol, 1, err, errlen)) return -1;
+            /* Below ~10 ulp no step can meet the tolerance; at 1 or more
+             * there is no accuracy left to ask for. */
+            if (o->rtol < 10.0 * DBL_EPSILON || o->rtol >= 1.0)
+                return fail(err, errlen, "--rtol %s: outside [%.2g, 1): no double-precision "
+                            "integration can honour it", val, 10.0 * DBL_EPSILON);
+        } else if (IS("--atol")) {
+            if (number_option(name, val, &o->atol, 1, err, errlen)) return -1;
+        } else if (IS("--dt-out")) {
+            if (number_option(name, val, &o->dt_out, 1, err, errlen)) return -1;
+            o->dt_out_arg = val;
+        } else if (IS("--control-rate")) {
+            if (number_option(name, val, &o->control_rate, 1, err, errlen)) return -1;
+            o->rate_arg = val;
+        } else if (IS("--max-steps")) {
+            char *stop;
+            errno = 0;
+            o->max_steps = strtoul(val, &stop, 10);
+            if (!(*val >= '0' && *val <= '9') || *stop != '\0' || errno || o->max_steps == 0)
+                return fail(err, errlen, "--max-steps %s: expected a positive integer", val);
+        } else if (IS("--out")) {
+            if (*val == '\0')
+                return fail(err, errlen, "--out: empty file name");
+            o->out = val;
+        }
+#undef IS
+    }
+
+    if (o->duration < 0.0)
+        o->duration = o->tf;
+    if (o->duration / o->dt_out > MAX_EVENTS)
+        return fail(err, errlen, "--dt-out %s: more than %.0e output rows over %g s",
+                    o->dt_out_arg, MAX_EVENTS, o->duration);
+    if (o->duration * o->control_rate > MAX_EVENTS)
+        return fail(err, errlen, "--control-rate %s: more than %.0e samples over %g s",
+                    o->rate_arg, MAX_EVENTS, o->duration);
+    if (o->path_gain == 0.0) {
+        o->path_gain = hypot(o->to[0] - o->from[0], o->to[1] - o->from[1]);
+        if (!(o->path_gain > 0.0))
+            return fail(err, errlen, "--from and --to are at the same position: "
+                        "give --path-gain to set the size of the manoeuvre");
+    }
+    if (o->torque && o->controller != WS_CONTROL_NONE)
+        return fail(err, errlen, "--torque %s: only used with --controller none", o->torque);
+    return 0;
+}
+
+/* ---- the model-dependent part ----------------------------------------- */
+
+static int param_index(const ws_model *m, const char *name, size_t len)
+{
+    int i;
+    for (i = 0; i < m->nparam; i++)
+        if (strlen(m->param_names[i]) == len && strncmp(m->param_names[i], name, len) == 0)
+            return i;
+    return -1;
+}
+
+int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
+                       double p_plant[], double torque[], double x0[],
+                       char *err, size_t errlen)
+{
+    const int nx = m->nq + m->nnu;
+    int i;
+
+    m->params_default(p_ctrl);
+    m->params_default(p_plant);
+    for (i = 0; i < o->nsettings; i++) {
+        const char *s = o->setting[i], *eq = strchr(s, '=');
+        const char *opt = o->plant_only[i] ? "--plant-param" : "--param";
+        int k = param_index(m, s, (size_t)(eq - s));
+        double v;
+        if (k < 0)
+            return fail(err, errlen, "%s %s: model %s has no parameter '%.*s'",
+                        opt, s, m->name, (int)(eq - s), s);
+        if (parse_number(eq + 1, eq + 1 + strlen(eq + 1), &v))
+            return fail(err, errlen, "%s %s: '%s' is not a finite number", opt, s, eq + 1);
+        p_plant[k] = v;
+        if (!o->plant_only[i])
+            p_ctrl[k] = v;
+    }
+
+    if (o->controller == WS_CONTROL_NONE) {
+        if (!o->torque)
+            return fail(err, errlen, "--controller none needs --torque with %d values", m->ntau);
+        if (vector_option("--torque", o->torque, torque, m->ntau, err, errlen))
+            return -1;
+    }
+
+    if (o->init) {
+        if (vector_option("--init", o->init, x0, nx, err, errlen))
+            return -1;
+    } else {
+        double *beta = malloc(sizeof(double) * (size_t)(m->ncastor > 0 ? m->ncastor : 1));
+        if (!beta)
+            return fail(err, errlen, "out of memory");
+        for (i = 0; i < nx; i++)
+            x0[i] = 0.0;
+        m->castor_trail(p_plant, beta);
+        for (i = 0; i < m->ncastor; i++)
+            x0[m->castor_q[i]] = beta[i];
+        free(beta);
+        x0[0] = o->from[0];
+        x0[1] = o->from[1];
+        x0[2] = o->from[2];
+        for (i = 0; i < m->nq; i++)
+            if (!isfinite(x0[i]))
+                return fail(err, errlen, "model %s: castor_trail is not finite at these parameters",
+                            m->name);
+    }
+    return 0;
+}

@@ -1,0 +1,64 @@
+/* options.h: wheelsim's command line, parsed and validated.
+ *
+ * Parsing happens in two steps: ws_options_parse reads everything that does
+ * not depend on the model; ws_options_resolve then reads what does (the
+ * parameter names, the lengths of --init and --torque) once the model is
+ * known. Both report an error as one line of text in err, naming the
+ * option and the offending value, and print nothing. */
+#ifndef WS_OPTIONS_H
+#define WS_OPTIONS_H
+
+#include <stddef.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include "control.h"
+#include "wheel_model.h"
+
+#define WS_MAX_SETTINGS 256   /* --param and --plant-param options per run */
+
+typedef struct ws_options {
+    int help, list_models;
+    const char *model;                   /* --model, default "hilare" */
+    ws_control_kind controller;          /* --controller, default track */
+    const char *controller_name;
+    const char *torque;                  /* --torque T1,T2,... (unparsed) */
+    const char *init;                    /* --init x0,... (unparsed) */
+    double from[3], to[3];               /* --from, --to */
+    double tf;                           /* --tf */
+    double duration;                     /* --duration, default tf */
+    double path_gain;                    /* --path-gain; 0: the distance */
+    const char *stepper_name;            /* --stepper, default rk8pd */
+    const gsl_odeiv2_step_type *stepper;
+    double rtol, atol;                   /* --rtol, --atol */
+    double dt_out;                       /* --dt-out */
+    double control_rate;                 /* --control-rate; 0: continuous */
+    const char *dt_out_arg, *rate_arg;   /* as typed, for messages */
+    unsigned long max_steps;             /* --max-steps */
+    const char *out;                     /* --out; NULL: stdout */
+    ws_gains gains;                      /* --kx --ky --ktheta --kv */
+    int nsettings;
+    const char *setting[WS_MAX_SETTINGS];  /* "NAME=VALUE", in command-line order */
+    int plant_only[WS_MAX_SETTINGS];       /* 1 for --plant-param */
+} ws_options;
+
+/* Parse argv[1..argc-1] into *o, starting from the defaults. The strings
+ * kept in *o point into argv. Returns 0, or -1 with a message in err. */
+int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, size_t errlen);
+
+/* The model-dependent part, for model m:
+ *   p_ctrl, p_plant[nparam]  the defaults, then every --param on both and
+ *                            every --plant-param on p_plant, in order;
+ *   torque[ntau]             --torque (only with --controller none, where
+ *                            it is required);
+ *   x0[nq + nnu]             --init, or at rest at --from with every castor
+ *                            trailing (castor_trail at p_plant) and every
+ *                            wheel angle 0.
+ * Returns 0, or -1 with a message in err. */
+int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
+                       double p_plant[], double torque[], double x0[],
+                       char *err, size_t errlen);
+
+/* The usage text for --help. */
+const char *ws_options_usage(void);
+
+#endif

@@ -1,0 +1,266 @@
+/* wheelsim.c: the command-line simulator: wiring, reporting, exit status.
+ *
+ * Exit status: 0 success; 1 the integration failed (the rows written so far
+ * are kept); 2 bad input, including an output file that cannot be written.
+ * Every message goes to stderr on one line, prefixed "wheelsim: ". */
+#define _POSIX_C_SOURCE 199309L   /* clock_gettime */
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <gsl/gsl_errno.h>
+
+#include "control.h"
+#include "csv.h"
+#include "options.h"
+#include "plan.h"
+#include "sim.h"
+#include "wheel_model.h"
+
+enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2 };
+
+/* What the row callback keeps: the output stream and the figures of the
+ * summary, taken over the output rows. */
+typedef struct report {
+    const ws_model *m;
+    FILE *out;
+    int write_errno;       /* non-zero once a write failed */
+    unsigned long rows;
+    double t, pose[3], energy0, energy, work;
+    double peak_energy;    /* max T: the scale of the energy balance */
+    double *peak_speed;    /* ntau: max |phi dot| of each driven wheel */
+    double *peak_tau;      /* ntau: max |tau| */
+} report;
+
+static int on_row(void *ctx, const ws_sim_row *row)
+{
+    report *r = ctx;
+    int j;
+    if (ws_csv_row(r->out, r->m, row)) {
+        r->write_errno = errno ? errno : EIO;
+        return -1;
+    }
+    if (r->rows == 0)
+        r->energy0 = row->energy;
+    r->rows++;
+    r->t = row->t;
+    r->pose[0] = row->x[0];
+    r->pose[1] = row->x[1];
+    r->pose[2] = row->x[2];
+    r->energy = row->energy;
+    if (row->energy > r->peak_energy)
+        r->peak_energy = row->energy;
+    r->work = row->work;
+    for (j = 0; j < r->m->ntau; j++) {
+        const double w = fabs(row->qdot[r->m->driven_q[j]]), tau = fabs(row->tau[j]);
+        if (w > r->peak_speed[j])
+            r->peak_speed[j] = w;
+        if (tau > r->peak_tau[j])
+            r->peak_tau[j] = tau;
+    }
+    return 0;
+}
+
+static const ws_model *find_model(const char *name)
+{
+    int i;
+    for (i = 0; ws_models[i]; i++)
+        if (strcmp(ws_models[i]->name, name) == 0)
+            return ws_models[i];
+    return NULL;
+}
+
+static void list_models(FILE *f)
+{
+    int i;
+    for (i = 0; ws_models[i]; i++)
+        fprintf(f, "%s\t%s\tnq %d, nnu %d, ntau %d, %d castor(s)\n", ws_models[i]->name,
+                ws_models[i]->source, ws_models[i]->nq, ws_models[i]->nnu,
+                ws_models[i]->ntau, ws_models[i]->ncastor);
+}
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void summary(const ws_options *o, const report *r, const ws_sim_stats *st,
+                    const char *out_name, double wall)
+{
+    const ws_model *m = r->m;
+    const double residual = fabs(r->energy - r->energy0 - r->work);
+    const double scale = r->peak_energy;
+    int j;
+
+    fprintf(stderr, "wheelsim: %s, controller %s, %s (rtol %g, atol %g), %lu rows to %s\n",
+            m->name, o->controller_name, o->stepper_name, o->rtol, o->atol, r->rows, out_name);
+    if (r->rows == 0)
+        return;
+    fprintf(stderr, "  final pose:       x %.10f m, y %.10f m, theta %.10f rad at t = %g s\n",
+            r->pose[0], r->pose[1], r->pose[2], r->t);
+    fprintf(stderr, "  error to goal:    position %.3e m, heading %.3e rad\n",
+            hypot(r->pose[0] - o->to[0], r->pose[1] - o->to[1]),
+            fabs(ws_wrap_angle(r->pose[2] - o->to[2])));
+    fprintf(stderr, "  peak wheel speed:");
+    for (j = 0; j < m->ntau; j++)
+        fprintf(stderr, " |d%s| %.6g rad/s%s", m->q_names[m->driven_q[j]], r->peak_speed[j],
+                j + 1 < m->ntau ? "," : "\n");
+    fprintf(stderr, "  peak torque:     ");
+    for (j = 0; j < m->ntau; j++)
+        fprintf(stderr, " |%s| %.6g N m%s", m->tau_names[j], r->peak_tau[j],
+                j + 1 < m->ntau ? "," : "\n");
+    fprintf(stderr, "  energy balance:   |T - T(0) - W| = %.3e J, %.3e of the peak T %.6g J "
+            "(T(0) %.6g J, T %.6g J, W %.6g J)\n", residual, scale > 0.0 ? residual / scale : 0.0,
+            scale, r->energy0, r->energy, r->work);
+    fprintf(stderr, "  rhs evaluations:  %lu (%lu steps)\n", st->rhs_evals, st->steps);
+    fprintf(stderr, "  wall time:        %.3f s\n", wall);
+}
+
+int main(int argc, char **argv)
+{
+    ws_options o;
+    char err[512];
+    const ws_model *m;
+    double *mem = NULL, *p_ctrl, *p_plant, *torque, *x0;
+    ws_plan plan;
+    const ws_plan *planp = &plan;
+    ws_control ctl;
+    ws_sim_config cfg;
+    ws_sim_stats st;
+    report r;
+    const char *out_name = "stdout";
+    double t0, wall;
+    int status, code = EXIT_OK;
+
+    if (ws_options_parse(argc, argv, &o, err, sizeof err)) {
+        fprintf(stderr, "wheelsim: %s\n", err);
+        return EXIT_INPUT;
+    }
+    if (o.help) {
+        fputs(ws_options_usage(), stdout);
+        return EXIT_OK;
+    }
+    if (o.list_models) {
+        list_models(stdout);
+        return EXIT_OK;
+    }
+    m = find_model(o.model);
+    if (!m) {
+        int i;
+        fprintf(stderr, "wheelsim: --model %s: unknown model (known:", o.model);
+        for (i = 0; ws_models[i]; i++)
+            fprintf(stderr, " %s", ws_models[i]->name);
+        fprintf(stderr, ")\n");
+        return EXIT_INPUT;
+    }
+
+    /* p_ctrl, p_plant (nparam each), torque (ntau), x0 (nq + nnu),
+     * peak_speed, peak_tau (ntau each) */
+    mem = calloc((size_t)(2 * m->nparam + 3 * m->ntau + m->nq + m->nnu), sizeof(double));
+    if (!mem) {
+        fprintf(stderr, "wheelsim: out of memory\n");
+        return EXIT_INTEGRATION;
+    }
+    p_ctrl = mem;
+    p_plant = p_ctrl + m->nparam;
+    torque = p_plant + m->nparam;
+    x0 = torque + m->ntau;
+    memset(&r, 0, sizeof r);
+    r.m = m;
+    r.peak_speed = x0 + m->nq + m->nnu;
+    r.peak_tau = r.peak_speed + m->ntau;
+
+    if (ws_options_resolve(&o, m, p_ctrl, p_plant, torque, x0, err, sizeof err)) {
+        fprintf(stderr, "wheelsim: %s\n", err);
+        code = EXIT_INPUT;
+        goto done;
+    }
+    status = ws_plan_init(&plan, m, o.from, o.to, o.tf, o.path_gain);
+    if (status == GSL_ESING) {
+        fprintf(stderr, "wheelsim: --from %g,%g,%g --to %g,%g,%g --path-gain %g: the planned "
+                "path has a cusp, where its heading is undefined; change the poses or the gain\n",
+                o.from[0], o.from[1], o.from[2], o.to[0], o.to[1], o.to[2], o.path_gain);
+        code = EXIT_INPUT;
+        goto done;
+    }
+    if (status) {
+        if (o.controller != WS_CONTROL_NONE) {
+            fprintf(stderr, "wheelsim: --controller %s: model %s is not a mobility-2 robot "
+                    "driven by (forward speed, yaw rate) with two inputs, which the planner "
+                    "needs; use --controller none\n", o.controller_name, m->name);
+            code = EXIT_INPUT;
+            goto done;
+        }
+        planp = NULL;   /* no reference: its columns are NaN */
+    }
+    if (ws_control_init(&ctl, o.controller, m, p_ctrl, planp, &o.gains, torque)) {
+        fprintf(stderr, "wheelsim: --controller %s: cannot be set up for model %s\n",
+                o.controller_name, m->name);
+        code = EXIT_INPUT;
+        goto done;
+    }
+
+    out_name = o.out ? o.out : "stdout";
+    r.out = o.out ? fopen(o.out, "w") : stdout;
+    if (!r.out) {
+        fprintf(stderr, "wheelsim: --out %s: cannot open: %s\n", o.out, strerror(errno));
+        code = EXIT_INPUT;
+        goto done;
+    }
+    if (ws_csv_header(r.out, m)) {
+        fprintf(stderr, "wheelsim: --out %s: cannot write: %s\n", out_name,
+                strerror(errno ? errno : EIO));
+        code = EXIT_INPUT;
+        goto done;
+    }
+
+    cfg.model = m;
+    cfg.p_plant = p_plant;
+    cfg.control = &ctl;
+    cfg.plan = planp;
+    cfg.stepper = o.stepper;
+    cfg.rtol = o.rtol;
+    cfg.atol = o.atol;
+    cfg.duration = o.duration;
+    cfg.dt_out = o.dt_out;
+    cfg.control_rate = o.control_rate;
+    cfg.max_steps = o.max_steps;
+    cfg.x0 = x0;
+    cfg.row = on_row;
+    cfg.row_ctx = &r;
+
+    t0 = now();
+    status = ws_sim_run(&cfg, &st);
+    wall = now() - t0;
+
+    if (r.write_errno) {
+        fprintf(stderr, "wheelsim: --out %s: cannot write the row at t = %.17g s: %s\n",
+                out_name, st.t, strerror(r.write_errno));
+        code = EXIT_INPUT;
+        goto done;
+    }
+    if (status == GSL_EMAXITER) {
+        fprintf(stderr, "wheelsim: integration failed at t = %.17g s: the step limit "
+                "(--max-steps %lu) was reached; %lu rows kept in %s\n",
+                st.t, o.max_steps, r.rows, out_name);
+        code = EXIT_INTEGRATION;
+    } else if (status) {
+        fprintf(stderr, "wheelsim: integration failed at t = %.17g s: %s; %lu rows kept in %s\n",
+                st.t, st.what, r.rows, out_name);
+        code = EXIT_INTEGRATION;
+    }
+    summary(&o, &r, &st, out_name, wall);
+
+done:
+    if (r.out && r.out != stdout && fclose(r.out) == EOF && code == EXIT_OK) {
+        fprintf(stderr, "wheelsim: --out %s: cannot close: %s\n", out_name, strerror(errno));
+        code = EXIT_INPUT;
+    }
+    free(mem);
+    return code;
+}
