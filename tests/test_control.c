@@ -1,0 +1,248 @@
+/* test_control.c: the torque laws (runtime/control.c) on the closed-form
+ * unicycle test model (H = diag(m, J), h = 0, E = [[1, 1], [1, -1]]), and
+ * on variants of it that must be refused. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <gsl/gsl_errno.h>
+
+#include "control.h"
+#include "plan.h"
+
+#define PI 3.14159265358979323846
+
+extern const ws_model unicycle_model;
+
+static const double from[3] = { 0, 0, 0 }, to[3] = { 1.5, -0.4, 0 };
+
+static void setup(ws_plan *pl, double p[3])
+{
+    unicycle_model.params_default(p);
+    assert_int_equal(ws_plan_init(pl, &unicycle_model, from, to, 4.0, hypot(1.5, 0.4)), 0);
+}
+
+/* x = [q; nu] sitting exactly on the reference at time t. */
+static void state_on_reference(const ws_plan *pl, double t, double x[7], ws_ref *r)
+{
+    ws_plan_eval(pl, t, r);
+    x[0] = r->x;
+    x[1] = r->y;
+    x[2] = r->theta;
+    x[3] = 0.3;   /* wheel angles do not enter the law */
+    x[4] = -1.1;
+    x[5] = r->nu[0];
+    x[6] = r->nu[1];
+}
+
+/* The unicycle's E tau = [tau_1 + tau_2, tau_1 - tau_2]. Both sides are
+ * O(1) sums of a few rounded products: 1e-12 is ~1e4 ulp. */
+static void assert_generalised_force(const double tau[2], double f0, double f1)
+{
+    assert_true(fabs(tau[0] + tau[1] - f0) < 1e-12 * (1.0 + fabs(f0)));
+    assert_true(fabs(tau[0] - tau[1] - f1) < 1e-12 * (1.0 + fabs(f1)));
+}
+
+/* ---- computed torque ---------------------------------------------------- */
+
+static void test_on_the_reference_the_torque_is_the_inverse_dynamics(void **state)
+{
+    ws_plan pl;
+    ws_control c;
+    ws_gains g;
+    ws_ref r;
+    double p[3], x[7], tau[2], t;
+    (void)state;
+    setup(&pl, p);
+    ws_gains_default(&g);
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &unicycle_model, p, &pl, &g, NULL), 0);
+    for (t = 0.1; t < 4.0; t += 0.45) {
+        state_on_reference(&pl, t, x, &r);
+        assert_int_equal(ws_control_torque(&c, t, x, tau), 0);
+        /* Zero error: nu_c = nu_r, so E tau = H nudot_r + h with h = 0. */
+        assert_generalised_force(tau, p[0] * r.nudot[0], p[1] * r.nudot[1]);
+    }
+}
+
+static void test_a_velocity_error_is_fed_back_through_K_v(void **state)
+{
+    ws_plan pl;
+    ws_control c;
+    ws_gains g;
+    ws_ref r;
+    double p[3], x[7], tau[2];
+    const double dv = 0.02, dw = -0.05;
+    (void)state;
+    setup(&pl, p);
+    ws_gains_default(&g);
+    g.kv[0] = 7.0;
+    g.kv[1] = 13.0;
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &unicycle_model, p, &pl, &g, NULL), 0);
+    state_on_reference(&pl, 1.7, x, &r);
+    x[5] += dv;
+    x[6] += dw;
+    assert_int_equal(ws_control_torque(&c, 1.7, x, tau), 0);
+    assert_generalised_force(tau, p[0] * (r.nudot[0] - 7.0 * dv), p[1] * (r.nudot[1] - 13.0 * dw));
+}
+
+/* ---- the kinematic layer ---------------------------------------------- */
+
+/* Place the reference at offsets (a along the robot's forward axis, b along
+ * its left normal, c in heading) and compare with Kanayama's law written
+ * out. Forward axis body +y (HILARE), at a heading where no axis is
+ * aligned with the world's. */
+static void test_kanayama_errors_are_taken_in_the_robot_frame(void **state)
+{
+    static const double body[6] = { 0, 1, 0, 0, 0, 1 };
+    ws_model m = unicycle_model;
+    ws_plan pl;
+    ws_control c;
+    ws_gains g = { 2.0, 30.0, 5.0, { 1.0, 1.0 } };
+    ws_ref r;
+    double p[3], x[7] = { 0.2, -0.5, 0.4, 0, 0, 0.1, 0.2 }, nu_c[2];
+    const double a = 0.03, b = -0.02, e = 0.1, v_r = 0.7, w_r = -0.3;
+    /* Forward axis Rot(theta) (0, 1) and left normal Rot(theta) (-1, 0). */
+    const double fw[2] = { -sin(x[2]), cos(x[2]) }, lw[2] = { -cos(x[2]), -sin(x[2]) };
+    (void)state;
+    m.nu_body = body;
+    unicycle_model.params_default(p);
+    assert_int_equal(ws_plan_init(&pl, &m, from, to, 4.0, 1.0), 0);
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &m, p, &pl, &g, NULL), 0);
+    r.x = x[0] + a * fw[0] + b * lw[0];
+    r.y = x[1] + a * fw[1] + b * lw[1];
+    r.theta = x[2] + e;
+    r.nu[0] = v_r;
+    r.nu[1] = w_r;
+    r.nudot[0] = r.nudot[1] = 0.0;
+    ws_control_kinematic(&c, x, &r, nu_c);
+    /* Rounding of the O(1) pose arithmetic only: 1e-14. */
+    assert_true(fabs(nu_c[0] - (v_r * cos(e) + g.kx * a)) < 1e-14);
+    assert_true(fabs(nu_c[1] - (w_r + v_r * (g.ky * b + g.kth * sin(e)))) < 1e-14);
+
+    /* The heading error is wrapped: 2 pi more changes nothing. */
+    {
+        double nu_w[2];
+        r.theta += 2.0 * PI;
+        ws_control_kinematic(&c, x, &r, nu_w);
+        assert_true(fabs(nu_w[0] - nu_c[0]) < 1e-14 && fabs(nu_w[1] - nu_c[1]) < 1e-14);
+    }
+}
+
+static void test_feedforward_ignores_the_pose_error(void **state)
+{
+    ws_plan pl;
+    ws_control c;
+    ws_gains g;
+    ws_ref r;
+    double p[3], x[7], tau[2];
+    (void)state;
+    setup(&pl, p);
+    ws_gains_default(&g);
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_FEEDFORWARD, &unicycle_model, p, &pl, &g, NULL), 0);
+    state_on_reference(&pl, 2.2, x, &r);
+    x[0] += 0.1;
+    x[1] -= 0.05;
+    x[2] += 0.3;
+    assert_int_equal(ws_control_torque(&c, 2.2, x, tau), 0);
+    assert_generalised_force(tau, p[0] * r.nudot[0], p[1] * r.nudot[1]);
+}
+
+static void test_none_applies_the_given_torques(void **state)
+{
+    const double torque[2] = { 0.25, -3.5 };
+    ws_control c;
+    double x[7] = { 1, 2, 3, 4, 5, 6, 7 }, tau[2];
+    (void)state;
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_NONE, &unicycle_model, NULL, NULL, NULL, torque), 0);
+    assert_int_equal(ws_control_torque(&c, 0.7, x, tau), 0);
+    assert_true(tau[0] == 0.25 && tau[1] == -3.5);
+}
+
+/* ---- refusals ----------------------------------------------------------- */
+
+static void singular_input_map(const double q[], const double p[], double E[])
+{
+    (void)q;
+    (void)p;
+    E[0] = 1.0; E[1] = 2.0;
+    E[2] = 0.5; E[3] = 1.0;   /* rank 1 */
+}
+
+static void nan_reduced_mass(const double q[], const double p[], double H[])
+{
+    (void)q;
+    (void)p;
+    H[0] = NAN; H[1] = 0.0; H[2] = 0.0; H[3] = 1.0;
+}
+
+static void test_a_singular_input_map_is_refused(void **state)
+{
+    ws_model m = unicycle_model;
+    ws_plan pl;
+    ws_control c;
+    ws_gains g;
+    ws_ref r;
+    double p[3], x[7], tau[2];
+    (void)state;
+    m.input_map = singular_input_map;
+    setup(&pl, p);
+    ws_gains_default(&g);
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &m, p, &pl, &g, NULL), 0);
+    state_on_reference(&pl, 1.0, x, &r);
+    assert_int_equal(ws_control_torque(&c, 1.0, x, tau), GSL_ESING);
+}
+
+static void test_a_non_finite_model_value_is_refused(void **state)
+{
+    ws_model m = unicycle_model;
+    ws_plan pl;
+    ws_control c;
+    ws_gains g;
+    ws_ref r;
+    double p[3], x[7], tau[2];
+    (void)state;
+    m.reduced_mass = nan_reduced_mass;
+    setup(&pl, p);
+    ws_gains_default(&g);
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &m, p, &pl, &g, NULL), 0);
+    state_on_reference(&pl, 1.0, x, &r);
+    assert_int_equal(ws_control_torque(&c, 1.0, x, tau), GSL_EBADFUNC);
+}
+
+static void test_init_refuses_what_it_cannot_use(void **state)
+{
+    static const double three_dof[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+    ws_model omni = unicycle_model;
+    ws_plan pl;
+    ws_control c;
+    ws_gains g;
+    double p[3];
+    (void)state;
+    setup(&pl, p);
+    ws_gains_default(&g);
+    omni.nnu = 3;
+    omni.nu_body = three_dof;
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &omni, p, &pl, &g, NULL), GSL_EINVAL);
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &unicycle_model, p, NULL, &g, NULL), GSL_EINVAL);
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_NONE, &unicycle_model, p, NULL, NULL, NULL), GSL_EINVAL);
+    g.ky = -1.0;
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &unicycle_model, p, &pl, &g, NULL), GSL_EINVAL);
+    g.ky = NAN;
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &unicycle_model, p, &pl, &g, NULL), GSL_EINVAL);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_on_the_reference_the_torque_is_the_inverse_dynamics),
+        cmocka_unit_test(test_a_velocity_error_is_fed_back_through_K_v),
+        cmocka_unit_test(test_kanayama_errors_are_taken_in_the_robot_frame),
+        cmocka_unit_test(test_feedforward_ignores_the_pose_error),
+        cmocka_unit_test(test_none_applies_the_given_torques),
+        cmocka_unit_test(test_a_singular_input_map_is_refused),
+        cmocka_unit_test(test_a_non_finite_model_value_is_refused),
+        cmocka_unit_test(test_init_refuses_what_it_cannot_use),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,283 @@
+/* test_plan.c: the flat-output planner (runtime/plan.c) against its own
+ * definition: boundary conditions, finite differences of the analytic
+ * derivatives, heading continuity, and the cases it must refuse. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <gsl/gsl_errno.h>
+
+#include "plan.h"
+
+#define PI 3.14159265358979323846
+
+/* The planner reads only the sizes and nu_body of a model. */
+static const double hilare_like_body[6] = { 0, 1, 0, 0, 0, 1 };   /* forward body +y */
+static const double diffdrive_like_body[6] = { 1, 0, 0, 0, 0, 1 }; /* forward body +x */
+static const double skewed_body[6] = { 0.6, 0.8, 0, 0, 0, 1 };    /* a unit axis at 53 deg */
+
+static ws_model fake_model(const double *nu_body, int nnu, int ntau)
+{
+    ws_model m = { 0 };
+    m.name = "fake";
+    m.nnu = nnu;
+    m.ntau = ntau;
+    m.nu_body = nu_body;
+    return m;
+}
+
+static const double paper_from[3] = { 0, 0, 0 }, paper_to[3] = { 1.5, -0.4, 0 };
+
+static void world_forward(const double f[2], double th, double out[2])
+{
+    out[0] = cos(th) * f[0] - sin(th) * f[1];
+    out[1] = sin(th) * f[0] + cos(th) * f[1];
+}
+
+/* ---- boundary conditions ---------------------------------------------- */
+
+static void test_plan_starts_and_ends_at_rest_on_the_given_poses(void **state)
+{
+    ws_model m = fake_model(hilare_like_body, 2, 2);
+    ws_plan pl;
+    ws_ref r;
+    (void)state;
+    assert_int_equal(ws_plan_init(&pl, &m, paper_from, paper_to, 4.0, hypot(1.5, 0.4)), 0);
+
+    ws_plan_eval(&pl, 0.0, &r);
+    /* At s = 0 the cubic is p_i exactly: the other terms carry a factor s. */
+    assert_true(r.x == 0.0 && r.y == 0.0);
+    assert_true(fabs(r.theta - paper_from[2]) < 1e-15);
+    assert_true(r.nu[0] == 0.0 && r.nu[1] == 0.0);
+    assert_true(r.nudot[0] == 0.0 && r.nudot[1] == 0.0);
+
+    /* Just before tf the quintic's s is 1 to within (1-u)^3: at 1e-9 s that
+     * puts the pose at the goal to 1e-20 m, far below rounding (1e-16). */
+    ws_plan_eval(&pl, 4.0 - 1e-9, &r);
+    assert_true(fabs(r.x - 1.5) < 1e-14 && fabs(r.y + 0.4) < 1e-14);
+    /* v, omega ~ (1-u)^2 and their rates ~ (1-u): tiny, not exactly 0. */
+    assert_true(fabs(r.nu[0]) < 1e-12 && fabs(r.nu[1]) < 1e-12);
+    assert_true(fabs(r.nudot[0]) < 1e-6 && fabs(r.nudot[1]) < 1e-6);
+    /* The heading arrives at theta_f itself, not theta_f + 2 pi n: the
+     * Z-shaped manoeuvre turns away and back without a full turn. */
+    assert_true(fabs(r.theta - paper_to[2]) < 1e-9);
+}
+
+static void test_plan_holds_the_goal_after_tf(void **state)
+{
+    ws_model m = fake_model(hilare_like_body, 2, 2);
+    ws_plan pl;
+    ws_ref r;
+    double t;
+    (void)state;
+    assert_int_equal(ws_plan_init(&pl, &m, paper_from, paper_to, 4.0, 1.0), 0);
+    for (t = 4.0; t < 10.0; t += 0.7) {
+        ws_plan_eval(&pl, t, &r);
+        assert_true(r.x == 1.5 && r.y == -0.4);
+        assert_true(fabs(r.theta) < 1e-9);
+        assert_true(r.nu[0] == 0.0 && r.nu[1] == 0.0 && r.nudot[0] == 0.0 && r.nudot[1] == 0.0);
+    }
+}
+
+/* The start tangent is k f(theta_i): the heading boundary condition is the
+ * model's forward axis, whatever it is. */
+static void test_plan_starts_along_the_models_forward_axis(void **state)
+{
+    const double *bodies[3] = { hilare_like_body, diffdrive_like_body, skewed_body };
+    const double from[3] = { 0.3, -0.2, 0.7 }, to[3] = { -1.0, 2.0, -2.5 };
+    int i;
+    (void)state;
+    for (i = 0; i < 3; i++) {
+        ws_model m = fake_model(bodies[i], 2, 2);
+        ws_plan pl;
+        ws_ref a, b;
+        double f[2], fw[2], dx, dy, n;
+        assert_int_equal(ws_plan_forward_axis(&m, f), 0);
+        assert_int_equal(ws_plan_init(&pl, &m, from, to, 3.0, 2.0), 0);
+        ws_plan_eval(&pl, 0.0, &a);
+        ws_plan_eval(&pl, 0.02, &b);
+        world_forward(f, from[2], fw);
+        dx = b.x - a.x;
+        dy = b.y - a.y;
+        n = hypot(dx, dy);
+        /* In 0.02 s the quintic covers ~1e-5 m, over which the chord turns
+         * from the tangent by ~curvature x 1e-5 m / 2: 1e-3 is ample, and
+         * far tighter than a wrong axis (>= 0.6 rad off). */
+        assert_true(fabs(dx / n - fw[0]) < 1e-3 && fabs(dy / n - fw[1]) < 1e-3);
+        assert_true(fabs(a.theta - from[2]) < 1e-15);
+    }
+}
+
+/* ---- analytic derivatives against finite differences ------------------ */
+
+/* Central differences with step dt: truncation dt^2/6 |f'''| and rounding
+ * eps |f| / dt. With dt = 1e-5 s the rounding is ~1e-11 |f|, and the
+ * truncation stays below 1e-7 (1 + |f|) as long as the plan's derivatives
+ * grow by less than ~1e3 per derivative order, true even through the tight
+ * turns below (peak omega_r dot ~ 800 rad/s^2). The tolerance
+ * 1e-6 (1 + |f|) leaves a factor 10 over that. */
+static int close(double fd, double exact)
+{
+    return fabs(fd - exact) < 1e-6 * (1.0 + fabs(exact));
+}
+
+static void check_derivatives(const ws_model *m, const double from[3], const double to[3],
+                              double tf, double k)
+{
+    const double dt = 1e-5;
+    ws_plan pl;
+    double t, f[2];
+    assert_int_equal(ws_plan_init(&pl, m, from, to, tf, k), 0);
+    assert_int_equal(ws_plan_forward_axis(m, f), 0);
+    for (t = 0.013 * tf; t < tf; t += 0.0371 * tf) {
+        ws_ref r, rp, rm;
+        double fw[2];
+        ws_plan_eval(&pl, t, &r);
+        ws_plan_eval(&pl, t + dt, &rp);
+        ws_plan_eval(&pl, t - dt, &rm);
+        world_forward(f, r.theta, fw);
+        /* The position moves along the heading at speed v_r. */
+        assert_true(close((rp.x - rm.x) / (2 * dt), r.nu[0] * fw[0]));
+        assert_true(close((rp.y - rm.y) / (2 * dt), r.nu[0] * fw[1]));
+        /* The heading turns at omega_r. */
+        assert_true(close((rp.theta - rm.theta) / (2 * dt), r.nu[1]));
+        /* nudot_r is the rate of nu_r. */
+        assert_true(close((rp.nu[0] - rm.nu[0]) / (2 * dt), r.nudot[0]));
+        assert_true(close((rp.nu[1] - rm.nu[1]) / (2 * dt), r.nudot[1]));
+        /* Forward motion only: the flat-output plan never reverses. */
+        assert_true(r.nu[0] > 0.0);
+    }
+}
+
+static void test_plan_derivatives_match_finite_differences(void **state)
+{
+    ws_model hil = fake_model(hilare_like_body, 2, 2);
+    ws_model dd = fake_model(diffdrive_like_body, 2, 2);
+    ws_model sk = fake_model(skewed_body, 2, 2);
+    const double from2[3] = { 0.5, 1.0, 2.0 }, to2[3] = { -0.7, 0.2, -1.0 };
+    (void)state;
+    check_derivatives(&hil, paper_from, paper_to, 4.0, hypot(1.5, 0.4));
+    check_derivatives(&dd, paper_from, paper_to, 4.0, hypot(1.5, 0.4));
+    check_derivatives(&sk, from2, to2, 5.0, 1.3);
+    check_derivatives(&hil, from2, to2, 3.0, 3.0);
+}
+
+/* ---- heading continuity ----------------------------------------------- */
+
+static void test_heading_stays_continuous_through_plus_minus_pi(void **state)
+{
+    /* Facing world -y at theta = 3 (HILARE axes), a goal off to the left
+     * swings the heading up through pi and back: a wrapped heading would
+     * jump by 2 pi. */
+    ws_model m = fake_model(hilare_like_body, 2, 2);
+    const double from[3] = { 0, 0, 3.0 }, to[3] = { 0.8, -1.5, 3.0 };
+    ws_plan pl;
+    ws_ref prev, r;
+    double t, lo = 1e9, hi = -1e9;
+    int i;
+    (void)state;
+    assert_int_equal(ws_plan_init(&pl, &m, from, to, 2.0, 1.7), 0);
+    ws_plan_eval(&pl, 0.0, &prev);
+    for (i = 1; i <= 20000; i++) {
+        t = 2.0 * i / 20000;
+        ws_plan_eval(&pl, t, &r);
+        /* |omega_r| dt stays below 1e-2 rad here: a 2 pi jump cannot hide. */
+        assert_true(fabs(r.theta - prev.theta) < 1e-2);
+        if (r.theta < lo) lo = r.theta;
+        if (r.theta > hi) hi = r.theta;
+        prev = r;
+    }
+    assert_true(hi > PI + 0.1);   /* it really crossed pi */
+    assert_true(lo > 3.0 - 1e-9); /* and turned back without overshoot */
+    assert_true(fabs(r.theta - 3.0) < 1e-9);
+}
+
+/* The start heading is kept as given, not wrapped into (-pi, pi]. */
+static void test_heading_starts_unwrapped(void **state)
+{
+    ws_model m = fake_model(diffdrive_like_body, 2, 2);
+    const double from[3] = { 0, 0, 4 * PI + 0.2 }, to[3] = { 1, 1, 0.2 };
+    ws_plan pl;
+    ws_ref r;
+    (void)state;
+    assert_int_equal(ws_plan_init(&pl, &m, from, to, 2.0, 1.0), 0);
+    ws_plan_eval(&pl, 0.0, &r);
+    assert_true(fabs(r.theta - from[2]) < 1e-14);
+    ws_plan_eval(&pl, 2.0, &r);
+    assert_true(fabs(ws_wrap_angle(r.theta - to[2])) < 1e-9);
+}
+
+/* ---- refusals ----------------------------------------------------------- */
+
+static void test_plan_refuses_models_it_cannot_drive(void **state)
+{
+    static const double three[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+    static const double not_unit[6] = { 2, 0, 0, 0, 0, 1 };
+    static const double spin_first[6] = { 0, 0, 1, 1, 0, 0 };
+    static const double with_yaw[6] = { 1, 0, 0.1, 0, 0, 1 };
+    ws_model omni = fake_model(three, 3, 3);
+    ws_model one_input = fake_model(diffdrive_like_body, 2, 1);
+    ws_model big = fake_model(not_unit, 2, 2);
+    ws_model swapped = fake_model(spin_first, 2, 2);
+    ws_model mixed = fake_model(with_yaw, 2, 2);
+    ws_plan pl;
+    (void)state;
+    assert_int_equal(ws_plan_init(&pl, &omni, paper_from, paper_to, 4, 1), GSL_EINVAL);
+    assert_int_equal(ws_plan_init(&pl, &one_input, paper_from, paper_to, 4, 1), GSL_EINVAL);
+    assert_int_equal(ws_plan_init(&pl, &big, paper_from, paper_to, 4, 1), GSL_EINVAL);
+    assert_int_equal(ws_plan_init(&pl, &swapped, paper_from, paper_to, 4, 1), GSL_EINVAL);
+    assert_int_equal(ws_plan_init(&pl, &mixed, paper_from, paper_to, 4, 1), GSL_EINVAL);
+}
+
+static void test_plan_refuses_bad_times_and_gains(void **state)
+{
+    ws_model m = fake_model(hilare_like_body, 2, 2);
+    const double nan_pose[3] = { NAN, 0, 0 };
+    ws_plan pl;
+    (void)state;
+    assert_int_equal(ws_plan_init(&pl, &m, paper_from, paper_to, 0.0, 1.0), GSL_EINVAL);
+    assert_int_equal(ws_plan_init(&pl, &m, paper_from, paper_to, -1.0, 1.0), GSL_EINVAL);
+    assert_int_equal(ws_plan_init(&pl, &m, paper_from, paper_to, INFINITY, 1.0), GSL_EINVAL);
+    assert_int_equal(ws_plan_init(&pl, &m, paper_from, paper_to, 4.0, 0.0), GSL_EINVAL);
+    assert_int_equal(ws_plan_init(&pl, &m, paper_from, paper_to, 4.0, NAN), GSL_EINVAL);
+    assert_int_equal(ws_plan_init(&pl, &m, nan_pose, paper_to, 4.0, 1.0), GSL_EINVAL);
+}
+
+/* A goal straight behind the robot with the same heading puts the cubic on
+ * one line, going out and back: its tangent vanishes twice (cusps). */
+static void test_plan_refuses_a_path_with_a_cusp(void **state)
+{
+    ws_model m = fake_model(hilare_like_body, 2, 2);
+    const double behind[3] = { 0, -1, 0 };
+    ws_plan pl;
+    (void)state;
+    assert_int_equal(ws_plan_init(&pl, &m, paper_from, behind, 4.0, 1.0), GSL_ESING);
+}
+
+static void test_wrap_angle_maps_into_half_open_interval(void **state)
+{
+    (void)state;
+    assert_true(fabs(ws_wrap_angle(2 * PI + 0.1) - 0.1) < 1e-15);
+    assert_true(fabs(ws_wrap_angle(-2 * PI - 0.1) + 0.1) < 1e-15);
+    assert_true(ws_wrap_angle(PI) > 0.0);
+    assert_true(ws_wrap_angle(-PI) > 0.0);
+    assert_true(fabs(fabs(ws_wrap_angle(101 * PI)) - PI) < 1e-12);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_plan_starts_and_ends_at_rest_on_the_given_poses),
+        cmocka_unit_test(test_plan_holds_the_goal_after_tf),
+        cmocka_unit_test(test_plan_starts_along_the_models_forward_axis),
+        cmocka_unit_test(test_plan_derivatives_match_finite_differences),
+        cmocka_unit_test(test_heading_stays_continuous_through_plus_minus_pi),
+        cmocka_unit_test(test_heading_starts_unwrapped),
+        cmocka_unit_test(test_plan_refuses_models_it_cannot_drive),
+        cmocka_unit_test(test_plan_refuses_bad_times_and_gains),
+        cmocka_unit_test(test_plan_refuses_a_path_with_a_cusp),
+        cmocka_unit_test(test_wrap_angle_maps_into_half_open_interval),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
