@@ -1,0 +1,26 @@
+#!/bin/sh
+# Sampled control: the controller runs at 500 Hz with a zero-order hold, as
+# firmware would. With the exact model HILARE must end within 1 cm of the
+# goal (issue 3's bound).
+set -eu
+. "$(dirname "$0")/wheelsim_lib.sh"
+
+ws 0 --control-rate 500
+set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
+lt "$1" 0.01 || fail "500 Hz: final position error $1 m"
+ok "500 Hz zero-order hold: error $1 m, $2 rad"
+
+# The torque really is held: with rows every 1 ms and samples every 2 ms,
+# each odd row repeats the torque of the row before it, bit for bit, and
+# the even rows change it.
+ws 0 --control-rate 500 --dt-out 0.001
+awk -F, -v a="$(col "$tmp/out.csv" tau_right)" -v b="$(col "$tmp/out.csv" tau_left)" '
+    NR > 2 {
+        same = ($a == pa && $b == pb)
+        if ((NR - 2) % 2 == 1 && !same) { print "row " NR " changed the held torque"; exit 1 }
+        if ((NR - 2) % 2 == 0 && !same) changed++
+    }
+    { pa = $a; pb = $b }
+    END { if (changed < 1000) { print "only " changed " samples changed the torque"; exit 1 } }' \
+    "$tmp/out.csv" >&2 || fail "the torque is not held between samples"
+ok "torque held between the 2 ms samples"
