@@ -27,6 +27,7 @@ static const char usage[] =
     "  --kv K1,K2             velocity-loop gains of the computed torque (1/s; default 50,50)\n"
     "  --param NAME=VALUE     set a model parameter, for plant and controller\n"
     "  --plant-param NAME=VALUE   set a parameter of the plant only (a model mismatch)\n"
+    "                         (parameters are independent: setting r leaves I_w as it was)\n"
     "  --from X,Y,THETA       plan start, and the initial pose at rest (default 0,0,0)\n"
     "  --to X,Y,THETA         plan goal (default 1.5,-0.4,0)\n"
     "  --init V1,V2,...       full initial state [q; nu] in model order (overrides --from)\n"
