@@ -1,0 +1,29 @@
+# Numeric and build checks of the generated C (issue 2; issue 4 section 1):
+#   test_generated   the derivation's identities at random states, every model
+#   test_lagrange    eq. 2 with multipliers against the reduced eq. 3
+#   generated_compile.sh   standalone C99 builds (host double/float, Cortex-M4)
+#                          and the purity rules of generated/<name>.{c,h}
+# The C tests link TEST_MODEL_OBJS, so they cover models/ and tests/models/.
+
+GENTEST_CFLAGS = $(ALL_CFLAGS) $(GSL_CFLAGS) -Itests
+GENTEST_LIBS   = $(GSL_LIBS) $(CMOCKA_LIBS) -lm
+
+$(BUILD)/tests/model_check.o: tests/model_check.c tests/model_check.h runtime/wheel_model.h
+	@mkdir -p $(dir $@)
+	$(CC) $(GENTEST_CFLAGS) -c $< -o $@
+
+$(BUILD)/tests/test_generated: tests/test_generated.c $(BUILD)/tests/model_check.o $(TEST_MODEL_OBJS)
+	@mkdir -p $(dir $@)
+	$(CC) $(GENTEST_CFLAGS) $^ -o $@ $(LDFLAGS_SAN) $(GENTEST_LIBS)
+
+$(BUILD)/tests/test_lagrange: tests/test_lagrange.c $(BUILD)/tests/model_check.o $(TEST_MODEL_OBJS)
+	@mkdir -p $(dir $@)
+	$(CC) $(GENTEST_CFLAGS) $^ -o $@ $(LDFLAGS_SAN) $(GENTEST_LIBS)
+
+# The compile script also checks the test models' code, so it needs them.
+TEST_BINS += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange $(TGEN)/stamp
+TESTS     += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange tests/generated_compile.sh
+
+# The test models' sources are intermediate files of gen/build.mk's pattern
+# rules; keep them, since generated_compile.sh checks them too.
+.PRECIOUS: $(TGEN)/%.c $(TGEN)/%.h
