@@ -67,7 +67,7 @@ if ! awk -v init="$init0" -v r=$r -v L=$L -v d=$d '
 fi
 
 # --- a and b: Simbody against wheelsim ---------------------------------------
-# compare NAME INIT TORQUE DURATION
+# compare NAME INIT TORQUE DURATION CHECK_DRIFT (1: also bound Simbody's energy drift)
 compare() {
     name=$1 init=$2 torque=$3 duration=$4
     if ! "$SIMBODY" --init "$init" --torque "$torque" --duration "$duration" \
