@@ -1,0 +1,127 @@
+/* sim_bench.c: one wheelsim integration at constant torques, timed in-process.
+ *
+ *   sim_bench MODEL DURATION TOL TAU,TAU.. X0,X0..
+ *
+ * Runs ws_sim_run, the loop wheelsim runs, with rk8pd at rtol = atol = TOL,
+ * controller none, and one output row at the end. Prints the final state
+ * (%.17g, space-separated) on the first line, then "wall_s W" (the
+ * ws_sim_run call alone, as simbody_hilare --stats times its integrator loop
+ * alone) and "rhs_evals N". The process's start-up, option parsing and CSV
+ * output are what wheelsim adds on top; the run script times those too. */
+#define _POSIX_C_SOURCE 199309L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "control.h"
+#include "sim.h"
+#include "wheel_model.h"
+
+#define MAXN 256
+
+typedef struct last_row {
+    int n;
+    double x[MAXN];
+} last_row;
+
+static int keep_row(void *ctx, const ws_sim_row *row)
+{
+    last_row *l = ctx;
+    memcpy(l->x, row->x, (size_t)l->n * sizeof(double));
+    return 0;
+}
+
+/* A comma-separated list of exactly n finite numbers. */
+static int parse_list(const char *s, double *v, int n, const char *what)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        char *end;
+        v[i] = strtod(s, &end);
+        if (end == s || (*end != (i + 1 < n ? ',' : '\0')) || v[i] != v[i]) {
+            fprintf(stderr, "sim_bench: %s: expected %d comma-separated numbers\n", what, n);
+            return -1;
+        }
+        s = end + 1;
+    }
+    return 0;
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int main(int argc, char **argv)
+{
+    const ws_model *m = NULL;
+    double p[MAXN], tau[MAXN], x0[MAXN], duration, tol, t0, wall;
+    ws_gains gains;
+    ws_control ctl;
+    ws_sim_config cfg;
+    ws_sim_stats st;
+    last_row last;
+    int i, status;
+
+    if (argc != 6) {
+        fprintf(stderr, "usage: sim_bench MODEL DURATION TOL TAU,TAU.. X0,X0..\n");
+        return 2;
+    }
+    for (i = 0; ws_models[i]; i++)
+        if (strcmp(ws_models[i]->name, argv[1]) == 0)
+            m = ws_models[i];
+    if (!m) {
+        fprintf(stderr, "sim_bench: %s: unknown model\n", argv[1]);
+        return 2;
+    }
+    if (m->nparam > MAXN || m->nq + m->nnu > MAXN || m->ntau > MAXN) {
+        fprintf(stderr, "sim_bench: %s: more than %d states, inputs or parameters\n", m->name, MAXN);
+        return 2;
+    }
+    duration = strtod(argv[2], NULL);
+    tol = strtod(argv[3], NULL);
+    if (!(duration > 0) || !(tol > 0)) {
+        fprintf(stderr, "sim_bench: DURATION and TOL must be positive numbers\n");
+        return 2;
+    }
+    if (parse_list(argv[4], tau, m->ntau, "TAU") || parse_list(argv[5], x0, m->nq + m->nnu, "X0"))
+        return 2;
+
+    m->params_default(p);
+    ws_gains_default(&gains);
+    if (ws_control_init(&ctl, WS_CONTROL_NONE, m, p, NULL, &gains, tau)) {
+        fprintf(stderr, "sim_bench: cannot set up constant torques for %s\n", m->name);
+        return 1;
+    }
+    last.n = m->nq + m->nnu;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.model = m;
+    cfg.p_plant = p;
+    cfg.control = &ctl;
+    cfg.plan = NULL;
+    cfg.stepper = ws_sim_stepper("rk8pd");
+    cfg.rtol = tol;
+    cfg.atol = tol;
+    cfg.duration = duration;
+    cfg.dt_out = duration;
+    cfg.control_rate = 0.0;
+    cfg.max_steps = 0;
+    cfg.x0 = x0;
+    cfg.row = keep_row;
+    cfg.row_ctx = &last;
+
+    t0 = now_s();
+    status = ws_sim_run(&cfg, &st);
+    wall = now_s() - t0;
+    if (status) {
+        fprintf(stderr, "sim_bench: integration failed at t = %g s: %s\n", st.t, st.what ? st.what : "?");
+        return 1;
+    }
+    for (i = 0; i < last.n; i++)
+        printf("%s%.17g", i ? " " : "", last.x[i]);
+    printf("\nwall_s %.9f\nrhs_evals %lu\n", wall, st.rhs_evals);
+    return 0;
+}
