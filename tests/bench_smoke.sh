@@ -1,0 +1,45 @@
+#!/bin/sh
+# Smoke run of the benchmarks (issue 5): scripts/bench/run --smoke (one
+# repetition, 3- and 4-wheel robots) must finish, print a table with every
+# row and a number in every measured cell, and write the same table, with
+# the machine and date, to its results file. It times nothing worth quoting.
+set -eu
+BUILD=${BUILD:-build}
+export BUILD
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+if ! scripts/bench/run --smoke --no-build --out "$tmp/results.md" >"$tmp/table" 2>"$tmp/log"; then
+    cat "$tmp/log"
+    echo "bench_smoke: scripts/bench/run --smoke failed"
+    exit 1
+fi
+fail=0
+# Rows per benchmark: 1 derivation (processes, in-process, trigsimp),
+# 2 rhs (ops and ns against two SymPy variants), 3 simulation (two runs,
+# processes and integration), 4 scaling (time, ops, ns).
+for want in "1 3" "2 4" "3 4" "4 3"; do
+    set -- $want
+    got=$(grep -c "^| $1 |" "$tmp/table" || true)
+    if [ "$got" -ne "$2" ]; then
+        echo "bench_smoke: benchmark $1 has $got rows, expected $2"
+        fail=1
+    fi
+done
+# Every row has a measured value in Ours and a ratio or exponent; a row
+# reporting no tolerance reaching the target has neither and fails here.
+bad=$(awk -F'|' '/^\| [1-4] \|/ && ($4 !~ /[0-9]/ || $6 !~ /^ *(n\^)?[0-9.]+(×)? *$/)' "$tmp/table")
+if [ -n "$bad" ]; then
+    echo "bench_smoke: rows without a measurement:"
+    echo "$bad"
+    fail=1
+fi
+grep -q "nproc [0-9]" "$tmp/table" || { echo "bench_smoke: the machine line lacks nproc"; fail=1; }
+# The results file holds the table printed.
+if ! grep -F -x -f "$tmp/table" "$tmp/results.md" >/dev/null || \
+   [ "$(grep -c '^| [1-4] |' "$tmp/results.md")" -ne 14 ]; then
+    echo "bench_smoke: $tmp/results.md does not hold the printed table"
+    fail=1
+fi
+[ "$fail" -eq 0 ] && echo "bench_smoke: table complete (14 rows)"
+exit "$fail"
