@@ -22,14 +22,16 @@ $(BUILD)/wheelgen: $(BUILD)/gen/main.o $(GEN_LIB_OBJS)
 generate: $(BUILD)/wheelgen
 	$(BUILD)/wheelgen -o generated $(MODELS)
 
+# GENERATED_DIR lets the test of this target point it at a tampered copy.
+GENERATED_DIR ?= generated
 check-generated: $(BUILD)/wheelgen
 	@rm -rf $(BUILD)/check-generated && mkdir -p $(BUILD)/check-generated
 	@$(BUILD)/wheelgen -o $(BUILD)/check-generated $(MODELS) >/dev/null
-	@if diff -r generated $(BUILD)/check-generated >$(BUILD)/check-generated.diff; then \
-	    echo "check-generated: generated/ is up to date"; \
+	@if diff -r $(GENERATED_DIR) $(BUILD)/check-generated >$(BUILD)/check-generated.diff; then \
+	    echo "check-generated: $(GENERATED_DIR)/ is up to date"; \
 	else \
-	    cat $(BUILD)/check-generated.diff; \
-	    echo "check-generated: generated/ is stale: run 'make generate' and commit it"; exit 1; \
+	    head -n 40 $(BUILD)/check-generated.diff; \
+	    echo "check-generated: $(GENERATED_DIR)/ is stale: run 'make generate' and commit it"; exit 1; \
 	fi
 
 # --- generated model code, compiled for the host runtime -------------------

@@ -1,21 +1,14 @@
-// c_printer.cpp: precedence-aware printing with operation counting.
+// c_printer.cpp: precedence-aware printing with operation counting. Throws
+// std::runtime_error for what C cannot express.
 #include "c_printer.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <vector>
 
 using namespace GiNaC;
-
-OpCount &OpCount::operator+=(const OpCount &o)
-{
-    add += o.add;
-    mul += o.mul;
-    div += o.div;
-    call += o.call;
-    return *this;
-}
 
 namespace {
 
@@ -25,160 +18,150 @@ struct Writer {
     const CPrinter &pr;
     OpCount &ops;
 
-    std::string wrap(const std::string &s, int inner, int outer) const { return inner < outer ? "(" + s + ")" : s; }
+    bool named(const Node *n) const { return pr.names && pr.names->count(n); }
+    std::string number(const numeric &n) const { return pr.literal(n.to_double()); }
 
-    // True if e prints with a leading minus: a negative number or a product with
-    // a negative coefficient.
-    static bool negative(const ex &e)
+    // Text of n (by name where it is a temporary, unless self_by_name is
+    // false), and its outermost precedence.
+    std::string node(const Node *n, int &prec, bool self_by_name = true)
     {
-        if (is_a<numeric>(e)) return ex_to<numeric>(e).is_negative();
-        if (is_a<mul>(e)) {
-            ex c = e.op(e.nops() - 1);
-            return is_a<numeric>(c) && ex_to<numeric>(c).is_negative();
-        }
-        return false;
-    }
-
-    std::string number(const numeric &n) const
-    {
-        if (!n.is_real()) throw std::runtime_error("complex number in an expression");
-        return pr.literal(n.to_double());
-    }
-
-    // Text of e, and the precedence of its outermost operator.
-    std::string print(const ex &e, int &prec)
-    {
-        if (is_a<numeric>(e)) {
-            const numeric &n = ex_to<numeric>(e);
-            if (n.is_negative()) {
-                prec = UNARY;
-                ops.add++;
-                return "-" + number(-n);
-            }
+        if (self_by_name && named(n)) {
             prec = UNARY;
-            return number(n);
+            return pr.names->at(n);
         }
-        if (is_a<symbol>(e)) {
+        switch (n->kind) {
+        case Node::Num:
+            return signed_text(1, n, prec, self_by_name);
+        case Node::Sym:
             prec = UNARY;
-            return ex_to<symbol>(e).get_name();
+            return n->name;
+        case Node::Add:
+            return sum(n, prec);
+        case Node::Mul:
+        case Node::Pow:
+            return magnitude(1, n, prec, self_by_name);
+        case Node::Call:
+            return call(n, prec);
         }
-        if (is_a<constant>(e)) {
-            prec = UNARY;
-            return pr.literal(ex_to<numeric>(evalf(e)).to_double());
-        }
-        if (is_a<add>(e)) return sum(e, prec);
-        if (is_a<mul>(e) || is_a<power>(e)) return product(e, prec);
-        if (is_a<function>(e)) return call(e, prec);
-        throw std::runtime_error("cannot print this expression as C");
+        throw std::runtime_error("unknown node");
     }
 
-    std::string operand(const ex &e, int outer)
+    static bool negative(const numeric &c, const Node *n)
     {
-        int p;
-        std::string s = print(e, p);
-        return wrap(s, p, outer);
+        return n->kind == Node::Num ? (c * n->num).is_negative() : c.is_negative();
     }
 
-    std::string sum(const ex &e, int &prec)
+    // c * n with its sign. Unary minus binds tighter than * and / in C but
+    // flips the sign exactly, so only a sum needs parentheses after it.
+    std::string signed_text(const numeric &c, const Node *n, int &prec, bool self_by_name = true)
     {
+        std::string s = magnitude(c, n, prec, self_by_name);
+        if (!negative(c, n)) return s;
+        ops.add++;
+        std::string out = "-" + (prec < PRODUCT ? "(" + s + ")" : s);
+        prec = UNARY;
+        return out;
+    }
+
+    std::string sum(const Node *n, int &prec)
+    {
+        if (n->kids.size() == 1) return signed_text(n->coeffs[0], n->kids[0], prec);
         std::string out;
-        for (size_t i = 0; i < e.nops(); ++i) {
-            ex term = e.op(i);
-            bool neg = negative(term);
-            std::string t = operand(neg ? ex(-term) : term, PRODUCT);
-            if (i == 0) {
-                out = neg ? "-" + t : t;
-                if (neg) ops.add++;
-            } else {
-                out += neg ? " - " + t : " + " + t;
-                ops.add++;
-            }
+        for (size_t i = 0; i < n->kids.size(); ++i) {
+            int p;
+            bool neg = negative(n->coeffs[i], n->kids[i]);
+            std::string t = magnitude(n->coeffs[i], n->kids[i], p);
+            if (p < PRODUCT) t = "(" + t + ")";
+            if (i == 0) out = neg ? "-" + t : t;
+            else out += (neg ? " - " : " + ") + t;
+            if (i || neg) ops.add++;
         }
         prec = SUM;
         return out;
     }
 
-    // x^n for integer n > 0, as a product.
-    std::string repeated(const ex &base, long n)
+    // x^k for integer k > 0, as a product of k copies.
+    std::string repeated(const Node *base, long k)
     {
-        std::string b = operand(base, UNARY);
+        int p;
+        std::string b = node(base, p);
+        if (p < UNARY) b = "(" + b + ")";
         std::string out = b;
-        for (long i = 1; i < n; ++i) {
+        for (long i = 1; i < k; ++i) {
             out += "*" + b;
             ops.mul++;
         }
         return out;
     }
 
-    // A factor with positive exponent: its text and precedence.
-    std::string factor(const ex &base, const numeric &exponent, int &prec)
+    // base^e for e > 0.
+    std::string factor(const Node *base, const numeric &e, int &prec)
     {
-        if (exponent.is_integer()) {
-            long n = exponent.to_long();
-            prec = n == 1 ? 0 : PRODUCT;
-            if (n == 1) return print(base, prec);
-            return repeated(base, n);
+        if (e.is_integer()) {
+            long k = e.to_long();
+            if (k == 1) return node(base, prec);
+            prec = PRODUCT;
+            return repeated(base, k);
         }
-        if (exponent == numeric(1, 2)) {
+        if (e.is_rational() && e.denom() == 2) {
             ops.call++;
-            prec = UNARY;
-            return pr.prefix + "_SQRT(" + operand(base, SUM) + ")";
-        }
-        if (exponent.is_rational() && exponent.denom() == 2) {
-            // x^(k/2) = sqrt(x) * x^((k-1)/2)
-            long k = exponent.numer().to_long();
             int p;
-            std::string root = factor(base, numeric(1, 2), p);
-            std::string rest = repeated(base, (k - 1) / 2);
+            std::string root = pr.prefix + "_SQRT(" + node(base, p) + ")";
+            long k = e.numer().to_long();
+            prec = UNARY;
+            if (k == 1) return root;
             ops.mul++;
             prec = PRODUCT;
-            return root + "*" + rest;
+            return root + "*" + repeated(base, (k - 1) / 2);
         }
         throw std::runtime_error("unsupported exponent in an expression");
     }
 
-    std::string product(const ex &e, int &prec)
+    // |c| * n: numerator factors, then one division by the product of the
+    // denominator factors.
+    std::string magnitude(numeric c, const Node *n, int &prec, bool self_by_name = true)
     {
-        std::vector<std::pair<ex, numeric>> up, down;
-        numeric coeff = 1;
-        auto split = [&](const ex &f) {
-            if (is_a<numeric>(f)) {
-                coeff *= ex_to<numeric>(f);
-            } else if (is_a<power>(f) && is_a<numeric>(f.op(1))) {
-                numeric n = ex_to<numeric>(f.op(1));
-                (n.is_negative() ? down : up).emplace_back(f.op(0), n.is_negative() ? -n : n);
+        if (n->kind == Node::Num && !(self_by_name && named(n))) {
+            prec = UNARY;
+            return number(abs(c * n->num));
+        }
+        c = abs(c);
+        std::vector<std::pair<const Node *, numeric>> up, down;
+        std::vector<const Node *> factors;
+        if (n->kind == Node::Mul && !(self_by_name && named(n))) factors = n->kids;
+        else factors = {n};
+        for (const Node *f : factors) {
+            bool self = f == n && !self_by_name;
+            if (f->kind == Node::Pow && (self || !named(f))) {
+                numeric e = f->num;
+                (e.is_negative() ? down : up).emplace_back(f->kids[0], e.is_negative() ? -e : e);
             } else {
                 up.emplace_back(f, numeric(1));
             }
-        };
-        if (is_a<mul>(e))
-            for (size_t i = 0; i < e.nops(); ++i) split(e.op(i));
-        else
-            split(e);
-        if (is_a<power>(e) && !is_a<numeric>(e.op(1))) throw std::runtime_error("symbolic exponent in an expression");
-
-        bool neg = coeff.is_negative();
-        if (neg) coeff = -coeff;
-        std::vector<std::string> num;
-        // A rational coefficient p/q prints as p and a divisor q, so 1/3 stays exact
-        // in the last bit as far as C division allows.
-        numeric cn = coeff.numer(), cd = coeff.denom();
-        if (!coeff.is_rational()) num.push_back(number(coeff));
-        else if (cn != 1) num.push_back(number(cn));
-        for (auto &[base, n] : up) {
-            int p;
-            std::string s = factor(base, n, p);
-            num.push_back(wrap(s, p, PRODUCT));
         }
-        std::vector<std::string> den;
-        if (coeff.is_rational() && cd != 1) den.push_back(number(cd));
-        for (auto &[base, n] : down) {
+        // p/q with q a power of two is exact as one literal; other q divide,
+        // which rounds once instead of twice.
+        numeric q = c.is_rational() ? c.denom() : numeric(1), odd = q;
+        while (odd > 1 && irem(odd, 2).is_zero()) odd = odd / 2;
+        bool exact = c.is_rational() && odd == 1;
+        std::vector<std::string> num, den;
+        int single_prec = UNARY;
+        if (!c.is_rational() || (exact && q != 1)) num.push_back(number(c));
+        else if (c.numer() != 1) num.push_back(number(c.numer()));
+        for (auto &[b, e] : up) {
             int p;
-            std::string s = factor(base, n, p);
-            den.push_back(wrap(s, p, PRODUCT));
+            std::string s = factor(b, e, p);
+            single_prec = p;
+            num.push_back(p < PRODUCT ? "(" + s + ")" : s);
         }
-        std::string out;
+        if (c.is_rational() && !exact) den.push_back(number(q));
+        for (auto &[b, e] : down) {
+            int p;
+            std::string s = factor(b, e, p);
+            den.push_back(p < PRODUCT ? "(" + s + ")" : s);
+        }
         if (num.empty()) num.push_back(pr.literal(1.0));
+        std::string out;
         for (size_t i = 0; i < num.size(); ++i) {
             if (i) ops.mul++;
             out += (i ? "*" : "") + num[i];
@@ -192,25 +175,23 @@ struct Writer {
             ops.div++;
             out += "/" + (den.size() > 1 || d.find_first_of("*/") != std::string::npos ? "(" + d + ")" : d);
         }
-        if (neg) {
-            ops.add++;
-            prec = UNARY;
-            return "-" + (num.size() > 1 || !den.empty() ? "(" + out + ")" : out);
-        }
-        prec = PRODUCT;
+        prec = num.size() == 1 && den.empty() ? std::max<int>(single_prec, PRODUCT) : PRODUCT;
+        if (num.size() == 1 && den.empty() && single_prec < PRODUCT) prec = UNARY;  // it is parenthesised
         return out;
     }
 
-    std::string call(const ex &e, int &prec)
+    std::string call(const Node *n, int &prec)
     {
-        std::string name = ex_to<function>(e).get_name();
         std::string macro;
         for (const char *f : {"sin", "cos", "tan", "atan", "atan2", "exp", "log"})
-            if (name == f) macro = name;
-        if (macro.empty()) throw std::runtime_error("function " + name + " cannot be printed as C");
+            if (n->name == f) macro = n->name;
+        if (macro.empty()) throw std::runtime_error("function " + n->name + " cannot be printed as C");
         for (auto &ch : macro) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
         std::string args;
-        for (size_t i = 0; i < e.nops(); ++i) args += (i ? ", " : "") + operand(e.op(i), SUM);
+        for (size_t i = 0; i < n->kids.size(); ++i) {
+            int p;
+            args += (i ? ", " : "") + node(n->kids[i], p);
+        }
         ops.call++;
         prec = UNARY;
         return pr.prefix + "_" + macro + "(" + args + ")";
@@ -224,7 +205,7 @@ std::string CPrinter::literal(double v) const
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.17g", v);
     std::string s = buf;
-    // Shortest text that reads back as the same double keeps the files legible.
+    // The shortest text that reads back as the same double keeps files legible.
     for (int digits = 1; digits <= 17; ++digits) {
         std::snprintf(buf, sizeof buf, "%.*g", digits, v);
         if (std::strtod(buf, nullptr) == v) {
@@ -236,9 +217,28 @@ std::string CPrinter::literal(double v) const
     return prefix + "_LIT(" + s + ")";
 }
 
-std::string CPrinter::print(const ex &e, OpCount &ops) const
+std::string CPrinter::print(const Value &v, OpCount &ops) const
 {
     Writer w{*this, ops};
     int prec;
-    return w.print(e, prec);
+    if (!v.node) {
+        Node k(Node::Num);
+        k.num = 1;
+        return w.signed_text(v.coeff, &k, prec);
+    }
+    return w.signed_text(v.coeff, v.node, prec);
+}
+
+std::string CPrinter::define(const Node *n, OpCount &ops) const
+{
+    Writer w{*this, ops};
+    int prec;
+    return w.node(n, prec, false);
+}
+
+std::string CPrinter::print(const ex &e, OpCount &ops) const
+{
+    Arena arena;
+    CPrinter plain{prefix, nullptr};
+    return plain.print(arena.convert(e), ops);
 }

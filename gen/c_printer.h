@@ -1,26 +1,31 @@
-// c_printer.h: GiNaC expression -> C99 expression text. Our own, because
-// GiNaC's print_csrc drops reciprocals with floating exponents and writes
-// pow(x, 2.0). Integer powers become products, x^(1/2) becomes sqrt, and every
-// literal and math call goes through the model's macros so that one source
-// compiles in double or in float.
+// c_printer.h: canonical expressions (expr_ir.h) -> C99 expression text. Our
+// own, because GiNaC's print_csrc drops reciprocals with floating exponents
+// and writes pow(x, 2.0). Integer powers become products, x^(1/2) becomes
+// sqrt, and every literal and math call goes through the model's macros so
+// that one source compiles in double or in float.
 #ifndef GEN_C_PRINTER_H
 #define GEN_C_PRINTER_H
 
+#include "expr_ir.h"
+
 #include <ginac/ginac.h>
+#include <map>
 #include <string>
 
 struct OpCount {
     size_t add = 0, mul = 0, div = 0, call = 0;  // add counts + - and negation
     size_t total() const { return add + mul + div + call; }
-    OpCount &operator+=(const OpCount &o);
 };
 
 struct CPrinter {
     std::string prefix;  // upper-case model name: literals are PREFIX_LIT(x), calls PREFIX_SIN(x)
-    // Throws gen_error at `where` for what C cannot express (complex numbers,
-    // unsupported functions or exponents).
-    std::string print(const GiNaC::ex &e, OpCount &ops) const;
+    const std::map<const Node *, std::string> *names = nullptr;  // temporaries, printed by name
 
+    std::string print(const Value &v, OpCount &ops) const;
+    // The definition of a temporary: n itself, its operands by name where named.
+    std::string define(const Node *n, OpCount &ops) const;
+    // A one-off expression (no temporaries).
+    std::string print(const GiNaC::ex &e, OpCount &ops) const;
     // A number as a literal of the model's scalar type, e.g. HILARE_LIT(0.5).
     std::string literal(double v) const;
 };

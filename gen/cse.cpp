@@ -1,70 +1,54 @@
-// cse.cpp: occurrence counting on the expression DAG, then a bottom-up rewrite.
+// cse.cpp: reference counting on the node DAG, then temporaries in post-order.
 #include "cse.h"
 
-#include <map>
-
-using namespace GiNaC;
+#include <set>
 
 namespace {
 
-bool leaf(const ex &e) { return is_a<symbol>(e) || is_a<numeric>(e) || is_a<constant>(e); }
+bool compound(const Node *n) { return n->kind != Node::Num && n->kind != Node::Sym; }
 
-// A product c*x of a number and a leaf, or x^-1 of a leaf: cheap enough that a
-// temporary buys nothing worth its line.
-bool trivial(const ex &e)
-{
-    if (is_a<mul>(e) && e.nops() == 2) return (is_a<numeric>(e.op(1)) && leaf(e.op(0))) || (is_a<numeric>(e.op(0)) && leaf(e.op(1)));
-    return false;
-}
-
-// The printer writes x^n as a product of n copies of x: a compound base must be
-// a temporary or it would be evaluated n times.
-bool compound_power_base(const ex &e) { return is_a<power>(e) && !leaf(e.op(0)) && is_a<numeric>(e.op(1)); }
+// Worth a line of its own when shared: any compound node. A shared 1/x is
+// too: one division, then multiplications.
+bool worth_a_temporary(const Node *n) { return compound(n); }
 
 struct Counter {
-    std::map<ex, size_t, ex_is_less> count;
-    std::map<ex, bool, ex_is_less> forced;
-    void visit(const ex &e)
+    std::map<const Node *, int> uses;
+    std::set<const Node *> forced;
+    void visit(const Node *n)
     {
-        if (leaf(e)) return;
-        if (++count[e] > 1) return;
-        if (compound_power_base(e)) forced[e.op(0)] = true;
-        for (size_t i = 0; i < e.nops(); ++i) visit(e.op(i));
+        if (!compound(n)) return;
+        if (++uses[n] > 1) return;
+        // The printer writes x^n as n copies of x: a compound x must be named.
+        if (n->kind == Node::Pow && compound(n->kids[0]) && n->num.is_integer()) forced.insert(n->kids[0]);
+        for (const Node *k : n->kids) visit(k);
     }
 };
 
-struct Rewriter : map_function {
-    const Counter &counter;
-    std::map<ex, ex, ex_is_less> memo;
-    Block &block;
-    Rewriter(const Counter &c, Block &b) : counter(c), block(b) {}
-
-    ex operator()(const ex &e) override
-    {
-        if (leaf(e)) return e;
-        auto hit = memo.find(e);
-        if (hit != memo.end()) return hit->second;
-        ex rebuilt = e.map(*this);
-        auto c = counter.count.find(e);
-        bool shared = c != counter.count.end() && c->second > 1 && !trivial(e);
-        if (shared || counter.forced.count(e)) {
-            symbol t("tmp" + std::to_string(block.temps.size()));
-            block.temps.emplace_back(t, rebuilt);
-            rebuilt = t;
-        }
-        memo[e] = rebuilt;
-        return rebuilt;
+void emit(const Node *n, const Counter &c, Block &block, std::set<const Node *> &done)
+{
+    if (!compound(n) || done.count(n)) return;
+    done.insert(n);
+    for (const Node *k : n->kids) emit(k, c, block, done);
+    auto u = c.uses.find(n);
+    if ((u != c.uses.end() && u->second > 1 && worth_a_temporary(n)) || c.forced.count(n)) {
+        std::string name = "tmp" + std::to_string(block.temps.size());
+        block.temps.emplace_back(name, n);
+        block.names[n] = name;
     }
-};
+}
 
 }  // namespace
 
-Block eliminate_common(const std::vector<Assignment> &outputs)
+void eliminate_common(const std::vector<Assignment> &outputs, Block &block)
 {
+    std::vector<Value> values;
+    for (auto &o : outputs) values.push_back(block.arena.convert(o.value));
     Counter counter;
-    for (auto &o : outputs) counter.visit(o.value);
-    Block block;
-    Rewriter rewrite(counter, block);
-    for (auto &o : outputs) block.outputs.push_back({o.target, rewrite(o.value)});
-    return block;
+    for (auto &v : values)
+        if (v.node) counter.visit(v.node);
+    std::set<const Node *> done;
+    for (size_t i = 0; i < outputs.size(); ++i) {
+        if (values[i].node) emit(values[i].node, counter, block, done);
+        block.outputs.emplace_back(outputs[i].target, values[i]);
+    }
 }

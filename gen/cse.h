@@ -1,12 +1,15 @@
-// cse.h: common-subexpression elimination. GiNaC has none; this pass turns
-// every non-trivial subexpression that occurs more than once across a
-// function's outputs into a named temporary (tmp0, tmp1, ...).
+// cse.h: common-subexpression elimination. GiNaC has none; this pass works on
+// the canonical form (expr_ir.h), where equal subexpressions are one node, and
+// turns every non-trivial node used more than once across a function's
+// outputs into a named temporary (tmp0, tmp1, ...).
 #ifndef GEN_CSE_H
 #define GEN_CSE_H
 
+#include "expr_ir.h"
+
 #include <ginac/ginac.h>
+#include <map>
 #include <string>
-#include <utility>
 #include <vector>
 
 struct Assignment {
@@ -15,11 +18,14 @@ struct Assignment {
 };
 
 struct Block {
-    std::vector<std::pair<GiNaC::symbol, GiNaC::ex>> temps;  // in dependency order
-    std::vector<Assignment> outputs;                          // in terms of temps
+    Arena arena;
+    std::vector<std::pair<std::string, const Node *>> temps;  // in dependency order
+    std::vector<std::pair<std::string, Value>> outputs;
+    std::map<const Node *, std::string> names;  // node -> its temporary
 };
 
-// Deterministic: temporaries are numbered in the order of first use.
-Block eliminate_common(const std::vector<Assignment> &outputs);
+// Deterministic: temporaries are numbered in the order of first use, walking
+// outputs in order and operands in key order.
+void eliminate_common(const std::vector<Assignment> &outputs, Block &block);
 
 #endif

@@ -62,10 +62,11 @@ struct Body {
 
 Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, const CPrinter &pr)
 {
-    Block block = eliminate_common(f.values);
+    Block block;
+    eliminate_common(f.values, block);
+    CPrinter named{pr.prefix, &block.names};
     std::set<std::string> used;
-    for (auto &t : block.temps) collect_symbols(t.second, used);
-    for (auto &o : block.outputs) collect_symbols(o.value, used);
+    for (auto &v : f.values) collect_symbols(v.value, used);
     // A sine or cosine needs its angle loaded.
     for (auto &a : k.angles)
         if (used.count(a.s.get_name()) || used.count(a.c.get_name())) used.insert(k.q_names[a.index]);
@@ -101,12 +102,12 @@ Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, co
         }
     }
     for (auto &t : block.temps)
-        os << "    const " << real << " " << t.first.get_name() << " = " << pr.print(t.second, b.ops) << ";\n";
-    for (auto &o : block.outputs) {
-        if (o.target == "return")
-            os << "    return " << pr.print(o.value, b.ops) << ";\n";
+        os << "    const " << real << " " << t.first << " = " << named.define(t.second, b.ops) << ";\n";
+    for (auto &[target, value] : block.outputs) {
+        if (target == "return")
+            os << "    return " << named.print(value, b.ops) << ";\n";
         else
-            os << "    " << o.target << " = " << pr.print(o.value, b.ops) << ";\n";
+            os << "    " << target << " = " << named.print(value, b.ops) << ";\n";
     }
     b.text = os.str();
     return b;

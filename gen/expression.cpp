@@ -18,6 +18,16 @@ const size_t max_length = 4096;
 const int max_depth = 64;
 const int max_exponent = 300;
 
+// GiNaC's messages carry a second line naming its own source, and its parser
+// reports every position as "line 0, column 0": keep only what helps.
+std::string first_line(const std::string &s)
+{
+    std::string line = s.substr(0, s.find('\n'));
+    const std::string noise = "GiNaC: parse error at line 0, column 0: ";
+    size_t at = line.find(noise);
+    return at == std::string::npos ? line : line.erase(at, noise.size());
+}
+
 bool ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
 // Rewrite every decimal literal as an exact fraction: "0.25" -> "(25/100)",
@@ -136,17 +146,16 @@ ex parse_expression(const std::string &text, const symtab &known, const std::str
     ex e;
     try {
         e = reader(exact);
-    } catch (const parse_error &err) {
-        throw gen_error(where, "cannot parse '" + text + "': " + err.what());
     } catch (const std::invalid_argument &err) {
-        std::string what = err.what();
-        if (what.find("unknown symbol") != std::string::npos) {
-            // GiNaC says "unknown symbol 'q' in expression"; name the model's term.
-            throw gen_error(where, "unknown parameter in '" + text + "': " + what);
-        }
+        // GiNaC's parser says 'find_or_insert_symbol: symbol "m_x" not found' for
+        // an unknown name, and appends a second line naming its own source.
+        std::string what = first_line(err.what());
+        size_t q1 = what.find("symbol \""), q2 = q1 == std::string::npos ? q1 : what.find('"', q1 + 8);
+        if (what.find("not found") != std::string::npos && q2 != std::string::npos)
+            throw gen_error(where, "unknown parameter '" + what.substr(q1 + 8, q2 - q1 - 8) + "' in '" + text + "'");
         throw gen_error(where, "cannot parse '" + text + "': " + what);
     } catch (const std::exception &err) {
-        throw gen_error(where, "cannot evaluate '" + text + "': " + err.what());
+        throw gen_error(where, "cannot evaluate '" + text + "': " + first_line(err.what()));
     }
     check_functions(e, text, where);
     return e;

@@ -31,6 +31,14 @@ const char *usage =
     "  -o DIR            output folder (must exist)\n"
     "  --fail-after N    testing hook: fail as if writing output file N (0-based) failed\n";
 
+// Errors are one line, whatever a library put in its message.
+std::string one_line(std::string s)
+{
+    for (auto &c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    return s;
+}
+
 struct Options {
     std::string dir = "generated";
     std::vector<std::string> models;
@@ -101,11 +109,11 @@ int main(int argc, char **argv)
         write_all(files, opt.fail_after);
         std::cout << summary;
     } catch (const gen_error &e) {
-        std::cerr << e.what() << "\n";
+        std::cerr << one_line(e.what()) << "\n";
         return 1;
     } catch (const std::exception &e) {
         // GiNaC and CLN report faults as standard exceptions: still one line, still 1.
-        std::cerr << "wheelgen: " << e.what() << "\n";
+        std::cerr << "wheelgen: " << one_line(e.what()) << "\n";
         return 1;
     }
     return 0;

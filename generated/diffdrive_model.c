@@ -53,8 +53,8 @@ static void params_default(double v[])
 static void castor_trail(const double v[], double beta[])
 {
     (void)v;
-    beta[0] = -(DIFFDRIVE_LIT(3.141592653589793)/DIFFDRIVE_LIT(2.0));
-    beta[1] = -(DIFFDRIVE_LIT(3.0)*DIFFDRIVE_LIT(3.141592653589793)/DIFFDRIVE_LIT(2.0));
+    beta[0] = -DIFFDRIVE_LIT(1.5707963267948966);
+    beta[1] = -DIFFDRIVE_LIT(4.71238898038469);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])

@@ -41,7 +41,7 @@ static void params_default(double v[])
 static void castor_trail(const double v[], double beta[])
 {
     (void)v;
-    beta[0] = HILARE_LIT(3.141592653589793)/HILARE_LIT(2.0);
+    beta[0] = HILARE_LIT(1.5707963267948966);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])

@@ -6,3 +6,4 @@ $(BUILD)/tests/test_symbolic: tests/test_symbolic.cpp $(GEN_LIB_OBJS)
 
 TEST_BINS += $(BUILD)/tests/test_symbolic $(BUILD)/wheelgen
 TESTS     += $(BUILD)/tests/test_symbolic
+TESTS     += tests/bad_models.sh tests/regeneration.sh

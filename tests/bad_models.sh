@@ -1,0 +1,47 @@
+#!/bin/sh
+# Every file in tests/bad_models/ (plus a 10 MB file made here) must be refused
+# by wheelgen with exit status 1, one line on stderr of the form
+# "FILE:LINE: message" or "FILE: message" containing the fragment named on the
+# file's first line ("# expect: ..."), and an output folder left exactly as it was.
+set -u
+BUILD=${BUILD:-build}
+gen="$BUILD/wheelgen"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# The output folder starts with files in it: a refused model must not touch them.
+mkdir "$tmp/out" "$tmp/before"
+cp generated/hilare.h generated/hilare.c "$tmp/out/"
+cp "$tmp/out/"* "$tmp/before/"
+
+# Too large to be a model: 10 MB of comment lines.
+big="$tmp/huge.toml"
+echo '# expect: larger than 1 MiB' >"$big"
+awk 'BEGIN { for (i = 0; i < 160000; i++) printf "# padding padding padding padding padding padding pad\n" }' >>"$big"
+
+tried=0
+failed=0
+for f in tests/bad_models/*.toml "$big"; do
+    tried=$((tried + 1))
+    want=$(head -n 1 "$f" | sed -n 's/^# expect: //p')
+    if [ -z "$want" ]; then
+        echo "FAIL $f: no '# expect:' line"; failed=$((failed + 1)); continue
+    fi
+    "$gen" -o "$tmp/out" "$f" >"$tmp/stdout" 2>"$tmp/stderr"
+    rc=$?
+    lines=$(wc -l <"$tmp/stderr")
+    msg=$(cat "$tmp/stderr")
+    problem=""
+    [ "$rc" -eq 1 ] || problem="exit status $rc, want 1"
+    [ "$lines" -eq 1 ] || problem="$problem; $lines lines on stderr, want 1"
+    case "$msg" in "$f:"*) ;; *) problem="$problem; message does not start with '$f:'" ;; esac
+    case "$msg" in *"$want"*) ;; *) problem="$problem; message lacks '$want'" ;; esac
+    [ ! -s "$tmp/stdout" ] || problem="$problem; something on stdout"
+    diff -r "$tmp/before" "$tmp/out" >/dev/null || problem="$problem; output folder changed"
+    if [ -n "$problem" ]; then
+        echo "FAIL $f: $problem"; echo "  stderr: $msg"; failed=$((failed + 1))
+        rm -rf "$tmp/out" && cp -r "$tmp/before" "$tmp/out"
+    fi
+done
+echo "bad models: $tried tried, $((tried - failed)) refused cleanly"
+[ "$failed" -eq 0 ]

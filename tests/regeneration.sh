@@ -1,0 +1,58 @@
+#!/bin/sh
+# Generated files are byte-stable and written all-or-nothing:
+#  1. generating twice gives identical files, equal to the committed generated/;
+#  2. so does generating from another working directory under LC_ALL=de_DE.UTF-8
+#     (a decimal comma must not creep into printed numbers);
+#  3. make check-generated passes on generated/ and fails on a stale copy;
+#  4. a write that fails after the first file leaves the folder as it was.
+set -u
+BUILD=${BUILD:-build}
+top=$(pwd)
+gen="$top/$BUILD/wheelgen"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failed=0
+check() { if [ "$1" -eq 0 ]; then echo "ok: $2"; else echo "FAIL: $2"; failed=$((failed + 1)); fi; }
+
+models=$(ls models/*.toml)
+mkdir "$tmp/a" "$tmp/b" "$tmp/c"
+"$gen" -o "$tmp/a" $models >/dev/null && "$gen" -o "$tmp/b" $models >/dev/null
+diff -r "$tmp/a" "$tmp/b" >/dev/null
+check $? "generating twice gives identical files"
+diff -r generated "$tmp/a" >/dev/null
+check $? "regeneration reproduces the committed generated/ byte for byte"
+
+if locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'; then
+    cp -r models "$tmp/elsewhere-models"
+    (cd "$tmp" && LC_ALL=de_DE.UTF-8 "$gen" -o "$tmp/c" elsewhere-models/*.toml >/dev/null)
+    diff -r "$tmp/a" "$tmp/c" >/dev/null
+    check $? "another working directory and LC_ALL=de_DE.UTF-8 give identical files"
+else
+    echo "FAIL: locale de_DE.UTF-8 is missing (scripts/deps generates it)"; failed=$((failed + 1))
+fi
+
+make -s check-generated BUILD="$BUILD" >/dev/null 2>&1
+check $? "make check-generated passes on generated/"
+cp -r generated "$tmp/stale"
+sed 's/HILARE_LIT(94.0)/HILARE_LIT(95.0)/' generated/hilare.c >"$tmp/stale/hilare.c"
+! cmp -s generated/hilare.c "$tmp/stale/hilare.c"
+check $? "the stale copy differs (test set-up)"
+make -s check-generated BUILD="$BUILD" GENERATED_DIR="$tmp/stale" >/dev/null 2>&1
+[ $? -ne 0 ]
+check $? "make check-generated fails on a stale generated/"
+
+mkdir "$tmp/atomic" "$tmp/atomic-before"
+echo "old header" >"$tmp/atomic/hilare.h"
+echo "old source" >"$tmp/atomic/hilare.c"
+cp "$tmp/atomic/"* "$tmp/atomic-before/"
+"$gen" --fail-after 1 -o "$tmp/atomic" models/hilare.toml >/dev/null 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 1 ] && grep -q 'failure injected' "$tmp/err"
+check $? "an injected write failure exits 1 with a message"
+diff -r "$tmp/atomic-before" "$tmp/atomic" >/dev/null
+check $? "a failed write leaves the output folder exactly as it was (no temporaries, old files intact)"
+"$gen" -o "$tmp/atomic" models/hilare.toml >/dev/null && cmp -s "$tmp/atomic/hilare.c" generated/hilare.c &&
+    [ "$(ls "$tmp/atomic" | wc -l)" -eq 4 ]
+check $? "a successful write replaces the old files and leaves no temporaries"
+
+[ "$failed" -eq 0 ]
