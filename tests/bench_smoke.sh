@@ -3,6 +3,8 @@
 # repetition, 3- and 4-wheel robots) must finish, print a table with every
 # row and a number in every measured cell, and write the same table, with
 # the machine and date, to its results file. It times nothing worth quoting.
+# The run itself fails, and so this test, when the SymPy derivation misses a
+# closed form of NOTES.md or disagrees with the generated H, h, E or rhs.
 set -eu
 BUILD=${BUILD:-build}
 export BUILD
