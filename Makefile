@@ -30,12 +30,15 @@ CXXFLAGS ?= -O2 -g
 ifeq ($(SANITIZE),1)
 SAN      := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 BUILD    := build/sanitize
+# Every sanitized program, in recipes and in tests, reads these.
+export LSAN_OPTIONS  := suppressions=$(CURDIR)/tests/lsan.supp print_suppressions=0
+export UBSAN_OPTIONS := print_stacktrace=1 halt_on_error=1
 endif
 ALL_CFLAGS   = -std=c99 $(WARN) -pedantic $(CFLAGS) $(SAN) -Iruntime -Igenerated
 ALL_CXXFLAGS = -std=c++17 $(WARN) $(CXXFLAGS) $(SAN) -Igen $(GINAC_CFLAGS)
 LDFLAGS_SAN  = $(SAN)
 
-.PHONY: all deps run test test-suite bench fuzz generate check-generated clean
+.PHONY: all deps run test test-suite bench fuzz fuzz-run generate check-generated clean
 all: $(BUILD)/wheelgen $(BUILD)/wheelsim
 
 deps:
@@ -53,6 +56,9 @@ run: deps
 
 test: deps
 	@$(MAKE) --no-print-directory test-suite
+
+fuzz: deps
+	@$(MAKE) --no-print-directory fuzz-run
 
 bench: deps
 	@$(MAKE) --no-print-directory all

@@ -1,0 +1,22 @@
+# make fuzz: a bounded libFuzzer run (clang, -fsanitize=fuzzer,address) of the
+# model loader and derivation front end, seeded with every model file we have.
+# Not part of TESTS; .ci/run runs it for FUZZ_SECONDS.
+FUZZ_SECONDS ?= 60
+FUZZ_DIR     := build/fuzz
+FUZZ_SRCS    := $(filter-out gen/main.cpp,$(GEN_SRCS))
+
+$(FUZZ_DIR)/fuzz_model: tests/fuzz_model.cpp $(FUZZ_SRCS) $(wildcard gen/*.h)
+	@mkdir -p $(dir $@)
+	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -Igen \
+	    $(GINAC_CFLAGS) tests/fuzz_model.cpp $(FUZZ_SRCS) -o $@ $(GINAC_LIBS)
+
+fuzz-run: $(FUZZ_DIR)/fuzz_model
+	@rm -rf $(FUZZ_DIR)/corpus $(FUZZ_DIR)/crashes && mkdir -p $(FUZZ_DIR)/corpus $(FUZZ_DIR)/crashes
+	@cp models/*.toml tests/models/*.toml tests/bad_models/*.toml $(FUZZ_DIR)/corpus/
+	@LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp $(FUZZ_DIR)/fuzz_model \
+	    -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -timeout=20 -rss_limit_mb=4096 \
+	    -artifact_prefix=$(FUZZ_DIR)/crashes/ -print_final_stats=1 $(FUZZ_DIR)/corpus >$(FUZZ_DIR)/log 2>&1; \
+	    status=$$?; grep -E 'ERROR|SUMMARY|Test unit|stat::(number_of_executed_units|new_units_added|peak_rss)' $(FUZZ_DIR)/log; \
+	    if [ $$status -ne 0 ] || [ -n "$$(ls $(FUZZ_DIR)/crashes)" ]; then \
+	        echo "fuzz: FAILED (exit $$status; see $(FUZZ_DIR)/log and $(FUZZ_DIR)/crashes)"; exit 1; fi; \
+	    echo "fuzz: no crash in $(FUZZ_SECONDS) s"

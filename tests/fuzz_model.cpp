@@ -1,0 +1,38 @@
+// fuzz_model: libFuzzer harness for wheelgen's front end. Each input is a
+// model file; it goes through the loader, the derivation, its symbolic checks
+// and the C emitter. Every refusal must be a gen_error (or a library
+// exception that main() would turn into one line); anything else, a crash,
+// a hang or a sanitizer report, is a bug.
+#include "checks.h"
+#include "emit_c.h"
+#include "error.h"
+#include "functions.h"
+#include "mechanics.h"
+#include "model_file.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    // The derivation's cost grows with the number of wheels; a larger file
+    // adds nothing the loader's own tests do not cover and only slows the run.
+    if (size > 8192) return 0;
+    static const std::string path = "/tmp/wheelgen-fuzz-" + std::to_string(getpid()) + ".toml";
+    FILE *f = std::fopen(path.c_str(), "wb");
+    if (!f) return 0;
+    std::fwrite(data, 1, size, f);
+    std::fclose(f);
+    try {
+        Model m = load_model(path);
+        if (m.wheels.size() > 5) return 0;
+        Mechanics k = derive(m);
+        check_mechanics(k, path);
+        emit_c(m, k, model_functions(k));
+    } catch (const gen_error &) {
+    } catch (const std::exception &) {
+    }
+    return 0;
+}
