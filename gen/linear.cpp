@@ -11,11 +11,20 @@ struct Pivot {
     size_t row, col;
 };
 
+// Entries that vanish on the circles become a literal 0. After this, and after
+// every update (trig_reduce returns a literal 0 for a vanishing entry),
+// is_zero() is an exact test and pivoting needs no further normal() calls.
+void clear_zeros(Rows &a, const std::vector<Angle> &angles)
+{
+    for (auto &row : a)
+        for (auto &e : row)
+            if (!e.is_zero() && trig_is_zero(e, angles)) e = 0;
+}
+
 // Among rows not yet used, the nonzero entry with the smallest Markowitz cost
 // (row count - 1)(column count - 1), numeric entries first. Returns false if
 // every remaining entry vanishes.
-bool choose_pivot(Rows &a, const std::vector<bool> &row_used, const std::vector<bool> &col_used,
-                  const std::vector<Angle> &angles, Pivot &best)
+bool choose_pivot(const Rows &a, const std::vector<bool> &row_used, const std::vector<bool> &col_used, Pivot &best)
 {
     size_t n = a.size(), m = a.empty() ? 0 : a[0].size();
     std::vector<size_t> row_count(n, 0), col_count(m, 0);
@@ -23,10 +32,6 @@ bool choose_pivot(Rows &a, const std::vector<bool> &row_used, const std::vector<
         if (row_used[i]) continue;
         for (size_t j = 0; j < m; ++j) {
             if (col_used[j] || a[i][j].is_zero()) continue;
-            if (trig_is_zero(a[i][j], angles)) {
-                a[i][j] = 0;
-                continue;
-            }
             row_count[i]++;
             col_count[j]++;
         }
@@ -76,7 +81,8 @@ size_t symbolic_rank(Rows rows, const std::vector<Angle> &angles)
     Rows none;
     size_t rank = 0;
     Pivot p;
-    while (choose_pivot(rows, row_used, col_used, angles, p)) {
+    clear_zeros(rows, angles);
+    while (choose_pivot(rows, row_used, col_used, p)) {
         eliminate(rows, none, p, angles);
         row_used[p.row] = col_used[p.col] = true;
         ++rank;
@@ -90,8 +96,9 @@ bool symbolic_solve(Rows K, Rows R, const std::vector<Angle> &angles, Rows &X)
     std::vector<bool> row_used(n, false), col_used(n, false);
     std::vector<size_t> row_of_col(n);
     Pivot p;
+    clear_zeros(K, angles);
     for (size_t step = 0; step < n; ++step) {
-        if (!choose_pivot(K, row_used, col_used, angles, p)) return false;
+        if (!choose_pivot(K, row_used, col_used, p)) return false;
         eliminate(K, R, p, angles);
         row_used[p.row] = col_used[p.col] = true;
         row_of_col[p.col] = p.row;

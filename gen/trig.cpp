@@ -23,10 +23,26 @@ ex reduce_polynomial(const ex &p, const std::vector<Angle> &angles)
     return e;
 }
 
+// True if every denominator in the expanded e is a monomial (1/r, 1/d^2):
+// then e is a Laurent polynomial, whose expanded form is canonical, and no
+// normal() (the costly part of a derivation) is needed.
+bool laurent(const ex &e)
+{
+    if (is_a<power>(e)) {
+        const ex &x = e.op(1);
+        if (is_a<numeric>(x) && ex_to<numeric>(x).is_negative()) return !is_a<add>(e.op(0)) && laurent(e.op(0));
+    }
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (!laurent(e.op(i))) return false;
+    return true;
+}
+
 }  // namespace
 
 ex trig_reduce(const ex &e, const std::vector<Angle> &angles)
 {
+    ex x = e.expand();
+    if (laurent(x)) return reduce_polynomial(x, angles);
     ex nd = e.normal().numer_denom();
     ex n = reduce_polynomial(nd.op(0), angles);
     ex d = reduce_polynomial(nd.op(1), angles);
@@ -36,6 +52,8 @@ ex trig_reduce(const ex &e, const std::vector<Angle> &angles)
 
 bool trig_is_zero(const ex &e, const std::vector<Angle> &angles)
 {
+    ex x = e.expand();
+    if (laurent(x)) return reduce_polynomial(x, angles).is_zero();
     ex n = e.normal().numer();
     return reduce_polynomial(n, angles).is_zero();
 }
