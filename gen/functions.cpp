@@ -20,13 +20,16 @@ std::vector<std::string> names_of(const std::vector<symbol> &s)
     return n;
 }
 
-void matrix_values(FunctionSpec &f, const matrix &m, const std::vector<symbol> &state)
+// A function whose output is matrix m, each entry nested on `state`.
+FunctionSpec matrix_function(const std::string &name, const std::string &doc, std::vector<InputArray> inputs,
+                             const std::string &output, const std::string &layout, const matrix &m,
+                             const std::vector<symbol> &state)
 {
-    f.rows = m.rows();
-    f.cols = m.cols();
+    FunctionSpec f{name, doc, std::move(inputs), output, m.rows(), m.cols(), layout, {}};
     for (unsigned i = 0; i < m.rows(); ++i)
         for (unsigned j = 0; j < m.cols(); ++j)
-            f.values.push_back({f.output + "[" + std::to_string(i * m.cols() + j) + "]", horner(m(i, j), state)});
+            f.values.push_back({output + "[" + std::to_string(i * m.cols() + j) + "]", horner(m(i, j), state)});
+    return f;
 }
 
 }  // namespace
@@ -52,37 +55,36 @@ std::vector<FunctionSpec> model_functions(const Mechanics &k)
     nus.insert(nus.end(), trig.begin(), trig.end());
 
     std::vector<FunctionSpec> fs;
-    FunctionSpec f;
 
-    f = {"constraint_matrix", "Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then its no-slip row.", {q}, "A", 0, 0, "A[NC*NQ], row-major", {}};
-    matrix_values(f, k.A, trig);
-    fs.push_back(f);
+    fs.push_back(matrix_function("constraint_matrix",
+                                 "Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then its no-slip row.",
+                                 {q}, "A", "A[NC*NQ], row-major", k.A, trig));
 
-    f = {"null_space", "Null-space matrix S(q) with A S = 0 and qdot = S nu (paper eq. 12).", {q}, "S", 0, 0, "S[NQ*NNU], row-major", {}};
-    matrix_values(f, k.S, trig);
-    fs.push_back(f);
+    fs.push_back(matrix_function("null_space",
+                                 "Null-space matrix S(q) with A S = 0 and qdot = S nu (paper eq. 12).",
+                                 {q}, "S", "S[NQ*NNU], row-major", k.S, trig));
 
-    f = {"mass_matrix", "Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda (paper eq. 2).", {q}, "M", 0, 0, "M[NQ*NQ], row-major, symmetric", {}};
-    matrix_values(f, k.M, trig);
-    fs.push_back(f);
+    fs.push_back(matrix_function("mass_matrix",
+                                 "Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda (paper eq. 2).",
+                                 {q}, "M", "M[NQ*NQ], row-major, symmetric", k.M, trig));
 
-    f = {"bias_forces", "Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no gravity).", {q, qdot}, "V", 0, 0, "V[NQ]", {}};
-    matrix_values(f, k.V, rates);
-    fs.push_back(f);
+    fs.push_back(matrix_function("bias_forces",
+                                 "Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no gravity).",
+                                 {q, qdot}, "V", "V[NQ]", k.V, rates));
 
-    f = {"reduced_mass", "Reduced inertia H(q) = S^T M S of the state-space form (paper eq. 3).", {q}, "H", 0, 0, "H[NNU*NNU], row-major, symmetric", {}};
-    matrix_values(f, k.H, trig);
-    fs.push_back(f);
+    fs.push_back(matrix_function("reduced_mass",
+                                 "Reduced inertia H(q) = S^T M S of the state-space form (paper eq. 3).",
+                                 {q}, "H", "H[NNU*NNU], row-major, symmetric", k.H, trig));
 
-    f = {"reduced_bias", "Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau (paper eq. 3, corrected).", {q, nu}, "h", 0, 0, "h[NNU]", {}};
-    matrix_values(f, k.h, nus);
-    fs.push_back(f);
+    fs.push_back(matrix_function("reduced_bias",
+                                 "Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau (paper eq. 3, corrected).",
+                                 {q, nu}, "h", "h[NNU]", k.h, nus));
 
-    f = {"input_map", "Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).", {q}, "E", 0, 0, "E[NNU*NTAU], row-major", {}};
-    matrix_values(f, k.E, trig);
-    fs.push_back(f);
+    fs.push_back(matrix_function("input_map",
+                                 "Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).",
+                                 {q}, "E", "E[NNU*NTAU], row-major", k.E, trig));
 
-    f = {"rhs", "State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}};
+    FunctionSpec f{"rhs", "State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}};
     matrix snu = k.S.mul(column(k.nu));
     for (size_t i = 0; i < k.nq(); ++i) f.values.push_back({"state_dot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
     for (size_t i = 0; i < k.nnu(); ++i) f.values.push_back({"state_dot[" + std::to_string(k.nq() + i) + "]", k.nudot[i]});
