@@ -176,38 +176,35 @@ static void nan_reduced_mass(const double q[], const double p[], double H[])
     H[0] = NAN; H[1] = 0.0; H[2] = 0.0; H[3] = 1.0;
 }
 
-static void test_a_singular_input_map_is_refused(void **state)
+/* The status of one tracking torque on the reference, with model m. */
+static int torque_status(const ws_model *m)
 {
-    ws_model m = unicycle_model;
     ws_plan pl;
     ws_control c;
     ws_gains g;
     ws_ref r;
     double p[3], x[7], tau[2];
-    (void)state;
-    m.input_map = singular_input_map;
     setup(&pl, p);
     ws_gains_default(&g);
-    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &m, p, &pl, &g, NULL), 0);
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, m, p, &pl, &g, NULL), 0);
     state_on_reference(&pl, 1.0, x, &r);
-    assert_int_equal(ws_control_torque(&c, 1.0, x, tau), GSL_ESING);
+    return ws_control_torque(&c, 1.0, x, tau);
+}
+
+static void test_a_singular_input_map_is_refused(void **state)
+{
+    ws_model m = unicycle_model;
+    (void)state;
+    m.input_map = singular_input_map;
+    assert_int_equal(torque_status(&m), GSL_ESING);
 }
 
 static void test_a_non_finite_model_value_is_refused(void **state)
 {
     ws_model m = unicycle_model;
-    ws_plan pl;
-    ws_control c;
-    ws_gains g;
-    ws_ref r;
-    double p[3], x[7], tau[2];
     (void)state;
     m.reduced_mass = nan_reduced_mass;
-    setup(&pl, p);
-    ws_gains_default(&g);
-    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &m, p, &pl, &g, NULL), 0);
-    state_on_reference(&pl, 1.0, x, &r);
-    assert_int_equal(ws_control_torque(&c, 1.0, x, tau), GSL_EBADFUNC);
+    assert_int_equal(torque_status(&m), GSL_EBADFUNC);
 }
 
 static void test_init_refuses_what_it_cannot_use(void **state)
