@@ -29,8 +29,10 @@ for want in "1 3" "2 4" "3 4" "4 3"; do
     fi
 done
 # Every row has a measured value in Ours and a ratio or exponent; a row
-# reporting no tolerance reaching the target has neither and fails here.
-bad=$(awk -F'|' '/^\| [1-4] \|/ && ($4 !~ /[0-9]/ || $6 !~ /^ *(n\^)?[0-9.]+(×)? *$/)' "$tmp/table")
+# reporting no tolerance reaching the target has neither and fails here. With
+# one repetition on tiny robots a growth exponent may come out negative (the
+# 4-wheel run timed faster than the 3-wheel one): that is still a measurement.
+bad=$(awk -F'|' '/^\| [1-4] \|/ && ($4 !~ /[0-9]/ || $6 !~ /^ *(n\^-?)?[0-9.]+(×)? *$/)' "$tmp/table")
 if [ -n "$bad" ]; then
     echo "bench_smoke: rows without a measurement:"
     echo "$bad"
