@@ -94,14 +94,40 @@ struct Writer {
         return out;
     }
 
+    // Named powers base^(sign k), largest k first, that make up base^(sign n);
+    // n is left with what they do not cover. Keys match expr_ir's Pow keys.
+    std::vector<std::string> defined_powers(const Node *base, long &n, int sign, const Node *self)
+    {
+        std::vector<std::string> parts;
+        if (!pr.defined) return parts;
+        for (long k = n; k >= 1 && n > 0; --k) {
+            if (sign > 0 && k == 1) break;  // x itself needs no name
+            std::string key = "^(" + base->key + "," + std::to_string(sign * k) + ")";
+            if (self && key == self->key) continue;  // not in its own definition
+            auto it = pr.defined->find(key);
+            if (it == pr.defined->end()) continue;
+            while (n >= k) {
+                parts.push_back(it->second);
+                n -= k;
+            }
+        }
+        return parts;
+    }
+
     // base^e for e > 0.
-    std::string factor(const Node *base, const numeric &e, int &prec)
+    std::string factor(const Node *base, const numeric &e, int &prec, const Node *self = nullptr)
     {
         if (e.is_integer()) {
             long k = e.to_long();
             if (k == 1) return node(base, prec);
+            std::vector<std::string> parts = defined_powers(base, k, 1, self);
             prec = PRODUCT;
-            return repeated(base, k);
+            std::string out;
+            for (auto &p : parts) out += (out.empty() ? "" : "*") + p;
+            if (k > 0) out += (out.empty() ? "" : "*") + repeated(base, k);
+            ops.mul += parts.size() - (k > 0 ? 0 : 1);
+            if (parts.size() == 1 && k == 0) prec = UNARY;
+            return out;
         }
         if (e.is_rational() && e.denom() == 2) {
             ops.call++;
@@ -150,14 +176,20 @@ struct Writer {
         else if (c.numer() != 1) num.push_back(number(c.numer()));
         for (auto &[b, e] : up) {
             int p;
-            std::string s = factor(b, e, p);
+            std::string s = factor(b, e, p, self_by_name ? nullptr : n);
             single_prec = p;
             num.push_back(p < PRODUCT ? "(" + s + ")" : s);
         }
         if (c.is_rational() && !exact) den.push_back(number(q));
+        const Node *self = self_by_name ? nullptr : n;
         for (auto &[b, e] : down) {
+            long k = e.is_integer() ? e.to_long() : 0;
+            std::vector<std::string> named_parts = defined_powers(b, k, -1, self);
+            for (auto &np : named_parts) num.push_back(np);  // a defined 1/x^j: multiply
+            if (named_parts.empty()) k = -1;                 // nothing defined: divide by all of it
+            if (k == 0) continue;
             int p;
-            std::string s = factor(b, e, p);
+            std::string s = factor(b, k > 0 ? numeric(k) : e, p, self);
             den.push_back(p < PRODUCT ? "(" + s + ")" : s);
         }
         if (num.empty()) num.push_back(pr.literal(1.0));
@@ -239,6 +271,6 @@ std::string CPrinter::define(const Node *n, OpCount &ops) const
 std::string CPrinter::print(const ex &e, OpCount &ops) const
 {
     Arena arena;
-    CPrinter plain{prefix, nullptr};
+    CPrinter plain{prefix, nullptr, nullptr};
     return plain.print(arena.convert(e), ops);
 }

@@ -20,6 +20,9 @@ struct OpCount {
 struct CPrinter {
     std::string prefix;  // upper-case model name: literals are PREFIX_LIT(x), calls PREFIX_SIN(x)
     const std::map<const Node *, std::string> *names = nullptr;  // temporaries, printed by name
+    // Temporaries already defined, by node key: a power x^n is built from a
+    // defined x^k (x^3 = tmp*x with tmp = x*x; 1/d^3 = tmp4*tmp0, no division).
+    const std::map<std::string, std::string> *defined = nullptr;
 
     std::string print(const Value &v, OpCount &ops) const;
     // The definition of a temporary: n itself, its operands by name where named.

@@ -64,7 +64,8 @@ Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, co
 {
     Block block;
     eliminate_common(f.values, block);
-    CPrinter named{pr.prefix, &block.names};
+    std::map<std::string, std::string> defined;
+    CPrinter named{pr.prefix, &block.names, &defined};
     std::set<std::string> used;
     for (auto &v : f.values) collect_symbols(v.value, used);
     // A sine or cosine needs its angle loaded.
@@ -101,8 +102,10 @@ Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, co
             b.ops.call++;
         }
     }
-    for (auto &t : block.temps)
+    for (auto &t : block.temps) {
         os << "    const " << real << " " << t.first << " = " << named.define(t.second, b.ops) << ";\n";
+        defined[t.second->key] = t.first;
+    }
     for (auto &[target, value] : block.outputs) {
         if (target == "return")
             os << "    return " << named.print(value, b.ops) << ";\n";

@@ -389,10 +389,10 @@ void diffdrive_reduced_bias(const diffdrive_real q[], const diffdrive_real nu[],
     const diffdrive_real tmp14 = tmp2*tmp4*tmp5*b;
     const diffdrive_real tmp15 = (tmp0 - DIFFDRIVE_LIT(2.0)*tmp1 - DIFFDRIVE_LIT(2.0)*m_k)*tmp5*b;
     const diffdrive_real tmp16 = tmp2*tmp8*tmp5*b;
-    const diffdrive_real tmp17 = DIFFDRIVE_LIT(1.0)/(e*e*e);
+    const diffdrive_real tmp17 = tmp5*tmp5*tmp5;
     const diffdrive_real tmp18 = tmp17*J_k*b;
     const diffdrive_real tmp19 = tmp3*tmp17*J_k;
-    const diffdrive_real tmp20 = b*b*b;
+    const diffdrive_real tmp20 = tmp3*b;
     const diffdrive_real tmp21 = tmp2*tmp20*tmp5;
     h[0] = (((tmp6 + tmp7)*s_beta_back - (tmp9 + tmp7)*s_beta_front + tmp10 - tmp11 - tmp12)*tmp13 - ((tmp2*tmp4*tmp5*s_beta_back - tmp2*tmp8*tmp5*s_beta_front)*v - (tmp2*c_beta_back*s_beta_back + tmp2*c_beta_front*s_beta_front - (DIFFDRIVE_LIT(2.0)*tmp14 - tmp15)*c_beta_back - (DIFFDRIVE_LIT(2.0)*tmp16 - tmp15)*c_beta_front)*omega)*v);
     h[1] = -((((tmp14 - tmp18)*c_beta_back + (tmp16 - tmp18)*c_beta_front)*v - (tmp10 - tmp11 + (DIFFDRIVE_LIT(2.0)*tmp6 - tmp19)*s_beta_back - (DIFFDRIVE_LIT(2.0)*tmp9 - tmp19)*s_beta_front + tmp12)*omega)*v - ((tmp2*tmp20*tmp4*tmp5 - tmp21)*c_beta_back + (tmp2*tmp20*tmp8*tmp5 - tmp21)*c_beta_front - tmp2*tmp3*c_beta_back*s_beta_back - tmp2*tmp3*c_beta_front*s_beta_front)*tmp13);
@@ -445,13 +445,13 @@ void diffdrive_rhs(const diffdrive_real state[], const diffdrive_real tau[], con
     const diffdrive_real tmp2 = tmp1*L*omega;
     const diffdrive_real tmp3 = tmp1*v;
     const diffdrive_real tmp4 = DIFFDRIVE_LIT(1.0)/r_k;
-    const diffdrive_real tmp5 = DIFFDRIVE_LIT(1.0)/(e*e);
+    const diffdrive_real tmp5 = tmp0*tmp0;
     const diffdrive_real tmp6 = tmp5*J_k;
-    const diffdrive_real tmp7 = I_k/(r_k*r_k);
+    const diffdrive_real tmp7 = I_k*tmp4*tmp4;
     const diffdrive_real tmp8 = tmp6 - tmp7 - m_k;
     const diffdrive_real tmp9 = c_beta_back*c_beta_back;
     const diffdrive_real tmp10 = tmp8*tmp9*tmp0*b;
-    const diffdrive_real tmp11 = DIFFDRIVE_LIT(1.0)/(e*e*e);
+    const diffdrive_real tmp11 = tmp5*tmp0;
     const diffdrive_real tmp12 = tmp11*J_k*b;
     const diffdrive_real tmp13 = c_beta_front*c_beta_front;
     const diffdrive_real tmp14 = tmp8*tmp13*tmp0*b;
@@ -462,7 +462,7 @@ void diffdrive_rhs(const diffdrive_real state[], const diffdrive_real tau[], con
     const diffdrive_real tmp19 = tmp17*tmp11*J_k;
     const diffdrive_real tmp20 = tmp8*tmp17*tmp13*tmp0;
     const diffdrive_real tmp21 = a*m_c;
-    const diffdrive_real tmp22 = b*b*b;
+    const diffdrive_real tmp22 = tmp17*b;
     const diffdrive_real tmp23 = tmp8*tmp22*tmp0;
     const diffdrive_real tmp24 = omega*omega;
     const diffdrive_real tmp25 = (((tmp10 - tmp12)*c_beta_back + (tmp14 - tmp12)*c_beta_front)*v - (tmp15 - tmp16 + (DIFFDRIVE_LIT(2.0)*tmp18 - tmp19)*s_beta_back - (DIFFDRIVE_LIT(2.0)*tmp20 - tmp19)*s_beta_front + tmp21)*omega)*v - ((tmp8*tmp22*tmp9*tmp0 - tmp23)*c_beta_back + (tmp8*tmp22*tmp13*tmp0 - tmp23)*c_beta_front - tmp8*tmp17*c_beta_back*s_beta_back - tmp8*tmp17*c_beta_front*s_beta_front)*tmp24 - tmp1*L*tau_left + tmp1*L*tau_right;
@@ -471,7 +471,7 @@ void diffdrive_rhs(const diffdrive_real state[], const diffdrive_real tau[], con
     const diffdrive_real tmp28 = (tmp6 - DIFFDRIVE_LIT(2.0)*tmp7 - DIFFDRIVE_LIT(2.0)*m_k)*tmp0*b;
     const diffdrive_real tmp29 = ((tmp18 + tmp27)*s_beta_back - (tmp20 + tmp27)*s_beta_front + tmp15 - tmp16 - tmp21)*tmp24 - ((tmp8*tmp9*tmp0*s_beta_back - tmp8*tmp13*tmp0*s_beta_front)*v - (tmp8*c_beta_back*s_beta_back + tmp8*c_beta_front*s_beta_front - (DIFFDRIVE_LIT(2.0)*tmp10 - tmp28)*c_beta_back - (DIFFDRIVE_LIT(2.0)*tmp14 - tmp28)*c_beta_front)*omega)*v - tmp1*tau_left - tmp1*tau_right;
     const diffdrive_real tmp30 = L*L;
-    const diffdrive_real tmp31 = DIFFDRIVE_LIT(1.0)/(r*r);
+    const diffdrive_real tmp31 = tmp1*tmp1;
     const diffdrive_real tmp32 = tmp8*tmp17*tmp9 + tmp8*tmp17*tmp13 - DIFFDRIVE_LIT(2.0)*tmp30*tmp31*I_w - DIFFDRIVE_LIT(2.0)*tmp30*m_w - a*a*m_c - DIFFDRIVE_LIT(2.0)*tmp17*tmp5*J_k - I_c - DIFFDRIVE_LIT(2.0)*I_d;
     const diffdrive_real tmp33 = tmp8*tmp9 + tmp8*tmp13 + DIFFDRIVE_LIT(2.0)*tmp31*I_w + DIFFDRIVE_LIT(2.0)*tmp7 + m_c + DIFFDRIVE_LIT(2.0)*m_k + DIFFDRIVE_LIT(2.0)*m_w;
     const diffdrive_real tmp34 = tmp32*tmp33 + tmp26*tmp26;

@@ -260,8 +260,8 @@ void hilare_reduced_bias(const hilare_real q[], const hilare_real nu[], const hi
     const hilare_real tmp9 = tmp3*tmp5*L;
     const hilare_real tmp10 = omega*omega;
     const hilare_real tmp11 = tmp3*tmp5*tmp6*L;
-    const hilare_real tmp12 = L*L*L;
-    const hilare_real tmp13 = HILARE_LIT(1.0)/(d*d*d);
+    const hilare_real tmp12 = tmp4*L;
+    const hilare_real tmp13 = tmp0*tmp6;
     h[0] = (((tmp7 + tmp8*tmp4*tmp6)*s_beta_castor + tmp9 + tmp8*L)*tmp10 + ((tmp3*c_beta_castor*s_beta_castor - (HILARE_LIT(2.0)*tmp11 - (tmp1 - HILARE_LIT(2.0)*tmp2 - HILARE_LIT(2.0)*m_w)*tmp6*L)*c_beta_castor)*omega - tmp3*tmp5*tmp6*s_beta_castor*v)*v);
     h[1] = (((tmp3*tmp12*tmp5*tmp6 - tmp3*tmp12*tmp6)*c_beta_castor - tmp3*tmp4*c_beta_castor*s_beta_castor)*tmp10 - ((tmp11 - tmp13*I_d*L)*c_beta_castor*v - (tmp9 + (HILARE_LIT(2.0)*tmp7 - tmp4*tmp13*I_d)*s_beta_castor - tmp0*I_d*L)*omega)*v);
 }
@@ -303,9 +303,9 @@ void hilare_rhs(const hilare_real state[], const hilare_real tau[], const hilare
     const hilare_real tmp1 = HILARE_LIT(1.0)/r;
     const hilare_real tmp2 = tmp1*L*omega;
     const hilare_real tmp3 = tmp1*v;
-    const hilare_real tmp4 = HILARE_LIT(1.0)/(d*d);
+    const hilare_real tmp4 = tmp0*tmp0;
     const hilare_real tmp5 = tmp4*I_d;
-    const hilare_real tmp6 = HILARE_LIT(1.0)/(r*r);
+    const hilare_real tmp6 = tmp1*tmp1;
     const hilare_real tmp7 = tmp6*I_w;
     const hilare_real tmp8 = tmp5 - tmp7 - m_w;
     const hilare_real tmp9 = L*L;
@@ -317,8 +317,8 @@ void hilare_rhs(const hilare_real state[], const hilare_real tau[], const hilare
     const hilare_real tmp15 = tmp8*tmp10*tmp0*L;
     const hilare_real tmp16 = ((tmp11 + tmp12*tmp9*tmp0)*s_beta_castor + tmp13 + tmp12*L)*tmp14 + ((tmp8*c_beta_castor*s_beta_castor - (HILARE_LIT(2.0)*tmp15 - (tmp5 - HILARE_LIT(2.0)*tmp7 - HILARE_LIT(2.0)*m_w)*tmp0*L)*c_beta_castor)*omega - tmp8*tmp10*tmp0*s_beta_castor*v)*v - tmp1*tau_left + tmp1*tau_right;
     const hilare_real tmp17 = tmp8*tmp9*tmp10 - tmp9*tmp4*I_d - HILARE_LIT(2.0)*tmp9*tmp6*I_w - HILARE_LIT(2.0)*tmp9*m_w - I_c - HILARE_LIT(2.0)*I_d;
-    const hilare_real tmp18 = L*L*L;
-    const hilare_real tmp19 = HILARE_LIT(1.0)/(d*d*d);
+    const hilare_real tmp18 = tmp9*L;
+    const hilare_real tmp19 = tmp4*tmp0;
     const hilare_real tmp20 = ((tmp8*tmp18*tmp10*tmp0 - tmp8*tmp18*tmp0)*c_beta_castor - tmp8*tmp9*c_beta_castor*s_beta_castor)*tmp14 - ((tmp15 - tmp19*I_d*L)*c_beta_castor*v - (tmp13 + (HILARE_LIT(2.0)*tmp11 - tmp9*tmp19*I_d)*s_beta_castor - tmp4*I_d*L)*omega)*v + tmp1*L*tau_left + tmp1*L*tau_right;
     const hilare_real tmp21 = tmp8*tmp10 + HILARE_LIT(3.0)*tmp7 + m_c + HILARE_LIT(3.0)*m_w;
     const hilare_real tmp22 = tmp17*tmp21 + tmp8*tmp8*tmp9*tmp10*s_beta_castor*s_beta_castor;
