@@ -1,6 +1,8 @@
 // cse.cpp: reference counting on the node DAG, then temporaries in post-order.
 #include "cse.h"
 
+#include <algorithm>
+#include <functional>
 #include <set>
 
 namespace {
@@ -37,12 +39,85 @@ void emit(const Node *n, const Counter &c, Block &block, std::set<const Node *> 
     }
 }
 
+using Pair = std::pair<const Node *, const Node *>;
+
+void collect_products(const Node *n, std::set<const Node *> &seen, std::vector<const Node *> &muls)
+{
+    if (!compound(n) || !seen.insert(n).second) return;
+    if (n->kind == Node::Mul) muls.push_back(n);
+    for (const Node *k : n->kids) collect_products(k, seen, muls);
+}
+
+// Products that share two factors: the pair shared by most products becomes
+// one product node of its own, greedily, until no pair is shared by two
+// products. Whole-node CSE alone misses a*b*c beside a*b*d; this is the
+// pairwise step that SymPy's cse also takes for n-ary products.
+std::vector<Value> share_products(Arena &arena, const std::vector<Value> &values)
+{
+    std::set<const Node *> seen;
+    std::vector<const Node *> muls;
+    for (auto &v : values)
+        if (v.node) collect_products(v.node, seen, muls);
+    std::sort(muls.begin(), muls.end(), [](const Node *a, const Node *b) { return a->key < b->key; });
+    std::map<const Node *, std::vector<const Node *>> factors;
+    for (const Node *m : muls) factors[m] = m->kids;
+    for (;;) {
+        std::map<std::pair<std::string, std::string>, std::pair<Pair, int>> count;
+        for (const Node *m : muls) {
+            const auto &f = factors[m];
+            for (size_t i = 0; i < f.size(); ++i)
+                for (size_t j = i + 1; j < f.size(); ++j) {
+                    const Node *a = f[i]->key < f[j]->key ? f[i] : f[j], *b = a == f[i] ? f[j] : f[i];
+                    auto &c = count[{a->key, b->key}];
+                    c.first = {a, b};
+                    c.second++;
+                }
+        }
+        const Pair *best = nullptr;
+        int most = 1;
+        for (auto &kv : count)
+            if (kv.second.second > most) {
+                most = kv.second.second;
+                best = &kv.second.first;
+            }
+        if (!best) break;
+        Pair pair = *best;
+        const Node *p = arena.product_of({pair.first, pair.second});
+        for (const Node *m : muls) {
+            auto &f = factors[m];
+            auto a = std::find(f.begin(), f.end(), pair.first), b = std::find(f.begin(), f.end(), pair.second);
+            if (a == f.end() || b == f.end() || f.size() == 2) continue;  // a product that is the pair stays p
+            std::vector<const Node *> rest;
+            for (const Node *x : f)
+                if (x != pair.first && x != pair.second) rest.push_back(x);
+            rest.push_back(p);
+            f = rest;
+        }
+    }
+    std::map<const Node *, const Node *> memo;
+    std::function<const Node *(const Node *)> rebuild = [&](const Node *n) -> const Node * {
+        if (!compound(n)) return n;
+        auto hit = memo.find(n);
+        if (hit != memo.end()) return hit->second;
+        auto f = factors.find(n);
+        std::vector<const Node *> kids;
+        for (const Node *k : f != factors.end() ? f->second : n->kids) kids.push_back(rebuild(k));
+        const Node *out = f != factors.end() ? arena.product_of(kids) : arena.with_kids(n, kids);
+        memo[n] = out;
+        return out;
+    };
+    std::vector<Value> out;
+    for (auto &v : values) out.push_back({v.coeff, v.node ? rebuild(v.node) : nullptr});
+    return out;
+}
+
 }  // namespace
 
 void eliminate_common(const std::vector<Assignment> &outputs, Block &block)
 {
     std::vector<Value> values;
     for (auto &o : outputs) values.push_back(block.arena.convert(o.value));
+    values = share_products(block.arena, values);
     Counter counter;
     for (auto &v : values)
         if (v.node) counter.visit(v.node);

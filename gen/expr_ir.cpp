@@ -28,10 +28,40 @@ struct Factors {
     }
 };
 
+// The key determines the node: kind, then its data, then its operands' keys.
+std::string make_key(const Node &n)
+{
+    std::string key;
+    switch (n.kind) {
+    case Node::Num:
+        return "n:" + text(n.num);
+    case Node::Sym:
+        return "s:" + n.name;
+    case Node::Add:
+        key = "+(";
+        for (size_t i = 0; i < n.kids.size(); ++i) key += text(n.coeffs[i]) + "*" + n.kids[i]->key + ",";
+        return key + ")";
+    case Node::Mul:
+        key = "*(";
+        for (const Node *k : n.kids) key += k->key + ",";
+        return key + ")";
+    case Node::Pow:
+        return "^(" + n.kids[0]->key + "," + text(n.num) + ")";
+    case Node::Call:
+        key = "f:" + n.name + "(";
+        for (const Node *k : n.kids) key += k->key + ",";
+        return key + ")";
+    }
+    return key;
+}
+
 }  // namespace
 
 const Node *Arena::intern(Node n)
 {
+    if (n.kind == Node::Mul)
+        std::sort(n.kids.begin(), n.kids.end(), [](const Node *a, const Node *b) { return a->key < b->key; });
+    n.key = make_key(n);
     auto it = nodes_.find(n.key);
     if (it != nodes_.end()) return it->second.get();
     auto p = std::make_unique<Node>(std::move(n));
@@ -44,7 +74,6 @@ const Node *Arena::number(const numeric &v)
 {
     Node n(Node::Num);
     n.num = v;
-    n.key = "n:" + text(v);
     return intern(n);
 }
 
@@ -55,7 +84,6 @@ const Node *Arena::as_node(const Value &v)
     Node n(Node::Add);
     n.kids = {v.node};
     n.coeffs = {v.coeff};
-    n.key = "+(" + text(v.coeff) + "*" + v.node->key + ",)";
     return intern(n);
 }
 
@@ -86,13 +114,10 @@ Value Arena::sum(const ex &e)
     }
     numeric sign = kept[0].second.is_negative() ? -1 : 1;
     Node n(Node::Add);
-    n.key = "+(";
     for (auto &[node, c] : kept) {
         n.kids.push_back(node);
         n.coeffs.push_back(c * sign);
-        n.key += text(c * sign) + "*" + node->key + ",";
     }
-    n.key += ")";
     return {sign, intern(n)};
 }
 
@@ -141,17 +166,12 @@ Value Arena::product(const exvector &ops)
         Node p(Node::Pow);
         p.num = be.second;
         p.kids = {be.first};
-        p.key = "^(" + be.first->key + "," + text(be.second) + ")";
         kids.push_back(intern(p));
     }
     if (kids.empty()) return {coeff, nullptr};
     if (kids.size() == 1) return {coeff, kids[0]};
-    std::sort(kids.begin(), kids.end(), [](const Node *a, const Node *b) { return a->key < b->key; });
     Node n(Node::Mul);
     n.kids = kids;
-    n.key = "*(";
-    for (const Node *k : kids) n.key += k->key + ",";
-    n.key += ")";
     return {coeff, intern(n)};
 }
 
@@ -168,7 +188,6 @@ Value Arena::convert(const ex &e)
     } else if (is_a<symbol>(e)) {
         Node n(Node::Sym);
         n.name = ex_to<symbol>(e).get_name();
-        n.key = "s:" + n.name;
         v = {1, intern(n)};
     } else if (is_a<add>(e)) {
         v = sum(e);
@@ -180,17 +199,28 @@ Value Arena::convert(const ex &e)
     } else if (is_a<function>(e)) {
         Node n(Node::Call);
         n.name = ex_to<function>(e).get_name();
-        n.key = "f:" + n.name + "(";
-        for (size_t i = 0; i < e.nops(); ++i) {
-            const Node *a = as_node(convert(e.op(i)));
-            n.kids.push_back(a);
-            n.key += a->key + ",";
-        }
-        n.key += ")";
+        for (size_t i = 0; i < e.nops(); ++i) n.kids.push_back(as_node(convert(e.op(i))));
         v = {1, intern(n)};
     } else {
         throw std::runtime_error("cannot print this kind of expression");
     }
     memo_.emplace(e, v);
     return v;
+}
+
+const Node *Arena::with_kids(const Node *n, std::vector<const Node *> kids)
+{
+    if (kids == n->kids) return n;
+    Node m = *n;
+    m.kids = std::move(kids);
+    if (m.kind == Node::Mul && m.kids.size() == 1) return m.kids[0];
+    return intern(m);
+}
+
+const Node *Arena::product_of(std::vector<const Node *> factors)
+{
+    if (factors.size() == 1) return factors[0];
+    Node m(Node::Mul);
+    m.kids = std::move(factors);
+    return intern(m);
 }

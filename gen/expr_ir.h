@@ -40,6 +40,10 @@ public:
     Value convert(const GiNaC::ex &e);
     // A node standing for the whole value (a one-term sum when coeff != 1).
     const Node *as_node(const Value &v);
+    // n with other operands (for rewriting passes); a product of one factor is that factor.
+    const Node *with_kids(const Node *n, std::vector<const Node *> kids);
+    // The product of the given factors, as they are (no flattening).
+    const Node *product_of(std::vector<const Node *> factors);
 
 private:
     std::map<std::string, std::unique_ptr<Node>> nodes_;
