@@ -74,20 +74,46 @@ void eliminate(Rows &a, Rows &r, const Pivot &p, const std::vector<Angle> &angle
 
 }  // namespace
 
-size_t symbolic_rank(Rows rows, const std::vector<Angle> &angles)
+RowStructure row_structure(const Rows &a, const std::vector<Angle> &angles)
 {
-    if (rows.empty()) return 0;
-    std::vector<bool> row_used(rows.size(), false), col_used(rows[0].size(), false);
-    Rows none;
-    size_t rank = 0;
-    Pivot p;
-    clear_zeros(rows, angles);
-    while (choose_pivot(rows, row_used, col_used, p)) {
-        eliminate(rows, none, p, angles);
-        row_used[p.row] = col_used[p.col] = true;
-        ++rank;
+    struct Pivot {
+        exvector row, combination;
+        size_t col;
+    };
+    std::vector<Pivot> pivots;
+    std::vector<bool> dependent(a.size(), false);
+    RowStructure out;
+    for (size_t i = 0; i < a.size(); ++i) {
+        Rows one{a[i]};
+        clear_zeros(one, angles);
+        exvector r = one[0], c(a.size(), 0);
+        c[i] = 1;
+        for (const Pivot &p : pivots) {
+            if (r[p.col].is_zero()) continue;
+            ex f = r[p.col] / p.row[p.col];
+            for (size_t j = 0; j < r.size(); ++j)
+                if (!p.row[j].is_zero()) r[j] = trig_reduce(r[j] - f * p.row[j], angles);
+            for (size_t j = 0; j < c.size(); ++j)
+                if (!p.combination[j].is_zero()) c[j] = trig_reduce(c[j] - f * p.combination[j], angles);
+        }
+        // Pivot on a numeric entry if there is one, the last column otherwise:
+        // wheel-angle columns come last and are owned by one row each.
+        size_t col = r.size();
+        for (size_t j = r.size(); j-- > 0;) {
+            if (r[j].is_zero()) continue;
+            if (col == r.size() || (is_a<numeric>(r[j]) && !is_a<numeric>(r[col]))) col = j;
+        }
+        if (col < r.size()) {
+            pivots.push_back({r, c, col});
+            out.kept.push_back(i);
+        } else {
+            for (size_t j = 0; j < c.size(); ++j)
+                if (!c[j].is_zero()) dependent[j] = true;
+        }
     }
-    return rank;
+    for (size_t i = 0; i < a.size(); ++i)
+        if (dependent[i]) out.dependent.push_back(i);
+    return out;
 }
 
 bool symbolic_solve(Rows K, Rows R, const std::vector<Angle> &angles, Rows &X)

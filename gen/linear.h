@@ -11,8 +11,14 @@
 
 using Rows = std::vector<GiNaC::exvector>;
 
-// Generic rank (a symbolic pivot counts as nonzero).
-size_t symbolic_rank(Rows rows, const std::vector<Angle> &angles);
+// Row structure of a: the rows kept greedily in order (each raises the generic
+// rank: a symbolic pivot counts as nonzero),
+// and the rows that lie in the span of the others (the union of the supports
+// of the left null space). One forward elimination, tracking row combinations.
+struct RowStructure {
+    std::vector<size_t> kept, dependent;
+};
+RowStructure row_structure(const Rows &a, const std::vector<Angle> &angles);
 
 // Solve K X = R for square K; returns false if K is singular.
 bool symbolic_solve(Rows K, Rows R, const std::vector<Angle> &angles, Rows &X);

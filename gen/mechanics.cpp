@@ -130,21 +130,10 @@ Rows body_velocity_rows(const Model &m, const Mechanics &k)
 
 void rank_and_dependencies(const Model &m, const Rows &a, Mechanics &k)
 {
-    k.rank = symbolic_rank(a, k.angles);
-    for (size_t i = 0; i < a.size(); ++i) {
-        Rows without = a;
-        without.erase(without.begin() + static_cast<long>(i));
-        if (symbolic_rank(without, k.angles) == k.rank) k.dependent_rows.push_back(i);
-    }
-    // Keep rows greedily in order: a row stays if it raises the rank.
-    Rows kept;
-    for (size_t i = 0; i < a.size(); ++i) {
-        kept.push_back(a[i]);
-        if (symbolic_rank(kept, k.angles) == kept.size())
-            k.independent_rows.push_back(i);
-        else
-            kept.pop_back();
-    }
+    RowStructure rs = row_structure(a, k.angles);
+    k.rank = rs.kept.size();
+    k.independent_rows = rs.kept;
+    k.dependent_rows = rs.dependent;
     k.mobility = k.nq() - k.rank;
     if (k.mobility == 0)
         throw gen_error(m.source, "the wheels admit no motion (mobility 0): check the fixed wheels' directions");
