@@ -36,8 +36,9 @@ LatexPrinter tex_names(const Model &m, const Mechanics &k)
     for (auto &q : k.q) pr.names[q.get_name()] = tex_name(q.get_name());
     for (auto &a : k.angles) {
         std::string angle = tex_name(k.q_names[a.index]);
-        pr.names[a.s.get_name()] = "\\sin " + angle;
-        pr.names[a.c.get_name()] = "\\cos " + angle;
+        // Braced, so that a power reads (cos beta)^2, not cos(beta^2).
+        pr.names[a.s.get_name()] = "{\\sin " + angle + "}";
+        pr.names[a.c.get_name()] = "{\\cos " + angle + "}";
     }
     for (auto &p : m.params) pr.names[p.name] = tex_name(p.name);
     for (auto &n : k.nu) pr.names[n.get_name()] = tex_name(n.get_name());

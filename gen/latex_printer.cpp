@@ -119,6 +119,7 @@ std::string LatexPrinter::print(const ex &e) const
     Tex t{*this};
     int p;
     if (!v.node) return Tex::number(v.coeff);
+    if (v.coeff == 1) return t.node(v.node, p);  // a sum needs no parentheses of its own
     return t.term(v.coeff, v.node, p);
 }
 
