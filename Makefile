@@ -19,7 +19,10 @@ MODEL_NAMES := $(basename $(notdir $(MODELS)))
 # Package flags are recursive (=) so they are read when a recipe runs, that is
 # after scripts/deps has had its chance to install the packages.
 GINAC_CFLAGS = $(shell pkg-config --cflags ginac tomlplusplus)
-GINAC_LIBS   = $(shell pkg-config --libs ginac tomlplusplus)
+# GiNaC and CLN are linked statically (Debian's -dev packages ship the .a):
+# wheelgen is a short-lived process, and resolving libginac's C++ symbols at
+# every start cost 5 to 12 ms of a 30 ms run here.
+GINAC_LIBS   = -Wl,-Bstatic -lginac -lcln -Wl,-Bdynamic -lgmp $(shell pkg-config --libs tomlplusplus)
 GSL_CFLAGS   = $(shell pkg-config --cflags gsl)
 GSL_LIBS     = $(shell pkg-config --libs gsl)
 CMOCKA_LIBS  = $(shell pkg-config --libs cmocka)

@@ -80,15 +80,33 @@ ex common_factors(const ex &e)
     return common * rest;
 }
 
-ex nest(const ex &e, const std::vector<symbol> &vars, size_t i)
+// The terms of an expanded polynomial are grouped by their degree in each
+// variable in turn: one pass over the terms per level, instead of a coeff()
+// walk of the whole expression per degree.
+ex nest(const exvector &terms, const std::vector<symbol> &vars, size_t i)
 {
-    if (i == vars.size()) return common_factors(e);
+    if (i == vars.size() || terms.empty()) {
+        ex sum = 0;
+        for (const ex &t : terms) sum += t;
+        return common_factors(sum);
+    }
     const symbol &x = vars[i];
-    if (!e.has(x)) return nest(e, vars, i + 1);
-    int lo = e.ldegree(x), hi = e.degree(x);
-    if (lo < 0) return common_factors(e);  // not a polynomial in x: leave it
+    std::map<int, exvector> by_degree;
+    for (const ex &t : terms) {
+        int k = t.degree(x);
+        if (k < 0 || t.ldegree(x) != k) {  // not a monomial in x: leave the rest as it is
+            ex sum = 0;
+            for (const ex &u : terms) sum += u;
+            return common_factors(sum);
+        }
+        by_degree[k].push_back(k == 0 ? t : t.coeff(x, k));
+    }
+    int lo = by_degree.begin()->first, hi = by_degree.rbegin()->first;
     ex result = 0;
-    for (int k = hi; k >= lo; --k) result = result * x + nest(e.coeff(x, k), vars, i + 1);
+    for (int k = hi; k >= lo; --k) {
+        auto it = by_degree.find(k);
+        result = result * x + (it == by_degree.end() ? ex(0) : nest(it->second, vars, i + 1));
+    }
     return lo > 0 ? result * pow(x, lo) : result;
 }
 
@@ -96,5 +114,11 @@ ex nest(const ex &e, const std::vector<symbol> &vars, size_t i)
 
 ex horner(const ex &e, const std::vector<symbol> &vars)
 {
-    return nest(e.expand(), vars, 0);
+    ex x = e.expand();
+    exvector terms;
+    if (is_a<add>(x))
+        terms.assign(x.begin(), x.end());
+    else if (!x.is_zero())
+        terms.push_back(x);
+    return nest(terms, vars, 0);
 }

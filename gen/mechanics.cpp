@@ -303,8 +303,10 @@ Mechanics derive(const Model &m)
     for (size_t j = 0; j < 3; ++j) eta[j] = f.eta(qd, j);
     ex T = kinetic_energy_body(m, k, eta);
     k.M = matrix(nq, nq);
-    for (size_t i = 0; i < nq; ++i)
-        for (size_t j = i; j < nq; ++j) k.M(i, j) = k.M(j, i) = trig_reduce(T.diff(k.qdot[i]).diff(k.qdot[j]), k.angles);
+    for (size_t i = 0; i < nq; ++i) {
+        ex dT = T.diff(k.qdot[i]);  // once per row: differentiating all of T is the costly part
+        for (size_t j = i; j < nq; ++j) k.M(i, j) = k.M(j, i) = trig_reduce(dT.diff(k.qdot[j]), k.angles);
+    }
     k.V = matrix(nq, 1);
     for (size_t i = 0; i < nq; ++i) {
         ex p = 0;

@@ -58,11 +58,15 @@ bool trig_is_zero(const ex &e, const std::vector<Angle> &angles)
     return reduce_polynomial(n, angles).is_zero();
 }
 
+// Derivatives are the costly part of a derivation: skip the symbols e lacks.
 ex partial(const ex &e, size_t k, const std::vector<symbol> &q, const std::vector<Angle> &angles)
 {
-    ex d = e.diff(q[k]);
-    for (const Angle &a : angles)
-        if (a.index == k) d += a.c * e.diff(a.s) - a.s * e.diff(a.c);
+    ex d = e.has(q[k]) ? e.diff(q[k]) : ex(0);
+    for (const Angle &a : angles) {
+        if (a.index != k) continue;
+        if (e.has(a.s)) d += a.c * e.diff(a.s);
+        if (e.has(a.c)) d -= a.s * e.diff(a.c);
+    }
     return d;
 }
 
