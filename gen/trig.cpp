@@ -77,13 +77,3 @@ ex along(const ex &e, const std::vector<symbol> &q, const std::vector<Angle> &an
         if (!qdot[k].is_zero()) d += partial(e, k, q, angles) * qdot[k];
     return d;
 }
-
-exmap trig_functions(const std::vector<Angle> &angles, const std::vector<symbol> &q)
-{
-    exmap m;
-    for (const Angle &a : angles) {
-        m[a.s] = sin(q[a.index]);
-        m[a.c] = cos(q[a.index]);
-    }
-    return m;
-}

@@ -28,7 +28,4 @@ GiNaC::ex partial(const GiNaC::ex &e, size_t k, const std::vector<GiNaC::symbol>
 GiNaC::ex along(const GiNaC::ex &e, const std::vector<GiNaC::symbol> &q, const std::vector<Angle> &angles,
                 const GiNaC::exvector &qdot);
 
-// Replace each (s, c) by sin, cos of the angle, for printing beside the paper.
-GiNaC::exmap trig_functions(const std::vector<Angle> &angles, const std::vector<GiNaC::symbol> &q);
-
 #endif
