@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -37,6 +38,14 @@ std::string join(const std::vector<std::string> &v, const std::string &sep)
     std::string out;
     for (size_t i = 0; i < v.size(); ++i) out += (i ? sep : "") + v[i];
     return out;
+}
+
+// The function list names array sizes as NQ, NX, ...; a header names them
+// with the model prefix, HILARE_NQ, so that they match its macros.
+std::string prefixed_sizes(const std::string &layout, const std::string &P)
+{
+    static const std::regex size(R"(\b(NQ|NNU|NTAU|NC|NX|NPARAM)\b)");
+    return std::regex_replace(layout, size, P + "_$1");
 }
 
 void collect_symbols(const ex &e, std::set<std::string> &used)
@@ -151,20 +160,35 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     h << "typedef struct " << n << "_params {\n";
     for (auto &p : m.params) h << "    " << n << "_real " << p.name << ";  /* [" << p.unit << "] " << p.doc << " */\n";
     h << "} " << n << "_params;\n\n";
+    // Constant data, not globals: each including file gets its own read-only copy.
+    auto names = [&](const std::string &table, const std::string &size, const std::vector<std::string> &items) {
+        if (items.empty()) return;  // C99 has no empty initialiser
+        h << "static const char *const " << n << "_" << table << "[" << P << "_" << size << "] = {";
+        for (size_t i = 0; i < items.size(); ++i) h << (i ? ", " : "") << "\"" << items[i] << "\"";
+        h << "};\n";
+    };
+    std::vector<std::string> staten = qn, paramn;
+    staten.insert(staten.end(), nun.begin(), nun.end());
+    for (auto &p : m.params) paramn.push_back(p.name);
+    h << "/* Names of the entries of the state, the inputs and the parameters, for logs and tools. */\n";
+    names("state_names", "NX", staten);
+    names("input_names", "NTAU", taun);
+    names("param_names", "NPARAM", paramn);
+    h << "\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
     h << "/* Fill p with the model file's default parameter values. */\n";
     h << "void " << n << "_params_default(" << n << "_params *p);\n\n";
     for (auto &f : fs) {
         h << "/* " << f.doc << "\n";
-        for (auto &in : f.inputs) h << " *   in:  " << in.layout << "\n";
-        if (!f.output.empty()) h << " *   out: " << f.layout << " */\n";
+        for (auto &in : f.inputs) h << " *   in:  " << prefixed_sizes(in.layout, P) << "\n";
+        if (!f.output.empty()) h << " *   out: " << prefixed_sizes(f.layout, P) << " */\n";
         else h << " *   returns the energy in J */\n";
         h << signature(m, f) << ";\n\n";
     }
-    h << "#endif\n";
+    h << "#ifdef __cplusplus\n}\n#endif\n\n#endif\n";
     return h.str();
 }
 
-std::string glue(const Model &m, const Mechanics &k, const CPrinter &pr)
+std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs, const CPrinter &pr)
 {
     std::string n = m.name, P = upper(n);
     std::ostringstream g;
@@ -199,23 +223,24 @@ std::string glue(const Model &m, const Mechanics &k, const CPrinter &pr)
     }
     g << "}\n\n";
 
-    struct Adapter {
-        const char *name, *args, *call;
-        bool returns;
-    } adapters[] = {
-        {"constraint_matrix", "const double q[], const double v[], double A[]", "q, &p, A", false},
-        {"null_space", "const double q[], const double v[], double S[]", "q, &p, S", false},
-        {"mass_matrix", "const double q[], const double v[], double M[]", "q, &p, M", false},
-        {"bias_forces", "const double q[], const double qdot[], const double v[], double V[]", "q, qdot, &p, V", false},
-        {"reduced_mass", "const double q[], const double v[], double H[]", "q, &p, H", false},
-        {"reduced_bias", "const double q[], const double nu[], const double v[], double h[]", "q, nu, &p, h", false},
-        {"input_map", "const double q[], const double v[], double E[]", "q, &p, E", false},
-        {"rhs", "const double x[], const double tau[], const double v[], double xdot[]", "x, tau, &p, xdot", false},
-        {"kinetic_energy", "const double x[], const double v[]", "x, &p", true},
-    };
-    for (auto &a : adapters) {
-        g << "static " << (a.returns ? "double " : "void ") << a.name << "(" << a.args << ")\n{\n"
-          << "    " << n << "_params p;\n    unpack(v, &p);\n    " << (a.returns ? "return " : "") << n << "_" << a.name << "(" << a.call << ");\n}\n\n";
+    // One adapter per function of the header, from the same list: a function
+    // that wheel_model.h lacks, or declares with another type, fails to compile.
+    for (auto &f : fs) {
+        std::vector<std::string> args, call;
+        for (auto &in : f.inputs) {
+            args.push_back("const double " + in.name + "[]");
+            call.push_back(in.name);
+        }
+        args.push_back("const double v[]");
+        call.push_back("&p");
+        if (!f.output.empty()) {
+            args.push_back("double " + f.output + "[]");
+            call.push_back(f.output);
+        }
+        bool returns = f.output.empty();
+        g << "static " << (returns ? "double " : "void ") << f.name << "(" << join(args, ", ") << ")\n{\n"
+          << "    " << n << "_params p;\n    unpack(v, &p);\n    " << (returns ? "return " : "") << n << "_" << f.name << "("
+          << join(call, ", ") << ");\n}\n\n";
     }
 
     auto strings = [&](const std::string &var, const std::vector<std::string> &items) {
@@ -249,15 +274,14 @@ std::string glue(const Model &m, const Mechanics &k, const CPrinter &pr)
     ints("driven_q", k.driven_q);
     ints("castor_q", k.castor_q);
     g << "\nconst ws_model " << n << "_model = {\n"
-      << "    \"" << n << "\", \"" << basename_of(m.source) << "\",\n"
-      << "    " << k.nq() << ", " << k.nnu() << ", " << k.ntau() << ", " << k.nc() << ", " << m.params.size() << ", "
-      << k.castor_q.size() << ",\n"
-      << "    q_names, nu_names, tau_names, param_names, param_units,\n"
-      << "    nu_body, driven_q, castor_q,\n"
-      << "    params_default, castor_trail,\n"
-      << "    constraint_matrix, null_space, mass_matrix, bias_forces,\n"
-      << "    reduced_mass, reduced_bias, input_map, rhs, kinetic_energy,\n"
-      << "};\n";
+      << "    .name = \"" << n << "\",\n    .source = \"" << basename_of(m.source) << "\",\n"
+      << "    .nq = " << k.nq() << ",\n    .nnu = " << k.nnu() << ",\n    .ntau = " << k.ntau() << ",\n    .nc = " << k.nc()
+      << ",\n    .nparam = " << m.params.size() << ",\n    .ncastor = " << k.castor_q.size() << ",\n";
+    for (const char *field : {"q_names", "nu_names", "tau_names", "param_names", "param_units", "nu_body", "driven_q",
+                              "castor_q", "params_default", "castor_trail"})
+        g << "    ." << field << " = " << field << ",\n";
+    for (auto &f : fs) g << "    ." << f.name << " = " << f.name << ",\n";
+    g << "};\n";
     return g.str();
 }
 
@@ -286,7 +310,7 @@ EmittedC emit_c(const Model &m, const Mechanics &k, const std::vector<FunctionSp
             s << "\n" << signature(m, f) << "\n{\n" << b.text << "}\n";
             out.ops.emplace_back(f.name, b.ops);
         }
-        out.glue = glue(m, k, pr);
+        out.glue = glue(m, k, fs, pr);
     } catch (const std::runtime_error &err) {
         throw gen_error(m.source, err.what());
     }

@@ -56,55 +56,68 @@ typedef struct diffdrive_params {
     diffdrive_real J_k;  /* [kg m^2] castor wheel yaw inertia (disc) */
 } diffdrive_params;
 
+/* Names of the entries of the state, the inputs and the parameters, for logs and tools. */
+static const char *const diffdrive_state_names[DIFFDRIVE_NX] = {"x", "y", "theta", "beta_front", "beta_back", "phi_right", "phi_left", "phi_front", "phi_back", "v", "omega"};
+static const char *const diffdrive_input_names[DIFFDRIVE_NTAU] = {"tau_right", "tau_left"};
+static const char *const diffdrive_param_names[DIFFDRIVE_NPARAM] = {"m_c", "I_c", "a", "L", "r", "m_w", "I_w", "I_d", "b", "e", "r_k", "m_k", "I_k", "J_k"};
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Fill p with the model file's default parameter values. */
 void diffdrive_params_default(diffdrive_params *p);
 
 /* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then its no-slip row.
- *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
- *   out: A[NC*NQ], row-major */
+ *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   out: A[DIFFDRIVE_NC*DIFFDRIVE_NQ], row-major */
 void diffdrive_constraint_matrix(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu (paper eq. 12).
- *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
- *   out: S[NQ*NNU], row-major */
+ *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   out: S[DIFFDRIVE_NQ*DIFFDRIVE_NNU], row-major */
 void diffdrive_null_space(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real S[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda (paper eq. 2).
- *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
- *   out: M[NQ*NQ], row-major, symmetric */
+ *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   out: M[DIFFDRIVE_NQ*DIFFDRIVE_NQ], row-major, symmetric */
 void diffdrive_mass_matrix(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no gravity).
- *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
- *   in:  qdot[NQ] = [dx, dy, dtheta, dbeta_front, dbeta_back, dphi_right, dphi_left, dphi_front, dphi_back]
- *   out: V[NQ] */
+ *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   in:  qdot[DIFFDRIVE_NQ] = [dx, dy, dtheta, dbeta_front, dbeta_back, dphi_right, dphi_left, dphi_front, dphi_back]
+ *   out: V[DIFFDRIVE_NQ] */
 void diffdrive_bias_forces(const diffdrive_real q[], const diffdrive_real qdot[], const diffdrive_params *p, diffdrive_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form (paper eq. 3).
- *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
- *   out: H[NNU*NNU], row-major, symmetric */
+ *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   out: H[DIFFDRIVE_NNU*DIFFDRIVE_NNU], row-major, symmetric */
 void diffdrive_reduced_mass(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau (paper eq. 3, corrected).
- *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
- *   in:  nu[NNU] = [v, omega]
- *   out: h[NNU] */
+ *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   in:  nu[DIFFDRIVE_NNU] = [v, omega]
+ *   out: h[DIFFDRIVE_NNU] */
 void diffdrive_reduced_bias(const diffdrive_real q[], const diffdrive_real nu[], const diffdrive_params *p, diffdrive_real h[]);
 
 /* Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).
- *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
- *   out: E[NNU*NTAU], row-major */
+ *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   out: E[DIFFDRIVE_NNU*DIFFDRIVE_NTAU], row-major */
 void diffdrive_input_map(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real E[]);
 
 /* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
- *   in:  state[NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
- *   in:  tau[NTAU] = [tau_right, tau_left]
- *   out: state_dot[NX] = [qdot; nudot] */
+ *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
+ *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
+ *   out: state_dot[DIFFDRIVE_NX] = [qdot; nudot] */
 void diffdrive_rhs(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
- *   in:  state[NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
+ *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   returns the energy in J */
 diffdrive_real diffdrive_kinetic_energy(const diffdrive_real state[], const diffdrive_params *p);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -106,18 +106,18 @@ static void input_map(const double q[], const double v[], double E[])
     diffdrive_input_map(q, &p, E);
 }
 
-static void rhs(const double x[], const double tau[], const double v[], double xdot[])
+static void rhs(const double state[], const double tau[], const double v[], double state_dot[])
 {
     diffdrive_params p;
     unpack(v, &p);
-    diffdrive_rhs(x, tau, &p, xdot);
+    diffdrive_rhs(state, tau, &p, state_dot);
 }
 
-static double kinetic_energy(const double x[], const double v[])
+static double kinetic_energy(const double state[], const double v[])
 {
     diffdrive_params p;
     unpack(v, &p);
-    return diffdrive_kinetic_energy(x, &p);
+    return diffdrive_kinetic_energy(state, &p);
 }
 
 static const char *const q_names[] = {"x", "y", "theta", "beta_front", "beta_back", "phi_right", "phi_left", "phi_front", "phi_back"};
@@ -130,11 +130,31 @@ static const int driven_q[] = {5, 6};
 static const int castor_q[] = {3, 4};
 
 const ws_model diffdrive_model = {
-    "diffdrive", "diffdrive.toml",
-    9, 2, 2, 8, 14, 2,
-    q_names, nu_names, tau_names, param_names, param_units,
-    nu_body, driven_q, castor_q,
-    params_default, castor_trail,
-    constraint_matrix, null_space, mass_matrix, bias_forces,
-    reduced_mass, reduced_bias, input_map, rhs, kinetic_energy,
+    .name = "diffdrive",
+    .source = "diffdrive.toml",
+    .nq = 9,
+    .nnu = 2,
+    .ntau = 2,
+    .nc = 8,
+    .nparam = 14,
+    .ncastor = 2,
+    .q_names = q_names,
+    .nu_names = nu_names,
+    .tau_names = tau_names,
+    .param_names = param_names,
+    .param_units = param_units,
+    .nu_body = nu_body,
+    .driven_q = driven_q,
+    .castor_q = castor_q,
+    .params_default = params_default,
+    .castor_trail = castor_trail,
+    .constraint_matrix = constraint_matrix,
+    .null_space = null_space,
+    .mass_matrix = mass_matrix,
+    .bias_forces = bias_forces,
+    .reduced_mass = reduced_mass,
+    .reduced_bias = reduced_bias,
+    .input_map = input_map,
+    .rhs = rhs,
+    .kinetic_energy = kinetic_energy,
 };

@@ -50,55 +50,68 @@ typedef struct hilare_params {
     hilare_real d;  /* [m] castor offset: steering axis to wheel centre (paper, sec. 4) */
 } hilare_params;
 
+/* Names of the entries of the state, the inputs and the parameters, for logs and tools. */
+static const char *const hilare_state_names[HILARE_NX] = {"x", "y", "theta", "beta_castor", "phi_right", "phi_left", "phi_castor", "v", "omega"};
+static const char *const hilare_input_names[HILARE_NTAU] = {"tau_right", "tau_left"};
+static const char *const hilare_param_names[HILARE_NPARAM] = {"m_c", "I_c", "m_w", "I_w", "I_d", "r", "L", "d"};
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Fill p with the model file's default parameter values. */
 void hilare_params_default(hilare_params *p);
 
 /* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then its no-slip row.
- *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   out: A[NC*NQ], row-major */
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: A[HILARE_NC*HILARE_NQ], row-major */
 void hilare_constraint_matrix(const hilare_real q[], const hilare_params *p, hilare_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu (paper eq. 12).
- *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   out: S[NQ*NNU], row-major */
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: S[HILARE_NQ*HILARE_NNU], row-major */
 void hilare_null_space(const hilare_real q[], const hilare_params *p, hilare_real S[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda (paper eq. 2).
- *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   out: M[NQ*NQ], row-major, symmetric */
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: M[HILARE_NQ*HILARE_NQ], row-major, symmetric */
 void hilare_mass_matrix(const hilare_real q[], const hilare_params *p, hilare_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no gravity).
- *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   in:  qdot[NQ] = [dx, dy, dtheta, dbeta_castor, dphi_right, dphi_left, dphi_castor]
- *   out: V[NQ] */
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   in:  qdot[HILARE_NQ] = [dx, dy, dtheta, dbeta_castor, dphi_right, dphi_left, dphi_castor]
+ *   out: V[HILARE_NQ] */
 void hilare_bias_forces(const hilare_real q[], const hilare_real qdot[], const hilare_params *p, hilare_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form (paper eq. 3).
- *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   out: H[NNU*NNU], row-major, symmetric */
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: H[HILARE_NNU*HILARE_NNU], row-major, symmetric */
 void hilare_reduced_mass(const hilare_real q[], const hilare_params *p, hilare_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau (paper eq. 3, corrected).
- *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   in:  nu[NNU] = [v, omega]
- *   out: h[NNU] */
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   in:  nu[HILARE_NNU] = [v, omega]
+ *   out: h[HILARE_NNU] */
 void hilare_reduced_bias(const hilare_real q[], const hilare_real nu[], const hilare_params *p, hilare_real h[]);
 
 /* Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).
- *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   out: E[NNU*NTAU], row-major */
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: E[HILARE_NNU*HILARE_NTAU], row-major */
 void hilare_input_map(const hilare_real q[], const hilare_params *p, hilare_real E[]);
 
 /* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
- *   in:  state[NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
- *   in:  tau[NTAU] = [tau_right, tau_left]
- *   out: state_dot[NX] = [qdot; nudot] */
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
+ *   out: state_dot[HILARE_NX] = [qdot; nudot] */
 void hilare_rhs(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
- *   in:  state[NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   returns the energy in J */
 hilare_real hilare_kinetic_energy(const hilare_real state[], const hilare_params *p);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -1,6 +1,7 @@
 # Numeric and build checks of the generated C (issue 2; issue 4 section 1):
 #   test_generated   the derivation's identities at random states, every model
 #   test_lagrange    eq. 2 with multipliers against the reduced eq. 3
+#   cxx_consumer     a C++17 program against hilare.h, linked with g++
 #   generated_compile.sh   standalone C99 builds (host double/float, Cortex-M4)
 #                          and the purity rules of generated/<name>.{c,h}
 # The C tests link TEST_MODEL_OBJS, so they cover models/ and tests/models/.
@@ -27,3 +28,14 @@ TESTS     += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange tests/ge
 # The test models' sources are intermediate files of gen/build.mk's pattern
 # rules; keep them, since generated_compile.sh checks them too.
 .PRECIOUS: $(TGEN)/%.c $(TGEN)/%.h
+
+# A C++17 consumer of a generated header, linked against the C object.
+$(BUILD)/tests/cxx_hilare.o: generated/hilare.c generated/hilare.h
+	@mkdir -p $(dir $@)
+	$(CC) -std=c99 $(WARN) -pedantic $(CFLAGS) $(SAN) -c $< -o $@
+
+$(BUILD)/tests/cxx_consumer: tests/cxx_consumer.cpp generated/hilare.h $(BUILD)/tests/cxx_hilare.o
+	$(CXX) -std=c++17 $(WARN) -pedantic $(CXXFLAGS) $(SAN) -Igenerated tests/cxx_consumer.cpp $(BUILD)/tests/cxx_hilare.o -o $@ $(LDFLAGS_SAN) -lm
+
+TEST_BINS += $(BUILD)/tests/cxx_consumer
+TESTS     += $(BUILD)/tests/cxx_consumer
