@@ -1,6 +1,7 @@
 # Top-level build. Outputs go to build/ (and out/ for `make run`); both are git-ignored.
 #
 #   make run               install deps, build, simulate the paper's run, plot into out/
+#   make run MODEL=NAME    the same for models/NAME.toml (any model the planner supports)
 #   make test              install deps, build, run every test
 #   make test SANITIZE=1   the same under AddressSanitizer + UBSan
 #   make generate          regenerate generated/ from models/
@@ -40,32 +41,43 @@ endif
 ALL_CFLAGS   = -std=c99 $(WARN) -pedantic $(CFLAGS) $(SAN) -Iruntime -Igenerated
 ALL_CXXFLAGS = -std=c++17 $(WARN) $(CXXFLAGS) $(SAN) -Igen $(GINAC_CFLAGS)
 LDFLAGS_SAN  = $(SAN)
+# Every compiled object records the headers it read (-MMD) and survives a
+# header's removal (-MP); the .d files are read back below.
+DEPFLAGS     = -MMD -MP
 
-.PHONY: all deps run test test-suite bench fuzz fuzz-run generate check-generated clean
+.PHONY: all deps run test test-suite bench fuzz fuzz-run generate check-generated clean FORCE
 all: $(BUILD)/wheelgen $(BUILD)/wheelsim
 
+# scripts/deps installs only what the target needs: run (build and simulate),
+# test (adds the test tools and peers), bench (adds the bench peers).
 deps:
-	@scripts/deps
+	@scripts/deps run
 
 include gen/build.mk
 include runtime/build.mk
 include tests/build.mk
 
+MODEL ?= hilare
 run: deps
 	@$(MAKE) --no-print-directory $(BUILD)/wheelsim
 	@mkdir -p $(OUT)
-	$(BUILD)/wheelsim --out $(OUT)/hilare.csv
-	scripts/plot $(OUT)/hilare.csv $(OUT)
+	$(BUILD)/wheelsim --model $(MODEL) --out $(OUT)/$(MODEL).csv
+	scripts/plot $(OUT)/$(MODEL).csv $(OUT)
 
-test: deps
+test:
+	@scripts/deps test
 	@$(MAKE) --no-print-directory test-suite
 
-fuzz: deps
+fuzz:
+	@scripts/deps test
 	@$(MAKE) --no-print-directory fuzz-run
 
-bench: deps
+bench:
+	@scripts/deps bench
 	@$(MAKE) --no-print-directory all
 	scripts/bench/run
 
 clean:
 	rm -rf build $(OUT)
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

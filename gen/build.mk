@@ -6,32 +6,57 @@
 #                       a registry (ws_models[]) of them; what wheelsim links
 #   TEST_MODEL_OBJS     the same for models/ plus tests/models/*.toml (generated
 #                       into $(BUILD)/test-generated, never committed)
+#   TEST_MODEL_SRCS     the generated sources of tests/models/*.toml
 #   GEN_LIB_OBJS        the generator's objects without main(), for its tests
+#
+# generated/<name>.* follow models/<name>.toml: they are rebuilt whenever the
+# model file or wheelgen is newer, so an edited or added model needs nothing
+# but `make`. Only the models present are compiled and registered, so a
+# removed model never breaks the link; `make generate` also deletes its files.
 
 GEN_SRCS     := $(wildcard gen/*.cpp)
 GEN_LIB_OBJS := $(patsubst gen/%.cpp,$(BUILD)/gen/%.o,$(filter-out gen/main.cpp,$(GEN_SRCS)))
 
-$(BUILD)/gen/%.o: gen/%.cpp $(wildcard gen/*.h)
+$(BUILD)/gen/%.o: gen/%.cpp
 	@mkdir -p $(dir $@)
-	$(CXX) $(ALL_CXXFLAGS) -c $< -o $@
+	$(CXX) $(ALL_CXXFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(BUILD)/wheelgen: $(BUILD)/gen/main.o $(GEN_LIB_OBJS)
 	$(CXX) $(LDFLAGS_SAN) $^ $(GINAC_LIBS) -o $@
 
-# Regenerate the committed files. wheelgen writes all of them or none.
+# The four files wheelgen writes per model, for a directory and model names.
+model_files = $(foreach m,$(2),$(1)/$(m).h $(1)/$(m).c $(1)/$(m)_model.c $(1)/$(m).md)
+GENERATED_FILES := $(call model_files,generated,$(MODEL_NAMES))
+
+# One model at a time (a pattern rule's targets are made together). wheelgen
+# refuses a file whose `name` is not its basename, the stem of these targets.
+generated/%.h generated/%.c generated/%_model.c generated/%.md: models/%.toml $(BUILD)/wheelgen
+	$(BUILD)/wheelgen -o generated $< >/dev/null
+
+# Regenerate every committed file and delete those of removed models.
 generate: $(BUILD)/wheelgen
 	$(BUILD)/wheelgen -o generated $(MODELS)
+	@for f in generated/*; do \
+	    case " $(GENERATED_FILES) " in *" $$f "*) ;; *) echo "generate: removing $$f (no models/ file)"; rm -f "$$f" ;; esac; \
+	done
 
-# GENERATED_DIR lets the test of this target point it at a tampered copy.
-GENERATED_DIR ?= generated
+# The committed copy is what firmware users compile without GiNaC, and what
+# `make` would otherwise quietly regenerate: compare wheelgen's output with
+# generated/ as committed (HEAD), or as on disk outside a git work tree.
+# GENERATED_DIR lets a test point it at a given copy instead.
+GENERATED_DIR ?=
 check-generated: $(BUILD)/wheelgen
-	@rm -rf $(BUILD)/check-generated && mkdir -p $(BUILD)/check-generated
+	@rm -rf $(BUILD)/check-generated $(BUILD)/committed && mkdir -p $(BUILD)/check-generated $(BUILD)/committed
 	@$(BUILD)/wheelgen -o $(BUILD)/check-generated $(MODELS) >/dev/null
-	@if diff -r $(GENERATED_DIR) $(BUILD)/check-generated >$(BUILD)/check-generated.diff; then \
-	    echo "check-generated: $(GENERATED_DIR)/ is up to date"; \
+	@if [ -n "$(GENERATED_DIR)" ]; then ref="$(GENERATED_DIR)"; \
+	elif git rev-parse --is-inside-work-tree >/dev/null 2>&1; then \
+	    git archive HEAD generated | tar -x -C $(BUILD)/committed && ref=$(BUILD)/committed/generated; \
+	else ref=generated; fi; \
+	if diff -r "$$ref" $(BUILD)/check-generated >$(BUILD)/check-generated.diff; then \
+	    echo "check-generated: the committed generated/ is up to date"; \
 	else \
 	    head -n 40 $(BUILD)/check-generated.diff; \
-	    echo "check-generated: $(GENERATED_DIR)/ is stale: run 'make generate' and commit it"; exit 1; \
+	    echo "check-generated: the committed generated/ is stale: run 'make generate' and commit it"; exit 1; \
 	fi
 
 # --- generated model code, compiled for the host runtime -------------------
@@ -40,37 +65,51 @@ GEN_C_FLAGS = -std=c99 $(WARN) -pedantic $(CFLAGS) $(SAN) -Iruntime
 MODEL_OBJS := $(foreach m,$(MODEL_NAMES),$(BUILD)/generated/$(m).o $(BUILD)/generated/$(m)_model.o) \
               $(BUILD)/generated/model_registry.o
 
-$(BUILD)/generated/%.o: generated/%.c generated/*.h runtime/wheel_model.h
+$(BUILD)/generated/%.o: generated/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(GEN_C_FLAGS) -Igenerated -c $< -o $@
+	$(CC) $(GEN_C_FLAGS) $(DEPFLAGS) -Igenerated -c $< -o $@
 
-$(BUILD)/generated/model_registry.c: scripts/model-registry $(MODELS)
-	@mkdir -p $(dir $@)
+# A file holding the list of model names, rewritten only when the list
+# changes: the registry depends on it, so adding or removing a model file
+# (which changes no other file's time) still rebuilds the registry.
+# name_list FILE NAMES
+name_list = mkdir -p $(dir $(1)) && echo '$(2)' | cmp -s - $(1) 2>/dev/null || echo '$(2)' >$(1)
+
+$(BUILD)/generated/model_names: FORCE
+	@$(call name_list,$@,$(MODEL_NAMES))
+
+$(BUILD)/generated/model_registry.c: scripts/model-registry $(BUILD)/generated/model_names
 	scripts/model-registry $(MODEL_NAMES) >$@
 
-$(BUILD)/generated/model_registry.o: $(BUILD)/generated/model_registry.c runtime/wheel_model.h
-	$(CC) $(GEN_C_FLAGS) -c $< -o $@
+$(BUILD)/generated/model_registry.o: $(BUILD)/generated/model_registry.c
+	$(CC) $(GEN_C_FLAGS) $(DEPFLAGS) -c $< -o $@
 
+# --- test models: tests/models/*.toml, generated into the build folder ------
 TEST_MODELS      := $(wildcard tests/models/*.toml)
 TEST_MODEL_NAMES := $(basename $(notdir $(TEST_MODELS)))
 TGEN             := $(BUILD)/test-generated
+TEST_MODEL_SRCS  := $(call model_files,$(TGEN),$(TEST_MODEL_NAMES))
 TEST_MODEL_OBJS  := $(foreach m,$(MODEL_NAMES),$(BUILD)/generated/$(m).o $(BUILD)/generated/$(m)_model.o) \
                     $(foreach m,$(TEST_MODEL_NAMES),$(TGEN)/$(m).o $(TGEN)/$(m)_model.o) \
                     $(TGEN)/model_registry.o
 
-$(TGEN)/stamp: $(BUILD)/wheelgen $(TEST_MODELS)
+$(TGEN)/%.h $(TGEN)/%.c $(TGEN)/%_model.c $(TGEN)/%.md: tests/models/%.toml $(BUILD)/wheelgen
 	@mkdir -p $(TGEN)
-	$(BUILD)/wheelgen -o $(TGEN) $(TEST_MODELS) >/dev/null
-	@touch $@
+	$(BUILD)/wheelgen -o $(TGEN) $< >/dev/null
 
-$(TGEN)/%.c $(TGEN)/%.h: $(TGEN)/stamp ;
+$(TGEN)/%.o: $(TGEN)/%.c
+	$(CC) $(GEN_C_FLAGS) $(DEPFLAGS) -I$(TGEN) -c $< -o $@
 
-$(TGEN)/%.o: $(TGEN)/%.c $(TGEN)/stamp runtime/wheel_model.h
-	$(CC) $(GEN_C_FLAGS) -I$(TGEN) -c $< -o $@
+$(TGEN)/model_names: FORCE
+	@$(call name_list,$@,$(MODEL_NAMES) $(TEST_MODEL_NAMES))
 
-$(TGEN)/model_registry.c: scripts/model-registry $(MODELS) $(TEST_MODELS)
-	@mkdir -p $(dir $@)
+$(TGEN)/model_registry.c: scripts/model-registry $(TGEN)/model_names
 	scripts/model-registry $(MODEL_NAMES) $(TEST_MODEL_NAMES) >$@
 
-$(TGEN)/model_registry.o: $(TGEN)/model_registry.c runtime/wheel_model.h
-	$(CC) $(GEN_C_FLAGS) -c $< -o $@
+$(TGEN)/model_registry.o: $(TGEN)/model_registry.c
+	$(CC) $(GEN_C_FLAGS) $(DEPFLAGS) -c $< -o $@
+
+# The generated sources are real outputs of wheelgen, not intermediates to
+# delete after the build: generated_compile.sh checks the test models' too.
+.PRECIOUS: generated/%.h generated/%.c generated/%_model.c generated/%.md \
+           $(TGEN)/%.h $(TGEN)/%.c $(TGEN)/%_model.c $(TGEN)/%.md

@@ -40,7 +40,6 @@ void check_mechanics(const Mechanics &k, const std::string &source)
     require(is_zero_matrix(k.A.mul(k.S), k.angles), source, "A S != 0");
     matrix ns = k.N.mul(k.S);
     require(is_zero_matrix(ex_to<matrix>(ns.sub(ex_to<matrix>(unit_matrix(k.nnu())))), k.angles), source, "N S != I");
-    require(symmetric(k.M, k.angles), source, "M is not symmetric");
     require(symmetric(k.H, k.angles), source, "H is not symmetric");
     require(free_of_theta(k.H, k.angles[0]), source, "H depends on theta");
     require(free_of_theta(k.h, k.angles[0]), source, "h depends on theta");

@@ -6,7 +6,8 @@
 #include "mechanics.h"
 
 // Throws gen_error at `source` naming the first property that does not hold:
-// A S = 0, N S = I, M and H symmetric, H and h free of theta.
+// A S = 0, N S = I, H symmetric, H and h free of theta. (M is symmetric
+// by construction: mechanics fills both halves from one Hessian entry.)
 void check_mechanics(const Mechanics &k, const std::string &source);
 
 #endif

@@ -12,6 +12,7 @@
 #include "emit_report.h"
 #include "error.h"
 #include "functions.h"
+#include "inertia.h"
 #include "mechanics.h"
 #include "model_file.h"
 #include "output_files.h"
@@ -96,6 +97,13 @@ int main(int argc, char **argv)
             if (!names.insert(m.name).second) throw gen_error(path, "a second model named '" + m.name + "'");
             Mechanics k = derive(m);
             check_mechanics(k, path);
+            check_inertia(m, k);
+            // Last, so that a misnamed copy gets its real errors first. The build
+            // finds generated/<name>.* from models/<name>.toml.
+            std::string file = path.substr(path.find_last_of('/') + 1);
+            if (file != m.name + ".toml")
+                throw gen_error(at_line(path, m.name_line), "name '" + m.name + "' differs from the file name '" + file +
+                                                                "': the file must be " + m.name + ".toml");
             EmittedC c = emit_c(m, k, model_functions(k));
             std::string md = report_markdown(m, k, c);
             double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -346,12 +346,15 @@ Mechanics derive(const Model &m)
     for (size_t i = 0; i < nnu; ++i)
         for (size_t j = 0; j < nnu; ++j) k.energy += numeric(1, 2) * k.nu[i] * k.H(i, j) * k.nu[j];
 
-    // Castor trailing angles for motion along the first velocity's translation.
-    ex fx = m.velocities[0].body[0], fy = m.velocities[0].body[1];
-    if (fx.is_zero() && fy.is_zero())
-        throw gen_error(at_line(m.source, m.velocities[0].line), "the first velocity must translate the platform (it is the planner's forward axis)");
-    ex dir = atan2(-fx, fy);
+    // Castor trailing angles for a platform moving with body twist
+    // (v_x, v_y, omega): each wheel centre, axis + d (sin(a+b), -cos(a+b)),
+    // trails its steering axis against that axis's own velocity u, so
+    // a + b = atan2(-u_x, u_y). The twist is the runtime's to choose.
     for (auto &w : m.wheels)
-        if (w.type == WheelType::Castor) k.castor_trail.push_back(dir - w.alpha);
+        if (w.type == WheelType::Castor) {
+            ex px = w.l * cos(w.alpha), py = w.l * sin(w.alpha);
+            ex ux = k.twist[0] - k.twist[2] * py, uy = k.twist[1] + k.twist[2] * px;
+            k.castor_trail.push_back(atan2(-ux, uy) - w.alpha);
+        }
     return k;
 }

@@ -31,7 +31,11 @@ struct Mechanics {
     GiNaC::matrix E;  // nnu x ntau, S^T B
     GiNaC::exvector nudot;   // H^-1 (E tau - h)
     GiNaC::ex energy;        // 1/2 nu^T H nu
-    GiNaC::exvector castor_trail;  // trailing steering angle of each castor
+    // Steering angle of each castor trailing behind its axis, in the
+    // parameters and the body twist below; the symbols print as the glue's
+    // argument entries.
+    GiNaC::exvector castor_trail;
+    GiNaC::symbol twist[3] = {GiNaC::symbol("twist[0]"), GiNaC::symbol("twist[1]"), GiNaC::symbol("twist[2]")};
 
     size_t rank = 0, mobility = 0;
     std::vector<size_t> dependent_rows;   // 0-based rows that lie in the span of the others

@@ -40,13 +40,25 @@ struct Velocity {
     long line = 0;
 };
 
+// A bound on a model quantity that wheelgen checks at the defaults; the
+// glue hands it to the runtime, which checks it again at a run's parameters.
+enum class Bound { Positive, NonNegative, Finite };
+struct ValueCheck {
+    std::string what;     // "wheel 'right' radius"
+    std::string text;     // the expression as written, for messages
+    GiNaC::ex value;      // in the parameter symbols
+    Bound bound;
+};
+
 struct Model {
     std::string name;     // C prefix of everything generated
+    long name_line = 0;   // line of `name` in the model file
     std::string source;   // the model file, as given on the command line
     std::vector<Parameter> params;  // in file order: the params struct's fields
     GiNaC::ex platform_mass, platform_inertia, com_x, com_y;
     std::vector<Wheel> wheels;
     std::vector<Velocity> velocities;
+    std::vector<ValueCheck> checks;  // in file order
 
     // Parameter symbol -> default value, for numeric checks of model quantities.
     GiNaC::exmap defaults() const;

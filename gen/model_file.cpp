@@ -149,17 +149,20 @@ void read_parameters(Reader &rd, const toml::table &t, Model &m)
     for (size_t k = 0; k < m.params.size(); ++k) visit(k);
 }
 
-// Check a model quantity at the parameter defaults.
+// Check a model quantity at the parameter defaults, and record the check.
 enum class Sign { Positive, NonNegative, Any };
-void check_value(const Reader &rd, const Model &m, const ex &e, const toml::node &n, const std::string &what, Sign sign)
+void check_value(const Reader &rd, Model &m, const ex &e, const toml::node &n, const std::string &what, Sign sign)
 {
     double v = evaluate_number(e.subs(m.defaults()), rd.where(n) + ": " + what);
     if (std::fabs(v) > absurd) throw gen_error(rd.where(n), what + " = " + shortest_decimal(v) + " is absurd (beyond 1e12)");
     if (sign == Sign::Positive && !(v > 0)) throw gen_error(rd.where(n), what + " must be positive (is " + shortest_decimal(v) + ")");
     if (sign == Sign::NonNegative && v < 0) throw gen_error(rd.where(n), what + " must not be negative (is " + shortest_decimal(v) + ")");
+    std::string text = n.is_string() ? std::string(*n.value<std::string_view>()) : shortest_decimal(v);
+    Bound b = sign == Sign::Positive ? Bound::Positive : sign == Sign::NonNegative ? Bound::NonNegative : Bound::Finite;
+    m.checks.push_back({what, text, e, b});
 }
 
-ex checked(const Reader &rd, const Model &m, const toml::table &t, const char *key, const std::string &owner, long line, Sign sign)
+ex checked(const Reader &rd, Model &m, const toml::table &t, const char *key, const std::string &owner, long line, Sign sign)
 {
     const toml::node &n = rd.need(t, key, owner, line);
     std::string what = owner + " " + key;
@@ -334,6 +337,7 @@ Model load_model(const std::string &path)
     const toml::node *name = top.get("name");
     if (!name) throw gen_error(path, "the model has no 'name'");
     m.name = rd.text(*name, "name");
+    m.name_line = line_of(*name);
     check_c_name(m.name, rd.where(*name));
     for (char c : m.name)
         if (std::isupper(static_cast<unsigned char>(c)))

@@ -9,9 +9,9 @@ WS_SRCS     := $(filter-out runtime/wheelsim.c,$(wildcard runtime/*.c))
 WS_LIB_OBJS := $(patsubst runtime/%.c,$(BUILD)/runtime/%.o,$(WS_SRCS))
 WS_MAIN_OBJ := $(BUILD)/runtime/wheelsim.o
 
-$(BUILD)/runtime/%.o: runtime/%.c $(wildcard runtime/*.h)
+$(BUILD)/runtime/%.o: runtime/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -c $< -o $@
+	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -c $< -o $@
 
 $(BUILD)/wheelsim: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(GSL_LIBS) -lm -o $@

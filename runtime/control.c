@@ -24,6 +24,11 @@ void ws_gains_default(ws_gains *g)
     g->kv[1] = 50.0;
 }
 
+int ws_control_rate_ok(const ws_gains *g, double rate)
+{
+    return g->kv[0] < 2.0 * rate && g->kv[1] < 2.0 * rate;
+}
+
 static int gain_ok(double k)
 {
     return isfinite(k) && k >= 0.0;
@@ -33,7 +38,7 @@ int ws_control_init(ws_control *c, ws_control_kind kind, const ws_model *m,
                     const double p[], const ws_plan *plan, const ws_gains *g,
                     const double torque[])
 {
-    double f[2];
+    ws_plan_axes ax;
     c->kind = kind;
     c->model = m;
     c->p = p;
@@ -46,7 +51,7 @@ int ws_control_init(ws_control *c, ws_control_kind kind, const ws_model *m,
         return torque ? 0 : GSL_EINVAL;
     case WS_CONTROL_TRACK:
     case WS_CONTROL_FEEDFORWARD:
-        if (!p || !plan || !g || ws_plan_forward_axis(m, f))
+        if (!p || !plan || !g || ws_plan_find_axes(m, NULL, &ax, NULL))
             return GSL_EINVAL;
         if (!(gain_ok(g->kx) && gain_ok(g->ky) && gain_ok(g->kth) &&
               gain_ok(g->kv[0]) && gain_ok(g->kv[1])))
@@ -60,7 +65,7 @@ int ws_control_init(ws_control *c, ws_control_kind kind, const ws_model *m,
 void ws_control_kinematic(const ws_control *c, const double x[],
                           const ws_ref *ref, double nu_c[2])
 {
-    const double *f = c->plan->f;
+    const double *f = c->plan->ax.f;
     const double th = x[2];
     const double ct = cos(th), st = sin(th);
     /* World forward axis Rot(theta) f and its left normal J Rot(theta) f. */
@@ -99,6 +104,7 @@ int ws_control_torque(const ws_control *c, double t, const double x[], double ta
     const ws_model *m = c->model;
     double H[4], h[2], E[4], nu_c[2], a[2], y[2];
     const double *q = x, *nu = x + m->nq;
+    const int iv = c->plan ? c->plan->ax.iv : 0, iw = c->plan ? c->plan->ax.iw : 1;
     ws_ref ref;
     int i, status;
 
@@ -115,8 +121,10 @@ int ws_control_torque(const ws_control *c, double t, const double x[], double ta
     for (i = 0; i < 4; i++)
         if (!isfinite(H[i]) || !isfinite(E[i]))
             return GSL_EBADFUNC;
-    for (i = 0; i < 2; i++)
-        a[i] = ref.nudot[i] + c->gains.kv[i] * (nu_c[i] - nu[i]);
+    /* a = nudot_c in the model's nu order; nu_c and the gains are the
+     * planner's (v, omega). */
+    a[iv] = ref.nudot[0] + c->gains.kv[0] * (nu_c[0] - nu[iv]);
+    a[iw] = ref.nudot[1] + c->gains.kv[1] * (nu_c[1] - nu[iw]);
     y[0] = H[0] * a[0] + H[1] * a[1] + h[0];
     y[1] = H[2] * a[0] + H[3] * a[1] + h[1];
     status = solve2(E, y, tau);

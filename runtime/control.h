@@ -40,6 +40,12 @@ typedef struct ws_control {
 /* The default gains, chosen in control.c (see the comment there). */
 void ws_gains_default(ws_gains *g);
 
+/* Whether a zero-order hold at `rate` Hz can hold the gains: the computed
+ * torque's velocity loop then multiplies its error by 1 - k_v / rate every
+ * sample, which decays only for k_v / rate < 2 (the pose loop, at most
+ * v sqrt(k_y) ~ 8 rad/s, is far slower). */
+int ws_control_rate_ok(const ws_gains *g, double rate);
+
 /* Fill *c. track and feedforward need a plan and a model the planner
  * supports; none needs torque[ntau]. The pointers are kept, not copied.
  * Returns 0, or GSL_EINVAL (a missing pointer, an unsupported model, or a

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "definite.h"
+#include "plan.h"
 #include "sim.h"
 
 /* More output rows or control samples than this is a typing error, not a
@@ -21,13 +23,17 @@ static const char usage[] =
     "a summary on stderr. Without options: the HILARE paper's run.\n"
     "\n"
     "  --model NAME           model to simulate (default hilare); --list-models lists them\n"
+    "  --describe NAME        print a model's parameters, state, inputs and class, and exit\n"
     "  --controller KIND      track (default), feedforward or none\n"
     "  --torque T1,T2,...     constant torques (N m), for --controller none\n"
+    "  --torque-limit L[,L2,...]  saturate each input at +-L (N m; one value for all);\n"
+    "                         the summary reports how long each input was saturated\n"
     "  --kx K --ky K --ktheta K   Kanayama gains (1/s, 1/m^2, 1/m; default 10, 64, 16)\n"
     "  --kv K1,K2             velocity-loop gains of the computed torque (1/s; default 50,50)\n"
     "  --param NAME=VALUE     set a model parameter, for plant and controller\n"
     "  --plant-param NAME=VALUE   set a parameter of the plant only (a model mismatch)\n"
-    "                         (parameters are independent: setting r leaves I_w as it was)\n"
+    "                         (each sets one field: a parameter whose default was computed\n"
+    "                         from r, such as I_w = 0.5*m_w*r^2, keeps its default value)\n"
     "  --from X,Y,THETA       plan start, and the initial pose at rest (default 0,0,0)\n"
     "  --to X,Y,THETA         plan goal (default 1.5,-0.4,0)\n"
     "  --init V1,V2,...       full initial state [q; nu] in model order (overrides --from)\n"
@@ -39,7 +45,8 @@ static const char usage[] =
     "  --dt-out DT            output interval in s (default 0.01)\n"
     "  --control-rate HZ      sample the controller with a zero-order hold (default: continuous)\n"
     "  --max-steps N          fail after N accepted integration steps (default 1000000)\n"
-    "  --out FILE             write the CSV to FILE instead of stdout\n"
+    "  --out FILE             write the CSV to FILE (- or no --out: stdout)\n"
+    "  -h, --help             this text\n"
     "\n"
     "Exit status: 0 success; 1 the integration failed (rows so far are kept);\n"
     "2 bad input, including an output file that cannot be written.\n";
@@ -164,6 +171,10 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
         const char *eq;
         size_t len;
 
+        if (strcmp(arg, "-h") == 0) {
+            o->help = 1;
+            continue;
+        }
         if (strncmp(arg, "--", 2) != 0)
             return fail(err, errlen, "unexpected argument '%s' (see --help)", arg);
         /* --name=value or --name value */
@@ -194,13 +205,17 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
               IS("--plant-param") || IS("--from") || IS("--to") || IS("--init") ||
               IS("--tf") || IS("--duration") || IS("--path-gain") || IS("--stepper") ||
               IS("--rtol") || IS("--atol") || IS("--dt-out") || IS("--control-rate") ||
-              IS("--max-steps") || IS("--out")))
+              IS("--max-steps") || IS("--out") || IS("--describe") || IS("--torque-limit")))
             return fail(err, errlen, "unknown option '%s' (see --help)", name);
         if (!val)
             return fail(err, errlen, "%s needs a value", name);
 
         if (IS("--model")) {
             o->model = val;
+        } else if (IS("--describe")) {
+            o->describe = val;
+        } else if (IS("--torque-limit")) {
+            o->torque_limit = val;
         } else if (IS("--controller")) {
             if (strcmp(val, "track") == 0)
                 o->controller = WS_CONTROL_TRACK;
@@ -272,7 +287,7 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
         } else if (IS("--out")) {
             if (*val == '\0')
                 return fail(err, errlen, "--out: empty file name");
-            o->out = val;
+            o->out = strcmp(val, "-") == 0 ? NULL : val;
         }
 #undef IS
     }
@@ -307,28 +322,125 @@ static int param_index(const ws_model *m, const char *name, size_t len)
     return -1;
 }
 
+/* The largest magnitude wheelgen accepts for a model quantity: beyond it no
+ * physical quantity in SI units, and the equations' conditioning is lost. */
+#define ABSURD 1e12
+
+/* Every bound wheelgen checked at the defaults, at p. Returns 0, or -1 with
+ * the failing quantity in err, after the prefix `opt`. */
+static int check_params(const ws_model *m, const double p[], const char *opt,
+                        char *err, size_t errlen)
+{
+    double *v;
+    int k;
+    for (k = 0; k < m->nparam; k++)
+        if (!(fabs(p[k]) <= ABSURD))
+            return fail(err, errlen, "%s: parameter %s = %g is absurd (beyond %g)", opt,
+                        m->param_names[k], p[k], ABSURD);
+    v = malloc(sizeof(double) * (size_t)(m->ncheck > 0 ? m->ncheck : 1));
+    if (!v)
+        return fail(err, errlen, "out of memory");
+    m->check_values(p, v);
+    for (k = 0; k < m->ncheck; k++) {
+        const int b = m->check_bound[k];
+        const char *need = NULL;
+        if (!(fabs(v[k]) <= ABSURD))
+            need = "must be finite and at most 1e12 in size";
+        else if (b == 1 && !(v[k] > 0.0))
+            need = "must be positive";
+        else if (b == 2 && !(v[k] >= 0.0))
+            need = "must not be negative";
+        if (need) {
+            int r = fail(err, errlen, "%s: %s (%s) %s, is %g", opt, m->check_what[k],
+                         m->check_text[k], need, v[k]);
+            free(v);
+            return r;
+        }
+    }
+    free(v);
+    return 0;
+}
+
+/* The reduced mass matrix at x must be positive definite: else a velocity
+ * has no inertia and nudot is undefined. */
+static int check_inertia(const ws_model *m, const double p[], const double x[],
+                         const char *opt, char *err, size_t errlen)
+{
+    double *H = malloc(sizeof(double) * (size_t)(m->nnu * m->nnu));
+    int j;
+    if (!H)
+        return fail(err, errlen, "out of memory");
+    m->reduced_mass(x, p, H);
+    j = ws_definite_fails(H, m->nnu);
+    free(H);
+    if (j >= 0)
+        return fail(err, errlen, "%s: velocity %s has no inertia at these parameters "
+                    "(the reduced mass matrix H is singular)", opt, m->nu_names[j]);
+    return 0;
+}
+
+/* The body twist of the first motion, along which the castors trail at the
+ * start: the planner's forward speed when the planner supports the model,
+ * else the first velocity; read from S at q = 0, where body and world
+ * frames agree. */
+static int start_twist(const ws_model *m, const double p[], double twist[3])
+{
+    ws_plan_axes ax;
+    const int c = ws_plan_find_axes(m, NULL, &ax, NULL) == 0 ? ax.iv : 0;
+    double *S = malloc(sizeof(double) * (size_t)(m->nq * m->nnu));
+    double *q = calloc((size_t)m->nq, sizeof(double));
+    int i;
+    if (!S || !q) {
+        free(S);
+        free(q);
+        return -1;
+    }
+    m->null_space(q, p, S);
+    for (i = 0; i < 3; i++)
+        twist[i] = S[i * m->nnu + c];
+    free(S);
+    free(q);
+    return 0;
+}
+
 int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
-                       double p_plant[], double torque[], double x0[],
+                       double p_plant[], double torque[], double limit[], double x0[],
                        char *err, size_t errlen)
 {
     const int nx = m->nq + m->nnu;
+    char what[160];
     int i;
 
     m->params_default(p_ctrl);
     m->params_default(p_plant);
+    /* Each setting is checked as it is applied, so that the message names
+     * the one that broke a bound. */
     for (i = 0; i < o->nsettings; i++) {
         const char *s = o->setting[i], *eq = strchr(s, '=');
         const char *opt = o->plant_only[i] ? "--plant-param" : "--param";
         int k = param_index(m, s, (size_t)(eq - s));
         double v;
-        if (k < 0)
-            return fail(err, errlen, "%s %s: model %s has no parameter '%.*s'",
-                        opt, s, m->name, (int)(eq - s), s);
+        if (k < 0) {
+            size_t used;
+            int j;
+            fail(err, errlen, "%s %s: model %s has no parameter '%.*s' (it has:", opt, s, m->name,
+                 (int)(eq - s), s);
+            for (j = 0; j < m->nparam && (used = strlen(err)) + 2 < errlen; j++)
+                snprintf(err + used, errlen - used, " %s", m->param_names[j]);
+            used = strlen(err);
+            if (used + 2 < errlen)
+                snprintf(err + used, errlen - used, ")");
+            return -1;
+        }
         if (parse_number(eq + 1, eq + 1 + strlen(eq + 1), &v))
             return fail(err, errlen, "%s %s: '%s' is not a finite number", opt, s, eq + 1);
         p_plant[k] = v;
         if (!o->plant_only[i])
             p_ctrl[k] = v;
+        snprintf(what, sizeof what, "%s %s", opt, s);
+        if (check_params(m, p_plant, what, err, errlen) ||
+            check_params(m, p_ctrl, what, err, errlen))
+            return -1;
     }
 
     if (o->controller == WS_CONTROL_NONE) {
@@ -337,17 +449,35 @@ int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
         if (vector_option("--torque", o->torque, torque, m->ntau, err, errlen))
             return -1;
     }
+    if (o->torque_limit) {
+        int k = parse_vector(o->torque_limit, limit, m->ntau);
+        if (k == 1 && m->ntau > 1) {
+            for (i = 1; i < m->ntau; i++)
+                limit[i] = limit[0];
+        } else if (vector_option("--torque-limit", o->torque_limit, limit, m->ntau, err, errlen)) {
+            return -1;
+        }
+        for (i = 0; i < m->ntau; i++)
+            if (!(limit[i] > 0.0))
+                return fail(err, errlen, "--torque-limit %s: limits must be positive (N m)", o->torque_limit);
+    } else {
+        for (i = 0; i < m->ntau; i++)
+            limit[i] = HUGE_VAL;
+    }
 
     if (o->init) {
         if (vector_option("--init", o->init, x0, nx, err, errlen))
             return -1;
     } else {
+        double twist[3];
         double *beta = malloc(sizeof(double) * (size_t)(m->ncastor > 0 ? m->ncastor : 1));
-        if (!beta)
+        if (!beta || start_twist(m, p_plant, twist)) {
+            free(beta);
             return fail(err, errlen, "out of memory");
+        }
         for (i = 0; i < nx; i++)
             x0[i] = 0.0;
-        m->castor_trail(p_plant, beta);
+        m->castor_trail(p_plant, twist, beta);
         for (i = 0; i < m->ncastor; i++)
             x0[m->castor_q[i]] = beta[i];
         free(beta);
@@ -358,6 +488,14 @@ int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
             if (!isfinite(x0[i]))
                 return fail(err, errlen, "model %s: castor_trail is not finite at these parameters",
                             m->name);
+    }
+    if (o->nsettings > 0) {
+        const int last = o->nsettings - 1;
+        snprintf(what, sizeof what, "%s %s%s", o->plant_only[last] ? "--plant-param" : "--param",
+                 o->setting[last], last > 0 ? " with the settings before it" : "");
+        if (check_inertia(m, p_plant, x0, what, err, errlen) ||
+            check_inertia(m, p_ctrl, x0, what, err, errlen))
+            return -1;
     }
     return 0;
 }

@@ -19,6 +19,8 @@
 typedef struct ws_options {
     int help, list_models;
     const char *model;                   /* --model, default "hilare" */
+    const char *describe;                /* --describe: the model to describe */
+    const char *torque_limit;            /* --torque-limit L or L1,L2,... (unparsed) */
     ws_control_kind controller;          /* --controller, default track */
     const char *controller_name;
     const char *torque;                  /* --torque T1,T2,... (unparsed) */
@@ -50,12 +52,17 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
  *                            every --plant-param on p_plant, in order;
  *   torque[ntau]             --torque (only with --controller none, where
  *                            it is required);
+ *   limit[ntau]              --torque-limit (one value for all inputs, or
+ *                            one each), HUGE_VAL without it;
  *   x0[nq + nnu]             --init, or at rest at --from with every castor
- *                            trailing (castor_trail at p_plant) and every
- *                            wheel angle 0.
+ *                            trailing (castor_trail at p_plant) for the
+ *                            first motion and every wheel angle 0.
+ * Every setting is checked against the bounds wheelgen checked at the
+ * defaults (the model's check table), and with any setting the reduced
+ * mass matrix at x0 must be positive definite.
  * Returns 0, or -1 with a message in err. */
 int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
-                       double p_plant[], double torque[], double x0[],
+                       double p_plant[], double torque[], double limit[], double x0[],
                        char *err, size_t errlen);
 
 /* The usage text for --help. */

@@ -2,6 +2,7 @@
 #include "plan.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <gsl/gsl_errno.h>
 
 #define WS_PI 3.14159265358979323846
@@ -16,21 +17,58 @@ double ws_wrap_angle(double a)
     return w;
 }
 
-int ws_plan_forward_axis(const ws_model *m, double f[2])
+static int refuse(const char **why, const char *what)
 {
-    const double *row0, *row1;
+    if (why)
+        *why = what;
+    return GSL_EINVAL;
+}
+
+int ws_plan_find_axes(const ws_model *m, const double p[], ws_plan_axes *ax, const char **why)
+{
+    int k;
     if (m->nnu != 2 || m->ntau != 2)
-        return GSL_EINVAL;
-    row0 = m->nu_body;
-    row1 = m->nu_body + 3;
-    /* Exact comparisons: these are model-file constants, not computed values,
-     * and a forward axis off unit length by rounding is still accepted. */
-    if (row0[2] != 0.0 || row1[0] != 0.0 || row1[1] != 0.0 || row1[2] != 1.0)
-        return GSL_EINVAL;
-    if (fabs(hypot(row0[0], row0[1]) - 1.0) > 1e-12)
-        return GSL_EINVAL;
-    f[0] = row0[0];
-    f[1] = row0[1];
+        return refuse(why, "the planner needs exactly two velocities and two inputs");
+    ax->iv = ax->iw = -1;
+    for (k = 0; k < 2; k++) {
+        const double *row = m->nu_body + 3 * k;
+        /* Exact comparisons: these are model-file constants, not computed
+         * values, and a forward axis off unit length by rounding is still
+         * accepted. */
+        if (row[0] == 0.0 && row[1] == 0.0 && row[2] == 1.0)
+            ax->iw = k;
+        else if (row[2] == 0.0 && fabs(hypot(row[0], row[1]) - 1.0) <= 1e-12)
+            ax->iv = k;
+    }
+    if (ax->iv < 0 || ax->iw < 0 || ax->iv == ax->iw)
+        return refuse(why, "the planner needs one velocity along a unit body translation, "
+                           "body = [f_x, f_y, 0], and one yaw rate, body = [0, 0, 1]");
+    ax->f[0] = m->nu_body[3 * ax->iv];
+    ax->f[1] = m->nu_body[3 * ax->iv + 1];
+    if (p) {
+        /* Turning in place (nu = e_iw) at q = 0: the origin's velocity is
+         * rows x and y of S. Entries of S are sums of a few products of
+         * model quantities, exact to a few ulps of their size, which the
+         * yaw column's other entries (wheel rates) give. */
+        double *S = malloc(sizeof(double) * (size_t)(2 * m->nq)), *q = calloc((size_t)m->nq, sizeof(double));
+        double scale = 0.0;
+        int i, moves;
+        if (!S || !q) {
+            free(S);
+            free(q);
+            return refuse(why, "out of memory");
+        }
+        m->null_space(q, p, S);
+        for (i = 0; i < m->nq; i++)
+            scale = fmax(scale, fabs(S[2 * i + ax->iw]));
+        moves = !(fabs(S[ax->iw]) <= 1e-12 * scale && fabs(S[2 + ax->iw]) <= 1e-12 * scale);
+        free(S);
+        free(q);
+        if (moves)
+            return refuse(why, "the planner plans the body origin as a unicycle point, and this "
+                               "model's origin moves sideways when it turns: put the origin on "
+                               "the fixed wheels' axle line");
+    }
     return 0;
 }
 
@@ -62,7 +100,7 @@ static double tangent_heading(const ws_plan *pl, double s)
     double dx[4], dy[4];
     cubic(pl, 0, s, dx);
     cubic(pl, 1, s, dy);
-    return atan2(dy[1], dx[1]) - atan2(pl->f[1], pl->f[0]);
+    return atan2(dy[1], dx[1]) - atan2(pl->ax.f[1], pl->ax.f[0]);
 }
 
 int ws_plan_init(ws_plan *pl, const ws_model *m, const double from[3],
@@ -71,7 +109,7 @@ int ws_plan_init(ws_plan *pl, const ws_model *m, const double from[3],
     double fi[2], ff[2], prev;
     int i, j, status;
 
-    status = ws_plan_forward_axis(m, pl->f);
+    status = ws_plan_find_axes(m, NULL, &pl->ax, NULL);
     if (status)
         return status;
     if (!(isfinite(tf) && tf > 0.0 && isfinite(k) && k > 0.0))
@@ -80,8 +118,8 @@ int ws_plan_init(ws_plan *pl, const ws_model *m, const double from[3],
         if (!isfinite(from[i]) || !isfinite(to[i]))
             return GSL_EINVAL;
 
-    forward_world(pl->f, from[2], fi);
-    forward_world(pl->f, to[2], ff);
+    forward_world(pl->ax.f, from[2], fi);
+    forward_world(pl->ax.f, to[2], ff);
     for (i = 0; i < 2; i++) {
         pl->p_i[i] = from[i];
         pl->p_f[i] = to[i];

@@ -7,6 +7,8 @@
 #include <string.h>
 #include <gsl/gsl_errno.h>
 
+#include "definite.h"
+
 const gsl_odeiv2_step_type *ws_sim_stepper(const char *name)
 {
     static const struct { const char *name; const gsl_odeiv2_step_type *const *type; } table[] = {
@@ -33,44 +35,10 @@ typedef struct sim {
     double *tau_held;    /* ntau */
     double *tau;         /* ntau, scratch of the right-hand side */
     double *H;           /* nnu x nnu, scratch */
+    int *saturated;      /* ntau: whether the last evaluation clipped each input */
     unsigned long nevals;
     const char *what;    /* why the last evaluation failed */
 } sim;
-
-/* Whether the n x n matrix A is finite and positive definite to working
- * precision. An in-place Cholesky factorisation gives the pivots d_j, each
- * a Schur complement and so at least A's smallest eigenvalue, while the
- * largest diagonal entry is at most its largest: max A_jj / min d_j is a
- * lower bound on the condition number. Above 1e12 (in the model's SI
- * units; real robots sit near 1e2) a solve with A is guaranteed fewer than
- * 4 of its 16 digits: numerically singular. Destroys A. */
-static int positive_definite(double *A, int n)
-{
-    double diag_max = 0.0;
-    int i, j, k;
-    for (i = 0; i < n * n; i++)
-        if (!isfinite(A[i]))
-            return 0;
-    for (j = 0; j < n; j++)
-        if (A[j * n + j] > diag_max)
-            diag_max = A[j * n + j];
-    for (j = 0; j < n; j++) {
-        double d = A[j * n + j];
-        for (k = 0; k < j; k++)
-            d -= A[j * n + k] * A[j * n + k];
-        if (!(d > 1e-12 * diag_max))
-            return 0;
-        d = sqrt(d);
-        A[j * n + j] = d;
-        for (i = j + 1; i < n; i++) {
-            double s = A[i * n + j];
-            for (k = 0; k < j; k++)
-                s -= A[i * n + k] * A[j * n + k];
-            A[i * n + j] = s / d;
-        }
-    }
-    return 1;
-}
 
 static const char *control_failure(int status)
 {
@@ -95,8 +63,14 @@ static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
             return GSL_EBADFUNC;
         }
     }
+    for (i = 0; i < m->ntau; i++) {
+        const double lim = s->cfg->torque_limit ? s->cfg->torque_limit[i] : HUGE_VAL;
+        s->saturated[i] = fabs(tau[i]) > lim;
+        if (s->saturated[i])
+            tau[i] = tau[i] > 0.0 ? lim : -lim;
+    }
     m->reduced_mass(y, p, s->H);
-    if (!positive_definite(s->H, m->nnu)) {
+    if (ws_definite_fails(s->H, m->nnu) >= 0) {
         s->what = "the reduced mass matrix H is not finite or is numerically singular";
         return GSL_EBADFUNC;
     }
@@ -121,7 +95,9 @@ static int rhs(double t, const double y[], double dydt[], void *params)
 
 /* ---- output rows ------------------------------------------------------ */
 
-static int emit_row(sim *s, double t, const double y[], double *dydt, double *tau)
+/* The row at (t, y), its reference columns when with_ref. */
+static int sample(sim *s, double t, const double y[], double *dydt, double *tau,
+                  int with_ref, ws_sim_row *out)
 {
     const ws_sim_config *cfg = s->cfg;
     ws_sim_row row;
@@ -132,7 +108,7 @@ static int emit_row(sim *s, double t, const double y[], double *dydt, double *ta
     row.x = y;
     row.qdot = dydt;
     row.tau = tau;
-    if (cfg->plan) {
+    if (cfg->plan && with_ref) {
         ws_ref ref;
         ws_plan_eval(cfg->plan, t, &ref);
         row.ref[0] = ref.x;
@@ -143,10 +119,41 @@ static int emit_row(sim *s, double t, const double y[], double *dydt, double *ta
     }
     row.energy = s->m->kinetic_energy(y, cfg->p_plant);
     row.work = y[s->nx];
-    status = cfg->row(cfg->row_ctx, &row);
+    *out = row;
+    return 0;
+}
+
+static int emit_row(sim *s, double t, const double y[], double *dydt, double *tau)
+{
+    ws_sim_row row;
+    int status = sample(s, t, y, dydt, tau, 1, &row);
+    if (status)
+        return status;
+    status = s->cfg->row(s->cfg->row_ctx, &row);
     if (status)
         s->what = "writing an output row failed";
     return status;
+}
+
+/* After an accepted step from t0 to t: the step callback and the
+ * saturation clock, both from the state the step reached. */
+static int after_step(sim *s, double t0, double t, const double y[], double *dydt, double *tau)
+{
+    const ws_sim_config *cfg = s->cfg;
+    ws_sim_row row;
+    int i, status;
+    if (!cfg->step && !cfg->saturated_time)
+        return 0;
+    status = sample(s, t, y, dydt, tau, 0, &row);
+    if (status)
+        return status;
+    if (cfg->saturated_time)
+        for (i = 0; i < s->m->ntau; i++)
+            if (s->saturated[i])
+                cfg->saturated_time[i] += t - t0;
+    if (cfg->step)
+        cfg->step(cfg->row_ctx, &row);
+    return 0;
 }
 
 /* ---- the run ---------------------------------------------------------- */
@@ -163,6 +170,10 @@ static int config_ok(const ws_sim_config *c)
         return 0;
     if (!(isfinite(c->control_rate) && c->control_rate >= 0.0))
         return 0;
+    if (c->torque_limit)
+        for (i = 0; i < m->ntau; i++)
+            if (!(c->torque_limit[i] > 0.0))
+                return 0;
     for (i = 0; i < m->nq + m->nnu; i++)
         if (!isfinite(c->x0[i]))
             return 0;
@@ -173,7 +184,7 @@ static int config_ok(const ws_sim_config *c)
  * so that the step limit spans the whole run and every accepted state is
  * checked). On failure *t is the last accepted time. */
 static int advance(sim *s, gsl_odeiv2_driver *d, unsigned long *steps,
-                   double *t, double t1, double y[])
+                   double *t, double t1, double y[], double *dydt, double *tau)
 {
     const unsigned long max_steps = s->cfg->max_steps;
     while (*t < t1) {
@@ -199,6 +210,11 @@ static int advance(sim *s, gsl_odeiv2_driver *d, unsigned long *steps,
                 s->what = "the state is not finite";
                 return GSL_EBADFUNC;
             }
+        status = after_step(s, t0, *t, y, dydt, tau);
+        if (status) {
+            *t = t0;
+            return status;
+        }
     }
     return GSL_SUCCESS;
 }
@@ -215,12 +231,16 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     sim s;
 
     memset(st, 0, sizeof *st);
+    memset(&s, 0, sizeof s);
     st->what = "";
     if (!config_ok(cfg)) {
         st->what = "invalid configuration";
         status = GSL_EINVAL;
         goto done;
     }
+    if (cfg->saturated_time)
+        for (i = 0; i < m->ntau; i++)
+            cfg->saturated_time[i] = 0.0;
     s.cfg = cfg;
     s.m = m;
     s.nx = m->nq + m->nnu;
@@ -229,7 +249,8 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     s.what = "";
     /* y, dydt (nx + 1 each), tau, tau, tau_held (ntau each), H (nnu^2). */
     mem = malloc(sizeof(double) * (size_t)(2 * (s.nx + 1) + 3 * m->ntau + m->nnu * m->nnu));
-    if (!mem) {
+    s.saturated = calloc((size_t)m->ntau + 1, sizeof(int));
+    if (!mem || !s.saturated) {
         st->what = "out of memory";
         status = GSL_ENOMEM;
         goto done;
@@ -299,7 +320,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         else if (t_out - tn <= snap)
             tn = t_out;
 
-        status = advance(&s, d, &st->steps, &t, tn, y);
+        status = advance(&s, d, &st->steps, &t, tn, y, dydt, tau);
         if (status)
             goto done_sim;
         t = tn;
@@ -340,6 +361,7 @@ done:
     if (d)
         gsl_odeiv2_driver_free(d);
     free(mem);
+    free(s.saturated);
     gsl_set_error_handler(old_handler);
     return status;
 }

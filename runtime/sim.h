@@ -42,9 +42,19 @@ typedef struct ws_sim_config {
     double control_rate;        /* Hz; 0 for continuous control */
     unsigned long max_steps;    /* accepted steps over the run; 0: no limit */
     const double *x0;           /* nq + nnu */
+    /* ntau: each input is clipped to [-limit, limit] before it reaches the
+     * plant, as a saturated motor would; NULL: no limit. */
+    const double *torque_limit;
+    /* ntau, written when not NULL: the time each input spent at its limit,
+     * to within one integration step. */
+    double *saturated_time;
     /* Called for every output row in time order. A non-zero return stops
      * the run, and ws_sim_run returns that value. */
     int (*row)(void *ctx, const ws_sim_row *row);
+    /* Called, when not NULL, after every accepted integration step with the
+     * state it reached (ref NaN, energy and work included): for figures that
+     * must not miss what happens between output rows, such as peaks. */
+    void (*step)(void *ctx, const ws_sim_row *row);
     void *row_ctx;
 } ws_sim_config;
 

@@ -26,12 +26,26 @@ typedef struct ws_model {
     const double *nu_body;     /* nnu x 3: row k of nu on the body twist (v_x, v_y, omega) */
     const int *driven_q;       /* ntau: index into q of the wheel angle each input drives */
     const int *castor_q;       /* ncastor: index into q of each castor's steering angle */
+    const char *const *param_docs;   /* nparam: each parameter's doc string */
+    int mobility_degree;       /* Campion's class (delta_m, delta_s): the platform's */
+    int steer_degree;          /* degrees of freedom, and of steering */
+
+    /* The bounds wheelgen checked at the defaults, for any parameter vector:
+     * check_values(p, out) fills out[ncheck] with the checked quantities;
+     * check_bound[k] is 1 (must be > 0), 2 (must be >= 0) or 0 (finite
+     * only); check_what[k] names the quantity ("wheel 'right' radius") and
+     * check_text[k] is its expression as written in the model file. */
+    int ncheck;
+    const char *const *check_what;
+    const char *const *check_text;
+    const int *check_bound;
+    void (*check_values)(const double p[], double out[]);
 
     /* Model defaults, p[nparam]. */
     void (*params_default)(double p[]);
     /* Steering angle of each castor when it trails behind its axis while the
-     * platform moves along +nu_body[0]: beta[ncastor]. */
-    void (*castor_trail)(const double p[], double beta[]);
+     * platform moves with the body twist (v_x, v_y, omega): beta[ncastor]. */
+    void (*castor_trail)(const double p[], const double twist[3], double beta[]);
 
     /* The generated equations; see generated/<name>.h for each one's meaning. */
     void (*constraint_matrix)(const double q[], const double p[], double A[]);   /* nc x nq */

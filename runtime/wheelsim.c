@@ -22,8 +22,10 @@
 
 enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2 };
 
-/* What the row callback keeps: the output stream and the figures of the
- * summary, taken over the output rows. */
+/* What the row and step callbacks keep: the output stream and the figures
+ * of the summary. Peaks are taken over every accepted integration step, so
+ * that a coarse --dt-out cannot hide them; the pose and the energy balance
+ * are those of the last output row, which is the final time. */
 typedef struct report {
     const ws_model *m;
     FILE *out;
@@ -33,12 +35,31 @@ typedef struct report {
     double peak_energy;    /* max T: the scale of the energy balance */
     double *peak_speed;    /* ntau: max |phi dot| of each driven wheel */
     double *peak_tau;      /* ntau: max |tau| */
+    double *saturated;     /* ntau: time at the torque limit */
 } report;
+
+static void track_peaks(report *r, const ws_sim_row *row)
+{
+    int j;
+    if (row->energy > r->peak_energy)
+        r->peak_energy = row->energy;
+    for (j = 0; j < r->m->ntau; j++) {
+        const double w = fabs(row->qdot[r->m->driven_q[j]]), tau = fabs(row->tau[j]);
+        if (w > r->peak_speed[j])
+            r->peak_speed[j] = w;
+        if (tau > r->peak_tau[j])
+            r->peak_tau[j] = tau;
+    }
+}
+
+static void on_step(void *ctx, const ws_sim_row *row)
+{
+    track_peaks(ctx, row);
+}
 
 static int on_row(void *ctx, const ws_sim_row *row)
 {
     report *r = ctx;
-    int j;
     if (ws_csv_row(r->out, r->m, row)) {
         r->write_errno = errno ? errno : EIO;
         return -1;
@@ -51,16 +72,8 @@ static int on_row(void *ctx, const ws_sim_row *row)
     r->pose[1] = row->x[1];
     r->pose[2] = row->x[2];
     r->energy = row->energy;
-    if (row->energy > r->peak_energy)
-        r->peak_energy = row->energy;
     r->work = row->work;
-    for (j = 0; j < r->m->ntau; j++) {
-        const double w = fabs(row->qdot[r->m->driven_q[j]]), tau = fabs(row->tau[j]);
-        if (w > r->peak_speed[j])
-            r->peak_speed[j] = w;
-        if (tau > r->peak_tau[j])
-            r->peak_tau[j] = tau;
-    }
+    track_peaks(r, row);
     return 0;
 }
 
@@ -80,6 +93,36 @@ static void list_models(FILE *f)
         fprintf(f, "%s\t%s\tnq %d, nnu %d, ntau %d, %d castor(s)\n", ws_models[i]->name,
                 ws_models[i]->source, ws_models[i]->nq, ws_models[i]->nnu,
                 ws_models[i]->ntau, ws_models[i]->ncastor);
+}
+
+/* --describe: everything a user needs to write --param, --init and
+ * --torque for the model, and its Campion class. */
+static void describe(FILE *f, const ws_model *m)
+{
+    double *p = malloc(sizeof(double) * (size_t)(m->nparam > 0 ? m->nparam : 1));
+    int i;
+    fprintf(f, "model %s (from %s): Campion class (%d,%d), mobility %d, %d constraint rows\n",
+            m->name, m->source, m->mobility_degree, m->steer_degree, m->nnu, m->nc);
+    fprintf(f, "parameters (--param NAME=VALUE; each sets that one field only):\n");
+    if (p)
+        m->params_default(p);
+    for (i = 0; i < m->nparam; i++)
+        fprintf(f, "  %-12s %-14.10g %-10s %s\n", m->param_names[i], p ? p[i] : NAN,
+                m->param_units[i], m->param_docs[i]);
+    fprintf(f, "state x = [q; nu] (--init, %d values):", m->nq + m->nnu);
+    for (i = 0; i < m->nq; i++)
+        fprintf(f, " %s", m->q_names[i]);
+    for (i = 0; i < m->nnu; i++)
+        fprintf(f, " %s", m->nu_names[i]);
+    fprintf(f, "\nvelocities nu on the body twist (v_x, v_y, omega):\n");
+    for (i = 0; i < m->nnu; i++)
+        fprintf(f, "  %-12s [%g, %g, %g]\n", m->nu_names[i], m->nu_body[3 * i],
+                m->nu_body[3 * i + 1], m->nu_body[3 * i + 2]);
+    fprintf(f, "inputs tau (--torque, --torque-limit, %d values):", m->ntau);
+    for (i = 0; i < m->ntau; i++)
+        fprintf(f, " %s", m->tau_names[i]);
+    fprintf(f, "\n");
+    free(p);
 }
 
 static double now(void)
@@ -114,6 +157,12 @@ static void summary(const ws_options *o, const report *r, const ws_sim_stats *st
     for (j = 0; j < m->ntau; j++)
         fprintf(stderr, " |%s| %.6g N m%s", m->tau_names[j], r->peak_tau[j],
                 j + 1 < m->ntau ? "," : "\n");
+    if (o->torque_limit) {
+        fprintf(stderr, "  saturated:       ");
+        for (j = 0; j < m->ntau; j++)
+            fprintf(stderr, " %s %.4g s%s", m->tau_names[j], r->saturated[j],
+                    j + 1 < m->ntau ? "," : "\n");
+    }
     fprintf(stderr, "  energy balance:   |T - T(0) - W| = %.3e J, %.3e of the peak T %.6g J "
             "(T(0) %.6g J, T %.6g J, W %.6g J)\n", residual, scale > 0.0 ? residual / scale : 0.0,
             scale, r->energy0, r->energy, r->work);
@@ -126,7 +175,9 @@ int main(int argc, char **argv)
     ws_options o;
     char err[512];
     const ws_model *m;
-    double *mem = NULL, *p_ctrl, *p_plant, *torque, *x0;
+    double *mem = NULL, *p_ctrl, *p_plant, *torque, *limit, *x0;
+    ws_plan_axes axes;
+    const char *why = "";
     ws_plan plan;
     const ws_plan *planp = &plan;
     ws_control ctl;
@@ -149,19 +200,25 @@ int main(int argc, char **argv)
         list_models(stdout);
         return EXIT_OK;
     }
-    m = find_model(o.model);
+    m = find_model(o.describe ? o.describe : o.model);
     if (!m) {
         int i;
-        fprintf(stderr, "wheelsim: --model %s: unknown model (known:", o.model);
+        fprintf(stderr, "wheelsim: %s %s: unknown model; models/%s.toml is built in by the "
+                "next make (known:", o.describe ? "--describe" : "--model",
+                o.describe ? o.describe : o.model, o.describe ? o.describe : o.model);
         for (i = 0; ws_models[i]; i++)
             fprintf(stderr, " %s", ws_models[i]->name);
         fprintf(stderr, ")\n");
         return EXIT_INPUT;
     }
+    if (o.describe) {
+        describe(stdout, m);
+        return EXIT_OK;
+    }
 
-    /* p_ctrl, p_plant (nparam each), torque (ntau), x0 (nq + nnu),
-     * peak_speed, peak_tau (ntau each) */
-    mem = calloc((size_t)(2 * m->nparam + 3 * m->ntau + m->nq + m->nnu), sizeof(double));
+    /* p_ctrl, p_plant (nparam each), torque, limit (ntau each), x0 (nq + nnu),
+     * peak_speed, peak_tau, saturated (ntau each) */
+    mem = calloc((size_t)(2 * m->nparam + 5 * m->ntau + m->nq + m->nnu), sizeof(double));
     if (!mem) {
         fprintf(stderr, "wheelsim: out of memory\n");
         return EXIT_INTEGRATION;
@@ -169,18 +226,39 @@ int main(int argc, char **argv)
     p_ctrl = mem;
     p_plant = p_ctrl + m->nparam;
     torque = p_plant + m->nparam;
-    x0 = torque + m->ntau;
+    limit = torque + m->ntau;
+    x0 = limit + m->ntau;
     memset(&r, 0, sizeof r);
     r.m = m;
     r.peak_speed = x0 + m->nq + m->nnu;
     r.peak_tau = r.peak_speed + m->ntau;
+    r.saturated = r.peak_tau + m->ntau;
 
-    if (ws_options_resolve(&o, m, p_ctrl, p_plant, torque, x0, err, sizeof err)) {
+    if (ws_options_resolve(&o, m, p_ctrl, p_plant, torque, limit, x0, err, sizeof err)) {
         fprintf(stderr, "wheelsim: %s\n", err);
         code = EXIT_INPUT;
         goto done;
     }
-    status = ws_plan_init(&plan, m, o.from, o.to, o.tf, o.path_gain);
+    if (ws_plan_find_axes(m, p_ctrl, &axes, &why)) {
+        if (o.controller != WS_CONTROL_NONE) {
+            fprintf(stderr, "wheelsim: --model %s: the planner cannot plan for this model: %s; "
+                    "simulate it with --controller none --torque\n", m->name, why);
+            code = EXIT_INPUT;
+            goto done;
+        }
+        planp = NULL;   /* no reference: its columns are NaN */
+    } else if (o.controller != WS_CONTROL_NONE && o.control_rate > 0.0 &&
+               !ws_control_rate_ok(&o.gains, o.control_rate)) {
+        fprintf(stderr, "wheelsim: --control-rate %s: the sampled control cannot hold the gains "
+                "at that rate: with a zero-order hold the velocity loop's error is multiplied "
+                "by 1 - k_v/rate every sample and grows unless k_v/rate < 2, so k_v = %g /s "
+                "needs more than %g Hz (raise --control-rate or lower --kv)\n",
+                o.rate_arg, fmax(o.gains.kv[0], o.gains.kv[1]),
+                fmax(o.gains.kv[0], o.gains.kv[1]) / 2.0);
+        code = EXIT_INPUT;
+        goto done;
+    }
+    status = planp ? ws_plan_init(&plan, m, o.from, o.to, o.tf, o.path_gain) : 0;
     if (status == GSL_ESING) {
         fprintf(stderr, "wheelsim: --from %g,%g,%g --to %g,%g,%g --path-gain %g: the planned "
                 "path has a cusp, where its heading is undefined; change the poses or the gain\n",
@@ -189,14 +267,9 @@ int main(int argc, char **argv)
         goto done;
     }
     if (status) {
-        if (o.controller != WS_CONTROL_NONE) {
-            fprintf(stderr, "wheelsim: --controller %s: model %s is not a mobility-2 robot "
-                    "driven by (forward speed, yaw rate) with two inputs, which the planner "
-                    "needs; use --controller none\n", o.controller_name, m->name);
-            code = EXIT_INPUT;
-            goto done;
-        }
-        planp = NULL;   /* no reference: its columns are NaN */
+        fprintf(stderr, "wheelsim: --from, --to, --tf, --path-gain: the planner refused them\n");
+        code = EXIT_INPUT;
+        goto done;
     }
     if (ws_control_init(&ctl, o.controller, m, p_ctrl, planp, &o.gains, torque)) {
         fprintf(stderr, "wheelsim: --controller %s: cannot be set up for model %s\n",
@@ -231,7 +304,10 @@ int main(int argc, char **argv)
     cfg.control_rate = o.control_rate;
     cfg.max_steps = o.max_steps;
     cfg.x0 = x0;
+    cfg.torque_limit = o.torque_limit ? limit : NULL;
+    cfg.saturated_time = r.saturated;
     cfg.row = on_row;
+    cfg.step = on_step;
     cfg.row_ctx = &r;
 
     t0 = now();

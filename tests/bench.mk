@@ -1,15 +1,16 @@
-# Benchmarks (issue 5): `make bench` runs scripts/bench/run, never part of the
+# Benchmarks: `make bench` runs scripts/bench/run, never part of the
 # suite; tests/bench_smoke.sh (one repetition, tiny sizes) is.
 #
 # BENCH_BINS are the binaries scripts/bench/run needs beyond what it compiles
 # itself (the rhs harness, against generated code it writes at run time).
 
-BENCH_BINS := $(BUILD)/wheelgen $(BUILD)/wheelsim $(BUILD)/peer/simbody_hilare $(BUILD)/bench/sim_bench
+BENCH_BINS := $(BUILD)/wheelgen $(BUILD)/tests/sim/wheelsim_all $(BUILD)/peer/simbody_hilare $(BUILD)/bench/sim_bench
 
 # wheelsim's integration loop, timed in-process (scripts/bench/sim_bench.c).
-$(BUILD)/bench/sim_bench: scripts/bench/sim_bench.c $(WS_LIB_OBJS) $(MODEL_OBJS)
+# It links the test models too: the benchmarks run the frozen paper model.
+$(BUILD)/bench/sim_bench: scripts/bench/sim_bench.c $(WS_LIB_OBJS) $(TEST_MODEL_OBJS)
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) $< $(WS_LIB_OBJS) $(MODEL_OBJS) $(LDFLAGS_SAN) $(GSL_LIBS) -lm -o $@
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) $< $(WS_LIB_OBJS) $(TEST_MODEL_OBJS) $(LDFLAGS_SAN) $(GSL_LIBS) -lm -o $@
 
 TEST_BINS += $(BENCH_BINS)
 TESTS     += tests/bench_smoke.sh

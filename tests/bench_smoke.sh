@@ -1,10 +1,10 @@
 #!/bin/sh
-# Smoke run of the benchmarks (issue 5): scripts/bench/run --smoke (one
+# Smoke run of the benchmarks: scripts/bench/run --smoke (one
 # repetition, 3- and 4-wheel robots) must finish, print a table with every
 # row and a number in every measured cell, and write the same table, with
 # the machine and date, to its results file. It times nothing worth quoting.
 # The run itself fails, and so this test, when the SymPy derivation misses a
-# closed form of NOTES.md or disagrees with the generated H, h, E or rhs.
+# closed form at the trailing castor or disagrees with the generated H, h, E or rhs.
 set -eu
 BUILD=${BUILD:-build}
 export BUILD

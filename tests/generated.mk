@@ -1,4 +1,4 @@
-# Numeric and build checks of the generated C (issue 2; issue 4 section 1):
+# Numeric and build checks of the generated C:
 #   test_generated   the derivation's identities at random states, every model
 #   test_lagrange    eq. 2 with multipliers against the reduced eq. 3
 #   cxx_consumer     a C++17 program against hilare.h, linked with g++
@@ -9,25 +9,19 @@
 GENTEST_CFLAGS = $(ALL_CFLAGS) $(GSL_CFLAGS) -Itests
 GENTEST_LIBS   = $(GSL_LIBS) $(CMOCKA_LIBS) -lm
 
-$(BUILD)/tests/model_check.o: tests/model_check.c tests/model_check.h runtime/wheel_model.h
+$(BUILD)/tests/%.o: tests/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(GENTEST_CFLAGS) -c $< -o $@
+	$(CC) $(GENTEST_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
-$(BUILD)/tests/test_generated: tests/test_generated.c $(BUILD)/tests/model_check.o $(TEST_MODEL_OBJS)
-	@mkdir -p $(dir $@)
-	$(CC) $(GENTEST_CFLAGS) $^ -o $@ $(LDFLAGS_SAN) $(GENTEST_LIBS)
+$(BUILD)/tests/test_generated: $(BUILD)/tests/test_generated.o $(BUILD)/tests/model_check.o $(TEST_MODEL_OBJS)
+	$(CC) $^ -o $@ $(LDFLAGS_SAN) $(GENTEST_LIBS)
 
-$(BUILD)/tests/test_lagrange: tests/test_lagrange.c $(BUILD)/tests/model_check.o $(TEST_MODEL_OBJS)
-	@mkdir -p $(dir $@)
-	$(CC) $(GENTEST_CFLAGS) $^ -o $@ $(LDFLAGS_SAN) $(GENTEST_LIBS)
+$(BUILD)/tests/test_lagrange: $(BUILD)/tests/test_lagrange.o $(BUILD)/tests/model_check.o $(TEST_MODEL_OBJS)
+	$(CC) $^ -o $@ $(LDFLAGS_SAN) $(GENTEST_LIBS)
 
 # The compile script also checks the test models' code, so it needs them.
-TEST_BINS += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange $(TGEN)/stamp
+TEST_BINS += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange $(TEST_MODEL_SRCS)
 TESTS     += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange tests/generated_compile.sh
-
-# The test models' sources are intermediate files of gen/build.mk's pattern
-# rules; keep them, since generated_compile.sh checks them too.
-.PRECIOUS: $(TGEN)/%.c $(TGEN)/%.h
 
 # A C++17 consumer of a generated header, linked against the C object.
 $(BUILD)/tests/cxx_hilare.o: generated/hilare.c generated/hilare.h

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The generated model code is standalone, pure C99 (issue 2, section 4):
+# The generated model code is standalone, pure C99:
 #  - <name>.c includes only "<name>.h" and <math.h>, <name>.h only <math.h>,
 #    and the header compiles on its own;
 #  - no pow() and no allocation in either file;

@@ -1,5 +1,5 @@
-# Independent cross-check against Simbody (issue 4 §1): a HILARE built from
-# bodies, joints and no-slip constraints, run beside wheelsim.
+# Independent cross-check against Simbody: a HILARE built from bodies, joints
+# and no-slip constraints, run beside wheelsim on the frozen paper model.
 #
 # Simbody's pkg-config flags use -I, so its headers would trip -Werror; they
 # are turned into -isystem. The later -std=c++17 overrides its -std=c++11.
@@ -11,5 +11,5 @@ $(BUILD)/peer/simbody_hilare: tests/peer/simbody_hilare.cpp
 	@mkdir -p $(dir $@)
 	$(CXX) $(PEER_CXXFLAGS) $< -o $@ $(LDFLAGS_SAN) $(SIMBODY_LIBS)
 
-TEST_BINS += $(BUILD)/peer/simbody_hilare $(BUILD)/wheelsim
+TEST_BINS += $(BUILD)/peer/simbody_hilare $(BUILD)/tests/sim/wheelsim_all
 TESTS     += tests/peer_simbody.sh

@@ -1,8 +1,11 @@
 #!/bin/sh
-# Cross-check against an independent multibody engine (issue 4 §1): HILARE
-# built in Simbody from bodies, pins and no-slip constraints
-# ($BUILD/peer/simbody_hilare) must reproduce wheelsim, which integrates the
-# generated reduced equations. The two share no code, only parameter values.
+# Cross-check against an independent multibody engine: HILARE built in
+# Simbody from bodies, pins and no-slip constraints ($BUILD/peer/simbody_hilare)
+# must reproduce wheelsim, which integrates the generated reduced equations.
+# The two share no code, only parameter values. The Simbody model has the
+# paper's wheels, so the model under test is the frozen copy of the paper's
+# model, tests/models/hilare_paper.toml; every parameter value is read from
+# it (through wheelsim --describe), none is written here.
 #
 #   0. Simbody's kinematics: the wheel and fork speeds it derives from its own
 #      constraint Jacobian equal the paper's S (eq. 12) at a generic state, so
@@ -16,7 +19,8 @@ set -eu
 
 BUILD=${BUILD:-build}
 SIMBODY=$BUILD/peer/simbody_hilare
-WHEELSIM=$BUILD/wheelsim
+WHEELSIM=$BUILD/tests/sim/wheelsim_all
+MODEL=hilare_paper
 for b in "$SIMBODY" "$WHEELSIM"; do
     [ -x "$b" ] || { echo "peer_simbody: $b not built" >&2; exit 1; }
 done
@@ -25,25 +29,32 @@ trap 'rm -rf "$tmp"' EXIT
 
 # Integrator settings: both sides control the local error per step to 1e-12,
 # so over a few thousand steps the global error stays near 1e-10 on states of
-# size up to ~80 rad, two orders inside the 1e-8 agreement the issue asks for.
+# size up to ~80 rad, two orders inside the 1e-8 agreement asked of the two.
 SIM_ACC=1e-12
 WS_TOL="--rtol 1e-12 --atol 1e-12"
 STATE_TOL=1e-8
 # Kinetic energy at the same state is a sum of a few positive products on
 # both sides: rounding only, a few ulps of T.
 T0_RTOL=1e-12
-# Simbody's own energy drift at accuracy 1e-12 over 10 s: the same bar issue 3
-# sets for wheelsim's free motion.
+# Simbody's own energy drift at accuracy 1e-12 over 10 s: the same bar as
+# wheelsim's free motion (tests/wheelsim_free_motion.sh).
 DRIFT_RTOL=1e-10
 
 half_pi=$(awk 'BEGIN { printf "%.17g", atan2(1, 0) }')
 fail=0
 
+# The model's parameters: "NAME DEFAULT" per line of --describe's table.
+"$WHEELSIM" --describe $MODEL | awk '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 } on { print $1, $2 }' >"$tmp/params"
+[ "$(wc -l <"$tmp/params")" -eq 8 ] || { echo "FAIL: --describe $MODEL gave $(wc -l <"$tmp/params") parameters, expected the peer's 8"; exit 1; }
+params=$(awk '{ printf " --param %s=%s", $1, $2 }' "$tmp/params")
+value() { awk -v n="$1" '$1 == n { print $2 }' "$tmp/params"; }
+
 # --- 0. Simbody's q dot against eq. 12 ---------------------------------------
 # A generic state (no angle at a multiple of pi/2) with the default parameters.
-r=0.08 L=0.13 d=0.1
+r=$(value r) L=$(value L) d=$(value d)
 init0="0.1,0.2,0.3,0.7,0.4,0.5,0.6,0.5,0.8"
-"$SIMBODY" --init "$init0" --qdot >"$tmp/qdot"
+# shellcheck disable=SC2086
+"$SIMBODY" $params --init "$init0" --qdot >"$tmp/qdot"
 if ! awk -v init="$init0" -v r=$r -v L=$L -v d=$d '
     {
         split(init, s, ",")
@@ -70,12 +81,13 @@ fi
 # compare NAME INIT TORQUE DURATION CHECK_DRIFT (1: also bound Simbody's energy drift)
 compare() {
     name=$1 init=$2 torque=$3 duration=$4
-    if ! "$SIMBODY" --init "$init" --torque "$torque" --duration "$duration" \
+    # shellcheck disable=SC2086
+    if ! "$SIMBODY" $params --init "$init" --torque "$torque" --duration "$duration" \
             --accuracy $SIM_ACC --stats >"$tmp/$name.simbody" 2>"$tmp/$name.stats"; then
         cat "$tmp/$name.stats"; echo "FAIL: $name: simbody_hilare failed"; return 1
     fi
     # shellcheck disable=SC2086
-    if ! "$WHEELSIM" --controller none --torque "$torque" --init "$init" \
+    if ! "$WHEELSIM" --model $MODEL --controller none --torque "$torque" --init "$init" \
             --duration "$duration" $WS_TOL --out "$tmp/$name.csv" 2>"$tmp/$name.wheelsim"; then
         cat "$tmp/$name.wheelsim"; echo "FAIL: $name: wheelsim failed"; return 1
     fi

@@ -31,11 +31,13 @@ else
     echo "FAIL: locale de_DE.UTF-8 is missing (scripts/deps generates it)"; failed=$((failed + 1))
 fi
 
-make -s check-generated BUILD="$BUILD" >/dev/null 2>&1
+make -s check-generated BUILD="$BUILD" GENERATED_DIR=generated >/dev/null 2>&1
 check $? "make check-generated passes on generated/"
+# A stale copy: one generated line changed, whatever the model's values.
 cp -r generated "$tmp/stale"
-sed 's/HILARE_LIT(94.0)/HILARE_LIT(95.0)/' generated/hilare.c >"$tmp/stale/hilare.c"
-! cmp -s generated/hilare.c "$tmp/stale/hilare.c"
+first=$(ls generated/*.c | head -n 1)
+sed '$s/$/ \/* stale *\//' "$first" >"$tmp/stale/$(basename "$first")"
+! cmp -s "$first" "$tmp/stale/$(basename "$first")"
 check $? "the stale copy differs (test set-up)"
 make -s check-generated BUILD="$BUILD" GENERATED_DIR="$tmp/stale" >/dev/null 2>&1
 [ $? -ne 0 ]

@@ -1,23 +1,25 @@
-# wheelsim tests (issue 3, and issue 4's valgrind check and fault injection).
+# wheelsim tests, with the valgrind check and fault injection.
 #
 # Unit tests (cmocka) of the planner, the controller and the integration
 # loop run on tests/unicycle_model.c, a hand-written model with closed-form
 # dynamics. $(SIMT)/wheelsim_unicycle is wheelsim's own main() linked with
 # that model only: its fail_x parameter forces an integration failure.
-# The tests/wheelsim_*.sh scripts drive the real $(BUILD)/wheelsim.
+# The tests/wheelsim_*.sh scripts drive the real $(BUILD)/wheelsim, and
+# $(SIMT)/wheelsim_all, the same main() linked with tests/models/ as well
+# (the frozen paper model among them).
 
 SIMT := $(BUILD)/tests/sim
 SIM_TEST_LIBS = $(CMOCKA_LIBS) $(GSL_LIBS) -lm
 
-$(SIMT)/%.o: tests/%.c $(wildcard runtime/*.h)
+$(SIMT)/%.o: tests/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) -c $< -o $@
+	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -c $< -o $@
 
 $(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_control: $(SIMT)/test_control.o $(SIMT)/unicycle_model.o \
-                      $(BUILD)/runtime/plan.o $(BUILD)/runtime/control.o
+                      $(BUILD)/runtime/plan.o $(BUILD)/runtime/control.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_sim: $(SIMT)/test_sim.o $(SIMT)/unicycle_model.o $(WS_LIB_OBJS)
@@ -27,16 +29,19 @@ $(SIMT)/unicycle_registry.c: scripts/model-registry
 	@mkdir -p $(dir $@)
 	scripts/model-registry unicycle >$@
 
-$(SIMT)/unicycle_registry.o: $(SIMT)/unicycle_registry.c runtime/wheel_model.h
-	$(CC) $(ALL_CFLAGS) -c $< -o $@
+$(SIMT)/unicycle_registry.o: $(SIMT)/unicycle_registry.c
+	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(SIMT)/wheelsim_unicycle: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(SIMT)/unicycle_model.o $(SIMT)/unicycle_registry.o
 	$(CC) $(LDFLAGS_SAN) $^ $(GSL_LIBS) -lm -o $@
 
-TEST_BINS += $(BUILD)/wheelsim $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim \
+$(SIMT)/wheelsim_all: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(TEST_MODEL_OBJS)
+	$(CC) $(LDFLAGS_SAN) $^ $(GSL_LIBS) -lm -o $@
+
+TEST_BINS += $(BUILD)/wheelsim $(SIMT)/wheelsim_all $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim \
              $(SIMT)/wheelsim_unicycle
 TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim \
              tests/wheelsim_paper.sh tests/wheelsim_mismatch.sh tests/wheelsim_sampled.sh \
              tests/wheelsim_free_motion.sh tests/wheelsim_work.sh tests/wheelsim_models.sh \
-             tests/wheelsim_bad_input.sh tests/wheelsim_failure.sh tests/wheelsim_faults.sh \
+             tests/wheelsim_bad_input.sh tests/wheelsim_inputs.sh tests/wheelsim_failure.sh tests/wheelsim_faults.sh \
              tests/wheelsim_plot.sh tests/wheelsim_valgrind.sh

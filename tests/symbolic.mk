@@ -1,14 +1,17 @@
-# The generator's own tests (issue 2): symbolic properties of the derivation,
-# bad model files, byte-stable regeneration, all-or-nothing writes.
-$(BUILD)/tests/test_symbolic: tests/test_symbolic.cpp $(GEN_LIB_OBJS)
+# The generator's own tests: symbolic properties of the derivation, bad
+# model files, byte-stable regeneration, all-or-nothing writes.
+$(BUILD)/tests/%.o: tests/%.cpp
 	@mkdir -p $(dir $@)
-	$(CXX) $(ALL_CXXFLAGS) $^ -o $@ $(LDFLAGS_SAN) $(GINAC_LIBS) $(CMOCKA_LIBS)
+	$(CXX) $(ALL_CXXFLAGS) $(DEPFLAGS) -c $< -o $@
+
+$(BUILD)/tests/test_symbolic: $(BUILD)/tests/test_symbolic.o $(GEN_LIB_OBJS)
+	$(CXX) $^ -o $@ $(LDFLAGS_SAN) $(GINAC_LIBS) $(CMOCKA_LIBS)
 
 TEST_BINS += $(BUILD)/tests/test_symbolic $(BUILD)/wheelgen
 TESTS     += $(BUILD)/tests/test_symbolic
 TESTS     += tests/bad_models.sh tests/regeneration.sh
 
-# 50-digit reference (issue 4): a probe per model and precision, and the C++
+# 50-digit reference: a probe per model and precision, and the C++
 # test that evaluates the derivation in CLN and compares.
 PROBES := $(foreach m,$(MODEL_NAMES),$(BUILD)/tests/probe_$(m)_double $(BUILD)/tests/probe_$(m)_float)
 
@@ -22,9 +25,8 @@ $(BUILD)/tests/probe_%_float: tests/precision_probe.c generated/%.c generated/%.
 	$(CC) -std=c99 $(WARN) -pedantic $(CFLAGS) $(SAN) -Igenerated -DMODEL=$* -DMODEL_UPPER=$(shell echo $* | tr a-z A-Z) \
 	    -D$(shell echo $* | tr a-z A-Z)_REAL_FLOAT -DMODEL_HEADER='"$*.h"' tests/precision_probe.c generated/$*.c -o $@ $(LDFLAGS_SAN) -lm
 
-$(BUILD)/tests/test_precision: tests/test_precision.cpp $(GEN_LIB_OBJS)
-	@mkdir -p $(dir $@)
-	$(CXX) $(ALL_CXXFLAGS) $^ -o $@ $(LDFLAGS_SAN) $(GINAC_LIBS) $(CMOCKA_LIBS)
+$(BUILD)/tests/test_precision: $(BUILD)/tests/test_precision.o $(GEN_LIB_OBJS)
+	$(CXX) $^ -o $@ $(LDFLAGS_SAN) $(GINAC_LIBS) $(CMOCKA_LIBS)
 
 TEST_BINS += $(BUILD)/tests/test_precision $(PROBES)
 TESTS     += $(BUILD)/tests/test_precision

@@ -1,6 +1,9 @@
 /* test_control.c: the torque laws (runtime/control.c) on the closed-form
- * unicycle test model (H = diag(m, J), h = 0, E = [[1, 1], [1, -1]]), and
- * on variants of it that must be refused. */
+ * unicycle test model (H = diag(m, J), h = 0, E = [[1, 1], [1, -1]]), on
+ * variants of it that must be refused, and on generated models whose mass
+ * centre is off the axle (tests/models/offset_drive*.toml: H has
+ * off-diagonal terms and h does not vanish), once with nu = (v, omega) and
+ * once with nu = (omega, v). */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -14,6 +17,7 @@
 #define PI 3.14159265358979323846
 
 extern const ws_model unicycle_model;
+extern const ws_model offset_drive_model, offset_drive_wv_model;
 
 static const double from[3] = { 0, 0, 0 }, to[3] = { 1.5, -0.4, 0 };
 
@@ -84,6 +88,62 @@ static void test_a_velocity_error_is_fed_back_through_K_v(void **state)
     x[6] += dw;
     assert_int_equal(ws_control_torque(&c, 1.7, x, tau), 0);
     assert_generalised_force(tau, p[0] * (r.nudot[0] - 7.0 * dv), p[1] * (r.nudot[1] - 13.0 * dw));
+}
+
+/* On the reference the computed torque is the inverse dynamics: the plant's
+ * own rhs, driven by it, accelerates exactly as planned, whatever H, h and
+ * the order of nu. Both sides solve 2 x 2 systems with cond(H) ~ 10 from
+ * O(10) sums: 1e-10 relative is ~1e5 ulp. */
+static void check_inverse_dynamics(const ws_model *m)
+{
+    ws_plan pl;
+    ws_plan_axes ax;
+    ws_control c;
+    ws_gains g;
+    ws_ref r;
+    double p[16], x[16], xdot[16], tau[2], t, worst = 0.0;
+    int i;
+    assert_true(m->nparam <= 16 && m->nq + m->nnu <= 16 && m->ncastor == 0);
+    m->params_default(p);
+    assert_int_equal(ws_plan_find_axes(m, p, &ax, NULL), 0);
+    assert_int_equal(ws_plan_init(&pl, m, from, to, 4.0, hypot(1.5, 0.4)), 0);
+    ws_gains_default(&g);
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, m, p, &pl, &g, NULL), 0);
+    for (t = 0.1; t < 4.0; t += 0.45) {
+        ws_plan_eval(&pl, t, &r);
+        for (i = 0; i < m->nq; i++)
+            x[i] = 0.1 * i;   /* wheel angles do not enter the dynamics */
+        x[0] = r.x;
+        x[1] = r.y;
+        x[2] = r.theta;
+        x[m->nq + ax.iv] = r.nu[0];
+        x[m->nq + ax.iw] = r.nu[1];
+        assert_int_equal(ws_control_torque(&c, t, x, tau), 0);
+        m->rhs(x, tau, p, xdot);
+        worst = fmax(worst, fabs(xdot[m->nq + ax.iv] - r.nudot[0]) / (1.0 + fabs(r.nudot[0])));
+        worst = fmax(worst, fabs(xdot[m->nq + ax.iw] - r.nudot[1]) / (1.0 + fabs(r.nudot[1])));
+    }
+    assert_true(worst < 1e-10);
+}
+
+static void test_computed_torque_inverts_an_offset_mass_centre(void **state)
+{
+    double p[16], x[16] = { 0 }, H[4], h[2];
+    (void)state;
+    /* The test model really exercises h and the off-diagonal of H. */
+    offset_drive_model.params_default(p);
+    x[offset_drive_model.nq] = 0.7;
+    x[offset_drive_model.nq + 1] = -0.9;
+    offset_drive_model.reduced_mass(x, p, H);
+    offset_drive_model.reduced_bias(x, x + offset_drive_model.nq, p, h);
+    assert_true(fabs(H[1]) > 0.1 && fabs(h[0]) > 0.1 && fabs(h[1]) > 0.1);
+    check_inverse_dynamics(&offset_drive_model);
+}
+
+static void test_computed_torque_follows_the_model_s_velocity_order(void **state)
+{
+    (void)state;
+    check_inverse_dynamics(&offset_drive_wv_model);
 }
 
 /* ---- the kinematic layer ---------------------------------------------- */
@@ -236,6 +296,8 @@ int main(void)
         cmocka_unit_test(test_a_velocity_error_is_fed_back_through_K_v),
         cmocka_unit_test(test_kanayama_errors_are_taken_in_the_robot_frame),
         cmocka_unit_test(test_feedforward_ignores_the_pose_error),
+        cmocka_unit_test(test_computed_torque_inverts_an_offset_mass_centre),
+        cmocka_unit_test(test_computed_torque_follows_the_model_s_velocity_order),
         cmocka_unit_test(test_none_applies_the_given_torques),
         cmocka_unit_test(test_a_singular_input_map_is_refused),
         cmocka_unit_test(test_a_non_finite_model_value_is_refused),

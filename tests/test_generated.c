@@ -2,7 +2,7 @@
  * their definitions, checked numerically at MC_SAMPLES random states with
  * random parameters.
  *
- * Each test evaluates one identity from the derivation (issue 2): A S = 0,
+ * Each test evaluates one identity from the derivation: A S = 0,
  * N S = I, E = S^T B, M symmetric and semidefinite, H = S^T M S, the three
  * forms of the kinetic energy, V = Mdot qdot - dT/dq, h = S^T (M Sdot nu + V)
  * and rhs = eq. 3; plus two physical facts the others rely on: nothing depends
@@ -375,8 +375,8 @@ static void test_rhs_acceleration_part_is_Hinv_E_tau_minus_h(void **state)
 
 /* ---- castors --------------------------------------------------------------------- */
 
-/* castor_trail gives, for the platform moving along +nu_body[0] (nu = e_0),
- * the steering angles at which every castor trails: beta' = 0 there, and a
+/* castor_trail gives, for the platform moving with the body twist of
+ * nu = e_0 (read from S and turned into the body frame), the steering angles at which every castor trails: beta' = 0 there, and a
  * small deviation decays (d beta'/d beta < 0), which tells trailing from
  * leading (beta + pi), where beta' = 0 too. */
 static void check_castor_trail(const mc_sample *s, mc_check c[])
@@ -387,8 +387,14 @@ static void check_castor_trail(const mc_sample *s, mc_check c[])
     double dS[nq * nnu], dS_err[nq * nnu];
     if (m->ncastor == 0)
         return;
+    double twist[3], th;
     memcpy(q, s->q, sizeof q);
-    m->castor_trail(s->p, beta);
+    th = q[2];
+    m->null_space(q, s->p, S);
+    twist[0] = cos(th) * S[0] + sin(th) * S[nnu];
+    twist[1] = -sin(th) * S[0] + cos(th) * S[nnu];
+    twist[2] = S[2 * nnu];
+    m->castor_trail(s->p, twist, beta);
     for (int i = 0; i < m->ncastor; i++)
         q[m->castor_q[i]] = beta[i];
     m->null_space(q, s->p, S);

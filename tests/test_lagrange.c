@@ -1,5 +1,5 @@
 /* test_lagrange.c: the paper's eq. 2, solved with its multipliers, gives the
- * same accelerations as the reduced eq. 3 (issue 4, section 1).
+ * same accelerations as the reduced eq. 3.
  *
  * At random states and torques we solve
  *     M qdd + V = B tau - A^T lambda,    A qdd + Adot qdot = 0

@@ -92,8 +92,10 @@ static void test_plan_starts_along_the_models_forward_axis(void **state)
         ws_model m = fake_model(bodies[i], 2, 2);
         ws_plan pl;
         ws_ref a, b;
-        double f[2], fw[2], dx, dy, n;
-        assert_int_equal(ws_plan_forward_axis(&m, f), 0);
+        double fw[2], dx, dy, n;
+        ws_plan_axes ax;
+        const double *f = ax.f;
+        assert_int_equal(ws_plan_find_axes(&m, NULL, &ax, NULL), 0);
         assert_int_equal(ws_plan_init(&pl, &m, from, to, 3.0, 2.0), 0);
         ws_plan_eval(&pl, 0.0, &a);
         ws_plan_eval(&pl, 0.02, &b);
@@ -127,9 +129,11 @@ static void check_derivatives(const ws_model *m, const double from[3], const dou
 {
     const double dt = 1e-5;
     ws_plan pl;
-    double t, f[2];
+    ws_plan_axes ax;
+    const double *f = ax.f;
+    double t;
     assert_int_equal(ws_plan_init(&pl, m, from, to, tf, k), 0);
-    assert_int_equal(ws_plan_forward_axis(m, f), 0);
+    assert_int_equal(ws_plan_find_axes(m, NULL, &ax, NULL), 0);
     for (t = 0.013 * tf; t < tf; t += 0.0371 * tf) {
         ws_ref r, rp, rm;
         double fw[2];
@@ -214,20 +218,31 @@ static void test_plan_refuses_models_it_cannot_drive(void **state)
 {
     static const double three[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
     static const double not_unit[6] = { 2, 0, 0, 0, 0, 1 };
-    static const double spin_first[6] = { 0, 0, 1, 1, 0, 0 };
     static const double with_yaw[6] = { 1, 0, 0.1, 0, 0, 1 };
     ws_model omni = fake_model(three, 3, 3);
     ws_model one_input = fake_model(diffdrive_like_body, 2, 1);
     ws_model big = fake_model(not_unit, 2, 2);
-    ws_model swapped = fake_model(spin_first, 2, 2);
     ws_model mixed = fake_model(with_yaw, 2, 2);
     ws_plan pl;
     (void)state;
     assert_int_equal(ws_plan_init(&pl, &omni, paper_from, paper_to, 4, 1), GSL_EINVAL);
     assert_int_equal(ws_plan_init(&pl, &one_input, paper_from, paper_to, 4, 1), GSL_EINVAL);
     assert_int_equal(ws_plan_init(&pl, &big, paper_from, paper_to, 4, 1), GSL_EINVAL);
-    assert_int_equal(ws_plan_init(&pl, &swapped, paper_from, paper_to, 4, 1), GSL_EINVAL);
     assert_int_equal(ws_plan_init(&pl, &mixed, paper_from, paper_to, 4, 1), GSL_EINVAL);
+}
+
+/* The planner finds its (v, omega) by their rows, in either order. */
+static void test_plan_finds_the_velocities_in_any_order(void **state)
+{
+    static const double spin_first[6] = { 0, 0, 1, 1, 0, 0 };
+    ws_model swapped = fake_model(spin_first, 2, 2);
+    ws_plan_axes ax;
+    const char *why = NULL;
+    (void)state;
+    assert_int_equal(ws_plan_find_axes(&swapped, NULL, &ax, &why), 0);
+    assert_int_equal(ax.iv, 1);
+    assert_int_equal(ax.iw, 0);
+    assert_true(ax.f[0] == 1.0 && ax.f[1] == 0.0);
 }
 
 static void test_plan_refuses_bad_times_and_gains(void **state)
@@ -275,6 +290,7 @@ int main(void)
         cmocka_unit_test(test_heading_stays_continuous_through_plus_minus_pi),
         cmocka_unit_test(test_heading_starts_unwrapped),
         cmocka_unit_test(test_plan_refuses_models_it_cannot_drive),
+        cmocka_unit_test(test_plan_finds_the_velocities_in_any_order),
         cmocka_unit_test(test_plan_refuses_bad_times_and_gains),
         cmocka_unit_test(test_plan_refuses_a_path_with_a_cusp),
         cmocka_unit_test(test_wrap_angle_maps_into_half_open_interval),

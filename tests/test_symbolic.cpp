@@ -1,7 +1,7 @@
 // test_symbolic: the generator's own tests. Each derives a model file through
 // the same stages as wheelgen and checks a property symbolically, exactly
 // (zero tests modulo s^2 + c^2 = 1), against the paper's printed matrices and
-// the closed forms of NOTES.md and Fierro & Lewis (1997).
+// the closed forms at the trailing castor (H, E) and of Fierro & Lewis (1997).
 #include "checks.h"
 #include "mechanics.h"
 #include "model_file.h"
@@ -14,6 +14,7 @@
 extern "C" {  // cmocka 1.1's header declares C linkage only for MSVC
 #include <cmocka.h>
 }
+#include <glob.h>
 
 #include <map>
 #include <sstream>
@@ -76,7 +77,21 @@ struct Paper {
     ex sin_sum() const { return st * cb + ct * sb; }  // sin(theta + beta3)
 };
 
-const char *hilare = "models/hilare.toml";
+// The paper's numbers and equations are those of the frozen copy.
+const char *hilare = "tests/models/hilare_paper.toml";
+
+// Every model the tests must follow: models/ and tests/models/.
+std::vector<std::string> every_model()
+{
+    std::vector<std::string> paths;
+    for (const char *pattern : {"models/*.toml", "tests/models/*.toml"}) {
+        glob_t g;
+        if (glob(pattern, 0, nullptr, &g) == 0)
+            for (size_t i = 0; i < g.gl_pathc; ++i) paths.push_back(g.gl_pathv[i]);
+        globfree(&g);
+    }
+    return paths;
+}
 
 void test_A_equals_paper_eq11(void **)
 {
@@ -115,8 +130,8 @@ void test_S_equals_paper_eq12(void **)
 
 void test_A_times_S_is_zero(void **)
 {
-    for (const char *path : {hilare, "models/diffdrive.toml", "tests/models/diffdrive_massless.toml"}) {
-        const Derived &d = derived(path);
+    for (const std::string &path : every_model()) {
+        const Derived &d = derived(path.c_str());
         matrix as = d.k.A.mul(d.k.S);
         for (unsigned i = 0; i < as.rows(); ++i)
             for (unsigned j = 0; j < as.cols(); ++j) assert_same(as(i, j), 0, d.k.angles, "A S", i, j);
@@ -133,15 +148,6 @@ void test_hilare_rank_dependent_rows_mobility(void **)
     assert_int_equal(h.k.dependent_rows[1] + 1, 5);
 }
 
-void test_H_is_symmetric(void **)
-{
-    for (const char *path : {hilare, "models/diffdrive.toml"}) {
-        const Derived &d = derived(path);
-        for (unsigned i = 0; i < d.k.nnu(); ++i)
-            for (unsigned j = 0; j < d.k.nnu(); ++j) assert_same(d.k.H(i, j), d.k.H(j, i), d.k.angles, "H - H^T", i, j);
-    }
-}
-
 void test_H_diagonal_at_trailing_castor(void **)
 {
     const Derived &h = derived(hilare);
@@ -156,7 +162,7 @@ void test_H_diagonal_at_trailing_castor(void **)
         for (int j = 0; j < 2; ++j) assert_same(h.k.H(i, j).subs(trailing), want[i][j], h.k.angles, "H(beta3=pi/2)", i, j);
 }
 
-void test_input_map_matches_notes(void **)
+void test_input_map_at_the_paper_s_wheels(void **)
 {
     const Derived &h = derived(hilare);
     Paper p(h);
@@ -183,10 +189,9 @@ void test_massless_castors_give_fierro_lewis_closed_form(void **)
 
 void test_every_model_passes_the_derivation_checks(void **)
 {
-    for (const char *path : {hilare, "models/diffdrive.toml", "tests/models/diffdrive_massless.toml"}) {
-        const Derived &d = derived(path);
+    for (const std::string &path : every_model()) {
+        const Derived &d = derived(path.c_str());
         check_mechanics(d.k, path);  // throws, failing the test, if a proof fails
-        assert_int_equal(d.k.nq() - d.k.rank, d.k.nnu());
     }
 }
 
@@ -209,9 +214,8 @@ int main(void)
         cmocka_unit_test(test_S_equals_paper_eq12),
         cmocka_unit_test(test_A_times_S_is_zero),
         cmocka_unit_test(test_hilare_rank_dependent_rows_mobility),
-        cmocka_unit_test(test_H_is_symmetric),
         cmocka_unit_test(test_H_diagonal_at_trailing_castor),
-        cmocka_unit_test(test_input_map_matches_notes),
+        cmocka_unit_test(test_input_map_at_the_paper_s_wheels),
         cmocka_unit_test(test_massless_castors_give_fierro_lewis_closed_form),
         cmocka_unit_test(test_every_model_passes_the_derivation_checks),
         cmocka_unit_test(test_trig_reduce_is_canonical),

@@ -11,7 +11,8 @@
  *
  * The parameter fail_x makes the model fail on purpose: past x = fail_x its
  * reduced mass matrix is zero, which the simulator must report as an
- * integration failure (the default, 1e300, never triggers). */
+ * integration failure (the default, 1e12 m, the largest value a parameter
+ * may take, never triggers). */
 #include <math.h>
 #include <stddef.h>
 
@@ -31,12 +32,24 @@ static void params_default(double p[])
 {
     p[0] = 2.0;
     p[1] = 0.5;
-    p[2] = 1e300;
+    p[2] = 1e12;
 }
 
-static void castor_trail(const double p[], double beta[])
+static const char *const param_docs[] = { "platform mass", "platform yaw inertia", "x past which H vanishes" };
+static const char *const check_what[] = { "platform mass", "platform inertia" };
+static const char *const check_text[] = { "m", "J" };
+static const int check_bound[] = { 1, 2 };
+
+static void check_values(const double p[], double out[])
+{
+    out[0] = p[0];
+    out[1] = p[1];
+}
+
+static void castor_trail(const double p[], const double twist[], double beta[])
 {
     (void)p;
+    (void)twist;
     (void)beta;
 }
 
@@ -132,6 +145,7 @@ static double kinetic_energy(const double x[], const double p[])
 const ws_model unicycle_model = {
     "unicycle", "tests/unicycle_model.c", NQ, NNU, NTAU, 3, 3, 0,
     q_names, nu_names, tau_names, param_names, param_units, nu_body, driven_q, NULL,
+    param_docs, 2, 0, 2, check_what, check_text, check_bound, check_values,
     params_default, castor_trail, constraint_matrix, null_space, mass_matrix,
     bias_forces, reduced_mass, reduced_bias, input_map, rhs, kinetic_energy,
 };

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Bad input (issue 3 §4): each case exits 2 with exactly one line on stderr,
+# Bad input: each case exits 2 with exactly one line on stderr,
 # "wheelsim: ..." naming the offending option or value, and writes no CSV.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Integration failure (issue 3 §4): forced through the unicycle test model,
+# Integration failure: forced through the unicycle test model,
 # whose reduced mass matrix is zero past x = fail_x. wheelsim must say at
 # what time it failed, keep every row computed before then, exactly as an
 # unfailed run writes them, and exit 1.

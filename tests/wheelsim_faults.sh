@@ -1,10 +1,11 @@
 #!/bin/sh
-# Fault injection (issue 4 §3): hostile parameters and tolerances, a step
+# Fault injection : hostile parameters and tolerances, a step
 # limit, a full disk. Each must end with a clear message, the CSV rows so far
 # intact, and the documented exit status (1 integration failure, 2 bad
 # input), never a crash or a silent wrong result.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
+paper_model
 
 ws 0
 cp "$tmp/out.csv" "$tmp/full.csv"
@@ -31,31 +32,28 @@ for bad in "--param m_c=nan" "--plant-param I_c=nan" "--param r=inf" "--param L=
 done
 ok "NaN and infinite --param values: exit 2, one line"
 
-# Huge but representable parameters are physics like any other: a platform
-# of 1e150 kg follows the same plan under torques 1e150/94 times larger.
-ws 0 --param m_c=1e150 --param I_c=1e150
-set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
-lt "$1" 1e-6 && lt "$2" 1e-6 || fail "m_c = I_c = 1e150: final error $1 m, $2 rad"
-tau=$(awk -F, -v c="$(col "$tmp/out.csv" tau_right)" 'NR > 1 { a = $c < 0 ? -$c : $c; if (a > m) m = a } END { print m }' "$tmp/out.csv")
-lt 1e149 "$tau" || fail "m_c = I_c = 1e150: peak torque only $tau N m"
-rel=$(sed -n 's/.*J, \([^ ]*\) of the peak T.*/\1/p' "$tmp/err")
-lt "$rel" 1e-8 || fail "m_c = I_c = 1e150: energy balance $rel"
-ok "m_c = I_c = 1e150: goal reached ($1 m), peak torque $tau N m, energy balance $rel"
+# Beyond 1e12 no parameter is a physical quantity in SI units, and wheelgen
+# refuses such a model file: wheelsim refuses the same values from --param,
+# as bad input naming the parameter, before any integration.
+for bad in "--param m_c=1e150" "--plant-param I_c=1e200" "--param r=1e300"; do
+    # shellcheck disable=SC2086
+    ws 2 $bad
+    name=${bad#* }; name=${name%%=*}
+    [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "parameter $name = .* is absurd" "$tmp/err" || fail "$bad: $(cat "$tmp/err")"
+done
+ok "absurd --param values: exit 2, naming the parameter"
 
-# Beyond that the numbers give out, and the run must stop rather than carry
-# on with garbage. At 1e200, det H ~ 1e400 overflows in the symbolic inverse.
-ws 1 --param m_c=1e200 --param I_c=1e200
-expect_failure "not finite"
-# m_c = 1e300 alone makes H's condition ~1e300 / 3: numerically singular.
-ws 1 --param m_c=1e300
-expect_failure "reduced mass matrix H is not finite or is numerically singular"
-[ "$(rows "$tmp/out.csv")" -eq 0 ] || fail "m_c=1e300: rows written from a singular model"
-ws 1 --plant-param m_c=1e300
-expect_failure "reduced mass matrix"
-# r = 1e300 makes E = S^T B ~ 1/r: det E ~ 1e-600 underflows to 0.
-ws 1 --param r=1e300
-expect_failure "input map E is singular"
-ok "overflowing --param values: exit 1 with the time and the cause"
+# At the largest accepted size the run is physics like any other: a
+# platform of 1e12 kg follows the same plan under torques 1e12/94 times
+# larger.
+ws 0 --param m_c=1e12 --param I_c=1e12
+set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
+lt "$1" 1e-6 && lt "$2" 1e-6 || fail "m_c = I_c = 1e12: final error $1 m, $2 rad"
+tau=$(awk -F, -v c="$(col "$tmp/out.csv" tau_right)" 'NR > 1 { a = $c < 0 ? -$c : $c; if (a > m) m = a } END { print m }' "$tmp/out.csv")
+lt 1e11 "$tau" || fail "m_c = I_c = 1e12: peak torque only $tau N m"
+rel=$(sed -n 's/.*J, \([^ ]*\) of the peak T.*/\1/p' "$tmp/err")
+lt "$rel" 1e-8 || fail "m_c = I_c = 1e12: energy balance $rel"
+ok "m_c = I_c = 1e12: goal reached ($1 m), peak torque $tau N m, energy balance $rel"
 
 # Absurd tolerances: an rtol below double precision, or of 1 and more, is
 # refused outright. An atol of 1e-300 on states that pass through 0 drives

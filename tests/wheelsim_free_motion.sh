@@ -3,9 +3,10 @@
 # castor trailing (beta = pi/2). The constraints do no work, so the kinetic
 # energy is conserved. At rtol 1e-12 each of the ~1000 steps may err by
 # ~1e-12 relative in the state, and T inherits it: a drift below 1e-10
-# over 10 s is issue 3's bound and leaves that accumulation a factor 100.
+# over 10 s is the bound asked for and leaves that accumulation a factor 100.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
+paper_model
 
 ws 0 --controller none --torque 0,0 --duration 10 --rtol 1e-12 \
    --init 0,0,0,1.5707963267948966,0,0,0,0.5,0.8

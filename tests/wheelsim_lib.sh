@@ -12,14 +12,23 @@ ok() { echo "$me: ok: $*"; }
 
 [ -x "$WS" ] || fail "$WS not built"
 
+# The tests about the paper's numbers run the frozen copy of its model,
+# tests/models/hilare_paper.toml, in the wheelsim linked with tests/models/.
+WSALL=$BUILD/tests/sim/wheelsim_all
+PAPER=hilare_paper
+
 # ws STATUS ARGS...: run $WSBIN (default wheelsim) with ARGS, stdout to
 # $tmp/out.csv and stderr to $tmp/err; fail unless it exits with STATUS.
+# paper_model: make ws run the frozen paper model (see above).
 WSBIN=$WS
+WSARGS=
+paper_model() { WSBIN=$WSALL; WSARGS="--model $PAPER"; }
 ws() {
     want=$1
     shift
     set +e
-    "$WSBIN" "$@" >"$tmp/out.csv" 2>"$tmp/err"
+    # shellcheck disable=SC2086
+    "$WSBIN" $WSARGS "$@" >"$tmp/out.csv" 2>"$tmp/err"
     got=$?
     set -e
     [ "$got" -eq "$want" ] || { cat "$tmp/err" >&2; fail "$WSBIN $* exited $got, expected $want"; }

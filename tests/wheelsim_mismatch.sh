@@ -1,27 +1,39 @@
 #!/bin/sh
 # Model mismatch: the plant is 20 % heavier (m_c, I_c) than the controller
 # believes. The tracking feedback must still bring HILARE to within 1 cm
-# and 0.02 rad of the goal at tf (issue 3's bounds).
+# and 0.02 rad of the goal at tf.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
+paper_model
 
-ws 0 --plant-param m_c=112.8 --plant-param I_c=3.525
+# The defaults from the model itself: "NAME DEFAULT" rows of --describe.
+"$WSALL" --describe "$PAPER" | awk '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 } on { print $1, $2 }' >"$tmp/params"
+heavy=$(awk '$1 == "m_c" || $1 == "I_c" { printf "%s=%.17g ", $1, 1.2 * $2 }' "$tmp/params")
+[ "$(echo $heavy | wc -w)" -eq 2 ] || fail "--describe $PAPER lacks m_c or I_c"
+plant=$(for s in $heavy; do printf -- '--plant-param %s ' "$s"; done)
+both=$(for s in $heavy; do printf -- '--param %s ' "$s"; done)
+
+# shellcheck disable=SC2086
+ws 0 $plant
 set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
 lt "$1" 0.01 || fail "mismatch: final position error $1 m"
 lt "$2" 0.02 || fail "mismatch: final heading error $2 rad"
-ok "+20 % mass and inertia: error $1 m, $2 rad"
+lt "$1" 2e-3 || fail "mismatch: final position error $1 m, 10x what it was (0.20 mm)"
+ok "+20 % mass and inertia ($heavy): error $1 m, $2 rad"
 
 # The mismatch must really reach the plant only: the error is far above the
 # exact model's (< 1e-6), and the same values through --param (plant and
 # controller) bring it back below 1e-6.
 lt 1e-6 "$1" || fail "--plant-param changed nothing: error $1 m"
-ws 0 --param m_c=112.8 --param I_c=3.525
+# shellcheck disable=SC2086
+ws 0 $both
 set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
 lt "$1" 1e-6 && lt "$2" 1e-6 || fail "--param on both sides: error $1 m, $2 rad"
 ok "--param sets plant and controller alike: error $1 m, $2 rad"
 
 # The heavier plant is simulated as such: its peak kinetic energy is larger.
-ws 0 --plant-param m_c=112.8 --plant-param I_c=3.525
+# shellcheck disable=SC2086
+ws 0 $plant
 heavy=$(awk -F, -v c="$(col "$tmp/out.csv" energy)" 'NR > 1 && $c > m { m = $c } END { print m }' "$tmp/out.csv")
 ws 0
 light=$(awk -F, -v c="$(col "$tmp/out.csv" energy)" 'NR > 1 && $c > m { m = $c } END { print m }' "$tmp/out.csv")

@@ -3,12 +3,13 @@
 # 4 s, the CSV contract, the summary, and every stepper.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
+paper_model
 
 ws 0
 csv=$tmp/paper.csv
 mv "$tmp/out.csv" "$csv"
 
-# The column contract of issue 3, for hilare.
+# The column contract, for the paper model.
 expected="t,x,y,theta,beta_castor,phi_right,phi_left,phi_castor,v,omega,dx,dy,dtheta,dbeta_castor,dphi_right,dphi_left,dphi_castor,tau_right,tau_left,x_ref,y_ref,theta_ref,energy"
 [ "$(head -n 1 "$csv")" = "$expected" ] || fail "header is $(head -n 1 "$csv")"
 well_formed "$csv"
@@ -19,14 +20,14 @@ ok "CSV: header, 401 rows on the dt-out grid"
 
 # With the exact model the computed torque cancels the dynamics, so the only
 # error is the integration's, which the tracking feedback contracts as it
-# arises (it ends near 1e-15 m). 1e-6 is the issue's bound.
+# arises (it ends near 1e-15 m). 1e-6 is the bound asked for.
 set -- $(pose_error "$csv" 1.5 -0.4 0)
 lt "$1" 1e-6 || fail "final position error $1 m"
 lt "$2" 1e-6 || fail "final heading error $2 rad"
 ok "paper run reaches the goal: error $1 m, $2 rad"
 
 # Under the paper's own axes (forward = body +y) the manoeuvre is Z-shaped:
-# the heading swings past -pi/2 (to about -120 deg) and back (NOTES.md).
+# the heading swings past -pi/2 (to about -120 deg) and back (paper, sec. 4, under its eq. 5-12 axes).
 awk -F, -v c="$(col "$csv" theta)" 'NR > 1 && $c < m { m = $c } END { exit !(m < -1.5707963) }' "$csv" ||
     fail "the heading never swings past -90 degrees: axes rotated?"
 ok "Z-shaped manoeuvre: the heading swings past -90 degrees"

@@ -1,13 +1,16 @@
 #!/bin/sh
 # Sampled control: the controller runs at 500 Hz with a zero-order hold, as
 # firmware would. With the exact model HILARE must end within 1 cm of the
-# goal (issue 3's bound).
+# goal.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
+paper_model
 
 ws 0 --control-rate 500
 set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
 lt "$1" 0.01 || fail "500 Hz: final position error $1 m"
+lt "$1" 1e-4 || fail "500 Hz: final position error $1 m, 10x what it was (1.1e-5 m)"
+lt "$2" 1e-3 || fail "500 Hz: final heading error $2 rad, 10x what it was (8.4e-5 rad)"
 ok "500 Hz zero-order hold: error $1 m, $2 rad"
 
 # The torque really is held: with rows every 1 ms and samples every 2 ms,
@@ -24,3 +27,15 @@ awk -F, -v a="$(col "$tmp/out.csv" tau_right)" -v b="$(col "$tmp/out.csv" tau_le
     END { if (changed < 1000) { print "only " changed " samples changed the torque"; exit 1 } }' \
     "$tmp/out.csv" >&2 || fail "the torque is not held between samples"
 ok "torque held between the 2 ms samples"
+
+# Too slow a rate for the gains is refused before the run, naming the
+# cause: the velocity loop k_v = 50 /s needs more than 25 Hz.
+ws 2 --control-rate 10
+[ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^wheelsim: --control-rate 10: the sampled control cannot hold the gains" "$tmp/err" ||
+    fail "--control-rate 10: $(cat "$tmp/err")"
+ws 2 --control-rate 25
+ws 0 --control-rate 30
+set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
+lt "$1" 0.01 || fail "30 Hz: final position error $1 m"
+ws 0 --control-rate 10 --kv 15,15
+ok "a rate below k_v/2 is refused with its cause; 30 Hz (and 10 Hz with k_v = 15) still run"

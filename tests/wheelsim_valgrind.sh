@@ -1,5 +1,5 @@
 #!/bin/sh
-# Valgrind memcheck of the paper run (issue 4 §2): 0 errors and 0 bytes
+# Valgrind memcheck of the paper run: 0 errors and 0 bytes
 # definitely lost. Skipped for a sanitizer build (make test SANITIZE=1),
 # whose AddressSanitizer already checks memory and cannot run under valgrind.
 set -eu

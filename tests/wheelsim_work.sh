@@ -4,10 +4,11 @@
 # tau_right (phi_right - phi_right(0)) + tau_left (phi_left - phi_left(0)),
 # read straight from the CSV, independent of the work integral wheelsim
 # carries. Both sides come from states integrated at rtol 1e-10; over the
-# few hundred steps the state errs by well under 1e-9 relative, so issue 3's
+# few hundred steps the state errs by well under 1e-9 relative, so the
 # 1e-8 relative bound holds with margin.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
+paper_model
 
 ws 0 --controller none --torque 1,2
 csv=$tmp/out.csv

@@ -12,11 +12,11 @@ reduced_mass, reduced_bias, input_map and rhs, taking a flat p[] in model-file
 order. Nothing here reads the project's model file or generated code, so the
 benchmark's numeric comparison checks two independent derivations.
 
-Speeds are body-frame components, so theta never enters the dynamics (the
-NOTES.md advice for GiNaC applies to SymPy as well); without that, trigsimp
+Speeds are body-frame components, so theta never enters the dynamics (as
+gen/mechanics.cpp does for GiNaC); without that, trigsimp
 cannot bring the solved constraints back to the paper's S.
 
---check asserts the derivation against the closed forms in NOTES.md (H at
+--check asserts the derivation against the closed forms (H at
 beta = pi/2, E, and A S = 0 for the paper's eq. 11) and exits 1 on failure.
 The timings of each stage go to stderr as one line.
 """
@@ -133,7 +133,7 @@ def plain(exprs, q, nu):
 
 
 def check(q, nu, S, H, h, E):
-    """The closed forms of NOTES.md; returns a list of failures."""
+    """The closed forms at the trailing castor; returns a list of failures."""
     m_c, I_c, m_w, I_w, I_d, r, L, d = PARAMS
     th, be = sp.Symbol('theta'), sp.Symbol('beta_castor')
     S, H, E = plain([S, H, E], q, nu)
@@ -208,7 +208,7 @@ def main():
     ap.add_argument('-o', dest='outdir', default='.', help='output directory (default .)')
     ap.add_argument('--simplify', choices=['none', 'trigsimp'], default='none',
                     help='simplify H, h and E entry by entry before CSE (default none)')
-    ap.add_argument('--check', action='store_true', help='assert the closed forms of NOTES.md')
+    ap.add_argument('--check', action='store_true', help='assert the closed forms at the trailing castor')
     a = ap.parse_args()
     if not os.path.isdir(a.outdir):
         sys.exit('sympy_hilare.py: -o %s: not a directory' % a.outdir)
