@@ -261,6 +261,36 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     }
     g << "}\n\n";
 
+    // Wheel geometry for the runtime's planners and drawings, per wheel in
+    // model-file order (layout in runtime/wheel_model.h): axis x, axis y,
+    // alpha + beta (fixed) or alpha (castor), offset, radius. Kept symbolic,
+    // so that --param moves the wheels too.
+    g << "static void wheel_geometry(const double v[], double out[])\n{\n";
+    {
+        std::vector<ex> geo;
+        for (auto &w : m.wheels) {
+            geo.push_back(w.l * cos(w.alpha));
+            geo.push_back(w.l * sin(w.alpha));
+            geo.push_back(w.type == WheelType::Fixed ? w.alpha + w.beta : w.alpha);
+            geo.push_back(w.type == WheelType::Castor ? w.offset : ex(0));
+            geo.push_back(w.radius);
+        }
+        std::set<std::string> gused;
+        for (auto &e : geo) collect_symbols(e, gused);
+        bool gany = false;
+        for (size_t i = 0; i < m.params.size(); ++i)
+            if (gused.count(m.params[i].name)) {
+                g << "    const double " << m.params[i].name << " = v[" << i << "];\n";
+                gany = true;
+            }
+        if (!gany) g << "    (void)v;\n";
+        for (size_t i = 0; i < geo.size(); ++i) {
+            OpCount unused;
+            g << "    out[" << i << "] = " << pr.print(geo[i], unused) << ";\n";
+        }
+    }
+    g << "}\n\n";
+
     // One adapter per function of the header, from the same list: a function
     // that wheel_model.h lacks, or declares with another type, fails to compile.
     for (auto &f : fs) {
@@ -323,6 +353,20 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     std::vector<size_t> bounds;
     for (auto &c : m.checks) bounds.push_back(c.bound == Bound::Positive ? 1 : c.bound == Bound::NonNegative ? 2 : 0);
     ints("check_bound", bounds);
+    {
+        std::vector<std::string> wn;
+        std::vector<size_t> wt, wq;
+        size_t castor = 0;
+        for (auto &w : m.wheels) {
+            wn.push_back(c_string_body(w.name));
+            wt.push_back(w.type == WheelType::Castor ? 1 : 0);
+            // q index + 1 of the castor's steering angle, 0 for a fixed wheel.
+            wq.push_back(w.type == WheelType::Castor ? k.castor_q[castor++] + 1 : 0);
+        }
+        strings("wheel_names", wn);
+        ints("wheel_type", wt);
+        ints("wheel_steer_q1", wq);
+    }
     g << "\nconst ws_model " << n << "_model = {\n"
       << "    .name = \"" << n << "\",\n    .source = \"" << basename_of(m.source) << "\",\n"
       << "    .nq = " << k.nq() << ",\n    .nnu = " << k.nnu() << ",\n    .ntau = " << k.ntau() << ",\n    .nc = " << k.nc()
@@ -334,6 +378,9 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     // Without steerable wheels the degree of mobility is the number of velocities.
     g << "    .mobility_degree = " << k.nnu() << ",\n    .steer_degree = 0,\n    .ncheck = " << m.checks.size() << ",\n";
     for (auto &f : fs) g << "    ." << f.name << " = " << f.name << ",\n";
+    g << "    .nwheel = " << m.wheels.size() << ",\n";
+    for (const char *field : {"wheel_names", "wheel_type", "wheel_steer_q1", "wheel_geometry"})
+        g << "    ." << field << " = " << field << ",\n";
     g << "};\n";
     return g.str();
 }

@@ -107,6 +107,35 @@ static void check_values(const double v[], double out[])
     out[31] = J_k;
 }
 
+static void wheel_geometry(const double v[], double out[])
+{
+    const double L = v[3];
+    const double r = v[4];
+    const double b = v[8];
+    const double e = v[9];
+    const double r_k = v[10];
+    out[0] = DIFFDRIVE_LIT(0.0);
+    out[1] = -L;
+    out[2] = DIFFDRIVE_LIT(1.5707963267948966);
+    out[3] = DIFFDRIVE_LIT(0.0);
+    out[4] = r;
+    out[5] = DIFFDRIVE_LIT(0.0);
+    out[6] = L;
+    out[7] = DIFFDRIVE_LIT(1.5707963267948966);
+    out[8] = DIFFDRIVE_LIT(0.0);
+    out[9] = r;
+    out[10] = b;
+    out[11] = DIFFDRIVE_LIT(0.0);
+    out[12] = DIFFDRIVE_LIT(0.0);
+    out[13] = e;
+    out[14] = r_k;
+    out[15] = -b;
+    out[16] = DIFFDRIVE_LIT(0.0);
+    out[17] = DIFFDRIVE_LIT(3.141592653589793);
+    out[18] = e;
+    out[19] = r_k;
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     diffdrive_params p;
@@ -182,6 +211,9 @@ static const double nu_body[] = {1, 0, 0, 0, 0, 1};
 static const int driven_q[] = {5, 6};
 static const int castor_q[] = {3, 4};
 static const int check_bound[] = {1, 2, 0, 0, 0, 2, 0, 1, 2, 2, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
+static const char *const wheel_names[] = {"right", "left", "front", "back"};
+static const int wheel_type[] = {0, 0, 1, 1};
+static const int wheel_steer_q1[] = {0, 0, 4, 5};
 
 const ws_model diffdrive_model = {
     .name = "diffdrive",
@@ -219,4 +251,9 @@ const ws_model diffdrive_model = {
     .input_map = input_map,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
+    .nwheel = 4,
+    .wheel_names = wheel_names,
+    .wheel_type = wheel_type,
+    .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_geometry = wheel_geometry,
 };

@@ -81,6 +81,28 @@ static void check_values(const double v[], double out[])
     out[24] = I_d;
 }
 
+static void wheel_geometry(const double v[], double out[])
+{
+    const double r = v[5];
+    const double L = v[6];
+    const double d = v[7];
+    out[0] = L;
+    out[1] = HILARE_LIT(0.0);
+    out[2] = HILARE_LIT(0.0);
+    out[3] = HILARE_LIT(0.0);
+    out[4] = r;
+    out[5] = -L;
+    out[6] = HILARE_LIT(0.0);
+    out[7] = HILARE_LIT(3.141592653589793);
+    out[8] = HILARE_LIT(0.0);
+    out[9] = r;
+    out[10] = HILARE_LIT(0.0);
+    out[11] = -L;
+    out[12] = -HILARE_LIT(1.5707963267948966);
+    out[13] = d;
+    out[14] = r;
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     hilare_params p;
@@ -156,6 +178,9 @@ static const double nu_body[] = {0, 1, 0, 0, 0, 1};
 static const int driven_q[] = {4, 5};
 static const int castor_q[] = {3};
 static const int check_bound[] = {1, 2, 0, 0, 0, 2, 0, 1, 2, 2, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
+static const char *const wheel_names[] = {"right", "left", "castor"};
+static const int wheel_type[] = {0, 0, 1};
+static const int wheel_steer_q1[] = {0, 0, 4};
 
 const ws_model hilare_model = {
     .name = "hilare",
@@ -193,4 +218,9 @@ const ws_model hilare_model = {
     .input_map = input_map,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
+    .nwheel = 3,
+    .wheel_names = wheel_names,
+    .wheel_type = wheel_type,
+    .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_geometry = wheel_geometry,
 };

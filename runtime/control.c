@@ -51,7 +51,7 @@ int ws_control_init(ws_control *c, ws_control_kind kind, const ws_model *m,
         return torque ? 0 : GSL_EINVAL;
     case WS_CONTROL_TRACK:
     case WS_CONTROL_FEEDFORWARD:
-        if (!p || !plan || !g || ws_plan_find_axes(m, NULL, &ax, NULL))
+        if (!p || !plan || !g || ws_plan_find_axes(m, p, &ax, NULL))
             return GSL_EINVAL;
         if (!(gain_ok(g->kx) && gain_ok(g->ky) && gain_ok(g->kth) &&
               gain_ok(g->kv[0]) && gain_ok(g->kv[1])))
@@ -65,12 +65,14 @@ int ws_control_init(ws_control *c, ws_control_kind kind, const ws_model *m,
 void ws_control_kinematic(const ws_control *c, const double x[],
                           const ws_ref *ref, double nu_c[2])
 {
-    const double *f = c->plan->ax.f;
+    const double *f = c->plan->ax.f, *fp = c->plan->ax.c;
     const double th = x[2];
     const double ct = cos(th), st = sin(th);
-    /* World forward axis Rot(theta) f and its left normal J Rot(theta) f. */
+    /* World forward axis Rot(theta) f and its left normal J Rot(theta) f;
+     * the errors are those of the flat point, origin + Rot(theta) c. */
     const double fw0 = ct * f[0] - st * f[1], fw1 = st * f[0] + ct * f[1];
-    const double dx = ref->x - x[0], dy = ref->y - x[1];
+    const double dx = ref->cx - (x[0] + (ct * fp[0] - st * fp[1]));
+    const double dy = ref->cy - (x[1] + (st * fp[0] + ct * fp[1]));
     const double ex = fw0 * dx + fw1 * dy;
     const double ey = -fw1 * dx + fw0 * dy;
     const double eth = ws_wrap_angle(ref->theta - th);
@@ -99,12 +101,37 @@ static int solve2(const double E[4], const double y[2], double tau[2])
     return 0;
 }
 
+/* E tau = y for E of 2 x n, n >= 2. With more inputs than velocities
+ * (over-actuated) many tau give y: take the one of least Euclidean norm,
+ * tau = E^T (E E^T)^-1 y, which spreads the effort over all inputs. */
+static int solve_inputs(const double *E, int n, const double y[2], double tau[])
+{
+    double EEt[4] = { 0, 0, 0, 0 }, z[2];
+    int i, status;
+    if (n == 2)
+        return solve2(E, y, tau);
+    for (i = 0; i < n; i++) {
+        EEt[0] += E[i] * E[i];
+        EEt[1] += E[i] * E[n + i];
+        EEt[3] += E[n + i] * E[n + i];
+    }
+    EEt[2] = EEt[1];
+    status = solve2(EEt, y, z);
+    if (status)
+        return status;
+    for (i = 0; i < n; i++)
+        tau[i] = E[i] * z[0] + E[n + i] * z[1];
+    return 0;
+}
+
+/* The most inputs the torque law handles: a fixed-size E on the stack. */
+#define WS_CONTROL_MAX_TAU 16
+
 int ws_control_torque(const ws_control *c, double t, const double x[], double tau[])
 {
     const ws_model *m = c->model;
-    double H[4], h[2], E[4], nu_c[2], a[2], y[2];
-    const double *q = x, *nu = x + m->nq;
-    const int iv = c->plan ? c->plan->ax.iv : 0, iw = c->plan ? c->plan->ax.iw : 1;
+    double H[4], h[2], E[2 * WS_CONTROL_MAX_TAU], nu_c[2], uc[2], ud[2], a[2], y[2];
+    const double *q = x, *nu = x + m->nq, *G;
     ws_ref ref;
     int i, status;
 
@@ -113,24 +140,34 @@ int ws_control_torque(const ws_control *c, double t, const double x[], double ta
             tau[i] = c->torque[i];
         return 0;
     }
+    if (m->ntau > WS_CONTROL_MAX_TAU)
+        return GSL_EINVAL;
+    G = c->plan->ax.G;
     ws_plan_eval(c->plan, t, &ref);
-    ws_control_kinematic(c, x, &ref, nu_c);
+    ws_control_kinematic(c, x, &ref, uc);
     m->reduced_mass(q, c->p, H);
     m->reduced_bias(q, nu, c->p, h);
     m->input_map(q, c->p, E);
     for (i = 0; i < 4; i++)
-        if (!isfinite(H[i]) || !isfinite(E[i]))
+        if (!isfinite(H[i]))
             return GSL_EBADFUNC;
-    /* a = nudot_c in the model's nu order; nu_c and the gains are the
-     * planner's (v, omega). */
-    a[iv] = ref.nudot[0] + c->gains.kv[0] * (nu_c[0] - nu[iv]);
-    a[iw] = ref.nudot[1] + c->gains.kv[1] * (nu_c[1] - nu[iw]);
+    for (i = 0; i < 2 * m->ntau; i++)
+        if (!isfinite(E[i]))
+            return GSL_EBADFUNC;
+    /* The commanded and planned unicycle rates at the flat point, in the
+     * model's nu: nu = G (v, omega). The velocity loop acts per nu. */
+    for (i = 0; i < 2; i++) {
+        nu_c[i] = G[2 * i] * uc[0] + G[2 * i + 1] * uc[1];
+        ud[i] = G[2 * i] * ref.nudot[0] + G[2 * i + 1] * ref.nudot[1];
+        a[i] = ud[i] + c->gains.kv[i] * (nu_c[i] - nu[i]);
+    }
     y[0] = H[0] * a[0] + H[1] * a[1] + h[0];
     y[1] = H[2] * a[0] + H[3] * a[1] + h[1];
-    status = solve2(E, y, tau);
+    status = solve_inputs(E, m->ntau, y, tau);
     if (status)
         return status;
-    if (!isfinite(tau[0]) || !isfinite(tau[1]))
-        return GSL_EBADFUNC;
+    for (i = 0; i < m->ntau; i++)
+        if (!isfinite(tau[i]))
+            return GSL_EBADFUNC;
     return 0;
 }

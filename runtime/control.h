@@ -1,8 +1,13 @@
 /* control.h: torque laws for the planned motion.
  *
- *   track        Kanayama et al. (1990) tracking law on the pose error,
- *                backstepped into computed torque (Fierro & Lewis 1997):
- *                  tau = E^-1 (H (nudot_r + K_v (nu_c - nu)) + h)
+ *   track        Kanayama et al. (1990) tracking law on the pose error of
+ *                the flat point (see plan.h), backstepped into computed
+ *                torque (Fierro & Lewis 1997):
+ *                  E tau = H (nudot_r + K_v (nu_c - nu)) + h
+ *                with nu_c = G (v_c, omega_c). E is square for as many
+ *                inputs as velocities; with more (over-actuated) tau is the
+ *                least-norm solution E^T (E E^T)^-1 (...); with fewer the
+ *                controller refuses the model.
  *   feedforward  the same computed torque on the planned velocities
  *                (nu_c = nu_r): velocity feedback, no pose feedback
  *   none         constant torques
@@ -25,7 +30,7 @@ typedef struct ws_gains {
     double kx;     /* 1/s:   longitudinal error to forward speed */
     double ky;     /* 1/m^2: lateral error to yaw rate, per unit speed */
     double kth;    /* 1/m:   heading error to yaw rate, per unit speed */
-    double kv[2];  /* 1/s:   velocity loop of the computed torque, per nu */
+    double kv[2];  /* 1/s:   velocity loop of the computed torque, per nu in model order */
 } ws_gains;
 
 typedef struct ws_control {
@@ -54,8 +59,9 @@ int ws_control_init(ws_control *c, ws_control_kind kind, const ws_model *m,
                     const double p[], const ws_plan *plan, const ws_gains *g,
                     const double torque[]);
 
-/* Kanayama's kinematic law: the commanded nu_c from the state x = [q; nu]
- * and the reference. For feedforward nu_c = nu_r. Errors are taken in the
+/* Kanayama's kinematic law: the commanded unicycle (v_c, omega_c) of the
+ * flat point from the state x = [q; nu] and the reference. For feedforward
+ * it is the reference's (v_r, omega_r). Errors are taken in the
  * robot frame: e_x along the forward axis, e_y along its left normal. */
 void ws_control_kinematic(const ws_control *c, const double x[],
                           const ws_ref *ref, double nu_c[2]);

@@ -38,6 +38,8 @@ static const char usage[] =
     "  --to X,Y,THETA         plan goal (default 1.5,-0.4,0)\n"
     "  --init V1,V2,...       full initial state [q; nu] in model order (overrides --from)\n"
     "  --tf T                 plan duration in s (default 4)\n"
+    "  --goal-tol P[,H]       a planned run that ends farther than P m or H rad from\n"
+    "                         --to exits with status 3 (default 1e-3,1e-3; H defaults to P)\n"
     "  --duration T           simulated time in s (default tf)\n"
     "  --path-gain K          gain of the cubic path (m; default the start-goal distance)\n"
     "  --stepper NAME         rk8pd (default), rkf45, rkck, rk4 or msadams\n"
@@ -49,7 +51,8 @@ static const char usage[] =
     "  -h, --help             this text\n"
     "\n"
     "Exit status: 0 success; 1 the integration failed (rows so far are kept);\n"
-    "2 bad input, including an output file that cannot be written.\n";
+    "2 bad input, including an output file that cannot be written; 3 a planned run\n"
+    "(track, feedforward) ended outside --goal-tol, with the reason.\n";
 
 const char *ws_options_usage(void)
 {
@@ -138,6 +141,11 @@ static void defaults(ws_options *o)
     o->to[0] = 1.5;
     o->to[1] = -0.4;
     o->tf = 4.0;
+    /* A goal is reached when the robot stands within 1 mm and 1 mrad of it:
+     * finer than any wheel odometry resolves, and 1000 times what the exact
+     * model's tracking leaves (about 1e-15 m on the paper run). */
+    o->goal_tol[0] = 1e-3;
+    o->goal_tol[1] = 1e-3;
     o->duration = -1.0;
     o->stepper_name = "rk8pd";
     o->stepper = ws_sim_stepper("rk8pd");
@@ -205,7 +213,8 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
               IS("--plant-param") || IS("--from") || IS("--to") || IS("--init") ||
               IS("--tf") || IS("--duration") || IS("--path-gain") || IS("--stepper") ||
               IS("--rtol") || IS("--atol") || IS("--dt-out") || IS("--control-rate") ||
-              IS("--max-steps") || IS("--out") || IS("--describe") || IS("--torque-limit")))
+              IS("--max-steps") || IS("--out") || IS("--describe") || IS("--torque-limit") ||
+              IS("--goal-tol")))
             return fail(err, errlen, "unknown option '%s' (see --help)", name);
         if (!val)
             return fail(err, errlen, "%s needs a value", name);
@@ -252,6 +261,15 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
             if (vector_option(name, val, o->from, 3, err, errlen)) return -1;
         } else if (IS("--to")) {
             if (vector_option(name, val, o->to, 3, err, errlen)) return -1;
+        } else if (IS("--goal-tol")) {
+            if (strchr(val, ',')) {
+                if (vector_option(name, val, o->goal_tol, 2, err, errlen)) return -1;
+            } else {
+                if (number_option(name, val, &o->goal_tol[0], 1, err, errlen)) return -1;
+                o->goal_tol[1] = o->goal_tol[0];
+            }
+            if (!(o->goal_tol[0] > 0.0 && o->goal_tol[1] > 0.0))
+                return fail(err, errlen, "--goal-tol %s: tolerances must be positive", val);
         } else if (IS("--tf")) {
             if (number_option(name, val, &o->tf, 1, err, errlen)) return -1;
         } else if (IS("--duration")) {
@@ -380,16 +398,22 @@ static int check_inertia(const ws_model *m, const double p[], const double x[],
 }
 
 /* The body twist of the first motion, along which the castors trail at the
- * start: the planner's forward speed when the planner supports the model,
- * else the first velocity; read from S at q = 0, where body and world
- * frames agree. */
+ * start: the flat point's forward axis when the planner supports the model
+ * (the plan starts there at rest with zero yaw rate), else the first
+ * velocity, read from S at q = 0, where body and world frames agree. */
 static int start_twist(const ws_model *m, const double p[], double twist[3])
 {
     ws_plan_axes ax;
-    const int c = ws_plan_find_axes(m, NULL, &ax, NULL) == 0 ? ax.iv : 0;
-    double *S = malloc(sizeof(double) * (size_t)(m->nq * m->nnu));
-    double *q = calloc((size_t)m->nq, sizeof(double));
+    double *S, *q;
     int i;
+    if (ws_plan_find_axes(m, p, &ax, NULL) == 0) {
+        twist[0] = ax.f[0];
+        twist[1] = ax.f[1];
+        twist[2] = 0.0;
+        return 0;
+    }
+    S = malloc(sizeof(double) * (size_t)(m->nq * m->nnu));
+    q = calloc((size_t)m->nq, sizeof(double));
     if (!S || !q) {
         free(S);
         free(q);
@@ -397,7 +421,7 @@ static int start_twist(const ws_model *m, const double p[], double twist[3])
     }
     m->null_space(q, p, S);
     for (i = 0; i < 3; i++)
-        twist[i] = S[i * m->nnu + c];
+        twist[i] = S[i * m->nnu];
     free(S);
     free(q);
     return 0;

@@ -27,6 +27,7 @@ typedef struct ws_options {
     const char *init;                    /* --init x0,... (unparsed) */
     double from[3], to[3];               /* --from, --to */
     double tf;                           /* --tf */
+    double goal_tol[2];                  /* --goal-tol: position (m), heading (rad) */
     double duration;                     /* --duration, default tf */
     double path_gain;                    /* --path-gain; 0: the distance */
     const char *stepper_name;            /* --stepper, default rk8pd */

@@ -26,49 +26,61 @@ static int refuse(const char **why, const char *what)
 
 int ws_plan_find_axes(const ws_model *m, const double p[], ws_plan_axes *ax, const char **why)
 {
-    int k;
-    if (m->nnu != 2 || m->ntau != 2)
-        return refuse(why, "the planner needs exactly two velocities and two inputs");
-    ax->iv = ax->iw = -1;
+    double *geo, n[2], w[2], along, det, best = 0.0;
+    int i, k, fixed = -1;
+    if (m->mobility_degree != 2 || m->steer_degree != 0 || m->nnu != 2)
+        return refuse(why, "the planner plans only Campion's class (2,0), robots whose fixed "
+                           "wheels share one axle line");
+    if (m->ntau < m->nnu)
+        return refuse(why, "the controller needs at least as many inputs as velocities");
+    for (i = 0; i < m->nwheel && fixed < 0; i++)
+        if (m->wheel_type[i] == WS_WHEEL_FIXED)
+            fixed = i;
+    if (fixed < 0 || !m->wheel_geometry || !p)
+        return refuse(why, "the planner needs the fixed wheels' geometry, which this model "
+                           "descriptor lacks");
+    geo = malloc(sizeof(double) * (size_t)(WS_WHEEL_NGEO * m->nwheel));
+    if (!geo)
+        return refuse(why, "out of memory");
+    m->wheel_geometry(p, geo);
+    w[0] = geo[WS_WHEEL_NGEO * fixed + WS_WHEEL_X];
+    w[1] = geo[WS_WHEEL_NGEO * fixed + WS_WHEEL_Y];
+    n[0] = cos(geo[WS_WHEEL_NGEO * fixed + WS_WHEEL_ANGLE]);
+    n[1] = sin(geo[WS_WHEEL_NGEO * fixed + WS_WHEEL_ANGLE]);
+    free(geo);
+    if (!(isfinite(w[0]) && isfinite(w[1]) && isfinite(n[0]) && isfinite(n[1])))
+        return refuse(why, "the fixed wheel's position or angle is not finite");
+    /* The axle line is w + t n; its point nearest the origin is w - (w.n) n.
+     * (Class (2,0) means every fixed wheel lies on this one line.) */
+    along = w[0] * n[0] + w[1] * n[1];
+    ax->c[0] = w[0] - along * n[0];
+    ax->c[1] = w[1] - along * n[1];
+    /* Forward is perpendicular to the axle, signed along the velocity row
+     * with the largest translation along it. */
+    ax->f[0] = -n[1];
+    ax->f[1] = n[0];
     for (k = 0; k < 2; k++) {
         const double *row = m->nu_body + 3 * k;
-        /* Exact comparisons: these are model-file constants, not computed
-         * values, and a forward axis off unit length by rounding is still
-         * accepted. */
-        if (row[0] == 0.0 && row[1] == 0.0 && row[2] == 1.0)
-            ax->iw = k;
-        else if (row[2] == 0.0 && fabs(hypot(row[0], row[1]) - 1.0) <= 1e-12)
-            ax->iv = k;
+        const double dot = row[0] * ax->f[0] + row[1] * ax->f[1];
+        if (fabs(dot) > fabs(best))
+            best = dot;
     }
-    if (ax->iv < 0 || ax->iw < 0 || ax->iv == ax->iw)
-        return refuse(why, "the planner needs one velocity along a unit body translation, "
-                           "body = [f_x, f_y, 0], and one yaw rate, body = [0, 0, 1]");
-    ax->f[0] = m->nu_body[3 * ax->iv];
-    ax->f[1] = m->nu_body[3 * ax->iv + 1];
-    if (p) {
-        /* Turning in place (nu = e_iw) at q = 0: the origin's velocity is
-         * rows x and y of S. Entries of S are sums of a few products of
-         * model quantities, exact to a few ulps of their size, which the
-         * yaw column's other entries (wheel rates) give. */
-        double *S = malloc(sizeof(double) * (size_t)(2 * m->nq)), *q = calloc((size_t)m->nq, sizeof(double));
-        double scale = 0.0;
-        int i, moves;
-        if (!S || !q) {
-            free(S);
-            free(q);
-            return refuse(why, "out of memory");
-        }
-        m->null_space(q, p, S);
-        for (i = 0; i < m->nq; i++)
-            scale = fmax(scale, fabs(S[2 * i + ax->iw]));
-        moves = !(fabs(S[ax->iw]) <= 1e-12 * scale && fabs(S[2 + ax->iw]) <= 1e-12 * scale);
-        free(S);
-        free(q);
-        if (moves)
-            return refuse(why, "the planner plans the body origin as a unicycle point, and this "
-                               "model's origin moves sideways when it turns: put the origin on "
-                               "the fixed wheels' axle line");
+    if (best < 0.0) {
+        ax->f[0] = -ax->f[0];
+        ax->f[1] = -ax->f[1];
     }
+    /* The origin's body twist for (v, omega) at c: v f + omega (c_y, -c_x)
+     * in translation, omega in yaw; nu_k = row_k . twist. */
+    for (k = 0; k < 2; k++) {
+        const double *row = m->nu_body + 3 * k;
+        ax->G[2 * k] = row[0] * ax->f[0] + row[1] * ax->f[1];
+        ax->G[2 * k + 1] = row[0] * ax->c[1] - row[1] * ax->c[0] + row[2];
+    }
+    /* The generator checks that the velocity rows span the mobility, so G
+     * is regular; a determinant lost in rounding means rows that do not. */
+    det = ax->G[0] * ax->G[3] - ax->G[1] * ax->G[2];
+    if (!(fabs(det) > 1e-12 * (fabs(ax->G[0] * ax->G[3]) + fabs(ax->G[1] * ax->G[2]))))
+        return refuse(why, "the velocity rows do not span the unicycle motion of the flat point");
     return 0;
 }
 
@@ -103,13 +115,21 @@ static double tangent_heading(const ws_plan *pl, double s)
     return atan2(dy[1], dx[1]) - atan2(pl->ax.f[1], pl->ax.f[0]);
 }
 
-int ws_plan_init(ws_plan *pl, const ws_model *m, const double from[3],
+/* The flat point in the world for the origin's posture pose. */
+static void flat_point(const ws_plan_axes *ax, const double pose[3], double out[2])
+{
+    const double c = cos(pose[2]), s = sin(pose[2]);
+    out[0] = pose[0] + c * ax->c[0] - s * ax->c[1];
+    out[1] = pose[1] + s * ax->c[0] + c * ax->c[1];
+}
+
+int ws_plan_init(ws_plan *pl, const ws_model *m, const double p[], const double from[3],
                  const double to[3], double tf, double k)
 {
-    double fi[2], ff[2], prev;
+    double fi[2], ff[2], ci[2], cf[2], prev;
     int i, j, status;
 
-    status = ws_plan_find_axes(m, NULL, &pl->ax, NULL);
+    status = ws_plan_find_axes(m, p, &pl->ax, NULL);
     if (status)
         return status;
     if (!(isfinite(tf) && tf > 0.0 && isfinite(k) && k > 0.0))
@@ -120,11 +140,13 @@ int ws_plan_init(ws_plan *pl, const ws_model *m, const double from[3],
 
     forward_world(pl->ax.f, from[2], fi);
     forward_world(pl->ax.f, to[2], ff);
+    flat_point(&pl->ax, from, ci);
+    flat_point(&pl->ax, to, cf);
     for (i = 0; i < 2; i++) {
-        pl->p_i[i] = from[i];
-        pl->p_f[i] = to[i];
-        pl->a[i] = k * ff[i] - 3.0 * to[i];
-        pl->b[i] = k * fi[i] + 3.0 * from[i];
+        pl->p_i[i] = ci[i];
+        pl->p_f[i] = cf[i];
+        pl->a[i] = k * ff[i] - 3.0 * cf[i];
+        pl->b[i] = k * fi[i] + 3.0 * ci[i];
     }
     pl->tf = tf;
 
@@ -155,17 +177,26 @@ int ws_plan_init(ws_plan *pl, const ws_model *m, const double from[3],
 
 /* ---- evaluation ------------------------------------------------------- */
 
+/* The origin's position from the flat point and the heading. */
+static void origin_of(const ws_plan *pl, ws_ref *ref)
+{
+    const double c = cos(ref->theta), s = sin(ref->theta);
+    ref->x = ref->cx - (c * pl->ax.c[0] - s * pl->ax.c[1]);
+    ref->y = ref->cy - (s * pl->ax.c[0] + c * pl->ax.c[1]);
+}
+
 void ws_plan_eval(const ws_plan *pl, double t, ws_ref *ref)
 {
     double u, s, sd, sdd, dx[4], dy[4], sig2, sig, cr, dt, cr3, th1, th2, raw;
     int j;
 
     if (t >= pl->tf) {
-        ref->x = pl->p_f[0];
-        ref->y = pl->p_f[1];
+        ref->cx = pl->p_f[0];
+        ref->cy = pl->p_f[1];
         ref->theta = pl->head[WS_PLAN_NHEAD];
         ref->nu[0] = ref->nu[1] = 0.0;
         ref->nudot[0] = ref->nudot[1] = 0.0;
+        origin_of(pl, ref);
         return;
     }
     u = t > 0.0 ? t / pl->tf : 0.0;
@@ -190,9 +221,10 @@ void ws_plan_eval(const ws_plan *pl, double t, ws_ref *ref)
         j = WS_PLAN_NHEAD;
     raw = tangent_heading(pl, s);
 
-    ref->x = dx[0];
-    ref->y = dy[0];
+    ref->cx = dx[0];
+    ref->cy = dy[0];
     ref->theta = pl->head[j] + ws_wrap_angle(raw - pl->head[j]);
+    origin_of(pl, ref);
     ref->nu[0] = sig * sd;
     ref->nu[1] = th1 * sd;
     ref->nudot[0] = dt / sig * sd * sd + sig * sdd;

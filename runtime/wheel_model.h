@@ -57,7 +57,28 @@ typedef struct ws_model {
     void (*input_map)(const double q[], const double p[], double E[]);           /* nnu x ntau */
     void (*rhs)(const double x[], const double tau[], const double p[], double xdot[]); /* nq+nnu */
     double (*kinetic_energy)(const double x[], const double p[]);
+
+    /* Wheel geometry, in model-file order, for planners and drawings.
+     * wheel_type[k] is WS_WHEEL_FIXED or WS_WHEEL_CASTOR; wheel_steer_q1[k]
+     * is 1 + the index into q of a castor's steering angle, 0 for a fixed
+     * wheel. wheel_geometry(p, out) fills out[WS_WHEEL_NGEO * nwheel] at the
+     * parameters p: per wheel (Campion's alpha, l, beta) the axis (fixed
+     * wheel centre, castor steering axis) x = l cos alpha and y = l sin alpha
+     * in the body frame; the angle alpha + beta of a fixed wheel, alpha of a
+     * castor (add its steering angle beta from q); the castor's offset d
+     * (0 for a fixed wheel); the radius. The wheel's axle, its no-slip
+     * normal, points along (cos, sin) of alpha + beta, and it rolls along
+     * (-sin, cos) of it; a castor's wheel centre is the axis plus
+     * d (sin, -cos) of alpha + beta. */
+    int nwheel;
+    const char *const *wheel_names;
+    const int *wheel_type;
+    const int *wheel_steer_q1;
+    void (*wheel_geometry)(const double p[], double out[]);
 } ws_model;
+
+enum { WS_WHEEL_FIXED = 0, WS_WHEEL_CASTOR = 1 };
+enum { WS_WHEEL_X, WS_WHEEL_Y, WS_WHEEL_ANGLE, WS_WHEEL_OFFSET, WS_WHEEL_RADIUS, WS_WHEEL_NGEO };
 
 /* Every model linked into wheelsim, NULL-terminated (build/model_registry.c). */
 extern const ws_model *const ws_models[];

@@ -1,7 +1,9 @@
 /* wheelsim.c: the command-line simulator: wiring, reporting, exit status.
  *
  * Exit status: 0 success; 1 the integration failed (the rows written so far
- * are kept); 2 bad input, including an output file that cannot be written.
+ * are kept); 2 bad input, including an output file that cannot be written;
+ * 3 a planned run (track, feedforward) ended farther from its goal than
+ * --goal-tol, with the reason on one line.
  * Every message goes to stderr on one line, prefixed "wheelsim: ". */
 #define _POSIX_C_SOURCE 199309L   /* clock_gettime */
 
@@ -20,7 +22,7 @@
 #include "sim.h"
 #include "wheel_model.h"
 
-enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2 };
+enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2, EXIT_MISSED = 3 };
 
 /* What the row and step callbacks keep: the output stream and the figures
  * of the summary. Peaks are taken over every accepted integration step, so
@@ -170,6 +172,27 @@ static void summary(const ws_options *o, const report *r, const ws_sim_stats *st
     fprintf(stderr, "  wall time:        %.3f s\n", wall);
 }
 
+/* Why a planned run ended off its goal, most specific cause first, in buf. */
+static void miss_reason(const ws_options *o, const report *r, char *buf, size_t n)
+{
+    const ws_model *m = r->m;
+    int j, worst = -1;
+    for (j = 0; j < m->ntau; j++)
+        if (r->saturated[j] > 0.0 && (worst < 0 || r->saturated[j] > r->saturated[worst]))
+            worst = j;
+    if (r->t < o->tf)
+        snprintf(buf, n, "the run ends at t = %g s, before the plan does (--tf %g)", r->t, o->tf);
+    else if (worst >= 0)
+        snprintf(buf, n, "input %s was saturated at --torque-limit for %.4g s, so the "
+                 "controller could not follow the plan", m->tau_names[worst], r->saturated[worst]);
+    else if (o->controller == WS_CONTROL_FEEDFORWARD)
+        snprintf(buf, n, "feedforward has no pose feedback, so the plant's deviation from the "
+                 "controller's model is never corrected (use --controller track)");
+    else
+        snprintf(buf, n, "the tracking error had not decayed by the end: the plant differs "
+                 "from the controller's model (--plant-param) or the gains are too low");
+}
+
 int main(int argc, char **argv)
 {
     ws_options o;
@@ -241,8 +264,9 @@ int main(int argc, char **argv)
     }
     if (ws_plan_find_axes(m, p_ctrl, &axes, &why)) {
         if (o.controller != WS_CONTROL_NONE) {
-            fprintf(stderr, "wheelsim: --model %s: the planner cannot plan for this model: %s; "
-                    "simulate it with --controller none --torque\n", m->name, why);
+            fprintf(stderr, "wheelsim: --model %s: Campion class (%d,%d): the planner cannot plan "
+                    "for this model: %s; simulate it with --controller none --torque\n",
+                    m->name, m->mobility_degree, m->steer_degree, why);
             code = EXIT_INPUT;
             goto done;
         }
@@ -258,7 +282,7 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
-    status = planp ? ws_plan_init(&plan, m, o.from, o.to, o.tf, o.path_gain) : 0;
+    status = planp ? ws_plan_init(&plan, m, p_ctrl, o.from, o.to, o.tf, o.path_gain) : 0;
     if (status == GSL_ESING) {
         fprintf(stderr, "wheelsim: --from %g,%g,%g --to %g,%g,%g --path-gain %g: the planned "
                 "path has a cusp, where its heading is undefined; change the poses or the gain\n",
@@ -331,6 +355,17 @@ int main(int argc, char **argv)
         code = EXIT_INTEGRATION;
     }
     summary(&o, &r, &st, out_name, wall);
+    if (code == EXIT_OK && planp && o.controller != WS_CONTROL_NONE && r.rows > 0) {
+        const double pos = hypot(r.pose[0] - o.to[0], r.pose[1] - o.to[1]);
+        const double head = fabs(ws_wrap_angle(r.pose[2] - o.to[2]));
+        if (!(pos <= o.goal_tol[0] && head <= o.goal_tol[1])) {
+            char why_missed[256];
+            miss_reason(&o, &r, why_missed, sizeof why_missed);
+            fprintf(stderr, "wheelsim: missed the goal by %.3e m and %.3e rad (--goal-tol %g,%g): "
+                    "%s\n", pos, head, o.goal_tol[0], o.goal_tol[1], why_missed);
+            code = EXIT_MISSED;
+        }
+    }
 
 done:
     if (r.out && r.out != stdout && fclose(r.out) == EOF && code == EXIT_OK) {

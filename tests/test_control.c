@@ -24,7 +24,7 @@ static const double from[3] = { 0, 0, 0 }, to[3] = { 1.5, -0.4, 0 };
 static void setup(ws_plan *pl, double p[3])
 {
     unicycle_model.params_default(p);
-    assert_int_equal(ws_plan_init(pl, &unicycle_model, from, to, 4.0, hypot(1.5, 0.4)), 0);
+    assert_int_equal(ws_plan_init(pl, &unicycle_model, p, from, to, 4.0, hypot(1.5, 0.4)), 0);
 }
 
 /* x = [q; nu] sitting exactly on the reference at time t. */
@@ -106,7 +106,7 @@ static void check_inverse_dynamics(const ws_model *m)
     assert_true(m->nparam <= 16 && m->nq + m->nnu <= 16 && m->ncastor == 0);
     m->params_default(p);
     assert_int_equal(ws_plan_find_axes(m, p, &ax, NULL), 0);
-    assert_int_equal(ws_plan_init(&pl, m, from, to, 4.0, hypot(1.5, 0.4)), 0);
+    assert_int_equal(ws_plan_init(&pl, m, p, from, to, 4.0, hypot(1.5, 0.4)), 0);
     ws_gains_default(&g);
     assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, m, p, &pl, &g, NULL), 0);
     for (t = 0.1; t < 4.0; t += 0.45) {
@@ -116,12 +116,14 @@ static void check_inverse_dynamics(const ws_model *m)
         x[0] = r.x;
         x[1] = r.y;
         x[2] = r.theta;
-        x[m->nq + ax.iv] = r.nu[0];
-        x[m->nq + ax.iw] = r.nu[1];
+        for (i = 0; i < 2; i++)
+            x[m->nq + i] = ax.G[2 * i] * r.nu[0] + ax.G[2 * i + 1] * r.nu[1];
         assert_int_equal(ws_control_torque(&c, t, x, tau), 0);
         m->rhs(x, tau, p, xdot);
-        worst = fmax(worst, fabs(xdot[m->nq + ax.iv] - r.nudot[0]) / (1.0 + fabs(r.nudot[0])));
-        worst = fmax(worst, fabs(xdot[m->nq + ax.iw] - r.nudot[1]) / (1.0 + fabs(r.nudot[1])));
+        for (i = 0; i < 2; i++) {
+            const double planned = ax.G[2 * i] * r.nudot[0] + ax.G[2 * i + 1] * r.nudot[1];
+            worst = fmax(worst, fabs(xdot[m->nq + i] - planned) / (1.0 + fabs(planned)));
+        }
     }
     assert_true(worst < 1e-10);
 }
@@ -152,6 +154,20 @@ static void test_computed_torque_follows_the_model_s_velocity_order(void **state
  * its left normal, c in heading) and compare with Kanayama's law written
  * out. Forward axis body +y (HILARE), at a heading where no axis is
  * aligned with the world's. */
+/* Two fixed wheels at (+-1, 0), axles along body x: forward is body +y. */
+static void axles_along_x(const double p[], double out[])
+{
+    int k;
+    (void)p;
+    for (k = 0; k < 2; k++) {
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_X] = k ? -1.0 : 1.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_Y] = 0.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_ANGLE] = 0.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_OFFSET] = 0.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_RADIUS] = 1.0;
+    }
+}
+
 static void test_kanayama_errors_are_taken_in_the_robot_frame(void **state)
 {
     static const double body[6] = { 0, 1, 0, 0, 0, 1 };
@@ -166,12 +182,15 @@ static void test_kanayama_errors_are_taken_in_the_robot_frame(void **state)
     const double fw[2] = { -sin(x[2]), cos(x[2]) }, lw[2] = { -cos(x[2]), -sin(x[2]) };
     (void)state;
     m.nu_body = body;
+    m.wheel_geometry = axles_along_x;
     unicycle_model.params_default(p);
-    assert_int_equal(ws_plan_init(&pl, &m, from, to, 4.0, 1.0), 0);
+    assert_int_equal(ws_plan_init(&pl, &m, p, from, to, 4.0, 1.0), 0);
     assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &m, p, &pl, &g, NULL), 0);
     r.x = x[0] + a * fw[0] + b * lw[0];
     r.y = x[1] + a * fw[1] + b * lw[1];
     r.theta = x[2] + e;
+    r.cx = r.x;   /* both axles pass through the origin: it is the flat point */
+    r.cy = r.y;
     r.nu[0] = v_r;
     r.nu[1] = w_r;
     r.nudot[0] = r.nudot[1] = 0.0;

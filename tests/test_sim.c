@@ -169,7 +169,7 @@ static void test_a_sampled_controller_holds_its_torque_between_samples(void **st
     int k, changes = 0;
     (void)state;
     constant_torque_config(&cfg, &c);
-    assert_int_equal(ws_plan_init(&pl, &unicycle_model, from, to, 1.0, 1.0), 0);
+    assert_int_equal(ws_plan_init(&pl, &unicycle_model, p, from, to, 1.0, 1.0), 0);
     ws_gains_default(&g);
     assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &unicycle_model, p, &pl, &g, NULL), 0);
     cfg.plan = &pl;

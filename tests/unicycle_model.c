@@ -142,10 +142,29 @@ static double kinetic_energy(const double x[], const double p[])
     return 0.5 * p[0] * x[NQ] * x[NQ] + 0.5 * p[1] * x[NQ + 1] * x[NQ + 1];
 }
 
+/* Two fixed wheels at (0, -1) and (0, 1), axles along body y. */
+static const char *const wheel_names[] = { "right", "left" };
+static const int wheel_type[] = { WS_WHEEL_FIXED, WS_WHEEL_FIXED };
+static const int wheel_steer_q1[] = { 0, 0 };
+
+static void wheel_geometry(const double p[], double out[])
+{
+    int k;
+    (void)p;
+    for (k = 0; k < 2; k++) {
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_X] = 0.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_Y] = k ? 1.0 : -1.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_ANGLE] = 1.5707963267948966;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_OFFSET] = 0.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_RADIUS] = 1.0;
+    }
+}
+
 const ws_model unicycle_model = {
     "unicycle", "tests/unicycle_model.c", NQ, NNU, NTAU, 3, 3, 0,
     q_names, nu_names, tau_names, param_names, param_units, nu_body, driven_q, NULL,
     param_docs, 2, 0, 2, check_what, check_text, check_bound, check_values,
     params_default, castor_trail, constraint_matrix, null_space, mass_matrix,
     bias_forces, reduced_mass, reduced_bias, input_map, rhs, kinetic_energy,
+    2, wheel_names, wheel_type, wheel_steer_q1, wheel_geometry,
 };

@@ -65,9 +65,13 @@ lt "$rows_peak" "$(awk -v a="$fine" 'BEGIN { print 0.95 * a }')" || fail "test s
 ok "peak |$tau| $coarse N m at --dt-out 0.5 (rows alone: $rows_peak), $fine N m at 0.01"
 
 # --torque-limit saturates the inputs: the peak is the limit, and the
-# summary says for how long, between 0 and the run.
+# summary says for how long, between 0 and the run. At 70 % of the peak
+# torque the robot cannot follow the plan: the run misses its goal and says
+# that saturation is why (exit 3).
 limit=$(awk -v a="$fine" 'BEGIN { printf "%.6g", 0.7 * a }')
-ws 0 --torque-limit "$limit"
+ws 3 --torque-limit "$limit"
+tail -1 "$tmp/err" | grep -q "^wheelsim: missed the goal by .*: input [^ ]* was saturated at --torque-limit" ||
+    fail "--torque-limit $limit: the miss does not name the saturation: $(tail -1 "$tmp/err")"
 awk -v a="$(peak "$tau")" -v l="$limit" 'BEGIN { exit !(a <= l * (1 + 1e-15)) }' || fail "peak above the limit $limit"
 sat=$(sed -n "s/.*saturated:.* $tau \([0-9.e+-]*\) s.*/\1/p" "$tmp/err")
 [ -n "$sat" ] && lt 0 "$sat" && lt "$sat" 4 || fail "--torque-limit $limit: saturated time '$sat'"

@@ -13,8 +13,14 @@ heavy=$(awk '$1 == "m_c" || $1 == "I_c" { printf "%s=%.17g ", $1, 1.2 * $2 }' "$
 plant=$(for s in $heavy; do printf -- '--plant-param %s ' "$s"; done)
 both=$(for s in $heavy; do printf -- '--param %s ' "$s"; done)
 
+# Under mismatch the goal is 1 cm and 0.02 rad; at the default 1 mm and
+# 1 mrad the 7 mrad heading error is a miss, reported as such (exit 3).
 # shellcheck disable=SC2086
-ws 0 $plant
+ws 3 $plant
+tail -1 "$tmp/err" | grep -q "^wheelsim: missed the goal by .*: the tracking error had not decayed" ||
+    fail "mismatch at the default --goal-tol: $(tail -1 "$tmp/err")"
+# shellcheck disable=SC2086
+ws 0 $plant --goal-tol 0.01,0.02
 set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
 lt "$1" 0.01 || fail "mismatch: final position error $1 m"
 lt "$2" 0.02 || fail "mismatch: final heading error $2 rad"
@@ -33,7 +39,7 @@ ok "--param sets plant and controller alike: error $1 m, $2 rad"
 
 # The heavier plant is simulated as such: its peak kinetic energy is larger.
 # shellcheck disable=SC2086
-ws 0 $plant
+ws 0 $plant --goal-tol 0.01,0.02
 heavy=$(awk -F, -v c="$(col "$tmp/out.csv" energy)" 'NR > 1 && $c > m { m = $c } END { print m }' "$tmp/out.csv")
 ws 0
 light=$(awk -F, -v c="$(col "$tmp/out.csv" energy)" 'NR > 1 && $c > m { m = $c } END { print m }' "$tmp/out.csv")

@@ -1,22 +1,54 @@
 #!/bin/sh
 # One wheelsim serves every model in models/: --list-models names them, and
-# each mobility-2 model reaches the paper scenario's goal under its own
-# forward axis (diffdrive: body +x, so the same goal is an S-turn).
+# each (2,0) model reaches the paper scenario's goal and one that turns by
+# 1 rad, under its own forward axis (diffdrive: body +x, so the same goal is
+# an S-turn), exactly and with a 20 % heavier plant. A model of a class the
+# planner does not serve is refused on one line.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
 
 ws 0 --list-models
 cp "$tmp/out.csv" "$tmp/models"
+# Mass and inertia 20 % heavier in the plant than in the controller, from
+# the model's own defaults: the parameters the platform's mass and inertia
+# are named by in the model file.
+heavy() {
+    "$WS" --describe "$1" | awk '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 }
+        on && ($1 == "m_c" || $1 == "I_c") { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }'
+}
 for f in "$(dirname "$0")"/../models/*.toml; do
     m=$(basename "$f" .toml)
     grep -q "^$m	" "$tmp/models" || fail "--list-models lacks $m"
-    ws 0 --model "$m"
-    head -n 1 "$tmp/out.csv" | grep -q '^t,x,y,theta,' || fail "$m: header $(head -n 1 "$tmp/out.csv")"
-    well_formed "$tmp/out.csv"
-    # As for HILARE: exact feedforward, so only integration error remains.
-    set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
-    lt "$1" 1e-6 && lt "$2" 1e-6 || fail "$m: final error $1 m, $2 rad"
-    ok "$m reaches the goal: error $1 m, $2 rad"
+    "$WS" --describe "$m" >"$tmp/describe" || fail "--describe $m failed"
+    if ! grep -q "Campion class (2,0)" "$tmp/describe"; then
+        # No planner for this class yet: one line, exit 2, naming the class.
+        ws 2 --model "$m"
+        [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^wheelsim: --model $m: Campion class ([0-9],[0-9]): the planner cannot plan" "$tmp/err" ||
+            fail "$m: refusal is not one line naming the class: $(cat "$tmp/err")"
+        ok "$m: its class has no planner yet, refused on one line"
+        continue
+    fi
+    for goal in 1.5,-0.4,0 1.5,-0.4,1.0; do
+        ws 0 --model "$m" --to "$goal"
+        head -n 1 "$tmp/out.csv" | grep -q '^t,x,y,theta,' || fail "$m: header $(head -n 1 "$tmp/out.csv")"
+        well_formed "$tmp/out.csv"
+        # As for HILARE: the exact model, so only integration error remains.
+        # shellcheck disable=SC2046
+        set -- $(pose_error "$tmp/out.csv" $(echo "$goal" | tr , ' '))
+        lt "$1" 1e-6 && lt "$2" 1e-6 || fail "$m --to $goal: final error $1 m, $2 rad"
+        ok "$m reaches $goal: error $1 m, $2 rad"
+        plant=$(heavy "$m")
+        if [ "$(echo $plant | wc -w)" -ne 4 ]; then
+            echo "wheelsim_models: $m names its platform mass and inertia other than m_c, I_c: no mismatch run"
+            continue
+        fi
+        # shellcheck disable=SC2086
+        ws 0 --model "$m" --to "$goal" $plant --goal-tol 0.01,0.02
+        # shellcheck disable=SC2046
+        set -- $(pose_error "$tmp/out.csv" $(echo "$goal" | tr , ' '))
+        lt "$1" 0.01 && lt "$2" 0.02 || fail "$m --to $goal, +20 % mass and inertia: final error $1 m, $2 rad"
+        ok "$m reaches $goal with +20 % mass and inertia: error $1 m, $2 rad"
+    done
 done
 [ "$(wc -l <"$tmp/models")" -eq "$(ls "$(dirname "$0")"/../models/*.toml | wc -l)" ] ||
     fail "--list-models lists models that are not in models/"
@@ -24,7 +56,8 @@ done
 # --help documents every option and exits 0.
 ws 0 --help
 for o in --model --controller --torque --param --plant-param --from --to --init --tf \
-         --duration --path-gain --stepper --rtol --atol --dt-out --control-rate --max-steps --out; do
+         --duration --path-gain --stepper --rtol --atol --dt-out --control-rate --max-steps --out \
+         --goal-tol; do
     grep -q -- "$o " "$tmp/out.csv" || fail "--help does not document $o"
 done
 ok "--help documents every option"

@@ -34,8 +34,13 @@ ws 2 --control-rate 10
 [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^wheelsim: --control-rate 10: the sampled control cannot hold the gains" "$tmp/err" ||
     fail "--control-rate 10: $(cat "$tmp/err")"
 ws 2 --control-rate 25
-ws 0 --control-rate 30
+# 30 Hz holds the loop but not the 1 mm / 1 mrad goal (1.3e-4 m, 1.05e-3
+# rad): the run reports the miss; 1 cm and 0.02 rad it does reach.
+ws 3 --control-rate 30
+grep -q "^wheelsim: missed the goal by .* (--goal-tol 0.001,0.001): " "$tmp/err" ||
+    fail "--control-rate 30: no one-line reason for the miss: $(tail -1 "$tmp/err")"
+ws 0 --control-rate 30 --goal-tol 0.01,0.02
 set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
 lt "$1" 0.01 || fail "30 Hz: final position error $1 m"
-ws 0 --control-rate 10 --kv 15,15
-ok "a rate below k_v/2 is refused with its cause; 30 Hz (and 10 Hz with k_v = 15) still run"
+ws 0 --control-rate 10 --kv 15,15 --goal-tol 0.01,0.02
+ok "a rate below k_v/2 is refused with its cause; 30 Hz (and 10 Hz with k_v = 15) still run within 1 cm"
