@@ -171,3 +171,8 @@ int ws_control_torque(const ws_control *c, double t, const double x[], double ta
             return GSL_EBADFUNC;
     return 0;
 }
+
+int ws_control_torque_cb(void *ctx, double t, const double x[], double tau[])
+{
+    return ws_control_torque(ctx, t, x, tau);
+}

@@ -71,4 +71,7 @@ void ws_control_kinematic(const ws_control *c, const double x[],
  * H, h or E, or the torque, is not finite. tau is unspecified on failure. */
 int ws_control_torque(const ws_control *c, double t, const double x[], double tau[]);
 
+/* ws_control_torque as the simulator's torque callback; ctx is a ws_control. */
+int ws_control_torque_cb(void *ctx, double t, const double x[], double tau[]);
+
 #endif

@@ -230,3 +230,12 @@ void ws_plan_eval(const ws_plan *pl, double t, ws_ref *ref)
     ref->nudot[0] = dt / sig * sd * sd + sig * sdd;
     ref->nudot[1] = th2 * sd * sd + th1 * sdd;
 }
+
+void ws_plan_reference(void *ctx, double t, double pose[3])
+{
+    ws_ref ref;
+    ws_plan_eval(ctx, t, &ref);
+    pose[0] = ref.x;
+    pose[1] = ref.y;
+    pose[2] = ref.theta;
+}

@@ -65,6 +65,10 @@ int ws_plan_init(ws_plan *plan, const ws_model *m, const double p[], const doubl
 /* The reference at time t (any t >= 0; t > tf holds the goal at rest). */
 void ws_plan_eval(const ws_plan *plan, double t, ws_ref *ref);
 
+/* The origin's reference posture at t, as the simulator's reference
+ * callback; ctx is a ws_plan. */
+void ws_plan_reference(void *ctx, double t, double pose[3]);
+
 /* Wrap an angle into (-pi, pi]. */
 double ws_wrap_angle(double a);
 

@@ -42,8 +42,8 @@ typedef struct sim {
 
 static const char *control_failure(int status)
 {
-    return status == GSL_ESING ? "the controller's input map E is singular"
-                               : "the controller's torque is not finite";
+    return status == GSL_ESING ? "the torque law met a singular matrix (the input map E)"
+                               : "the torque law gave a value that is not finite";
 }
 
 /* dy/dt at (t, y) and the torque applied there. */
@@ -57,7 +57,7 @@ static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
         for (i = 0; i < m->ntau; i++)
             tau[i] = s->tau_held[i];
     } else {
-        status = ws_control_torque(s->cfg->control, t, y, tau);
+        status = s->cfg->torque(s->cfg->torque_ctx, t, y, tau);
         if (status) {
             s->what = control_failure(status);
             return GSL_EBADFUNC;
@@ -108,12 +108,8 @@ static int sample(sim *s, double t, const double y[], double *dydt, double *tau,
     row.x = y;
     row.qdot = dydt;
     row.tau = tau;
-    if (cfg->plan && with_ref) {
-        ws_ref ref;
-        ws_plan_eval(cfg->plan, t, &ref);
-        row.ref[0] = ref.x;
-        row.ref[1] = ref.y;
-        row.ref[2] = ref.theta;
+    if (cfg->reference && with_ref) {
+        cfg->reference(cfg->reference_ctx, t, row.ref);
     } else {
         row.ref[0] = row.ref[1] = row.ref[2] = NAN;
     }
@@ -162,7 +158,9 @@ static int config_ok(const ws_sim_config *c)
 {
     const ws_model *m = c->model;
     int i;
-    if (!m || !c->p_plant || !c->control || !c->stepper || !c->x0 || !c->row)
+    if (!m || !c->p_plant || !c->torque || !c->stepper || !c->x0 || !c->row)
+        return 0;
+    if (!(isfinite(c->restart_time) && c->restart_time >= 0.0))
         return 0;
     if (!(isfinite(c->rtol) && c->rtol > 0.0 && isfinite(c->atol) && c->atol > 0.0))
         return 0;
@@ -285,10 +283,10 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     if (s.held && 1.0 / cfg->control_rate < spacing)
         spacing = 1.0 / cfg->control_rate;
     snap = 1e-6 * spacing + 8.0 * DBL_EPSILON * T;
-    tf_pending = cfg->plan && cfg->plan->tf < T - snap;
+    tf_pending = cfg->restart_time > 0.0 && cfg->restart_time < T - snap;
 
     if (s.held) {
-        status = ws_control_torque(cfg->control, 0.0, y, s.tau_held);
+        status = cfg->torque(cfg->torque_ctx, 0.0, y, s.tau_held);
         if (status) {
             s.what = control_failure(status);
             status = GSL_EBADFUNC;
@@ -303,7 +301,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     while (t < T) {
         const double t_out = k_out * cfg->dt_out;
         const double t_ctl = s.held ? k_ctl / cfg->control_rate : T;
-        const double t_tf = tf_pending ? cfg->plan->tf : T;
+        const double t_tf = tf_pending ? cfg->restart_time : T;
         double tn = T;
         int at_out, at_ctl, at_tf, at_end;
 
@@ -327,7 +325,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         if (at_ctl || at_tf)
             gsl_odeiv2_driver_reset(d);
         if (at_ctl) {
-            status = ws_control_torque(cfg->control, t, y, s.tau_held);
+            status = cfg->torque(cfg->torque_ctx, t, y, s.tau_held);
             if (status) {
                 s.what = control_failure(status);
                 status = GSL_EBADFUNC;

@@ -1,5 +1,9 @@
 /* sim.h: integrate a model under a torque law with GSL's odeiv2 driver.
  *
+ * The integrator knows nothing of planners or controllers: the torque and
+ * the reference columns come from callbacks (control.h and plan.h provide
+ * them for their objects; wheelsim's --inputs replay provides another).
+ *
  * The ODE state is [q; nu; W]: the model's state x = [q; nu] and the input
  * work W(t) = integral of tau . phi_dot_driven, integrated alongside so that
  * the energy balance T(t) - T(0) = W(t) holds to integration accuracy.
@@ -7,15 +11,14 @@
  * Output rows land exactly on every multiple of dt_out and on the final
  * time. With a control rate, the torque is computed at every multiple of
  * 1/rate and held (zero-order hold), and the driver restarts at each of
- * those instants; it restarts too at the plan's end tf, where the
- * reference's third derivative jumps. */
+ * those instants; it restarts too at restart_time, where the torque law's
+ * derivatives jump (a plan's end, where the reference's third derivative
+ * does). */
 #ifndef WS_SIM_H
 #define WS_SIM_H
 
 #include <gsl/gsl_odeiv2.h>
 
-#include "control.h"
-#include "plan.h"
 #include "wheel_model.h"
 
 /* One output sample. The arrays belong to the simulator and are valid only
@@ -33,8 +36,18 @@ typedef struct ws_sim_row {
 typedef struct ws_sim_config {
     const ws_model *model;
     const double *p_plant;      /* nparam: the plant's parameters */
-    const ws_control *control;
-    const ws_plan *plan;        /* for the reference columns; may be NULL */
+    /* The torque law: tau[ntau] at time t in state x = [q; nu]. Returns 0,
+     * or a GSL status that stops the run with GSL_EBADFUNC: GSL_ESING for a
+     * singular matrix, any other for a value that is not finite. */
+    int (*torque)(void *ctx, double t, const double x[], double tau[]);
+    void *torque_ctx;
+    /* The reference posture (x, y, theta) at t for the output rows; NULL:
+     * the reference columns are NaN. */
+    void (*reference)(void *ctx, double t, double pose[3]);
+    void *reference_ctx;
+    /* A time in (0, duration) where the torque law's derivatives jump (a
+     * plan's end), at which the stepper restarts; 0: none. */
+    double restart_time;
     const gsl_odeiv2_step_type *stepper;
     double rtol, atol;          /* > 0 */
     double duration;            /* > 0 */

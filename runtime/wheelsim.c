@@ -318,8 +318,11 @@ int main(int argc, char **argv)
 
     cfg.model = m;
     cfg.p_plant = p_plant;
-    cfg.control = &ctl;
-    cfg.plan = planp;
+    cfg.torque = ws_control_torque_cb;
+    cfg.torque_ctx = &ctl;
+    cfg.reference = planp ? ws_plan_reference : NULL;
+    cfg.reference_ctx = &plan;
+    cfg.restart_time = planp ? plan.tf : 0.0;
     cfg.stepper = o.stepper;
     cfg.rtol = o.rtol;
     cfg.atol = o.atol;

@@ -52,7 +52,8 @@ static void constant_torque_config(ws_sim_config *cfg, ws_control *c)
     memset(cfg, 0, sizeof *cfg);
     cfg->model = &unicycle_model;
     cfg->p_plant = p;
-    cfg->control = c;
+    cfg->torque = ws_control_torque_cb;
+    cfg->torque_ctx = c;
     cfg->stepper = ws_sim_stepper("rk8pd");
     cfg->rtol = 1e-12;
     cfg->atol = 1e-14;
@@ -172,7 +173,9 @@ static void test_a_sampled_controller_holds_its_torque_between_samples(void **st
     assert_int_equal(ws_plan_init(&pl, &unicycle_model, p, from, to, 1.0, 1.0), 0);
     ws_gains_default(&g);
     assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &unicycle_model, p, &pl, &g, NULL), 0);
-    cfg.plan = &pl;
+    cfg.reference = ws_plan_reference;
+    cfg.reference_ctx = &pl;
+    cfg.restart_time = pl.tf;
     cfg.control_rate = 50.0;   /* samples every 0.02 s, rows every 0.01 s */
     assert_int_equal(ws_sim_run(&cfg, &st), 0);
     assert_int_equal(R.n, 101);

@@ -100,8 +100,11 @@ int main(int argc, char **argv)
     memset(&cfg, 0, sizeof cfg);
     cfg.model = m;
     cfg.p_plant = p;
-    cfg.control = &ctl;
-    cfg.plan = NULL;
+    cfg.torque = ws_control_torque_cb;
+    cfg.torque_ctx = &ctl;
+    cfg.reference = NULL;
+    cfg.reference_ctx = NULL;
+    cfg.restart_time = 0.0;
     cfg.stepper = ws_sim_stepper("rk8pd");
     cfg.rtol = tol;
     cfg.atol = tol;
