@@ -26,6 +26,10 @@ static const char usage[] =
     "  --describe NAME        print a model's parameters, state, inputs and class, and exit\n"
     "  --controller KIND      track (default), feedforward or none\n"
     "  --torque T1,T2,...     constant torques (N m), for --controller none\n"
+    "  --inputs FILE.csv      replay a logged input history open loop: columns t (from 0,\n"
+    "                         increasing) and one per input name (see --describe); other\n"
+    "                         columns are ignored; --duration defaults to its last t\n"
+    "  --hold                 hold each logged input until the next row (default: linear)\n"
     "  --torque-limit L[,L2,...]  saturate each input at +-L (N m; one value for all);\n"
     "                         the summary reports how long each input was saturated\n"
     "  --kx K --ky K --ktheta K   Kanayama gains (1/s, 1/m^2, 1/m; default 10, 64, 16)\n"
@@ -193,11 +197,14 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
         memcpy(name, arg, len);
         name[len] = '\0';
 
-        if (strcmp(name, "--help") == 0 || strcmp(name, "--list-models") == 0) {
+        if (strcmp(name, "--help") == 0 || strcmp(name, "--list-models") == 0 ||
+            strcmp(name, "--hold") == 0) {
             if (eq)
                 return fail(err, errlen, "%s takes no value", name);
-            if (name[2] == 'h')
+            if (strcmp(name, "--help") == 0)
                 o->help = 1;
+            else if (strcmp(name, "--hold") == 0)
+                o->hold = 1;
             else
                 o->list_models = 1;
             continue;
@@ -214,7 +221,7 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
               IS("--tf") || IS("--duration") || IS("--path-gain") || IS("--stepper") ||
               IS("--rtol") || IS("--atol") || IS("--dt-out") || IS("--control-rate") ||
               IS("--max-steps") || IS("--out") || IS("--describe") || IS("--torque-limit") ||
-              IS("--goal-tol")))
+              IS("--goal-tol") || IS("--inputs")))
             return fail(err, errlen, "unknown option '%s' (see --help)", name);
         if (!val)
             return fail(err, errlen, "%s needs a value", name);
@@ -225,7 +232,12 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
             o->describe = val;
         } else if (IS("--torque-limit")) {
             o->torque_limit = val;
+        } else if (IS("--inputs")) {
+            if (*val == '\0')
+                return fail(err, errlen, "--inputs: empty file name");
+            o->inputs = val;
         } else if (IS("--controller")) {
+            o->controller_given = 1;
             if (strcmp(val, "track") == 0)
                 o->controller = WS_CONTROL_TRACK;
             else if (strcmp(val, "feedforward") == 0)
@@ -274,6 +286,7 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
             if (number_option(name, val, &o->tf, 1, err, errlen)) return -1;
         } else if (IS("--duration")) {
             if (number_option(name, val, &o->duration, 1, err, errlen)) return -1;
+            o->duration_given = 1;
         } else if (IS("--path-gain")) {
             if (number_option(name, val, &o->path_gain, 1, err, errlen)) return -1;
         } else if (IS("--stepper")) {
@@ -323,6 +336,16 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
         if (!(o->path_gain > 0.0))
             return fail(err, errlen, "--from and --to are at the same position: "
                         "give --path-gain to set the size of the manoeuvre");
+    }
+    if (o->inputs && o->controller_given)
+        return fail(err, errlen, "--inputs %s: a replay is open loop; it takes no --controller", o->inputs);
+    if (o->inputs && o->torque)
+        return fail(err, errlen, "--torque %s: --inputs %s already gives the torques", o->torque, o->inputs);
+    if (o->hold && !o->inputs)
+        return fail(err, errlen, "--hold: only used with --inputs");
+    if (o->inputs) {
+        o->controller = WS_CONTROL_NONE;
+        o->controller_name = "replay";
     }
     if (o->torque && o->controller != WS_CONTROL_NONE)
         return fail(err, errlen, "--torque %s: only used with --controller none", o->torque);
@@ -467,7 +490,7 @@ int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
             return -1;
     }
 
-    if (o->controller == WS_CONTROL_NONE) {
+    if (o->controller == WS_CONTROL_NONE && !o->inputs) {
         if (!o->torque)
             return fail(err, errlen, "--controller none needs --torque with %d values", m->ntau);
         if (vector_option("--torque", o->torque, torque, m->ntau, err, errlen))

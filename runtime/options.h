@@ -24,6 +24,9 @@ typedef struct ws_options {
     ws_control_kind controller;          /* --controller, default track */
     const char *controller_name;
     const char *torque;                  /* --torque T1,T2,... (unparsed) */
+    const char *inputs;                  /* --inputs FILE: replay (controller none) */
+    int hold;                            /* --hold: zero-order hold of the replay */
+    int controller_given, duration_given;
     const char *init;                    /* --init x0,... (unparsed) */
     double from[3], to[3];               /* --from, --to */
     double tf;                           /* --tf */

@@ -19,6 +19,7 @@
 #include "csv.h"
 #include "options.h"
 #include "plan.h"
+#include "replay.h"
 #include "sim.h"
 #include "wheel_model.h"
 
@@ -204,6 +205,8 @@ int main(int argc, char **argv)
     ws_plan plan;
     const ws_plan *planp = &plan;
     ws_control ctl;
+    ws_replay replay = { 0, 0, 0, NULL, NULL };
+    double duration;
     ws_sim_config cfg;
     ws_sim_stats st;
     report r;
@@ -262,7 +265,34 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
-    if (ws_plan_find_axes(m, p_ctrl, &axes, &why)) {
+    duration = o.duration;
+    if (o.inputs) {
+        FILE *f = fopen(o.inputs, "r");
+        if (!f) {
+            fprintf(stderr, "wheelsim: --inputs %s: cannot open: %s\n", o.inputs, strerror(errno));
+            code = EXIT_INPUT;
+            goto done;
+        }
+        status = ws_replay_load(&replay, m, f, o.hold, err, sizeof err);
+        fclose(f);
+        if (status) {
+            fprintf(stderr, "wheelsim: --inputs %s: %s\n", o.inputs, err);
+            code = EXIT_INPUT;
+            goto done;
+        }
+        if (!o.duration_given)
+            duration = ws_replay_end(&replay);
+        /* The same guard as ws_options_parse's: 10^9 rows is a typing error. */
+        if (!(duration > 0.0) || duration / o.dt_out > 1e9) {
+            fprintf(stderr, "wheelsim: --inputs %s: the history ends at t = %g s: give --duration "
+                    "(and a --dt-out that makes at most 1e9 rows)\n", o.inputs, duration);
+            code = EXIT_INPUT;
+            goto done;
+        }
+    }
+    if (o.inputs) {
+        planp = NULL;   /* a replay has no reference: its columns are NaN */
+    } else if (ws_plan_find_axes(m, p_ctrl, &axes, &why)) {
         if (o.controller != WS_CONTROL_NONE) {
             fprintf(stderr, "wheelsim: --model %s: Campion class (%d,%d): the planner cannot plan "
                     "for this model: %s; simulate it with --controller none --torque\n",
@@ -318,15 +348,15 @@ int main(int argc, char **argv)
 
     cfg.model = m;
     cfg.p_plant = p_plant;
-    cfg.torque = ws_control_torque_cb;
-    cfg.torque_ctx = &ctl;
+    cfg.torque = o.inputs ? ws_replay_torque : ws_control_torque_cb;
+    cfg.torque_ctx = o.inputs ? (void *)&replay : (void *)&ctl;
     cfg.reference = planp ? ws_plan_reference : NULL;
     cfg.reference_ctx = &plan;
     cfg.restart_time = planp ? plan.tf : 0.0;
     cfg.stepper = o.stepper;
     cfg.rtol = o.rtol;
     cfg.atol = o.atol;
-    cfg.duration = o.duration;
+    cfg.duration = duration;
     cfg.dt_out = o.dt_out;
     cfg.control_rate = o.control_rate;
     cfg.max_steps = o.max_steps;
@@ -375,6 +405,7 @@ done:
         fprintf(stderr, "wheelsim: --out %s: cannot close: %s\n", out_name, strerror(errno));
         code = EXIT_INPUT;
     }
+    ws_replay_free(&replay);
     free(mem);
     return code;
 }

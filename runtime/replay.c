@@ -1,0 +1,220 @@
+/* replay.c: read and interpolate a logged input history (see replay.h). */
+#define _POSIX_C_SOURCE 200809L   /* getline */
+#include "replay.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int fail(char *err, size_t n, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, n, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+/* Split line (modified in place) at commas into at most max fields. Returns
+ * the field count, or max + 1 when there are more. */
+static int split(char *line, char **field, int max)
+{
+    int n = 0;
+    char *s = line;
+    for (;;) {
+        char *c = strchr(s, ',');
+        if (n == max)
+            return max + 1;
+        field[n++] = s;
+        if (!c)
+            return n;
+        *c = '\0';
+        s = c + 1;
+    }
+}
+
+static void chomp(char *line)
+{
+    size_t n = strlen(line);
+    while (n > 0 && (line[n - 1] == '\n' || line[n - 1] == '\r'))
+        line[--n] = '\0';
+}
+
+static int finite_number(const char *s, double *v)
+{
+    char *stop;
+    errno = 0;
+    *v = strtod(s, &stop);
+    return stop != s && *stop == '\0' && errno != ERANGE && isfinite(*v);
+}
+
+/* Where each needed column sits: col[0] for t, col[1 + k] for input k. */
+static int find_columns(const ws_model *m, char **name, int ncol, int *col, char *err, size_t errlen)
+{
+    int k, j;
+    for (k = 0; k <= m->ntau; k++) {
+        const char *want = k == 0 ? "t" : m->tau_names[k - 1];
+        col[k] = -1;
+        for (j = 0; j < ncol; j++)
+            if (strcmp(name[j], want) == 0) {
+                if (col[k] >= 0)
+                    return fail(err, errlen, "line 1: column '%s' appears twice", want);
+                col[k] = j;
+            }
+        if (col[k] < 0)
+            return fail(err, errlen, "line 1: no column '%s' (needs t and one column per input of "
+                        "model %s)", want, m->name);
+    }
+    return 0;
+}
+
+static int grow(ws_replay *r, long *cap)
+{
+    const long n = *cap ? 2 * *cap : 256;
+    double *t = realloc(r->t, sizeof(double) * (size_t)n);
+    double *tau;
+    if (!t)
+        return -1;
+    r->t = t;
+    tau = realloc(r->tau, sizeof(double) * (size_t)n * (size_t)r->ntau);
+    if (!tau)
+        return -1;
+    r->tau = tau;
+    *cap = n;
+    return 0;
+}
+
+/* Upper bound on columns: more is not a log anyone wrote by hand or tool. */
+#define MAX_COLUMNS 4096
+
+int ws_replay_load(ws_replay *r, const ws_model *m, FILE *f, int hold, char *err, size_t errlen)
+{
+    char *line = NULL, **field = NULL;
+    size_t len = 0;
+    long lineno = 0, cap = 0;
+    int *col = NULL, ncol = 0, status = -1;
+
+    memset(r, 0, sizeof *r);
+    r->ntau = m->ntau;
+    r->hold = hold;
+    field = malloc(sizeof(char *) * (MAX_COLUMNS + 1));
+    col = malloc(sizeof(int) * (size_t)(m->ntau + 1));
+    if (!field || !col) {
+        fail(err, errlen, "out of memory");
+        goto out;
+    }
+    while (getline(&line, &len, f) != -1) {
+        int n, k;
+        lineno++;
+        chomp(line);
+        if (lineno == 1) {
+            ncol = split(line, field, MAX_COLUMNS);
+            if (ncol > MAX_COLUMNS) {
+                fail(err, errlen, "line 1: more than %d columns", MAX_COLUMNS);
+                goto out;
+            }
+            if (find_columns(m, field, ncol, col, err, errlen))
+                goto out;
+            continue;
+        }
+        if (line[0] == '\0') {
+            fail(err, errlen, "line %ld: empty line", lineno);
+            goto out;
+        }
+        n = split(line, field, ncol);
+        if (n != ncol) {
+            fail(err, errlen, "line %ld: %s%d fields, the header has %d", lineno,
+                 n > ncol ? "more than " : "", n > ncol ? ncol : n, ncol);
+            goto out;
+        }
+        if (r->nrow == cap && grow(r, &cap)) {
+            fail(err, errlen, "line %ld: out of memory", lineno);
+            goto out;
+        }
+        for (k = 0; k <= m->ntau; k++) {
+            double v;
+            if (!finite_number(field[col[k]], &v)) {
+                fail(err, errlen, "line %ld: column '%s': '%.40s' is not a finite number", lineno,
+                     k ? m->tau_names[k - 1] : "t", field[col[k]]);
+                goto out;
+            }
+            if (k == 0)
+                r->t[r->nrow] = v;
+            else
+                r->tau[r->nrow * r->ntau + k - 1] = v;
+        }
+        if (r->nrow == 0 && r->t[0] != 0.0) {
+            fail(err, errlen, "line %ld: the first time is %.17g; the history must start at t = 0",
+                 lineno, r->t[0]);
+            goto out;
+        }
+        if (r->nrow > 0 && !(r->t[r->nrow] > r->t[r->nrow - 1])) {
+            fail(err, errlen, "line %ld: t = %.17g does not increase (previous row %.17g)", lineno,
+                 r->t[r->nrow], r->t[r->nrow - 1]);
+            goto out;
+        }
+        r->nrow++;
+    }
+    if (ferror(f)) {
+        fail(err, errlen, "read error: %s", strerror(errno ? errno : EIO));
+        goto out;
+    }
+    if (lineno == 0) {
+        fail(err, errlen, "the file is empty (needs a header line and rows)");
+        goto out;
+    }
+    if (r->nrow == 0) {
+        fail(err, errlen, "line %ld: no rows after the header", lineno);
+        goto out;
+    }
+    status = 0;
+out:
+    free(line);
+    free(field);
+    free(col);
+    if (status)
+        ws_replay_free(r);
+    return status;
+}
+
+double ws_replay_end(const ws_replay *r)
+{
+    return r->t[r->nrow - 1];
+}
+
+void ws_replay_free(ws_replay *r)
+{
+    free(r->t);
+    free(r->tau);
+    r->t = r->tau = NULL;
+    r->nrow = 0;
+}
+
+int ws_replay_torque(void *ctx, double t, const double x[], double tau[])
+{
+    const ws_replay *r = ctx;
+    long lo = 0, hi = r->nrow - 1;
+    int k;
+    (void)x;
+    if (t >= r->t[hi] || hi == 0) {
+        for (k = 0; k < r->ntau; k++)
+            tau[k] = r->tau[hi * r->ntau + k];
+        return 0;
+    }
+    /* The row lo with t[lo] <= t < t[lo + 1] (t before 0 takes row 0). */
+    while (hi - lo > 1) {
+        const long mid = lo + (hi - lo) / 2;
+        if (r->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    for (k = 0; k < r->ntau; k++) {
+        const double a = r->tau[lo * r->ntau + k], b = r->tau[hi * r->ntau + k];
+        const double u = (t - r->t[lo]) / (r->t[hi] - r->t[lo]);
+        tau[k] = r->hold ? a : a + (t < r->t[lo] ? 0.0 : u) * (b - a);
+    }
+    return 0;
+}
