@@ -299,6 +299,8 @@ void check_c_name(const std::string &name, const std::string &where)
         // math functions the printer may call, and the expression constant
         "sin", "cos", "tan", "atan", "atan2", "exp", "log", "sqrt", "sinf", "cosf", "tanf", "atanf",
         "atan2f", "expf", "logf", "sqrtf", "pi",
+        // names the expression parser (GiNaC's) reads as constants
+        "I", "Euler", "Catalan",
         // argument names of the generated functions
         "q", "qdot", "nu", "state", "state_dot", "tau", "p", "A", "S", "M", "V", "H", "h", "E", "beta"};
     if (!is_c_identifier(name)) throw gen_error(where, "'" + name + "' is not a valid name (letters, digits, _; a letter first)");

@@ -1,12 +1,13 @@
 // fuzz_model: libFuzzer harness for wheelgen's front end. Each input is a
-// model file; it goes through the loader, the derivation, its symbolic checks
-// and the C emitter. Every refusal must be a gen_error (or a library
+// model file; it goes through the loader, the derivation, its symbolic checks,
+// the inertia check and the C emitter. Every refusal must be a gen_error (or a library
 // exception that main() would turn into one line); anything else, a crash,
 // a hang or a sanitizer report, is a bug.
 #include "checks.h"
 #include "emit_c.h"
 #include "error.h"
 #include "functions.h"
+#include "inertia.h"
 #include "mechanics.h"
 #include "model_file.h"
 
@@ -30,6 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (m.wheels.size() > 5) return 0;
         Mechanics k = derive(m);
         check_mechanics(k, path);
+        check_inertia(m, k);
         emit_c(m, k, model_functions(k));
     } catch (const gen_error &) {
     } catch (const std::exception &) {

@@ -401,10 +401,12 @@ static void check_castor_trail(const mc_sample *s, mc_check c[])
     for (int i = 0; i < m->ncastor; i++) {
         int r = m->castor_q[i];
         double terms = 0.0;
-        /* beta_i' at nu = e_0 is column 0 of S's row for beta_i; the row's
-         * largest entry bounds the size of its terms. */
-        for (int j = 0; j < nnu; j++)
-            terms = fmax(terms, fabs(S[r * nnu + j]));
+        /* beta_i' at nu = e_0 is column 0 of S's row for beta_i, a
+         * difference of terms that vanishes at the trailing angle; the
+         * terms are products of the twist and the geometry, as large as
+         * S's largest entry (not this row's: near zero it says nothing). */
+        for (int j = 0; j < nq * nnu; j++)
+            terms = fmax(terms, fabs(S[j]));
         mc_expect(&c[0], i, 0, S[r * nnu], 0.0, terms);
         /* Its slope in beta_i must be negative beyond its differencing error
          * (zero would be neutral). */

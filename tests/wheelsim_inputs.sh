@@ -74,3 +74,14 @@ sat=$(sed -n "s/.*saturated:.* $tau \([0-9.e+-]*\) s.*/\1/p" "$tmp/err")
 ws 0
 ! grep -q "saturated:" "$tmp/err" || fail "a run without a limit reports saturation"
 ok "--torque-limit $limit N m: $tau saturated for $sat s"
+
+# A valid model the planner cannot plan (tests/models/off_axle_drive.toml:
+# its origin is off the axle line): refused in one line saying why; without
+# the planner (--controller none) it still simulates.
+WSARGS=
+ws 2 --model off_axle_drive
+[ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^wheelsim: --model off_axle_drive: the planner cannot plan for this model: .*moves sideways" "$tmp/err" ||
+    fail "off_axle_drive: $(cat "$tmp/err")"
+msg=$(cat "$tmp/err")
+ws 0 --model off_axle_drive --controller none --torque 0.1,0.2 --duration 1
+ok "a model the planner cannot plan is refused ($msg); --controller none runs it"
