@@ -18,6 +18,10 @@ drift=$(awk -F, -v c="$(col "$csv" energy)" '
     NR > 2 { d = ($c - t0) / t0; if (d < 0) d = -d; if (d > m) m = d }
     END { printf "%.3e\n", m }' "$csv")
 lt "$drift" 1e-10 || fail "kinetic energy drifts by $drift (relative)"
+# Measured on the frozen paper model: 1.9e-15, far inside 1e-10 because the
+# integration errors happen to conserve T well here; about 10x that is a
+# regression bound.
+lt "$drift" 2e-14 || fail "kinetic energy drifts by $drift, 10x what it did (1.9e-15)"
 t0=$(awk -F, -v c="$(col "$csv" energy)" 'NR == 2 { print $c }' "$csv")
 lt 0 "$t0" || fail "initial kinetic energy $t0 J"
 ok "kinetic energy $t0 J conserved to $drift over 10 s"

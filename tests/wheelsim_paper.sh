@@ -24,6 +24,11 @@ ok "CSV: header, 401 rows on the dt-out grid"
 set -- $(pose_error "$csv" 1.5 -0.4 0)
 lt "$1" 1e-6 || fail "final position error $1 m"
 lt "$2" 1e-6 || fail "final heading error $2 rad"
+# Measured on the frozen paper model: 6.7e-16 m and 4.4e-16 rad, rounding
+# of the last steps. About 10x that guards against a regression the
+# feedback would otherwise hide far below 1e-6.
+lt "$1" 1e-14 || fail "final position error $1 m, 10x what it was (6.7e-16 m)"
+lt "$2" 1e-14 || fail "final heading error $2 rad, 10x what it was (4.4e-16 rad)"
 ok "paper run reaches the goal: error $1 m, $2 rad"
 
 # Under the paper's own axes (forward = body +y) the manoeuvre is Z-shaped:
