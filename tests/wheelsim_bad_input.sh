@@ -1,6 +1,8 @@
 #!/bin/sh
 # Bad input: each case exits 2 with exactly one line on stderr,
 # "wheelsim: ..." naming the offending option or value, and writes no CSV.
+# The cases name the frozen paper model's parameters and sizes, so they run
+# that model (a later --model in a case overrides it).
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
 
@@ -11,7 +13,7 @@ while IFS='|' read -r frag args; do
     # shellcheck disable=SC2086
     set -- $args
     set +e
-    "$WS" "$@" >"$tmp/out" 2>"$tmp/err"
+    "$WSALL" --model "$PAPER" "$@" >"$tmp/out" 2>"$tmp/err"
     got=$?
     set -e
     [ "$got" -eq 2 ] || { cat "$tmp/err" >&2; fail "wheelsim $args: exit $got, expected 2"; }

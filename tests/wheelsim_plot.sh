@@ -3,6 +3,8 @@
 # (not position), and refuses a missing or malformed CSV with one line.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
+# The figures named below are the paper model's (two wheels, a castor).
+paper_model
 
 plot=$(dirname "$0")/../scripts/plot
 ws 0
@@ -42,7 +44,8 @@ refuse "empty file" "$tmp/empty.csv" "$tmp/f"
 head -n 1 "$csv" >"$tmp/header.csv"
 refuse "a header but no rows" "$tmp/header.csv" "$tmp/f"
 sed '5s/,[^,]*$//' "$csv" >"$tmp/short.csv"
-refuse "short.csv:5: 22 fields, the header has 23" "$tmp/short.csv" "$tmp/f"
+fields=$(head -n 1 "$csv" | tr , '\n' | wc -l)
+refuse "short.csv:5: $((fields - 1)) fields, the header has $fields" "$tmp/short.csv" "$tmp/f"
 sed '7s/^[^,]*,[^,]*,/0.06,abc,/' "$csv" >"$tmp/word.csv"
 refuse "word.csv:7: field 2 (abc) is not a number" "$tmp/word.csv" "$tmp/f"
 sed '1s/,theta,/,heading,/' "$csv" >"$tmp/nocol.csv"
