@@ -78,3 +78,14 @@ sat=$(sed -n "s/.*saturated:.* $tau \([0-9.e+-]*\) s.*/\1/p" "$tmp/err")
 ws 0
 ! grep -q "saturated:" "$tmp/err" || fail "a run without a limit reports saturation"
 ok "--torque-limit $limit N m: $tau saturated for $sat s"
+
+# A valid model the planner cannot plan (tests/models/single_drive.toml: one
+# input for two velocities): refused in one line saying why; without the
+# planner (--controller none) it still simulates.
+WSARGS=
+ws 2 --model single_drive
+[ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^wheelsim: --model single_drive: Campion class (2,0): the planner cannot plan for this model: .*at least as many inputs as velocities" "$tmp/err" ||
+    fail "single_drive: $(cat "$tmp/err")"
+msg=$(cat "$tmp/err")
+ws 0 --model single_drive --controller none --torque 0.1 --duration 1
+ok "a model the planner cannot plan is refused ($msg); --controller none runs it"

@@ -3,7 +3,7 @@
 # each (2,0) model reaches the paper scenario's goal and one that turns by
 # 1 rad, under its own forward axis (diffdrive: body +x, so the same goal is
 # an S-turn), exactly and with a 20 % heavier plant. A model of a class the
-# planner does not serve is refused on one line.
+# planner does not serve is refused on one line, and simulates open loop.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
 
@@ -25,7 +25,10 @@ for f in "$(dirname "$0")"/../models/*.toml; do
         ws 2 --model "$m"
         [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^wheelsim: --model $m: Campion class ([0-9],[0-9]): the planner cannot plan" "$tmp/err" ||
             fail "$m: refusal is not one line naming the class: $(cat "$tmp/err")"
-        ok "$m: its class has no planner yet, refused on one line"
+        n=$(sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p' "$tmp/describe")
+        ws 0 --model "$m" --controller none --torque "$(awk -v n="$n" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0.1", (i > 1 ? "," : "") }')" --duration 1
+        well_formed "$tmp/out.csv"
+        ok "$m: its class has no planner yet, refused on one line; it simulates open loop"
         continue
     fi
     for goal in 1.5,-0.4,0 1.5,-0.4,1.0; do

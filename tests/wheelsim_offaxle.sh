@@ -1,18 +1,19 @@
 #!/bin/sh
 # The (2,0) planner on a robot whose body origin is not on its fixed wheels'
-# axle line (the frozen tests/models/offaxle_drive.toml: driven axle d ahead
-# of the origin). The planner steers the flat point, the axle line's point
+# axle line (tests/models/off_axle_drive.toml: driven axle L behind the
+# origin, so the flat point is (-L, 0)). The planner steers the flat point, the axle line's point
 # nearest the origin, and maps it to the origin's posture; the run must reach
 # the paper's goal and one that turns by 1 rad, exactly with the exact model
 # and within 1 cm / 0.02 rad with a 20 % heavier plant.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
-M=offaxle_drive
+M=off_axle_drive
 WSBIN=$WSALL
 
 "$WSALL" --describe "$M" >"$tmp/describe" || fail "--describe $M failed"
-d=$(awk '$1 == "d" { print $2 }' "$tmp/describe")
-lt 0.01 "$d" || fail "test set-up: the frozen model's axle offset d = '$d'"
+# d: the flat point's body x, -L.
+d=$(awk '$1 == "L" { print -$2 }' "$tmp/describe")
+lt "$d" -0.01 || fail "test set-up: the model's axle offset L = '${d#-}'"
 plant=$(awk '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 }
     on && ($1 == "m_c" || $1 == "I_c") { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }' "$tmp/describe")
 
@@ -22,8 +23,8 @@ for goal in 1.5,-0.4,0 1.5,-0.4,1.0; do
     ws 0 --model "$M" --to "$goal"
     set -- $(pose_error "$tmp/out.csv" "$gx" "$gy" "$gt")
     lt "$1" 1e-6 && lt "$2" 1e-6 || fail "--to $goal: final error $1 m, $2 rad"
-    # The origin really is off the axle: it slides sideways at d omega, while
-    # the flat point (d, 0) never does (the fixed wheels' no-slip condition).
+    # The origin really is off the axle: it slides sideways at -d omega,
+    # while the flat point (d, 0) never does (the fixed wheels' no-slip condition).
     # Central differences over 0.01 s rows: O(1e-4) m/s of truncation.
     set -- $(awk -F, -v cx="$(col "$tmp/out.csv" x)" -v cy="$(col "$tmp/out.csv" y)" \
         -v ct="$(col "$tmp/out.csv" theta)" -v d="$d" '
