@@ -69,6 +69,60 @@ static void test_on_the_reference_the_torque_is_the_inverse_dynamics(void **stat
     }
 }
 
+/* A third input on the unicycle: E = [[1, 1, 1], [1, -1, 0]], more inputs
+ * than velocities. */
+static void three_input_map(const double q[], const double p[], double E[])
+{
+    (void)q;
+    (void)p;
+    E[0] = 1.0; E[1] = 1.0; E[2] = 1.0;
+    E[3] = 1.0; E[4] = -1.0; E[5] = 0.0;
+}
+
+/* Over-actuated: the torque still gives the inverse dynamics, E tau = H
+ * nudot_r, and it is the least-norm one, orthogonal to E's null space
+ * n = (1, 1, -2). Both from O(10) sums of O(10) terms: 1e-12 relative. */
+static void test_an_over_actuated_robot_gets_the_least_norm_torque(void **state)
+{
+    static const double n[3] = { 1.0, 1.0, -2.0 };
+    ws_model m = unicycle_model;
+    ws_plan pl;
+    ws_control c;
+    ws_gains g;
+    ws_ref r;
+    double p[3], x[7], tau[3], t;
+    (void)state;
+    m.ntau = 3;
+    m.input_map = three_input_map;
+    setup(&pl, p);
+    ws_gains_default(&g);
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &m, p, &pl, &g, NULL), 0);
+    for (t = 0.1; t < 4.0; t += 0.45) {
+        double size;
+        state_on_reference(&pl, t, x, &r);
+        assert_int_equal(ws_control_torque(&c, t, x, tau), 0);
+        size = fabs(tau[0]) + fabs(tau[1]) + fabs(tau[2]);
+        assert_true(fabs(tau[0] + tau[1] + tau[2] - p[0] * r.nudot[0]) < 1e-12 * (1.0 + fabs(p[0] * r.nudot[0])));
+        assert_true(fabs(tau[0] - tau[1] - p[1] * r.nudot[1]) < 1e-12 * (1.0 + fabs(p[1] * r.nudot[1])));
+        assert_true(fabs(tau[0] * n[0] + tau[1] * n[1] + tau[2] * n[2]) < 1e-12 * (1.0 + size));
+    }
+}
+
+/* Fewer inputs than velocities: the computed torque cannot be met. */
+static void test_an_under_actuated_robot_is_refused(void **state)
+{
+    ws_model m = unicycle_model;
+    ws_plan pl;
+    ws_control c;
+    ws_gains g;
+    double p[3];
+    (void)state;
+    setup(&pl, p);
+    ws_gains_default(&g);
+    m.ntau = 1;
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &m, p, &pl, &g, NULL), GSL_EINVAL);
+}
+
 static void test_a_velocity_error_is_fed_back_through_K_v(void **state)
 {
     ws_plan pl;
@@ -313,6 +367,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_on_the_reference_the_torque_is_the_inverse_dynamics),
         cmocka_unit_test(test_a_velocity_error_is_fed_back_through_K_v),
+        cmocka_unit_test(test_an_over_actuated_robot_gets_the_least_norm_torque),
+        cmocka_unit_test(test_an_under_actuated_robot_is_refused),
         cmocka_unit_test(test_kanayama_errors_are_taken_in_the_robot_frame),
         cmocka_unit_test(test_feedforward_ignores_the_pose_error),
         cmocka_unit_test(test_computed_torque_inverts_an_offset_mass_centre),
