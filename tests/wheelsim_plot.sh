@@ -11,15 +11,21 @@ ws 0
 csv=$tmp/run.csv
 mv "$tmp/out.csv" "$csv"
 
-figures="path x y theta wheel_right wheel_left beta torques"
+figures="path x y theta wheel_right wheel_left beta torques torque_right torque_left error"
 "$plot" "$csv" "$tmp/fig" >"$tmp/log" 2>&1 || { cat "$tmp/log" >&2; fail "scripts/plot failed"; }
 png=$(printf '\211PNG')
 for f in $figures; do
     [ -s "$tmp/fig/$f.png" ] || fail "no $f.png"
     [ "$(head -c 4 "$tmp/fig/$f.png")" = "$png" ] || fail "$f.png is not a PNG"
 done
-[ "$(ls "$tmp/fig" | wc -l)" -eq 8 ] || fail "expected 8 files, got: $(ls "$tmp/fig")"
-ok "8 PNGs: $figures"
+[ "$(ls "$tmp/fig" | wc -l)" -eq 11 ] || fail "expected 11 files, got: $(ls "$tmp/fig")"
+ok "11 PNGs: $figures"
+
+# A replay has no reference (NaN columns): no posture-error figure.
+ws 0 --inputs "$csv" --hold
+"$plot" "$tmp/out.csv" "$tmp/figr" >"$tmp/log" 2>&1 || { cat "$tmp/log" >&2; fail "scripts/plot failed on a replay"; }
+[ -s "$tmp/figr/path.png" ] && [ ! -e "$tmp/figr/error.png" ] || fail "replay figures: $(ls "$tmp/figr")"
+ok "a replay without reference gets no posture-error figure"
 
 # Columns by name: the same data with its columns reversed gives the same
 # figures, byte for byte.
