@@ -7,7 +7,13 @@
 
 #include <algorithm>
 #include <map>
+// GCC 12 with -fsanitize flags std::function's members inside <regex> as
+// maybe-uninitialized, a false positive of its inliner that other code in
+// this file happens to trigger.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <regex>
+#pragma GCC diagnostic pop
 #include <set>
 #include <sstream>
 
@@ -208,6 +214,39 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     return h.str();
 }
 
+// Wheel geometry for the runtime's planners and drawings, per wheel in
+// model-file order (layout in runtime/wheel_model.h): axis x, axis y,
+// alpha + beta (fixed) or alpha (castor), offset, radius. Kept symbolic,
+// so that --param moves the wheels too.
+void wheel_geometry(std::ostringstream &g, const Model &m, const CPrinter &pr)
+{
+    g << "static void wheel_geometry(const double v[], double out[])\n{\n";
+    {
+        std::vector<ex> geo;
+        for (auto &w : m.wheels) {
+            geo.push_back(w.l * cos(w.alpha));
+            geo.push_back(w.l * sin(w.alpha));
+            geo.push_back(w.type == WheelType::Fixed ? w.alpha + w.beta : w.alpha);
+            geo.push_back(w.type == WheelType::Castor ? w.offset : ex(0));
+            geo.push_back(w.radius);
+        }
+        std::set<std::string> gused;
+        for (auto &e : geo) collect_symbols(e, gused);
+        bool gany = false;
+        for (size_t i = 0; i < m.params.size(); ++i)
+            if (gused.count(m.params[i].name)) {
+                g << "    const double " << m.params[i].name << " = v[" << i << "];\n";
+                gany = true;
+            }
+        if (!gany) g << "    (void)v;\n";
+        for (size_t i = 0; i < geo.size(); ++i) {
+            OpCount unused;
+            g << "    out[" << i << "] = " << pr.print(geo[i], unused) << ";\n";
+        }
+    }
+    g << "}\n\n";
+}
+
 std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs, const CPrinter &pr)
 {
     std::string n = m.name, P = upper(n);
@@ -261,35 +300,7 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     }
     g << "}\n\n";
 
-    // Wheel geometry for the runtime's planners and drawings, per wheel in
-    // model-file order (layout in runtime/wheel_model.h): axis x, axis y,
-    // alpha + beta (fixed) or alpha (castor), offset, radius. Kept symbolic,
-    // so that --param moves the wheels too.
-    g << "static void wheel_geometry(const double v[], double out[])\n{\n";
-    {
-        std::vector<ex> geo;
-        for (auto &w : m.wheels) {
-            geo.push_back(w.l * cos(w.alpha));
-            geo.push_back(w.l * sin(w.alpha));
-            geo.push_back(w.type == WheelType::Fixed ? w.alpha + w.beta : w.alpha);
-            geo.push_back(w.type == WheelType::Castor ? w.offset : ex(0));
-            geo.push_back(w.radius);
-        }
-        std::set<std::string> gused;
-        for (auto &e : geo) collect_symbols(e, gused);
-        bool gany = false;
-        for (size_t i = 0; i < m.params.size(); ++i)
-            if (gused.count(m.params[i].name)) {
-                g << "    const double " << m.params[i].name << " = v[" << i << "];\n";
-                gany = true;
-            }
-        if (!gany) g << "    (void)v;\n";
-        for (size_t i = 0; i < geo.size(); ++i) {
-            OpCount unused;
-            g << "    out[" << i << "] = " << pr.print(geo[i], unused) << ";\n";
-        }
-    }
-    g << "}\n\n";
+    wheel_geometry(g, m, pr);
 
     // One adapter per function of the header, from the same list: a function
     // that wheel_model.h lacks, or declares with another type, fails to compile.
