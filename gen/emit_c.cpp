@@ -48,6 +48,21 @@ std::string prefixed_sizes(const std::string &layout, const std::string &P)
     return std::regex_replace(layout, size, P + "_$1");
 }
 
+// Text broken into lines of at most about 100 columns, later lines led by `lead`.
+std::string wrapped(const std::string &text, const std::string &lead)
+{
+    std::istringstream words(text);
+    std::string out, line, w;
+    while (words >> w) {
+        if (!line.empty() && line.size() + 1 + w.size() > 96) {
+            out += line + "\n" + lead;
+            line.clear();
+        }
+        line += (line.empty() ? "" : " ") + w;
+    }
+    return out + line;
+}
+
 void collect_symbols(const ex &e, std::set<std::string> &used)
 {
     if (is_a<symbol>(e)) used.insert(ex_to<symbol>(e).get_name());
@@ -61,6 +76,7 @@ std::string signature(const Model &m, const FunctionSpec &f)
     for (auto &in : f.inputs) args.push_back("const " + real + " " + in.name + "[]");
     args.push_back("const " + m.name + "_params *p");
     if (!f.output.empty()) args.push_back(real + " " + f.output + "[]");
+    for (auto &o : f.extra_outputs) args.push_back(real + " " + o.name + "[]");
     return (f.output.empty() ? real : std::string("void")) + " " + m.name + "_" + f.name + "(" + join(args, ", ") + ")";
 }
 
@@ -178,10 +194,14 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     h << "/* Fill p with the model file's default parameter values. */\n";
     h << "void " << n << "_params_default(" << n << "_params *p);\n\n";
     for (auto &f : fs) {
-        h << "/* " << f.doc << "\n";
+        h << "/* " << wrapped(f.doc, " * ") << "\n";
         for (auto &in : f.inputs) h << " *   in:  " << prefixed_sizes(in.layout, P) << "\n";
-        if (!f.output.empty()) h << " *   out: " << prefixed_sizes(f.layout, P) << " */\n";
-        else h << " *   returns the energy in J */\n";
+        std::vector<std::string> outs;
+        if (!f.output.empty()) outs.push_back(prefixed_sizes(f.layout, P));
+        for (auto &o : f.extra_outputs) outs.push_back(prefixed_sizes(o.layout, P));
+        if (outs.empty()) outs.push_back("returns the energy in J");
+        else for (auto &o : outs) o = "out: " + o;
+        for (size_t i = 0; i < outs.size(); ++i) h << " *   " << outs[i] << (i + 1 == outs.size() ? " */\n" : "\n");
         h << signature(m, f) << ";\n\n";
     }
     h << "#ifdef __cplusplus\n}\n#endif\n\n#endif\n";
@@ -237,6 +257,10 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
             args.push_back("double " + f.output + "[]");
             call.push_back(f.output);
         }
+        for (auto &o : f.extra_outputs) {
+            args.push_back("double " + o.name + "[]");
+            call.push_back(o.name);
+        }
         bool returns = f.output.empty();
         g << "static " << (returns ? "double " : "void ") << f.name << "(" << join(args, ", ") << ")\n{\n"
           << "    " << n << "_params p;\n    unpack(v, &p);\n    " << (returns ? "return " : "") << n << "_" << f.name << "("
@@ -276,7 +300,7 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     g << "\nconst ws_model " << n << "_model = {\n"
       << "    .name = \"" << n << "\",\n    .source = \"" << basename_of(m.source) << "\",\n"
       << "    .nq = " << k.nq() << ",\n    .nnu = " << k.nnu() << ",\n    .ntau = " << k.ntau() << ",\n    .nc = " << k.nc()
-      << ",\n    .nparam = " << m.params.size() << ",\n    .ncastor = " << k.castor_q.size() << ",\n";
+      << ",\n    .nparam = " << m.params.size() << ",\n    .ncastor = " << k.castor_q.size() << ",\n    .nwheel = " << m.wheels.size() << ",\n";
     for (const char *field : {"q_names", "nu_names", "tau_names", "param_names", "param_units", "nu_body", "driven_q",
                               "castor_q", "params_default", "castor_trail"})
         g << "    ." << field << " = " << field << ",\n";

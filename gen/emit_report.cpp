@@ -57,7 +57,8 @@ std::string op_table(const EmittedC &c)
 
 }  // namespace
 
-std::string report_markdown(const Model &m, const Mechanics &k, const EmittedC &c)
+std::string report_markdown(const Model &m, const Mechanics &k, const EmittedC &c,
+                            const std::vector<OmittedFunction> &omitted)
 {
     std::ostringstream os;
     LatexPrinter tex = tex_names(m, k);
@@ -80,6 +81,11 @@ std::string report_markdown(const Model &m, const Mechanics &k, const EmittedC &
     os << "## Operations per generated function\n\n" << op_table(c) << "\n";
     os << "Counted as printed: each binary + - * / is one operation, a negation one addition, and each "
           "call (sin, cos, sqrt, ...) one call; sin and cos of each angle are computed once per function.\n\n";
+    if (!omitted.empty()) {
+        os << "Functions this model does not get:\n\n";
+        for (auto &o : omitted) os << "- " << m.name << "_" << o.name << ": " << o.reason << "\n";
+        os << "\n";
+    }
     os << "## Constraint matrix A (eq. 11)\n\n$$A = " << tex.print(k.A) << "$$\n\n";
     os << "## Null space S (eq. 12)\n\n$$S = " << tex.print(k.S) << "$$\n\n";
     os << "## Reduced inertia H = S^T M S\n\n$$H = " << tex.print(k.H) << "$$\n\n";

@@ -1,5 +1,6 @@
 // functions.cpp: the generated API, one entry per function of generated/<name>.h.
 #include "functions.h"
+#include "firmware_api.h"
 #include "horner.h"
 
 using namespace GiNaC;
@@ -20,39 +21,47 @@ std::vector<std::string> names_of(const std::vector<symbol> &s)
     return n;
 }
 
-// A function whose output is matrix m, each entry nested on `state`.
+}  // namespace
+
+std::string symbol_list(const std::vector<symbol> &s) { return join(names_of(s)); }
+
 FunctionSpec matrix_function(const std::string &name, const std::string &doc, std::vector<InputArray> inputs,
                              const std::string &output, const std::string &layout, const matrix &m,
-                             const std::vector<symbol> &state)
+                             const std::vector<symbol> &nest)
 {
-    FunctionSpec f{name, doc, std::move(inputs), output, m.rows(), m.cols(), layout, {}};
+    FunctionSpec f{name, doc, std::move(inputs), output, m.rows(), m.cols(), layout, {}, {}};
     for (unsigned i = 0; i < m.rows(); ++i)
         for (unsigned j = 0; j < m.cols(); ++j)
-            f.values.push_back({output + "[" + std::to_string(i * m.cols() + j) + "]", horner(m(i, j), state)});
+            f.values.push_back({output + "[" + std::to_string(i * m.cols() + j) + "]", nest.empty() ? m(i, j) : horner(m(i, j), nest)});
     return f;
 }
 
-}  // namespace
-
-std::vector<FunctionSpec> model_functions(const Mechanics &k)
+ApiInputs api_inputs(const Mechanics &k)
 {
-    std::vector<symbol> qd(k.qdot.begin(), k.qdot.end()), state(k.q.begin(), k.q.end());
+    std::vector<symbol> qd(k.qdot.begin(), k.qdot.end()), state(k.q.begin(), k.q.end()), nudot;
     state.insert(state.end(), k.nu.begin(), k.nu.end());
-    auto qnames = names_of(k.q), nunames = names_of(k.nu);
-    InputArray q{"q", k.q, "q[NQ] = [" + join(qnames) + "]"};
-    InputArray qdot{"qdot", qd, "qdot[NQ] = [" + join(names_of(qd)) + "]"};
-    InputArray nu{"nu", k.nu, "nu[NNU] = [" + join(nunames) + "]"};
-    InputArray x{"state", state, "state[NX] = [q; nu] = [" + join(names_of(state)) + "]"};
-    InputArray tau{"tau", k.tau, "tau[NTAU] = [" + join(names_of(k.tau)) + "]"};
-
-    // Symbols each output is nested on: rates or velocities first, then trig.
-    std::vector<symbol> trig, rates(qd), nus(k.nu);
+    for (auto &n : k.nu) nudot.push_back(symbol("d" + n.get_name()));
+    ApiInputs in{{"q", k.q, "q[NQ] = [" + symbol_list(k.q) + "]"},
+                 {"qdot", qd, "qdot[NQ] = [" + symbol_list(qd) + "]"},
+                 {"nu", k.nu, "nu[NNU] = [" + symbol_list(k.nu) + "]"},
+                 {"state", state, "state[NX] = [q; nu] = [" + symbol_list(state) + "]"},
+                 {"tau", k.tau, "tau[NTAU] = [" + symbol_list(k.tau) + "]"},
+                 {"nudot", nudot, "nudot[NNU] = [" + symbol_list(nudot) + "]"},
+                 {}, qd, k.nu};
     for (auto &a : k.angles) {
-        trig.push_back(a.s);
-        trig.push_back(a.c);
+        in.trig.push_back(a.s);
+        in.trig.push_back(a.c);
     }
-    rates.insert(rates.end(), trig.begin(), trig.end());
-    nus.insert(nus.end(), trig.begin(), trig.end());
+    in.rates.insert(in.rates.end(), in.trig.begin(), in.trig.end());
+    in.nus.insert(in.nus.end(), in.trig.begin(), in.trig.end());
+    return in;
+}
+
+std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, std::vector<OmittedFunction> *omitted)
+{
+    ApiInputs in = api_inputs(k);
+    const InputArray &q = in.q, &qdot = in.qdot, &nu = in.nu, &x = in.state, &tau = in.tau;
+    const std::vector<symbol> &trig = in.trig, &rates = in.rates, &nus = in.nus;
 
     std::vector<FunctionSpec> fs;
 
@@ -84,14 +93,18 @@ std::vector<FunctionSpec> model_functions(const Mechanics &k)
                                  "Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).",
                                  {q}, "E", "E[NNU*NTAU], row-major", k.E, trig));
 
-    FunctionSpec f{"rhs", "State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}};
+    FunctionSpec f{"rhs", "State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}, {}};
     matrix snu = k.S.mul(column(k.nu));
     for (size_t i = 0; i < k.nq(); ++i) f.values.push_back({"state_dot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
     for (size_t i = 0; i < k.nnu(); ++i) f.values.push_back({"state_dot[" + std::to_string(k.nq() + i) + "]", k.nudot[i]});
     fs.push_back(f);
 
-    f = {"kinetic_energy", "Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.", {x}, "", 0, 0, "", {}};
+    f = {"kinetic_energy", "Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.", {x}, "", 0, 0, "", {}, {}};
     f.values.push_back({"return", horner(k.energy, nus)});
     fs.push_back(f);
+
+    // The firmware API, each derived in its own file from the quantities above.
+    std::vector<OmittedFunction> none;
+    firmware_functions(m, k, in, fs, omitted ? *omitted : none);
     return fs;
 }

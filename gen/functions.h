@@ -6,6 +6,7 @@
 
 #include "cse.h"
 #include "mechanics.h"
+#include "model.h"
 
 #include <ginac/ginac.h>
 #include <string>
@@ -25,8 +26,35 @@ struct FunctionSpec {
     size_t rows = 0, cols = 0;       // output shape, row-major
     std::string layout;              // output layout, for the doc comment
     std::vector<Assignment> values;  // "M[3]" = expr, or "return" = expr
+    struct Output {
+        std::string name, layout;
+    };
+    std::vector<Output> extra_outputs;  // further output arrays, after `output`
 };
 
-std::vector<FunctionSpec> model_functions(const Mechanics &k);
+// The argument arrays every function draws from, and the symbols each kind
+// of output is nested on (rates or velocities first, then sines and cosines).
+struct ApiInputs {
+    InputArray q, qdot, nu, state, tau, nudot;
+    std::vector<GiNaC::symbol> trig, rates, nus;
+};
+ApiInputs api_inputs(const Mechanics &k);
+
+// A function whose output is matrix m, row-major, each entry nested on `nest`;
+// an empty `nest` leaves entries as they are (Horner's form would expand them).
+FunctionSpec matrix_function(const std::string &name, const std::string &doc, std::vector<InputArray> inputs,
+                             const std::string &output, const std::string &layout, const GiNaC::matrix &m,
+                             const std::vector<GiNaC::symbol> &nest);
+
+// ", "-separated names of the symbols, for layouts.
+std::string symbol_list(const std::vector<GiNaC::symbol> &s);
+
+// A function a model does not get, and why (the report says it).
+struct OmittedFunction {
+    std::string name, reason;
+};
+
+std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k,
+                                          std::vector<OmittedFunction> *omitted = nullptr);
 
 #endif

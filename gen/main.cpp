@@ -96,8 +96,9 @@ int main(int argc, char **argv)
             if (!names.insert(m.name).second) throw gen_error(path, "a second model named '" + m.name + "'");
             Mechanics k = derive(m);
             check_mechanics(k, path);
-            EmittedC c = emit_c(m, k, model_functions(k));
-            std::string md = report_markdown(m, k, c);
+            std::vector<OmittedFunction> omitted;
+            EmittedC c = emit_c(m, k, model_functions(m, k, &omitted));
+            std::string md = report_markdown(m, k, c, omitted);
             double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             std::string base = opt.dir + "/" + m.name;
             files.push_back({base + ".h", c.header});

@@ -116,6 +116,15 @@ Rows body_constraints(const Model &m, const Mechanics &k)
     return rolling;
 }
 
+// The wheel and kind of each row of body_constraints, in its order.
+std::vector<ConstraintRow> constraint_rows(const Model &m)
+{
+    std::vector<ConstraintRow> rows;
+    for (size_t i = 0; i < m.wheels.size(); ++i) rows.push_back({i, ConstraintRow::Rolling});
+    for (size_t i = 0; i < m.wheels.size(); ++i) rows.push_back({i, ConstraintRow::NoSlip});
+    return rows;
+}
+
 // The velocity rows N_body: nu_k = body_k . eta.
 Rows body_velocity_rows(const Model &m, const Mechanics &k)
 {
@@ -258,6 +267,7 @@ Mechanics derive(const Model &m)
 
     // Constraints: rank, dependent rows, then S in the body frame.
     Rows a_body = body_constraints(m, k);
+    k.rows = constraint_rows(m);
     rank_and_dependencies(m, a_body, k);
 
     Rows system, rhs;

@@ -12,6 +12,14 @@
 #include <string>
 #include <vector>
 
+// What one row of A constrains: the wheel (index into Model::wheels) and
+// whether the row forbids motion along the wheel's rolling direction (and
+// carries its spin) or across it.
+struct ConstraintRow {
+    size_t wheel;
+    enum Kind { Rolling, NoSlip } kind;
+};
+
 struct Mechanics {
     // q = [x, y, theta, beta of each castor, phi of each wheel]
     std::vector<GiNaC::symbol> q, qdot;
@@ -21,6 +29,7 @@ struct Mechanics {
     std::vector<size_t> driven_q, castor_q;
 
     GiNaC::matrix A;  // nc x nq, in q (theta through s_theta, c_theta)
+    std::vector<ConstraintRow> rows;  // nc: what each row of A constrains
     GiNaC::matrix S;  // nq x nnu
     GiNaC::matrix N;  // nnu x nq: N qdot = nu
     GiNaC::matrix M;  // nq x nq

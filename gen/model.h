@@ -45,6 +45,10 @@ struct Model {
     std::string source;   // the model file, as given on the command line
     std::vector<Parameter> params;  // in file order: the params struct's fields
     GiNaC::ex platform_mass, platform_inertia, com_x, com_y;
+    // Height of the whole robot's mass centre above the ground (0: no load
+    // transfer) and the gravitational acceleration; they enter only the
+    // normal loads of a planar model.
+    GiNaC::ex com_height = 0, gravity = GiNaC::numeric(980665, 100000);
     std::vector<Wheel> wheels;
     std::vector<Velocity> velocities;
 

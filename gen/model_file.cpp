@@ -170,7 +170,7 @@ ex checked(const Reader &rd, const Model &m, const toml::table &t, const char *k
 
 void read_platform(const Reader &rd, const toml::table &t, long line, Model &m)
 {
-    rd.only_keys(t, {"mass", "inertia", "com"}, "[platform]");
+    rd.only_keys(t, {"mass", "inertia", "com", "com_height", "gravity"}, "[platform]");
     m.platform_mass = checked(rd, m, t, "mass", "platform", line, Sign::Positive);
     m.platform_inertia = checked(rd, m, t, "inertia", "platform", line, Sign::NonNegative);
     m.com_x = m.com_y = 0;
@@ -182,6 +182,8 @@ void read_platform(const Reader &rd, const toml::table &t, long line, Model &m)
         check_value(rd, m, m.com_x, *a->get(0), "platform com x", Sign::Any);
         check_value(rd, m, m.com_y, *a->get(1), "platform com y", Sign::Any);
     }
+    if (t.get("com_height")) m.com_height = checked(rd, m, t, "com_height", "platform", line, Sign::NonNegative);
+    if (t.get("gravity")) m.gravity = checked(rd, m, t, "gravity", "platform", line, Sign::Positive);
 }
 
 void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
@@ -279,7 +281,10 @@ void check_names(const std::string &file, const Model &m)
         for (const char *prefix : {"phi_", "dphi_"}) claim(prefix + w.name, what, w.line);
         if (w.driven) claim("tau_" + w.name, what, w.line);
     }
-    for (auto &v : m.velocities) claim(v.name, "velocity '" + v.name + "'", v.line);
+    for (auto &v : m.velocities) {
+        claim(v.name, "velocity '" + v.name + "'", v.line);
+        claim("d" + v.name, "the rate of velocity '" + v.name + "'", v.line);
+    }
     for (auto &p : m.params) claim(p.name, "parameter '" + p.name + "'", p.line);
 }
 
@@ -297,7 +302,8 @@ void check_c_name(const std::string &name, const std::string &where)
         "sin", "cos", "tan", "atan", "atan2", "exp", "log", "sqrt", "sinf", "cosf", "tanf", "atanf",
         "atan2f", "expf", "logf", "sqrtf", "pi",
         // argument names of the generated functions
-        "q", "qdot", "nu", "state", "state_dot", "tau", "p", "A", "S", "M", "V", "H", "h", "E", "beta"};
+        "q", "qdot", "nu", "state", "state_dot", "tau", "p", "A", "S", "M", "V", "H", "h", "E", "beta",
+        "nudot", "lambda", "F", "N", "Jx", "Jtau", "Jp", "dphi", "dphi_measured"};
     if (!is_c_identifier(name)) throw gen_error(where, "'" + name + "' is not a valid name (letters, digits, _; a letter first)");
     if (reserved.count(name)) throw gen_error(where, "'" + name + "' is a reserved name");
     if (name.size() > 3 && name.compare(0, 3, "tmp") == 0 && name.find_first_not_of("0123456789", 3) == std::string::npos)

@@ -68,7 +68,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void diffdrive_params_default(diffdrive_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then its no-slip row.
+/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then
+ * its no-slip row.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: A[DIFFDRIVE_NC*DIFFDRIVE_NQ], row-major */
 void diffdrive_constraint_matrix(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real A[]);
@@ -78,12 +79,14 @@ void diffdrive_constraint_matrix(const diffdrive_real q[], const diffdrive_param
  *   out: S[DIFFDRIVE_NQ*DIFFDRIVE_NNU], row-major */
 void diffdrive_null_space(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real S[]);
 
-/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda (paper eq. 2).
+/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda
+ * (paper eq. 2).
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: M[DIFFDRIVE_NQ*DIFFDRIVE_NQ], row-major, symmetric */
 void diffdrive_mass_matrix(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no
+ * gravity).
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   in:  qdot[DIFFDRIVE_NQ] = [dx, dy, dtheta, dbeta_front, dbeta_back, dphi_right, dphi_left, dphi_front, dphi_back]
  *   out: V[DIFFDRIVE_NQ] */
@@ -105,7 +108,8 @@ void diffdrive_reduced_bias(const diffdrive_real q[], const diffdrive_real nu[],
  *   out: E[DIFFDRIVE_NNU*DIFFDRIVE_NTAU], row-major */
 void diffdrive_input_map(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real E[]);
 
-/* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
+/* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau -
+ * h)].
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: state_dot[DIFFDRIVE_NX] = [qdot; nudot] */
@@ -115,6 +119,72 @@ void diffdrive_rhs(const diffdrive_real state[], const diffdrive_real tau[], con
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   returns the energy in J */
 diffdrive_real diffdrive_kinetic_energy(const diffdrive_real state[], const diffdrive_params *p);
+
+/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
+ * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
+ * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
+ * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
+ * such rows is physical.
+ *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
+ *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
+ *   out: lambda[DIFFDRIVE_NC], one per row of A */
+void diffdrive_constraint_forces(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real lambda[]);
+
+/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
+ * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
+ * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
+ * and no-slip rows. A wheel without a no-slip row transmits no lateral force. The same
+ * minimum-norm choice as constraint_forces.
+ *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
+ *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
+ *   out: F[2*4] = [longitudinal, lateral] per wheel */
+void diffdrive_contact_forces(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real F[]);
+
+/* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
+ * from [platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's
+ * acceleration at the height [platform] com_height (default 0). A rigid platform without roll or
+ * pitch; three contacts are statically determinate, more share the load as equal vertical springs
+ * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
+ *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
+ *   in:  nudot[DIFFDRIVE_NNU] = [dv, domega]
+ *   out: N[4], one per wheel */
+void diffdrive_normal_loads(const diffdrive_real state[], const diffdrive_real nudot[], const diffdrive_params *p, diffdrive_real N[]);
+
+/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
+ * tau = E^-1 (H nudot + h).
+ *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
+ *   in:  nudot[DIFFDRIVE_NNU] = [dv, domega]
+ *   out: tau[DIFFDRIVE_NTAU] = [tau_right, tau_left] */
+void diffdrive_inverse_dynamics(const diffdrive_real state[], const diffdrive_real nudot[], const diffdrive_params *p, diffdrive_real tau[]);
+
+/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
+ * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
+ *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
+ *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
+ *   out: Jx[DIFFDRIVE_NX*DIFFDRIVE_NX], row-major
+ *   out: Jtau[DIFFDRIVE_NX*DIFFDRIVE_NTAU], row-major */
+void diffdrive_rhs_jacobian(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real Jx[], diffdrive_real Jtau[]);
+
+/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
+ * the params struct in its order, each field varied alone (a default that is an expression of
+ * other parameters is not followed).
+ *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
+ *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
+ *   out: Jp[DIFFDRIVE_NX*DIFFDRIVE_NPARAM], row-major */
+void diffdrive_rhs_param_jacobian(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real Jp[]);
+
+/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
+ *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
+ *   out: dphi[4] = [dphi_right, dphi_left, dphi_front, dphi_back] */
+void diffdrive_wheel_speeds(const diffdrive_real state[], const diffdrive_params *p, diffdrive_real dphi[]);
+
+/* Dead reckoning: the least-squares nu = (S_w^T S_w)^-1 S_w^T dphi from the measured rates of the
+ * driven wheels, S_w their rows of S at q. Rates of the other wheels are read but not used. Exact
+ * on the constraint manifold.
+ *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   in:  dphi_measured[4] = [dphi_right, dphi_left, dphi_front, dphi_back]
+ *   out: nu[DIFFDRIVE_NNU] = [v, omega] */
+void diffdrive_odometry(const diffdrive_real q[], const diffdrive_real dphi_measured[], const diffdrive_params *p, diffdrive_real nu[]);
 
 #ifdef __cplusplus
 }

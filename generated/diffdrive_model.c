@@ -120,6 +120,62 @@ static double kinetic_energy(const double state[], const double v[])
     return diffdrive_kinetic_energy(state, &p);
 }
 
+static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_constraint_forces(state, tau, &p, lambda);
+}
+
+static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_contact_forces(state, tau, &p, F);
+}
+
+static void normal_loads(const double state[], const double nudot[], const double v[], double N[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_normal_loads(state, nudot, &p, N);
+}
+
+static void inverse_dynamics(const double state[], const double nudot[], const double v[], double tau[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_inverse_dynamics(state, nudot, &p, tau);
+}
+
+static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_rhs_jacobian(state, tau, &p, Jx, Jtau);
+}
+
+static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_rhs_param_jacobian(state, tau, &p, Jp);
+}
+
+static void wheel_speeds(const double state[], const double v[], double dphi[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_wheel_speeds(state, &p, dphi);
+}
+
+static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_odometry(q, dphi_measured, &p, nu);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "beta_front", "beta_back", "phi_right", "phi_left", "phi_front", "phi_back"};
 static const char *const nu_names[] = {"v", "omega"};
 static const char *const tau_names[] = {"tau_right", "tau_left"};
@@ -138,6 +194,7 @@ const ws_model diffdrive_model = {
     .nc = 8,
     .nparam = 14,
     .ncastor = 2,
+    .nwheel = 4,
     .q_names = q_names,
     .nu_names = nu_names,
     .tau_names = tau_names,
@@ -157,4 +214,12 @@ const ws_model diffdrive_model = {
     .input_map = input_map,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
+    .constraint_forces = constraint_forces,
+    .contact_forces = contact_forces,
+    .normal_loads = normal_loads,
+    .inverse_dynamics = inverse_dynamics,
+    .rhs_jacobian = rhs_jacobian,
+    .rhs_param_jacobian = rhs_param_jacobian,
+    .wheel_speeds = wheel_speeds,
+    .odometry = odometry,
 };

@@ -62,7 +62,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void hilare_params_default(hilare_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then its no-slip row.
+/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then
+ * its no-slip row.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: A[HILARE_NC*HILARE_NQ], row-major */
 void hilare_constraint_matrix(const hilare_real q[], const hilare_params *p, hilare_real A[]);
@@ -72,12 +73,14 @@ void hilare_constraint_matrix(const hilare_real q[], const hilare_params *p, hil
  *   out: S[HILARE_NQ*HILARE_NNU], row-major */
 void hilare_null_space(const hilare_real q[], const hilare_params *p, hilare_real S[]);
 
-/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda (paper eq. 2).
+/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda
+ * (paper eq. 2).
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: M[HILARE_NQ*HILARE_NQ], row-major, symmetric */
 void hilare_mass_matrix(const hilare_real q[], const hilare_params *p, hilare_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no
+ * gravity).
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  qdot[HILARE_NQ] = [dx, dy, dtheta, dbeta_castor, dphi_right, dphi_left, dphi_castor]
  *   out: V[HILARE_NQ] */
@@ -99,7 +102,8 @@ void hilare_reduced_bias(const hilare_real q[], const hilare_real nu[], const hi
  *   out: E[HILARE_NNU*HILARE_NTAU], row-major */
 void hilare_input_map(const hilare_real q[], const hilare_params *p, hilare_real E[]);
 
-/* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
+/* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau -
+ * h)].
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
  *   out: state_dot[HILARE_NX] = [qdot; nudot] */
@@ -109,6 +113,72 @@ void hilare_rhs(const hilare_real state[], const hilare_real tau[], const hilare
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   returns the energy in J */
 hilare_real hilare_kinetic_energy(const hilare_real state[], const hilare_params *p);
+
+/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
+ * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
+ * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
+ * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
+ * such rows is physical.
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
+ *   out: lambda[HILARE_NC], one per row of A */
+void hilare_constraint_forces(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real lambda[]);
+
+/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
+ * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
+ * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
+ * and no-slip rows. A wheel without a no-slip row transmits no lateral force. The same
+ * minimum-norm choice as constraint_forces.
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
+ *   out: F[2*3] = [longitudinal, lateral] per wheel */
+void hilare_contact_forces(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real F[]);
+
+/* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
+ * from [platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's
+ * acceleration at the height [platform] com_height (default 0). A rigid platform without roll or
+ * pitch; three contacts are statically determinate, more share the load as equal vertical springs
+ * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  nudot[HILARE_NNU] = [dv, domega]
+ *   out: N[3], one per wheel */
+void hilare_normal_loads(const hilare_real state[], const hilare_real nudot[], const hilare_params *p, hilare_real N[]);
+
+/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
+ * tau = E^-1 (H nudot + h).
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  nudot[HILARE_NNU] = [dv, domega]
+ *   out: tau[HILARE_NTAU] = [tau_right, tau_left] */
+void hilare_inverse_dynamics(const hilare_real state[], const hilare_real nudot[], const hilare_params *p, hilare_real tau[]);
+
+/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
+ * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
+ *   out: Jx[HILARE_NX*HILARE_NX], row-major
+ *   out: Jtau[HILARE_NX*HILARE_NTAU], row-major */
+void hilare_rhs_jacobian(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real Jx[], hilare_real Jtau[]);
+
+/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
+ * the params struct in its order, each field varied alone (a default that is an expression of
+ * other parameters is not followed).
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
+ *   out: Jp[HILARE_NX*HILARE_NPARAM], row-major */
+void hilare_rhs_param_jacobian(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real Jp[]);
+
+/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   out: dphi[3] = [dphi_right, dphi_left, dphi_castor] */
+void hilare_wheel_speeds(const hilare_real state[], const hilare_params *p, hilare_real dphi[]);
+
+/* Dead reckoning: the least-squares nu = (S_w^T S_w)^-1 S_w^T dphi from the measured rates of the
+ * driven wheels, S_w their rows of S at q. Rates of the other wheels are read but not used. Exact
+ * on the constraint manifold.
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   in:  dphi_measured[3] = [dphi_right, dphi_left, dphi_castor]
+ *   out: nu[HILARE_NNU] = [v, omega] */
+void hilare_odometry(const hilare_real q[], const hilare_real dphi_measured[], const hilare_params *p, hilare_real nu[]);
 
 #ifdef __cplusplus
 }

@@ -107,6 +107,62 @@ static double kinetic_energy(const double state[], const double v[])
     return hilare_kinetic_energy(state, &p);
 }
 
+static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_constraint_forces(state, tau, &p, lambda);
+}
+
+static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_contact_forces(state, tau, &p, F);
+}
+
+static void normal_loads(const double state[], const double nudot[], const double v[], double N[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_normal_loads(state, nudot, &p, N);
+}
+
+static void inverse_dynamics(const double state[], const double nudot[], const double v[], double tau[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_inverse_dynamics(state, nudot, &p, tau);
+}
+
+static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_rhs_jacobian(state, tau, &p, Jx, Jtau);
+}
+
+static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_rhs_param_jacobian(state, tau, &p, Jp);
+}
+
+static void wheel_speeds(const double state[], const double v[], double dphi[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_wheel_speeds(state, &p, dphi);
+}
+
+static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_odometry(q, dphi_measured, &p, nu);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "beta_castor", "phi_right", "phi_left", "phi_castor"};
 static const char *const nu_names[] = {"v", "omega"};
 static const char *const tau_names[] = {"tau_right", "tau_left"};
@@ -125,6 +181,7 @@ const ws_model hilare_model = {
     .nc = 6,
     .nparam = 8,
     .ncastor = 1,
+    .nwheel = 3,
     .q_names = q_names,
     .nu_names = nu_names,
     .tau_names = tau_names,
@@ -144,4 +201,12 @@ const ws_model hilare_model = {
     .input_map = input_map,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
+    .constraint_forces = constraint_forces,
+    .contact_forces = contact_forces,
+    .normal_loads = normal_loads,
+    .inverse_dynamics = inverse_dynamics,
+    .rhs_jacobian = rhs_jacobian,
+    .rhs_param_jacobian = rhs_param_jacobian,
+    .wheel_speeds = wheel_speeds,
+    .odometry = odometry,
 };

@@ -18,6 +18,7 @@ typedef struct ws_model {
     int nc;                    /* constraint rows of A */
     int nparam;                /* parameters */
     int ncastor;               /* castors, whose steering angles follow theta in q */
+    int nwheel;                /* wheels, whose angles end q */
     const char *const *q_names;      /* nq:     "x", "y", "theta", "beta_castor", "phi_right", ... */
     const char *const *nu_names;     /* nnu:    "v", "omega" */
     const char *const *tau_names;    /* ntau:   "tau_right", "tau_left" */
@@ -43,6 +44,15 @@ typedef struct ws_model {
     void (*input_map)(const double q[], const double p[], double E[]);           /* nnu x ntau */
     void (*rhs)(const double x[], const double tau[], const double p[], double xdot[]); /* nq+nnu */
     double (*kinetic_energy)(const double x[], const double p[]);
+    /* The firmware API. A model without one (see its report) leaves it NULL. */
+    void (*constraint_forces)(const double x[], const double tau[], const double p[], double lambda[]); /* nc */
+    void (*contact_forces)(const double x[], const double tau[], const double p[], double F[]);  /* 2 per wheel */
+    void (*normal_loads)(const double x[], const double nudot[], const double p[], double N[]);  /* 1 per wheel */
+    void (*inverse_dynamics)(const double x[], const double nudot[], const double p[], double tau[]); /* ntau */
+    void (*rhs_jacobian)(const double x[], const double tau[], const double p[], double Jx[], double Jtau[]);
+    void (*rhs_param_jacobian)(const double x[], const double tau[], const double p[], double Jp[]);
+    void (*wheel_speeds)(const double x[], const double p[], double dphi[]);                     /* 1 per wheel */
+    void (*odometry)(const double q[], const double dphi_measured[], const double p[], double nu[]); /* nnu */
 } ws_model;
 
 /* Every model linked into wheelsim, NULL-terminated (build/model_registry.c). */
