@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 using namespace GiNaC;
 
@@ -34,6 +35,53 @@ Rows identity(size_t n)
     return I;
 }
 
+// The `rank` equations of A_K^T lambda = r_b to solve. Any independent set
+// gives lambda where its determinant does not vanish, but most sets have one
+// that vanishes at some steering angle, where lambda would lose all accuracy
+// nearby. So each set's determinant is sampled at the parameter defaults and
+// spread angles, and the set whose |det| varies least (ideally a constant,
+// nonzero at every configuration) is taken; the first such set on a tie.
+std::vector<size_t> best_equations(const Model &m, const Mechanics &k, const Rows &equations, size_t rank)
+{
+    size_t n = equations.size();
+    std::vector<exmap> points;
+    for (int t = 0; t < 8; ++t) {
+        exmap at = m.defaults();
+        for (size_t a = 0; a < k.angles.size(); ++a) {
+            double angle = -3.0 + 0.77 * t + 1.3 * a;
+            at[k.angles[a].s] = std::sin(angle);
+            at[k.angles[a].c] = std::cos(angle);
+        }
+        points.push_back(at);
+    }
+    std::vector<size_t> best, pick(rank);
+    double best_score = 0;
+    std::vector<bool> chosen(n, false);
+    std::fill(chosen.begin(), chosen.begin() + static_cast<long>(rank), true);
+    std::sort(chosen.begin(), chosen.end(), std::greater<bool>());
+    do {
+        size_t r = 0;
+        for (size_t e = 0; e < n; ++e)
+            if (chosen[e]) pick[r++] = e;
+        double lo = INFINITY, hi = 0;
+        for (auto &at : points) {
+            matrix G(rank, rank);
+            for (size_t i = 0; i < rank; ++i)
+                for (size_t j = 0; j < rank; ++j) G(i, j) = evalf(equations[pick[i]][j].subs(at));
+            ex det = G.determinant();
+            double v = is_a<numeric>(det) ? std::fabs(ex_to<numeric>(det).to_double()) : 0;
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        double score = hi > 0 ? lo / hi : 0;
+        if (score > best_score * (1 + 1e-9)) {
+            best_score = score;
+            best = pick;
+        }
+    } while (std::prev_permutation(chosen.begin(), chosen.end()));
+    return best;
+}
+
 // P with lambda = P r_b, the minimum-norm solution of A_b^T lambda = r_b for
 // any r_b in the range of A_b^T. With K the rows of A kept by the rank
 // analysis (full row rank) and D the others, A_D = C A_K. The minimum-norm
@@ -41,8 +89,8 @@ Rows identity(size_t n)
 // A_K^T lambda_K, where lambda_K solves A_K^T lambda_K = r_b: mu = (I + C^T C)^-1
 // lambda_K, and by Woodbury (I + C^T C)^-1 = I - C^T (I + C C^T)^-1 C, whose
 // inverse is only |D| x |D|. A_K^T lambda_K = r_b is solved on `rank` of its
-// equations that are independent; the others hold for any consistent r_b.
-bool minimum_norm_map(const Mechanics &k, matrix &P)
+// equations (best_equations); the others hold for any consistent r_b.
+bool minimum_norm_map(const Model &m, const Mechanics &k, matrix &P)
 {
     Rows a = body_rows(k);
     const std::vector<size_t> &K = k.independent_rows;
@@ -54,7 +102,7 @@ bool minimum_norm_map(const Mechanics &k, matrix &P)
     Rows equations(nq, exvector(rank));  // A_K^T
     for (size_t e = 0; e < nq; ++e)
         for (size_t j = 0; j < rank; ++j) equations[e][j] = a[K[j]][e];
-    std::vector<size_t> J = row_structure(equations, k.angles).kept;
+    std::vector<size_t> J = best_equations(m, k, equations, rank);
     if (J.size() != rank) return false;
     Rows G, Ginv;
     for (size_t e : J) G.push_back(equations[e]);
@@ -154,7 +202,7 @@ void ground_force_functions(const Model &m, const Mechanics &k, const ApiInputs 
 {
     size_t nw = m.wheels.size();
     matrix P;
-    if (minimum_norm_map(k, P)) {
+    if (minimum_norm_map(m, k, P)) {
         exvector r = body_residual(k);
         matrix lambda(k.nc(), 1);
         for (size_t i = 0; i < k.nc(); ++i) {

@@ -1,6 +1,8 @@
 # Numeric and build checks of the generated C (issue 2; issue 4 section 1):
 #   test_generated   the derivation's identities at random states, every model
-#   test_lagrange    eq. 2 with multipliers against the reduced eq. 3
+#   test_lagrange    eq. 2 with multipliers against the reduced eq. 3, and
+#                    the generated multipliers against its KKT solve
+#   test_firmware_api  forces, loads, inverse dynamics, Jacobians, odometry
 #   cxx_consumer     a C++17 program against hilare.h, linked with g++
 #   generated_compile.sh   standalone C99 builds (host double/float, Cortex-M4)
 #                          and the purity rules of generated/<name>.{c,h}
@@ -20,6 +22,13 @@ $(BUILD)/tests/test_generated: tests/test_generated.c $(BUILD)/tests/model_check
 $(BUILD)/tests/test_lagrange: tests/test_lagrange.c $(BUILD)/tests/model_check.o $(TEST_MODEL_OBJS)
 	@mkdir -p $(dir $@)
 	$(CC) $(GENTEST_CFLAGS) $^ -o $@ $(LDFLAGS_SAN) $(GENTEST_LIBS)
+
+$(BUILD)/tests/test_firmware_api: tests/test_firmware_api.c $(BUILD)/tests/model_check.o $(TEST_MODEL_OBJS)
+	@mkdir -p $(dir $@)
+	$(CC) $(GENTEST_CFLAGS) $^ -o $@ $(LDFLAGS_SAN) $(GENTEST_LIBS)
+
+TEST_BINS += $(BUILD)/tests/test_firmware_api
+TESTS     += $(BUILD)/tests/test_firmware_api
 
 # The compile script also checks the test models' code, so it needs them.
 TEST_BINS += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange $(TGEN)/stamp

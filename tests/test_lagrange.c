@@ -91,8 +91,10 @@ static void test_constraint_rank_is_nq_minus_mobility(void **state)
  *     |db| <= | Adot_err |qdot| |_2        (mc_rate's bound on each entry)
  *           + MC_ROUNDOFF |Vscale|_2        (V's rounding)
  *     |dK x| <= MC_ROUNDOFF (| |K| |x| |_2 + sigma_max |x|_2)
- * (rounding of M and A, and the backward error of the SVD solve). */
-static void lagrange_qdd(const mc_sample *s, double qdd[], double *bound)
+ * (rounding of M and A, and the backward error of the SVD solve). The same
+ * bound holds for the whole solution x = (qdd, lambda), and lambda, when not
+ * NULL, receives its least-norm multipliers (nc). */
+static void lagrange_solve(const mc_sample *s, double qdd[], double lambda[], double *bound)
 {
     const ws_model *m = s->m;
     int nq = m->nq, nc = m->nc, n = nq + nc;
@@ -134,6 +136,8 @@ static void lagrange_qdd(const mc_sample *s, double qdd[], double *bound)
     }
     mc_mul(n, n, 1, V, 0, y, x, NULL);
     memcpy(qdd, x, sizeof(double) * (size_t)nq);
+    if (lambda)
+        memcpy(lambda, x + nq, sizeof(double) * (size_t)nc);
 
     mc_mul(n, n, 1, K, 0, x, Kx, Kx_abs);
     double db = mc_norm2(nc, Adq_err) + MC_ROUNDOFF * mc_norm2(nq, s->Vscale);
@@ -182,7 +186,7 @@ static void test_lagrange_multiplier_form_matches_reduced_equations(void **state
         mc_rng_seed(&rng, SEED);
         for (int i = 0; i < MC_SAMPLES; i++) {
             mc_sample_draw(s, &rng);
-            lagrange_qdd(s, q_kkt, &b_kkt);
+            lagrange_solve(s, q_kkt, NULL, &b_kkt);
             reduced_qdd(s, q_red, &b_red);
             for (int k = 0; k < nq; k++)
                 diff[k] = q_kkt[k] - q_red[k];
@@ -199,11 +203,55 @@ static void test_lagrange_multiplier_form_matches_reduced_equations(void **state
     }
 }
 
+/* The generated constraint_forces against the KKT solve: the pseudo-inverse
+ * gives the least-norm x = (qdd, lambda), and since qdd is unique its lambda
+ * is the least-norm lambda, the one the generator documents. So the two agree
+ * outright, not only up to the null space of A^T, within the KKT solve's
+ * 2-norm bound plus the rounding of the generated lambda (MC_ROUNDOFF of its
+ * size: a few hundred straight-line operations). */
+static void test_constraint_forces_match_the_kkt_multipliers(void **state)
+{
+    (void)state;
+    assert_non_null(ws_models[0]);
+    for (const ws_model *const *mp = ws_models; *mp; mp++) {
+        const ws_model *m = *mp;
+        if (!m->constraint_forces) {
+            print_message("%-20s has no constraint_forces (see its report)\n", m->name);
+            continue;
+        }
+        int nq = m->nq, nc = m->nc;
+        double qdd[nq], l_kkt[nc], l_gen[nc], diff[nc], b_kkt, worst_ratio = 0.0, worst_rel = 0.0;
+        mc_rng rng;
+        mc_sample *s = mc_sample_new(m);
+        assert_non_null(s);
+        mc_rng_seed(&rng, SEED + 1);
+        for (int i = 0; i < MC_SAMPLES; i++) {
+            mc_sample_draw(s, &rng);
+            lagrange_solve(s, qdd, l_kkt, &b_kkt);
+            m->constraint_forces(s->x, s->tau, s->p, l_gen);
+            for (int k = 0; k < nc; k++)
+                diff[k] = l_gen[k] - l_kkt[k];
+            double err = mc_norm2(nc, diff), size = mc_norm2(nc, l_gen);
+            double bound = b_kkt + MC_ROUNDOFF * size;
+            if (!(err <= bound))
+                fail_msg("%s: sample %d: |lambda - lambda_kkt| = %.3g > bound %.3g (|lambda| = %.3g)",
+                         m->name, i, err, bound, size);
+            worst_ratio = fmax(worst_ratio, err / bound);
+            if (size > 0)
+                worst_rel = fmax(worst_rel, err / size);
+        }
+        print_message("%-20s lambda vs KKT: worst |diff|/|lambda| %.2e, worst |diff|/bound %.2e\n",
+                      m->name, worst_rel, worst_ratio);
+        mc_sample_free(s);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_constraint_rank_is_nq_minus_mobility),
         cmocka_unit_test(test_lagrange_multiplier_form_matches_reduced_equations),
+        cmocka_unit_test(test_constraint_forces_match_the_kkt_multipliers),
     };
     /* GSL failures come back as status codes, which the tests assert on. */
     gsl_set_error_handler_off();

@@ -1,0 +1,383 @@
+/* test_firmware_api.c: the generated firmware API of every model, at
+ * MC_SAMPLES random states, parameters and inputs (model_check.h):
+ *   - the multipliers satisfy A^T lambda = B tau - M qdd - V;
+ *   - the contact forces add up to the rate of the linear momentum;
+ *   - the normal loads carry the weight, whatever the motion;
+ *   - inverse_dynamics inverts rhs;
+ *   - rhs_jacobian and rhs_param_jacobian match central differences;
+ *   - odometry inverts wheel_speeds on the constraint manifold.
+ * The multipliers against the KKT solve are in test_lagrange.c. */
+#include <float.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "model_check.h"
+
+#define SEED 0x4649524d57415245ULL  /* "FIRMWARE" */
+
+/* The issue's bound for identities that hold exactly in real arithmetic and
+ * are evaluated in a few hundred double operations: 1e-12 of the size of
+ * their terms (4500 eps). */
+#define IDENTITY_TOL 1e-12
+
+#define FOR_EACH_MODEL(m) for (const ws_model *const *mp_ = ws_models; (m = *mp_) != NULL; mp_++)
+
+/* qdd = Sdot nu + S nudot with Sdot nu = d(S nu)/dq qdot, the q-block of Jx:
+ * exact up to rounding, no differencing. */
+static void acceleration(const mc_sample *s, const double Jx[], double qdd[], double qdd_abs[])
+{
+    const ws_model *m = s->m;
+    int nq = m->nq, nx = nq + m->nnu;
+    for (int i = 0; i < nq; i++) {
+        double a = 0, aa = 0;
+        for (int j = 0; j < nq; j++) {
+            a += Jx[i * nx + j] * s->qdot[j];
+            aa += fabs(Jx[i * nx + j] * s->qdot[j]);
+        }
+        for (int j = 0; j < m->nnu; j++) {
+            a += s->S[i * m->nnu + j] * s->xdot[nq + j];
+            aa += fabs(s->S[i * m->nnu + j] * s->xdot[nq + j]);
+        }
+        qdd[i] = a;
+        qdd_abs[i] = aa;
+    }
+}
+
+static void test_multipliers_balance_the_lagrangian_equations(void **state)
+{
+    (void)state;
+    const ws_model *m;
+    FOR_EACH_MODEL(m)
+    {
+        if (!m->constraint_forces) continue;
+        int nq = m->nq, nc = m->nc, nx = nq + m->nnu;
+        double lambda[nc], Jx[nx * nx], Jtau[nx * m->ntau], qdd[nq], qdd_abs[nq], Mq[nq], Mq_abs[nq];
+        double Al[nq], Al_abs[nq];
+        mc_check c;
+        mc_rng rng;
+        mc_sample *s = mc_sample_new(m);
+        assert_non_null(s);
+        mc_rng_seed(&rng, SEED);
+        mc_check_begin(&c, m->name, "A^T lambda = B tau - M qdd - V", IDENTITY_TOL);
+        for (int i = 0; i < MC_SAMPLES; i++) {
+            c.sample = i;
+            mc_sample_draw(s, &rng);
+            m->constraint_forces(s->x, s->tau, s->p, lambda);
+            m->rhs_jacobian(s->x, s->tau, s->p, Jx, Jtau);
+            acceleration(s, Jx, qdd, qdd_abs);
+            mc_mul(nq, nq, 1, s->M, 0, qdd, Mq, NULL);
+            {
+                double Ma[nq * nq];
+                mc_abs(nq * nq, s->M, Ma);
+                mc_mul(nq, nq, 1, Ma, 0, qdd_abs, Mq_abs, NULL);
+            }
+            mc_mul(nq, nc, 1, s->A, 1, lambda, Al, Al_abs);
+            /* Normwise: lambda mixes every row of the residual, so each entry
+             * of A^T lambda carries rounding of the largest terms of any row. */
+            double b[nq], scale = 0;
+            for (int k = 0; k < nq; k++) {
+                double sk = Al_abs[k] + Mq_abs[k] + s->Vscale[k];
+                b[k] = -Mq[k] - s->V[k];
+                for (int j = 0; j < m->ntau; j++)
+                    if (m->driven_q[j] == k) {
+                        b[k] += s->tau[j];
+                        sk += fabs(s->tau[j]);
+                    }
+                scale = fmax(scale, sk);
+            }
+            for (int k = 0; k < nq; k++) mc_expect(&c, k, 0, Al[k], b[k], scale);
+        }
+        mc_check_report(&c);
+        mc_sample_free(s);
+    }
+}
+
+/* Newton for the whole robot: the horizontal ground forces add up to the
+ * rate of the linear momentum P = (M qdot)[x, y]. Each wheel's force is
+ * rebuilt in the world frame from its rows of A, whose (x, y) entries are the
+ * unit directions the contact forces act along; which rows belong to which
+ * wheel is read from the layout (rolling rows, then no-slip rows). dP/dt is
+ * taken along the flow: P at x(t +- d), one RK4 step each way (local error
+ * d^5), by a central difference whose truncation error, d^2/6 P''', is
+ * estimated per sample from the difference with step 2d (Richardson), plus
+ * the rounding of P, 16 eps |P|_terms / d. */
+static void rk4_step(const ws_model *m, const double x[], const double tau[], const double p[], double dt,
+                     double out[])
+{
+    int nx = m->nq + m->nnu;
+    double k1[nx], k2[nx], k3[nx], k4[nx], y[nx];
+    m->rhs(x, tau, p, k1);
+    for (int i = 0; i < nx; i++) y[i] = x[i] + 0.5 * dt * k1[i];
+    m->rhs(y, tau, p, k2);
+    for (int i = 0; i < nx; i++) y[i] = x[i] + 0.5 * dt * k2[i];
+    m->rhs(y, tau, p, k3);
+    for (int i = 0; i < nx; i++) y[i] = x[i] + dt * k3[i];
+    m->rhs(y, tau, p, k4);
+    for (int i = 0; i < nx; i++) out[i] = x[i] + dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+}
+
+static void momentum(const ws_model *m, const double x[], const double p[], double P[2], double *terms)
+{
+    int nq = m->nq, nnu = m->nnu;
+    double S[nq * nnu], M[nq * nq], qd[nq];
+    m->null_space(x, p, S);
+    m->mass_matrix(x, p, M);
+    mc_mul(nq, nnu, 1, S, 0, x + nq, qd, NULL);
+    *terms = 0;
+    for (int r = 0; r < 2; r++) {
+        P[r] = 0;
+        for (int j = 0; j < nq; j++) {
+            P[r] += M[r * nq + j] * qd[j];
+            *terms += fabs(M[r * nq + j] * qd[j]);
+        }
+    }
+}
+
+static void test_contact_forces_give_the_momentum_rate(void **state)
+{
+    (void)state;
+    const double d = 1.0 / 1024;
+    const ws_model *m;
+    FOR_EACH_MODEL(m)
+    {
+        if (!m->contact_forces) continue;
+        int nq = m->nq, nx = nq + m->nnu, nw = m->nwheel;
+        double F[2 * nw], xs[4][nx], P[4][2], terms = 0, t;
+        mc_check c;
+        mc_rng rng;
+        mc_sample *s = mc_sample_new(m);
+        assert_non_null(s);
+        mc_rng_seed(&rng, SEED + 1);
+        mc_check_begin(&c, m->name, "sum of contact forces = dP/dt", 1.0);
+        for (int i = 0; i < MC_SAMPLES / 10; i++) {
+            c.sample = i;
+            mc_sample_draw(s, &rng);
+            m->contact_forces(s->x, s->tau, s->p, F);
+            const double steps[4] = {-2 * d, -d, d, 2 * d};
+            for (int k = 0; k < 4; k++) {
+                rk4_step(m, s->x, s->tau, s->p, steps[k], xs[k]);
+                momentum(m, xs[k], s->p, P[k], &t);
+                terms = fmax(terms, t);
+            }
+            for (int r = 0; r < 2; r++) {
+                double d1 = (P[2][r] - P[1][r]) / (2 * d), d2 = (P[3][r] - P[0][r]) / (4 * d);
+                double sum = 0, size = 0;
+                for (int w = 0; w < nw; w++) {
+                    double roll = s->A[w * nq + r], slip = s->A[(nw + w) * nq + r];
+                    sum += F[2 * w] * roll + (nw + w < m->nc ? F[2 * w + 1] * slip : 0);
+                    size += fabs(F[2 * w]) + fabs(F[2 * w + 1]);
+                }
+                double bound = fabs(d1 - d2) + 16 * DBL_EPSILON * terms / d + IDENTITY_TOL * size;
+                mc_expect_sized(&c, r, 0, sum, d1, bound, size > 0 ? size : 1);
+            }
+        }
+        mc_check_report(&c);
+        mc_sample_free(s);
+    }
+}
+
+/* The vertical balance: the loads add up to the weight at rest, and to the
+ * same weight under any motion (load transfer only moves load between the
+ * wheels). At rest without acceleration nothing transfers. */
+static void test_normal_loads_carry_the_weight(void **state)
+{
+    (void)state;
+    const ws_model *m;
+    FOR_EACH_MODEL(m)
+    {
+        if (!m->normal_loads) continue;
+        int nq = m->nq, nx = nq + m->nnu, nw = m->nwheel;
+        double N[nw], rest[nx], nudot[m->nnu], zero[m->nnu];
+        mc_check c;
+        mc_rng rng;
+        mc_sample *s = mc_sample_new(m);
+        assert_non_null(s);
+        mc_rng_seed(&rng, SEED + 2);
+        mc_check_begin(&c, m->name, "sum of normal loads = weight", IDENTITY_TOL);
+        memset(zero, 0, sizeof zero);
+        for (int i = 0; i < MC_SAMPLES; i++) {
+            c.sample = i;
+            mc_sample_draw(s, &rng);
+            memcpy(rest, s->x, sizeof rest);
+            memset(rest + nq, 0, sizeof(double) * (size_t)m->nnu);
+            m->normal_loads(rest, zero, s->p, N);
+            double weight = 0, wsize = 0;
+            for (int w = 0; w < nw; w++) {
+                weight += N[w];
+                wsize += fabs(N[w]);
+            }
+            /* The weight is positive, and at rest it is M's translational mass times g > 0. */
+            if (!(weight > 0)) fail_msg("%s: sample %d: the loads at rest add up to %g", m->name, i, weight);
+            for (int j = 0; j < m->nnu; j++) nudot[j] = mc_uniform(&rng, -3, 3);
+            m->normal_loads(s->x, nudot, s->p, N);
+            double sum = 0, size = 0;
+            for (int w = 0; w < nw; w++) {
+                sum += N[w];
+                size += fabs(N[w]);
+            }
+            mc_expect(&c, 0, 0, sum, weight, fmax(size, wsize));
+        }
+        mc_check_report(&c);
+        mc_sample_free(s);
+    }
+}
+
+/* tau -> nudot (rhs) -> tau (inverse_dynamics). Where E is square the torque
+ * comes back; where it is wider the torque found gives the same nudot. */
+static void test_inverse_dynamics_inverts_rhs(void **state)
+{
+    (void)state;
+    const ws_model *m;
+    FOR_EACH_MODEL(m)
+    {
+        if (!m->inverse_dynamics) {
+            print_message("%-20s has no inverse_dynamics (see its report)\n", m->name);
+            continue;
+        }
+        int nq = m->nq, nx = nq + m->nnu, nt = m->ntau;
+        double tau2[nt], xdot2[nx];
+        mc_check c;
+        mc_rng rng;
+        mc_sample *s = mc_sample_new(m);
+        assert_non_null(s);
+        mc_rng_seed(&rng, SEED + 3);
+        mc_check_begin(&c, m->name, nt == m->nnu ? "inverse_dynamics(rhs(tau)) = tau" : "rhs(inverse_dynamics(nudot)) = nudot",
+                       IDENTITY_TOL);
+        for (int i = 0; i < MC_SAMPLES; i++) {
+            c.sample = i;
+            mc_sample_draw(s, &rng);
+            m->inverse_dynamics(s->x, s->xdot + nq, s->p, tau2);
+            double size = 0;
+            for (int j = 0; j < nt; j++) size = fmax(size, fabs(s->tau[j]));
+            if (nt == m->nnu) {
+                for (int j = 0; j < nt; j++) mc_expect(&c, j, 0, tau2[j], s->tau[j], size);
+            } else {
+                double ref[m->nnu], scale[m->nnu];
+                assert_int_equal(mc_reference_nudot(s, ref, scale), 0);
+                m->rhs(s->x, tau2, s->p, xdot2);
+                for (int j = 0; j < m->nnu; j++) mc_expect(&c, j, 0, xdot2[nq + j], s->xdot[nq + j], scale[j]);
+            }
+        }
+        mc_check_report(&c);
+        mc_sample_free(s);
+    }
+}
+
+/* Central differences of rhs in each state entry, input and parameter. The
+ * step of entry j is h_j = MC_FD_STEP |v_j| (MC_FD_STEP for a zero entry),
+ * and the quotient divides by the step actually taken, (v + h) - (v - h),
+ * exact by Sterbenz's lemma. The error of D(h) per entry: truncation
+ * f''' h^2 / 6, estimated per entry by |D(h) - D(2h)| (three times it), and
+ * rounding, MC_FD_ULPS eps |f|_max / h with |f|_max the largest |entry| of
+ * rhs on the stencil (rhs is a few hundred operations, so 16 ulps of its
+ * largest entry bounds each entry's rounding). A wrong derivative is wrong by
+ * order one, outside this bound. */
+static void check_columns(mc_check *c, const ws_model *m, const double x0[], const double tau0[],
+                          const double p0[], int which, const double J[], int ncol)
+{
+    int nx = m->nq + m->nnu;
+    double x[nx], tau[m->ntau], p[m->nparam], f[4][nx];
+    for (int j = 0; j < ncol; j++) {
+        double *v = which == 0 ? x : which == 1 ? tau : p;
+        const double *v0 = which == 0 ? x0 : which == 1 ? tau0 : p0;
+        double h = MC_FD_STEP * (v0[j] != 0 ? fabs(v0[j]) : 1), fmax_ = 0, step[4];
+        for (int k = 0; k < 4; k++) {
+            const double off[4] = {-2, -1, 1, 2};
+            memcpy(x, x0, sizeof x);
+            memcpy(tau, tau0, sizeof tau);
+            memcpy(p, p0, sizeof p);
+            v[j] = v0[j] + off[k] * h;
+            step[k] = v[j];
+            m->rhs(x, tau, p, f[k]);
+            for (int i = 0; i < nx; i++) fmax_ = fmax(fmax_, fabs(f[k][i]));
+        }
+        for (int i = 0; i < nx; i++) {
+            double d1 = (f[2][i] - f[1][i]) / (step[2] - step[1]);
+            double d2 = (f[3][i] - f[0][i]) / (step[3] - step[0]);
+            double bound = fabs(d1 - d2) + MC_FD_ULPS * DBL_EPSILON * fmax_ / h;
+            mc_expect_sized(c, i, j, J[i * ncol + j], d1, bound, fabs(d1) > 0 ? fabs(d1) : 1);
+        }
+    }
+}
+
+static void test_jacobians_match_central_differences(void **state)
+{
+    (void)state;
+    const ws_model *m;
+    FOR_EACH_MODEL(m)
+    {
+        int nx = m->nq + m->nnu;
+        double Jx[nx * nx], Jtau[nx * m->ntau], Jp[nx * m->nparam];
+        mc_check cx, ct, cp;
+        mc_rng rng;
+        mc_sample *s = mc_sample_new(m);
+        assert_non_null(s);
+        mc_rng_seed(&rng, SEED + 4);
+        mc_check_begin(&cx, m->name, "Jx vs central differences", 1.0);
+        mc_check_begin(&ct, m->name, "Jtau vs central differences", 1.0);
+        mc_check_begin(&cp, m->name, "Jp vs central differences", 1.0);
+        for (int i = 0; i < MC_SAMPLES; i++) {
+            cx.sample = ct.sample = cp.sample = i;
+            mc_sample_draw(s, &rng);
+            m->rhs_jacobian(s->x, s->tau, s->p, Jx, Jtau);
+            m->rhs_param_jacobian(s->x, s->tau, s->p, Jp);
+            check_columns(&cx, m, s->x, s->tau, s->p, 0, Jx, nx);
+            check_columns(&ct, m, s->x, s->tau, s->p, 1, Jtau, m->ntau);
+            check_columns(&cp, m, s->x, s->tau, s->p, 2, Jp, m->nparam);
+        }
+        mc_check_report(&cx);
+        mc_check_report(&ct);
+        mc_check_report(&cp);
+        mc_sample_free(s);
+    }
+}
+
+/* nu -> wheel rates (on the manifold qdot = S nu) -> odometry -> nu. */
+static void test_odometry_inverts_wheel_speeds(void **state)
+{
+    (void)state;
+    const ws_model *m;
+    FOR_EACH_MODEL(m)
+    {
+        if (!m->odometry) continue;
+        int nq = m->nq, nw = m->nwheel;
+        double dphi[nw], nu[m->nnu];
+        mc_check c;
+        mc_rng rng;
+        mc_sample *s = mc_sample_new(m);
+        assert_non_null(s);
+        mc_rng_seed(&rng, SEED + 5);
+        mc_check_begin(&c, m->name, "odometry(wheel_speeds(nu)) = nu", IDENTITY_TOL);
+        for (int i = 0; i < MC_SAMPLES; i++) {
+            c.sample = i;
+            mc_sample_draw(s, &rng);
+            m->wheel_speeds(s->x, s->p, dphi);
+            for (int w = 0; w < nw; w++)  /* the wheel rates are the last rows of qdot = S nu */
+                mc_expect(&c, w, 0, dphi[w], s->qdot[nq - nw + w], fabs(s->qdot[nq - nw + w]) + 1e-300);
+            m->odometry(s->x, dphi, s->p, nu);
+            double size = 0;
+            for (int j = 0; j < m->nnu; j++) size = fmax(size, fabs(s->nu[j]));
+            for (int j = 0; j < m->nnu; j++) mc_expect(&c, j, 1, nu[j], s->nu[j], size);
+        }
+        mc_check_report(&c);
+        mc_sample_free(s);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_multipliers_balance_the_lagrangian_equations),
+        cmocka_unit_test(test_contact_forces_give_the_momentum_rate),
+        cmocka_unit_test(test_normal_loads_carry_the_weight),
+        cmocka_unit_test(test_inverse_dynamics_inverts_rhs),
+        cmocka_unit_test(test_jacobians_match_central_differences),
+        cmocka_unit_test(test_odometry_inverts_wheel_speeds),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
