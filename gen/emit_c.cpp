@@ -44,7 +44,7 @@ std::string join(const std::vector<std::string> &v, const std::string &sep)
 // with the model prefix, HILARE_NQ, so that they match its macros.
 std::string prefixed_sizes(const std::string &layout, const std::string &P)
 {
-    static const std::regex size(R"(\b(NQ|NNU|NTAU|NC|NX|NPARAM)\b)");
+    static const std::regex size(R"(\b(NQ|NNU|NTAU|NC|NX|NPARAM|NWHEEL)\b)");
     return std::regex_replace(layout, size, P + "_$1");
 }
 
@@ -170,7 +170,8 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     h << "#define " << P << "_NTAU " << k.ntau() << "   /* tau = [" << join(taun, ", ") << "], wheel torques */\n";
     h << "#define " << P << "_NC " << k.nc() << "     /* rows of A: rolling rows, then no-slip rows */\n";
     h << "#define " << P << "_NX " << k.nq() + k.nnu() << "     /* state = [q; nu] */\n";
-    h << "#define " << P << "_NPARAM " << m.params.size() << "\n\n";
+    h << "#define " << P << "_NPARAM " << m.params.size() << "\n";
+    h << "#define " << P << "_NWHEEL " << m.wheels.size() << " /* wheels, in the model file's order */\n\n";
 
     h << "/* Model parameters, in the model file's order (SI units). */\n";
     h << "typedef struct " << n << "_params {\n";

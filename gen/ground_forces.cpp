@@ -231,7 +231,7 @@ void ground_force_functions(const Model &m, const Mechanics &k, const ApiInputs 
             "it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling and no-slip rows. "
             "A wheel without a no-slip row transmits no lateral force. The same minimum-norm choice as "
             "constraint_forces.",
-            {in.state, in.tau}, "F", "F[2*" + std::to_string(nw) + "] = [longitudinal, lateral] per wheel", F, {}));
+            {in.state, in.tau}, "F", "F[2*NWHEEL] = [longitudinal, lateral] per wheel", F, {}));
     } else {
         omitted.push_back({"constraint_forces", "no square, invertible subsystem of A^T lambda = r was found"});
     }
@@ -326,7 +326,7 @@ void ground_force_functions(const Model &m, const Mechanics &k, const ApiInputs 
             "the height [platform] com_height (default 0). A rigid platform without roll or pitch; three contacts "
             "are statically determinate, more share the load as equal vertical springs would (the minimum-norm "
             "loads). The loads may come out negative: a wheel would lift.",
-            {in.state, in.nudot}, "N", "N[" + std::to_string(nw) + "], one per wheel", N, {}));
+            {in.state, in.nudot}, "N", "N[NWHEEL], one per wheel", N, {}));
     } else {
         omitted.push_back({"normal_loads", "the contacts do not support the platform: fewer than three, or all on one line"});
     }

@@ -21,7 +21,7 @@ void odometry_functions(const Mechanics &k, const ApiInputs &in, std::vector<Fun
         measured.push_back(k.qdot[first + w]);
     }
     fs.push_back(matrix_function("wheel_speeds", "Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.",
-                                 {in.state}, "dphi", "dphi[" + std::to_string(nw) + "] = [" + symbol_list(measured) + "]",
+                                 {in.state}, "dphi", "dphi[NWHEEL] = [" + symbol_list(measured) + "]",
                                  rates, in.nus));
 
     // Least squares over the driven wheels when their rates determine nu
@@ -76,6 +76,6 @@ void odometry_functions(const Mechanics &k, const ApiInputs &in, std::vector<Fun
         "odometry",
         "Dead reckoning: the least-squares nu = (S_w^T S_w)^-1 S_w^T dphi from the measured rates of " + which +
             ", S_w their rows of S at q. Rates of the other wheels are read but not used. Exact on the constraint manifold.",
-        {in.q, InputArray{"dphi_measured", measured, "dphi_measured[" + std::to_string(nw) + "] = [" + symbol_list(measured) + "]"}},
+        {in.q, InputArray{"dphi_measured", measured, "dphi_measured[NWHEEL] = [" + symbol_list(measured) + "]"}},
         "nu", "nu[NNU] = [" + symbol_list(k.nu) + "]", nu, in.trig));
 }

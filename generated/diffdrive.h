@@ -37,6 +37,7 @@ typedef double diffdrive_real;
 #define DIFFDRIVE_NC 8     /* rows of A: rolling rows, then no-slip rows */
 #define DIFFDRIVE_NX 11     /* state = [q; nu] */
 #define DIFFDRIVE_NPARAM 14
+#define DIFFDRIVE_NWHEEL 4 /* wheels, in the model file's order */
 
 /* Model parameters, in the model file's order (SI units). */
 typedef struct diffdrive_params {
@@ -137,7 +138,7 @@ void diffdrive_constraint_forces(const diffdrive_real state[], const diffdrive_r
  * minimum-norm choice as constraint_forces.
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
- *   out: F[2*4] = [longitudinal, lateral] per wheel */
+ *   out: F[2*DIFFDRIVE_NWHEEL] = [longitudinal, lateral] per wheel */
 void diffdrive_contact_forces(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -147,7 +148,7 @@ void diffdrive_contact_forces(const diffdrive_real state[], const diffdrive_real
  * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  nudot[DIFFDRIVE_NNU] = [dv, domega]
- *   out: N[4], one per wheel */
+ *   out: N[DIFFDRIVE_NWHEEL], one per wheel */
 void diffdrive_normal_loads(const diffdrive_real state[], const diffdrive_real nudot[], const diffdrive_params *p, diffdrive_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
@@ -175,14 +176,14 @@ void diffdrive_rhs_param_jacobian(const diffdrive_real state[], const diffdrive_
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
- *   out: dphi[4] = [dphi_right, dphi_left, dphi_front, dphi_back] */
+ *   out: dphi[DIFFDRIVE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_back] */
 void diffdrive_wheel_speeds(const diffdrive_real state[], const diffdrive_params *p, diffdrive_real dphi[]);
 
 /* Dead reckoning: the least-squares nu = (S_w^T S_w)^-1 S_w^T dphi from the measured rates of the
  * driven wheels, S_w their rows of S at q. Rates of the other wheels are read but not used. Exact
  * on the constraint manifold.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
- *   in:  dphi_measured[4] = [dphi_right, dphi_left, dphi_front, dphi_back]
+ *   in:  dphi_measured[DIFFDRIVE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_back]
  *   out: nu[DIFFDRIVE_NNU] = [v, omega] */
 void diffdrive_odometry(const diffdrive_real q[], const diffdrive_real dphi_measured[], const diffdrive_params *p, diffdrive_real nu[]);
 

@@ -37,6 +37,7 @@ typedef double hilare_real;
 #define HILARE_NC 6     /* rows of A: rolling rows, then no-slip rows */
 #define HILARE_NX 9     /* state = [q; nu] */
 #define HILARE_NPARAM 8
+#define HILARE_NWHEEL 3 /* wheels, in the model file's order */
 
 /* Model parameters, in the model file's order (SI units). */
 typedef struct hilare_params {
@@ -131,7 +132,7 @@ void hilare_constraint_forces(const hilare_real state[], const hilare_real tau[]
  * minimum-norm choice as constraint_forces.
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
- *   out: F[2*3] = [longitudinal, lateral] per wheel */
+ *   out: F[2*HILARE_NWHEEL] = [longitudinal, lateral] per wheel */
 void hilare_contact_forces(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -141,7 +142,7 @@ void hilare_contact_forces(const hilare_real state[], const hilare_real tau[], c
  * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  nudot[HILARE_NNU] = [dv, domega]
- *   out: N[3], one per wheel */
+ *   out: N[HILARE_NWHEEL], one per wheel */
 void hilare_normal_loads(const hilare_real state[], const hilare_real nudot[], const hilare_params *p, hilare_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
@@ -169,14 +170,14 @@ void hilare_rhs_param_jacobian(const hilare_real state[], const hilare_real tau[
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
- *   out: dphi[3] = [dphi_right, dphi_left, dphi_castor] */
+ *   out: dphi[HILARE_NWHEEL] = [dphi_right, dphi_left, dphi_castor] */
 void hilare_wheel_speeds(const hilare_real state[], const hilare_params *p, hilare_real dphi[]);
 
 /* Dead reckoning: the least-squares nu = (S_w^T S_w)^-1 S_w^T dphi from the measured rates of the
  * driven wheels, S_w their rows of S at q. Rates of the other wheels are read but not used. Exact
  * on the constraint manifold.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   in:  dphi_measured[3] = [dphi_right, dphi_left, dphi_castor]
+ *   in:  dphi_measured[HILARE_NWHEEL] = [dphi_right, dphi_left, dphi_castor]
  *   out: nu[HILARE_NNU] = [v, omega] */
 void hilare_odometry(const hilare_real q[], const hilare_real dphi_measured[], const hilare_params *p, hilare_real nu[]);
 

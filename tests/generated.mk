@@ -30,6 +30,9 @@ $(BUILD)/tests/test_firmware_api: tests/test_firmware_api.c $(BUILD)/tests/model
 TEST_BINS += $(BUILD)/tests/test_firmware_api
 TESTS     += $(BUILD)/tests/test_firmware_api
 
+# The float build on an emulated Cortex-M4 against the host double build.
+TESTS     += tests/target_cortex_m4.sh
+
 # The compile script also checks the test models' code, so it needs them.
 TEST_BINS += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange $(TGEN)/stamp
 TESTS     += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange tests/generated_compile.sh

@@ -129,9 +129,14 @@ static double kinetic_energy(const double x[], const double p[])
     return 0.5 * p[0] * x[NQ] * x[NQ] + 0.5 * p[1] * x[NQ + 1] * x[NQ + 1];
 }
 
+/* Designated, like the generated glue: the firmware API stays NULL. */
 const ws_model unicycle_model = {
-    "unicycle", "tests/unicycle_model.c", NQ, NNU, NTAU, 3, 3, 0,
-    q_names, nu_names, tau_names, param_names, param_units, nu_body, driven_q, NULL,
-    params_default, castor_trail, constraint_matrix, null_space, mass_matrix,
-    bias_forces, reduced_mass, reduced_bias, input_map, rhs, kinetic_energy,
+    .name = "unicycle", .source = "tests/unicycle_model.c",
+    .nq = NQ, .nnu = NNU, .ntau = NTAU, .nc = 3, .nparam = 3, .ncastor = 0, .nwheel = 2,
+    .q_names = q_names, .nu_names = nu_names, .tau_names = tau_names, .param_names = param_names,
+    .param_units = param_units, .nu_body = nu_body, .driven_q = driven_q, .castor_q = NULL,
+    .params_default = params_default, .castor_trail = castor_trail,
+    .constraint_matrix = constraint_matrix, .null_space = null_space, .mass_matrix = mass_matrix,
+    .bias_forces = bias_forces, .reduced_mass = reduced_mass, .reduced_bias = reduced_bias,
+    .input_map = input_map, .rhs = rhs, .kinetic_energy = kinetic_energy,
 };
