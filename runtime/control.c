@@ -115,16 +115,25 @@ int ws_control_torque(const ws_control *c, double t, const double x[], double ta
     }
     ws_plan_eval(c->plan, t, &ref);
     ws_control_kinematic(c, x, &ref, nu_c);
+    /* a = nudot_c in the model's nu order; nu_c and the gains are the
+     * planner's (v, omega). */
+    a[iv] = ref.nudot[0] + c->gains.kv[0] * (nu_c[0] - nu[iv]);
+    a[iw] = ref.nudot[1] + c->gains.kv[1] * (nu_c[1] - nu[iw]);
+    if (m->inverse_dynamics) {
+        /* The generated tau = E^-1 (H a + h), exact where E is square. */
+        m->inverse_dynamics(x, a, c->p, tau);
+        for (i = 0; i < m->ntau; i++)
+            if (!isfinite(tau[i]))
+                return GSL_EBADFUNC;
+        return 0;
+    }
+    /* A model without it (a hand-written one): assemble H, h and E here. */
     m->reduced_mass(q, c->p, H);
     m->reduced_bias(q, nu, c->p, h);
     m->input_map(q, c->p, E);
     for (i = 0; i < 4; i++)
         if (!isfinite(H[i]) || !isfinite(E[i]))
             return GSL_EBADFUNC;
-    /* a = nudot_c in the model's nu order; nu_c and the gains are the
-     * planner's (v, omega). */
-    a[iv] = ref.nudot[0] + c->gains.kv[0] * (nu_c[0] - nu[iv]);
-    a[iw] = ref.nudot[1] + c->gains.kv[1] * (nu_c[1] - nu[iw]);
     y[0] = H[0] * a[0] + H[1] * a[1] + h[0];
     y[1] = H[2] * a[0] + H[3] * a[1] + h[1];
     status = solve2(E, y, tau);

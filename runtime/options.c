@@ -42,6 +42,8 @@ static const char usage[] =
     "  --path-gain K          gain of the cubic path (m; default the start-goal distance)\n"
     "  --stepper NAME         rk8pd (default), rkf45, rkck, rk4 or msadams\n"
     "  --rtol R --atol A      integration tolerances (default 1e-10, 1e-12)\n"
+    "  --mu MU                friction coefficient: refuse (exit 3) a run that needs more\n"
+    "                         than MU at any wheel; the summary reports the run's mu_req\n"
     "  --dt-out DT            output interval in s (default 0.01)\n"
     "  --control-rate HZ      sample the controller with a zero-order hold (default: continuous)\n"
     "  --max-steps N          fail after N accepted integration steps (default 1000000)\n"
@@ -205,7 +207,8 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
               IS("--plant-param") || IS("--from") || IS("--to") || IS("--init") ||
               IS("--tf") || IS("--duration") || IS("--path-gain") || IS("--stepper") ||
               IS("--rtol") || IS("--atol") || IS("--dt-out") || IS("--control-rate") ||
-              IS("--max-steps") || IS("--out") || IS("--describe") || IS("--torque-limit")))
+              IS("--max-steps") || IS("--out") || IS("--describe") || IS("--torque-limit") ||
+              IS("--mu")))
             return fail(err, errlen, "unknown option '%s' (see --help)", name);
         if (!val)
             return fail(err, errlen, "%s needs a value", name);
@@ -275,6 +278,8 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
         } else if (IS("--dt-out")) {
             if (number_option(name, val, &o->dt_out, 1, err, errlen)) return -1;
             o->dt_out_arg = val;
+        } else if (IS("--mu")) {
+            if (number_option(name, val, &o->mu, 1, err, errlen)) return -1;
         } else if (IS("--control-rate")) {
             if (number_option(name, val, &o->control_rate, 1, err, errlen)) return -1;
             o->rate_arg = val;

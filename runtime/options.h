@@ -34,6 +34,7 @@ typedef struct ws_options {
     double rtol, atol;                   /* --rtol, --atol */
     double dt_out;                       /* --dt-out */
     double control_rate;                 /* --control-rate; 0: continuous */
+    double mu;                           /* --mu; 0: no slip check against a limit */
     const char *dt_out_arg, *rate_arg;   /* as typed, for messages */
     unsigned long max_steps;             /* --max-steps */
     const char *out;                     /* --out; NULL: stdout */

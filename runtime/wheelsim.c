@@ -18,9 +18,10 @@
 #include "options.h"
 #include "plan.h"
 #include "sim.h"
+#include "slip.h"
 #include "wheel_model.h"
 
-enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2 };
+enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2, EXIT_SLIP = 3 };
 
 /* What the row and step callbacks keep: the output stream and the figures
  * of the summary. Peaks are taken over every accepted integration step, so
@@ -36,11 +37,25 @@ typedef struct report {
     double *peak_speed;    /* ntau: max |phi dot| of each driven wheel */
     double *peak_tau;      /* ntau: max |tau| */
     double *saturated;     /* ntau: time at the torque limit */
+    const double *p_plant; /* for the slip check */
+    int slip;              /* 1 if the model has contact forces and normal loads */
+    double mu_req, mu_t;   /* max over steps and wheels of |F|/N, and when */
+    int mu_wheel;
 } report;
 
 static void track_peaks(report *r, const ws_sim_row *row)
 {
     int j;
+    if (r->slip) {
+        double mu[r->m->nwheel];
+        if (ws_slip_friction(r->m, r->p_plant, row->x, row->tau, mu) == 0)
+            for (j = 0; j < r->m->nwheel; j++)
+                if (mu[j] > r->mu_req || r->mu_wheel < 0) {
+                    r->mu_req = mu[j];
+                    r->mu_wheel = j;
+                    r->mu_t = row->t;
+                }
+    }
     if (row->energy > r->peak_energy)
         r->peak_energy = row->energy;
     for (j = 0; j < r->m->ntau; j++) {
@@ -166,6 +181,9 @@ static void summary(const ws_options *o, const report *r, const ws_sim_stats *st
     fprintf(stderr, "  energy balance:   |T - T(0) - W| = %.3e J, %.3e of the peak T %.6g J "
             "(T(0) %.6g J, T %.6g J, W %.6g J)\n", residual, scale > 0.0 ? residual / scale : 0.0,
             scale, r->energy0, r->energy, r->work);
+    if (r->slip && r->mu_wheel >= 0)
+        fprintf(stderr, "  friction needed:  mu_req %.4g = |F|/N at wheel %s, t = %.4g s\n", r->mu_req,
+                ws_wheel_name(m, r->mu_wheel), r->mu_t);
     fprintf(stderr, "  rhs evaluations:  %lu (%lu steps)\n", st->rhs_evals, st->steps);
     fprintf(stderr, "  wall time:        %.3f s\n", wall);
 }
@@ -229,6 +247,7 @@ int main(int argc, char **argv)
     limit = torque + m->ntau;
     x0 = limit + m->ntau;
     memset(&r, 0, sizeof r);
+    r.mu_wheel = -1;
     r.m = m;
     r.peak_speed = x0 + m->nq + m->nnu;
     r.peak_tau = r.peak_speed + m->ntau;
@@ -278,6 +297,12 @@ int main(int argc, char **argv)
         goto done;
     }
 
+    /* Before --out is opened, so that a refused run truncates nothing. */
+    if (o.mu > 0 && !(m->contact_forces && m->normal_loads)) {
+        fprintf(stderr, "wheelsim: --mu: model %s has no contact forces or normal loads (see its report)\n", m->name);
+        code = EXIT_INPUT;
+        goto done;
+    }
     out_name = o.out ? o.out : "stdout";
     r.out = o.out ? fopen(o.out, "w") : stdout;
     if (!r.out) {
@@ -294,6 +319,8 @@ int main(int argc, char **argv)
 
     cfg.model = m;
     cfg.p_plant = p_plant;
+    r.p_plant = p_plant;
+    r.slip = m->contact_forces && m->normal_loads;
     cfg.control = &ctl;
     cfg.plan = planp;
     cfg.stepper = o.stepper;
@@ -331,6 +358,11 @@ int main(int argc, char **argv)
         code = EXIT_INTEGRATION;
     }
     summary(&o, &r, &st, out_name, wall);
+    if (code == EXIT_OK && o.mu > 0 && r.slip && r.mu_wheel >= 0 && !(r.mu_req <= o.mu)) {
+        fprintf(stderr, "wheelsim: --mu %g: the run needs mu_req %.4g at wheel %s, t = %.4g s; "
+                "%lu rows kept in %s\n", o.mu, r.mu_req, ws_wheel_name(m, r.mu_wheel), r.mu_t, r.rows, out_name);
+        code = EXIT_SLIP;
+    }
 
 done:
     if (r.out && r.out != stdout && fclose(r.out) == EOF && code == EXIT_OK) {

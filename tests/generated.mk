@@ -30,6 +30,8 @@ TESTS     += $(BUILD)/tests/test_firmware_api
 
 # The float build on an emulated Cortex-M4 against the host double build.
 TESTS     += tests/target_cortex_m4.sh
+# The README's example firmware step compiles.
+TESTS     += tests/firmware_example.sh
 
 # The compile script also checks the test models' code, so it needs them.
 TEST_BINS += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange $(TEST_MODEL_SRCS)

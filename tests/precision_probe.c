@@ -1,6 +1,6 @@
 /* precision_probe: evaluates one generated model (double, or float with
  * <NAME>_REAL_FLOAT) at deterministic random points and prints, per point, the
- * exact inputs it used and its rhs, H and h, all as C99 hex floats (%a), so
+ * exact inputs it used and its rhs, H, h and rhs_jacobian, all as C99 hex floats (%a), so
  * that test_precision can compare them with the 50-digit reference.
  * Built once per model and precision: -DMODEL=hilare -DMODEL_HEADER='"hilare.h"'. */
 #include <stdio.h>
@@ -48,7 +48,7 @@ int main(void)
     FN(params_default)(&defaults);
     memcpy(pd, &defaults, sizeof pd);
     for (k = 0; k < points; ++k) {
-        REAL x[NX], tau[NTAU], pv[NPARAM], xdot[NX], H[NNU * NNU], h[NNU];
+        REAL x[NX], tau[NTAU], pv[NPARAM], xdot[NX], H[NNU * NNU], h[NNU], Jx[NX * NX], Jtau[NX * NTAU];
         PARAMS p;
         for (i = 0; i < NQ; ++i) x[i] = (REAL)uniform(-3.1, 3.1);
         for (i = 0; i < NNU; ++i) x[NQ + i] = (REAL)uniform(-2.0, 2.0);
@@ -59,6 +59,7 @@ int main(void)
         FN(rhs)(x, tau, &p, xdot);
         FN(reduced_mass)(x, &p, H);
         FN(reduced_bias)(x, x + NQ, &p, h);
+        FN(rhs_jacobian)(x, tau, &p, Jx, Jtau);
         print_array("q", x, NQ);
         print_array("nu", x + NQ, NNU);
         print_array("tau", tau, NTAU);
@@ -66,6 +67,8 @@ int main(void)
         print_array("rhs", xdot, NX);
         print_array("H", H, NNU * NNU);
         print_array("h", h, NNU);
+        print_array("Jx", Jx, NX * NX);
+        print_array("Jtau", Jtau, NX * NTAU);
         printf("\n");
     }
     return 0;

@@ -56,7 +56,8 @@ std::vector<Probe> run_probe(const std::string &path)
         std::string tok, field;
         Probe p;
         while (in >> tok) {
-            if (tok == "q" || tok == "nu" || tok == "tau" || tok == "p" || tok == "rhs" || tok == "H" || tok == "h")
+            if (tok == "q" || tok == "nu" || tok == "tau" || tok == "p" || tok == "rhs" || tok == "H" || tok == "h" ||
+                tok == "Jx" || tok == "Jtau")
                 field = tok;
             else
                 p.fields[field].push_back(std::strtod(tok.c_str(), nullptr));
@@ -76,6 +77,27 @@ double worst_error(const std::vector<double> &got, const std::vector<numeric> &r
     return scale > 0 ? err / scale : err;
 }
 
+// The Jacobian of rhs at 50 digits, by central differences of the reference
+// with the step 1e-20: the truncation error is about 1e-40 of rhs's third
+// derivative and the rounding 1e-50 / 1e-20 = 1e-30, both far below double
+// precision. Row-major NX x (NX + NTAU): the state columns, then the inputs.
+std::vector<numeric> reference_jacobian(const Model &m, const Mechanics &k, const EvalPoint &x)
+{
+    const numeric step = numeric(1) / numeric("100000000000000000000");
+    size_t nq = k.nq(), nx = nq + k.nnu(), ncol = nx + k.ntau();
+    std::vector<numeric> J(nx * ncol);
+    for (size_t j = 0; j < ncol; ++j) {
+        EvalPoint lo = x, hi = x;
+        numeric &l = j < nq ? lo.q[j] : j < nx ? lo.nu[j - nq] : lo.tau[j - nx];
+        numeric &h = j < nq ? hi.q[j] : j < nx ? hi.nu[j - nq] : hi.tau[j - nx];
+        l -= step;
+        h += step;
+        EvalResult a = evaluate_reference(m, k, lo, 50), b = evaluate_reference(m, k, hi, 50);
+        for (size_t i = 0; i < nx; ++i) J[i * ncol + j] = (b.rhs[i] - a.rhs[i]) / (2 * step);
+    }
+    return J;
+}
+
 void check_precision(const char *precision, double bound)
 {
     const char *build = std::getenv("BUILD") ? std::getenv("BUILD") : "build";
@@ -87,7 +109,8 @@ void check_precision(const char *precision, double bound)
         Mechanics k = derive(m);
         std::vector<Probe> probes = run_probe(std::string(build) + "/tests/probe_" + m.name + "_" + precision);
         assert_true(probes.size() >= 100);
-        double worst[3] = {0, 0, 0};
+        double worst[3] = {0, 0, 0}, worst_jacobian = 0;
+        size_t point = 0, jacobian_points = 10;  // each costs 2 (NX + NTAU) reference evaluations
         for (auto &pr : probes) {
             EvalPoint x;
             for (double v : pr.fields["q"]) x.q.push_back(exact(v));
@@ -99,9 +122,24 @@ void check_precision(const char *precision, double bound)
             worst[0] = std::max(worst[0], worst_error(pr.fields["rhs"], r.rhs));
             worst[1] = std::max(worst[1], worst_error(pr.fields["H"], r.H, r.H_terms));
             worst[2] = std::max(worst[2], worst_error(pr.fields["h"], r.h, r.h_terms));
+            if (point++ < jacobian_points) {
+                // Jx and Jtau side by side, as the reference lays them out.
+                size_t nx = k.nq() + k.nnu(), nt = k.ntau();
+                std::vector<double> got;
+                assert_int_equal(pr.fields["Jx"].size(), nx * nx);
+                for (size_t i = 0; i < nx; ++i) {
+                    for (size_t j = 0; j < nx; ++j) got.push_back(pr.fields["Jx"][i * nx + j]);
+                    for (size_t j = 0; j < nt; ++j) got.push_back(pr.fields["Jtau"][i * nt + j]);
+                }
+                worst_jacobian = std::max(worst_jacobian, worst_error(got, reference_jacobian(m, k, x)));
+            }
         }
-        std::printf("%s %s: worst relative error over %zu points: rhs %.2e, H %.2e, h %.2e (bound %.0e)\n",
-                    m.name.c_str(), precision, probes.size(), worst[0], worst[1], worst[2], bound);
+        std::printf("%s %s: worst relative error over %zu points: rhs %.2e, H %.2e, h %.2e (bound %.0e); "
+                    "rhs_jacobian over %zu points %.2e (bound %.0e)\n",
+                    m.name.c_str(), precision, probes.size(), worst[0], worst[1], worst[2], bound, jacobian_points,
+                    worst_jacobian, bound);
+        if (!(worst_jacobian <= bound))
+            fail_msg("%s %s: rhs_jacobian error %.3e exceeds %.0e", m.name.c_str(), precision, worst_jacobian, bound);
         for (double w : worst)
             if (!(w <= bound)) fail_msg("%s %s: error %.3e exceeds %.0e", m.name.c_str(), precision, w, bound);
     }
