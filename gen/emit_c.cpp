@@ -6,8 +6,8 @@
 #include "expression.h"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -64,8 +64,21 @@ std::string join(const std::vector<std::string> &v, const std::string &sep)
 // with the model prefix, HILARE_NQ, so that they match its macros.
 std::string prefixed_sizes(const std::string &layout, const std::string &P)
 {
-    static const std::regex size(R"(\b(NQ|NNU|NTAU|NC|NX|NPARAM|NWHEEL)\b)");
-    return std::regex_replace(layout, size, P + "_$1");
+    static const std::set<std::string> sizes = {"NQ", "NNU", "NTAU", "NC", "NX", "NPARAM", "NWHEEL"};
+    auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    std::string out;
+    for (size_t i = 0; i < layout.size();) {
+        size_t j = i;
+        while (j < layout.size() && word(layout[j])) ++j;
+        if (j == i) {
+            out += layout[i++];
+            continue;
+        }
+        std::string w = layout.substr(i, j - i);
+        out += sizes.count(w) ? P + "_" + w : w;
+        i = j;
+    }
+    return out;
 }
 
 // Text broken into lines of at most about 100 columns, later lines led by `lead`.
