@@ -6,8 +6,8 @@
 #include "expression.h"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -62,10 +62,25 @@ std::string join(const std::vector<std::string> &v, const std::string &sep)
 
 // The function list names array sizes as NQ, NX, ...; a header names them
 // with the model prefix, HILARE_NQ, so that they match its macros.
+// Word by word, without <regex>: GCC 12's <regex> trips -Wmaybe-uninitialized
+// (an error here) in the sanitizer build.
 std::string prefixed_sizes(const std::string &layout, const std::string &P)
 {
-    static const std::regex size(R"(\b(NQ|NNU|NTAU|NC|NX|NPARAM)\b)");
-    return std::regex_replace(layout, size, P + "_$1");
+    static const std::set<std::string> sizes = {"NQ", "NNU", "NTAU", "NC", "NX", "NPARAM"};
+    auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    std::string out;
+    for (size_t i = 0; i < layout.size();) {
+        size_t j = i;
+        while (j < layout.size() && word_char(layout[j])) ++j;
+        if (j == i) {
+            out += layout[i++];
+            continue;
+        }
+        std::string word = layout.substr(i, j - i);
+        out += sizes.count(word) ? P + "_" + word : word;
+        i = j;
+    }
+    return out;
 }
 
 void collect_symbols(const ex &e, std::set<std::string> &used)
