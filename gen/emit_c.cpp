@@ -62,6 +62,8 @@ std::string join(const std::vector<std::string> &v, const std::string &sep)
 
 // The function list names array sizes as NQ, NX, ...; a header names them
 // with the model prefix, HILARE_NQ, so that they match its macros.
+// Word by word, without <regex>: GCC 12's <regex> trips -Wmaybe-uninitialized
+// (an error here) in the sanitizer build.
 std::string prefixed_sizes(const std::string &layout, const std::string &P)
 {
     static const std::set<std::string> sizes = {"NQ", "NNU", "NTAU", "NC", "NX", "NPARAM", "NWHEEL"};
