@@ -6,14 +6,8 @@
 #include "expression.h"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
-// GCC 12 with -fsanitize flags std::function's members inside <regex> as
-// maybe-uninitialized, a false positive of its inliner that other code in
-// this file happens to trigger.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <regex>
-#pragma GCC diagnostic pop
 #include <set>
 #include <sstream>
 
@@ -68,10 +62,40 @@ std::string join(const std::vector<std::string> &v, const std::string &sep)
 
 // The function list names array sizes as NQ, NX, ...; a header names them
 // with the model prefix, HILARE_NQ, so that they match its macros.
+// Word by word, without <regex>: GCC 12's <regex> trips -Wmaybe-uninitialized
+// (an error here) in the sanitizer build.
 std::string prefixed_sizes(const std::string &layout, const std::string &P)
 {
-    static const std::regex size(R"(\b(NQ|NNU|NTAU|NC|NX|NPARAM)\b)");
-    return std::regex_replace(layout, size, P + "_$1");
+    static const std::set<std::string> sizes = {"NQ", "NNU", "NTAU", "NC", "NX", "NPARAM", "NWHEEL"};
+    auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    std::string out;
+    for (size_t i = 0; i < layout.size();) {
+        size_t j = i;
+        while (j < layout.size() && word(layout[j])) ++j;
+        if (j == i) {
+            out += layout[i++];
+            continue;
+        }
+        std::string w = layout.substr(i, j - i);
+        out += sizes.count(w) ? P + "_" + w : w;
+        i = j;
+    }
+    return out;
+}
+
+// Text broken into lines of at most about 100 columns, later lines led by `lead`.
+std::string wrapped(const std::string &text, const std::string &lead)
+{
+    std::istringstream words(text);
+    std::string out, line, w;
+    while (words >> w) {
+        if (!line.empty() && line.size() + 1 + w.size() > 96) {
+            out += line + "\n" + lead;
+            line.clear();
+        }
+        line += (line.empty() ? "" : " ") + w;
+    }
+    return out + line;
 }
 
 void collect_symbols(const ex &e, std::set<std::string> &used)
@@ -87,6 +111,7 @@ std::string signature(const Model &m, const FunctionSpec &f)
     for (auto &in : f.inputs) args.push_back("const " + real + " " + in.name + "[]");
     args.push_back("const " + m.name + "_params *p");
     if (!f.output.empty()) args.push_back(real + " " + f.output + "[]");
+    for (auto &o : f.extra_outputs) args.push_back(real + " " + o.name + "[]");
     return (f.output.empty() ? real : std::string("void")) + " " + m.name + "_" + f.name + "(" + join(args, ", ") + ")";
 }
 
@@ -180,7 +205,8 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     h << "#define " << P << "_NTAU " << k.ntau() << "   /* tau = [" << join(taun, ", ") << "], wheel torques */\n";
     h << "#define " << P << "_NC " << k.nc() << "     /* rows of A: rolling rows, then no-slip rows */\n";
     h << "#define " << P << "_NX " << k.nq() + k.nnu() << "     /* state = [q; nu] */\n";
-    h << "#define " << P << "_NPARAM " << m.params.size() << "\n\n";
+    h << "#define " << P << "_NPARAM " << m.params.size() << "\n";
+    h << "#define " << P << "_NWHEEL " << m.wheels.size() << " /* wheels, in the model file's order */\n\n";
 
     h << "/* Model parameters, in the model file's order (SI units). */\n";
     h << "typedef struct " << n << "_params {\n";
@@ -204,10 +230,14 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     h << "/* Fill p with the model file's default parameter values. */\n";
     h << "void " << n << "_params_default(" << n << "_params *p);\n\n";
     for (auto &f : fs) {
-        h << "/* " << f.doc << "\n";
+        h << "/* " << wrapped(f.doc, " * ") << "\n";
         for (auto &in : f.inputs) h << " *   in:  " << prefixed_sizes(in.layout, P) << "\n";
-        if (!f.output.empty()) h << " *   out: " << prefixed_sizes(f.layout, P) << " */\n";
-        else h << " *   returns the energy in J */\n";
+        std::vector<std::string> outs;
+        if (!f.output.empty()) outs.push_back(prefixed_sizes(f.layout, P));
+        for (auto &o : f.extra_outputs) outs.push_back(prefixed_sizes(o.layout, P));
+        if (outs.empty()) outs.push_back("returns the energy in J");
+        else for (auto &o : outs) o = "out: " + o;
+        for (size_t i = 0; i < outs.size(); ++i) h << " *   " << outs[i] << (i + 1 == outs.size() ? " */\n" : "\n");
         h << signature(m, f) << ";\n\n";
     }
     h << "#ifdef __cplusplus\n}\n#endif\n\n#endif\n";
@@ -316,6 +346,10 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
             args.push_back("double " + f.output + "[]");
             call.push_back(f.output);
         }
+        for (auto &o : f.extra_outputs) {
+            args.push_back("double " + o.name + "[]");
+            call.push_back(o.name);
+        }
         bool returns = f.output.empty();
         g << "static " << (returns ? "double " : "void ") << f.name << "(" << join(args, ", ") << ")\n{\n"
           << "    " << n << "_params p;\n    unpack(v, &p);\n    " << (returns ? "return " : "") << n << "_" << f.name << "("
@@ -381,7 +415,7 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     g << "\nconst ws_model " << n << "_model = {\n"
       << "    .name = \"" << n << "\",\n    .source = \"" << basename_of(m.source) << "\",\n"
       << "    .nq = " << k.nq() << ",\n    .nnu = " << k.nnu() << ",\n    .ntau = " << k.ntau() << ",\n    .nc = " << k.nc()
-      << ",\n    .nparam = " << m.params.size() << ",\n    .ncastor = " << k.castor_q.size() << ",\n";
+      << ",\n    .nparam = " << m.params.size() << ",\n    .ncastor = " << k.castor_q.size() << ",\n    .nwheel = " << m.wheels.size() << ",\n";
     for (const char *field : {"q_names", "nu_names", "tau_names", "param_names", "param_units", "nu_body", "driven_q",
                               "castor_q", "param_docs", "check_what", "check_text", "check_bound", "check_values",
                               "params_default", "castor_trail"})
@@ -389,7 +423,6 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     // Without steerable wheels the degree of mobility is the number of velocities.
     g << "    .mobility_degree = " << k.nnu() << ",\n    .steer_degree = 0,\n    .ncheck = " << m.checks.size() << ",\n";
     for (auto &f : fs) g << "    ." << f.name << " = " << f.name << ",\n";
-    g << "    .nwheel = " << m.wheels.size() << ",\n";
     for (const char *field : {"wheel_names", "wheel_type", "wheel_steer_q1", "wheel_geometry"})
         g << "    ." << field << " = " << field << ",\n";
     g << "};\n";

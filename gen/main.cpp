@@ -104,8 +104,9 @@ int main(int argc, char **argv)
             if (file != m.name + ".toml")
                 throw gen_error(at_line(path, m.name_line), "name '" + m.name + "' differs from the file name '" + file +
                                                                 "': the file must be " + m.name + ".toml");
-            EmittedC c = emit_c(m, k, model_functions(k));
-            std::string md = report_markdown(m, k, c);
+            std::vector<OmittedFunction> omitted;
+            EmittedC c = emit_c(m, k, model_functions(m, k, &omitted));
+            std::string md = report_markdown(m, k, c, omitted);
             double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             std::string base = opt.dir + "/" + m.name;
             files.push_back({base + ".h", c.header});

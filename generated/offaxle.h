@@ -37,6 +37,7 @@ typedef double offaxle_real;
 #define OFFAXLE_NC 10     /* rows of A: rolling rows, then no-slip rows */
 #define OFFAXLE_NX 13     /* state = [q; nu] */
 #define OFFAXLE_NPARAM 14
+#define OFFAXLE_NWHEEL 5 /* wheels, in the model file's order */
 
 /* Model parameters, in the model file's order (SI units). */
 typedef struct offaxle_params {
@@ -68,7 +69,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void offaxle_params_default(offaxle_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then its no-slip row.
+/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then
+ * its no-slip row.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: A[OFFAXLE_NC*OFFAXLE_NQ], row-major */
 void offaxle_constraint_matrix(const offaxle_real q[], const offaxle_params *p, offaxle_real A[]);
@@ -78,12 +80,14 @@ void offaxle_constraint_matrix(const offaxle_real q[], const offaxle_params *p, 
  *   out: S[OFFAXLE_NQ*OFFAXLE_NNU], row-major */
 void offaxle_null_space(const offaxle_real q[], const offaxle_params *p, offaxle_real S[]);
 
-/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda (paper eq. 2).
+/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda
+ * (paper eq. 2).
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: M[OFFAXLE_NQ*OFFAXLE_NQ], row-major, symmetric */
 void offaxle_mass_matrix(const offaxle_real q[], const offaxle_params *p, offaxle_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no
+ * gravity).
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   in:  qdot[OFFAXLE_NQ] = [dx, dy, dtheta, dbeta_front, dbeta_rear_right, dbeta_rear_left, dphi_right, dphi_left, dphi_front, dphi_rear_right, dphi_rear_left]
  *   out: V[OFFAXLE_NQ] */
@@ -105,7 +109,8 @@ void offaxle_reduced_bias(const offaxle_real q[], const offaxle_real nu[], const
  *   out: E[OFFAXLE_NNU*OFFAXLE_NTAU], row-major */
 void offaxle_input_map(const offaxle_real q[], const offaxle_params *p, offaxle_real E[]);
 
-/* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
+/* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau -
+ * h)].
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: state_dot[OFFAXLE_NX] = [qdot; nudot] */
@@ -115,6 +120,72 @@ void offaxle_rhs(const offaxle_real state[], const offaxle_real tau[], const off
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   returns the energy in J */
 offaxle_real offaxle_kinetic_energy(const offaxle_real state[], const offaxle_params *p);
+
+/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
+ * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
+ * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
+ * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
+ * such rows is physical.
+ *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
+ *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
+ *   out: lambda[OFFAXLE_NC], one per row of A */
+void offaxle_constraint_forces(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real lambda[]);
+
+/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
+ * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
+ * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
+ * and no-slip rows. A wheel without a no-slip row transmits no lateral force. The same
+ * minimum-norm choice as constraint_forces.
+ *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
+ *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
+ *   out: F[2*OFFAXLE_NWHEEL] = [longitudinal, lateral] per wheel */
+void offaxle_contact_forces(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real F[]);
+
+/* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
+ * from [platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's
+ * acceleration at the height [platform] com_height (default 0). A rigid platform without roll or
+ * pitch; three contacts are statically determinate, more share the load as equal vertical springs
+ * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
+ *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
+ *   in:  nudot[OFFAXLE_NNU] = [dv, domega]
+ *   out: N[OFFAXLE_NWHEEL], one per wheel */
+void offaxle_normal_loads(const offaxle_real state[], const offaxle_real nudot[], const offaxle_params *p, offaxle_real N[]);
+
+/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
+ * tau = E^-1 (H nudot + h).
+ *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
+ *   in:  nudot[OFFAXLE_NNU] = [dv, domega]
+ *   out: tau[OFFAXLE_NTAU] = [tau_right, tau_left] */
+void offaxle_inverse_dynamics(const offaxle_real state[], const offaxle_real nudot[], const offaxle_params *p, offaxle_real tau[]);
+
+/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
+ * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
+ *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
+ *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
+ *   out: Jx[OFFAXLE_NX*OFFAXLE_NX], row-major
+ *   out: Jtau[OFFAXLE_NX*OFFAXLE_NTAU], row-major */
+void offaxle_rhs_jacobian(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real Jx[], offaxle_real Jtau[]);
+
+/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
+ * the params struct in its order, each field varied alone (a default that is an expression of
+ * other parameters is not followed).
+ *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
+ *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
+ *   out: Jp[OFFAXLE_NX*OFFAXLE_NPARAM], row-major */
+void offaxle_rhs_param_jacobian(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real Jp[]);
+
+/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
+ *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
+ *   out: dphi[OFFAXLE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_rear_right, dphi_rear_left] */
+void offaxle_wheel_speeds(const offaxle_real state[], const offaxle_params *p, offaxle_real dphi[]);
+
+/* Dead reckoning: the least-squares nu = (S_w^T S_w)^-1 S_w^T dphi from the measured rates of the
+ * driven wheels, S_w their rows of S at q. Rates of the other wheels are read but not used. Exact
+ * on the constraint manifold.
+ *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
+ *   in:  dphi_measured[OFFAXLE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_rear_right, dphi_rear_left]
+ *   out: nu[OFFAXLE_NNU] = [v, omega] */
+void offaxle_odometry(const offaxle_real q[], const offaxle_real dphi_measured[], const offaxle_params *p, offaxle_real nu[]);
 
 #ifdef __cplusplus
 }

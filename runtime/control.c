@@ -145,6 +145,23 @@ int ws_control_torque(const ws_control *c, double t, const double x[], double ta
     G = c->plan->ax.G;
     ws_plan_eval(c->plan, t, &ref);
     ws_control_kinematic(c, x, &ref, uc);
+    /* The commanded and planned unicycle rates at the flat point, in the
+     * model's nu: nu = G (v, omega). The velocity loop acts per nu. */
+    for (i = 0; i < 2; i++) {
+        nu_c[i] = G[2 * i] * uc[0] + G[2 * i + 1] * uc[1];
+        ud[i] = G[2 * i] * ref.nudot[0] + G[2 * i + 1] * ref.nudot[1];
+        a[i] = ud[i] + c->gains.kv[i] * (nu_c[i] - nu[i]);
+    }
+    if (m->inverse_dynamics && m->ntau == m->nnu) {
+        /* The generated tau = E^-1 (H a + h), exact where E is square. */
+        m->inverse_dynamics(x, a, c->p, tau);
+        for (i = 0; i < m->ntau; i++)
+            if (!isfinite(tau[i]))
+                return GSL_EBADFUNC;
+        return 0;
+    }
+    /* Otherwise (over-actuated, or a hand-written model without it):
+     * assemble H, h and E here. */
     m->reduced_mass(q, c->p, H);
     m->reduced_bias(q, nu, c->p, h);
     m->input_map(q, c->p, E);
@@ -154,13 +171,6 @@ int ws_control_torque(const ws_control *c, double t, const double x[], double ta
     for (i = 0; i < 2 * m->ntau; i++)
         if (!isfinite(E[i]))
             return GSL_EBADFUNC;
-    /* The commanded and planned unicycle rates at the flat point, in the
-     * model's nu: nu = G (v, omega). The velocity loop acts per nu. */
-    for (i = 0; i < 2; i++) {
-        nu_c[i] = G[2 * i] * uc[0] + G[2 * i + 1] * uc[1];
-        ud[i] = G[2 * i] * ref.nudot[0] + G[2 * i + 1] * ref.nudot[1];
-        a[i] = ud[i] + c->gains.kv[i] * (nu_c[i] - nu[i]);
-    }
     y[0] = H[0] * a[0] + H[1] * a[1] + h[0];
     y[1] = H[2] * a[0] + H[3] * a[1] + h[1];
     status = solve_inputs(E, m->ntau, y, tau);

@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         Mechanics k = derive(m);
         check_mechanics(k, path);
         check_inertia(m, k);
-        emit_c(m, k, model_functions(k));
+        emit_c(m, k, model_functions(m, k));
     } catch (const gen_error &) {
     } catch (const std::exception &) {
     }

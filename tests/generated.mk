@@ -1,6 +1,8 @@
 # Numeric and build checks of the generated C:
 #   test_generated   the derivation's identities at random states, every model
-#   test_lagrange    eq. 2 with multipliers against the reduced eq. 3
+#   test_lagrange    eq. 2 with multipliers against the reduced eq. 3, and
+#                    the generated multipliers against its KKT solve
+#   test_firmware_api  forces, loads, inverse dynamics, Jacobians, odometry
 #   cxx_consumer     a C++17 program against hilare.h, linked with g++
 #   generated_compile.sh   standalone C99 builds (host double/float, Cortex-M4)
 #                          and the purity rules of generated/<name>.{c,h}
@@ -18,6 +20,18 @@ $(BUILD)/tests/test_generated: $(BUILD)/tests/test_generated.o $(BUILD)/tests/mo
 
 $(BUILD)/tests/test_lagrange: $(BUILD)/tests/test_lagrange.o $(BUILD)/tests/model_check.o $(TEST_MODEL_OBJS)
 	$(CC) $^ -o $@ $(LDFLAGS_SAN) $(GENTEST_LIBS)
+
+$(BUILD)/tests/test_firmware_api: tests/test_firmware_api.c $(BUILD)/tests/model_check.o $(TEST_MODEL_OBJS)
+	@mkdir -p $(dir $@)
+	$(CC) $(GENTEST_CFLAGS) $^ -o $@ $(LDFLAGS_SAN) $(GENTEST_LIBS)
+
+TEST_BINS += $(BUILD)/tests/test_firmware_api
+TESTS     += $(BUILD)/tests/test_firmware_api
+
+# The float build on an emulated Cortex-M4 against the host double build.
+TESTS     += tests/target_cortex_m4.sh
+# The README's example firmware step compiles.
+TESTS     += tests/firmware_example.sh
 
 # The compile script also checks the test models' code, so it needs them.
 TEST_BINS += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange $(TEST_MODEL_SRCS)

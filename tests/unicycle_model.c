@@ -160,11 +160,19 @@ static void wheel_geometry(const double p[], double out[])
     }
 }
 
+/* Designated, like the generated glue: the firmware API stays NULL. */
 const ws_model unicycle_model = {
-    "unicycle", "tests/unicycle_model.c", NQ, NNU, NTAU, 3, 3, 0,
-    q_names, nu_names, tau_names, param_names, param_units, nu_body, driven_q, NULL,
-    param_docs, 2, 0, 2, check_what, check_text, check_bound, check_values,
-    params_default, castor_trail, constraint_matrix, null_space, mass_matrix,
-    bias_forces, reduced_mass, reduced_bias, input_map, rhs, kinetic_energy,
-    2, wheel_names, wheel_type, wheel_steer_q1, wheel_geometry,
+    .name = "unicycle", .source = "tests/unicycle_model.c",
+    .nq = NQ, .nnu = NNU, .ntau = NTAU, .nc = 3, .nparam = 3, .ncastor = 0, .nwheel = 2,
+    .q_names = q_names, .nu_names = nu_names, .tau_names = tau_names, .param_names = param_names,
+    .param_units = param_units, .nu_body = nu_body, .driven_q = driven_q, .castor_q = NULL,
+    .param_docs = param_docs, .mobility_degree = 2, .steer_degree = 0,
+    .ncheck = 2, .check_what = check_what, .check_text = check_text, .check_bound = check_bound,
+    .check_values = check_values,
+    .params_default = params_default, .castor_trail = castor_trail,
+    .constraint_matrix = constraint_matrix, .null_space = null_space, .mass_matrix = mass_matrix,
+    .bias_forces = bias_forces, .reduced_mass = reduced_mass, .reduced_bias = reduced_bias,
+    .input_map = input_map, .rhs = rhs, .kinetic_energy = kinetic_energy,
+    .wheel_names = wheel_names, .wheel_type = wheel_type, .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_geometry = wheel_geometry,
 };
