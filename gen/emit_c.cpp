@@ -68,9 +68,11 @@ Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, co
     CPrinter named{pr.prefix, &block.names, &defined};
     std::set<std::string> used;
     for (auto &v : f.values) collect_symbols(v.value, used);
-    // A sine or cosine needs its angle loaded.
+    // A radical needs what its square reads; a sine or cosine needs its angle loaded.
     for (auto &a : k.angles)
-        if (used.count(a.s.get_name()) || used.count(a.c.get_name())) used.insert(k.q_names[a.index]);
+        if (a.is_radical() && used.count(a.s.get_name())) collect_symbols(a.square, used);
+    for (auto &a : k.angles)
+        if (!a.is_radical() && (used.count(a.s.get_name()) || used.count(a.c.get_name()))) used.insert(k.q_names[a.index]);
 
     std::string real = m.name + "_real";
     std::ostringstream os;
@@ -90,8 +92,10 @@ Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, co
             any_param = true;
         }
     if (!any_param) os << "    (void)p;\n";
+    if (!f.output.empty() && f.values.empty()) os << "    (void)" << f.output << ";\n";
     Body b;
     for (auto &a : k.angles) {
+        if (a.is_radical()) continue;
         const std::string &angle = k.q_names[a.index];
         if (used.count(a.s.get_name())) {
             os << "    const " << real << " " << a.s.get_name() << " = " << pr.prefix << "_SIN(" << angle << ");\n";
@@ -102,6 +106,11 @@ Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, co
             b.ops.call++;
         }
     }
+    for (auto &a : k.angles)
+        if (a.is_radical() && used.count(a.s.get_name())) {
+            os << "    const " << real << " " << a.s.get_name() << " = " << pr.prefix << "_SQRT(" << pr.print(a.square, b.ops) << ");\n";
+            b.ops.call++;
+        }
     for (auto &t : block.temps) {
         os << "    const " << real << " " << t.first << " = " << named.define(t.second, b.ops) << ";\n";
         defined[t.second->key] = t.first;
@@ -124,6 +133,7 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     h << "/* " << n << ".h: the equations of motion of the robot '" << n << "', as pure C99.\n"
       << " * Every array is flat and row-major (element (i, j) of an R x C matrix is at i*C + j).\n"
       << " * Functions are reentrant: no globals, no allocation; outputs are caller-owned. */\n";
+    if (!m.references.source.empty()) h << "/* \"paper\" below: " << m.references.source << ". */\n";
     h << "#ifndef " << P << "_H\n#define " << P << "_H\n\n";
     h << "/* The scalar type: double, or float when " << P << "_REAL_FLOAT is defined. */\n"
       << "#ifdef " << P << "_REAL_FLOAT\n"
@@ -142,10 +152,14 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     for (auto &s : k.tau) taun.push_back(s.get_name());
     h << "#define " << P << "_NQ " << k.nq() << "     /* q = [" << join(qn, ", ") << "] */\n";
     h << "#define " << P << "_NNU " << k.nnu() << "    /* nu = [" << join(nun, ", ") << "], qdot = S nu */\n";
-    h << "#define " << P << "_NTAU " << k.ntau() << "   /* tau = [" << join(taun, ", ") << "], wheel torques */\n";
+    h << "#define " << P << "_NTAU " << k.ntau() << "   /* tau = [" << join(taun, ", ") << "], inputs */\n";
     h << "#define " << P << "_NC " << k.nc() << "     /* rows of A: rolling rows, then no-slip rows */\n";
     h << "#define " << P << "_NX " << k.nq() + k.nnu() << "     /* state = [q; nu] */\n";
-    h << "#define " << P << "_NPARAM " << m.params.size() << "\n\n";
+    h << "#define " << P << "_NPARAM " << m.params.size() << "\n";
+    h << "#define " << P << "_NSTEERABLE " << k.steering_angles.size() << "  /* steerable wheels: beta = [" << join(k.steerable_names, ", ") << "] */\n";
+    h << "/* Campion's class (delta_m, delta_s): degrees of mobility and steerability. */\n";
+    h << "#define " << P << "_DELTA_M " << k.delta_m << "\n";
+    h << "#define " << P << "_DELTA_S " << k.delta_s << "\n\n";
 
     h << "/* Model parameters, in the model file's order (SI units). */\n";
     h << "typedef struct " << n << "_params {\n";
@@ -158,6 +172,7 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
         for (auto &in : f.inputs) h << " *   in:  " << in.layout << "\n";
         if (!f.output.empty()) h << " *   out: " << f.layout << " */\n";
         else h << " *   returns the energy in J */\n";
+        if (!f.output.empty() && f.values.empty()) h << "/*   (this model has none: the function writes nothing) */\n";
         h << signature(m, f) << ";\n\n";
     }
     h << "#endif\n";
@@ -212,6 +227,9 @@ std::string glue(const Model &m, const Mechanics &k, const CPrinter &pr)
         {"input_map", "const double q[], const double v[], double E[]", "q, &p, E", false},
         {"rhs", "const double x[], const double tau[], const double v[], double xdot[]", "x, tau, &p, xdot", false},
         {"kinetic_energy", "const double x[], const double v[]", "x, &p", true},
+        {"velocity_map", "const double q[], const double v[], double N[]", "q, &p, N", false},
+        {"body_twist", "const double q[], const double nu[], const double v[], double twist[]", "q, nu, &p, twist", false},
+        {"steering_angles", "const double q[], const double v[], double beta[]", "q, &p, beta", false},
     };
     for (auto &a : adapters) {
         g << "static " << (a.returns ? "double " : "void ") << a.name << "(" << a.args << ")\n{\n"
@@ -235,10 +253,18 @@ std::string glue(const Model &m, const Mechanics &k, const CPrinter &pr)
     strings("tau_names", taun);
     strings("param_names", pn);
     strings("param_units", pu);
-    g << "static const double nu_body[] = {";
-    for (size_t i = 0; i < m.velocities.size(); ++i)
-        for (int j = 0; j < 3; ++j) g << (i || j ? ", " : "") << shortest_decimal(m.velocities[i].body_value[j]);
-    g << "};\n";
+    // Constant velocity rows, for the planner; rows that vary with the
+    // parameters or the steering are read through velocity_map instead.
+    bool constant_rows = true;
+    for (auto &v : k.velocities)
+        for (int j = 0; j < 3; ++j) constant_rows = constant_rows && is_a<numeric>(evalf(v.body[j]));
+    if (constant_rows) {
+        g << "static const double nu_body[] = {";
+        for (size_t i = 0; i < k.velocities.size(); ++i)
+            for (int j = 0; j < 3; ++j)
+                g << (i || j ? ", " : "") << shortest_decimal(ex_to<numeric>(evalf(k.velocities[i].body[j])).to_double());
+        g << "};\n";
+    }
     auto ints = [&](const std::string &var, const std::vector<size_t> &items) {
         // C99 forbids empty initialisers: a castor-less model gets one unused 0.
         g << "static const int " << var << "[] = {";
@@ -248,15 +274,18 @@ std::string glue(const Model &m, const Mechanics &k, const CPrinter &pr)
     };
     ints("driven_q", k.driven_q);
     ints("castor_q", k.castor_q);
+    ints("steer_q", k.steer_q);
     g << "\nconst ws_model " << n << "_model = {\n"
       << "    \"" << n << "\", \"" << basename_of(m.source) << "\",\n"
       << "    " << k.nq() << ", " << k.nnu() << ", " << k.ntau() << ", " << k.nc() << ", " << m.params.size() << ", "
-      << k.castor_q.size() << ",\n"
+      << k.castor_q.size() << ", " << k.steer_q.size() << ", " << k.steering_angles.size() << ",\n"
+      << "    " << k.delta_m << ", " << k.delta_s << ",\n"
       << "    q_names, nu_names, tau_names, param_names, param_units,\n"
-      << "    nu_body, driven_q, castor_q,\n"
+      << "    " << (constant_rows ? "nu_body" : "0") << ", driven_q, castor_q, steer_q,\n"
       << "    params_default, castor_trail,\n"
       << "    constraint_matrix, null_space, mass_matrix, bias_forces,\n"
       << "    reduced_mass, reduced_bias, input_map, rhs, kinetic_energy,\n"
+      << "    velocity_map, body_twist, steering_angles,\n"
       << "};\n";
     return g.str();
 }

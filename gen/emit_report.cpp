@@ -35,6 +35,10 @@ LatexPrinter tex_names(const Model &m, const Mechanics &k)
     LatexPrinter pr;
     for (auto &q : k.q) pr.names[q.get_name()] = tex_name(q.get_name());
     for (auto &a : k.angles) {
+        if (a.is_radical()) {
+            pr.names[a.s.get_name()] = "\\rho_{" + a.s.get_name().substr(4) + "}";
+            continue;
+        }
         std::string angle = tex_name(k.q_names[a.index]);
         // Braced, so that a power reads (cos beta)^2, not cos(beta^2).
         pr.names[a.s.get_name()] = "{\\sin " + angle + "}";

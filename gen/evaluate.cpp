@@ -15,9 +15,13 @@ EvalResult evaluate_reference(const Model &m, const Mechanics &k, const EvalPoin
     exmap at;
     for (size_t i = 0; i < k.nq(); ++i) at[k.q[i]] = x.q[i];
     for (const Angle &a : k.angles) {
+        if (a.is_radical()) continue;
         at[a.s] = evalf(sin(ex(x.q[a.index])));
         at[a.c] = evalf(cos(ex(x.q[a.index])));
     }
+    for (size_t i = 0; i < m.params.size(); ++i) at[m.params[i].sym] = x.params[i];
+    for (const Angle &a : k.angles)
+        if (a.is_radical()) at[a.s] = evalf(sqrt(a.square.subs(at)));
     for (size_t i = 0; i < k.nnu(); ++i) at[k.nu[i]] = x.nu[i];
     for (size_t i = 0; i < k.ntau(); ++i) at[k.tau[i]] = x.tau[i];
     for (size_t i = 0; i < m.params.size(); ++i) at[m.params[i].sym] = x.params[i];

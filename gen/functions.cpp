@@ -32,10 +32,28 @@ FunctionSpec matrix_function(const std::string &name, const std::string &doc, st
     return f;
 }
 
+
+matrix nested(const matrix &a, const std::vector<symbol> &vars)
+{
+    matrix out(a.rows(), a.cols());
+    for (unsigned i = 0; i < a.rows(); ++i)
+        for (unsigned j = 0; j < a.cols(); ++j) out(i, j) = horner(a(i, j), vars);
+    return out;
+}
+
+// " (paper eq. 11)" when the model file says where an equation is printed;
+// the header names the paper once.
+std::string cite(const References &r, const std::string &eq)
+{
+    if (r.source.empty() || eq.empty()) return "";
+    return " (paper " + eq + ")";
+}
+
 }  // namespace
 
-std::vector<FunctionSpec> model_functions(const Mechanics &k)
+std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k)
 {
+    const References &ref = m.references;
     std::vector<symbol> qd(k.qdot.begin(), k.qdot.end()), state(k.q.begin(), k.q.end());
     state.insert(state.end(), k.nu.begin(), k.nu.end());
     auto qnames = names_of(k.q), nunames = names_of(k.nu);
@@ -49,49 +67,72 @@ std::vector<FunctionSpec> model_functions(const Mechanics &k)
     std::vector<symbol> trig, rates(qd), nus(k.nu);
     for (auto &a : k.angles) {
         trig.push_back(a.s);
-        trig.push_back(a.c);
+        if (!a.is_radical()) trig.push_back(a.c);
     }
     rates.insert(rates.end(), trig.begin(), trig.end());
     nus.insert(nus.end(), trig.begin(), trig.end());
 
+    // The reduced equations as printed: H and h nested, then the solve and
+    // the energy built on those nested forms.
+    matrix H = nested(k.H, trig), h = nested(k.h, nus);
+    exvector nudot = reduced_accelerations(H, h, k.E, k.tau);
+    ex energy = 0;
+    for (size_t i = 0; i < k.nnu(); ++i)
+        for (size_t j = 0; j < k.nnu(); ++j) energy += numeric(1, 2) * k.nu[i] * H(i, j) * k.nu[j];
+
     std::vector<FunctionSpec> fs;
 
     fs.push_back(matrix_function("constraint_matrix",
-                                 "Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then its no-slip row.",
+                                 "Constraint matrix A(q) of A(q) qdot = 0" + cite(ref, ref.constraints) +
+                                     ": the rolling row of every wheel, then the no-slip row of every wheel that has one.",
                                  {q}, "A", "A[NC*NQ], row-major", k.A, trig));
 
     fs.push_back(matrix_function("null_space",
-                                 "Null-space matrix S(q) with A S = 0 and qdot = S nu (paper eq. 12).",
+                                 "Null-space matrix S(q) with A S = 0 and qdot = S nu" + cite(ref, ref.null_space) + ".",
                                  {q}, "S", "S[NQ*NNU], row-major", k.S, trig));
 
+    fs.push_back(matrix_function("velocity_map",
+                                 "Velocity rows N(q) with nu = N qdot and N S = I.",
+                                 {q}, "N", "N[NNU*NQ], row-major", k.N, trig));
+
     fs.push_back(matrix_function("mass_matrix",
-                                 "Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda (paper eq. 2).",
+                                 "Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda" +
+                                     cite(ref, ref.lagrange) + ".",
                                  {q}, "M", "M[NQ*NQ], row-major, symmetric", k.M, trig));
 
     fs.push_back(matrix_function("bias_forces",
-                                 "Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no gravity).",
+                                 "Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).",
                                  {q, qdot}, "V", "V[NQ]", k.V, rates));
 
     fs.push_back(matrix_function("reduced_mass",
-                                 "Reduced inertia H(q) = S^T M S of the state-space form (paper eq. 3).",
-                                 {q}, "H", "H[NNU*NNU], row-major, symmetric", k.H, trig));
+                                 "Reduced inertia H(q) = S^T M S of the state-space form" + cite(ref, ref.state_space) + ".",
+                                 {q}, "H", "H[NNU*NNU], row-major, symmetric", H, trig));
 
     fs.push_back(matrix_function("reduced_bias",
-                                 "Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau (paper eq. 3, corrected).",
-                                 {q, nu}, "h", "h[NNU]", k.h, nus));
+                                 "Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.",
+                                 {q, nu}, "h", "h[NNU]", h, nus));
 
     fs.push_back(matrix_function("input_map",
-                                 "Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).",
+                                 "Input matrix E = S^T B: the inputs' generalised force on nu.",
                                  {q}, "E", "E[NNU*NTAU], row-major", k.E, trig));
 
-    FunctionSpec f{"rhs", "State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}};
+    FunctionSpec f{"rhs", "State-space right-hand side" + cite(ref, ref.state_space) + ", written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}};
     matrix snu = k.S.mul(column(k.nu));
     for (size_t i = 0; i < k.nq(); ++i) f.values.push_back({"state_dot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
-    for (size_t i = 0; i < k.nnu(); ++i) f.values.push_back({"state_dot[" + std::to_string(k.nq() + i) + "]", k.nudot[i]});
+    for (size_t i = 0; i < k.nnu(); ++i) f.values.push_back({"state_dot[" + std::to_string(k.nq() + i) + "]", nudot[i]});
     fs.push_back(f);
 
     f = {"kinetic_energy", "Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.", {x}, "", 0, 0, "", {}};
-    f.values.push_back({"return", horner(k.energy, nus)});
+    f.values.push_back({"return", horner(energy, nus)});
+    fs.push_back(f);
+
+    fs.push_back(matrix_function("body_twist",
+                                 "Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.",
+                                 {q, nu}, "twist", "twist[3] = [v_x, v_y, omega]", k.twist.mul(column(k.nu)), nus));
+
+    f = {"steering_angles", "Plane angle beta of every steerable wheel, from the steering coordinates.", {q}, "beta",
+         k.steering_angles.size(), 1, "beta[NSTEERABLE] = [" + join(k.steerable_names) + "]", {}};
+    for (size_t i = 0; i < k.steering_angles.size(); ++i) f.values.push_back({"beta[" + std::to_string(i) + "]", k.steering_angles[i]});
     fs.push_back(f);
     return fs;
 }

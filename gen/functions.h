@@ -6,6 +6,7 @@
 
 #include "cse.h"
 #include "mechanics.h"
+#include "model.h"
 
 #include <ginac/ginac.h>
 #include <string>
@@ -27,6 +28,8 @@ struct FunctionSpec {
     std::vector<Assignment> values;  // "M[3]" = expr, or "return" = expr
 };
 
-std::vector<FunctionSpec> model_functions(const Mechanics &k);
+// The functions of model m, their outputs shaped for printing (Horner nesting
+// on the state symbols, see horner.h); k itself stays unshaped.
+std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k);
 
 #endif

@@ -96,7 +96,7 @@ int main(int argc, char **argv)
             if (!names.insert(m.name).second) throw gen_error(path, "a second model named '" + m.name + "'");
             Mechanics k = derive(m);
             check_mechanics(k, path);
-            EmittedC c = emit_c(m, k, model_functions(k));
+            EmittedC c = emit_c(m, k, model_functions(m, k));
             std::string md = report_markdown(m, k, c);
             double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             std::string base = opt.dir + "/" + m.name;

@@ -38,130 +38,350 @@ struct PlaneAngle {
     ex c, s;
 };
 
-PlaneAngle plane_angle(const Wheel &w, const ex &cb, const ex &sb)
+// cos and sin of a constant wheel angle (alpha may be atan2 of a position).
+std::pair<ex, ex> constant_angle(const Model &m, Mechanics &k, const Wheel &w, const ex &u, const char *what)
 {
-    ex ca = cos(w.alpha), sa = sin(w.alpha);
+    return cos_sin(u, {}, k.angles, at_line(m.source, w.line) + ": wheel '" + w.name + "' " + what);
+}
+
+// l, square roots on radical symbols (l = sqrt(a^2 + b^2) for a wheel at (a, b)).
+ex length(const Model &m, Mechanics &k, const Wheel &w)
+{
+    return algebraic(w.l, k.angles, at_line(m.source, w.line) + ": wheel '" + w.name + "' l");
+}
+
+PlaneAngle plane_angle(const Model &m, Mechanics &k, const Wheel &w, const ex &cb, const ex &sb)
+{
+    auto a = constant_angle(m, k, w, w.alpha, "alpha");
+    ex ca = a.first, sa = a.second;
     return {(ca * cb - sa * sb).expand(), (sa * cb + ca * sb).expand()};
+}
+
+std::string quoted_names(const Model &m, const std::vector<size_t> &wheels)
+{
+    std::string out;
+    for (size_t i = 0; i < wheels.size(); ++i) out += (i ? ", '" : "'") + m.wheels[wheels[i]].name + "'";
+    return out;
 }
 
 void set_coordinates(const Model &m, Mechanics &k)
 {
-    auto add = [&](const std::string &name) {
-        k.q.push_back(symbol(name));
-        k.qdot.push_back(symbol("d" + name));
-        k.q_names.push_back(name);
+    auto add = [&](const symbol &q) {
+        k.q.push_back(q);
+        k.qdot.push_back(symbol("d" + q.get_name()));
+        k.q_names.push_back(q.get_name());
         return k.q.size() - 1;
     };
-    add("x");
-    add("y");
-    add("theta");
+    add(symbol("x"));
+    add(symbol("y"));
+    add(symbol("theta"));
     k.angles.push_back({2, symbol("s_theta"), symbol("c_theta")});
     for (auto &w : m.wheels)
         if (w.type == WheelType::Castor) {
-            size_t i = add("beta_" + w.name);
+            size_t i = add(symbol("beta_" + w.name));
             k.castor_q.push_back(i);
             k.angles.push_back({i, symbol("s_beta_" + w.name), symbol("c_beta_" + w.name)});
         }
-    for (auto &w : m.wheels) {
-        size_t i = add("phi_" + w.name);
-        if (w.driven) {
-            k.driven_q.push_back(i);
-            k.tau.push_back(symbol("tau_" + w.name));
-        }
+    for (auto &s : m.steering) {
+        size_t i = add(s.sym);
+        k.steer_q.push_back(i);
+        Angle a{i, symbol("s_" + s.name), symbol("c_" + s.name)};
+        k.angles.push_back(a);
+        k.steer.push_back({s.sym, a});
     }
-    for (auto &v : m.velocities) k.nu.push_back(symbol(v.name));
+    size_t first_phi = k.q.size();
+    for (auto &w : m.wheels) add(symbol("phi_" + w.name));
+    // tau = [wheel torques; steering torques; castor steering torques]
+    for (size_t i = 0; i < m.wheels.size(); ++i)
+        if (m.wheels[i].driven) {
+            k.driven_q.push_back(first_phi + i);
+            k.tau.push_back(symbol("tau_" + m.wheels[i].name));
+            k.tau_meaning.push_back("torque on wheel '" + m.wheels[i].name + "' about its axle");
+        }
+    for (size_t i = 0; i < m.steering.size(); ++i)
+        if (m.steering[i].driven) {
+            k.driven_q.push_back(k.steer_q[i]);
+            k.tau.push_back(symbol("tau_" + m.steering[i].name));
+            k.tau_meaning.push_back("steering torque on '" + m.steering[i].name + "'");
+        }
+    for (size_t i = 0, c = 0; i < m.wheels.size(); ++i) {
+        if (m.wheels[i].type != WheelType::Castor) continue;
+        if (m.wheels[i].steer_driven) {
+            k.driven_q.push_back(k.castor_q[c]);
+            k.tau.push_back(symbol("tau_steer_" + m.wheels[i].name));
+            k.tau_meaning.push_back("steering torque on castor '" + m.wheels[i].name + "'");
+        }
+        ++c;
+    }
 }
 
-const Angle &castor_angle(const Mechanics &k, size_t castor)
+// cos beta, sin beta of each wheel on the angle symbols, and for a steerable
+// wheel d beta / d sigma_i (its yaw rate is theta dot + sum of those times sigma_i dot).
+struct WheelAngle {
+    ex cb, sb;
+    exvector dbeta;
+};
+
+std::vector<WheelAngle> wheel_angles(const Model &m, Mechanics &k)
 {
-    return k.angles[castor + 1];
+    std::vector<WheelAngle> out;
+    size_t castor = 0;
+    for (auto &w : m.wheels) {
+        WheelAngle a;
+        std::string where = at_line(m.source, w.line) + ": wheel '" + w.name + "' beta";
+        if (w.type == WheelType::Castor) {
+            const Angle b = k.angles[1 + castor++];
+            a.cb = b.c;
+            a.sb = b.s;
+        } else if (w.type == WheelType::Steerable) {
+            auto cs = cos_sin(w.beta, k.steer, k.angles, where);
+            a.cb = cs.first;
+            a.sb = cs.second;
+            for (auto &s : k.steer) a.dbeta.push_back(on_trig_symbols(w.beta.diff(s.sigma), k.steer, k.angles, where));
+        } else {
+            auto cs = constant_angle(m, k, w, w.beta, "beta");
+            a.cb = cs.first;
+            a.sb = cs.second;
+        }
+        out.push_back(a);
+    }
+    return out;
 }
 
-// Campion's rows in the body frame, on (eta, betadot, phidot): all rolling
-// rows first, then all no-slip rows (eq. 11's order).
-Rows body_constraints(const Model &m, const Mechanics &k)
+// Campion's rows in the body frame, on (eta, betadot, sigmadot, phidot): all
+// rolling rows first (a Swedish wheel has only that one), then all no-slip rows.
+struct Constraints {
+    Rows rows;
+    std::vector<size_t> c1, c1_wheel;  // no-slip rows of fixed and steerable wheels, and their wheels
+    std::vector<size_t> fixed_wheel;   // the fixed ones among them
+};
+
+Constraints body_constraints(const Model &m, Mechanics &k, const std::vector<WheelAngle> &ang)
 {
     size_t nq = k.nq(), castor = 0, nw = m.wheels.size();
-    Rows rolling, noslip;
-    size_t first_phi = 3 + k.castor_q.size();
+    size_t first_phi = 3 + k.castor_q.size() + k.steer_q.size();
+    Rows noslip;
+    Constraints out;
+    std::vector<size_t> noslip_wheel;
     for (size_t i = 0; i < nw; ++i) {
         const Wheel &w = m.wheels[i];
         exvector roll(nq, 0), slip(nq, 0);
-        ex cb, sb;
-        if (w.type == WheelType::Castor) {
-            cb = castor_angle(k, castor).c;
-            sb = castor_angle(k, castor).s;
-        } else {
-            cb = cos(w.beta);
-            sb = sin(w.beta);
+        if (w.type == WheelType::Swedish) {
+            auto bg = constant_angle(m, k, w, w.beta + w.gamma, "beta + gamma");
+            PlaneAngle abg = plane_angle(m, k, w, bg.first, bg.second);
+            roll[0] = -abg.s;
+            roll[1] = abg.c;
+            roll[2] = (length(m, k, w) * bg.first).expand();
+            roll[first_phi + i] = (w.radius * constant_angle(m, k, w, w.gamma, "gamma").first).expand();
+            out.rows.push_back(roll);
+            continue;
         }
-        PlaneAngle ab = plane_angle(w, cb, sb);
+        const ex &cb = ang[i].cb, &sb = ang[i].sb;
+        PlaneAngle ab = plane_angle(m, k, w, cb, sb);
         roll[0] = -ab.s;
         roll[1] = ab.c;
-        roll[2] = (w.l * cb).expand();
+        ex l = length(m, k, w);
+        roll[2] = (l * cb).expand();
         roll[first_phi + i] = w.radius;
         slip[0] = ab.c;
         slip[1] = ab.s;
         if (w.type == WheelType::Castor) {
-            slip[2] = (w.offset + w.l * sb).expand();
+            slip[2] = (w.offset + l * sb).expand();
             slip[k.castor_q[castor]] = w.offset;
             ++castor;
         } else {
-            slip[2] = (w.l * sb).expand();
+            slip[2] = (l * sb).expand();
         }
-        rolling.push_back(roll);
+        out.rows.push_back(roll);
         noslip.push_back(slip);
+        noslip_wheel.push_back(i);
     }
-    rolling.insert(rolling.end(), noslip.begin(), noslip.end());
-    return rolling;
+    for (size_t j = 0; j < noslip.size(); ++j) {
+        size_t wheel = noslip_wheel[j];
+        if (m.wheels[wheel].type != WheelType::Castor) {
+            out.c1.push_back(out.rows.size());
+            out.c1_wheel.push_back(wheel);
+            if (m.wheels[wheel].type == WheelType::Fixed) out.fixed_wheel.push_back(wheel);
+        }
+        out.rows.push_back(noslip[j]);
+    }
+    return out;
 }
 
-// The velocity rows N_body: nu_k = body_k . eta.
-Rows body_velocity_rows(const Model &m, const Mechanics &k)
+// The rows of a on the platform twist only (the first three columns).
+Rows twist_columns(const Rows &a, const std::vector<size_t> &which)
 {
-    Rows n;
-    for (auto &v : m.velocities) {
-        exvector row(k.nq(), 0);
-        for (int j = 0; j < 3; ++j) row[j] = v.body[j];
-        n.push_back(row);
-    }
-    return n;
+    Rows out;
+    for (size_t i : which) out.push_back(exvector(a[i].begin(), a[i].begin() + 3));
+    return out;
 }
 
-void rank_and_dependencies(const Model &m, const Rows &a, Mechanics &k)
+// Campion's degree of mobility: 3 - rank C1*, C1* the no-slip rows of the
+// fixed and steerable wheels; and the refusals that need only those rows.
+void mobility_class(const Model &m, const Constraints &c, Mechanics &k)
 {
-    RowStructure rs = row_structure(a, k.angles);
-    k.rank = rs.kept.size();
-    k.independent_rows = rs.kept;
-    k.dependent_rows = rs.dependent;
-    k.mobility = k.nq() - k.rank;
-    if (k.mobility == 0)
-        throw gen_error(m.source, "the wheels admit no motion (mobility 0): check the fixed wheels' directions");
-    if (m.velocities.size() > k.mobility)
-        throw gen_error(at_line(m.source, m.velocities[k.mobility].line),
-                        "too many velocities: the mobility is " + std::to_string(k.mobility) + ", " +
+    Rows c1 = twist_columns(c.rows, c.c1);
+    size_t rank = row_structure(c1, k.angles).kept.size();
+    k.delta_m = 3 - rank;
+    if (k.delta_m == 0)
+        throw gen_error(m.source, "the wheels admit no motion (mobility 0): the no-slip rows of wheels " +
+                                      quoted_names(m, c.c1_wheel) + " leave no platform velocity");
+    std::vector<size_t> fixed_rows;
+    for (size_t j = 0; j < c.c1.size(); ++j)
+        if (m.wheels[c.c1_wheel[j]].type == WheelType::Fixed) fixed_rows.push_back(c.c1[j]);
+    if (row_structure(twist_columns(c.rows, fixed_rows), k.angles).kept.size() > 1)
+        throw gen_error(m.source, "fixed wheels " + quoted_names(m, c.fixed_wheel) +
+                                      " do not share one axle line: the platform could only turn about a fixed point");
+    if (m.velocities.size() > k.delta_m)
+        throw gen_error(at_line(m.source, m.velocities[k.delta_m].line),
+                        "too many velocities: the degree of mobility is " + std::to_string(k.delta_m) + ", " +
                             std::to_string(m.velocities.size()) + " are given");
-    if (m.velocities.size() < k.mobility)
+    if (!m.velocities.empty() && m.velocities.size() < k.delta_m)
         throw gen_error(at_line(m.source, m.velocities.back().line),
-                        "too few velocities: the mobility is " + std::to_string(k.mobility) + ", only " +
+                        "too few velocities: the degree of mobility is " + std::to_string(k.delta_m) + ", only " +
                             std::to_string(m.velocities.size()) + " are given");
 }
 
-ex kinetic_energy_body(const Model &m, const Mechanics &k, const exvector &eta)
+// Campion's degree of steerability: the rank, over the steering rates, of the
+// turning of the admissible twists ker C1*(sigma). With K a basis of that
+// space (C1* K = 0), a rate zeta turns it by (dC1*/dsigma . zeta) K, so
+// delta_s is the rank of the columns vec((dC1*/dsigma_i) K).
+void steerability(const Model &m, const Constraints &c, const Rows &s_body, Mechanics &k)
+{
+    Rows c1 = twist_columns(c.rows, c.c1), turns;
+    for (size_t i = 0; i < k.steer_q.size(); ++i) {
+        exvector v;
+        for (auto &row : c1)
+            for (size_t j = 0; j < k.delta_m; ++j) {
+                ex e = 0;
+                for (size_t a = 0; a < 3; ++a) e += partial(row[a], k.steer_q[i], k.q, k.angles) * s_body[a][j];
+                v.push_back(trig_reduce(e, k.angles));
+            }
+        turns.push_back(v);
+    }
+    k.delta_s = turns.empty() ? 0 : row_structure(turns, k.angles).kept.size();
+    if (m.steering.size() > k.delta_s) {
+        std::string names;
+        for (size_t i = 0; i < m.steering.size(); ++i) names += (i ? ", '" : "'") + m.steering[i].name + "'";
+        std::vector<size_t> steered;
+        for (size_t i = 0; i < m.wheels.size(); ++i)
+            if (m.wheels[i].type == WheelType::Steerable) steered.push_back(i);
+        throw gen_error(at_line(m.source, m.steering[k.delta_s].line),
+                        std::to_string(m.steering.size()) + " steering coordinates (" + names +
+                            ") but the degree of steerability is " + std::to_string(k.delta_s) + ": wheels " +
+                            quoted_names(m, steered) + " turn the admissible twists in only " +
+                            std::to_string(k.delta_s) + " independent way(s)");
+    }
+    bool campion = (k.delta_m == 3 && k.delta_s == 0) || (k.delta_m == 2 && k.delta_s <= 1) ||
+                   (k.delta_m == 1 && (k.delta_s == 1 || k.delta_s == 2));
+    if (!campion)
+        throw gen_error(m.source, "class (" + std::to_string(k.delta_m) + ", " + std::to_string(k.delta_s) +
+                                      ") is none of Campion's five: (3,0), (2,0), (2,1), (1,1), (1,2)");
+}
+
+// Candidate bases of the admissible twists when the model file gives none:
+// unit rows on (v_x, v_y, omega), the first that makes [A; N] regular.
+std::vector<std::vector<int>> unit_bases(size_t delta_m)
+{
+    if (delta_m == 3) return {{0, 1, 2}};
+    if (delta_m == 2) return {{0, 2}, {1, 2}, {0, 1}};
+    return {{0}, {1}, {2}};
+}
+
+std::vector<VelocityRow> given_velocities(const Model &m, Mechanics &k)
+{
+    std::vector<VelocityRow> out;
+    for (auto &v : m.velocities) {
+        VelocityRow r{v.name, v.unit, v.doc, {}};
+        std::string where = at_line(m.source, v.line) + ": velocity '" + v.name + "' body";
+        for (int j = 0; j < 3; ++j) r.body[j] = on_trig_symbols(v.body[j], k.steer, k.angles, where);
+        out.push_back(r);
+    }
+    return out;
+}
+
+std::vector<VelocityRow> unit_velocities(const std::vector<int> &which)
+{
+    static const char *names[] = {"v_x", "v_y", "omega"};
+    static const char *units[] = {"m/s", "m/s", "rad/s"};
+    static const char *docs[] = {"velocity of the body frame's origin along body x", "velocity of the body frame's origin along body y",
+                                 "yaw rate, theta dot"};
+    std::vector<VelocityRow> out;
+    for (int j : which) {
+        VelocityRow r{names[j], units[j], docs[j], {0, 0, 0}};
+        r.body[j] = 1;
+        out.push_back(r);
+    }
+    return out;
+}
+
+// S in the body frame from the kept rows of A and the velocity rows N:
+// [A_kept; N] S = [0; I]. False if that system is singular.
+bool solve_null_space(const Rows &a_body, const Mechanics &k, const std::vector<VelocityRow> &eta, Rows &s_body)
+{
+    size_t nq = k.nq(), nnu = eta.size() + k.steer_q.size();
+    Rows system, rhs;
+    for (size_t i : k.independent_rows) {
+        system.push_back(a_body[i]);
+        rhs.push_back(exvector(nnu, 0));
+    }
+    for (size_t i = 0; i < nnu; ++i) {
+        exvector row(nq, 0), e(nnu, 0);
+        if (i < eta.size())
+            for (int j = 0; j < 3; ++j) row[j] = eta[i].body[j];
+        else
+            row[k.steer_q[i - eta.size()]] = 1;
+        e[i] = 1;
+        system.push_back(row);
+        rhs.push_back(e);
+    }
+    return symbolic_solve(system, rhs, k.angles, s_body);
+}
+
+// The factors of S's denominators that vary with the angles: where one
+// vanishes, the velocities stop spanning the admissible motions.
+std::vector<ex> singular_factors(const Rows &s_body, const std::vector<Angle> &angles)
+{
+    std::vector<ex> out;
+    auto varies = [&](const ex &f) {
+        for (auto &a : angles)
+            if (f.has(a.s) || f.has(a.c)) return true;
+        return false;
+    };
+    auto take = [&](const ex &f) {
+        ex g = is_a<power>(f) && is_a<numeric>(f.op(1)) ? f.op(0) : f;
+        if (is_a<numeric>(g) || !varies(g)) return;
+        for (auto &o : out)
+            if (trig_is_zero(o - g, angles) || trig_is_zero(o + g, angles)) return;
+        out.push_back(g);
+    };
+    for (auto &row : s_body)
+        for (auto &e : row) {
+            ex d = e.denom();
+            if (is_a<mul>(d))
+                for (size_t i = 0; i < d.nops(); ++i) take(d.op(i));
+            else
+                take(d);
+        }
+    return out;
+}
+
+ex kinetic_energy_body(const Model &m, Mechanics &k, const std::vector<WheelAngle> &ang, const exvector &eta)
 {
     const ex half = numeric(1, 2);
     ex w = eta[2];
     ex T = half * m.platform_mass * (pow(eta[0] - w * m.com_y, 2) + pow(eta[1] + w * m.com_x, 2)) +
            half * m.platform_inertia * w * w;
-    size_t castor = 0, first_phi = 3 + k.castor_q.size();
+    size_t castor = 0, first_phi = 3 + k.castor_q.size() + k.steer_q.size();
     for (size_t i = 0; i < m.wheels.size(); ++i) {
         const Wheel &wh = m.wheels[i];
-        ex px = wh.l * cos(wh.alpha), py = wh.l * sin(wh.alpha);
+        auto alpha = constant_angle(m, k, wh, wh.alpha, "alpha");
+        ex l = length(m, k, wh);
+        ex px = (l * alpha.first).expand(), py = (l * alpha.second).expand();
         ex vx = 0, vy = 0, yaw = w;
         if (wh.type == WheelType::Castor) {
-            const Angle &a = castor_angle(k, castor);
             ex betadot = k.qdot[k.castor_q[castor]];
-            PlaneAngle ab = plane_angle(wh, a.c, a.s);
+            PlaneAngle ab = plane_angle(m, k, wh, ang[i].cb, ang[i].sb);
             // wheel centre = axis + d (sin(a+b), -cos(a+b)); it turns with beta
             px += wh.offset * ab.s;
             py -= wh.offset * ab.c;
@@ -169,12 +389,19 @@ ex kinetic_energy_body(const Model &m, const Mechanics &k, const exvector &eta)
             vy = wh.offset * ab.s * betadot;
             yaw += betadot;
             ++castor;
+        } else if (wh.type == WheelType::Steerable) {
+            for (size_t j = 0; j < k.steer_q.size(); ++j) yaw += ang[i].dbeta[j] * k.qdot[k.steer_q[j]];
         }
         vx += eta[0] - w * py;
         vy += eta[1] + w * px;
         ex phidot = k.qdot[first_phi + i];
         T += half * wh.mass * (vx * vx + vy * vy) + half * wh.spin_inertia * phidot * phidot +
              half * wh.yaw_inertia * yaw * yaw;
+    }
+    // A steering mechanism turns about a vertical axis fixed in the platform.
+    for (size_t j = 0; j < m.steering.size(); ++j) {
+        ex yaw = w + k.qdot[k.steer_q[j]];
+        T += half * m.steering[j].inertia * yaw * yaw;
     }
     return T.expand();
 }
@@ -183,7 +410,7 @@ matrix reduced(const matrix &a, const std::vector<Angle> &angles)
 {
     matrix out(a.rows(), a.cols());
     for (unsigned i = 0; i < a.rows(); ++i)
-        for (unsigned j = 0; j < a.cols(); ++j) out(i, j) = trig_reduce(a(i, j), angles);
+        for (unsigned j = 0; j < a.cols(); ++j) out(i, j) = trig_expand(a(i, j), angles);
     return out;
 }
 
@@ -214,68 +441,75 @@ ex cofactor_det(const matrix &a)
     return det;
 }
 
-// nudot = adj(H) (E tau - h) / det H, unexpanded so that the printer's CSE
-// evaluates every entry of H and h once. The mobility is at most 3, so the
-// adjugate is cheap.
-void solve_reduced(Mechanics &k)
+}  // namespace
+
+exvector reduced_accelerations(const matrix &H, const matrix &h, const matrix &E, const std::vector<symbol> &tau)
 {
-    size_t n = k.nnu();
-    exvector rhs(n);
+    size_t n = H.rows();
+    exvector rhs(n), nudot(n, 0);
     for (size_t i = 0; i < n; ++i) {
-        ex f = -k.h(i, 0);
-        for (size_t j = 0; j < k.ntau(); ++j) f += k.E(i, j) * k.tau[j];
+        ex f = -h(i, 0);
+        for (size_t j = 0; j < tau.size(); ++j) f += E(i, j) * tau[j];
         rhs[i] = f;
     }
-    ex det = cofactor_det(k.H);
-    k.nudot.assign(n, 0);
+    ex det = cofactor_det(H);
     for (size_t i = 0; i < n; ++i) {
         ex sum = 0;
         for (size_t j = 0; j < n; ++j) {
-            ex cof = n == 1 ? ex(1) : (((i + j) % 2) ? -1 : 1) * cofactor_det(minor_of(k.H, j, i));
+            ex cof = n == 1 ? ex(1) : (((i + j) % 2) ? -1 : 1) * cofactor_det(minor_of(H, j, i));
             sum += cof * rhs[j];
         }
-        k.nudot[i] = sum / det;
+        nudot[i] = sum / det;
     }
+    return nudot;
 }
-
-matrix nested(const matrix &a, const std::vector<symbol> &vars)
-{
-    matrix out(a.rows(), a.cols());
-    for (unsigned i = 0; i < a.rows(); ++i)
-        for (unsigned j = 0; j < a.cols(); ++j) out(i, j) = horner(a(i, j), vars);
-    return out;
-}
-
-}  // namespace
 
 Mechanics derive(const Model &m)
 {
     Mechanics k;
     set_coordinates(m, k);
-    size_t nq = k.nq(), nnu = k.nnu();
-    const Angle &th = k.angles[0];
+    size_t nq = k.nq();
+    const Angle th = k.angles[0];
     Frame f{th.c, th.s};
 
-    // Constraints: rank, dependent rows, then S in the body frame.
-    Rows a_body = body_constraints(m, k);
-    rank_and_dependencies(m, a_body, k);
+    // Constraints: class, rank and dependent rows, then S in the body frame.
+    std::vector<WheelAngle> ang = wheel_angles(m, k);
+    Constraints cons = body_constraints(m, k, ang);
+    const Rows &a_body = cons.rows;
+    mobility_class(m, cons, k);
+    RowStructure rs = row_structure(a_body, k.angles);
+    k.rank = rs.kept.size();
+    k.independent_rows = rs.kept;
+    k.dependent_rows = rs.dependent;
+    k.mobility = nq - k.rank;
 
-    Rows system, rhs;
-    for (size_t i : k.independent_rows) {
-        system.push_back(a_body[i]);
-        rhs.push_back(exvector(nnu, 0));
-    }
-    Rows n_body = body_velocity_rows(m, k);
-    for (size_t i = 0; i < nnu; ++i) {
-        system.push_back(n_body[i]);
-        exvector e(nnu, 0);
-        e[i] = 1;
-        rhs.push_back(e);
-    }
     Rows s_body;
-    if (!symbolic_solve(system, rhs, k.angles, s_body))
-        throw gen_error(at_line(m.source, m.velocities[0].line),
-                        "the velocities do not span the mobility: [A; N] is singular (dependent or constrained velocity rows)");
+    if (!m.velocities.empty()) {
+        k.velocities = given_velocities(m, k);
+        if (!solve_null_space(a_body, k, k.velocities, s_body))
+            throw gen_error(at_line(m.source, m.velocity_line),
+                            "the velocities do not span the mobility: [A; N] is singular (dependent or constrained velocity rows)");
+    } else {
+        k.velocities_chosen = true;
+        bool found = false;
+        for (auto &basis : unit_bases(k.delta_m)) {
+            k.velocities = unit_velocities(basis);
+            if ((found = solve_null_space(a_body, k, k.velocities, s_body))) break;
+        }
+        if (!found) throw gen_error(m.source, "no basis of unit rows on (v_x, v_y, omega) spans the admissible twists: give [[velocity]] rows");
+        for (auto &v : k.velocities)
+            for (auto &p : m.params)
+                if (p.name == v.name)
+                    throw gen_error(at_line(m.source, p.line), "parameter '" + p.name + "' clashes with the velocity the generator chose; give [[velocity]] rows");
+    }
+    for (auto &v : k.velocities) k.nu.push_back(symbol(v.name));
+    for (size_t i : k.steer_q) k.nu.push_back(k.qdot[i]);  // zeta: the steering rates themselves
+    size_t nnu = k.nnu();
+    steerability(m, cons, s_body, k);
+    k.singular_where = singular_factors(s_body, k.angles);
+    k.twist = matrix(3, nnu);
+    for (size_t i = 0; i < 3; ++i)
+        for (size_t j = 0; j < nnu; ++j) k.twist(i, j) = s_body[i][j];
 
     // Back to q: A = A_body blockdiag(R, I), S = blockdiag(R^T, I) S_body.
     size_t nc = a_body.size();
@@ -287,8 +521,12 @@ Mechanics derive(const Model &m)
     }
     k.N = matrix(nnu, nq);
     for (size_t i = 0; i < nnu; ++i) {
-        ex a[3] = {n_body[i][0], n_body[i][1], n_body[i][2]}, w[3];
-        f.to_world(a, w);
+        if (i >= k.velocities.size()) {
+            k.N(i, k.steer_q[i - k.velocities.size()]) = 1;
+            continue;
+        }
+        ex w[3];
+        f.to_world(k.velocities[i].body, w);
         for (size_t j = 0; j < 3; ++j) k.N(i, j) = w[j].expand();
     }
     k.S = matrix(nq, nnu);
@@ -301,7 +539,8 @@ Mechanics derive(const Model &m)
     // Kinetic energy in qdot, M its Hessian, V = d/dt(M qdot) - dT/dq at fixed qdot.
     exvector qd(k.qdot.begin(), k.qdot.end()), eta(3);
     for (size_t j = 0; j < 3; ++j) eta[j] = f.eta(qd, j);
-    ex T = kinetic_energy_body(m, k, eta);
+    ex T = kinetic_energy_body(m, k, ang, eta);
+    k.T = T;
     k.M = matrix(nq, nq);
     for (size_t i = 0; i < nq; ++i) {
         ex dT = T.diff(k.qdot[i]);  // once per row: differentiating all of T is the costly part
@@ -333,23 +572,27 @@ Mechanics derive(const Model &m)
     matrix Vnu = ex_to<matrix>(k.V.subs(on_nu));
     k.h = reduced(St.mul(k.M.mul(Sdot.mul(nuvec)).add(Vnu)), k.angles);
     k.E = reduced(St.mul(k.B), k.angles);
-    std::vector<symbol> trig, nu_trig(k.nu);
-    for (auto &a : k.angles) {
-        trig.push_back(a.s);
-        trig.push_back(a.c);
-    }
-    nu_trig.insert(nu_trig.end(), trig.begin(), trig.end());
-    k.H = nested(k.H, trig);
-    k.h = nested(k.h, nu_trig);
-    solve_reduced(k);
+    k.nudot = reduced_accelerations(k.H, k.h, k.E, k.tau);
     k.energy = 0;
     for (size_t i = 0; i < nnu; ++i)
         for (size_t j = 0; j < nnu; ++j) k.energy += numeric(1, 2) * k.nu[i] * k.H(i, j) * k.nu[j];
 
-    // Castor trailing angles for motion along the first velocity's translation.
-    ex fx = m.velocities[0].body[0], fy = m.velocities[0].body[1];
+    for (auto &w : m.wheels)
+        if (w.type == WheelType::Steerable) {
+            k.steering_angles.push_back(w.beta);
+            k.steerable_names.push_back(w.name);
+        }
+
+    // Castor trailing angles for motion along the first velocity's translation,
+    // with every steering coordinate at 0.
+    exmap centred;
+    for (auto &s : k.steer) {
+        centred[s.angle.s] = 0;
+        centred[s.angle.c] = 1;
+    }
+    ex fx = k.velocities[0].body[0].subs(centred), fy = k.velocities[0].body[1].subs(centred);
     if (fx.is_zero() && fy.is_zero())
-        throw gen_error(at_line(m.source, m.velocities[0].line), "the first velocity must translate the platform (it is the planner's forward axis)");
+        throw gen_error(at_line(m.source, m.velocity_line), "the first velocity must translate the platform (it is the planner's forward axis)");
     ex dir = atan2(-fx, fy);
     for (auto &w : m.wheels)
         if (w.type == WheelType::Castor) k.castor_trail.push_back(dir - w.alpha);

@@ -5,6 +5,7 @@
 #ifndef GEN_MECHANICS_H
 #define GEN_MECHANICS_H
 
+#include "angle_trig.h"
 #include "model.h"
 #include "trig.h"
 
@@ -12,13 +13,31 @@
 #include <string>
 #include <vector>
 
+// One velocity of nu = [eta; zeta]: a row on the body twist (eta), or the rate
+// of a steering coordinate (zeta).
+struct VelocityRow {
+    std::string name, unit, doc;
+    GiNaC::ex body[3];  // eta rows: on (v_x, v_y, omega), on the angle symbols
+};
+
 struct Mechanics {
-    // q = [x, y, theta, beta of each castor, phi of each wheel]
+    // q = [x, y, theta, beta of each castor, each steering coordinate sigma, phi of each wheel]
     std::vector<GiNaC::symbol> q, qdot;
     std::vector<std::string> q_names;
-    std::vector<Angle> angles;          // theta first, then each castor's beta
-    std::vector<GiNaC::symbol> nu, tau;  // independent velocities, inputs
-    std::vector<size_t> driven_q, castor_q;
+    std::vector<Angle> angles;          // theta, each castor's beta, each sigma
+    std::vector<SteerSymbol> steer;     // each sigma with its (s, c)
+    std::vector<GiNaC::symbol> nu, tau;  // nu = [eta; zeta], zeta_i = sigma_i dot; inputs
+    std::vector<VelocityRow> velocities; // the eta rows, given or chosen
+    bool velocities_chosen = false;      // the model file gave none: a basis chosen here
+    std::vector<size_t> driven_q;        // per input, the coordinate it acts on
+    std::vector<size_t> castor_q, steer_q;
+    std::vector<std::string> tau_meaning;
+
+    size_t delta_m = 0, delta_s = 0;     // Campion's degrees of mobility and steerability
+    std::vector<GiNaC::ex> singular_where;  // factors whose zeros make S singular
+    GiNaC::matrix twist;                 // 3 x nnu: (v_x, v_y, omega) = twist nu
+    GiNaC::exvector steering_angles;     // beta of each steerable wheel, in sigma
+    std::vector<std::string> steerable_names;
 
     GiNaC::matrix A;  // nc x nq, in q (theta through s_theta, c_theta)
     GiNaC::matrix S;  // nq x nnu
@@ -31,6 +50,7 @@ struct Mechanics {
     GiNaC::matrix E;  // nnu x ntau, S^T B
     GiNaC::exvector nudot;   // H^-1 (E tau - h)
     GiNaC::ex energy;        // 1/2 nu^T H nu
+    GiNaC::ex T;             // kinetic energy in q and qdot
     GiNaC::exvector castor_trail;  // trailing steering angle of each castor
 
     size_t rank = 0, mobility = 0;
@@ -52,7 +72,15 @@ inline GiNaC::matrix column(const std::vector<GiNaC::symbol> &s)
 }
 
 // Throws gen_error (at the model file) if the model is degenerate: mobility 0,
-// velocities that are too many, too few or do not span the mobility.
+// fixed wheels off one axle, steering coordinates more than the degree of
+// steerability, velocities that are too many, too few or do not span the
+// mobility. H, h and nudot are unshaped: printing shapes them.
 Mechanics derive(const Model &m);
+
+// nudot = adj(H) (E tau - h) / det H, unexpanded so that the printer's CSE
+// evaluates every entry of H and h once. The mobility is at most 5
+// (three platform velocities and two steering rates), so cofactors are cheap.
+GiNaC::exvector reduced_accelerations(const GiNaC::matrix &H, const GiNaC::matrix &h, const GiNaC::matrix &E,
+                                      const std::vector<GiNaC::symbol> &tau);
 
 #endif

@@ -17,27 +17,49 @@ struct Parameter {
     long line = 0;
 };
 
-enum class WheelType { Fixed, Castor };
+// Campion's wheel types: fixed, centred orientable (steerable), off-centred
+// orientable (castor) and Swedish (mecanum or omni, massless free rollers).
+enum class WheelType { Fixed, Castor, Steerable, Swedish };
 
-// One wheel in Campion's description: its axis (fixed wheel centre or castor
-// steering axis) sits at l (cos alpha, sin alpha) in the body frame.
+// One wheel in Campion's description: its axis (fixed or steerable wheel
+// centre, castor steering axis, Swedish wheel centre) sits at
+// l (cos alpha, sin alpha) in the body frame.
 struct Wheel {
     std::string name;
     WheelType type = WheelType::Fixed;
     GiNaC::ex alpha, l;
-    GiNaC::ex beta;     // fixed wheels: constant plane angle
+    GiNaC::ex beta;     // fixed, Swedish: constant; steerable: of the steering coordinates
+    GiNaC::ex gamma;    // Swedish: roller angle
     GiNaC::ex offset;   // castors: d, steering axis to wheel centre
     GiNaC::ex radius, mass, spin_inertia, yaw_inertia;
+    bool driven = false;
+    bool steer_driven = false;  // castors: a motor turns beta
+    long line = 0;
+};
+
+// One steering coordinate sigma: the angle of a steering mechanism relative to
+// the platform, on which steerable wheels' beta depend.
+struct Steering {
+    std::string name, unit, doc;
+    GiNaC::symbol sym;   // the coordinate in q and in the wheels' beta
+    GiNaC::ex inertia;   // about the vertical axis, turning at theta dot + sigma dot
     bool driven = false;
     long line = 0;
 };
 
-// One independent velocity: nu_k = body . (v_x, v_y, omega).
+// One independent velocity: nu_k = body . (v_x, v_y, omega), the entries
+// expressions of the parameters and the steering coordinates.
 struct Velocity {
     std::string name, unit, doc;
-    GiNaC::ex body[3];               // exact constants
-    double body_value[3] = {0, 0, 0};
+    GiNaC::ex body[3];
     long line = 0;
+};
+
+// Where the model's equations are printed, for the generated docs: the source
+// and, per equation, its number there. Empty: generic text.
+struct References {
+    std::string source;
+    std::string constraints, null_space, lagrange, state_space;
 };
 
 struct Model {
@@ -46,7 +68,10 @@ struct Model {
     std::vector<Parameter> params;  // in file order: the params struct's fields
     GiNaC::ex platform_mass, platform_inertia, com_x, com_y;
     std::vector<Wheel> wheels;
-    std::vector<Velocity> velocities;
+    std::vector<Steering> steering;
+    std::vector<Velocity> velocities;  // empty: the generator chooses a basis
+    References references;
+    long velocity_line = 0;            // first [[velocity]], for errors about them
 
     // Parameter symbol -> default value, for numeric checks of model quantities.
     GiNaC::exmap defaults() const;

@@ -184,9 +184,53 @@ void read_platform(const Reader &rd, const toml::table &t, long line, Model &m)
     }
 }
 
+// Names the wheels' beta and the velocity rows may use besides the parameters.
+symtab with_steering(const Reader &rd, const Model &m)
+{
+    symtab t = rd.params;
+    for (auto &s : m.steering) t[s.name] = s.sym;
+    return t;
+}
+
+// The expression at the defaults with every steering coordinate at 0.
+exmap defaults_centred(const Model &m)
+{
+    exmap at = m.defaults();
+    for (auto &s : m.steering) at[s.sym] = 0;
+    return at;
+}
+
+ex steering_expression(const Reader &rd, const Model &m, const toml::node &n, const std::string &what)
+{
+    Reader r = rd;
+    r.params = with_steering(rd, m);
+    ex e = r.expression(n, what);
+    double v = evaluate_number(e.subs(defaults_centred(m)), rd.where(n) + ": " + what);
+    if (std::fabs(v) > absurd) throw gen_error(rd.where(n), what + " = " + shortest_decimal(v) + " is absurd (beyond 1e12)");
+    return e;
+}
+
+bool flag(const Reader &rd, const toml::table &t, const char *key, const std::string &owner, long line, bool required)
+{
+    const toml::node *n = t.get(key);
+    if (!n) {
+        if (required) rd.need(t, key, owner, line);
+        return false;
+    }
+    if (!n->is_boolean()) throw gen_error(rd.where(*n), owner + " " + key + " must be true or false");
+    return *n->value<bool>();
+}
+
+void refuse_key(const Reader &rd, const toml::table &t, const char *key, const std::string &owner, const std::string &why)
+{
+    if (const toml::node *n = t.get(key)) throw gen_error(rd.where(*n), owner + " " + why);
+}
+
 void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
 {
-    rd.only_keys(t, {"name", "type", "alpha", "l", "beta", "offset", "radius", "mass", "spin_inertia", "yaw_inertia", "driven"}, "[[wheel]]");
+    rd.only_keys(t, {"name", "type", "alpha", "l", "beta", "gamma", "offset", "radius", "mass", "spin_inertia",
+                     "yaw_inertia", "driven", "steer_driven"},
+                 "[[wheel]]");
     Wheel w;
     w.line = line;
     w.name = rd.text(rd.need(t, "name", "wheel", line), "wheel name");
@@ -197,25 +241,63 @@ void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
         w.type = WheelType::Fixed;
     else if (type == "castor")
         w.type = WheelType::Castor;
+    else if (type == "steerable")
+        w.type = WheelType::Steerable;
+    else if (type == "swedish")
+        w.type = WheelType::Swedish;
     else
-        throw gen_error(rd.where(*t.get("type")), owner + " type must be \"fixed\" or \"castor\", not \"" + type + "\"");
+        throw gen_error(rd.where(*t.get("type")),
+                        owner + " type must be \"fixed\", \"castor\", \"steerable\" or \"swedish\", not \"" + type + "\"");
     w.alpha = checked(rd, m, t, "alpha", owner, line, Sign::Any);
     w.l = checked(rd, m, t, "l", owner, line, Sign::NonNegative);
-    if (w.type == WheelType::Fixed) {
-        if (t.get("offset")) throw gen_error(rd.where(*t.get("offset")), owner + " is fixed: it takes 'beta', not 'offset'");
-        w.beta = checked(rd, m, t, "beta", owner, line, Sign::Any);
-    } else {
-        if (t.get("beta")) throw gen_error(rd.where(*t.get("beta")), owner + " is a castor: its beta is a coordinate, give 'offset'");
+    if (w.type != WheelType::Castor) {
+        refuse_key(rd, t, "offset", owner, "is " + type + ": it takes 'beta', not 'offset'");
+        refuse_key(rd, t, "steer_driven", owner, "is " + type + ": only a castor has a steering motor of its own");
+    }
+    if (w.type != WheelType::Swedish) refuse_key(rd, t, "gamma", owner, "is " + type + ": only a Swedish wheel has a roller angle 'gamma'");
+    if (w.type == WheelType::Castor) {
+        refuse_key(rd, t, "beta", owner, "is a castor: its beta is a coordinate, give 'offset'");
         w.offset = checked(rd, m, t, "offset", owner, line, Sign::Positive);
+        w.steer_driven = flag(rd, t, "steer_driven", owner, line, false);
+    } else if (w.type == WheelType::Steerable) {
+        w.beta = steering_expression(rd, m, rd.need(t, "beta", owner, line), owner + " beta");
+        bool steered = false;
+        for (auto &s : m.steering) steered = steered || w.beta.has(s.sym);
+        if (!steered)
+            throw gen_error(rd.where(*t.get("beta")), owner + " is steerable but its beta uses no steering coordinate (a constant beta is a fixed wheel)");
+    } else {
+        w.beta = checked(rd, m, t, "beta", owner, line, Sign::Any);
+    }
+    if (w.type == WheelType::Swedish) {
+        w.gamma = checked(rd, m, t, "gamma", owner, line, Sign::Any);
+        // Rollers along the wheel's axle roll freely in every direction: the
+        // wheel constrains nothing and its row (r cos gamma) vanishes.
+        double cg = evaluate_number(cos(w.gamma).subs(m.defaults()), rd.where(*t.get("gamma")) + ": " + owner + " gamma");
+        if (std::fabs(cg) < 1e-9)
+            throw gen_error(rd.where(*t.get("gamma")), owner + " gamma = +-pi/2: rollers along the axle constrain nothing (mecanum: +-pi/4, omni: 0)");
     }
     w.radius = checked(rd, m, t, "radius", owner, line, Sign::Positive);
     w.mass = checked(rd, m, t, "mass", owner, line, Sign::NonNegative);
     w.spin_inertia = checked(rd, m, t, "spin_inertia", owner, line, Sign::NonNegative);
     w.yaw_inertia = checked(rd, m, t, "yaw_inertia", owner, line, Sign::NonNegative);
-    const toml::node &driven = rd.need(t, "driven", owner, line);
-    if (!driven.is_boolean()) throw gen_error(rd.where(driven), owner + " driven must be true or false");
-    w.driven = *driven.value<bool>();
+    w.driven = flag(rd, t, "driven", owner, line, true);
     m.wheels.push_back(w);
+}
+
+void read_steering(const Reader &rd, const toml::table &t, long line, Model &m)
+{
+    rd.only_keys(t, {"name", "inertia", "driven", "doc", "unit"}, "[[steering]]");
+    Steering s;
+    s.line = line;
+    s.name = rd.text(rd.need(t, "name", "steering coordinate", line), "steering name");
+    check_c_name(s.name, at_line(rd.file, line));
+    std::string owner = "steering coordinate '" + s.name + "'";
+    s.sym = symbol(s.name);
+    s.inertia = t.get("inertia") ? checked(rd, m, t, "inertia", owner, line, Sign::NonNegative) : ex(0);
+    s.driven = flag(rd, t, "driven", owner, line, true);
+    if (const toml::node *n = t.get("doc")) s.doc = rd.text(*n, owner + " doc");
+    if (const toml::node *n = t.get("unit")) s.unit = rd.text(*n, owner + " unit");
+    m.steering.push_back(s);
 }
 
 void read_velocity(const Reader &rd, const toml::table &t, long line, Model &m)
@@ -229,17 +311,27 @@ void read_velocity(const Reader &rd, const toml::table &t, long line, Model &m)
     const toml::node &body = rd.need(t, "body", owner, line);
     const toml::array *a = body.as_array();
     if (!a || a->size() != 3) throw gen_error(rd.where(body), owner + " body must be an array [a, b, c] on (v_x, v_y, omega)");
-    for (size_t k = 0; k < 3; ++k) {
-        ex e = rd.expression(*a->get(k), owner + " body");
-        for (auto &p : m.params)
-            if (e.has(p.sym)) throw gen_error(rd.where(*a->get(k)), owner + " body entries must be constants, not parameters");
-        v.body[k] = e;
-        v.body_value[k] = evaluate_number(e, rd.where(*a->get(k)) + ": " + owner + " body");
-        if (std::fabs(v.body_value[k]) > absurd) throw gen_error(rd.where(*a->get(k)), owner + " body entry is absurd");
-    }
+    for (size_t k = 0; k < 3; ++k) v.body[k] = steering_expression(rd, m, *a->get(k), owner + " body");
     if (const toml::node *n = t.get("doc")) v.doc = rd.text(*n, owner + " doc");
     if (const toml::node *n = t.get("unit")) v.unit = rd.text(*n, owner + " unit");
+    if (m.velocities.empty()) m.velocity_line = line;
     m.velocities.push_back(v);
+}
+
+void read_references(const Reader &rd, const toml::node &n, Model &m)
+{
+    const toml::table *t = n.as_table();
+    if (!t) throw gen_error(rd.where(n), "'references' must be a table {source, constraints, null_space, lagrange, state_space}");
+    rd.only_keys(*t, {"source", "constraints", "null_space", "lagrange", "state_space"}, "references");
+    References &r = m.references;
+    r.source = rd.text(rd.need(*t, "source", "references", line_of(n)), "references source");
+    auto get = [&](const char *key, std::string &out) {
+        if (const toml::node *e = t->get(key)) out = rd.text(*e, std::string("references ") + key);
+    };
+    get("constraints", r.constraints);
+    get("null_space", r.null_space);
+    get("lagrange", r.lagrange);
+    get("state_space", r.state_space);
 }
 
 template <class F>
@@ -278,6 +370,12 @@ void check_names(const std::string &file, const Model &m)
             for (const char *prefix : {"beta_", "dbeta_", "s_beta_", "c_beta_"}) claim(prefix + w.name, what, w.line);
         for (const char *prefix : {"phi_", "dphi_"}) claim(prefix + w.name, what, w.line);
         if (w.driven) claim("tau_" + w.name, what, w.line);
+        if (w.steer_driven) claim("tau_steer_" + w.name, what, w.line);
+    }
+    for (auto &s : m.steering) {
+        std::string what = "steering coordinate '" + s.name + "'";
+        for (const char *prefix : {"", "d", "s_", "c_"}) claim(prefix + s.name, what, s.line);
+        if (s.driven) claim("tau_" + s.name, what, s.line);
     }
     for (auto &v : m.velocities) claim(v.name, "velocity '" + v.name + "'", v.line);
     for (auto &p : m.params) claim(p.name, "parameter '" + p.name + "'", p.line);
@@ -300,8 +398,11 @@ void check_c_name(const std::string &name, const std::string &where)
         "q", "qdot", "nu", "state", "state_dot", "tau", "p", "A", "S", "M", "V", "H", "h", "E", "beta"};
     if (!is_c_identifier(name)) throw gen_error(where, "'" + name + "' is not a valid name (letters, digits, _; a letter first)");
     if (reserved.count(name)) throw gen_error(where, "'" + name + "' is a reserved name");
-    if (name.size() > 3 && name.compare(0, 3, "tmp") == 0 && name.find_first_not_of("0123456789", 3) == std::string::npos)
-        throw gen_error(where, "'" + name + "' is reserved for generated temporaries");
+    for (const char *prefix : {"tmp", "sqrt"}) {
+        size_t n = std::string(prefix).size();
+        if (name.size() > n && name.compare(0, n, prefix) == 0 && name.find_first_not_of("0123456789", n) == std::string::npos)
+            throw gen_error(where, "'" + name + "' is reserved for generated temporaries");
+    }
 }
 
 exmap Model::defaults() const
@@ -329,7 +430,7 @@ Model load_model(const std::string &path)
     rd.file = path;
     Model m;
     m.source = path;
-    rd.only_keys(top, {"name", "parameters", "platform", "wheel", "velocity"}, "the model file");
+    rd.only_keys(top, {"name", "references", "parameters", "platform", "steering", "wheel", "velocity"}, "the model file");
 
     const toml::node *name = top.get("name");
     if (!name) throw gen_error(path, "the model has no 'name'");
@@ -347,12 +448,17 @@ Model load_model(const std::string &path)
     if (!platform || !platform->is_table()) throw gen_error(platform ? rd.where(*platform) : path, "the model needs a [platform] table");
     read_platform(rd, *platform->as_table(), line_of(*platform), m);
 
+    if (const toml::node *n = top.get("references")) read_references(rd, *n, m);
+    each_table(rd, top, "steering", [&](const toml::table &t, long line) { read_steering(rd, t, line, m); });
     each_table(rd, top, "wheel", [&](const toml::table &t, long line) { read_wheel(rd, t, line, m); });
     each_table(rd, top, "velocity", [&](const toml::table &t, long line) { read_velocity(rd, t, line, m); });
     if (m.wheels.empty()) throw gen_error(path, "the model has no [[wheel]]");
-    if (m.velocities.empty()) throw gen_error(path, "the model has no [[velocity]]");
-    if (std::none_of(m.wheels.begin(), m.wheels.end(), [](const Wheel &w) { return w.driven; }))
-        throw gen_error(path, "no wheel is driven: the robot has no input");
+    for (auto &s : m.steering)
+        if (std::none_of(m.wheels.begin(), m.wheels.end(), [&](const Wheel &w) { return w.type == WheelType::Steerable && w.beta.has(s.sym); }))
+            throw gen_error(at_line(path, s.line), "steering coordinate '" + s.name + "' is used by no steerable wheel's beta");
+    bool input = std::any_of(m.wheels.begin(), m.wheels.end(), [](const Wheel &w) { return w.driven || w.steer_driven; }) ||
+                 std::any_of(m.steering.begin(), m.steering.end(), [](const Steering &s) { return s.driven; });
+    if (!input) throw gen_error(path, "nothing is driven: the robot has no input");
     check_names(path, m);
     return m;
 }

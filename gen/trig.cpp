@@ -5,11 +5,64 @@ using namespace GiNaC;
 
 namespace {
 
+// Square roots and functions of the angle symbols (cos atan2(y, x) =
+// x / sqrt(x^2 + y^2)) are atoms to the reduction: GiNaC has no degree in s
+// of sqrt(1 - s^2). Each becomes a fresh symbol, keyed by its canonical form.
+struct Atoms : map_function {
+    exmap to_symbol, back;
+    bool denominators = false;  // also 1/(a + b): trig_expand's atoms
+    ex operator()(const ex &e) override
+    {
+        bool atom = is_a<function>(e) ||
+                    (is_a<power>(e) && !(is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_integer())) ||
+                    (denominators && is_a<power>(e) && is_a<add>(e.op(0)) && is_a<numeric>(e.op(1)) &&
+                     ex_to<numeric>(e.op(1)).is_negative());
+        if (!atom) return e.map(*this);
+        auto it = to_symbol.find(e);
+        if (it != to_symbol.end()) return it->second;
+        symbol t;
+        to_symbol[e] = t;
+        back[t] = e;
+        return t;
+    }
+};
+
+bool has_atoms(const ex &e)
+{
+    if (is_a<function>(e)) return true;
+    if (is_a<power>(e) && !(is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_integer())) return true;
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (has_atoms(e.op(i))) return true;
+    return false;
+}
+
+ex reduce_plain(const ex &p, const std::vector<Angle> &angles);
+
 ex reduce_polynomial(const ex &p, const std::vector<Angle> &angles)
 {
+    if (!has_atoms(p)) return reduce_plain(p, angles);
+    Atoms atoms;
+    ex hidden = atoms(p.expand());
+    return reduce_plain(hidden, angles).subs(atoms.back);
+}
+
+ex reduce_plain(const ex &p, const std::vector<Angle> &angles)
+{
     ex e = p.expand();
+    // Radicals first: their squares bring in the angles' sines.
     for (const Angle &a : angles) {
-        if (!e.has(a.s)) continue;
+        if (!a.is_radical() || !e.has(a.s)) continue;
+        int deg = e.degree(a.s);
+        if (deg < 2) continue;
+        ex out = 0;
+        for (int k = 0; k <= deg; ++k) {
+            ex coeff = e.coeff(a.s, k);
+            if (!coeff.is_zero()) out += coeff * pow(a.s, k % 2) * pow(a.square, k / 2);
+        }
+        e = out.expand();
+    }
+    for (const Angle &a : angles) {
+        if (a.is_radical() || !e.has(a.s)) continue;
         int deg = e.degree(a.s);
         if (deg < 2) continue;
         ex out = 0;
@@ -50,6 +103,16 @@ ex trig_reduce(const ex &e, const std::vector<Angle> &angles)
     return (n / d).normal();
 }
 
+ex trig_expand(const ex &e, const std::vector<Angle> &angles)
+{
+    ex x = e.expand();
+    if (laurent(x)) return reduce_polynomial(x, angles);
+    Atoms atoms;
+    atoms.denominators = true;
+    ex hidden = atoms(x);
+    return reduce_plain(hidden, angles).subs(atoms.back);
+}
+
 bool trig_is_zero(const ex &e, const std::vector<Angle> &angles)
 {
     ex x = e.expand();
@@ -63,6 +126,11 @@ ex partial(const ex &e, size_t k, const std::vector<symbol> &q, const std::vecto
 {
     ex d = e.has(q[k]) ? e.diff(q[k]) : ex(0);
     for (const Angle &a : angles) {
+        if (a.is_radical()) {
+            // d sqrt(p) = dp / (2 sqrt(p))
+            if (e.has(a.s)) d += e.diff(a.s) * partial(a.square, k, q, angles) / (2 * a.s);
+            continue;
+        }
         if (a.index != k) continue;
         if (e.has(a.s)) d += a.c * e.diff(a.s);
         if (e.has(a.c)) d -= a.s * e.diff(a.c);

@@ -7,14 +7,26 @@
 #include <ginac/ginac.h>
 #include <vector>
 
+// An angle coordinate with its sine and cosine symbols; or a radical: a
+// symbol s standing for sqrt(square), square a polynomial in the angle
+// symbols (cos atan2(y, x) = x / s), reduced modulo s^2 = square.
 struct Angle {
-    size_t index;  // position of the angle in q
+    static constexpr size_t radical = static_cast<size_t>(-1);
+    size_t index;  // position of the angle in q; radical for a radical
     GiNaC::symbol s, c;
+    GiNaC::ex square = 0;
+    bool is_radical() const { return index == radical; }
 };
 
-// Reduce e (a rational function) so that no s appears with degree above 1;
+// Reduce e (a rational function) so that no s (sine or radical) appears with degree above 1;
 // numerator and denominator are reduced separately, then cancelled.
 GiNaC::ex trig_reduce(const GiNaC::ex &e, const std::vector<Angle> &angles);
+
+// e expanded and reduced modulo s^2 + c^2 = 1 without normal(): square roots
+// and reciprocals of sums are kept as atoms. Equal to trig_reduce for Laurent
+// polynomials; otherwise valid but not canonical, so never a zero test: for
+// the large products S^T M S, where normal()'s gcds would cost seconds.
+GiNaC::ex trig_expand(const GiNaC::ex &e, const std::vector<Angle> &angles);
 
 // True if e vanishes identically on the circles s^2 + c^2 = 1.
 bool trig_is_zero(const GiNaC::ex &e, const std::vector<Angle> &angles);

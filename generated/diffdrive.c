@@ -159,6 +159,32 @@ void diffdrive_null_space(const diffdrive_real q[], const diffdrive_params *p, d
     S[17] = -tmp5*c_beta_back;
 }
 
+void diffdrive_velocity_map(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real N[])
+{
+    const diffdrive_real theta = q[2];
+    (void)p;
+    const diffdrive_real s_theta = DIFFDRIVE_SIN(theta);
+    const diffdrive_real c_theta = DIFFDRIVE_COS(theta);
+    N[0] = c_theta;
+    N[1] = s_theta;
+    N[2] = DIFFDRIVE_LIT(0.0);
+    N[3] = DIFFDRIVE_LIT(0.0);
+    N[4] = DIFFDRIVE_LIT(0.0);
+    N[5] = DIFFDRIVE_LIT(0.0);
+    N[6] = DIFFDRIVE_LIT(0.0);
+    N[7] = DIFFDRIVE_LIT(0.0);
+    N[8] = DIFFDRIVE_LIT(0.0);
+    N[9] = DIFFDRIVE_LIT(0.0);
+    N[10] = DIFFDRIVE_LIT(0.0);
+    N[11] = DIFFDRIVE_LIT(1.0);
+    N[12] = DIFFDRIVE_LIT(0.0);
+    N[13] = DIFFDRIVE_LIT(0.0);
+    N[14] = DIFFDRIVE_LIT(0.0);
+    N[15] = DIFFDRIVE_LIT(0.0);
+    N[16] = DIFFDRIVE_LIT(0.0);
+    N[17] = DIFFDRIVE_LIT(0.0);
+}
+
 void diffdrive_mass_matrix(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real M[])
 {
     const diffdrive_real theta = q[2];
@@ -558,4 +584,22 @@ diffdrive_real diffdrive_kinetic_energy(const diffdrive_real state[], const diff
     const diffdrive_real tmp8 = tmp2*tmp7;
     const diffdrive_real tmp9 = L*L;
     return (DIFFDRIVE_LIT(0.5)*((tmp2*tmp3 + tmp2*tmp4 + DIFFDRIVE_LIT(2.0)*tmp5 + DIFFDRIVE_LIT(2.0)*tmp1 + m_c + DIFFDRIVE_LIT(2.0)*m_k + DIFFDRIVE_LIT(2.0)*m_w)*v - DIFFDRIVE_LIT(2.0)*(tmp6*c_beta_back*s_beta_back - tmp6*c_beta_front*s_beta_front)*omega)*v - DIFFDRIVE_LIT(0.5)*(tmp8*tmp3 + tmp8*tmp4 - DIFFDRIVE_LIT(2.0)*tmp5*tmp9 - DIFFDRIVE_LIT(2.0)*tmp9*m_w - a*a*m_c - DIFFDRIVE_LIT(2.0)*tmp0*tmp7 - I_c - DIFFDRIVE_LIT(2.0)*I_d)*omega*omega);
+}
+
+void diffdrive_body_twist(const diffdrive_real q[], const diffdrive_real nu[], const diffdrive_params *p, diffdrive_real twist[])
+{
+    (void)q;
+    const diffdrive_real v = nu[0];
+    const diffdrive_real omega = nu[1];
+    (void)p;
+    twist[0] = v;
+    twist[1] = DIFFDRIVE_LIT(0.0);
+    twist[2] = omega;
+}
+
+void diffdrive_steering_angles(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real beta[])
+{
+    (void)q;
+    (void)p;
+    (void)beta;
 }

@@ -33,10 +33,14 @@ typedef double diffdrive_real;
 
 #define DIFFDRIVE_NQ 9     /* q = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back] */
 #define DIFFDRIVE_NNU 2    /* nu = [v, omega], qdot = S nu */
-#define DIFFDRIVE_NTAU 2   /* tau = [tau_right, tau_left], wheel torques */
+#define DIFFDRIVE_NTAU 2   /* tau = [tau_right, tau_left], inputs */
 #define DIFFDRIVE_NC 8     /* rows of A: rolling rows, then no-slip rows */
 #define DIFFDRIVE_NX 11     /* state = [q; nu] */
 #define DIFFDRIVE_NPARAM 14
+#define DIFFDRIVE_NSTEERABLE 0  /* steerable wheels: beta = [] */
+/* Campion's class (delta_m, delta_s): degrees of mobility and steerability. */
+#define DIFFDRIVE_DELTA_M 2
+#define DIFFDRIVE_DELTA_S 0
 
 /* Model parameters, in the model file's order (SI units). */
 typedef struct diffdrive_params {
@@ -59,44 +63,49 @@ typedef struct diffdrive_params {
 /* Fill p with the model file's default parameter values. */
 void diffdrive_params_default(diffdrive_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then its no-slip row.
+/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of every wheel that has one.
  *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: A[NC*NQ], row-major */
 void diffdrive_constraint_matrix(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real A[]);
 
-/* Null-space matrix S(q) with A S = 0 and qdot = S nu (paper eq. 12).
+/* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: S[NQ*NNU], row-major */
 void diffdrive_null_space(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real S[]);
 
-/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda (paper eq. 2).
+/* Velocity rows N(q) with nu = N qdot and N S = I.
+ *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   out: N[NNU*NQ], row-major */
+void diffdrive_velocity_map(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real N[]);
+
+/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: M[NQ*NQ], row-major, symmetric */
 void diffdrive_mass_matrix(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).
  *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   in:  qdot[NQ] = [dx, dy, dtheta, dbeta_front, dbeta_back, dphi_right, dphi_left, dphi_front, dphi_back]
  *   out: V[NQ] */
 void diffdrive_bias_forces(const diffdrive_real q[], const diffdrive_real qdot[], const diffdrive_params *p, diffdrive_real V[]);
 
-/* Reduced inertia H(q) = S^T M S of the state-space form (paper eq. 3).
+/* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: H[NNU*NNU], row-major, symmetric */
 void diffdrive_reduced_mass(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real H[]);
 
-/* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau (paper eq. 3, corrected).
+/* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   in:  nu[NNU] = [v, omega]
  *   out: h[NNU] */
 void diffdrive_reduced_bias(const diffdrive_real q[], const diffdrive_real nu[], const diffdrive_params *p, diffdrive_real h[]);
 
-/* Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).
+/* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: E[NNU*NTAU], row-major */
 void diffdrive_input_map(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real E[]);
 
-/* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
+/* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[NTAU] = [tau_right, tau_left]
  *   out: state_dot[NX] = [qdot; nudot] */
@@ -106,5 +115,17 @@ void diffdrive_rhs(const diffdrive_real state[], const diffdrive_real tau[], con
  *   in:  state[NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   returns the energy in J */
 diffdrive_real diffdrive_kinetic_energy(const diffdrive_real state[], const diffdrive_params *p);
+
+/* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
+ *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   in:  nu[NNU] = [v, omega]
+ *   out: twist[3] = [v_x, v_y, omega] */
+void diffdrive_body_twist(const diffdrive_real q[], const diffdrive_real nu[], const diffdrive_params *p, diffdrive_real twist[]);
+
+/* Plane angle beta of every steerable wheel, from the steering coordinates.
+ *   in:  q[NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   out: beta[NSTEERABLE] = [] */
+/*   (this model has none: the function writes nothing) */
+void diffdrive_steering_angles(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real beta[]);
 
 #endif

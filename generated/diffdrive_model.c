@@ -120,6 +120,27 @@ static double kinetic_energy(const double x[], const double v[])
     return diffdrive_kinetic_energy(x, &p);
 }
 
+static void velocity_map(const double q[], const double v[], double N[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_velocity_map(q, &p, N);
+}
+
+static void body_twist(const double q[], const double nu[], const double v[], double twist[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_body_twist(q, nu, &p, twist);
+}
+
+static void steering_angles(const double q[], const double v[], double beta[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_steering_angles(q, &p, beta);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "beta_front", "beta_back", "phi_right", "phi_left", "phi_front", "phi_back"};
 static const char *const nu_names[] = {"v", "omega"};
 static const char *const tau_names[] = {"tau_right", "tau_left"};
@@ -128,13 +149,16 @@ static const char *const param_units[] = {"kg", "kg m^2", "m", "m", "m", "kg", "
 static const double nu_body[] = {1, 0, 0, 0, 0, 1};
 static const int driven_q[] = {5, 6};
 static const int castor_q[] = {3, 4};
+static const int steer_q[] = {0};
 
 const ws_model diffdrive_model = {
     "diffdrive", "diffdrive.toml",
-    9, 2, 2, 8, 14, 2,
+    9, 2, 2, 8, 14, 2, 0, 0,
+    2, 0,
     q_names, nu_names, tau_names, param_names, param_units,
-    nu_body, driven_q, castor_q,
+    nu_body, driven_q, castor_q, steer_q,
     params_default, castor_trail,
     constraint_matrix, null_space, mass_matrix, bias_forces,
     reduced_mass, reduced_bias, input_map, rhs, kinetic_energy,
+    velocity_map, body_twist, steering_angles,
 };

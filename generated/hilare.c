@@ -104,6 +104,28 @@ void hilare_null_space(const hilare_real q[], const hilare_params *p, hilare_rea
     S[13] = -tmp2*c_beta_castor;
 }
 
+void hilare_velocity_map(const hilare_real q[], const hilare_params *p, hilare_real N[])
+{
+    const hilare_real theta = q[2];
+    (void)p;
+    const hilare_real s_theta = HILARE_SIN(theta);
+    const hilare_real c_theta = HILARE_COS(theta);
+    N[0] = -s_theta;
+    N[1] = c_theta;
+    N[2] = HILARE_LIT(0.0);
+    N[3] = HILARE_LIT(0.0);
+    N[4] = HILARE_LIT(0.0);
+    N[5] = HILARE_LIT(0.0);
+    N[6] = HILARE_LIT(0.0);
+    N[7] = HILARE_LIT(0.0);
+    N[8] = HILARE_LIT(0.0);
+    N[9] = HILARE_LIT(1.0);
+    N[10] = HILARE_LIT(0.0);
+    N[11] = HILARE_LIT(0.0);
+    N[12] = HILARE_LIT(0.0);
+    N[13] = HILARE_LIT(0.0);
+}
+
 void hilare_mass_matrix(const hilare_real q[], const hilare_params *p, hilare_real M[])
 {
     const hilare_real theta = q[2];
@@ -367,4 +389,22 @@ hilare_real hilare_kinetic_energy(const hilare_real state[], const hilare_params
     const hilare_real tmp3 = tmp2*c_beta_castor*c_beta_castor;
     const hilare_real tmp4 = L*L;
     return (HILARE_LIT(0.5)*((tmp3 + HILARE_LIT(3.0)*tmp1 + m_c + HILARE_LIT(3.0)*m_w)*v - HILARE_LIT(2.0)*tmp2*L*c_beta_castor*omega*s_beta_castor)*v - HILARE_LIT(0.5)*(tmp3*tmp4 - tmp0*tmp4 - HILARE_LIT(2.0)*tmp1*tmp4 - HILARE_LIT(2.0)*tmp4*m_w - I_c - HILARE_LIT(2.0)*I_d)*omega*omega);
+}
+
+void hilare_body_twist(const hilare_real q[], const hilare_real nu[], const hilare_params *p, hilare_real twist[])
+{
+    (void)q;
+    const hilare_real v = nu[0];
+    const hilare_real omega = nu[1];
+    (void)p;
+    twist[0] = HILARE_LIT(0.0);
+    twist[1] = v;
+    twist[2] = omega;
+}
+
+void hilare_steering_angles(const hilare_real q[], const hilare_params *p, hilare_real beta[])
+{
+    (void)q;
+    (void)p;
+    (void)beta;
 }

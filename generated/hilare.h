@@ -3,6 +3,7 @@
 /* hilare.h: the equations of motion of the robot 'hilare', as pure C99.
  * Every array is flat and row-major (element (i, j) of an R x C matrix is at i*C + j).
  * Functions are reentrant: no globals, no allocation; outputs are caller-owned. */
+/* "paper" below: The Mobile Robot HILARE: Dynamic Modeling and Motion Simulation. */
 #ifndef HILARE_H
 #define HILARE_H
 
@@ -33,10 +34,14 @@ typedef double hilare_real;
 
 #define HILARE_NQ 7     /* q = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor] */
 #define HILARE_NNU 2    /* nu = [v, omega], qdot = S nu */
-#define HILARE_NTAU 2   /* tau = [tau_right, tau_left], wheel torques */
+#define HILARE_NTAU 2   /* tau = [tau_right, tau_left], inputs */
 #define HILARE_NC 6     /* rows of A: rolling rows, then no-slip rows */
 #define HILARE_NX 9     /* state = [q; nu] */
 #define HILARE_NPARAM 8
+#define HILARE_NSTEERABLE 0  /* steerable wheels: beta = [] */
+/* Campion's class (delta_m, delta_s): degrees of mobility and steerability. */
+#define HILARE_DELTA_M 2
+#define HILARE_DELTA_S 0
 
 /* Model parameters, in the model file's order (SI units). */
 typedef struct hilare_params {
@@ -53,7 +58,7 @@ typedef struct hilare_params {
 /* Fill p with the model file's default parameter values. */
 void hilare_params_default(hilare_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then its no-slip row.
+/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 11): the rolling row of every wheel, then the no-slip row of every wheel that has one.
  *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: A[NC*NQ], row-major */
 void hilare_constraint_matrix(const hilare_real q[], const hilare_params *p, hilare_real A[]);
@@ -63,12 +68,17 @@ void hilare_constraint_matrix(const hilare_real q[], const hilare_params *p, hil
  *   out: S[NQ*NNU], row-major */
 void hilare_null_space(const hilare_real q[], const hilare_params *p, hilare_real S[]);
 
+/* Velocity rows N(q) with nu = N qdot and N S = I.
+ *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: N[NNU*NQ], row-major */
+void hilare_velocity_map(const hilare_real q[], const hilare_params *p, hilare_real N[]);
+
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda (paper eq. 2).
  *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: M[NQ*NQ], row-major, symmetric */
 void hilare_mass_matrix(const hilare_real q[], const hilare_params *p, hilare_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).
  *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  qdot[NQ] = [dx, dy, dtheta, dbeta_castor, dphi_right, dphi_left, dphi_castor]
  *   out: V[NQ] */
@@ -79,18 +89,18 @@ void hilare_bias_forces(const hilare_real q[], const hilare_real qdot[], const h
  *   out: H[NNU*NNU], row-major, symmetric */
 void hilare_reduced_mass(const hilare_real q[], const hilare_params *p, hilare_real H[]);
 
-/* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau (paper eq. 3, corrected).
+/* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  nu[NNU] = [v, omega]
  *   out: h[NNU] */
 void hilare_reduced_bias(const hilare_real q[], const hilare_real nu[], const hilare_params *p, hilare_real h[]);
 
-/* Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).
+/* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: E[NNU*NTAU], row-major */
 void hilare_input_map(const hilare_real q[], const hilare_params *p, hilare_real E[]);
 
-/* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
+/* State-space right-hand side (paper eq. 3), written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[NTAU] = [tau_right, tau_left]
  *   out: state_dot[NX] = [qdot; nudot] */
@@ -100,5 +110,17 @@ void hilare_rhs(const hilare_real state[], const hilare_real tau[], const hilare
  *   in:  state[NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   returns the energy in J */
 hilare_real hilare_kinetic_energy(const hilare_real state[], const hilare_params *p);
+
+/* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
+ *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   in:  nu[NNU] = [v, omega]
+ *   out: twist[3] = [v_x, v_y, omega] */
+void hilare_body_twist(const hilare_real q[], const hilare_real nu[], const hilare_params *p, hilare_real twist[]);
+
+/* Plane angle beta of every steerable wheel, from the steering coordinates.
+ *   in:  q[NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: beta[NSTEERABLE] = [] */
+/*   (this model has none: the function writes nothing) */
+void hilare_steering_angles(const hilare_real q[], const hilare_params *p, hilare_real beta[]);
 
 #endif

@@ -107,6 +107,27 @@ static double kinetic_energy(const double x[], const double v[])
     return hilare_kinetic_energy(x, &p);
 }
 
+static void velocity_map(const double q[], const double v[], double N[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_velocity_map(q, &p, N);
+}
+
+static void body_twist(const double q[], const double nu[], const double v[], double twist[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_body_twist(q, nu, &p, twist);
+}
+
+static void steering_angles(const double q[], const double v[], double beta[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_steering_angles(q, &p, beta);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "beta_castor", "phi_right", "phi_left", "phi_castor"};
 static const char *const nu_names[] = {"v", "omega"};
 static const char *const tau_names[] = {"tau_right", "tau_left"};
@@ -115,13 +136,16 @@ static const char *const param_units[] = {"kg", "kg m^2", "kg", "kg m^2", "kg m^
 static const double nu_body[] = {0, 1, 0, 0, 0, 1};
 static const int driven_q[] = {4, 5};
 static const int castor_q[] = {3};
+static const int steer_q[] = {0};
 
 const ws_model hilare_model = {
     "hilare", "hilare.toml",
-    7, 2, 2, 6, 8, 1,
+    7, 2, 2, 6, 8, 1, 0, 0,
+    2, 0,
     q_names, nu_names, tau_names, param_names, param_units,
-    nu_body, driven_q, castor_q,
+    nu_body, driven_q, castor_q, steer_q,
     params_default, castor_trail,
     constraint_matrix, null_space, mass_matrix, bias_forces,
     reduced_mass, reduced_bias, input_map, rhs, kinetic_energy,
+    velocity_map, body_twist, steering_angles,
 };

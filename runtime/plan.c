@@ -19,7 +19,7 @@ double ws_wrap_angle(double a)
 int ws_plan_forward_axis(const ws_model *m, double f[2])
 {
     const double *row0, *row1;
-    if (m->nnu != 2 || m->ntau != 2)
+    if (m->nnu != 2 || m->ntau != 2 || !m->nu_body)
         return GSL_EINVAL;
     row0 = m->nu_body;
     row1 = m->nu_body + 3;

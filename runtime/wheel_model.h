@@ -12,25 +12,31 @@
 typedef struct ws_model {
     const char *name;          /* model name, the prefix of its generated C */
     const char *source;        /* model file it was generated from */
-    int nq;                    /* generalised coordinates q = [x y theta beta.. phi..] */
-    int nnu;                   /* independent velocities nu (the mobility) */
-    int ntau;                  /* inputs: one torque per driven wheel */
+    int nq;                    /* generalised coordinates q = [x y theta beta.. sigma.. phi..] */
+    int nnu;                   /* independent velocities nu = [eta; zeta]: delta_m + nsteer */
+    int ntau;                  /* inputs: wheel torques, steering torques, castor steering torques */
     int nc;                    /* constraint rows of A */
     int nparam;                /* parameters */
     int ncastor;               /* castors, whose steering angles follow theta in q */
+    int nsteer;                /* steering coordinates sigma, after the castors in q; zeta = their rates */
+    int nsteerable;            /* steerable wheels, whose beta steering_angles gives */
+    int delta_m, delta_s;      /* Campion's class: degrees of mobility and steerability */
     const char *const *q_names;      /* nq:     "x", "y", "theta", "beta_castor", "phi_right", ... */
     const char *const *nu_names;     /* nnu:    "v", "omega" */
     const char *const *tau_names;    /* ntau:   "tau_right", "tau_left" */
     const char *const *param_names;  /* nparam: in model-file order */
     const char *const *param_units;  /* nparam */
-    const double *nu_body;     /* nnu x 3: row k of nu on the body twist (v_x, v_y, omega) */
-    const int *driven_q;       /* ntau: index into q of the wheel angle each input drives */
+    const double *nu_body;     /* delta_m x 3: row k of eta on the body twist (v_x, v_y, omega),
+                                * when these rows are constants; NULL when they vary with the
+                                * parameters or the steering (velocity_map gives them then) */
+    const int *driven_q;       /* ntau: index into q of the coordinate each input drives */
     const int *castor_q;       /* ncastor: index into q of each castor's steering angle */
+    const int *steer_q;        /* nsteer: index into q of each steering coordinate */
 
     /* Model defaults, p[nparam]. */
     void (*params_default)(double p[]);
     /* Steering angle of each castor when it trails behind its axis while the
-     * platform moves along +nu_body[0]: beta[ncastor]. */
+     * platform moves along nu = e_0 with every steering coordinate at 0: beta[ncastor]. */
     void (*castor_trail)(const double p[], double beta[]);
 
     /* The generated equations; see generated/<name>.h for each one's meaning. */
@@ -43,6 +49,9 @@ typedef struct ws_model {
     void (*input_map)(const double q[], const double p[], double E[]);           /* nnu x ntau */
     void (*rhs)(const double x[], const double tau[], const double p[], double xdot[]); /* nq+nnu */
     double (*kinetic_energy)(const double x[], const double p[]);
+    void (*velocity_map)(const double q[], const double p[], double N[]);       /* nnu x nq */
+    void (*body_twist)(const double q[], const double nu[], const double p[], double twist[]); /* 3 */
+    void (*steering_angles)(const double q[], const double p[], double beta[]); /* nsteerable */
 } ws_model;
 
 /* Every model linked into wheelsim, NULL-terminated (build/model_registry.c). */

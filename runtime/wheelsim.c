@@ -77,9 +77,10 @@ static void list_models(FILE *f)
 {
     int i;
     for (i = 0; ws_models[i]; i++)
-        fprintf(f, "%s\t%s\tnq %d, nnu %d, ntau %d, %d castor(s)\n", ws_models[i]->name,
-                ws_models[i]->source, ws_models[i]->nq, ws_models[i]->nnu,
-                ws_models[i]->ntau, ws_models[i]->ncastor);
+        fprintf(f, "%s\t%s\tnq %d, nnu %d, ntau %d, %d castor(s), %d steering, class (%d,%d)\n",
+                ws_models[i]->name, ws_models[i]->source, ws_models[i]->nq, ws_models[i]->nnu,
+                ws_models[i]->ntau, ws_models[i]->ncastor, ws_models[i]->nsteer,
+                ws_models[i]->delta_m, ws_models[i]->delta_s);
 }
 
 static double now(void)
@@ -177,6 +178,14 @@ int main(int argc, char **argv)
 
     if (ws_options_resolve(&o, m, p_ctrl, p_plant, torque, x0, err, sizeof err)) {
         fprintf(stderr, "wheelsim: %s\n", err);
+        code = EXIT_INPUT;
+        goto done;
+    }
+    /* The planner and the controllers are written for Campion class (2,0). */
+    if (o.controller != WS_CONTROL_NONE && !(m->delta_m == 2 && m->delta_s == 0)) {
+        fprintf(stderr, "wheelsim: --controller %s: model %s is of Campion class (%d,%d); planning and "
+                "control support only class (2,0) so far; use --controller none --torque ...\n",
+                o.controller_name, m->name, m->delta_m, m->delta_s);
         code = EXIT_INPUT;
         goto done;
     }

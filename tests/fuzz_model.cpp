@@ -30,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (m.wheels.size() > 5) return 0;
         Mechanics k = derive(m);
         check_mechanics(k, path);
-        emit_c(m, k, model_functions(k));
+        emit_c(m, k, model_functions(m, k));
     } catch (const gen_error &) {
     } catch (const std::exception &) {
     }

@@ -47,9 +47,14 @@ void mc_random_params(const ws_model *m, mc_rng *rng, double p[])
 
 void mc_random_state(const ws_model *m, mc_rng *rng, double x[])
 {
-    for (int i = 0; i < m->nq; i++)
+    const int first_steer = 3 + m->ncastor, end_steer = first_steer + m->nsteer;
+    for (int i = 0; i < m->nq; i++) {
+        /* Steering coordinates within +-1 rad: steering mechanisms have a
+         * limited range, and a car's velocity rows degenerate at pi/2. */
+        double range = i >= first_steer && i < end_steer ? 1.0 : pi;
         x[i] = i < 2 ? mc_uniform(rng, -10.0, 10.0)
-                     : ldexp(round(ldexp(mc_uniform(rng, -pi, pi), 30)), -30);
+                     : ldexp(round(ldexp(mc_uniform(rng, -range, range), 30)), -30);
+    }
     for (int i = 0; i < m->nnu; i++)
         x[m->nq + i] = mc_uniform(rng, -1.0, 1.0);
 }
@@ -70,8 +75,9 @@ void mc_rate(const ws_model *m, mc_qfun f, int rows, int cols, const double q[],
 
     memset(out, 0, sizeof(double) * (size_t)n);
     memset(err, 0, sizeof(double) * (size_t)n);
-    /* The angles F depends on: theta and the castors, q[2 .. 2 + ncastor]. */
-    for (int a = 2; a < 3 + m->ncastor; a++) {
+    /* The angles F depends on: theta, the castors and the steering
+     * coordinates, q[2 .. 2 + ncastor + nsteer]. */
+    for (int a = 2; a < 3 + m->ncastor + m->nsteer; a++) {
         if (qdot[a] == 0.0)
             continue;
         for (int k = -2; k <= 2; k++) {

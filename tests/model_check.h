@@ -41,8 +41,8 @@ double mc_uniform(mc_rng *rng, double lo, double hi);
 /* Parameters: each default scaled by a log-uniform factor in [1/2, 2]. That
  * keeps signs (and zero, e.g. a massless castor) and stays physical. */
 void mc_random_params(const ws_model *m, mc_rng *rng, double p[]);
-/* State x = [q; nu]: x, y in [-10, 10] m, every angle in [-pi, pi] on a grid
- * of 2^-30 rad (so that mc_rate's stencil points are exact), each nu in
+/* State x = [q; nu]: x, y in [-10, 10] m, every angle in [-pi, pi] (steering
+ * coordinates in [-1, 1]) on a grid of 2^-30 rad (so that mc_rate's stencil points are exact), each nu in
  * [-1, 1] (m/s or rad/s). */
 void mc_random_state(const ws_model *m, mc_rng *rng, double x[]);
 /* Inputs tau in [-5, 5] N m. */
@@ -52,7 +52,7 @@ void mc_random_tau(const ws_model *m, mc_rng *rng, double tau[]);
  * d/dt F(q) along qdot for F = A, S or M (anything of the form F(q, p)), with
  * a bound on the error of each entry.
  *
- * F depends on q through theta and the castor angles only: x and y never
+ * F depends on q through theta, the castor angles and the steering coordinates only: x and y never
  * appear (the model is built in the body frame) and wheels are symmetric about
  * their axles (test_generated checks both). So
  *     dF/dt = sum over those angles i of qdot_i dF/dq_i,

@@ -58,8 +58,10 @@ static void over_models(int n, const char *const what[], const double tol[],
 
 /* ---- the descriptor --------------------------------------------------------- */
 
-/* The layout promised by wheel_model.h: q = [x y theta beta.. phi..], inputs
- * drive wheel angles, and the mobility leaves room for the constraints. */
+/* The layout promised by wheel_model.h: q = [x y theta beta.. sigma.. phi..],
+ * each input drives its own coordinate after the pose, nu = [eta; zeta] with
+ * delta_m + nsteer entries, the class is one of Campion's five, and the
+ * mobility leaves room for the constraints. */
 static void test_descriptor_layout_is_consistent(void **state)
 {
     (void)state;
@@ -67,12 +69,19 @@ static void test_descriptor_layout_is_consistent(void **state)
     for (const ws_model *const *mp = ws_models; *mp; mp++) {
         const ws_model *m = *mp;
         assert_true(m->nnu >= 1 && m->ntau >= 1);
-        assert_true(m->nq >= 3 + m->ncastor + m->ntau);
+        assert_true(m->nq >= 3 + m->ncastor + m->nsteer + 1);
         assert_true(m->nc >= m->nq - m->nnu);
+        assert_int_equal(m->nnu, m->delta_m + m->nsteer);
+        assert_int_equal(m->nsteer, m->delta_s);
+        assert_true((m->delta_m == 3 && m->delta_s == 0) || (m->delta_m == 2 && m->delta_s <= 1) ||
+                    (m->delta_m == 1 && (m->delta_s == 1 || m->delta_s == 2)));
+        assert_true(m->nsteerable >= m->nsteer);
         for (int i = 0; i < m->ncastor; i++)
             assert_int_equal(m->castor_q[i], 3 + i);
+        for (int i = 0; i < m->nsteer; i++)
+            assert_int_equal(m->steer_q[i], 3 + m->ncastor + i);
         for (int j = 0; j < m->ntau; j++) {
-            assert_true(m->driven_q[j] >= 3 + m->ncastor && m->driven_q[j] < m->nq);
+            assert_true(m->driven_q[j] >= 3 && m->driven_q[j] < m->nq);
             for (int k = 0; k < j; k++)
                 assert_int_not_equal(m->driven_q[j], m->driven_q[k]);
         }
@@ -100,7 +109,7 @@ static void check_invariance(const mc_sample *s, mc_check c[])
     memcpy(x, s->x, sizeof x);
     x[0] += 3.25;
     x[1] -= 7.5;
-    for (int i = 3 + m->ncastor; i < nq; i++)
+    for (int i = 3 + m->ncastor + m->nsteer; i < nq; i++)
         x[i] += 1.0 + 0.5 * i;
     m->constraint_matrix(x, s->p, A);
     m->null_space(x, s->p, S);
@@ -150,20 +159,22 @@ static void test_A_times_S_is_zero(void **state)
     over_models(1, what, tol, check_A_times_S);
 }
 
-/* N q' = nu: row k of N is nu_body[k] applied to the body twist R(theta) xi'. */
+/* N q' = nu: velocity_map's N against S; where the rows are constants,
+ * nu_body's row k applied to the body twist R(theta) xi' gives the same N. */
 static void check_N_times_S(const mc_sample *s, mc_check c[])
 {
     const ws_model *m = s->m;
-    int nq = m->nq, nnu = m->nnu;
+    int nq = m->nq, nnu = m->nnu, neta = nnu - m->nsteer;
     double N[nnu * nq], NS[nnu * nnu], scale[nnu * nnu];
     double ct = cos(s->q[2]), st = sin(s->q[2]);
-    memset(N, 0, sizeof N);
-    for (int k = 0; k < nnu; k++) {
-        const double *b = m->nu_body + 3 * k;
-        N[k * nq + 0] = b[0] * ct - b[1] * st;
-        N[k * nq + 1] = b[0] * st + b[1] * ct;
-        N[k * nq + 2] = b[2];
-    }
+    m->velocity_map(s->q, s->p, N);
+    if (m->nu_body)
+        for (int k = 0; k < neta; k++) {
+            const double *b = m->nu_body + 3 * k;
+            double row[3] = {b[0] * ct - b[1] * st, b[0] * st + b[1] * ct, b[2]};
+            for (int j = 0; j < 3; j++)
+                mc_expect(&c[0], k, j, N[k * nq + j], row[j], fabs(row[j]) + 1.0);
+        }
     mc_mul(nnu, nq, nnu, N, 0, s->S, NS, scale);
     for (int i = 0; i < nnu; i++)
         for (int j = 0; j < nnu; j++)
@@ -178,15 +189,20 @@ static void test_N_times_S_is_identity(void **state)
     over_models(1, what, tol, check_N_times_S);
 }
 
-/* Inputs act on the driven wheel angles only: B[driven_q[j]][j] = 1, so
- * (S^T B)[i][j] = S[driven_q[j]][i]. */
+/* Inputs act on their own coordinates only: B[driven_q[j]][j] = 1, so
+ * (S^T B)[i][j] = S[driven_q[j]][i]. The two are printed separately, so an
+ * entry that cancels differs by rounding of its terms, whose size the
+ * largest entry of that row of S bounds. */
 static void check_E(const mc_sample *s, mc_check c[])
 {
     const ws_model *m = s->m;
     for (int i = 0; i < m->nnu; i++)
         for (int j = 0; j < m->ntau; j++) {
-            double want = s->S[m->driven_q[j] * m->nnu + i];
-            mc_expect(&c[0], i, j, s->E[i * m->ntau + j], want, fabs(want));
+            const double *row = s->S + m->driven_q[j] * m->nnu;
+            double want = row[i], terms = 0.0;
+            for (int k = 0; k < m->nnu; k++)
+                terms = fmax(terms, fabs(row[k]));
+            mc_expect_sized(&c[0], i, j, s->E[i * m->ntau + j], want, terms, fabs(want));
         }
 }
 
@@ -235,6 +251,43 @@ static void test_M_is_symmetric_positive_semidefinite(void **state)
     static const double tol[] = {MC_ROUNDOFF, MC_ROUNDOFF};
     (void)state;
     over_models(2, what, tol, check_M);
+}
+
+/* H = S^T M S must be symmetric and positive definite: every admissible
+ * motion carries kinetic energy. As for M, the eigenvalues are exact to a few
+ * n eps |H|; the smallest must be positive beyond that. */
+static void check_H_definite(const mc_sample *s, mc_check c[])
+{
+    int n = s->m->nnu;
+    double Hc[n * n], ev[n], norm = 0.0;
+    for (int i = 0; i < n; i++) {
+        double row = 0.0;
+        for (int j = 0; j < n; j++)
+            row += fabs(s->H[i * n + j]);
+        norm = fmax(norm, row);
+    }
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < i; j++)
+            mc_expect_sized(&c[0], i, j, s->H[i * n + j], s->H[j * n + i], norm, fabs(s->H[j * n + i]));
+    memcpy(Hc, s->H, sizeof Hc);
+    gsl_matrix_view Hv = gsl_matrix_view_array(Hc, (size_t)n, (size_t)n);
+    gsl_vector_view evv = gsl_vector_view_array(ev, (size_t)n);
+    gsl_eigen_symm_workspace *w = gsl_eigen_symm_alloc((size_t)n);
+    assert_non_null(w);
+    int status = gsl_eigen_symm(&Hv.matrix, &evv.vector, w);
+    gsl_eigen_symm_free(w);
+    assert_int_equal(status, 0);
+    /* got is 0 exactly when the eigenvalue clears the rounding bound. */
+    for (int i = 0; i < n; i++)
+        mc_expect_sized(&c[1], i, 0, fmin(ev[i] - MC_ROUNDOFF * norm, 0.0), 0.0, 0.0, norm);
+}
+
+static void test_H_is_symmetric_positive_definite(void **state)
+{
+    static const char *const what[] = {"H = H^T", "eig(H) > 0"};
+    static const double tol[] = {MC_ROUNDOFF, 0.0};
+    (void)state;
+    over_models(2, what, tol, check_H_definite);
 }
 
 static void check_H(const mc_sample *s, mc_check c[])
@@ -340,8 +393,15 @@ static void test_h_equals_St_M_Sdot_nu_plus_V(void **state)
 static void check_rhs_velocity(const mc_sample *s, mc_check c[])
 {
     const ws_model *m = s->m;
-    double Snu[m->nq], scale[m->nq];
+    double Snu[m->nq], scale[m->nq], twist[3];
     mc_mul(m->nq, m->nnu, 1, s->S, 0, s->nu, Snu, scale);
+    /* xdot = c v_x - s v_y, ydot = s v_x + c v_y: where these cancel (a
+     * heading across the motion), their terms, not S's entries, set the
+     * size of the rounding. */
+    m->body_twist(s->q, s->nu, s->p, twist);
+    for (int i = 0; i < 2; i++)
+        scale[i] = fmax(scale[i], fabs(cos(s->q[2])) * fabs(twist[i == 0 ? 0 : 1]) +
+                                      fabs(sin(s->q[2])) * fabs(twist[i == 0 ? 1 : 0]));
     for (int i = 0; i < m->nq; i++)
         mc_expect(&c[0], i, 0, s->xdot[i], Snu[i], scale[i]);
 }
@@ -388,6 +448,8 @@ static void check_castor_trail(const mc_sample *s, mc_check c[])
     if (m->ncastor == 0)
         return;
     memcpy(q, s->q, sizeof q);
+    for (int i = 0; i < m->nsteer; i++)   /* castor_trail is for the steering at 0 */
+        q[m->steer_q[i]] = 0.0;
     m->castor_trail(s->p, beta);
     for (int i = 0; i < m->ncastor; i++)
         q[m->castor_q[i]] = beta[i];
@@ -399,12 +461,14 @@ static void check_castor_trail(const mc_sample *s, mc_check c[])
          * largest entry bounds the size of its terms. */
         for (int j = 0; j < nnu; j++)
             terms = fmax(terms, fabs(S[r * nnu + j]));
-        mc_expect(&c[0], i, 0, S[r * nnu], 0.0, terms);
-        /* Its slope in beta_i must be negative beyond its differencing error
-         * (zero would be neutral). */
         memset(e, 0, sizeof e);
         e[r] = 1.0;
         mc_rate(m, m->null_space, nq, nnu, q, e, s->p, dS, dS_err);
+        /* The trailing angle itself is rounded by about an ulp of |beta_i|,
+         * which moves beta_i' by the slope times that. */
+        mc_expect(&c[0], i, 0, S[r * nnu], 0.0, fmax(terms, fabs(dS[r * nnu]) * fmax(fabs(beta[i]), 1.0)));
+        /* Its slope in beta_i must be negative beyond its differencing error
+         * (zero would be neutral). */
         mc_expect_sized(&c[1], i, 0, fmax(dS[r * nnu] + dS_err[r * nnu], 0.0), 0.0, 0.0, terms);
     }
 }
@@ -426,6 +490,7 @@ int main(void)
         cmocka_unit_test(test_N_times_S_is_identity),
         cmocka_unit_test(test_E_equals_St_B),
         cmocka_unit_test(test_M_is_symmetric_positive_semidefinite),
+        cmocka_unit_test(test_H_is_symmetric_positive_definite),
         cmocka_unit_test(test_H_equals_St_M_S),
         cmocka_unit_test(test_kinetic_energy_equals_both_quadratic_forms),
         cmocka_unit_test(test_V_equals_Mdot_qdot_minus_dT_dq),

@@ -130,8 +130,9 @@ static double kinetic_energy(const double x[], const double p[])
 }
 
 const ws_model unicycle_model = {
-    "unicycle", "tests/unicycle_model.c", NQ, NNU, NTAU, 3, 3, 0,
-    q_names, nu_names, tau_names, param_names, param_units, nu_body, driven_q, NULL,
+    "unicycle", "tests/unicycle_model.c", NQ, NNU, NTAU, 3, 3, 0, 0, 0, 2, 0,
+    q_names, nu_names, tau_names, param_names, param_units, nu_body, driven_q, NULL, NULL,
     params_default, castor_trail, constraint_matrix, null_space, mass_matrix,
     bias_forces, reduced_mass, reduced_bias, input_map, rhs, kinetic_energy,
+    NULL, NULL, NULL,
 };
