@@ -128,7 +128,7 @@ std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k)
 
     fs.push_back(matrix_function("body_twist",
                                  "Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.",
-                                 {q, nu}, "twist", "twist[3] = [v_x, v_y, omega]", k.twist.mul(column(k.nu)), nus));
+                                 {q, nu}, "twist", "twist[3] = [v_x, v_y, omega]", k.twist_map.mul(column(k.nu)), nus));
 
     f = {"steering_angles", "Plane angle beta of every steerable wheel, from the steering coordinates.", {q}, "beta",
          k.steering_angles.size(), 1, "beta[NSTEERABLE] = [" + join(k.steerable_names) + "]", {}};

@@ -507,9 +507,9 @@ Mechanics derive(const Model &m)
     size_t nnu = k.nnu();
     steerability(m, cons, s_body, k);
     k.singular_where = singular_factors(s_body, k.angles);
-    k.twist = matrix(3, nnu);
+    k.twist_map = matrix(3, nnu);
     for (size_t i = 0; i < 3; ++i)
-        for (size_t j = 0; j < nnu; ++j) k.twist(i, j) = s_body[i][j];
+        for (size_t j = 0; j < nnu; ++j) k.twist_map(i, j) = s_body[i][j];
 
     // Back to q: A = A_body blockdiag(R, I), S = blockdiag(R^T, I) S_body.
     size_t nc = a_body.size();
@@ -583,18 +583,15 @@ Mechanics derive(const Model &m)
             k.steerable_names.push_back(w.name);
         }
 
-    // Castor trailing angles for motion along the first velocity's translation,
-    // with every steering coordinate at 0.
-    exmap centred;
-    for (auto &s : k.steer) {
-        centred[s.angle.s] = 0;
-        centred[s.angle.c] = 1;
-    }
-    ex fx = k.velocities[0].body[0].subs(centred), fy = k.velocities[0].body[1].subs(centred);
-    if (fx.is_zero() && fy.is_zero())
-        throw gen_error(at_line(m.source, m.velocity_line), "the first velocity must translate the platform (it is the planner's forward axis)");
-    ex dir = atan2(-fx, fy);
+    // Castor trailing angles for a platform moving with body twist
+    // (v_x, v_y, omega): each wheel centre, axis + d (sin(a+b), -cos(a+b)),
+    // trails its steering axis against that axis's own velocity u, so
+    // a + b = atan2(-u_x, u_y). The twist is the runtime's to choose.
     for (auto &w : m.wheels)
-        if (w.type == WheelType::Castor) k.castor_trail.push_back(dir - w.alpha);
+        if (w.type == WheelType::Castor) {
+            ex px = w.l * cos(w.alpha), py = w.l * sin(w.alpha);
+            ex ux = k.twist[0] - k.twist[2] * py, uy = k.twist[1] + k.twist[2] * px;
+            k.castor_trail.push_back(atan2(-ux, uy) - w.alpha);
+        }
     return k;
 }

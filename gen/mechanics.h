@@ -35,7 +35,7 @@ struct Mechanics {
 
     size_t delta_m = 0, delta_s = 0;     // Campion's degrees of mobility and steerability
     std::vector<GiNaC::ex> singular_where;  // factors whose zeros make S singular
-    GiNaC::matrix twist;                 // 3 x nnu: (v_x, v_y, omega) = twist nu
+    GiNaC::matrix twist_map;             // 3 x nnu: (v_x, v_y, omega) = twist_map nu
     GiNaC::exvector steering_angles;     // beta of each steerable wheel, in sigma
     std::vector<std::string> steerable_names;
 
@@ -51,7 +51,11 @@ struct Mechanics {
     GiNaC::exvector nudot;   // H^-1 (E tau - h)
     GiNaC::ex energy;        // 1/2 nu^T H nu
     GiNaC::ex T;             // kinetic energy in q and qdot
-    GiNaC::exvector castor_trail;  // trailing steering angle of each castor
+    // Steering angle of each castor trailing behind its axis, in the
+    // parameters and the body twist below; the symbols print as the glue's
+    // argument entries.
+    GiNaC::exvector castor_trail;
+    GiNaC::symbol twist[3] = {GiNaC::symbol("twist[0]"), GiNaC::symbol("twist[1]"), GiNaC::symbol("twist[2]")};
 
     size_t rank = 0, mobility = 0;
     std::vector<size_t> dependent_rows;   // 0-based rows that lie in the span of the others

@@ -79,14 +79,19 @@ ex reduce_plain(const ex &p, const std::vector<Angle> &angles)
 // True if every denominator in the expanded e is a monomial (1/r, 1/d^2):
 // then e is a Laurent polynomial, whose expanded form is canonical, and no
 // normal() (the costly part of a derivation) is needed.
-bool laurent(const ex &e)
+// A negative power of a radical is not: 1/rho^2 = 1/(its square), a sum.
+bool laurent(const ex &e, const std::vector<Angle> &angles)
 {
     if (is_a<power>(e)) {
         const ex &x = e.op(1);
-        if (is_a<numeric>(x) && ex_to<numeric>(x).is_negative()) return !is_a<add>(e.op(0)) && laurent(e.op(0));
+        if (is_a<numeric>(x) && ex_to<numeric>(x).is_negative()) {
+            for (const Angle &a : angles)
+                if (a.is_radical() && e.op(0).is_equal(a.s)) return false;
+            return !is_a<add>(e.op(0)) && laurent(e.op(0), angles);
+        }
     }
     for (size_t i = 0; i < e.nops(); ++i)
-        if (!laurent(e.op(i))) return false;
+        if (!laurent(e.op(i), angles)) return false;
     return true;
 }
 
@@ -95,7 +100,7 @@ bool laurent(const ex &e)
 ex trig_reduce(const ex &e, const std::vector<Angle> &angles)
 {
     ex x = e.expand();
-    if (laurent(x)) return reduce_polynomial(x, angles);
+    if (laurent(x, angles)) return reduce_polynomial(x, angles);
     ex nd = e.normal().numer_denom();
     ex n = reduce_polynomial(nd.op(0), angles);
     ex d = reduce_polynomial(nd.op(1), angles);
@@ -106,7 +111,7 @@ ex trig_reduce(const ex &e, const std::vector<Angle> &angles)
 ex trig_expand(const ex &e, const std::vector<Angle> &angles)
 {
     ex x = e.expand();
-    if (laurent(x)) return reduce_polynomial(x, angles);
+    if (laurent(x, angles)) return reduce_polynomial(x, angles);
     Atoms atoms;
     atoms.denominators = true;
     ex hidden = atoms(x);
@@ -116,7 +121,7 @@ ex trig_expand(const ex &e, const std::vector<Angle> &angles)
 bool trig_is_zero(const ex &e, const std::vector<Angle> &angles)
 {
     ex x = e.expand();
-    if (laurent(x)) return reduce_polynomial(x, angles).is_zero();
+    if (laurent(x, angles)) return reduce_polynomial(x, angles).is_zero();
     ex n = e.normal().numer();
     return reduce_polynomial(n, angles).is_zero();
 }

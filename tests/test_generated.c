@@ -2,7 +2,7 @@
  * their definitions, checked numerically at MC_SAMPLES random states with
  * random parameters.
  *
- * Each test evaluates one identity from the derivation (issue 2): A S = 0,
+ * Each test evaluates one identity from the derivation: A S = 0,
  * N S = I, E = S^T B, M symmetric and semidefinite, H = S^T M S, the three
  * forms of the kinetic energy, V = Mdot qdot - dT/dq, h = S^T (M Sdot nu + V)
  * and rhs = eq. 3; plus two physical facts the others rely on: nothing depends
@@ -71,10 +71,10 @@ static void test_descriptor_layout_is_consistent(void **state)
         assert_true(m->nnu >= 1 && m->ntau >= 1);
         assert_true(m->nq >= 3 + m->ncastor + m->nsteer + 1);
         assert_true(m->nc >= m->nq - m->nnu);
-        assert_int_equal(m->nnu, m->delta_m + m->nsteer);
-        assert_int_equal(m->nsteer, m->delta_s);
-        assert_true((m->delta_m == 3 && m->delta_s == 0) || (m->delta_m == 2 && m->delta_s <= 1) ||
-                    (m->delta_m == 1 && (m->delta_s == 1 || m->delta_s == 2)));
+        assert_int_equal(m->nnu, m->mobility_degree + m->nsteer);
+        assert_int_equal(m->nsteer, m->steer_degree);
+        assert_true((m->mobility_degree == 3 && m->steer_degree == 0) || (m->mobility_degree == 2 && m->steer_degree <= 1) ||
+                    (m->mobility_degree == 1 && (m->steer_degree == 1 || m->steer_degree == 2)));
         assert_true(m->nsteerable >= m->nsteer);
         for (int i = 0; i < m->ncastor; i++)
             assert_int_equal(m->castor_q[i], 3 + i);
@@ -435,8 +435,8 @@ static void test_rhs_acceleration_part_is_Hinv_E_tau_minus_h(void **state)
 
 /* ---- castors --------------------------------------------------------------------- */
 
-/* castor_trail gives, for the platform moving along +nu_body[0] (nu = e_0),
- * the steering angles at which every castor trails: beta' = 0 there, and a
+/* castor_trail gives, for the platform moving with the body twist of
+ * nu = e_0 (read from S and turned into the body frame), the steering angles at which every castor trails: beta' = 0 there, and a
  * small deviation decays (d beta'/d beta < 0), which tells trailing from
  * leading (beta + pi), where beta' = 0 too. */
 static void check_castor_trail(const mc_sample *s, mc_check c[])
@@ -447,10 +447,14 @@ static void check_castor_trail(const mc_sample *s, mc_check c[])
     double dS[nq * nnu], dS_err[nq * nnu];
     if (m->ncastor == 0)
         return;
+    double twist[3], th;
     memcpy(q, s->q, sizeof q);
-    for (int i = 0; i < m->nsteer; i++)   /* castor_trail is for the steering at 0 */
-        q[m->steer_q[i]] = 0.0;
-    m->castor_trail(s->p, beta);
+    th = q[2];
+    m->null_space(q, s->p, S);
+    twist[0] = cos(th) * S[0] + sin(th) * S[nnu];
+    twist[1] = -sin(th) * S[0] + cos(th) * S[nnu];
+    twist[2] = S[2 * nnu];
+    m->castor_trail(s->p, twist, beta);
     for (int i = 0; i < m->ncastor; i++)
         q[m->castor_q[i]] = beta[i];
     m->null_space(q, s->p, S);
