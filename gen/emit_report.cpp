@@ -59,6 +59,25 @@ std::string op_table(const EmittedC &c)
     return os.str();
 }
 
+const char *class_name(size_t dm, size_t ds)
+{
+    if (dm == 3) return "omnidirectional";
+    if (dm == 2 && ds == 0) return "differential drive (unicycle-like)";
+    if (dm == 2) return "one steering wheel on an otherwise free platform (tricycle-like)";
+    if (ds == 1) return "car-like";
+    return "two independently steered wheels";
+}
+
+std::string velocity_meaning(const Model &m, const Mechanics &k, size_t i)
+{
+    if (i < k.velocities.size()) {
+        const VelocityRow &v = k.velocities[i];
+        return v.doc + (v.unit.empty() ? "" : " [" + v.unit + "]");
+    }
+    const Steering &s = m.steering[i - k.velocities.size()];
+    return "rate of steering coordinate '" + s.name + "' [rad/s]";
+}
+
 }  // namespace
 
 std::string report_markdown(const Model &m, const Mechanics &k, const EmittedC &c)
@@ -75,20 +94,55 @@ std::string report_markdown(const Model &m, const Mechanics &k, const EmittedC &
     os << "], inputs tau = [";
     for (size_t i = 0; i < k.ntau(); ++i) os << (i ? ", " : "") << k.tau[i].get_name();
     os << "].\n\n";
+    os << "**Campion type (δm, δs) = (" << k.delta_m << ", " << k.delta_s << ")**: " << class_name(k.delta_m, k.delta_s)
+       << ". δm = 3 − rank C1*(σ), C1* the no-slip rows of the fixed and steerable wheels; δs = the rank over σ of "
+          "the turning of the admissible body twists.\n\n";
+    if (!m.references.source.empty()) os << "Equation numbers refer to: *" << m.references.source << "*.\n\n";
+    os << "## Parameters\n\n| name | default | unit | meaning |\n|---|---|---|---|\n";
+    for (auto &p : m.params) {
+        char v[64];
+        std::snprintf(v, sizeof v, "%.6g", p.value);
+        os << "| " << p.name << " | " << v << (p.text.empty() || p.text == v ? "" : " (" + p.text + ")") << " | " << p.unit
+           << " | " << p.doc << " |\n";
+    }
+    os << "\nDocs marked ASSUMED are values the source does not give.\n\n";
+    os << "## Coordinates, velocities and inputs\n\n";
+    for (size_t i = 0; i < k.nq(); ++i) os << "- q" << i + 1 << " = " << k.q_names[i] << "\n";
+    if (k.velocities_chosen)
+        os << "\nThe model file gives no [[velocity]] rows: the generator chose the basis below, the first unit rows "
+              "on (v_x, v_y, omega) that span the admissible twists.\n";
+    os << "\n";
+    for (size_t i = 0; i < k.nnu(); ++i) os << "- ν" << i + 1 << " = " << k.nu[i].get_name() << ": " << velocity_meaning(m, k, i) << "\n";
+    os << "\n";
+    for (size_t i = 0; i < k.ntau(); ++i) os << "- τ" << i + 1 << " = " << k.tau[i].get_name() << ": " << k.tau_meaning[i] << "\n";
+    os << "\n";
+    if (!k.singular_where.empty()) {
+        os << "**Warning**: the velocities stop spanning the admissible motions (S is singular) where any of these vanishes:\n\n";
+        for (auto &f : k.singular_where) os << "- $" << tex.print(f) << " = 0$\n";
+        os << "\n";
+    }
     os << "- constraint rows: " << k.nc() << " (rolling rows of every wheel, then no-slip rows)\n";
     os << "- rank of A: " << k.rank << "\n";
     os << "- dependent rows (1-based; each lies in the span of the others): " << rows_1based(k.dependent_rows) << "\n";
     os << "- rows kept to derive S: " << rows_1based(k.independent_rows) << "\n";
-    os << "- degree of mobility: " << k.mobility << "\n";
+    os << "- generalized mobility (dimension of nu): " << k.mobility << "\n";
     os << "- proven symbolically: A S = 0, N S = I, M and H symmetric, H and h free of theta\n\n";
     os << "## Operations per generated function\n\n" << op_table(c) << "\n";
     os << "Counted as printed: each binary + - * / is one operation, a negation one addition, and each "
           "call (sin, cos, sqrt, ...) one call; sin and cos of each angle are computed once per function.\n\n";
-    os << "## Constraint matrix A (eq. 11)\n\n$$A = " << tex.print(k.A) << "$$\n\n";
-    os << "## Null space S (eq. 12)\n\n$$S = " << tex.print(k.S) << "$$\n\n";
+    auto eq = [&](const std::string &n) { return m.references.source.empty() || n.empty() ? std::string() : " (" + n + ")"; };
+    os << "## Constraint matrix A" << eq(m.references.constraints) << "\n\n$$A = " << tex.print(k.A) << "$$\n\n";
+    os << "## Null space S" << eq(m.references.null_space) << "\n\n$$S = " << tex.print(k.S) << "$$\n\n";
     os << "## Reduced inertia H = S^T M S\n\n$$H = " << tex.print(k.H) << "$$\n\n";
     os << "## Reduced bias h = S^T (M Sdot nu + V)\n\n$$h = " << tex.print(k.h) << "$$\n\n";
-    os << "## Input map E = S^T B\n\n$$E = " << tex.print(k.E) << "$$\n";
+    os << "## Input map E = S^T B\n\n$$E = " << tex.print(k.E) << "$$\n\n";
+    os << "## State-space form" << eq(m.references.state_space) << "\n\n"
+       << "$$\\dot q = S(q)\\,\\nu, \\qquad H(q)\\,\\dot\\nu + h(q, \\nu) = S^T B\\,\\tau$$\n\n"
+       << "B selects the coordinate each input acts on, so E = SᵀB holds the columns of S at those coordinates.";
+    if (!m.references.state_space.empty())
+        os << " The paper's " << m.references.state_space << " writes the input term as τ itself; it is SᵀB τ, and with "
+              "these S it differs from τ.";
+    os << "\n";
     return os.str();
 }
 
