@@ -584,14 +584,19 @@ Mechanics derive(const Model &m)
         }
 
     // Castor trailing angles for a platform moving with body twist
-    // (v_x, v_y, omega): each wheel centre, axis + d (sin(a+b), -cos(a+b)),
-    // trails its steering axis against that axis's own velocity u, so
-    // a + b = atan2(-u_x, u_y). The twist is the runtime's to choose.
+    // (v_x, v_y, omega): the steering axis moves at u, the wheel centre sits
+    // at axis + d (sin(a+b), -cos(a+b)), and its no-slip row reads
+    // u . n + (omega + betadot) d = 0 with n = (cos(a+b), sin(a+b)). So beta
+    // stands still where u . n = -omega d: a + b = psi - acos(-omega d / |u|),
+    // psi the heading of u; the minus branch trails (at omega = 0 it is
+    // atan2(-u_x, u_y)). Where |u| < |omega| d no castor can trail: NaN. The
+    // twist is the runtime's to choose.
     for (auto &w : m.wheels)
         if (w.type == WheelType::Castor) {
             ex px = w.l * cos(w.alpha), py = w.l * sin(w.alpha);
             ex ux = k.twist[0] - k.twist[2] * py, uy = k.twist[1] + k.twist[2] * px;
-            k.castor_trail.push_back(atan2(-ux, uy) - w.alpha);
+            ex wd = k.twist[2] * w.offset;
+            k.castor_trail.push_back(atan2(uy, ux) - atan2(sqrt(ux * ux + uy * uy - wd * wd), -wd) - w.alpha);
         }
     return k;
 }

@@ -53,8 +53,9 @@ static void params_default(double v[])
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double b = v[8];
-    beta[0] = DIFFDRIVE_ATAN2(-twist[0], b*twist[2] + twist[1]);
-    beta[1] = (DIFFDRIVE_ATAN2(-twist[0], -(b*twist[2] - twist[1])) - DIFFDRIVE_LIT(3.141592653589793));
+    const double e = v[9];
+    beta[0] = (DIFFDRIVE_ATAN2(b*twist[2] + twist[1], twist[0]) - DIFFDRIVE_ATAN2(DIFFDRIVE_SQRT(-(e*e*twist[2]*twist[2] - (b*twist[2] + twist[1])*(b*twist[2] + twist[1]) - twist[0]*twist[0])), -e*twist[2]));
+    beta[1] = (DIFFDRIVE_ATAN2(-(b*twist[2] - twist[1]), twist[0]) - DIFFDRIVE_ATAN2(DIFFDRIVE_SQRT(-(e*e*twist[2]*twist[2] - (b*twist[2] - twist[1])*(b*twist[2] - twist[1]) - twist[0]*twist[0])), -e*twist[2]) - DIFFDRIVE_LIT(3.141592653589793));
 }
 
 static void check_values(const double v[], double out[])

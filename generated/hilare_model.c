@@ -41,7 +41,8 @@ static void params_default(double v[])
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double L = v[6];
-    beta[0] = (HILARE_ATAN2(-(L*twist[2] + twist[0]), twist[1]) + HILARE_LIT(1.5707963267948966));
+    const double d = v[7];
+    beta[0] = -(HILARE_ATAN2(HILARE_SQRT(-(d*d*twist[2]*twist[2] - (L*twist[2] + twist[0])*(L*twist[2] + twist[0]) - twist[1]*twist[1])), -d*twist[2]) - HILARE_ATAN2(twist[1], L*twist[2] + twist[0]) - HILARE_LIT(1.5707963267948966));
 }
 
 static void check_values(const double v[], double out[])

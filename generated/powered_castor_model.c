@@ -41,9 +41,10 @@ static void params_default(double v[])
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double L = v[2];
-    beta[0] = POWERED_CASTOR_ATAN2(-twist[0], L*twist[2] + twist[1]);
-    beta[1] = (POWERED_CASTOR_ATAN2(POWERED_CASTOR_LIT(0.5)*POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L*twist[2] - twist[0], -(POWERED_CASTOR_LIT(0.5)*L*twist[2] - twist[1])) - POWERED_CASTOR_LIT(2.0943951023931957));
-    beta[2] = (POWERED_CASTOR_ATAN2(-(POWERED_CASTOR_LIT(0.5)*POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L*twist[2] + twist[0]), -(POWERED_CASTOR_LIT(0.5)*L*twist[2] - twist[1])) - POWERED_CASTOR_LIT(4.188790204786391));
+    const double d = v[3];
+    beta[0] = (POWERED_CASTOR_ATAN2(L*twist[2] + twist[1], twist[0]) - POWERED_CASTOR_ATAN2(POWERED_CASTOR_SQRT(-(d*d*twist[2]*twist[2] - (L*twist[2] + twist[1])*(L*twist[2] + twist[1]) - twist[0]*twist[0])), -d*twist[2]));
+    beta[1] = (POWERED_CASTOR_ATAN2(-(POWERED_CASTOR_LIT(0.5)*L*twist[2] - twist[1]), -(POWERED_CASTOR_LIT(0.5)*POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L*twist[2] - twist[0])) - POWERED_CASTOR_ATAN2(POWERED_CASTOR_SQRT(-(d*d*twist[2]*twist[2] - POWERED_CASTOR_LIT(0.25)*(POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L*twist[2] - POWERED_CASTOR_LIT(2.0)*twist[0])*(POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L*twist[2] - POWERED_CASTOR_LIT(2.0)*twist[0]) - POWERED_CASTOR_LIT(0.25)*(L*twist[2] - POWERED_CASTOR_LIT(2.0)*twist[1])*(L*twist[2] - POWERED_CASTOR_LIT(2.0)*twist[1]))), -d*twist[2]) - POWERED_CASTOR_LIT(2.0943951023931957));
+    beta[2] = (POWERED_CASTOR_ATAN2(-(POWERED_CASTOR_LIT(0.5)*L*twist[2] - twist[1]), POWERED_CASTOR_LIT(0.5)*POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L*twist[2] + twist[0]) - POWERED_CASTOR_ATAN2(POWERED_CASTOR_SQRT(-(d*d*twist[2]*twist[2] - POWERED_CASTOR_LIT(0.25)*(POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L*twist[2] + POWERED_CASTOR_LIT(2.0)*twist[0])*(POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L*twist[2] + POWERED_CASTOR_LIT(2.0)*twist[0]) - POWERED_CASTOR_LIT(0.25)*(L*twist[2] - POWERED_CASTOR_LIT(2.0)*twist[1])*(L*twist[2] - POWERED_CASTOR_LIT(2.0)*twist[1]))), -d*twist[2]) - POWERED_CASTOR_LIT(4.188790204786391));
 }
 
 static void check_values(const double v[], double out[])

@@ -55,8 +55,9 @@ static void params_default(double v[])
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double W = v[4];
-    beta[0] = (TRICYCLE_ATAN2(TRICYCLE_LIT(0.5)*W*twist[2] - twist[0], twist[1]) - TRICYCLE_LIT(1.5707963267948966));
-    beta[1] = (TRICYCLE_ATAN2(-(TRICYCLE_LIT(0.5)*W*twist[2] + twist[0]), twist[1]) + TRICYCLE_LIT(1.5707963267948966));
+    const double d = v[10];
+    beta[0] = -(TRICYCLE_ATAN2(TRICYCLE_SQRT(-(d*d*twist[2]*twist[2] - TRICYCLE_LIT(0.25)*(W*twist[2] - TRICYCLE_LIT(2.0)*twist[0])*(W*twist[2] - TRICYCLE_LIT(2.0)*twist[0]) - twist[1]*twist[1])), -d*twist[2]) - TRICYCLE_ATAN2(twist[1], -(TRICYCLE_LIT(0.5)*W*twist[2] - twist[0])) + TRICYCLE_LIT(1.5707963267948966));
+    beta[1] = -(TRICYCLE_ATAN2(TRICYCLE_SQRT(-(d*d*twist[2]*twist[2] - TRICYCLE_LIT(0.25)*(W*twist[2] + TRICYCLE_LIT(2.0)*twist[0])*(W*twist[2] + TRICYCLE_LIT(2.0)*twist[0]) - twist[1]*twist[1])), -d*twist[2]) - TRICYCLE_ATAN2(twist[1], TRICYCLE_LIT(0.5)*W*twist[2] + twist[0]) - TRICYCLE_LIT(1.5707963267948966));
 }
 
 static void check_values(const double v[], double out[])

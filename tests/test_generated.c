@@ -439,6 +439,8 @@ static void test_rhs_acceleration_part_is_Hinv_E_tau_minus_h(void **state)
  * nu = e_0 (read from S and turned into the body frame), the steering angles at which every castor trails: beta' = 0 there, and a
  * small deviation decays (d beta'/d beta < 0), which tells trailing from
  * leading (beta + pi), where beta' = 0 too. */
+static int trailing_samples;   /* samples where every castor could trail */
+
 static void check_castor_trail(const mc_sample *s, mc_check c[])
 {
     const ws_model *m = s->m;
@@ -455,6 +457,14 @@ static void check_castor_trail(const mc_sample *s, mc_check c[])
     twist[1] = -sin(th) * S[0] + cos(th) * S[nnu];
     twist[2] = S[2 * nnu];
     m->castor_trail(s->p, twist, beta);
+    /* A castor whose axis moves slower than |omega| d cannot trail (no beta
+     * has beta' = 0): castor_trail says so with NaN, and there is nothing to
+     * check at this sample. A swerve base turning about a point near its
+     * castor does this. */
+    for (int i = 0; i < m->ncastor; i++)
+        if (!isfinite(beta[i]))
+            return;
+    trailing_samples++;
     for (int i = 0; i < m->ncastor; i++)
         q[m->castor_q[i]] = beta[i];
     m->null_space(q, s->p, S);
@@ -482,7 +492,10 @@ static void test_castor_trail_is_a_stable_equilibrium(void **state)
     static const char *const what[] = {"castor beta' = 0 when trailing", "trailing is stable"};
     static const double tol[] = {MC_ROUNDOFF, 0.0};
     (void)state;
+    trailing_samples = 0;
     over_models(2, what, tol, check_castor_trail);
+    /* Most samples of every castor model trail: the check is not vacuous. */
+    assert_true(trailing_samples > MC_SAMPLES);
 }
 
 int main(void)
