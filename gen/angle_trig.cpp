@@ -2,6 +2,7 @@
 #include "angle_trig.h"
 #include "error.h"
 
+#include <algorithm>
 #include <sstream>
 
 using namespace GiNaC;
@@ -69,14 +70,19 @@ CS cos_sin(const ex &u, const std::vector<SteerSymbol> &steer, std::vector<Angle
     if (is_a<add>(u)) {
         // The constant part stays one angle: cos(pi/2) is exact, cos(a + b) of
         // two parameters need not be split.
+        // Terms in the order of their text, not GiNaC's run-dependent one:
+        // radicals are numbered as they arise, and the output must not vary.
         ex constant = 0;
         CS out{1, 0};
+        std::vector<std::pair<std::string, ex>> terms;
         for (size_t i = 0; i < u.nops(); ++i) {
             if (steered(u.op(i), steer))
-                out = sum_of(out, cos_sin(u.op(i), steer, angles, where));
+                terms.emplace_back(text(u.op(i)), u.op(i));
             else
                 constant += u.op(i);
         }
+        std::sort(terms.begin(), terms.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+        for (auto &t : terms) out = sum_of(out, cos_sin(t.second, steer, angles, where));
         return constant.is_zero() ? out : sum_of(out, {cos(constant), sin(constant)});
     }
     if (is_a<mul>(u)) {
