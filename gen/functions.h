@@ -54,6 +54,8 @@ struct OmittedFunction {
     std::string name, reason;
 };
 
+// The functions of model m, their outputs shaped for printing (Horner nesting
+// on the state symbols, see horner.h); k itself stays unshaped.
 std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k,
                                           std::vector<OmittedFunction> *omitted = nullptr);
 

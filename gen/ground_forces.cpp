@@ -229,7 +229,8 @@ void ground_force_functions(const Model &m, const Mechanics &k, const ApiInputs 
             "Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own frame: "
             "F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame, F[2w+1] across "
             "it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling and no-slip rows. "
-            "A wheel without a no-slip row transmits no lateral force. The same minimum-norm choice as "
+            "A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma), cos(alpha+beta+gamma)): F[2w] is "
+            "along that direction, the only one its free rollers transmit, and F[2w+1] is 0. The same minimum-norm choice as "
             "constraint_forces.",
             {in.state, in.tau}, "F", "F[2*NWHEEL] = [longitudinal, lateral] per wheel", F, {}));
     } else {

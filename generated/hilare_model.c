@@ -41,7 +41,8 @@ static void params_default(double v[])
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double L = v[6];
-    beta[0] = (HILARE_ATAN2(-(L*twist[2] + twist[0]), twist[1]) + HILARE_LIT(1.5707963267948966));
+    const double d = v[7];
+    beta[0] = -(HILARE_ATAN2(HILARE_SQRT(-(d*d*twist[2]*twist[2] - (L*twist[2] + twist[0])*(L*twist[2] + twist[0]) - twist[1]*twist[1])), -d*twist[2]) - HILARE_ATAN2(twist[1], L*twist[2] + twist[0]) - HILARE_LIT(1.5707963267948966));
 }
 
 static void check_values(const double v[], double out[])
@@ -95,6 +96,13 @@ static void null_space(const double q[], const double v[], double S[])
     hilare_null_space(q, &p, S);
 }
 
+static void velocity_map(const double q[], const double v[], double N[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_velocity_map(q, &p, N);
+}
+
 static void mass_matrix(const double q[], const double v[], double M[])
 {
     hilare_params p;
@@ -144,60 +152,18 @@ static double kinetic_energy(const double state[], const double v[])
     return hilare_kinetic_energy(state, &p);
 }
 
-static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+static void body_twist(const double q[], const double nu[], const double v[], double twist[])
 {
     hilare_params p;
     unpack(v, &p);
-    hilare_constraint_forces(state, tau, &p, lambda);
+    hilare_body_twist(q, nu, &p, twist);
 }
 
-static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+static void steering_angles(const double q[], const double v[], double beta[])
 {
     hilare_params p;
     unpack(v, &p);
-    hilare_contact_forces(state, tau, &p, F);
-}
-
-static void normal_loads(const double state[], const double nudot[], const double v[], double N[])
-{
-    hilare_params p;
-    unpack(v, &p);
-    hilare_normal_loads(state, nudot, &p, N);
-}
-
-static void inverse_dynamics(const double state[], const double nudot[], const double v[], double tau[])
-{
-    hilare_params p;
-    unpack(v, &p);
-    hilare_inverse_dynamics(state, nudot, &p, tau);
-}
-
-static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
-{
-    hilare_params p;
-    unpack(v, &p);
-    hilare_rhs_jacobian(state, tau, &p, Jx, Jtau);
-}
-
-static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
-{
-    hilare_params p;
-    unpack(v, &p);
-    hilare_rhs_param_jacobian(state, tau, &p, Jp);
-}
-
-static void wheel_speeds(const double state[], const double v[], double dphi[])
-{
-    hilare_params p;
-    unpack(v, &p);
-    hilare_wheel_speeds(state, &p, dphi);
-}
-
-static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
-{
-    hilare_params p;
-    unpack(v, &p);
-    hilare_odometry(q, dphi_measured, &p, nu);
+    hilare_steering_angles(q, &p, beta);
 }
 
 static const char *const q_names[] = {"x", "y", "theta", "beta_castor", "phi_right", "phi_left", "phi_castor"};
@@ -212,6 +178,7 @@ static const double nu_body[] = {0, 1, 0, 0, 0, 1};
 static const int driven_q[] = {4, 5};
 static const int castor_q[] = {3};
 static const int check_bound[] = {1, 2, 0, 0, 0, 2, 0, 1, 2, 2, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
+static const int steer_q[] = {0};
 
 const ws_model hilare_model = {
     .name = "hilare",
@@ -222,15 +189,16 @@ const ws_model hilare_model = {
     .nc = 6,
     .nparam = 8,
     .ncastor = 1,
-    .nwheel = 3,
+    .nsteer = 0,
+    .nsteerable = 0,
     .q_names = q_names,
     .nu_names = nu_names,
     .tau_names = tau_names,
     .param_names = param_names,
     .param_units = param_units,
-    .nu_body = nu_body,
     .driven_q = driven_q,
     .castor_q = castor_q,
+    .steer_q = steer_q,
     .param_docs = param_docs,
     .check_what = check_what,
     .check_text = check_text,
@@ -238,11 +206,13 @@ const ws_model hilare_model = {
     .check_values = check_values,
     .params_default = params_default,
     .castor_trail = castor_trail,
+    .nu_body = nu_body,
     .mobility_degree = 2,
     .steer_degree = 0,
     .ncheck = 25,
     .constraint_matrix = constraint_matrix,
     .null_space = null_space,
+    .velocity_map = velocity_map,
     .mass_matrix = mass_matrix,
     .bias_forces = bias_forces,
     .reduced_mass = reduced_mass,
@@ -250,12 +220,6 @@ const ws_model hilare_model = {
     .input_map = input_map,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
-    .constraint_forces = constraint_forces,
-    .contact_forces = contact_forces,
-    .normal_loads = normal_loads,
-    .inverse_dynamics = inverse_dynamics,
-    .rhs_jacobian = rhs_jacobian,
-    .rhs_param_jacobian = rhs_param_jacobian,
-    .wheel_speeds = wheel_speeds,
-    .odometry = odometry,
+    .body_twist = body_twist,
+    .steering_angles = steering_angles,
 };

@@ -33,11 +33,16 @@ typedef double p3dx_real;
 
 #define P3DX_NQ 7     /* q = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor] */
 #define P3DX_NNU 2    /* nu = [v, omega], qdot = S nu */
-#define P3DX_NTAU 2   /* tau = [tau_right, tau_left], wheel torques */
+#define P3DX_NTAU 2   /* tau = [tau_right, tau_left], inputs */
 #define P3DX_NC 6     /* rows of A: rolling rows, then no-slip rows */
 #define P3DX_NX 9     /* state = [q; nu] */
 #define P3DX_NPARAM 14
-#define P3DX_NWHEEL 3 /* wheels, in the model file's order */
+#define P3DX_NCASTOR 1  /* castor angles: q[3 .. 3 + NCASTOR) */
+#define P3DX_NSTEER 0  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
+#define P3DX_NSTEERABLE 0  /* steerable wheels: beta = [] */
+/* Campion's class (delta_m, delta_s): degrees of mobility and steerability. */
+#define P3DX_DELTA_M 2
+#define P3DX_DELTA_S 0
 
 /* Model parameters, in the model file's order (SI units). */
 typedef struct p3dx_params {
@@ -69,48 +74,49 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void p3dx_params_default(p3dx_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then
- * its no-slip row.
+/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of every wheel that has one.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: A[P3DX_NC*P3DX_NQ], row-major */
 void p3dx_constraint_matrix(const p3dx_real q[], const p3dx_params *p, p3dx_real A[]);
 
-/* Null-space matrix S(q) with A S = 0 and qdot = S nu (paper eq. 12).
+/* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: S[P3DX_NQ*P3DX_NNU], row-major */
 void p3dx_null_space(const p3dx_real q[], const p3dx_params *p, p3dx_real S[]);
 
-/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda
- * (paper eq. 2).
+/* Velocity rows N(q) with nu = N qdot and N S = I.
+ *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: N[P3DX_NNU*P3DX_NQ], row-major */
+void p3dx_velocity_map(const p3dx_real q[], const p3dx_params *p, p3dx_real N[]);
+
+/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: M[P3DX_NQ*P3DX_NQ], row-major, symmetric */
 void p3dx_mass_matrix(const p3dx_real q[], const p3dx_params *p, p3dx_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no
- * gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  qdot[P3DX_NQ] = [dx, dy, dtheta, dbeta_castor, dphi_right, dphi_left, dphi_castor]
  *   out: V[P3DX_NQ] */
 void p3dx_bias_forces(const p3dx_real q[], const p3dx_real qdot[], const p3dx_params *p, p3dx_real V[]);
 
-/* Reduced inertia H(q) = S^T M S of the state-space form (paper eq. 3).
+/* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: H[P3DX_NNU*P3DX_NNU], row-major, symmetric */
 void p3dx_reduced_mass(const p3dx_real q[], const p3dx_params *p, p3dx_real H[]);
 
-/* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau (paper eq. 3, corrected).
+/* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  nu[P3DX_NNU] = [v, omega]
  *   out: h[P3DX_NNU] */
 void p3dx_reduced_bias(const p3dx_real q[], const p3dx_real nu[], const p3dx_params *p, p3dx_real h[]);
 
-/* Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).
+/* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: E[P3DX_NNU*P3DX_NTAU], row-major */
 void p3dx_input_map(const p3dx_real q[], const p3dx_params *p, p3dx_real E[]);
 
-/* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau -
- * h)].
+/* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
  *   out: state_dot[P3DX_NX] = [qdot; nudot] */
@@ -121,71 +127,17 @@ void p3dx_rhs(const p3dx_real state[], const p3dx_real tau[], const p3dx_params 
  *   returns the energy in J */
 p3dx_real p3dx_kinetic_energy(const p3dx_real state[], const p3dx_params *p);
 
-/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
- * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
- * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
- * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
- * such rows is physical.
- *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
- *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
- *   out: lambda[P3DX_NC], one per row of A */
-void p3dx_constraint_forces(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real lambda[]);
-
-/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
- * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
- * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
- * and no-slip rows. A wheel without a no-slip row transmits no lateral force. The same
- * minimum-norm choice as constraint_forces.
- *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
- *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
- *   out: F[2*P3DX_NWHEEL] = [longitudinal, lateral] per wheel */
-void p3dx_contact_forces(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real F[]);
-
-/* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
- * from [platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's
- * acceleration at the height [platform] com_height (default 0). A rigid platform without roll or
- * pitch; three contacts are statically determinate, more share the load as equal vertical springs
- * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
- *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
- *   in:  nudot[P3DX_NNU] = [dv, domega]
- *   out: N[P3DX_NWHEEL], one per wheel */
-void p3dx_normal_loads(const p3dx_real state[], const p3dx_real nudot[], const p3dx_params *p, p3dx_real N[]);
-
-/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
- * tau = E^-1 (H nudot + h).
- *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
- *   in:  nudot[P3DX_NNU] = [dv, domega]
- *   out: tau[P3DX_NTAU] = [tau_right, tau_left] */
-void p3dx_inverse_dynamics(const p3dx_real state[], const p3dx_real nudot[], const p3dx_params *p, p3dx_real tau[]);
-
-/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
- * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
- *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
- *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
- *   out: Jx[P3DX_NX*P3DX_NX], row-major
- *   out: Jtau[P3DX_NX*P3DX_NTAU], row-major */
-void p3dx_rhs_jacobian(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real Jx[], p3dx_real Jtau[]);
-
-/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
- * the params struct in its order, each field varied alone (a default that is an expression of
- * other parameters is not followed).
- *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
- *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
- *   out: Jp[P3DX_NX*P3DX_NPARAM], row-major */
-void p3dx_rhs_param_jacobian(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real Jp[]);
-
-/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
- *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
- *   out: dphi[P3DX_NWHEEL] = [dphi_right, dphi_left, dphi_castor] */
-void p3dx_wheel_speeds(const p3dx_real state[], const p3dx_params *p, p3dx_real dphi[]);
-
-/* Dead reckoning: the least-squares nu = (S_w^T S_w)^-1 S_w^T dphi from the measured rates of the
- * driven wheels, S_w their rows of S at q. Rates of the other wheels are read but not used. Exact
- * on the constraint manifold.
+/* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   in:  dphi_measured[P3DX_NWHEEL] = [dphi_right, dphi_left, dphi_castor]
- *   out: nu[P3DX_NNU] = [v, omega] */
-void p3dx_odometry(const p3dx_real q[], const p3dx_real dphi_measured[], const p3dx_params *p, p3dx_real nu[]);
+ *   in:  nu[P3DX_NNU] = [v, omega]
+ *   out: twist[3] = [v_x, v_y, omega] */
+void p3dx_body_twist(const p3dx_real q[], const p3dx_real nu[], const p3dx_params *p, p3dx_real twist[]);
+
+/* Plane angle beta of every steerable wheel, from the steering coordinates.
+ *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: beta[NSTEERABLE] = [] */
+/*   (this model has none: the function writes nothing) */
+void p3dx_steering_angles(const p3dx_real q[], const p3dx_params *p, p3dx_real beta[]);
 
 #ifdef __cplusplus
 }

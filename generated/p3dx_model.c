@@ -53,7 +53,8 @@ static void params_default(double v[])
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double b = v[8];
-    beta[0] = (P3DX_ATAN2(-twist[0], -(b*twist[2] - twist[1])) - P3DX_LIT(3.141592653589793));
+    const double e = v[9];
+    beta[0] = (P3DX_ATAN2(-(b*twist[2] - twist[1]), twist[0]) - P3DX_ATAN2(P3DX_SQRT(-(e*e*twist[2]*twist[2] - (b*twist[2] - twist[1])*(b*twist[2] - twist[1]) - twist[0]*twist[0])), -e*twist[2]) - P3DX_LIT(3.141592653589793));
 }
 
 static void check_values(const double v[], double out[])
@@ -113,6 +114,13 @@ static void null_space(const double q[], const double v[], double S[])
     p3dx_null_space(q, &p, S);
 }
 
+static void velocity_map(const double q[], const double v[], double N[])
+{
+    p3dx_params p;
+    unpack(v, &p);
+    p3dx_velocity_map(q, &p, N);
+}
+
 static void mass_matrix(const double q[], const double v[], double M[])
 {
     p3dx_params p;
@@ -162,60 +170,18 @@ static double kinetic_energy(const double state[], const double v[])
     return p3dx_kinetic_energy(state, &p);
 }
 
-static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+static void body_twist(const double q[], const double nu[], const double v[], double twist[])
 {
     p3dx_params p;
     unpack(v, &p);
-    p3dx_constraint_forces(state, tau, &p, lambda);
+    p3dx_body_twist(q, nu, &p, twist);
 }
 
-static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+static void steering_angles(const double q[], const double v[], double beta[])
 {
     p3dx_params p;
     unpack(v, &p);
-    p3dx_contact_forces(state, tau, &p, F);
-}
-
-static void normal_loads(const double state[], const double nudot[], const double v[], double N[])
-{
-    p3dx_params p;
-    unpack(v, &p);
-    p3dx_normal_loads(state, nudot, &p, N);
-}
-
-static void inverse_dynamics(const double state[], const double nudot[], const double v[], double tau[])
-{
-    p3dx_params p;
-    unpack(v, &p);
-    p3dx_inverse_dynamics(state, nudot, &p, tau);
-}
-
-static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
-{
-    p3dx_params p;
-    unpack(v, &p);
-    p3dx_rhs_jacobian(state, tau, &p, Jx, Jtau);
-}
-
-static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
-{
-    p3dx_params p;
-    unpack(v, &p);
-    p3dx_rhs_param_jacobian(state, tau, &p, Jp);
-}
-
-static void wheel_speeds(const double state[], const double v[], double dphi[])
-{
-    p3dx_params p;
-    unpack(v, &p);
-    p3dx_wheel_speeds(state, &p, dphi);
-}
-
-static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
-{
-    p3dx_params p;
-    unpack(v, &p);
-    p3dx_odometry(q, dphi_measured, &p, nu);
+    p3dx_steering_angles(q, &p, beta);
 }
 
 static const char *const q_names[] = {"x", "y", "theta", "beta_castor", "phi_right", "phi_left", "phi_castor"};
@@ -230,6 +196,7 @@ static const double nu_body[] = {1, 0, 0, 0, 0, 1};
 static const int driven_q[] = {4, 5};
 static const int castor_q[] = {3};
 static const int check_bound[] = {1, 2, 0, 0, 0, 2, 0, 1, 2, 2, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
+static const int steer_q[] = {0};
 
 const ws_model p3dx_model = {
     .name = "p3dx",
@@ -240,15 +207,16 @@ const ws_model p3dx_model = {
     .nc = 6,
     .nparam = 14,
     .ncastor = 1,
-    .nwheel = 3,
+    .nsteer = 0,
+    .nsteerable = 0,
     .q_names = q_names,
     .nu_names = nu_names,
     .tau_names = tau_names,
     .param_names = param_names,
     .param_units = param_units,
-    .nu_body = nu_body,
     .driven_q = driven_q,
     .castor_q = castor_q,
+    .steer_q = steer_q,
     .param_docs = param_docs,
     .check_what = check_what,
     .check_text = check_text,
@@ -256,11 +224,13 @@ const ws_model p3dx_model = {
     .check_values = check_values,
     .params_default = params_default,
     .castor_trail = castor_trail,
+    .nu_body = nu_body,
     .mobility_degree = 2,
     .steer_degree = 0,
     .ncheck = 25,
     .constraint_matrix = constraint_matrix,
     .null_space = null_space,
+    .velocity_map = velocity_map,
     .mass_matrix = mass_matrix,
     .bias_forces = bias_forces,
     .reduced_mass = reduced_mass,
@@ -268,12 +238,6 @@ const ws_model p3dx_model = {
     .input_map = input_map,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
-    .constraint_forces = constraint_forces,
-    .contact_forces = contact_forces,
-    .normal_loads = normal_loads,
-    .inverse_dynamics = inverse_dynamics,
-    .rhs_jacobian = rhs_jacobian,
-    .rhs_param_jacobian = rhs_param_jacobian,
-    .wheel_speeds = wheel_speeds,
-    .odometry = odometry,
+    .body_twist = body_twist,
+    .steering_angles = steering_angles,
 };

@@ -29,6 +29,8 @@ int ws_plan_find_axes(const ws_model *m, const double p[], ws_plan_axes *ax, con
     int k;
     if (m->nnu != 2 || m->ntau != 2)
         return refuse(why, "the planner needs exactly two velocities and two inputs");
+    if (!m->nu_body)
+        return refuse(why, "the planner needs constant velocity rows");
     ax->iv = ax->iw = -1;
     for (k = 0; k < 2; k++) {
         const double *row = m->nu_body + 3 * k;

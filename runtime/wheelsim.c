@@ -105,9 +105,10 @@ static void list_models(FILE *f)
 {
     int i;
     for (i = 0; ws_models[i]; i++)
-        fprintf(f, "%s\t%s\tnq %d, nnu %d, ntau %d, %d castor(s)\n", ws_models[i]->name,
-                ws_models[i]->source, ws_models[i]->nq, ws_models[i]->nnu,
-                ws_models[i]->ntau, ws_models[i]->ncastor);
+        fprintf(f, "%s\t%s\tnq %d, nnu %d, ntau %d, %d castor(s), %d steering, class (%d,%d)\n",
+                ws_models[i]->name, ws_models[i]->source, ws_models[i]->nq, ws_models[i]->nnu,
+                ws_models[i]->ntau, ws_models[i]->ncastor, ws_models[i]->nsteer,
+                ws_models[i]->mobility_degree, ws_models[i]->steer_degree);
 }
 
 /* --describe: everything a user needs to write --param, --init and
@@ -255,6 +256,14 @@ int main(int argc, char **argv)
 
     if (ws_options_resolve(&o, m, p_ctrl, p_plant, torque, limit, x0, err, sizeof err)) {
         fprintf(stderr, "wheelsim: %s\n", err);
+        code = EXIT_INPUT;
+        goto done;
+    }
+    /* The planner and the controllers are written for Campion class (2,0). */
+    if (o.controller != WS_CONTROL_NONE && !(m->mobility_degree == 2 && m->steer_degree == 0)) {
+        fprintf(stderr, "wheelsim: --controller %s: model %s is of Campion class (%d,%d); planning and "
+                "control support only class (2,0) so far; use --controller none --torque ...\n",
+                o.controller_name, m->name, m->mobility_degree, m->steer_degree);
         code = EXIT_INPUT;
         goto done;
     }
