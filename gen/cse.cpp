@@ -125,5 +125,6 @@ void eliminate_common(const std::vector<Assignment> &outputs, Block &block)
     for (size_t i = 0; i < outputs.size(); ++i) {
         if (values[i].node) emit(values[i].node, counter, block, done);
         block.outputs.emplace_back(outputs[i].target, values[i]);
+        block.temps_end.push_back(block.temps.size());
     }
 }

@@ -22,6 +22,7 @@ struct Block {
     std::vector<std::pair<std::string, const Node *>> temps;  // in dependency order
     std::vector<std::pair<std::string, Value>> outputs;
     std::map<const Node *, std::string> names;  // node -> its temporary
+    std::vector<size_t> temps_end;  // temps.size() once outputs[i] is covered
 };
 
 // Deterministic: temporaries are numbered in the order of first use, walking

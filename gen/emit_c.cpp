@@ -66,7 +66,7 @@ std::string join(const std::vector<std::string> &v, const std::string &sep)
 // (an error here) in the sanitizer build.
 std::string prefixed_sizes(const std::string &layout, const std::string &P)
 {
-    static const std::set<std::string> sizes = {"NQ", "NNU", "NTAU", "NC", "NX", "NPARAM", "NWHEEL"};
+    static const std::set<std::string> sizes = {"NQ", "NNU", "NTAU", "NC", "NX", "NPARAM", "NWHEEL", "NSTEER"};
     auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
     std::string out;
     for (size_t i = 0; i < layout.size();) {
@@ -122,12 +122,15 @@ struct Body {
 
 Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, const CPrinter &pr)
 {
+    // Locals first: each is an output of the CSE block like the others.
+    std::vector<Assignment> all = f.locals;
+    all.insert(all.end(), f.values.begin(), f.values.end());
     Block block;
-    eliminate_common(f.values, block);
+    eliminate_common(all, block);
     std::map<std::string, std::string> defined;
     CPrinter named{pr.prefix, &block.names, &defined};
     std::set<std::string> used;
-    for (auto &v : f.values) collect_symbols(v.value, used);
+    for (auto &v : all) collect_symbols(v.value, used);
     // A radical needs what its square reads; a sine or cosine needs its angle loaded.
     for (auto &a : k.angles)
         if (a.is_radical() && used.count(a.s.get_name())) collect_symbols(a.square, used);
@@ -171,12 +174,24 @@ Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, co
             os << "    const " << real << " " << a.s.get_name() << " = " << pr.prefix << "_SQRT(" << pr.print(a.square, b.ops) << ");\n";
             b.ops.call++;
         }
-    for (auto &t : block.temps) {
-        os << "    const " << real << " " << t.first << " = " << named.define(t.second, b.ops) << ";\n";
-        defined[t.second->key] = t.first;
-    }
-    for (auto &[target, value] : block.outputs) {
-        if (target == "return")
+    // Without locals every temporary comes first; with them each comes just
+    // before the first output or local that reads it, since it may read a
+    // local defined earlier.
+    size_t next = 0;
+    auto temps_until = [&](size_t end) {
+        for (; next < end; ++next) {
+            const auto &t = block.temps[next];
+            os << "    const " << real << " " << t.first << " = " << named.define(t.second, b.ops) << ";\n";
+            defined[t.second->key] = t.first;
+        }
+    };
+    if (f.locals.empty()) temps_until(block.temps.size());
+    for (size_t i = 0; i < block.outputs.size(); ++i) {
+        const auto &[target, value] = block.outputs[i];
+        temps_until(block.temps_end[i]);
+        if (i < f.locals.size())
+            os << "    const " << real << " " << target << " = " << named.print(value, b.ops) << ";\n";
+        else if (target == "return")
             os << "    return " << named.print(value, b.ops) << ";\n";
         else
             os << "    " << target << " = " << named.print(value, b.ops) << ";\n";
@@ -261,6 +276,39 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     return h.str();
 }
 
+// Wheel geometry for the runtime's planners and drawings, per wheel in
+// model-file order (layout in runtime/wheel_model.h): axis x, axis y,
+// alpha + beta (fixed) or alpha (castor), offset, radius. Kept symbolic,
+// so that --param moves the wheels too.
+void wheel_geometry(std::ostringstream &g, const Model &m, const CPrinter &pr)
+{
+    g << "static void wheel_geometry(const double v[], double out[])\n{\n";
+    {
+        std::vector<ex> geo;
+        for (auto &w : m.wheels) {
+            geo.push_back(w.l * cos(w.alpha));
+            geo.push_back(w.l * sin(w.alpha));
+            geo.push_back(w.type == WheelType::Fixed || w.type == WheelType::Swedish ? w.alpha + w.beta : w.alpha);
+            geo.push_back(w.type == WheelType::Castor ? w.offset : ex(0));
+            geo.push_back(w.radius);
+        }
+        std::set<std::string> gused;
+        for (auto &e : geo) collect_symbols(e, gused);
+        bool gany = false;
+        for (size_t i = 0; i < m.params.size(); ++i)
+            if (gused.count(m.params[i].name)) {
+                g << "    const double " << m.params[i].name << " = v[" << i << "];\n";
+                gany = true;
+            }
+        if (!gany) g << "    (void)v;\n";
+        for (size_t i = 0; i < geo.size(); ++i) {
+            OpCount unused;
+            g << "    out[" << i << "] = " << pr.print(geo[i], unused) << ";\n";
+        }
+    }
+    g << "}\n\n";
+}
+
 std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs, const CPrinter &pr)
 {
     std::string n = m.name, P = upper(n);
@@ -313,6 +361,8 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
         g << "    out[" << i << "] = " << pr.print(m.checks[i].value, unused) << ";\n";
     }
     g << "}\n\n";
+
+    wheel_geometry(g, m, pr);
 
     // One adapter per function of the header, from the same list: a function
     // that wheel_model.h lacks, or declares with another type, fails to compile.
@@ -389,6 +439,23 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     for (auto &c : m.checks) bounds.push_back(c.bound == Bound::Positive ? 1 : c.bound == Bound::NonNegative ? 2 : 0);
     ints("check_bound", bounds);
     ints("steer_q", k.steer_q);
+    {
+        std::vector<std::string> wn;
+        std::vector<size_t> wt, wq, wb;
+        size_t castor = 0, steerable = 0;
+        for (auto &w : m.wheels) {
+            wn.push_back(c_string_body(w.name));
+            wt.push_back(static_cast<size_t>(w.type));
+            // q index + 1 of a castor's steering angle; 1 + the index of a
+            // steerable wheel's angle in steering_angles(); 0 otherwise.
+            wq.push_back(w.type == WheelType::Castor ? k.castor_q[castor++] + 1 : 0);
+            wb.push_back(w.type == WheelType::Steerable ? ++steerable : 0);
+        }
+        strings("wheel_names", wn);
+        ints("wheel_type", wt);
+        ints("wheel_steer_q1", wq);
+        ints("wheel_steerable1", wb);
+    }
     g << "\nconst ws_model " << n << "_model = {\n"
       << "    .name = \"" << n << "\",\n    .source = \"" << basename_of(m.source) << "\",\n"
       << "    .nq = " << k.nq() << ",\n    .nnu = " << k.nnu() << ",\n    .ntau = " << k.ntau() << ",\n    .nc = " << k.nc()
@@ -401,6 +468,8 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     g << "    .nu_body = " << (constant_rows ? "nu_body" : "0") << ",\n";
     g << "    .mobility_degree = " << k.delta_m << ",\n    .steer_degree = " << k.delta_s << ",\n    .ncheck = " << m.checks.size() << ",\n";
     for (auto &f : fs) g << "    ." << f.name << " = " << f.name << ",\n";
+    for (const char *field : {"wheel_names", "wheel_type", "wheel_steer_q1", "wheel_steerable1", "wheel_geometry"})
+        g << "    ." << field << " = " << field << ",\n";
     g << "};\n";
     return g.str();
 }

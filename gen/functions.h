@@ -30,6 +30,9 @@ struct FunctionSpec {
         std::string name, layout;
     };
     std::vector<Output> extra_outputs;  // further output arrays, after `output`
+    // Named intermediate values (straight_line.h), computed before the
+    // outputs in this order; targets are their names.
+    std::vector<Assignment> locals;
 };
 
 // The argument arrays every function draws from, and the symbols each kind
@@ -45,6 +48,9 @@ ApiInputs api_inputs(const Mechanics &k);
 FunctionSpec matrix_function(const std::string &name, const std::string &doc, std::vector<InputArray> inputs,
                              const std::string &output, const std::string &layout, const GiNaC::matrix &m,
                              const std::vector<GiNaC::symbol> &nest);
+
+// The function of fs called name (the firmware API builds on rhs).
+const FunctionSpec &find_function(const std::vector<FunctionSpec> &fs, const std::string &name);
 
 // ", "-separated names of the symbols, for layouts.
 std::string symbol_list(const std::vector<GiNaC::symbol> &s);

@@ -409,7 +409,7 @@ void check_c_name(const std::string &name, const std::string &where)
         "nudot", "lambda", "F", "N", "Jx", "Jtau", "Jp", "dphi", "dphi_measured"};
     if (!is_c_identifier(name)) throw gen_error(where, "'" + name + "' is not a valid name (letters, digits, _; a letter first)");
     if (reserved.count(name)) throw gen_error(where, "'" + name + "' is a reserved name");
-    for (const char *prefix : {"tmp", "sqrt"}) {
+    for (const char *prefix : {"tmp", "sqrt", "loc"}) {
         size_t n = std::string(prefix).size();
         if (name.size() > n && name.compare(0, n, prefix) == 0 && name.find_first_not_of("0123456789", n) == std::string::npos)
             throw gen_error(where, "'" + name + "' is reserved for generated temporaries");

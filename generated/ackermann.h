@@ -37,6 +37,7 @@ typedef double ackermann_real;
 #define ACKERMANN_NC 8     /* rows of A: rolling rows, then no-slip rows */
 #define ACKERMANN_NX 10     /* state = [q; nu] */
 #define ACKERMANN_NPARAM 10
+#define ACKERMANN_NWHEEL 4 /* wheels, in the model file's order */
 #define ACKERMANN_NCASTOR 0  /* castor angles: q[3 .. 3 + NCASTOR) */
 #define ACKERMANN_NSTEER 1  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
 #define ACKERMANN_NSTEERABLE 2  /* steerable wheels: beta = [front_right, front_left] */
@@ -70,7 +71,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void ackermann_params_default(ackermann_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of every wheel that has one.
+/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
+ * every wheel that has one.
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   out: A[ACKERMANN_NC*ACKERMANN_NQ], row-major */
 void ackermann_constraint_matrix(const ackermann_real q[], const ackermann_params *p, ackermann_real A[]);
@@ -90,7 +92,8 @@ void ackermann_velocity_map(const ackermann_real q[], const ackermann_params *p,
  *   out: M[ACKERMANN_NQ*ACKERMANN_NQ], row-major, symmetric */
 void ackermann_mass_matrix(const ackermann_real q[], const ackermann_params *p, ackermann_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
+ * (planar: no gravity).
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   in:  qdot[ACKERMANN_NQ] = [dx, dy, dtheta, ddelta, dphi_rear_right, dphi_rear_left, dphi_front_right, dphi_front_left]
  *   out: V[ACKERMANN_NQ] */
@@ -133,6 +136,75 @@ void ackermann_body_twist(const ackermann_real q[], const ackermann_real nu[], c
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   out: beta[NSTEERABLE] = [front_right, front_left] */
 void ackermann_steering_angles(const ackermann_real q[], const ackermann_params *p, ackermann_real beta[]);
+
+/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
+ * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
+ * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
+ * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
+ * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
+ * rows, which lose rank only where those rows do.
+ *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
+ *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
+ *   out: lambda[ACKERMANN_NC], one per row of A */
+void ackermann_constraint_forces(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real lambda[]);
+
+/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
+ * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
+ * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
+ * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
+ * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
+ *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
+ *   out: F[2*ACKERMANN_NWHEEL] = [longitudinal, lateral] per wheel */
+void ackermann_contact_forces(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real F[]);
+
+/* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
+ * from [platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's
+ * acceleration at the height [platform] com_height (default 0). A rigid platform without roll or
+ * pitch; three contacts are statically determinate, more share the load as equal vertical springs
+ * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
+ *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
+ *   in:  nudot[ACKERMANN_NNU] = [dv, dddelta]
+ *   out: N[ACKERMANN_NWHEEL], one per wheel */
+void ackermann_normal_loads(const ackermann_real state[], const ackermann_real nudot[], const ackermann_params *p, ackermann_real N[]);
+
+/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); more inputs than
+ * velocities: the minimum-norm tau, computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
+ *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
+ *   in:  nudot[ACKERMANN_NNU] = [dv, dddelta]
+ *   out: tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta] */
+void ackermann_inverse_dynamics(const ackermann_real state[], const ackermann_real nudot[], const ackermann_params *p, ackermann_real tau[]);
+
+/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
+ * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
+ *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
+ *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
+ *   out: Jx[ACKERMANN_NX*ACKERMANN_NX], row-major
+ *   out: Jtau[ACKERMANN_NX*ACKERMANN_NTAU], row-major */
+void ackermann_rhs_jacobian(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real Jx[], ackermann_real Jtau[]);
+
+/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
+ * the params struct in its order, each field varied alone (a default that is an expression of
+ * other parameters is not followed).
+ *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
+ *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
+ *   out: Jp[ACKERMANN_NX*ACKERMANN_NPARAM], row-major */
+void ackermann_rhs_param_jacobian(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real Jp[]);
+
+/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
+ *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
+ *   out: dphi[ACKERMANN_NWHEEL] = [dphi_rear_right, dphi_rear_left, dphi_front_right, dphi_front_left] */
+void ackermann_wheel_speeds(const ackermann_real state[], const ackermann_params *p, ackermann_real dphi[]);
+
+/* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
+ * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
+ * wheel rates of the driven wheels, S_e and S_z the eta and zeta columns of their rows of S at q.
+ * Rates of the other wheels are read but not used. Exact on the constraint manifold.
+ *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
+ *   in:  dphi_measured[ACKERMANN_NSTEER+ACKERMANN_NWHEEL] = [ddelta, dphi_rear_right, dphi_rear_left, dphi_front_right, dphi_front_left]: steering, then wheel rates
+ *   out: nu[ACKERMANN_NNU] = [v, ddelta] */
+void ackermann_odometry(const ackermann_real q[], const ackermann_real dphi_measured[], const ackermann_params *p, ackermann_real nu[]);
 
 #ifdef __cplusplus
 }

@@ -94,6 +94,33 @@ static void check_values(const double v[], double out[])
     out[30] = I_d;
 }
 
+static void wheel_geometry(const double v[], double out[])
+{
+    const double Lw = v[3];
+    const double W = v[4];
+    const double r = v[5];
+    out[0] = ACKERMANN_LIT(0.0);
+    out[1] = -ACKERMANN_LIT(0.5)*W;
+    out[2] = ACKERMANN_LIT(1.5707963267948966);
+    out[3] = ACKERMANN_LIT(0.0);
+    out[4] = r;
+    out[5] = ACKERMANN_LIT(0.0);
+    out[6] = ACKERMANN_LIT(0.5)*W;
+    out[7] = ACKERMANN_LIT(1.5707963267948966);
+    out[8] = ACKERMANN_LIT(0.0);
+    out[9] = r;
+    out[10] = ACKERMANN_SQRT(Lw*Lw + ACKERMANN_LIT(0.25)*W*W)*ACKERMANN_COS(-ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw));
+    out[11] = ACKERMANN_SQRT(Lw*Lw + ACKERMANN_LIT(0.25)*W*W)*ACKERMANN_SIN(-ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw));
+    out[12] = -ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw);
+    out[13] = ACKERMANN_LIT(0.0);
+    out[14] = r;
+    out[15] = ACKERMANN_SQRT(Lw*Lw + ACKERMANN_LIT(0.25)*W*W)*ACKERMANN_COS(ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw));
+    out[16] = ACKERMANN_SQRT(Lw*Lw + ACKERMANN_LIT(0.25)*W*W)*ACKERMANN_SIN(ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw));
+    out[17] = ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw);
+    out[18] = ACKERMANN_LIT(0.0);
+    out[19] = r;
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     ackermann_params p;
@@ -178,6 +205,62 @@ static void steering_angles(const double q[], const double v[], double beta[])
     ackermann_steering_angles(q, &p, beta);
 }
 
+static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+{
+    ackermann_params p;
+    unpack(v, &p);
+    ackermann_constraint_forces(state, tau, &p, lambda);
+}
+
+static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+{
+    ackermann_params p;
+    unpack(v, &p);
+    ackermann_contact_forces(state, tau, &p, F);
+}
+
+static void normal_loads(const double state[], const double nudot[], const double v[], double N[])
+{
+    ackermann_params p;
+    unpack(v, &p);
+    ackermann_normal_loads(state, nudot, &p, N);
+}
+
+static void inverse_dynamics(const double state[], const double nudot[], const double v[], double tau[])
+{
+    ackermann_params p;
+    unpack(v, &p);
+    ackermann_inverse_dynamics(state, nudot, &p, tau);
+}
+
+static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
+{
+    ackermann_params p;
+    unpack(v, &p);
+    ackermann_rhs_jacobian(state, tau, &p, Jx, Jtau);
+}
+
+static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
+{
+    ackermann_params p;
+    unpack(v, &p);
+    ackermann_rhs_param_jacobian(state, tau, &p, Jp);
+}
+
+static void wheel_speeds(const double state[], const double v[], double dphi[])
+{
+    ackermann_params p;
+    unpack(v, &p);
+    ackermann_wheel_speeds(state, &p, dphi);
+}
+
+static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
+{
+    ackermann_params p;
+    unpack(v, &p);
+    ackermann_odometry(q, dphi_measured, &p, nu);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "delta", "phi_rear_right", "phi_rear_left", "phi_front_right", "phi_front_left"};
 static const char *const nu_names[] = {"v", "ddelta"};
 static const char *const tau_names[] = {"tau_rear_right", "tau_rear_left", "tau_delta"};
@@ -191,6 +274,10 @@ static const int driven_q[] = {4, 5, 3};
 static const int castor_q[] = {0};
 static const int check_bound[] = {1, 2, 0, 0, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 2, 2, 2, 0, 2, 1, 2, 2, 2};
 static const int steer_q[] = {3};
+static const char *const wheel_names[] = {"rear_right", "rear_left", "front_right", "front_left"};
+static const int wheel_type[] = {0, 0, 2, 2};
+static const int wheel_steer_q1[] = {0, 0, 0, 0};
+static const int wheel_steerable1[] = {0, 0, 1, 2};
 
 const ws_model ackermann_model = {
     .name = "ackermann",
@@ -201,6 +288,7 @@ const ws_model ackermann_model = {
     .nc = 8,
     .nparam = 10,
     .ncastor = 0,
+    .nwheel = 4,
     .nsteer = 1,
     .nsteerable = 2,
     .q_names = q_names,
@@ -234,4 +322,17 @@ const ws_model ackermann_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .constraint_forces = constraint_forces,
+    .contact_forces = contact_forces,
+    .normal_loads = normal_loads,
+    .inverse_dynamics = inverse_dynamics,
+    .rhs_jacobian = rhs_jacobian,
+    .rhs_param_jacobian = rhs_param_jacobian,
+    .wheel_speeds = wheel_speeds,
+    .odometry = odometry,
+    .wheel_names = wheel_names,
+    .wheel_type = wheel_type,
+    .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_steerable1 = wheel_steerable1,
+    .wheel_geometry = wheel_geometry,
 };

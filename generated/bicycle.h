@@ -37,6 +37,7 @@ typedef double bicycle_real;
 #define BICYCLE_NC 4     /* rows of A: rolling rows, then no-slip rows */
 #define BICYCLE_NX 8     /* state = [q; nu] */
 #define BICYCLE_NPARAM 9
+#define BICYCLE_NWHEEL 2 /* wheels, in the model file's order */
 #define BICYCLE_NCASTOR 0  /* castor angles: q[3 .. 3 + NCASTOR) */
 #define BICYCLE_NSTEER 1  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
 #define BICYCLE_NSTEERABLE 1  /* steerable wheels: beta = [front] */
@@ -69,7 +70,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void bicycle_params_default(bicycle_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of every wheel that has one.
+/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
+ * every wheel that has one.
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   out: A[BICYCLE_NC*BICYCLE_NQ], row-major */
 void bicycle_constraint_matrix(const bicycle_real q[], const bicycle_params *p, bicycle_real A[]);
@@ -89,7 +91,8 @@ void bicycle_velocity_map(const bicycle_real q[], const bicycle_params *p, bicyc
  *   out: M[BICYCLE_NQ*BICYCLE_NQ], row-major, symmetric */
 void bicycle_mass_matrix(const bicycle_real q[], const bicycle_params *p, bicycle_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
+ * (planar: no gravity).
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   in:  qdot[BICYCLE_NQ] = [dx, dy, dtheta, ddelta, dphi_rear, dphi_front]
  *   out: V[BICYCLE_NQ] */
@@ -132,6 +135,65 @@ void bicycle_body_twist(const bicycle_real q[], const bicycle_real nu[], const b
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   out: beta[NSTEERABLE] = [front] */
 void bicycle_steering_angles(const bicycle_real q[], const bicycle_params *p, bicycle_real beta[]);
+
+/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
+ * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
+ * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
+ * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
+ * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
+ * rows, which lose rank only where those rows do.
+ *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
+ *   in:  tau[BICYCLE_NTAU] = [tau_rear, tau_delta]
+ *   out: lambda[BICYCLE_NC], one per row of A */
+void bicycle_constraint_forces(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real lambda[]);
+
+/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
+ * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
+ * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
+ * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
+ * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
+ *   in:  tau[BICYCLE_NTAU] = [tau_rear, tau_delta]
+ *   out: F[2*BICYCLE_NWHEEL] = [longitudinal, lateral] per wheel */
+void bicycle_contact_forces(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real F[]);
+
+/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
+ * tau = E^-1 (H nudot + h), computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
+ *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
+ *   in:  nudot[BICYCLE_NNU] = [dv, dddelta]
+ *   out: tau[BICYCLE_NTAU] = [tau_rear, tau_delta] */
+void bicycle_inverse_dynamics(const bicycle_real state[], const bicycle_real nudot[], const bicycle_params *p, bicycle_real tau[]);
+
+/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
+ * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
+ *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
+ *   in:  tau[BICYCLE_NTAU] = [tau_rear, tau_delta]
+ *   out: Jx[BICYCLE_NX*BICYCLE_NX], row-major
+ *   out: Jtau[BICYCLE_NX*BICYCLE_NTAU], row-major */
+void bicycle_rhs_jacobian(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real Jx[], bicycle_real Jtau[]);
+
+/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
+ * the params struct in its order, each field varied alone (a default that is an expression of
+ * other parameters is not followed).
+ *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
+ *   in:  tau[BICYCLE_NTAU] = [tau_rear, tau_delta]
+ *   out: Jp[BICYCLE_NX*BICYCLE_NPARAM], row-major */
+void bicycle_rhs_param_jacobian(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real Jp[]);
+
+/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
+ *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
+ *   out: dphi[BICYCLE_NWHEEL] = [dphi_rear, dphi_front] */
+void bicycle_wheel_speeds(const bicycle_real state[], const bicycle_params *p, bicycle_real dphi[]);
+
+/* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
+ * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
+ * wheel rates of the driven wheels, S_e and S_z the eta and zeta columns of their rows of S at q.
+ * Rates of the other wheels are read but not used. Exact on the constraint manifold.
+ *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
+ *   in:  dphi_measured[BICYCLE_NSTEER+BICYCLE_NWHEEL] = [ddelta, dphi_rear, dphi_front]: steering, then wheel rates
+ *   out: nu[BICYCLE_NNU] = [v, ddelta] */
+void bicycle_odometry(const bicycle_real q[], const bicycle_real dphi_measured[], const bicycle_params *p, bicycle_real nu[]);
 
 #ifdef __cplusplus
 }

@@ -78,6 +78,22 @@ static void check_values(const double v[], double out[])
     out[17] = I_d;
 }
 
+static void wheel_geometry(const double v[], double out[])
+{
+    const double Lw = v[3];
+    const double r = v[4];
+    out[0] = BICYCLE_LIT(0.0);
+    out[1] = BICYCLE_LIT(0.0);
+    out[2] = -BICYCLE_LIT(1.5707963267948966);
+    out[3] = BICYCLE_LIT(0.0);
+    out[4] = r;
+    out[5] = Lw;
+    out[6] = BICYCLE_LIT(0.0);
+    out[7] = BICYCLE_LIT(0.0);
+    out[8] = BICYCLE_LIT(0.0);
+    out[9] = r;
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     bicycle_params p;
@@ -162,6 +178,55 @@ static void steering_angles(const double q[], const double v[], double beta[])
     bicycle_steering_angles(q, &p, beta);
 }
 
+static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+{
+    bicycle_params p;
+    unpack(v, &p);
+    bicycle_constraint_forces(state, tau, &p, lambda);
+}
+
+static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+{
+    bicycle_params p;
+    unpack(v, &p);
+    bicycle_contact_forces(state, tau, &p, F);
+}
+
+static void inverse_dynamics(const double state[], const double nudot[], const double v[], double tau[])
+{
+    bicycle_params p;
+    unpack(v, &p);
+    bicycle_inverse_dynamics(state, nudot, &p, tau);
+}
+
+static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
+{
+    bicycle_params p;
+    unpack(v, &p);
+    bicycle_rhs_jacobian(state, tau, &p, Jx, Jtau);
+}
+
+static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
+{
+    bicycle_params p;
+    unpack(v, &p);
+    bicycle_rhs_param_jacobian(state, tau, &p, Jp);
+}
+
+static void wheel_speeds(const double state[], const double v[], double dphi[])
+{
+    bicycle_params p;
+    unpack(v, &p);
+    bicycle_wheel_speeds(state, &p, dphi);
+}
+
+static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
+{
+    bicycle_params p;
+    unpack(v, &p);
+    bicycle_odometry(q, dphi_measured, &p, nu);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "delta", "phi_rear", "phi_front"};
 static const char *const nu_names[] = {"v", "ddelta"};
 static const char *const tau_names[] = {"tau_rear", "tau_delta"};
@@ -175,6 +240,10 @@ static const int driven_q[] = {4, 3};
 static const int castor_q[] = {0};
 static const int check_bound[] = {1, 2, 0, 0, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 2, 2, 2};
 static const int steer_q[] = {3};
+static const char *const wheel_names[] = {"rear", "front"};
+static const int wheel_type[] = {0, 2};
+static const int wheel_steer_q1[] = {0, 0};
+static const int wheel_steerable1[] = {0, 1};
 
 const ws_model bicycle_model = {
     .name = "bicycle",
@@ -185,6 +254,7 @@ const ws_model bicycle_model = {
     .nc = 4,
     .nparam = 9,
     .ncastor = 0,
+    .nwheel = 2,
     .nsteer = 1,
     .nsteerable = 1,
     .q_names = q_names,
@@ -218,4 +288,16 @@ const ws_model bicycle_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .constraint_forces = constraint_forces,
+    .contact_forces = contact_forces,
+    .inverse_dynamics = inverse_dynamics,
+    .rhs_jacobian = rhs_jacobian,
+    .rhs_param_jacobian = rhs_param_jacobian,
+    .wheel_speeds = wheel_speeds,
+    .odometry = odometry,
+    .wheel_names = wheel_names,
+    .wheel_type = wheel_type,
+    .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_steerable1 = wheel_steerable1,
+    .wheel_geometry = wheel_geometry,
 };

@@ -108,6 +108,35 @@ static void check_values(const double v[], double out[])
     out[31] = J_k;
 }
 
+static void wheel_geometry(const double v[], double out[])
+{
+    const double L = v[3];
+    const double r = v[4];
+    const double b = v[8];
+    const double e = v[9];
+    const double r_k = v[10];
+    out[0] = DIFFDRIVE_LIT(0.0);
+    out[1] = -L;
+    out[2] = DIFFDRIVE_LIT(1.5707963267948966);
+    out[3] = DIFFDRIVE_LIT(0.0);
+    out[4] = r;
+    out[5] = DIFFDRIVE_LIT(0.0);
+    out[6] = L;
+    out[7] = DIFFDRIVE_LIT(1.5707963267948966);
+    out[8] = DIFFDRIVE_LIT(0.0);
+    out[9] = r;
+    out[10] = b;
+    out[11] = DIFFDRIVE_LIT(0.0);
+    out[12] = DIFFDRIVE_LIT(0.0);
+    out[13] = e;
+    out[14] = r_k;
+    out[15] = -b;
+    out[16] = DIFFDRIVE_LIT(0.0);
+    out[17] = DIFFDRIVE_LIT(3.141592653589793);
+    out[18] = e;
+    out[19] = r_k;
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     diffdrive_params p;
@@ -192,6 +221,62 @@ static void steering_angles(const double q[], const double v[], double beta[])
     diffdrive_steering_angles(q, &p, beta);
 }
 
+static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_constraint_forces(state, tau, &p, lambda);
+}
+
+static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_contact_forces(state, tau, &p, F);
+}
+
+static void normal_loads(const double state[], const double nudot[], const double v[], double N[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_normal_loads(state, nudot, &p, N);
+}
+
+static void inverse_dynamics(const double state[], const double nudot[], const double v[], double tau[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_inverse_dynamics(state, nudot, &p, tau);
+}
+
+static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_rhs_jacobian(state, tau, &p, Jx, Jtau);
+}
+
+static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_rhs_param_jacobian(state, tau, &p, Jp);
+}
+
+static void wheel_speeds(const double state[], const double v[], double dphi[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_wheel_speeds(state, &p, dphi);
+}
+
+static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_odometry(q, dphi_measured, &p, nu);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "beta_front", "beta_back", "phi_right", "phi_left", "phi_front", "phi_back"};
 static const char *const nu_names[] = {"v", "omega"};
 static const char *const tau_names[] = {"tau_right", "tau_left"};
@@ -205,6 +290,10 @@ static const int driven_q[] = {5, 6};
 static const int castor_q[] = {3, 4};
 static const int check_bound[] = {1, 2, 0, 0, 0, 2, 0, 1, 2, 2, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
 static const int steer_q[] = {0};
+static const char *const wheel_names[] = {"right", "left", "front", "back"};
+static const int wheel_type[] = {0, 0, 1, 1};
+static const int wheel_steer_q1[] = {0, 0, 4, 5};
+static const int wheel_steerable1[] = {0, 0, 0, 0};
 
 const ws_model diffdrive_model = {
     .name = "diffdrive",
@@ -215,6 +304,7 @@ const ws_model diffdrive_model = {
     .nc = 8,
     .nparam = 14,
     .ncastor = 2,
+    .nwheel = 4,
     .nsteer = 0,
     .nsteerable = 0,
     .q_names = q_names,
@@ -248,4 +338,17 @@ const ws_model diffdrive_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .constraint_forces = constraint_forces,
+    .contact_forces = contact_forces,
+    .normal_loads = normal_loads,
+    .inverse_dynamics = inverse_dynamics,
+    .rhs_jacobian = rhs_jacobian,
+    .rhs_param_jacobian = rhs_param_jacobian,
+    .wheel_speeds = wheel_speeds,
+    .odometry = odometry,
+    .wheel_names = wheel_names,
+    .wheel_type = wheel_type,
+    .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_steerable1 = wheel_steerable1,
+    .wheel_geometry = wheel_geometry,
 };

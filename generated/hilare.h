@@ -38,6 +38,7 @@ typedef double hilare_real;
 #define HILARE_NC 6     /* rows of A: rolling rows, then no-slip rows */
 #define HILARE_NX 9     /* state = [q; nu] */
 #define HILARE_NPARAM 8
+#define HILARE_NWHEEL 3 /* wheels, in the model file's order */
 #define HILARE_NCASTOR 1  /* castor angles: q[3 .. 3 + NCASTOR) */
 #define HILARE_NSTEER 0  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
 #define HILARE_NSTEERABLE 0  /* steerable wheels: beta = [] */
@@ -69,7 +70,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void hilare_params_default(hilare_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 11): the rolling row of every wheel, then the no-slip row of every wheel that has one.
+/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 11): the rolling row of every wheel, then the
+ * no-slip row of every wheel that has one.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: A[HILARE_NC*HILARE_NQ], row-major */
 void hilare_constraint_matrix(const hilare_real q[], const hilare_params *p, hilare_real A[]);
@@ -84,12 +86,14 @@ void hilare_null_space(const hilare_real q[], const hilare_params *p, hilare_rea
  *   out: N[HILARE_NNU*HILARE_NQ], row-major */
 void hilare_velocity_map(const hilare_real q[], const hilare_params *p, hilare_real N[]);
 
-/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda (paper eq. 2).
+/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda
+ * (paper eq. 2).
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: M[HILARE_NQ*HILARE_NQ], row-major, symmetric */
 void hilare_mass_matrix(const hilare_real q[], const hilare_params *p, hilare_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
+ * (planar: no gravity).
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  qdot[HILARE_NQ] = [dx, dy, dtheta, dbeta_castor, dphi_right, dphi_left, dphi_castor]
  *   out: V[HILARE_NQ] */
@@ -111,7 +115,8 @@ void hilare_reduced_bias(const hilare_real q[], const hilare_real nu[], const hi
  *   out: E[HILARE_NNU*HILARE_NTAU], row-major */
 void hilare_input_map(const hilare_real q[], const hilare_params *p, hilare_real E[]);
 
-/* State-space right-hand side (paper eq. 3), written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
+/* State-space right-hand side (paper eq. 3), written with S^T B: state_dot = [S nu; H^-1 (E tau -
+ * h)].
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
  *   out: state_dot[HILARE_NX] = [qdot; nudot] */
@@ -133,6 +138,75 @@ void hilare_body_twist(const hilare_real q[], const hilare_real nu[], const hila
  *   out: beta[NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 void hilare_steering_angles(const hilare_real q[], const hilare_params *p, hilare_real beta[]);
+
+/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
+ * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
+ * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
+ * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
+ * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
+ * rows, which lose rank only where those rows do.
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
+ *   out: lambda[HILARE_NC], one per row of A */
+void hilare_constraint_forces(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real lambda[]);
+
+/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
+ * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
+ * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
+ * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
+ * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
+ *   out: F[2*HILARE_NWHEEL] = [longitudinal, lateral] per wheel */
+void hilare_contact_forces(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real F[]);
+
+/* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
+ * from [platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's
+ * acceleration at the height [platform] com_height (default 0). A rigid platform without roll or
+ * pitch; three contacts are statically determinate, more share the load as equal vertical springs
+ * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  nudot[HILARE_NNU] = [dv, domega]
+ *   out: N[HILARE_NWHEEL], one per wheel */
+void hilare_normal_loads(const hilare_real state[], const hilare_real nudot[], const hilare_params *p, hilare_real N[]);
+
+/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
+ * tau = E^-1 (H nudot + h), computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  nudot[HILARE_NNU] = [dv, domega]
+ *   out: tau[HILARE_NTAU] = [tau_right, tau_left] */
+void hilare_inverse_dynamics(const hilare_real state[], const hilare_real nudot[], const hilare_params *p, hilare_real tau[]);
+
+/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
+ * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
+ *   out: Jx[HILARE_NX*HILARE_NX], row-major
+ *   out: Jtau[HILARE_NX*HILARE_NTAU], row-major */
+void hilare_rhs_jacobian(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real Jx[], hilare_real Jtau[]);
+
+/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
+ * the params struct in its order, each field varied alone (a default that is an expression of
+ * other parameters is not followed).
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
+ *   out: Jp[HILARE_NX*HILARE_NPARAM], row-major */
+void hilare_rhs_param_jacobian(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real Jp[]);
+
+/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   out: dphi[HILARE_NWHEEL] = [dphi_right, dphi_left, dphi_castor] */
+void hilare_wheel_speeds(const hilare_real state[], const hilare_params *p, hilare_real dphi[]);
+
+/* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
+ * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
+ * wheel rates of the driven wheels, S_e and S_z the eta and zeta columns of their rows of S at q.
+ * Rates of the other wheels are read but not used. Exact on the constraint manifold.
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   in:  dphi_measured[HILARE_NSTEER+HILARE_NWHEEL] = [dphi_right, dphi_left, dphi_castor]: steering, then wheel rates
+ *   out: nu[HILARE_NNU] = [v, omega] */
+void hilare_odometry(const hilare_real q[], const hilare_real dphi_measured[], const hilare_params *p, hilare_real nu[]);
 
 #ifdef __cplusplus
 }

@@ -82,6 +82,28 @@ static void check_values(const double v[], double out[])
     out[24] = I_d;
 }
 
+static void wheel_geometry(const double v[], double out[])
+{
+    const double r = v[5];
+    const double L = v[6];
+    const double d = v[7];
+    out[0] = L;
+    out[1] = HILARE_LIT(0.0);
+    out[2] = HILARE_LIT(0.0);
+    out[3] = HILARE_LIT(0.0);
+    out[4] = r;
+    out[5] = -L;
+    out[6] = HILARE_LIT(0.0);
+    out[7] = HILARE_LIT(3.141592653589793);
+    out[8] = HILARE_LIT(0.0);
+    out[9] = r;
+    out[10] = HILARE_LIT(0.0);
+    out[11] = -L;
+    out[12] = -HILARE_LIT(1.5707963267948966);
+    out[13] = d;
+    out[14] = r;
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     hilare_params p;
@@ -166,6 +188,62 @@ static void steering_angles(const double q[], const double v[], double beta[])
     hilare_steering_angles(q, &p, beta);
 }
 
+static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_constraint_forces(state, tau, &p, lambda);
+}
+
+static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_contact_forces(state, tau, &p, F);
+}
+
+static void normal_loads(const double state[], const double nudot[], const double v[], double N[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_normal_loads(state, nudot, &p, N);
+}
+
+static void inverse_dynamics(const double state[], const double nudot[], const double v[], double tau[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_inverse_dynamics(state, nudot, &p, tau);
+}
+
+static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_rhs_jacobian(state, tau, &p, Jx, Jtau);
+}
+
+static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_rhs_param_jacobian(state, tau, &p, Jp);
+}
+
+static void wheel_speeds(const double state[], const double v[], double dphi[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_wheel_speeds(state, &p, dphi);
+}
+
+static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_odometry(q, dphi_measured, &p, nu);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "beta_castor", "phi_right", "phi_left", "phi_castor"};
 static const char *const nu_names[] = {"v", "omega"};
 static const char *const tau_names[] = {"tau_right", "tau_left"};
@@ -179,6 +257,10 @@ static const int driven_q[] = {4, 5};
 static const int castor_q[] = {3};
 static const int check_bound[] = {1, 2, 0, 0, 0, 2, 0, 1, 2, 2, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
 static const int steer_q[] = {0};
+static const char *const wheel_names[] = {"right", "left", "castor"};
+static const int wheel_type[] = {0, 0, 1};
+static const int wheel_steer_q1[] = {0, 0, 4};
+static const int wheel_steerable1[] = {0, 0, 0};
 
 const ws_model hilare_model = {
     .name = "hilare",
@@ -189,6 +271,7 @@ const ws_model hilare_model = {
     .nc = 6,
     .nparam = 8,
     .ncastor = 1,
+    .nwheel = 3,
     .nsteer = 0,
     .nsteerable = 0,
     .q_names = q_names,
@@ -222,4 +305,17 @@ const ws_model hilare_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .constraint_forces = constraint_forces,
+    .contact_forces = contact_forces,
+    .normal_loads = normal_loads,
+    .inverse_dynamics = inverse_dynamics,
+    .rhs_jacobian = rhs_jacobian,
+    .rhs_param_jacobian = rhs_param_jacobian,
+    .wheel_speeds = wheel_speeds,
+    .odometry = odometry,
+    .wheel_names = wheel_names,
+    .wheel_type = wheel_type,
+    .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_steerable1 = wheel_steerable1,
+    .wheel_geometry = wheel_geometry,
 };

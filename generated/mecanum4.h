@@ -37,6 +37,7 @@ typedef double mecanum4_real;
 #define MECANUM4_NC 4     /* rows of A: rolling rows, then no-slip rows */
 #define MECANUM4_NX 10     /* state = [q; nu] */
 #define MECANUM4_NPARAM 8
+#define MECANUM4_NWHEEL 4 /* wheels, in the model file's order */
 #define MECANUM4_NCASTOR 0  /* castor angles: q[3 .. 3 + NCASTOR) */
 #define MECANUM4_NSTEER 0  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
 #define MECANUM4_NSTEERABLE 0  /* steerable wheels: beta = [] */
@@ -68,7 +69,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void mecanum4_params_default(mecanum4_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of every wheel that has one.
+/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
+ * every wheel that has one.
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   out: A[MECANUM4_NC*MECANUM4_NQ], row-major */
 void mecanum4_constraint_matrix(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real A[]);
@@ -88,7 +90,8 @@ void mecanum4_velocity_map(const mecanum4_real q[], const mecanum4_params *p, me
  *   out: M[MECANUM4_NQ*MECANUM4_NQ], row-major, symmetric */
 void mecanum4_mass_matrix(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
+ * (planar: no gravity).
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   in:  qdot[MECANUM4_NQ] = [dx, dy, dtheta, dphi_front_left, dphi_front_right, dphi_rear_left, dphi_rear_right]
  *   out: V[MECANUM4_NQ] */
@@ -132,6 +135,75 @@ void mecanum4_body_twist(const mecanum4_real q[], const mecanum4_real nu[], cons
  *   out: beta[NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 void mecanum4_steering_angles(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real beta[]);
+
+/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
+ * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
+ * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
+ * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
+ * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
+ * rows, which lose rank only where those rows do.
+ *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
+ *   in:  tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right]
+ *   out: lambda[MECANUM4_NC], one per row of A */
+void mecanum4_constraint_forces(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real lambda[]);
+
+/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
+ * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
+ * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
+ * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
+ * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
+ *   in:  tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right]
+ *   out: F[2*MECANUM4_NWHEEL] = [longitudinal, lateral] per wheel */
+void mecanum4_contact_forces(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real F[]);
+
+/* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
+ * from [platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's
+ * acceleration at the height [platform] com_height (default 0). A rigid platform without roll or
+ * pitch; three contacts are statically determinate, more share the load as equal vertical springs
+ * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
+ *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
+ *   in:  nudot[MECANUM4_NNU] = [dv_x, dv_y, domega]
+ *   out: N[MECANUM4_NWHEEL], one per wheel */
+void mecanum4_normal_loads(const mecanum4_real state[], const mecanum4_real nudot[], const mecanum4_params *p, mecanum4_real N[]);
+
+/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); more inputs than
+ * velocities: the minimum-norm tau, computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
+ *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
+ *   in:  nudot[MECANUM4_NNU] = [dv_x, dv_y, domega]
+ *   out: tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right] */
+void mecanum4_inverse_dynamics(const mecanum4_real state[], const mecanum4_real nudot[], const mecanum4_params *p, mecanum4_real tau[]);
+
+/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
+ * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
+ *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
+ *   in:  tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right]
+ *   out: Jx[MECANUM4_NX*MECANUM4_NX], row-major
+ *   out: Jtau[MECANUM4_NX*MECANUM4_NTAU], row-major */
+void mecanum4_rhs_jacobian(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real Jx[], mecanum4_real Jtau[]);
+
+/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
+ * the params struct in its order, each field varied alone (a default that is an expression of
+ * other parameters is not followed).
+ *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
+ *   in:  tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right]
+ *   out: Jp[MECANUM4_NX*MECANUM4_NPARAM], row-major */
+void mecanum4_rhs_param_jacobian(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real Jp[]);
+
+/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
+ *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
+ *   out: dphi[MECANUM4_NWHEEL] = [dphi_front_left, dphi_front_right, dphi_rear_left, dphi_rear_right] */
+void mecanum4_wheel_speeds(const mecanum4_real state[], const mecanum4_params *p, mecanum4_real dphi[]);
+
+/* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
+ * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
+ * wheel rates of the driven wheels, S_e and S_z the eta and zeta columns of their rows of S at q.
+ * Rates of the other wheels are read but not used. Exact on the constraint manifold.
+ *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
+ *   in:  dphi_measured[MECANUM4_NSTEER+MECANUM4_NWHEEL] = [dphi_front_left, dphi_front_right, dphi_rear_left, dphi_rear_right]: steering, then wheel rates
+ *   out: nu[MECANUM4_NNU] = [v_x, v_y, omega] */
+void mecanum4_odometry(const mecanum4_real q[], const mecanum4_real dphi_measured[], const mecanum4_params *p, mecanum4_real nu[]);
 
 #ifdef __cplusplus
 }

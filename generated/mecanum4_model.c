@@ -93,6 +93,33 @@ static void check_values(const double v[], double out[])
     out[35] = I_d;
 }
 
+static void wheel_geometry(const double v[], double out[])
+{
+    const double a = v[2];
+    const double b = v[3];
+    const double r = v[4];
+    out[0] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_COS(MECANUM4_ATAN2(b, a));
+    out[1] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_SIN(MECANUM4_ATAN2(b, a));
+    out[2] = MECANUM4_LIT(1.5707963267948966);
+    out[3] = MECANUM4_LIT(0.0);
+    out[4] = r;
+    out[5] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_COS(MECANUM4_ATAN2(-b, a));
+    out[6] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_SIN(MECANUM4_ATAN2(-b, a));
+    out[7] = MECANUM4_LIT(1.5707963267948966);
+    out[8] = MECANUM4_LIT(0.0);
+    out[9] = r;
+    out[10] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_COS(MECANUM4_ATAN2(b, -a));
+    out[11] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_SIN(MECANUM4_ATAN2(b, -a));
+    out[12] = MECANUM4_LIT(1.5707963267948966);
+    out[13] = MECANUM4_LIT(0.0);
+    out[14] = r;
+    out[15] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_COS(MECANUM4_ATAN2(-b, -a));
+    out[16] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_SIN(MECANUM4_ATAN2(-b, -a));
+    out[17] = MECANUM4_LIT(1.5707963267948966);
+    out[18] = MECANUM4_LIT(0.0);
+    out[19] = r;
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     mecanum4_params p;
@@ -177,6 +204,62 @@ static void steering_angles(const double q[], const double v[], double beta[])
     mecanum4_steering_angles(q, &p, beta);
 }
 
+static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+{
+    mecanum4_params p;
+    unpack(v, &p);
+    mecanum4_constraint_forces(state, tau, &p, lambda);
+}
+
+static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+{
+    mecanum4_params p;
+    unpack(v, &p);
+    mecanum4_contact_forces(state, tau, &p, F);
+}
+
+static void normal_loads(const double state[], const double nudot[], const double v[], double N[])
+{
+    mecanum4_params p;
+    unpack(v, &p);
+    mecanum4_normal_loads(state, nudot, &p, N);
+}
+
+static void inverse_dynamics(const double state[], const double nudot[], const double v[], double tau[])
+{
+    mecanum4_params p;
+    unpack(v, &p);
+    mecanum4_inverse_dynamics(state, nudot, &p, tau);
+}
+
+static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
+{
+    mecanum4_params p;
+    unpack(v, &p);
+    mecanum4_rhs_jacobian(state, tau, &p, Jx, Jtau);
+}
+
+static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
+{
+    mecanum4_params p;
+    unpack(v, &p);
+    mecanum4_rhs_param_jacobian(state, tau, &p, Jp);
+}
+
+static void wheel_speeds(const double state[], const double v[], double dphi[])
+{
+    mecanum4_params p;
+    unpack(v, &p);
+    mecanum4_wheel_speeds(state, &p, dphi);
+}
+
+static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
+{
+    mecanum4_params p;
+    unpack(v, &p);
+    mecanum4_odometry(q, dphi_measured, &p, nu);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "phi_front_left", "phi_front_right", "phi_rear_left", "phi_rear_right"};
 static const char *const nu_names[] = {"v_x", "v_y", "omega"};
 static const char *const tau_names[] = {"tau_front_left", "tau_front_right", "tau_rear_left", "tau_rear_right"};
@@ -190,6 +273,10 @@ static const int driven_q[] = {3, 4, 5, 6};
 static const int castor_q[] = {0};
 static const int check_bound[] = {1, 2, 0, 0, 0, 2, 0, 0, 1, 2, 2, 2, 0, 2, 0, 0, 1, 2, 2, 2, 0, 2, 0, 0, 1, 2, 2, 2, 0, 2, 0, 0, 1, 2, 2, 2};
 static const int steer_q[] = {0};
+static const char *const wheel_names[] = {"front_left", "front_right", "rear_left", "rear_right"};
+static const int wheel_type[] = {3, 3, 3, 3};
+static const int wheel_steer_q1[] = {0, 0, 0, 0};
+static const int wheel_steerable1[] = {0, 0, 0, 0};
 
 const ws_model mecanum4_model = {
     .name = "mecanum4",
@@ -200,6 +287,7 @@ const ws_model mecanum4_model = {
     .nc = 4,
     .nparam = 8,
     .ncastor = 0,
+    .nwheel = 4,
     .nsteer = 0,
     .nsteerable = 0,
     .q_names = q_names,
@@ -233,4 +321,17 @@ const ws_model mecanum4_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .constraint_forces = constraint_forces,
+    .contact_forces = contact_forces,
+    .normal_loads = normal_loads,
+    .inverse_dynamics = inverse_dynamics,
+    .rhs_jacobian = rhs_jacobian,
+    .rhs_param_jacobian = rhs_param_jacobian,
+    .wheel_speeds = wheel_speeds,
+    .odometry = odometry,
+    .wheel_names = wheel_names,
+    .wheel_type = wheel_type,
+    .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_steerable1 = wheel_steerable1,
+    .wheel_geometry = wheel_geometry,
 };

@@ -37,6 +37,7 @@ typedef double omni3_real;
 #define OMNI3_NC 3     /* rows of A: rolling rows, then no-slip rows */
 #define OMNI3_NX 9     /* state = [q; nu] */
 #define OMNI3_NPARAM 7
+#define OMNI3_NWHEEL 3 /* wheels, in the model file's order */
 #define OMNI3_NCASTOR 0  /* castor angles: q[3 .. 3 + NCASTOR) */
 #define OMNI3_NSTEER 0  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
 #define OMNI3_NSTEERABLE 0  /* steerable wheels: beta = [] */
@@ -67,7 +68,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void omni3_params_default(omni3_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of every wheel that has one.
+/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
+ * every wheel that has one.
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   out: A[OMNI3_NC*OMNI3_NQ], row-major */
 void omni3_constraint_matrix(const omni3_real q[], const omni3_params *p, omni3_real A[]);
@@ -87,7 +89,8 @@ void omni3_velocity_map(const omni3_real q[], const omni3_params *p, omni3_real 
  *   out: M[OMNI3_NQ*OMNI3_NQ], row-major, symmetric */
 void omni3_mass_matrix(const omni3_real q[], const omni3_params *p, omni3_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
+ * (planar: no gravity).
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   in:  qdot[OMNI3_NQ] = [dx, dy, dtheta, dphi_w1, dphi_w2, dphi_w3]
  *   out: V[OMNI3_NQ] */
@@ -131,6 +134,75 @@ void omni3_body_twist(const omni3_real q[], const omni3_real nu[], const omni3_p
  *   out: beta[NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 void omni3_steering_angles(const omni3_real q[], const omni3_params *p, omni3_real beta[]);
+
+/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
+ * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
+ * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
+ * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
+ * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
+ * rows, which lose rank only where those rows do.
+ *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
+ *   in:  tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3]
+ *   out: lambda[OMNI3_NC], one per row of A */
+void omni3_constraint_forces(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real lambda[]);
+
+/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
+ * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
+ * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
+ * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
+ * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
+ *   in:  tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3]
+ *   out: F[2*OMNI3_NWHEEL] = [longitudinal, lateral] per wheel */
+void omni3_contact_forces(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real F[]);
+
+/* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
+ * from [platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's
+ * acceleration at the height [platform] com_height (default 0). A rigid platform without roll or
+ * pitch; three contacts are statically determinate, more share the load as equal vertical springs
+ * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
+ *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
+ *   in:  nudot[OMNI3_NNU] = [dv_x, dv_y, domega]
+ *   out: N[OMNI3_NWHEEL], one per wheel */
+void omni3_normal_loads(const omni3_real state[], const omni3_real nudot[], const omni3_params *p, omni3_real N[]);
+
+/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
+ * tau = E^-1 (H nudot + h), computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
+ *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
+ *   in:  nudot[OMNI3_NNU] = [dv_x, dv_y, domega]
+ *   out: tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3] */
+void omni3_inverse_dynamics(const omni3_real state[], const omni3_real nudot[], const omni3_params *p, omni3_real tau[]);
+
+/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
+ * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
+ *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
+ *   in:  tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3]
+ *   out: Jx[OMNI3_NX*OMNI3_NX], row-major
+ *   out: Jtau[OMNI3_NX*OMNI3_NTAU], row-major */
+void omni3_rhs_jacobian(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real Jx[], omni3_real Jtau[]);
+
+/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
+ * the params struct in its order, each field varied alone (a default that is an expression of
+ * other parameters is not followed).
+ *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
+ *   in:  tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3]
+ *   out: Jp[OMNI3_NX*OMNI3_NPARAM], row-major */
+void omni3_rhs_param_jacobian(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real Jp[]);
+
+/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
+ *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
+ *   out: dphi[OMNI3_NWHEEL] = [dphi_w1, dphi_w2, dphi_w3] */
+void omni3_wheel_speeds(const omni3_real state[], const omni3_params *p, omni3_real dphi[]);
+
+/* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
+ * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
+ * wheel rates of the driven wheels, S_e and S_z the eta and zeta columns of their rows of S at q.
+ * Rates of the other wheels are read but not used. Exact on the constraint manifold.
+ *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
+ *   in:  dphi_measured[OMNI3_NSTEER+OMNI3_NWHEEL] = [dphi_w1, dphi_w2, dphi_w3]: steering, then wheel rates
+ *   out: nu[OMNI3_NNU] = [v_x, v_y, omega] */
+void omni3_odometry(const omni3_real q[], const omni3_real dphi_measured[], const omni3_params *p, omni3_real nu[]);
 
 #ifdef __cplusplus
 }

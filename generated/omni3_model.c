@@ -82,6 +82,27 @@ static void check_values(const double v[], double out[])
     out[27] = I_d;
 }
 
+static void wheel_geometry(const double v[], double out[])
+{
+    const double L = v[2];
+    const double r = v[3];
+    out[0] = L;
+    out[1] = OMNI3_LIT(0.0);
+    out[2] = OMNI3_LIT(0.0);
+    out[3] = OMNI3_LIT(0.0);
+    out[4] = r;
+    out[5] = -OMNI3_LIT(0.5)*L;
+    out[6] = OMNI3_LIT(0.5)*OMNI3_SQRT(OMNI3_LIT(3.0))*L;
+    out[7] = OMNI3_LIT(2.0943951023931957);
+    out[8] = OMNI3_LIT(0.0);
+    out[9] = r;
+    out[10] = -OMNI3_LIT(0.5)*L;
+    out[11] = -OMNI3_LIT(0.5)*OMNI3_SQRT(OMNI3_LIT(3.0))*L;
+    out[12] = OMNI3_LIT(4.188790204786391);
+    out[13] = OMNI3_LIT(0.0);
+    out[14] = r;
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     omni3_params p;
@@ -166,6 +187,62 @@ static void steering_angles(const double q[], const double v[], double beta[])
     omni3_steering_angles(q, &p, beta);
 }
 
+static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+{
+    omni3_params p;
+    unpack(v, &p);
+    omni3_constraint_forces(state, tau, &p, lambda);
+}
+
+static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+{
+    omni3_params p;
+    unpack(v, &p);
+    omni3_contact_forces(state, tau, &p, F);
+}
+
+static void normal_loads(const double state[], const double nudot[], const double v[], double N[])
+{
+    omni3_params p;
+    unpack(v, &p);
+    omni3_normal_loads(state, nudot, &p, N);
+}
+
+static void inverse_dynamics(const double state[], const double nudot[], const double v[], double tau[])
+{
+    omni3_params p;
+    unpack(v, &p);
+    omni3_inverse_dynamics(state, nudot, &p, tau);
+}
+
+static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
+{
+    omni3_params p;
+    unpack(v, &p);
+    omni3_rhs_jacobian(state, tau, &p, Jx, Jtau);
+}
+
+static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
+{
+    omni3_params p;
+    unpack(v, &p);
+    omni3_rhs_param_jacobian(state, tau, &p, Jp);
+}
+
+static void wheel_speeds(const double state[], const double v[], double dphi[])
+{
+    omni3_params p;
+    unpack(v, &p);
+    omni3_wheel_speeds(state, &p, dphi);
+}
+
+static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
+{
+    omni3_params p;
+    unpack(v, &p);
+    omni3_odometry(q, dphi_measured, &p, nu);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "phi_w1", "phi_w2", "phi_w3"};
 static const char *const nu_names[] = {"v_x", "v_y", "omega"};
 static const char *const tau_names[] = {"tau_w1", "tau_w2", "tau_w3"};
@@ -179,6 +256,10 @@ static const int driven_q[] = {3, 4, 5};
 static const int castor_q[] = {0};
 static const int check_bound[] = {1, 2, 0, 0, 0, 2, 0, 0, 1, 2, 2, 2, 0, 2, 0, 0, 1, 2, 2, 2, 0, 2, 0, 0, 1, 2, 2, 2};
 static const int steer_q[] = {0};
+static const char *const wheel_names[] = {"w1", "w2", "w3"};
+static const int wheel_type[] = {3, 3, 3};
+static const int wheel_steer_q1[] = {0, 0, 0};
+static const int wheel_steerable1[] = {0, 0, 0};
 
 const ws_model omni3_model = {
     .name = "omni3",
@@ -189,6 +270,7 @@ const ws_model omni3_model = {
     .nc = 3,
     .nparam = 7,
     .ncastor = 0,
+    .nwheel = 3,
     .nsteer = 0,
     .nsteerable = 0,
     .q_names = q_names,
@@ -222,4 +304,17 @@ const ws_model omni3_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .constraint_forces = constraint_forces,
+    .contact_forces = contact_forces,
+    .normal_loads = normal_loads,
+    .inverse_dynamics = inverse_dynamics,
+    .rhs_jacobian = rhs_jacobian,
+    .rhs_param_jacobian = rhs_param_jacobian,
+    .wheel_speeds = wheel_speeds,
+    .odometry = odometry,
+    .wheel_names = wheel_names,
+    .wheel_type = wheel_type,
+    .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_steerable1 = wheel_steerable1,
+    .wheel_geometry = wheel_geometry,
 };

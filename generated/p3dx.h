@@ -37,6 +37,7 @@ typedef double p3dx_real;
 #define P3DX_NC 6     /* rows of A: rolling rows, then no-slip rows */
 #define P3DX_NX 9     /* state = [q; nu] */
 #define P3DX_NPARAM 14
+#define P3DX_NWHEEL 3 /* wheels, in the model file's order */
 #define P3DX_NCASTOR 1  /* castor angles: q[3 .. 3 + NCASTOR) */
 #define P3DX_NSTEER 0  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
 #define P3DX_NSTEERABLE 0  /* steerable wheels: beta = [] */
@@ -74,7 +75,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void p3dx_params_default(p3dx_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of every wheel that has one.
+/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
+ * every wheel that has one.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: A[P3DX_NC*P3DX_NQ], row-major */
 void p3dx_constraint_matrix(const p3dx_real q[], const p3dx_params *p, p3dx_real A[]);
@@ -94,7 +96,8 @@ void p3dx_velocity_map(const p3dx_real q[], const p3dx_params *p, p3dx_real N[])
  *   out: M[P3DX_NQ*P3DX_NQ], row-major, symmetric */
 void p3dx_mass_matrix(const p3dx_real q[], const p3dx_params *p, p3dx_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
+ * (planar: no gravity).
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  qdot[P3DX_NQ] = [dx, dy, dtheta, dbeta_castor, dphi_right, dphi_left, dphi_castor]
  *   out: V[P3DX_NQ] */
@@ -138,6 +141,75 @@ void p3dx_body_twist(const p3dx_real q[], const p3dx_real nu[], const p3dx_param
  *   out: beta[NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 void p3dx_steering_angles(const p3dx_real q[], const p3dx_params *p, p3dx_real beta[]);
+
+/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
+ * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
+ * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
+ * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
+ * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
+ * rows, which lose rank only where those rows do.
+ *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
+ *   out: lambda[P3DX_NC], one per row of A */
+void p3dx_constraint_forces(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real lambda[]);
+
+/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
+ * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
+ * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
+ * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
+ * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
+ *   out: F[2*P3DX_NWHEEL] = [longitudinal, lateral] per wheel */
+void p3dx_contact_forces(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real F[]);
+
+/* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
+ * from [platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's
+ * acceleration at the height [platform] com_height (default 0). A rigid platform without roll or
+ * pitch; three contacts are statically determinate, more share the load as equal vertical springs
+ * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
+ *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  nudot[P3DX_NNU] = [dv, domega]
+ *   out: N[P3DX_NWHEEL], one per wheel */
+void p3dx_normal_loads(const p3dx_real state[], const p3dx_real nudot[], const p3dx_params *p, p3dx_real N[]);
+
+/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
+ * tau = E^-1 (H nudot + h), computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
+ *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  nudot[P3DX_NNU] = [dv, domega]
+ *   out: tau[P3DX_NTAU] = [tau_right, tau_left] */
+void p3dx_inverse_dynamics(const p3dx_real state[], const p3dx_real nudot[], const p3dx_params *p, p3dx_real tau[]);
+
+/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
+ * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
+ *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
+ *   out: Jx[P3DX_NX*P3DX_NX], row-major
+ *   out: Jtau[P3DX_NX*P3DX_NTAU], row-major */
+void p3dx_rhs_jacobian(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real Jx[], p3dx_real Jtau[]);
+
+/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
+ * the params struct in its order, each field varied alone (a default that is an expression of
+ * other parameters is not followed).
+ *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
+ *   out: Jp[P3DX_NX*P3DX_NPARAM], row-major */
+void p3dx_rhs_param_jacobian(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real Jp[]);
+
+/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
+ *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   out: dphi[P3DX_NWHEEL] = [dphi_right, dphi_left, dphi_castor] */
+void p3dx_wheel_speeds(const p3dx_real state[], const p3dx_params *p, p3dx_real dphi[]);
+
+/* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
+ * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
+ * wheel rates of the driven wheels, S_e and S_z the eta and zeta columns of their rows of S at q.
+ * Rates of the other wheels are read but not used. Exact on the constraint manifold.
+ *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   in:  dphi_measured[P3DX_NSTEER+P3DX_NWHEEL] = [dphi_right, dphi_left, dphi_castor]: steering, then wheel rates
+ *   out: nu[P3DX_NNU] = [v, omega] */
+void p3dx_odometry(const p3dx_real q[], const p3dx_real dphi_measured[], const p3dx_params *p, p3dx_real nu[]);
 
 #ifdef __cplusplus
 }

@@ -37,6 +37,7 @@ typedef double powered_castor_real;
 #define POWERED_CASTOR_NC 6     /* rows of A: rolling rows, then no-slip rows */
 #define POWERED_CASTOR_NX 12     /* state = [q; nu] */
 #define POWERED_CASTOR_NPARAM 8
+#define POWERED_CASTOR_NWHEEL 3 /* wheels, in the model file's order */
 #define POWERED_CASTOR_NCASTOR 3  /* castor angles: q[3 .. 3 + NCASTOR) */
 #define POWERED_CASTOR_NSTEER 0  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
 #define POWERED_CASTOR_NSTEERABLE 0  /* steerable wheels: beta = [] */
@@ -68,7 +69,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void powered_castor_params_default(powered_castor_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of every wheel that has one.
+/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
+ * every wheel that has one.
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   out: A[POWERED_CASTOR_NC*POWERED_CASTOR_NQ], row-major */
 void powered_castor_constraint_matrix(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real A[]);
@@ -88,7 +90,8 @@ void powered_castor_velocity_map(const powered_castor_real q[], const powered_ca
  *   out: M[POWERED_CASTOR_NQ*POWERED_CASTOR_NQ], row-major, symmetric */
 void powered_castor_mass_matrix(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
+ * (planar: no gravity).
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   in:  qdot[POWERED_CASTOR_NQ] = [dx, dy, dtheta, dbeta_c1, dbeta_c2, dbeta_c3, dphi_c1, dphi_c2, dphi_c3]
  *   out: V[POWERED_CASTOR_NQ] */
@@ -132,6 +135,76 @@ void powered_castor_body_twist(const powered_castor_real q[], const powered_cast
  *   out: beta[NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 void powered_castor_steering_angles(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real beta[]);
+
+/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
+ * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
+ * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
+ * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
+ * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
+ * rows, which lose rank only where those rows do.
+ *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
+ *   in:  tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
+ *   out: lambda[POWERED_CASTOR_NC], one per row of A */
+void powered_castor_constraint_forces(const powered_castor_real state[], const powered_castor_real tau[], const powered_castor_params *p, powered_castor_real lambda[]);
+
+/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
+ * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
+ * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
+ * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
+ * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
+ *   in:  tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
+ *   out: F[2*POWERED_CASTOR_NWHEEL] = [longitudinal, lateral] per wheel */
+void powered_castor_contact_forces(const powered_castor_real state[], const powered_castor_real tau[], const powered_castor_params *p, powered_castor_real F[]);
+
+/* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
+ * from [platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's
+ * acceleration at the height [platform] com_height (default 0). A rigid platform without roll or
+ * pitch; three contacts are statically determinate, more share the load as equal vertical springs
+ * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
+ *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
+ *   in:  nudot[POWERED_CASTOR_NNU] = [dv_x, dv_y, domega]
+ *   out: N[POWERED_CASTOR_NWHEEL], one per wheel */
+void powered_castor_normal_loads(const powered_castor_real state[], const powered_castor_real nudot[], const powered_castor_params *p, powered_castor_real N[]);
+
+/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); more inputs than
+ * velocities: the minimum-norm tau, computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
+ *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
+ *   in:  nudot[POWERED_CASTOR_NNU] = [dv_x, dv_y, domega]
+ *   out: tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2] */
+void powered_castor_inverse_dynamics(const powered_castor_real state[], const powered_castor_real nudot[], const powered_castor_params *p, powered_castor_real tau[]);
+
+/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
+ * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
+ *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
+ *   in:  tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
+ *   out: Jx[POWERED_CASTOR_NX*POWERED_CASTOR_NX], row-major
+ *   out: Jtau[POWERED_CASTOR_NX*POWERED_CASTOR_NTAU], row-major */
+void powered_castor_rhs_jacobian(const powered_castor_real state[], const powered_castor_real tau[], const powered_castor_params *p, powered_castor_real Jx[], powered_castor_real Jtau[]);
+
+/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
+ * the params struct in its order, each field varied alone (a default that is an expression of
+ * other parameters is not followed).
+ *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
+ *   in:  tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
+ *   out: Jp[POWERED_CASTOR_NX*POWERED_CASTOR_NPARAM], row-major */
+void powered_castor_rhs_param_jacobian(const powered_castor_real state[], const powered_castor_real tau[], const powered_castor_params *p, powered_castor_real Jp[]);
+
+/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
+ *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
+ *   out: dphi[POWERED_CASTOR_NWHEEL] = [dphi_c1, dphi_c2, dphi_c3] */
+void powered_castor_wheel_speeds(const powered_castor_real state[], const powered_castor_params *p, powered_castor_real dphi[]);
+
+/* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
+ * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
+ * wheel rates of all wheels (the driven ones alone do not determine them), S_e and S_z the eta and
+ * zeta columns of their rows of S at q. Rates of the other wheels are read but not used. Exact on
+ * the constraint manifold.
+ *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
+ *   in:  dphi_measured[POWERED_CASTOR_NSTEER+POWERED_CASTOR_NWHEEL] = [dphi_c1, dphi_c2, dphi_c3]: steering, then wheel rates
+ *   out: nu[POWERED_CASTOR_NNU] = [v_x, v_y, omega] */
+void powered_castor_odometry(const powered_castor_real q[], const powered_castor_real dphi_measured[], const powered_castor_params *p, powered_castor_real nu[]);
 
 #ifdef __cplusplus
 }

@@ -84,6 +84,28 @@ static void check_values(const double v[], double out[])
     out[24] = I_d;
 }
 
+static void wheel_geometry(const double v[], double out[])
+{
+    const double L = v[2];
+    const double d = v[3];
+    const double r = v[4];
+    out[0] = L;
+    out[1] = POWERED_CASTOR_LIT(0.0);
+    out[2] = POWERED_CASTOR_LIT(0.0);
+    out[3] = d;
+    out[4] = r;
+    out[5] = -POWERED_CASTOR_LIT(0.5)*L;
+    out[6] = POWERED_CASTOR_LIT(0.5)*POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L;
+    out[7] = POWERED_CASTOR_LIT(2.0943951023931957);
+    out[8] = d;
+    out[9] = r;
+    out[10] = -POWERED_CASTOR_LIT(0.5)*L;
+    out[11] = -POWERED_CASTOR_LIT(0.5)*POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L;
+    out[12] = POWERED_CASTOR_LIT(4.188790204786391);
+    out[13] = d;
+    out[14] = r;
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     powered_castor_params p;
@@ -168,6 +190,62 @@ static void steering_angles(const double q[], const double v[], double beta[])
     powered_castor_steering_angles(q, &p, beta);
 }
 
+static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+{
+    powered_castor_params p;
+    unpack(v, &p);
+    powered_castor_constraint_forces(state, tau, &p, lambda);
+}
+
+static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+{
+    powered_castor_params p;
+    unpack(v, &p);
+    powered_castor_contact_forces(state, tau, &p, F);
+}
+
+static void normal_loads(const double state[], const double nudot[], const double v[], double N[])
+{
+    powered_castor_params p;
+    unpack(v, &p);
+    powered_castor_normal_loads(state, nudot, &p, N);
+}
+
+static void inverse_dynamics(const double state[], const double nudot[], const double v[], double tau[])
+{
+    powered_castor_params p;
+    unpack(v, &p);
+    powered_castor_inverse_dynamics(state, nudot, &p, tau);
+}
+
+static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
+{
+    powered_castor_params p;
+    unpack(v, &p);
+    powered_castor_rhs_jacobian(state, tau, &p, Jx, Jtau);
+}
+
+static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
+{
+    powered_castor_params p;
+    unpack(v, &p);
+    powered_castor_rhs_param_jacobian(state, tau, &p, Jp);
+}
+
+static void wheel_speeds(const double state[], const double v[], double dphi[])
+{
+    powered_castor_params p;
+    unpack(v, &p);
+    powered_castor_wheel_speeds(state, &p, dphi);
+}
+
+static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
+{
+    powered_castor_params p;
+    unpack(v, &p);
+    powered_castor_odometry(q, dphi_measured, &p, nu);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "beta_c1", "beta_c2", "beta_c3", "phi_c1", "phi_c2", "phi_c3"};
 static const char *const nu_names[] = {"v_x", "v_y", "omega"};
 static const char *const tau_names[] = {"tau_c1", "tau_c2", "tau_steer_c1", "tau_steer_c2"};
@@ -181,6 +259,10 @@ static const int driven_q[] = {6, 7, 3, 4};
 static const int castor_q[] = {3, 4, 5};
 static const int check_bound[] = {1, 2, 0, 0, 0, 2, 1, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
 static const int steer_q[] = {0};
+static const char *const wheel_names[] = {"c1", "c2", "c3"};
+static const int wheel_type[] = {1, 1, 1};
+static const int wheel_steer_q1[] = {4, 5, 6};
+static const int wheel_steerable1[] = {0, 0, 0};
 
 const ws_model powered_castor_model = {
     .name = "powered_castor",
@@ -191,6 +273,7 @@ const ws_model powered_castor_model = {
     .nc = 6,
     .nparam = 8,
     .ncastor = 3,
+    .nwheel = 3,
     .nsteer = 0,
     .nsteerable = 0,
     .q_names = q_names,
@@ -224,4 +307,17 @@ const ws_model powered_castor_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .constraint_forces = constraint_forces,
+    .contact_forces = contact_forces,
+    .normal_loads = normal_loads,
+    .inverse_dynamics = inverse_dynamics,
+    .rhs_jacobian = rhs_jacobian,
+    .rhs_param_jacobian = rhs_param_jacobian,
+    .wheel_speeds = wheel_speeds,
+    .odometry = odometry,
+    .wheel_names = wheel_names,
+    .wheel_type = wheel_type,
+    .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_steerable1 = wheel_steerable1,
+    .wheel_geometry = wheel_geometry,
 };

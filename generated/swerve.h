@@ -37,6 +37,7 @@ typedef double swerve_real;
 #define SWERVE_NC 6     /* rows of A: rolling rows, then no-slip rows */
 #define SWERVE_NX 12     /* state = [q; nu] */
 #define SWERVE_NPARAM 15
+#define SWERVE_NWHEEL 3 /* wheels, in the model file's order */
 #define SWERVE_NCASTOR 1  /* castor angles: q[3 .. 3 + NCASTOR) */
 #define SWERVE_NSTEER 2  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
 #define SWERVE_NSTEERABLE 2  /* steerable wheels: beta = [front, rear] */
@@ -75,7 +76,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void swerve_params_default(swerve_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of every wheel that has one.
+/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
+ * every wheel that has one.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   out: A[SWERVE_NC*SWERVE_NQ], row-major */
 void swerve_constraint_matrix(const swerve_real q[], const swerve_params *p, swerve_real A[]);
@@ -95,7 +97,8 @@ void swerve_velocity_map(const swerve_real q[], const swerve_params *p, swerve_r
  *   out: M[SWERVE_NQ*SWERVE_NQ], row-major, symmetric */
 void swerve_mass_matrix(const swerve_real q[], const swerve_params *p, swerve_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
+ * (planar: no gravity).
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   in:  qdot[SWERVE_NQ] = [dx, dy, dtheta, dbeta_castor, dsigma_f, dsigma_r, dphi_front, dphi_rear, dphi_castor]
  *   out: V[SWERVE_NQ] */
@@ -138,6 +141,75 @@ void swerve_body_twist(const swerve_real q[], const swerve_real nu[], const swer
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   out: beta[NSTEERABLE] = [front, rear] */
 void swerve_steering_angles(const swerve_real q[], const swerve_params *p, swerve_real beta[]);
+
+/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
+ * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
+ * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
+ * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
+ * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
+ * rows, which lose rank only where those rows do.
+ *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
+ *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
+ *   out: lambda[SWERVE_NC], one per row of A */
+void swerve_constraint_forces(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real lambda[]);
+
+/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
+ * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
+ * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
+ * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
+ * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
+ *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
+ *   out: F[2*SWERVE_NWHEEL] = [longitudinal, lateral] per wheel */
+void swerve_contact_forces(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real F[]);
+
+/* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
+ * from [platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's
+ * acceleration at the height [platform] com_height (default 0). A rigid platform without roll or
+ * pitch; three contacts are statically determinate, more share the load as equal vertical springs
+ * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
+ *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
+ *   in:  nudot[SWERVE_NNU] = [dv, ddsigma_f, ddsigma_r]
+ *   out: N[SWERVE_NWHEEL], one per wheel */
+void swerve_normal_loads(const swerve_real state[], const swerve_real nudot[], const swerve_params *p, swerve_real N[]);
+
+/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); more inputs than
+ * velocities: the minimum-norm tau, computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
+ *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
+ *   in:  nudot[SWERVE_NNU] = [dv, ddsigma_f, ddsigma_r]
+ *   out: tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r] */
+void swerve_inverse_dynamics(const swerve_real state[], const swerve_real nudot[], const swerve_params *p, swerve_real tau[]);
+
+/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
+ * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
+ *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
+ *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
+ *   out: Jx[SWERVE_NX*SWERVE_NX], row-major
+ *   out: Jtau[SWERVE_NX*SWERVE_NTAU], row-major */
+void swerve_rhs_jacobian(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real Jx[], swerve_real Jtau[]);
+
+/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
+ * the params struct in its order, each field varied alone (a default that is an expression of
+ * other parameters is not followed).
+ *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
+ *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
+ *   out: Jp[SWERVE_NX*SWERVE_NPARAM], row-major */
+void swerve_rhs_param_jacobian(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real Jp[]);
+
+/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
+ *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
+ *   out: dphi[SWERVE_NWHEEL] = [dphi_front, dphi_rear, dphi_castor] */
+void swerve_wheel_speeds(const swerve_real state[], const swerve_params *p, swerve_real dphi[]);
+
+/* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
+ * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
+ * wheel rates of the driven wheels, S_e and S_z the eta and zeta columns of their rows of S at q.
+ * Rates of the other wheels are read but not used. Exact on the constraint manifold.
+ *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
+ *   in:  dphi_measured[SWERVE_NSTEER+SWERVE_NWHEEL] = [dsigma_f, dsigma_r, dphi_front, dphi_rear, dphi_castor]: steering, then wheel rates
+ *   out: nu[SWERVE_NNU] = [v, dsigma_f, dsigma_r] */
+void swerve_odometry(const swerve_real q[], const swerve_real dphi_measured[], const swerve_params *p, swerve_real nu[]);
 
 #ifdef __cplusplus
 }

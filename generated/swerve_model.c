@@ -103,6 +103,31 @@ static void check_values(const double v[], double out[])
     out[24] = J_k;
 }
 
+static void wheel_geometry(const double v[], double out[])
+{
+    const double Lf = v[2];
+    const double Lr = v[3];
+    const double W = v[4];
+    const double r = v[5];
+    const double d = v[10];
+    const double r_k = v[11];
+    out[0] = Lf;
+    out[1] = SWERVE_LIT(0.0);
+    out[2] = SWERVE_LIT(0.0);
+    out[3] = SWERVE_LIT(0.0);
+    out[4] = r;
+    out[5] = -Lr;
+    out[6] = SWERVE_LIT(0.0);
+    out[7] = SWERVE_LIT(3.141592653589793);
+    out[8] = SWERVE_LIT(0.0);
+    out[9] = r;
+    out[10] = SWERVE_LIT(0.0);
+    out[11] = SWERVE_LIT(0.5)*W;
+    out[12] = SWERVE_LIT(1.5707963267948966);
+    out[13] = d;
+    out[14] = r_k;
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     swerve_params p;
@@ -187,6 +212,62 @@ static void steering_angles(const double q[], const double v[], double beta[])
     swerve_steering_angles(q, &p, beta);
 }
 
+static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+{
+    swerve_params p;
+    unpack(v, &p);
+    swerve_constraint_forces(state, tau, &p, lambda);
+}
+
+static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+{
+    swerve_params p;
+    unpack(v, &p);
+    swerve_contact_forces(state, tau, &p, F);
+}
+
+static void normal_loads(const double state[], const double nudot[], const double v[], double N[])
+{
+    swerve_params p;
+    unpack(v, &p);
+    swerve_normal_loads(state, nudot, &p, N);
+}
+
+static void inverse_dynamics(const double state[], const double nudot[], const double v[], double tau[])
+{
+    swerve_params p;
+    unpack(v, &p);
+    swerve_inverse_dynamics(state, nudot, &p, tau);
+}
+
+static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
+{
+    swerve_params p;
+    unpack(v, &p);
+    swerve_rhs_jacobian(state, tau, &p, Jx, Jtau);
+}
+
+static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
+{
+    swerve_params p;
+    unpack(v, &p);
+    swerve_rhs_param_jacobian(state, tau, &p, Jp);
+}
+
+static void wheel_speeds(const double state[], const double v[], double dphi[])
+{
+    swerve_params p;
+    unpack(v, &p);
+    swerve_wheel_speeds(state, &p, dphi);
+}
+
+static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
+{
+    swerve_params p;
+    unpack(v, &p);
+    swerve_odometry(q, dphi_measured, &p, nu);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "beta_castor", "sigma_f", "sigma_r", "phi_front", "phi_rear", "phi_castor"};
 static const char *const nu_names[] = {"v", "dsigma_f", "dsigma_r"};
 static const char *const tau_names[] = {"tau_front", "tau_rear", "tau_sigma_f", "tau_sigma_r"};
@@ -195,11 +276,14 @@ static const char *const param_units[] = {"kg", "kg m^2", "m", "m", "m", "m", "k
 static const char *const param_docs[] = {"platform mass", "platform yaw inertia about its mass centre", "centre to the front module's steering axis", "centre to the rear module's steering axis", "twice the castor's lateral position", "module wheel radius", "module wheel mass", "module wheel spin inertia (disc)", "module wheel yaw inertia (disc)", "steering inertia of each module", "castor offset (trail)", "castor wheel radius", "castor wheel mass", "castor wheel spin inertia (disc)", "castor wheel yaw inertia (disc)"};
 static const char *const check_what[] = {"platform mass", "platform inertia", "platform com x", "platform com y", "steering coordinate 'sigma_f' inertia", "steering coordinate 'sigma_r' inertia", "wheel 'front' alpha", "wheel 'front' l", "wheel 'front' radius", "wheel 'front' mass", "wheel 'front' spin_inertia", "wheel 'front' yaw_inertia", "wheel 'rear' alpha", "wheel 'rear' l", "wheel 'rear' radius", "wheel 'rear' mass", "wheel 'rear' spin_inertia", "wheel 'rear' yaw_inertia", "wheel 'castor' alpha", "wheel 'castor' l", "wheel 'castor' offset", "wheel 'castor' radius", "wheel 'castor' mass", "wheel 'castor' spin_inertia", "wheel 'castor' yaw_inertia"};
 static const char *const check_text[] = {"m_c", "I_c", "0", "0", "J_m", "J_m", "0", "Lf", "r", "m_w", "I_w", "I_d", "pi", "Lr", "r", "m_w", "I_w", "I_d", "pi/2", "W/2", "d", "r_k", "m_k", "I_k", "J_k"};
-static const double nu_body[] = {1, 0, 0};
 static const int driven_q[] = {6, 7, 4, 5};
 static const int castor_q[] = {3};
 static const int check_bound[] = {1, 2, 0, 0, 2, 2, 0, 2, 1, 2, 2, 2, 0, 2, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
 static const int steer_q[] = {4, 5};
+static const char *const wheel_names[] = {"front", "rear", "castor"};
+static const int wheel_type[] = {2, 2, 1};
+static const int wheel_steer_q1[] = {0, 0, 4};
+static const int wheel_steerable1[] = {1, 2, 0};
 
 const ws_model swerve_model = {
     .name = "swerve",
@@ -210,6 +294,7 @@ const ws_model swerve_model = {
     .nc = 6,
     .nparam = 15,
     .ncastor = 1,
+    .nwheel = 3,
     .nsteer = 2,
     .nsteerable = 2,
     .q_names = q_names,
@@ -227,7 +312,7 @@ const ws_model swerve_model = {
     .check_values = check_values,
     .params_default = params_default,
     .castor_trail = castor_trail,
-    .nu_body = nu_body,
+    .nu_body = 0,
     .mobility_degree = 1,
     .steer_degree = 2,
     .ncheck = 25,
@@ -243,4 +328,17 @@ const ws_model swerve_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .constraint_forces = constraint_forces,
+    .contact_forces = contact_forces,
+    .normal_loads = normal_loads,
+    .inverse_dynamics = inverse_dynamics,
+    .rhs_jacobian = rhs_jacobian,
+    .rhs_param_jacobian = rhs_param_jacobian,
+    .wheel_speeds = wheel_speeds,
+    .odometry = odometry,
+    .wheel_names = wheel_names,
+    .wheel_type = wheel_type,
+    .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_steerable1 = wheel_steerable1,
+    .wheel_geometry = wheel_geometry,
 };

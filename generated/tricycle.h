@@ -37,6 +37,7 @@ typedef double tricycle_real;
 #define TRICYCLE_NC 6     /* rows of A: rolling rows, then no-slip rows */
 #define TRICYCLE_NX 12     /* state = [q; nu] */
 #define TRICYCLE_NPARAM 15
+#define TRICYCLE_NWHEEL 3 /* wheels, in the model file's order */
 #define TRICYCLE_NCASTOR 2  /* castor angles: q[3 .. 3 + NCASTOR) */
 #define TRICYCLE_NSTEER 1  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
 #define TRICYCLE_NSTEERABLE 1  /* steerable wheels: beta = [front] */
@@ -75,7 +76,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void tricycle_params_default(tricycle_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of every wheel that has one.
+/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
+ * every wheel that has one.
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: A[TRICYCLE_NC*TRICYCLE_NQ], row-major */
 void tricycle_constraint_matrix(const tricycle_real q[], const tricycle_params *p, tricycle_real A[]);
@@ -95,7 +97,8 @@ void tricycle_velocity_map(const tricycle_real q[], const tricycle_params *p, tr
  *   out: M[TRICYCLE_NQ*TRICYCLE_NQ], row-major, symmetric */
 void tricycle_mass_matrix(const tricycle_real q[], const tricycle_params *p, tricycle_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
+ * (planar: no gravity).
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   in:  qdot[TRICYCLE_NQ] = [dx, dy, dtheta, dbeta_left, dbeta_right, ddelta, dphi_front, dphi_left, dphi_right]
  *   out: V[TRICYCLE_NQ] */
@@ -138,6 +141,69 @@ void tricycle_body_twist(const tricycle_real q[], const tricycle_real nu[], cons
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: beta[NSTEERABLE] = [front] */
 void tricycle_steering_angles(const tricycle_real q[], const tricycle_params *p, tricycle_real beta[]);
+
+/* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
+ * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
+ * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
+ * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
+ * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
+ * rows, which lose rank only where those rows do.
+ *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
+ *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]
+ *   out: lambda[TRICYCLE_NC], one per row of A */
+void tricycle_constraint_forces(const tricycle_real state[], const tricycle_real tau[], const tricycle_params *p, tricycle_real lambda[]);
+
+/* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
+ * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
+ * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
+ * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
+ * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
+ *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]
+ *   out: F[2*TRICYCLE_NWHEEL] = [longitudinal, lateral] per wheel */
+void tricycle_contact_forces(const tricycle_real state[], const tricycle_real tau[], const tricycle_params *p, tricycle_real F[]);
+
+/* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
+ * from [platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's
+ * acceleration at the height [platform] com_height (default 0). A rigid platform without roll or
+ * pitch; three contacts are statically determinate, more share the load as equal vertical springs
+ * would (the minimum-norm loads). The loads may come out negative: a wheel would lift.
+ *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
+ *   in:  nudot[TRICYCLE_NNU] = [dv_x, domega, dddelta]
+ *   out: N[TRICYCLE_NWHEEL], one per wheel */
+void tricycle_normal_loads(const tricycle_real state[], const tricycle_real nudot[], const tricycle_params *p, tricycle_real N[]);
+
+/* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
+ * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
+ *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
+ *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]
+ *   out: Jx[TRICYCLE_NX*TRICYCLE_NX], row-major
+ *   out: Jtau[TRICYCLE_NX*TRICYCLE_NTAU], row-major */
+void tricycle_rhs_jacobian(const tricycle_real state[], const tricycle_real tau[], const tricycle_params *p, tricycle_real Jx[], tricycle_real Jtau[]);
+
+/* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
+ * the params struct in its order, each field varied alone (a default that is an expression of
+ * other parameters is not followed).
+ *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
+ *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]
+ *   out: Jp[TRICYCLE_NX*TRICYCLE_NPARAM], row-major */
+void tricycle_rhs_param_jacobian(const tricycle_real state[], const tricycle_real tau[], const tricycle_params *p, tricycle_real Jp[]);
+
+/* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
+ *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
+ *   out: dphi[TRICYCLE_NWHEEL] = [dphi_front, dphi_left, dphi_right] */
+void tricycle_wheel_speeds(const tricycle_real state[], const tricycle_params *p, tricycle_real dphi[]);
+
+/* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
+ * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
+ * wheel rates of all wheels (the driven ones alone do not determine them), S_e and S_z the eta and
+ * zeta columns of their rows of S at q. Rates of the other wheels are read but not used. Exact on
+ * the constraint manifold.
+ *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
+ *   in:  dphi_measured[TRICYCLE_NSTEER+TRICYCLE_NWHEEL] = [ddelta, dphi_front, dphi_left, dphi_right]: steering, then wheel rates
+ *   out: nu[TRICYCLE_NNU] = [v_x, omega, ddelta] */
+void tricycle_odometry(const tricycle_real q[], const tricycle_real dphi_measured[], const tricycle_params *p, tricycle_real nu[]);
 
 #ifdef __cplusplus
 }

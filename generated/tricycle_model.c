@@ -104,6 +104,30 @@ static void check_values(const double v[], double out[])
     out[24] = J_k;
 }
 
+static void wheel_geometry(const double v[], double out[])
+{
+    const double Lw = v[3];
+    const double W = v[4];
+    const double r = v[5];
+    const double d = v[10];
+    const double r_k = v[11];
+    out[0] = Lw;
+    out[1] = TRICYCLE_LIT(0.0);
+    out[2] = TRICYCLE_LIT(0.0);
+    out[3] = TRICYCLE_LIT(0.0);
+    out[4] = r;
+    out[5] = TRICYCLE_LIT(0.0);
+    out[6] = TRICYCLE_LIT(0.5)*W;
+    out[7] = TRICYCLE_LIT(1.5707963267948966);
+    out[8] = d;
+    out[9] = r_k;
+    out[10] = TRICYCLE_LIT(0.0);
+    out[11] = -TRICYCLE_LIT(0.5)*W;
+    out[12] = -TRICYCLE_LIT(1.5707963267948966);
+    out[13] = d;
+    out[14] = r_k;
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     tricycle_params p;
@@ -188,6 +212,55 @@ static void steering_angles(const double q[], const double v[], double beta[])
     tricycle_steering_angles(q, &p, beta);
 }
 
+static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
+{
+    tricycle_params p;
+    unpack(v, &p);
+    tricycle_constraint_forces(state, tau, &p, lambda);
+}
+
+static void contact_forces(const double state[], const double tau[], const double v[], double F[])
+{
+    tricycle_params p;
+    unpack(v, &p);
+    tricycle_contact_forces(state, tau, &p, F);
+}
+
+static void normal_loads(const double state[], const double nudot[], const double v[], double N[])
+{
+    tricycle_params p;
+    unpack(v, &p);
+    tricycle_normal_loads(state, nudot, &p, N);
+}
+
+static void rhs_jacobian(const double state[], const double tau[], const double v[], double Jx[], double Jtau[])
+{
+    tricycle_params p;
+    unpack(v, &p);
+    tricycle_rhs_jacobian(state, tau, &p, Jx, Jtau);
+}
+
+static void rhs_param_jacobian(const double state[], const double tau[], const double v[], double Jp[])
+{
+    tricycle_params p;
+    unpack(v, &p);
+    tricycle_rhs_param_jacobian(state, tau, &p, Jp);
+}
+
+static void wheel_speeds(const double state[], const double v[], double dphi[])
+{
+    tricycle_params p;
+    unpack(v, &p);
+    tricycle_wheel_speeds(state, &p, dphi);
+}
+
+static void odometry(const double q[], const double dphi_measured[], const double v[], double nu[])
+{
+    tricycle_params p;
+    unpack(v, &p);
+    tricycle_odometry(q, dphi_measured, &p, nu);
+}
+
 static const char *const q_names[] = {"x", "y", "theta", "beta_left", "beta_right", "delta", "phi_front", "phi_left", "phi_right"};
 static const char *const nu_names[] = {"v_x", "omega", "ddelta"};
 static const char *const tau_names[] = {"tau_front", "tau_delta"};
@@ -201,6 +274,10 @@ static const int driven_q[] = {6, 5};
 static const int castor_q[] = {3, 4};
 static const int check_bound[] = {1, 2, 0, 0, 2, 0, 2, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
 static const int steer_q[] = {5};
+static const char *const wheel_names[] = {"front", "left", "right"};
+static const int wheel_type[] = {2, 1, 1};
+static const int wheel_steer_q1[] = {0, 4, 5};
+static const int wheel_steerable1[] = {1, 0, 0};
 
 const ws_model tricycle_model = {
     .name = "tricycle",
@@ -211,6 +288,7 @@ const ws_model tricycle_model = {
     .nc = 6,
     .nparam = 15,
     .ncastor = 2,
+    .nwheel = 3,
     .nsteer = 1,
     .nsteerable = 1,
     .q_names = q_names,
@@ -244,4 +322,16 @@ const ws_model tricycle_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .constraint_forces = constraint_forces,
+    .contact_forces = contact_forces,
+    .normal_loads = normal_loads,
+    .rhs_jacobian = rhs_jacobian,
+    .rhs_param_jacobian = rhs_param_jacobian,
+    .wheel_speeds = wheel_speeds,
+    .odometry = odometry,
+    .wheel_names = wheel_names,
+    .wheel_type = wheel_type,
+    .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_steerable1 = wheel_steerable1,
+    .wheel_geometry = wheel_geometry,
 };

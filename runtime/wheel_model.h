@@ -71,11 +71,34 @@ typedef struct ws_model {
     void (*rhs_jacobian)(const double x[], const double tau[], const double p[], double Jx[], double Jtau[]);
     void (*rhs_param_jacobian)(const double x[], const double tau[], const double p[], double Jp[]);
     void (*wheel_speeds)(const double x[], const double p[], double dphi[]);                     /* 1 per wheel */
+    /* dphi_measured[nsteer + nwheel]: the steering rates, then the wheel rates. */
     void (*odometry)(const double q[], const double dphi_measured[], const double p[], double nu[]); /* nnu */
     void (*velocity_map)(const double q[], const double p[], double N[]);       /* nnu x nq */
     void (*body_twist)(const double q[], const double nu[], const double p[], double twist[]); /* 3 */
     void (*steering_angles)(const double q[], const double p[], double beta[]); /* nsteerable */
+
+    /* Wheel geometry, in model-file order, for planners and drawings.
+     * wheel_type[k] is one of WS_WHEEL_*; wheel_steer_q1[k] is 1 + the index
+     * into q of a castor's steering angle, else 0; wheel_steerable1[k] is
+     * 1 + the index of a steerable wheel's angle in steering_angles(), else 0.
+     * wheel_geometry(p, out) fills out[WS_WHEEL_NGEO * nwheel] at the
+     * parameters p: per wheel (Campion's alpha, l, beta) the axis (wheel
+     * centre, castor steering axis) x = l cos alpha and y = l sin alpha in
+     * the body frame; the angle alpha + beta of a fixed or Swedish wheel,
+     * alpha of a castor or steerable wheel (add its beta); the castor's
+     * offset d (0 for the others); the radius. The wheel's axle, its no-slip
+     * normal, points along (cos, sin) of alpha + beta, and it rolls along
+     * (-sin, cos) of it; a castor's wheel centre is the axis plus
+     * d (sin, -cos) of alpha + beta. */
+    const char *const *wheel_names;
+    const int *wheel_type;
+    const int *wheel_steer_q1;
+    const int *wheel_steerable1;
+    void (*wheel_geometry)(const double p[], double out[]);
 } ws_model;
+
+enum { WS_WHEEL_FIXED = 0, WS_WHEEL_CASTOR = 1, WS_WHEEL_STEERABLE = 2, WS_WHEEL_SWEDISH = 3 };
+enum { WS_WHEEL_X, WS_WHEEL_Y, WS_WHEEL_ANGLE, WS_WHEEL_OFFSET, WS_WHEEL_RADIUS, WS_WHEEL_NGEO };
 
 /* Every model linked into wheelsim, NULL-terminated (build/model_registry.c). */
 extern const ws_model *const ws_models[];

@@ -1,7 +1,9 @@
 /* wheelsim.c: the command-line simulator: wiring, reporting, exit status.
  *
  * Exit status: 0 success; 1 the integration failed (the rows written so far
- * are kept); 2 bad input, including an output file that cannot be written.
+ * are kept); 2 bad input, including an output file that cannot be written;
+ * 3 a planned run (track, feedforward) ended farther from its goal than
+ * --goal-tol, with the reason on one line.
  * Every message goes to stderr on one line, prefixed "wheelsim: ". */
 #define _POSIX_C_SOURCE 199309L   /* clock_gettime */
 
@@ -17,11 +19,12 @@
 #include "csv.h"
 #include "options.h"
 #include "plan.h"
+#include "replay.h"
 #include "sim.h"
 #include "slip.h"
 #include "wheel_model.h"
 
-enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2, EXIT_SLIP = 3 };
+enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2, EXIT_MISSED = 3, EXIT_SLIP = 3 };
 
 /* What the row and step callbacks keep: the output stream and the figures
  * of the summary. Peaks are taken over every accepted integration step, so
@@ -130,10 +133,17 @@ static void describe(FILE *f, const ws_model *m)
         fprintf(f, " %s", m->q_names[i]);
     for (i = 0; i < m->nnu; i++)
         fprintf(f, " %s", m->nu_names[i]);
-    fprintf(f, "\nvelocities nu on the body twist (v_x, v_y, omega):\n");
-    for (i = 0; i < m->nnu; i++)
-        fprintf(f, "  %-12s [%g, %g, %g]\n", m->nu_names[i], m->nu_body[3 * i],
-                m->nu_body[3 * i + 1], m->nu_body[3 * i + 2]);
+    if (m->nu_body) {
+        fprintf(f, "\nvelocities nu on the body twist (v_x, v_y, omega):\n");
+        for (i = 0; i < m->nnu - m->nsteer; i++)
+            fprintf(f, "  %-12s [%g, %g, %g]\n", m->nu_names[i], m->nu_body[3 * i],
+                    m->nu_body[3 * i + 1], m->nu_body[3 * i + 2]);
+    } else {
+        fprintf(f, "\nvelocities nu on the body twist: rows that depend on the steering "
+                "coordinates (see %s_velocity_map)\n", m->name);
+    }
+    for (i = m->nnu - m->nsteer; i < m->nnu; i++)
+        fprintf(f, "  %-12s the rate of %s\n", m->nu_names[i], m->q_names[m->steer_q[i - (m->nnu - m->nsteer)]]);
     fprintf(f, "inputs tau (--torque, --torque-limit, %d values):", m->ntau);
     for (i = 0; i < m->ntau; i++)
         fprintf(f, " %s", m->tau_names[i]);
@@ -189,6 +199,27 @@ static void summary(const ws_options *o, const report *r, const ws_sim_stats *st
     fprintf(stderr, "  wall time:        %.3f s\n", wall);
 }
 
+/* Why a planned run ended off its goal, most specific cause first, in buf. */
+static void miss_reason(const ws_options *o, const report *r, char *buf, size_t n)
+{
+    const ws_model *m = r->m;
+    int j, worst = -1;
+    for (j = 0; j < m->ntau; j++)
+        if (r->saturated[j] > 0.0 && (worst < 0 || r->saturated[j] > r->saturated[worst]))
+            worst = j;
+    if (r->t < o->tf)
+        snprintf(buf, n, "the run ends at t = %g s, before the plan does (--tf %g)", r->t, o->tf);
+    else if (worst >= 0)
+        snprintf(buf, n, "input %s was saturated at --torque-limit for %.4g s, so the "
+                 "controller could not follow the plan", m->tau_names[worst], r->saturated[worst]);
+    else if (o->controller == WS_CONTROL_FEEDFORWARD)
+        snprintf(buf, n, "feedforward has no pose feedback, so the plant's deviation from the "
+                 "controller's model is never corrected (use --controller track)");
+    else
+        snprintf(buf, n, "the tracking error had not decayed by the end: the plant differs "
+                 "from the controller's model (--plant-param) or the gains are too low");
+}
+
 int main(int argc, char **argv)
 {
     ws_options o;
@@ -200,6 +231,8 @@ int main(int argc, char **argv)
     ws_plan plan;
     const ws_plan *planp = &plan;
     ws_control ctl;
+    ws_replay replay = { 0, 0, 0, NULL, NULL };
+    double duration;
     ws_sim_config cfg;
     ws_sim_stats st;
     report r;
@@ -259,18 +292,38 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
-    /* The planner and the controllers are written for Campion class (2,0). */
-    if (o.controller != WS_CONTROL_NONE && !(m->mobility_degree == 2 && m->steer_degree == 0)) {
-        fprintf(stderr, "wheelsim: --controller %s: model %s is of Campion class (%d,%d); planning and "
-                "control support only class (2,0) so far; use --controller none --torque ...\n",
-                o.controller_name, m->name, m->mobility_degree, m->steer_degree);
-        code = EXIT_INPUT;
-        goto done;
+    duration = o.duration;
+    if (o.inputs) {
+        FILE *f = fopen(o.inputs, "r");
+        if (!f) {
+            fprintf(stderr, "wheelsim: --inputs %s: cannot open: %s\n", o.inputs, strerror(errno));
+            code = EXIT_INPUT;
+            goto done;
+        }
+        status = ws_replay_load(&replay, m, f, o.hold, err, sizeof err);
+        fclose(f);
+        if (status) {
+            fprintf(stderr, "wheelsim: --inputs %s: %s\n", o.inputs, err);
+            code = EXIT_INPUT;
+            goto done;
+        }
+        if (!o.duration_given)
+            duration = ws_replay_end(&replay);
+        /* The same guard as ws_options_parse's: 10^9 rows is a typing error. */
+        if (!(duration > 0.0) || duration / o.dt_out > 1e9) {
+            fprintf(stderr, "wheelsim: --inputs %s: the history ends at t = %g s: give --duration "
+                    "(and a --dt-out that makes at most 1e9 rows)\n", o.inputs, duration);
+            code = EXIT_INPUT;
+            goto done;
+        }
     }
-    if (ws_plan_find_axes(m, p_ctrl, &axes, &why)) {
+    if (o.inputs) {
+        planp = NULL;   /* a replay has no reference: its columns are NaN */
+    } else if (ws_plan_find_axes(m, p_ctrl, &axes, &why)) {
         if (o.controller != WS_CONTROL_NONE) {
-            fprintf(stderr, "wheelsim: --model %s: the planner cannot plan for this model: %s; "
-                    "simulate it with --controller none --torque\n", m->name, why);
+            fprintf(stderr, "wheelsim: --model %s: Campion class (%d,%d): the planner cannot plan "
+                    "for this model: %s; simulate it with --controller none --torque\n",
+                    m->name, m->mobility_degree, m->steer_degree, why);
             code = EXIT_INPUT;
             goto done;
         }
@@ -286,7 +339,7 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
-    status = planp ? ws_plan_init(&plan, m, o.from, o.to, o.tf, o.path_gain) : 0;
+    status = planp ? ws_plan_init(&plan, m, p_ctrl, o.from, o.to, o.tf, o.path_gain) : 0;
     if (status == GSL_ESING) {
         fprintf(stderr, "wheelsim: --from %g,%g,%g --to %g,%g,%g --path-gain %g: the planned "
                 "path has a cusp, where its heading is undefined; change the poses or the gain\n",
@@ -330,12 +383,15 @@ int main(int argc, char **argv)
     cfg.p_plant = p_plant;
     r.p_plant = p_plant;
     r.slip = m->contact_forces && m->normal_loads;
-    cfg.control = &ctl;
-    cfg.plan = planp;
+    cfg.torque = o.inputs ? ws_replay_torque : ws_control_torque_cb;
+    cfg.torque_ctx = o.inputs ? (void *)&replay : (void *)&ctl;
+    cfg.reference = planp ? ws_plan_reference : NULL;
+    cfg.reference_ctx = &plan;
+    cfg.restart_time = planp ? plan.tf : 0.0;
     cfg.stepper = o.stepper;
     cfg.rtol = o.rtol;
     cfg.atol = o.atol;
-    cfg.duration = o.duration;
+    cfg.duration = duration;
     cfg.dt_out = o.dt_out;
     cfg.control_rate = o.control_rate;
     cfg.max_steps = o.max_steps;
@@ -372,12 +428,24 @@ int main(int argc, char **argv)
                 "%lu rows kept in %s\n", o.mu, r.mu_req, ws_wheel_name(m, r.mu_wheel), r.mu_t, r.rows, out_name);
         code = EXIT_SLIP;
     }
+    if (code == EXIT_OK && planp && o.controller != WS_CONTROL_NONE && r.rows > 0) {
+        const double pos = hypot(r.pose[0] - o.to[0], r.pose[1] - o.to[1]);
+        const double head = fabs(ws_wrap_angle(r.pose[2] - o.to[2]));
+        if (!(pos <= o.goal_tol[0] && head <= o.goal_tol[1])) {
+            char why_missed[256];
+            miss_reason(&o, &r, why_missed, sizeof why_missed);
+            fprintf(stderr, "wheelsim: missed the goal by %.3e m and %.3e rad (--goal-tol %g,%g): "
+                    "%s\n", pos, head, o.goal_tol[0], o.goal_tol[1], why_missed);
+            code = EXIT_MISSED;
+        }
+    }
 
 done:
     if (r.out && r.out != stdout && fclose(r.out) == EOF && code == EXIT_OK) {
         fprintf(stderr, "wheelsim: --out %s: cannot close: %s\n", out_name, strerror(errno));
         code = EXIT_INPUT;
     }
+    ws_replay_free(&replay);
     free(mem);
     return code;
 }

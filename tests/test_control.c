@@ -24,7 +24,7 @@ static const double from[3] = { 0, 0, 0 }, to[3] = { 1.5, -0.4, 0 };
 static void setup(ws_plan *pl, double p[3])
 {
     unicycle_model.params_default(p);
-    assert_int_equal(ws_plan_init(pl, &unicycle_model, from, to, 4.0, hypot(1.5, 0.4)), 0);
+    assert_int_equal(ws_plan_init(pl, &unicycle_model, p, from, to, 4.0, hypot(1.5, 0.4)), 0);
 }
 
 /* x = [q; nu] sitting exactly on the reference at time t. */
@@ -69,6 +69,60 @@ static void test_on_the_reference_the_torque_is_the_inverse_dynamics(void **stat
     }
 }
 
+/* A third input on the unicycle: E = [[1, 1, 1], [1, -1, 0]], more inputs
+ * than velocities. */
+static void three_input_map(const double q[], const double p[], double E[])
+{
+    (void)q;
+    (void)p;
+    E[0] = 1.0; E[1] = 1.0; E[2] = 1.0;
+    E[3] = 1.0; E[4] = -1.0; E[5] = 0.0;
+}
+
+/* Over-actuated: the torque still gives the inverse dynamics, E tau = H
+ * nudot_r, and it is the least-norm one, orthogonal to E's null space
+ * n = (1, 1, -2). Both from O(10) sums of O(10) terms: 1e-12 relative. */
+static void test_an_over_actuated_robot_gets_the_least_norm_torque(void **state)
+{
+    static const double n[3] = { 1.0, 1.0, -2.0 };
+    ws_model m = unicycle_model;
+    ws_plan pl;
+    ws_control c;
+    ws_gains g;
+    ws_ref r;
+    double p[3], x[7], tau[3], t;
+    (void)state;
+    m.ntau = 3;
+    m.input_map = three_input_map;
+    setup(&pl, p);
+    ws_gains_default(&g);
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &m, p, &pl, &g, NULL), 0);
+    for (t = 0.1; t < 4.0; t += 0.45) {
+        double size;
+        state_on_reference(&pl, t, x, &r);
+        assert_int_equal(ws_control_torque(&c, t, x, tau), 0);
+        size = fabs(tau[0]) + fabs(tau[1]) + fabs(tau[2]);
+        assert_true(fabs(tau[0] + tau[1] + tau[2] - p[0] * r.nudot[0]) < 1e-12 * (1.0 + fabs(p[0] * r.nudot[0])));
+        assert_true(fabs(tau[0] - tau[1] - p[1] * r.nudot[1]) < 1e-12 * (1.0 + fabs(p[1] * r.nudot[1])));
+        assert_true(fabs(tau[0] * n[0] + tau[1] * n[1] + tau[2] * n[2]) < 1e-12 * (1.0 + size));
+    }
+}
+
+/* Fewer inputs than velocities: the computed torque cannot be met. */
+static void test_an_under_actuated_robot_is_refused(void **state)
+{
+    ws_model m = unicycle_model;
+    ws_plan pl;
+    ws_control c;
+    ws_gains g;
+    double p[3];
+    (void)state;
+    setup(&pl, p);
+    ws_gains_default(&g);
+    m.ntau = 1;
+    assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &m, p, &pl, &g, NULL), GSL_EINVAL);
+}
+
 static void test_a_velocity_error_is_fed_back_through_K_v(void **state)
 {
     ws_plan pl;
@@ -106,7 +160,7 @@ static void check_inverse_dynamics(const ws_model *m)
     assert_true(m->nparam <= 16 && m->nq + m->nnu <= 16 && m->ncastor == 0);
     m->params_default(p);
     assert_int_equal(ws_plan_find_axes(m, p, &ax, NULL), 0);
-    assert_int_equal(ws_plan_init(&pl, m, from, to, 4.0, hypot(1.5, 0.4)), 0);
+    assert_int_equal(ws_plan_init(&pl, m, p, from, to, 4.0, hypot(1.5, 0.4)), 0);
     ws_gains_default(&g);
     assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, m, p, &pl, &g, NULL), 0);
     for (t = 0.1; t < 4.0; t += 0.45) {
@@ -116,12 +170,14 @@ static void check_inverse_dynamics(const ws_model *m)
         x[0] = r.x;
         x[1] = r.y;
         x[2] = r.theta;
-        x[m->nq + ax.iv] = r.nu[0];
-        x[m->nq + ax.iw] = r.nu[1];
+        for (i = 0; i < 2; i++)
+            x[m->nq + i] = ax.G[2 * i] * r.nu[0] + ax.G[2 * i + 1] * r.nu[1];
         assert_int_equal(ws_control_torque(&c, t, x, tau), 0);
         m->rhs(x, tau, p, xdot);
-        worst = fmax(worst, fabs(xdot[m->nq + ax.iv] - r.nudot[0]) / (1.0 + fabs(r.nudot[0])));
-        worst = fmax(worst, fabs(xdot[m->nq + ax.iw] - r.nudot[1]) / (1.0 + fabs(r.nudot[1])));
+        for (i = 0; i < 2; i++) {
+            const double planned = ax.G[2 * i] * r.nudot[0] + ax.G[2 * i + 1] * r.nudot[1];
+            worst = fmax(worst, fabs(xdot[m->nq + i] - planned) / (1.0 + fabs(planned)));
+        }
     }
     assert_true(worst < 1e-10);
 }
@@ -152,6 +208,20 @@ static void test_computed_torque_follows_the_model_s_velocity_order(void **state
  * its left normal, c in heading) and compare with Kanayama's law written
  * out. Forward axis body +y (HILARE), at a heading where no axis is
  * aligned with the world's. */
+/* Two fixed wheels at (+-1, 0), axles along body x: forward is body +y. */
+static void axles_along_x(const double p[], double out[])
+{
+    int k;
+    (void)p;
+    for (k = 0; k < 2; k++) {
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_X] = k ? -1.0 : 1.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_Y] = 0.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_ANGLE] = 0.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_OFFSET] = 0.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_RADIUS] = 1.0;
+    }
+}
+
 static void test_kanayama_errors_are_taken_in_the_robot_frame(void **state)
 {
     static const double body[6] = { 0, 1, 0, 0, 0, 1 };
@@ -166,12 +236,15 @@ static void test_kanayama_errors_are_taken_in_the_robot_frame(void **state)
     const double fw[2] = { -sin(x[2]), cos(x[2]) }, lw[2] = { -cos(x[2]), -sin(x[2]) };
     (void)state;
     m.nu_body = body;
+    m.wheel_geometry = axles_along_x;
     unicycle_model.params_default(p);
-    assert_int_equal(ws_plan_init(&pl, &m, from, to, 4.0, 1.0), 0);
+    assert_int_equal(ws_plan_init(&pl, &m, p, from, to, 4.0, 1.0), 0);
     assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &m, p, &pl, &g, NULL), 0);
     r.x = x[0] + a * fw[0] + b * lw[0];
     r.y = x[1] + a * fw[1] + b * lw[1];
     r.theta = x[2] + e;
+    r.cx = r.x;   /* both axles pass through the origin: it is the flat point */
+    r.cy = r.y;
     r.nu[0] = v_r;
     r.nu[1] = w_r;
     r.nudot[0] = r.nudot[1] = 0.0;
@@ -294,6 +367,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_on_the_reference_the_torque_is_the_inverse_dynamics),
         cmocka_unit_test(test_a_velocity_error_is_fed_back_through_K_v),
+        cmocka_unit_test(test_an_over_actuated_robot_gets_the_least_norm_torque),
+        cmocka_unit_test(test_an_under_actuated_robot_is_refused),
         cmocka_unit_test(test_kanayama_errors_are_taken_in_the_robot_frame),
         cmocka_unit_test(test_feedforward_ignores_the_pose_error),
         cmocka_unit_test(test_computed_torque_inverts_an_offset_mass_centre),

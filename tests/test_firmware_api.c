@@ -14,6 +14,8 @@
 #include <stddef.h>
 #include <string.h>
 
+#include <gsl/gsl_linalg.h>
+
 #include <cmocka.h>
 
 #include "model_check.h"
@@ -296,10 +298,30 @@ static void check_columns(mc_check *c, const ws_model *m, const double x0[], con
             m->rhs(x, tau, p, f[k]);
             for (int i = 0; i < nx; i++) fmax_ = fmax(fmax_, fabs(f[k][i]));
         }
+        /* The rounding of rhs itself, per entry: where an entry is a
+         * difference of larger terms it exceeds an ulp of fmax_ by their
+         * ratio. Measured as the scatter of rhs about its tangent over a few
+         * ulps of v_j, where the tangent moves it by far less. */
+        double noise[nx], v1[nx], base[nx];
+        memset(noise, 0, sizeof noise);
+        m->rhs(x0, tau0, p0, base);
+        for (int k = 1; k <= 3; k++) {
+            memcpy(x, x0, sizeof x);
+            memcpy(tau, tau0, sizeof tau);
+            memcpy(p, p0, sizeof p);
+            v[j] = v0[j] + k * 4 * DBL_EPSILON * (v0[j] != 0 ? fabs(v0[j]) : 1);
+            double dv = v[j] - v0[j];
+            m->rhs(x, tau, p, v1);
+            for (int i = 0; i < nx; i++) {
+                double tangent = (f[2][i] - f[1][i]) / (step[2] - step[1]) * dv;
+                noise[i] = fmax(noise[i], fabs(v1[i] - base[i] - tangent));
+            }
+        }
         for (int i = 0; i < nx; i++) {
             double d1 = (f[2][i] - f[1][i]) / (step[2] - step[1]);
             double d2 = (f[3][i] - f[0][i]) / (step[3] - step[0]);
-            double bound = fabs(d1 - d2) + MC_FD_ULPS * DBL_EPSILON * fmax_ / h;
+            /* d1's rounding: two entries' rounding over 2h. */
+            double bound = fabs(d1 - d2) + MC_FD_ULPS * DBL_EPSILON * fmax_ / h + noise[i] / h;
             mc_expect_sized(c, i, j, J[i * ncol + j], d1, bound, fabs(d1) > 0 ? fabs(d1) : 1);
         }
     }
@@ -337,7 +359,39 @@ static void test_jacobians_match_central_differences(void **state)
     }
 }
 
-/* nu -> wheel rates (on the manifold qdot = S nu) -> odometry -> nu. */
+/* The 2-norm condition number of the wheel rows of S on the platform
+ * velocities eta (its first nnu - nsteer columns): of the driven wheels'
+ * rows when they determine eta, as odometry chooses, else of all wheels'. */
+static double odometry_condition(const ws_model *m, const double S[])
+{
+    int nw = m->nwheel, neta = m->nnu - m->nsteer, first = m->nq - nw;
+    double kappa = INFINITY;
+    for (int pass = 0; pass < 2 && !isfinite(kappa); pass++) {
+        double rows[nw * neta], V[neta * neta], sv[neta], work[neta];
+        int n = 0;
+        for (int w = 0; w < nw; w++) {
+            int driven = 0;
+            for (int j = 0; j < m->ntau; j++) driven |= m->driven_q[j] == first + w;
+            if (pass == 0 && !driven) continue;
+            for (int j = 0; j < neta; j++) rows[n * neta + j] = S[(first + w) * m->nnu + j];
+            n++;
+        }
+        if (n < neta) continue;
+        gsl_matrix_view A = gsl_matrix_view_array(rows, (size_t)n, (size_t)neta);
+        gsl_matrix_view Vv = gsl_matrix_view_array(V, (size_t)neta, (size_t)neta);
+        gsl_vector_view svv = gsl_vector_view_array(sv, (size_t)neta), wv = gsl_vector_view_array(work, (size_t)neta);
+        gsl_linalg_SV_decomp(&A.matrix, &Vv.matrix, &svv.vector, &wv.vector);
+        /* Rank-deficient at this sample's scale: the generator's symbolic
+         * rank test would not have picked these rows. */
+        if (sv[neta - 1] > 1e-8 * sv[0]) kappa = sv[0] / sv[neta - 1];
+    }
+    return kappa;
+}
+
+/* nu -> wheel rates (on the manifold qdot = S nu) -> odometry -> nu; the
+ * steering rates, which odometry reads first, as measured. The rates carry
+ * the rounding of S nu, which the fit amplifies by up to the condition number
+ * of the rows it fits: the bound is IDENTITY_TOL of |nu| times that. */
 static void test_odometry_inverts_wheel_speeds(void **state)
 {
     (void)state;
@@ -345,8 +399,8 @@ static void test_odometry_inverts_wheel_speeds(void **state)
     FOR_EACH_MODEL(m)
     {
         if (!m->odometry) continue;
-        int nq = m->nq, nw = m->nwheel;
-        double dphi[nw], nu[m->nnu];
+        int nq = m->nq, nw = m->nwheel, ns = m->nsteer;
+        double dphi[nw], measured[ns + nw], nu[m->nnu];
         mc_check c;
         mc_rng rng;
         mc_sample *s = mc_sample_new(m);
@@ -359,9 +413,14 @@ static void test_odometry_inverts_wheel_speeds(void **state)
             m->wheel_speeds(s->x, s->p, dphi);
             for (int w = 0; w < nw; w++)  /* the wheel rates are the last rows of qdot = S nu */
                 mc_expect(&c, w, 0, dphi[w], s->qdot[nq - nw + w], fabs(s->qdot[nq - nw + w]) + 1e-300);
-            m->odometry(s->x, dphi, s->p, nu);
-            double size = 0;
+            for (int z = 0; z < ns; z++)
+                measured[z] = s->qdot[m->steer_q[z]];
+            memcpy(measured + ns, dphi, sizeof dphi);
+            m->odometry(s->x, measured, s->p, nu);
+            double size = 0, kappa = odometry_condition(m, s->S);
+            assert_true(isfinite(kappa));
             for (int j = 0; j < m->nnu; j++) size = fmax(size, fabs(s->nu[j]));
+            size *= fmax(1.0, kappa);
             for (int j = 0; j < m->nnu; j++) mc_expect(&c, j, 1, nu[j], s->nu[j], size);
         }
         mc_check_report(&c);

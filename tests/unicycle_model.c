@@ -142,6 +142,24 @@ static double kinetic_energy(const double x[], const double p[])
     return 0.5 * p[0] * x[NQ] * x[NQ] + 0.5 * p[1] * x[NQ + 1] * x[NQ + 1];
 }
 
+/* Two fixed wheels at (0, -1) and (0, 1), axles along body y. */
+static const char *const wheel_names[] = { "right", "left" };
+static const int wheel_type[] = { WS_WHEEL_FIXED, WS_WHEEL_FIXED };
+static const int wheel_steer_q1[] = { 0, 0 };
+
+static void wheel_geometry(const double p[], double out[])
+{
+    int k;
+    (void)p;
+    for (k = 0; k < 2; k++) {
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_X] = 0.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_Y] = k ? 1.0 : -1.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_ANGLE] = 1.5707963267948966;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_OFFSET] = 0.0;
+        out[WS_WHEEL_NGEO * k + WS_WHEEL_RADIUS] = 1.0;
+    }
+}
+
 /* Designated, like the generated glue: the firmware API stays NULL. */
 const ws_model unicycle_model = {
     .name = "unicycle", .source = "tests/unicycle_model.c",
@@ -155,4 +173,6 @@ const ws_model unicycle_model = {
     .constraint_matrix = constraint_matrix, .null_space = null_space, .mass_matrix = mass_matrix,
     .bias_forces = bias_forces, .reduced_mass = reduced_mass, .reduced_bias = reduced_bias,
     .input_map = input_map, .rhs = rhs, .kinetic_energy = kinetic_energy,
+    .wheel_names = wheel_names, .wheel_type = wheel_type, .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_geometry = wheel_geometry,
 };

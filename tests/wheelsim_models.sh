@@ -1,40 +1,61 @@
 #!/bin/sh
-# One wheelsim serves every model in models/: --list-models names them with
-# their Campion class. Each class (2,0) model reaches the paper scenario's
-# goal under its own forward axis (diffdrive: body +x, so the same goal is an
-# S-turn); a model of any other class is refused planning with exit 2 and one
-# line naming its class. Every model runs open loop under constant torques,
-# and the work of those torques balances its kinetic energy.
+# One wheelsim serves every model in models/: --list-models names them, and
+# each (2,0) model reaches the paper scenario's goal and one that turns by
+# 1 rad, under its own forward axis (diffdrive: body +x, so the same goal is
+# an S-turn), exactly and with a 20 % heavier plant. A model of a class the
+# planner does not serve is refused on one line naming its class. Every
+# model runs open loop under small constant torques, and the work of those
+# torques balances its kinetic energy.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
 
 ws 0 --list-models
 cp "$tmp/out.csv" "$tmp/models"
+# Mass and inertia 20 % heavier in the plant than in the controller, from
+# the model's own defaults: the parameters the platform's mass and inertia
+# are named by in the model file.
+heavy() {
+    "$WS" --describe "$1" | awk '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 }
+        on && ($1 == "m_c" || $1 == "I_c") { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }'
+}
 for f in "$(dirname "$0")"/../models/*.toml; do
     m=$(basename "$f" .toml)
     grep -q "^$m	" "$tmp/models" || fail "--list-models lacks $m"
-    line=$(grep "^$m	" "$tmp/models")
-    class=$(echo "$line" | sed -n 's/.*class (\([0-9]\),\([0-9]\)).*/\1,\2/p')
-    ntau=$(echo "$line" | sed -n 's/.*ntau \([0-9]*\).*/\1/p')
-    [ -n "$class" ] && [ -n "$ntau" ] || fail "$m: --list-models line lacks the class or ntau: $line"
-    if [ "$class" = "2,0" ]; then
-        ws 0 --model "$m"
-        head -n 1 "$tmp/out.csv" | grep -q '^t,x,y,theta,' || fail "$m: header $(head -n 1 "$tmp/out.csv")"
-        well_formed "$tmp/out.csv"
-        # As for HILARE: exact feedforward, so only integration error remains.
-        set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
-        lt "$1" 1e-6 && lt "$2" 1e-6 || fail "$m: final error $1 m, $2 rad"
-        ok "$m reaches the goal: error $1 m, $2 rad"
-    else
+    "$WS" --describe "$m" >"$tmp/describe" || fail "--describe $m failed"
+    if ! grep -q "Campion class (2,0)" "$tmp/describe"; then
+        # No planner for this class yet: one line, exit 2, naming the class.
         ws 2 --model "$m"
-        [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "$m: refusal is not one line: $(cat "$tmp/err")"
-        grep -q "class ($class)" "$tmp/err" || fail "$m: refusal does not name class ($class): $(cat "$tmp/err")"
-        ok "$m, class ($class): planning refused in one line"
+        [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^wheelsim: --model $m: Campion class ([0-9],[0-9]): the planner cannot plan" "$tmp/err" ||
+            fail "$m: refusal is not one line naming the class: $(cat "$tmp/err")"
+        ok "$m: its class has no planner yet, refused on one line"
+    else
+        for goal in 1.5,-0.4,0 1.5,-0.4,1.0; do
+            ws 0 --model "$m" --to "$goal"
+            head -n 1 "$tmp/out.csv" | grep -q '^t,x,y,theta,' || fail "$m: header $(head -n 1 "$tmp/out.csv")"
+            well_formed "$tmp/out.csv"
+            # As for HILARE: the exact model, so only integration error remains.
+            # shellcheck disable=SC2046
+            set -- $(pose_error "$tmp/out.csv" $(echo "$goal" | tr , ' '))
+            lt "$1" 1e-6 && lt "$2" 1e-6 || fail "$m --to $goal: final error $1 m, $2 rad"
+            ok "$m reaches $goal: error $1 m, $2 rad"
+            plant=$(heavy "$m")
+            if [ "$(echo $plant | wc -w)" -ne 4 ]; then
+                echo "wheelsim_models: $m names its platform mass and inertia other than m_c, I_c: no mismatch run"
+                continue
+            fi
+            # shellcheck disable=SC2086
+            ws 0 --model "$m" --to "$goal" $plant --goal-tol 0.01,0.02
+            # shellcheck disable=SC2046
+            set -- $(pose_error "$tmp/out.csv" $(echo "$goal" | tr , ' '))
+            lt "$1" 0.01 && lt "$2" 0.02 || fail "$m --to $goal, +20 % mass and inertia: final error $1 m, $2 rad"
+            ok "$m reaches $goal with +20 % mass and inertia: error $1 m, $2 rad"
+        done
     fi
     # Open loop: small torques for a short time keep every model away from
     # its singular configurations (a steering angle of pi/2 for a car).
-    torque=$(yes 0.05 | head -n "$ntau" | paste -sd, -)
-    ws 0 --model "$m" --controller none --torque "$torque" --tf 0.5
+    n=$(sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p' "$tmp/describe")
+    [ -n "$n" ] || fail "$m: --describe does not give the number of inputs"
+    ws 0 --model "$m" --controller none --torque "$(awk -v n="$n" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0.05", (i > 1 ? "," : "") }')" --tf 0.5
     # Without a plan the *_ref columns are NaN by design; all others must be finite.
     awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = $i !~ /_ref$/ }
         { s = ""; for (i = 1; i <= NF; i++) if (keep[i]) s = s (s == "" ? "" : ",") $i; print s }' \
@@ -53,7 +74,8 @@ done
 # --help documents every option and exits 0.
 ws 0 --help
 for o in --model --controller --torque --param --plant-param --from --to --init --tf \
-         --duration --path-gain --stepper --rtol --atol --dt-out --control-rate --max-steps --out; do
+         --duration --path-gain --stepper --rtol --atol --dt-out --control-rate --max-steps --out \
+         --goal-tol; do
     grep -q -- "$o " "$tmp/out.csv" || fail "--help does not document $o"
 done
 ok "--help documents every option"
