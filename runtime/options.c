@@ -1,10 +1,10 @@
 /* options.c: parse and validate wheelsim's command line (see options.h). */
 #include "options.h"
+#include "message.h"
 
 #include <errno.h>
 #include <float.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -65,15 +65,6 @@ const char *ws_options_usage(void)
     return usage;
 }
 
-static int fail(char *err, size_t n, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, n, fmt, ap);
-    va_end(ap);
-    return -1;
-}
-
 /* ---- numbers and vectors ---------------------------------------------- */
 
 /* A finite number spanning all of [s, end). */
@@ -118,9 +109,9 @@ static int vector_option(const char *opt, const char *val, double *v, int n,
 {
     int k = parse_vector(val, v, n);
     if (k < 0)
-        return fail(err, errlen, "%s %s: not a list of %d finite numbers", opt, val, n);
+        return ws_message(err, errlen, "%s %s: not a list of %d finite numbers", opt, val, n);
     if (k != n)
-        return fail(err, errlen, "%s %s: %d values, expected %d", opt, val, k, n);
+        return ws_message(err, errlen, "%s %s: %d values, expected %d", opt, val, k, n);
     return 0;
 }
 
@@ -129,9 +120,9 @@ static int number_option(const char *opt, const char *val, double *v, int positi
                          char *err, size_t errlen)
 {
     if (parse_number(val, val + strlen(val), v))
-        return fail(err, errlen, "%s %s: not a finite number", opt, val);
+        return ws_message(err, errlen, "%s %s: not a finite number", opt, val);
     if (positive ? !(*v > 0.0) : !(*v >= 0.0))
-        return fail(err, errlen, "%s %s: must be %s", opt, val, positive ? "positive" : "non-negative");
+        return ws_message(err, errlen, "%s %s: must be %s", opt, val, positive ? "positive" : "non-negative");
     return 0;
 }
 
@@ -190,19 +181,19 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
             continue;
         }
         if (strncmp(arg, "--", 2) != 0)
-            return fail(err, errlen, "unexpected argument '%s' (see --help)", arg);
+            return ws_message(err, errlen, "unexpected argument '%s' (see --help)", arg);
         /* --name=value or --name value */
         eq = strchr(arg, '=');
         len = eq ? (size_t)(eq - arg) : strlen(arg);
         if (len >= sizeof name)
-            return fail(err, errlen, "unknown option '%.40s...' (see --help)", arg);
+            return ws_message(err, errlen, "unknown option '%.40s...' (see --help)", arg);
         memcpy(name, arg, len);
         name[len] = '\0';
 
         if (strcmp(name, "--help") == 0 || strcmp(name, "--list-models") == 0 ||
             strcmp(name, "--hold") == 0) {
             if (eq)
-                return fail(err, errlen, "%s takes no value", name);
+                return ws_message(err, errlen, "%s takes no value", name);
             if (strcmp(name, "--help") == 0)
                 o->help = 1;
             else if (strcmp(name, "--hold") == 0)
@@ -224,9 +215,9 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
               IS("--rtol") || IS("--atol") || IS("--dt-out") || IS("--control-rate") ||
               IS("--max-steps") || IS("--out") || IS("--describe") || IS("--torque-limit") ||
               IS("--goal-tol") || IS("--inputs") || IS("--mu")))
-            return fail(err, errlen, "unknown option '%s' (see --help)", name);
+            return ws_message(err, errlen, "unknown option '%s' (see --help)", name);
         if (!val)
-            return fail(err, errlen, "%s needs a value", name);
+            return ws_message(err, errlen, "%s needs a value", name);
 
         if (IS("--model")) {
             o->model = val;
@@ -236,7 +227,7 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
             o->torque_limit = val;
         } else if (IS("--inputs")) {
             if (*val == '\0')
-                return fail(err, errlen, "--inputs: empty file name");
+                return ws_message(err, errlen, "--inputs: empty file name");
             o->inputs = val;
         } else if (IS("--controller")) {
             o->controller_given = 1;
@@ -247,7 +238,7 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
             else if (strcmp(val, "none") == 0)
                 o->controller = WS_CONTROL_NONE;
             else
-                return fail(err, errlen, "--controller %s: expected track, feedforward or none", val);
+                return ws_message(err, errlen, "--controller %s: expected track, feedforward or none", val);
             o->controller_name = val;
         } else if (IS("--torque")) {
             o->torque = val;
@@ -262,12 +253,12 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
         } else if (IS("--kv")) {
             if (vector_option(name, val, o->gains.kv, 2, err, errlen)) return -1;
             if (!(o->gains.kv[0] >= 0.0 && o->gains.kv[1] >= 0.0))
-                return fail(err, errlen, "--kv %s: gains must be non-negative", val);
+                return ws_message(err, errlen, "--kv %s: gains must be non-negative", val);
         } else if (IS("--param") || IS("--plant-param")) {
             if (!strchr(val, '='))
-                return fail(err, errlen, "%s %s: expected NAME=VALUE", name, val);
+                return ws_message(err, errlen, "%s %s: expected NAME=VALUE", name, val);
             if (o->nsettings == WS_MAX_SETTINGS)
-                return fail(err, errlen, "%s %s: more than %d parameter settings", name, val, WS_MAX_SETTINGS);
+                return ws_message(err, errlen, "%s %s: more than %d parameter settings", name, val, WS_MAX_SETTINGS);
             o->setting[o->nsettings] = val;
             o->plant_only[o->nsettings] = IS("--plant-param");
             o->nsettings++;
@@ -283,7 +274,7 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
                 o->goal_tol[1] = o->goal_tol[0];
             }
             if (!(o->goal_tol[0] > 0.0 && o->goal_tol[1] > 0.0))
-                return fail(err, errlen, "--goal-tol %s: tolerances must be positive", val);
+                return ws_message(err, errlen, "--goal-tol %s: tolerances must be positive", val);
         } else if (IS("--tf")) {
             if (number_option(name, val, &o->tf, 1, err, errlen)) return -1;
         } else if (IS("--duration")) {
@@ -294,14 +285,14 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
         } else if (IS("--stepper")) {
             o->stepper = ws_sim_stepper(val);
             if (!o->stepper)
-                return fail(err, errlen, "--stepper %s: expected rk8pd, rkf45, rkck, rk4 or msadams", val);
+                return ws_message(err, errlen, "--stepper %s: expected rk8pd, rkf45, rkck, rk4 or msadams", val);
             o->stepper_name = val;
         } else if (IS("--rtol")) {
             if (number_option(name, val, &o->rtol, 1, err, errlen)) return -1;
             /* Below ~10 ulp no step can meet the tolerance; at 1 or more
              * there is no accuracy left to ask for. */
             if (o->rtol < 10.0 * DBL_EPSILON || o->rtol >= 1.0)
-                return fail(err, errlen, "--rtol %s: outside [%.2g, 1): no double-precision "
+                return ws_message(err, errlen, "--rtol %s: outside [%.2g, 1): no double-precision "
                             "integration can honour it", val, 10.0 * DBL_EPSILON);
         } else if (IS("--atol")) {
             if (number_option(name, val, &o->atol, 1, err, errlen)) return -1;
@@ -318,10 +309,10 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
             errno = 0;
             o->max_steps = strtoul(val, &stop, 10);
             if (!(*val >= '0' && *val <= '9') || *stop != '\0' || errno || o->max_steps == 0)
-                return fail(err, errlen, "--max-steps %s: expected a positive integer", val);
+                return ws_message(err, errlen, "--max-steps %s: expected a positive integer", val);
         } else if (IS("--out")) {
             if (*val == '\0')
-                return fail(err, errlen, "--out: empty file name");
+                return ws_message(err, errlen, "--out: empty file name");
             o->out = strcmp(val, "-") == 0 ? NULL : val;
         }
 #undef IS
@@ -330,29 +321,29 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
     if (o->duration < 0.0)
         o->duration = o->tf;
     if (o->duration / o->dt_out > MAX_EVENTS)
-        return fail(err, errlen, "--dt-out %s: more than %.0e output rows over %g s",
+        return ws_message(err, errlen, "--dt-out %s: more than %.0e output rows over %g s",
                     o->dt_out_arg, MAX_EVENTS, o->duration);
     if (o->duration * o->control_rate > MAX_EVENTS)
-        return fail(err, errlen, "--control-rate %s: more than %.0e samples over %g s",
+        return ws_message(err, errlen, "--control-rate %s: more than %.0e samples over %g s",
                     o->rate_arg, MAX_EVENTS, o->duration);
     if (o->path_gain == 0.0) {
         o->path_gain = hypot(o->to[0] - o->from[0], o->to[1] - o->from[1]);
         if (!(o->path_gain > 0.0))
-            return fail(err, errlen, "--from and --to are at the same position: "
+            return ws_message(err, errlen, "--from and --to are at the same position: "
                         "give --path-gain to set the size of the manoeuvre");
     }
     if (o->inputs && o->controller_given)
-        return fail(err, errlen, "--inputs %s: a replay is open loop; it takes no --controller", o->inputs);
+        return ws_message(err, errlen, "--inputs %s: a replay is open loop; it takes no --controller", o->inputs);
     if (o->inputs && o->torque)
-        return fail(err, errlen, "--torque %s: --inputs %s already gives the torques", o->torque, o->inputs);
+        return ws_message(err, errlen, "--torque %s: --inputs %s already gives the torques", o->torque, o->inputs);
     if (o->hold && !o->inputs)
-        return fail(err, errlen, "--hold: only used with --inputs");
+        return ws_message(err, errlen, "--hold: only used with --inputs");
     if (o->inputs) {
         o->controller = WS_CONTROL_NONE;
         o->controller_name = "replay";
     }
     if (o->torque && o->controller != WS_CONTROL_NONE)
-        return fail(err, errlen, "--torque %s: only used with --controller none", o->torque);
+        return ws_message(err, errlen, "--torque %s: only used with --controller none", o->torque);
     return 0;
 }
 
@@ -380,11 +371,11 @@ static int check_params(const ws_model *m, const double p[], const char *opt,
     int k;
     for (k = 0; k < m->nparam; k++)
         if (!(fabs(p[k]) <= ABSURD))
-            return fail(err, errlen, "%s: parameter %s = %g is absurd (beyond %g)", opt,
+            return ws_message(err, errlen, "%s: parameter %s = %g is absurd (beyond %g)", opt,
                         m->param_names[k], p[k], ABSURD);
     v = malloc(sizeof(double) * (size_t)(m->ncheck > 0 ? m->ncheck : 1));
     if (!v)
-        return fail(err, errlen, "out of memory");
+        return ws_message(err, errlen, "out of memory");
     m->check_values(p, v);
     for (k = 0; k < m->ncheck; k++) {
         const int b = m->check_bound[k];
@@ -396,7 +387,7 @@ static int check_params(const ws_model *m, const double p[], const char *opt,
         else if (b == 2 && !(v[k] >= 0.0))
             need = "must not be negative";
         if (need) {
-            int r = fail(err, errlen, "%s: %s (%s) %s, is %g", opt, m->check_what[k],
+            int r = ws_message(err, errlen, "%s: %s (%s) %s, is %g", opt, m->check_what[k],
                          m->check_text[k], need, v[k]);
             free(v);
             return r;
@@ -414,12 +405,12 @@ static int check_inertia(const ws_model *m, const double p[], const double x[],
     double *H = malloc(sizeof(double) * (size_t)(m->nnu * m->nnu));
     int j;
     if (!H)
-        return fail(err, errlen, "out of memory");
+        return ws_message(err, errlen, "out of memory");
     m->reduced_mass(x, p, H);
     j = ws_definite_fails(H, m->nnu);
     free(H);
     if (j >= 0)
-        return fail(err, errlen, "%s: velocity %s has no inertia at these parameters "
+        return ws_message(err, errlen, "%s: velocity %s has no inertia at these parameters "
                     "(the reduced mass matrix H is singular)", opt, m->nu_names[j]);
     return 0;
 }
@@ -474,7 +465,7 @@ int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
         if (k < 0) {
             size_t used;
             int j;
-            fail(err, errlen, "%s %s: model %s has no parameter '%.*s' (it has:", opt, s, m->name,
+            ws_message(err, errlen, "%s %s: model %s has no parameter '%.*s' (it has:", opt, s, m->name,
                  (int)(eq - s), s);
             for (j = 0; j < m->nparam && (used = strlen(err)) + 2 < errlen; j++)
                 snprintf(err + used, errlen - used, " %s", m->param_names[j]);
@@ -484,7 +475,7 @@ int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
             return -1;
         }
         if (parse_number(eq + 1, eq + 1 + strlen(eq + 1), &v))
-            return fail(err, errlen, "%s %s: '%s' is not a finite number", opt, s, eq + 1);
+            return ws_message(err, errlen, "%s %s: '%s' is not a finite number", opt, s, eq + 1);
         p_plant[k] = v;
         if (!o->plant_only[i])
             p_ctrl[k] = v;
@@ -496,7 +487,7 @@ int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
 
     if (o->controller == WS_CONTROL_NONE && !o->inputs) {
         if (!o->torque)
-            return fail(err, errlen, "--controller none needs --torque with %d values", m->ntau);
+            return ws_message(err, errlen, "--controller none needs --torque with %d values", m->ntau);
         if (vector_option("--torque", o->torque, torque, m->ntau, err, errlen))
             return -1;
     }
@@ -510,7 +501,7 @@ int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
         }
         for (i = 0; i < m->ntau; i++)
             if (!(limit[i] > 0.0))
-                return fail(err, errlen, "--torque-limit %s: limits must be positive (N m)", o->torque_limit);
+                return ws_message(err, errlen, "--torque-limit %s: limits must be positive (N m)", o->torque_limit);
     } else {
         for (i = 0; i < m->ntau; i++)
             limit[i] = HUGE_VAL;
@@ -524,7 +515,7 @@ int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
         double *beta = malloc(sizeof(double) * (size_t)(m->ncastor > 0 ? m->ncastor : 1));
         if (!beta || start_twist(m, p_plant, twist)) {
             free(beta);
-            return fail(err, errlen, "out of memory");
+            return ws_message(err, errlen, "out of memory");
         }
         for (i = 0; i < nx; i++)
             x0[i] = 0.0;
@@ -537,7 +528,7 @@ int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
         x0[2] = o->from[2];
         for (i = 0; i < m->nq; i++)
             if (!isfinite(x0[i]))
-                return fail(err, errlen, "model %s: castor_trail is not finite at these parameters",
+                return ws_message(err, errlen, "model %s: castor_trail is not finite at these parameters",
                             m->name);
     }
     if (o->nsettings > 0) {

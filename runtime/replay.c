@@ -1,21 +1,12 @@
 /* replay.c: read and interpolate a logged input history (see replay.h). */
 #define _POSIX_C_SOURCE 200809L   /* getline */
 #include "replay.h"
+#include "message.h"
 
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
-
-static int fail(char *err, size_t n, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, n, fmt, ap);
-    va_end(ap);
-    return -1;
-}
 
 /* Split line (modified in place) at commas into at most max fields. Returns
  * the field count, or max + 1 when there are more. */
@@ -60,11 +51,11 @@ static int find_columns(const ws_model *m, char **name, int ncol, int *col, char
         for (j = 0; j < ncol; j++)
             if (strcmp(name[j], want) == 0) {
                 if (col[k] >= 0)
-                    return fail(err, errlen, "line 1: column '%s' appears twice", want);
+                    return ws_message(err, errlen, "line 1: column '%s' appears twice", want);
                 col[k] = j;
             }
         if (col[k] < 0)
-            return fail(err, errlen, "line 1: no column '%s' (needs t and one column per input of "
+            return ws_message(err, errlen, "line 1: no column '%s' (needs t and one column per input of "
                         "model %s)", want, m->name);
     }
     return 0;
@@ -102,7 +93,7 @@ int ws_replay_load(ws_replay *r, const ws_model *m, FILE *f, int hold, char *err
     field = malloc(sizeof(char *) * (MAX_COLUMNS + 1));
     col = malloc(sizeof(int) * (size_t)(m->ntau + 1));
     if (!field || !col) {
-        fail(err, errlen, "out of memory");
+        ws_message(err, errlen, "out of memory");
         goto out;
     }
     while (getline(&line, &len, f) != -1) {
@@ -112,7 +103,7 @@ int ws_replay_load(ws_replay *r, const ws_model *m, FILE *f, int hold, char *err
         if (lineno == 1) {
             ncol = split(line, field, MAX_COLUMNS);
             if (ncol > MAX_COLUMNS) {
-                fail(err, errlen, "line 1: more than %d columns", MAX_COLUMNS);
+                ws_message(err, errlen, "line 1: more than %d columns", MAX_COLUMNS);
                 goto out;
             }
             if (find_columns(m, field, ncol, col, err, errlen))
@@ -120,23 +111,23 @@ int ws_replay_load(ws_replay *r, const ws_model *m, FILE *f, int hold, char *err
             continue;
         }
         if (line[0] == '\0') {
-            fail(err, errlen, "line %ld: empty line", lineno);
+            ws_message(err, errlen, "line %ld: empty line", lineno);
             goto out;
         }
         n = split(line, field, ncol);
         if (n != ncol) {
-            fail(err, errlen, "line %ld: %s%d fields, the header has %d", lineno,
+            ws_message(err, errlen, "line %ld: %s%d fields, the header has %d", lineno,
                  n > ncol ? "more than " : "", n > ncol ? ncol : n, ncol);
             goto out;
         }
         if (r->nrow == cap && grow(r, &cap)) {
-            fail(err, errlen, "line %ld: out of memory", lineno);
+            ws_message(err, errlen, "line %ld: out of memory", lineno);
             goto out;
         }
         for (k = 0; k <= m->ntau; k++) {
             double v;
             if (!finite_number(field[col[k]], &v)) {
-                fail(err, errlen, "line %ld: column '%s': '%.40s' is not a finite number", lineno,
+                ws_message(err, errlen, "line %ld: column '%s': '%.40s' is not a finite number", lineno,
                      k ? m->tau_names[k - 1] : "t", field[col[k]]);
                 goto out;
             }
@@ -146,27 +137,27 @@ int ws_replay_load(ws_replay *r, const ws_model *m, FILE *f, int hold, char *err
                 r->tau[r->nrow * r->ntau + k - 1] = v;
         }
         if (r->nrow == 0 && r->t[0] != 0.0) {
-            fail(err, errlen, "line %ld: the first time is %.17g; the history must start at t = 0",
+            ws_message(err, errlen, "line %ld: the first time is %.17g; the history must start at t = 0",
                  lineno, r->t[0]);
             goto out;
         }
         if (r->nrow > 0 && !(r->t[r->nrow] > r->t[r->nrow - 1])) {
-            fail(err, errlen, "line %ld: t = %.17g does not increase (previous row %.17g)", lineno,
+            ws_message(err, errlen, "line %ld: t = %.17g does not increase (previous row %.17g)", lineno,
                  r->t[r->nrow], r->t[r->nrow - 1]);
             goto out;
         }
         r->nrow++;
     }
     if (ferror(f)) {
-        fail(err, errlen, "read error: %s", strerror(errno ? errno : EIO));
+        ws_message(err, errlen, "read error: %s", strerror(errno ? errno : EIO));
         goto out;
     }
     if (lineno == 0) {
-        fail(err, errlen, "the file is empty (needs a header line and rows)");
+        ws_message(err, errlen, "the file is empty (needs a header line and rows)");
         goto out;
     }
     if (r->nrow == 0) {
-        fail(err, errlen, "line %ld: no rows after the header", lineno);
+        ws_message(err, errlen, "line %ld: no rows after the header", lineno);
         goto out;
     }
     status = 0;
