@@ -1,6 +1,9 @@
 # make fuzz: a bounded libFuzzer run (clang, -fsanitize=fuzzer,address) of the
 # model loader and derivation front end, seeded with every model file we have.
-# Not part of TESTS; .ci/run runs it for FUZZ_SECONDS.
+# Not part of TESTS; .ci/run runs it for FUZZ_SECONDS. A crash, leak, OOM or a
+# unit over -timeout fails the run; libFuzzer's slow-unit reports (over 10 s,
+# from the symbolic firmware functions of 5-wheel models under ASan) are
+# listed but do not fail it.
 FUZZ_SECONDS ?= 60
 FUZZ_DIR     := build/fuzz
 FUZZ_SRCS    := $(filter-out gen/main.cpp,$(GEN_SRCS))
@@ -17,6 +20,8 @@ fuzz-run: $(FUZZ_DIR)/fuzz_model
 	    -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -timeout=20 -rss_limit_mb=4096 \
 	    -artifact_prefix=$(FUZZ_DIR)/crashes/ -print_final_stats=1 $(FUZZ_DIR)/corpus >$(FUZZ_DIR)/log 2>&1; \
 	    status=$$?; grep -E 'ERROR|SUMMARY|Test unit|stat::(number_of_executed_units|new_units_added|peak_rss)' $(FUZZ_DIR)/log; \
-	    if [ $$status -ne 0 ] || [ -n "$$(ls $(FUZZ_DIR)/crashes)" ]; then \
+	    slow=$$(ls $(FUZZ_DIR)/crashes | grep -c '^slow-unit-'); \
+	    [ "$$slow" -eq 0 ] || echo "fuzz: $$slow unit(s) slower than 10 s (kept in $(FUZZ_DIR)/crashes; not failures below -timeout)"; \
+	    if [ $$status -ne 0 ] || [ -n "$$(ls $(FUZZ_DIR)/crashes | grep -v '^slow-unit-')" ]; then \
 	        echo "fuzz: FAILED (exit $$status; see $(FUZZ_DIR)/log and $(FUZZ_DIR)/crashes)"; exit 1; fi; \
 	    echo "fuzz: no crash in $(FUZZ_SECONDS) s"
