@@ -3,6 +3,8 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "residual.h"
+
 /* fflush reports the errors that buffered writes deferred (a full disk). */
 static int finish_line(FILE *out)
 {
@@ -23,11 +25,11 @@ int ws_csv_header(FILE *out, const ws_model *m)
         fprintf(out, ",d%s", m->q_names[i]);
     for (i = 0; i < m->ntau; i++)
         fprintf(out, ",%s", m->tau_names[i]);
-    fputs(",x_ref,y_ref,theta_ref,energy", out);
+    fputs(",x_ref,y_ref,theta_ref,energy,constraint_residual", out);
     return finish_line(out);
 }
 
-int ws_csv_row(FILE *out, const ws_model *m, const ws_sim_row *row)
+int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row)
 {
     int i;
     fprintf(out, "%.17g", row->t);
@@ -40,5 +42,6 @@ int ws_csv_row(FILE *out, const ws_model *m, const ws_sim_row *row)
     for (i = 0; i < 3; i++)
         fprintf(out, ",%.17g", row->ref[i]);
     fprintf(out, ",%.17g", row->energy);
+    fprintf(out, ",%.17g", ws_constraint_residual(m, p, row->x, row->qdot));
     return finish_line(out);
 }

@@ -1,7 +1,8 @@
 /* csv.h: the simulation's CSV output.
  *
  * Columns: t; the state [q; nu] under the model's names; q dot as d<name>;
- * the inputs; x_ref, y_ref, theta_ref; energy. Numbers are printed with
+ * the inputs; x_ref, y_ref, theta_ref; energy; constraint_residual, the
+ * norm of A(q) q dot at the plant's parameters (residual.h). Numbers are printed with
  * %.17g, so every double reads back exactly. The program never calls
  * setlocale, so printf runs in the C locale and the decimal point is '.'.
  * Every call flushes, so rows already written survive a later failure. */
@@ -17,7 +18,8 @@
  * a write error (errno says which). */
 int ws_csv_header(FILE *out, const ws_model *m);
 
-/* Write one row. Returns 0, or GSL_EFAILED on a write error. */
-int ws_csv_row(FILE *out, const ws_model *m, const ws_sim_row *row);
+/* Write one row; p[nparam] are the plant's parameters. Returns 0, or
+ * GSL_EFAILED on a write error. */
+int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row);
 
 #endif

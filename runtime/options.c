@@ -54,6 +54,8 @@ static const char usage[] =
     "  --control-rate HZ      sample the controller with a zero-order hold (default: continuous)\n"
     "  --max-steps N          fail after N accepted integration steps (default 1000000)\n"
     "  --out FILE             write the CSV to FILE (- or no --out: stdout)\n"
+    "  --footprint FILE       also write the robot's outline, wheels and mass centre at\n"
+    "                         every output row, for scripts/plot\n"
     "  -h, --help             this text\n"
     "\n"
     "Exit status: 0 success; 1 the integration failed (rows so far are kept);\n"
@@ -214,7 +216,7 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
               IS("--tf") || IS("--duration") || IS("--path-gain") || IS("--stepper") ||
               IS("--rtol") || IS("--atol") || IS("--dt-out") || IS("--control-rate") ||
               IS("--max-steps") || IS("--out") || IS("--describe") || IS("--torque-limit") ||
-              IS("--goal-tol") || IS("--inputs") || IS("--mu")))
+              IS("--goal-tol") || IS("--inputs") || IS("--mu") || IS("--footprint")))
             return ws_message(err, errlen, "unknown option '%s' (see --help)", name);
         if (!val)
             return ws_message(err, errlen, "%s needs a value", name);
@@ -314,6 +316,10 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
             if (*val == '\0')
                 return ws_message(err, errlen, "--out: empty file name");
             o->out = strcmp(val, "-") == 0 ? NULL : val;
+        } else if (IS("--footprint")) {
+            if (*val == '\0')
+                return ws_message(err, errlen, "--footprint: empty file name");
+            o->footprint = val;
         }
 #undef IS
     }

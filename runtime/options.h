@@ -42,6 +42,7 @@ typedef struct ws_options {
     const char *dt_out_arg, *rate_arg;   /* as typed, for messages */
     unsigned long max_steps;             /* --max-steps */
     const char *out;                     /* --out; NULL: stdout */
+    const char *footprint;               /* --footprint FILE; NULL: none */
     ws_gains gains;                      /* --kx --ky --ktheta --kv */
     int nsettings;
     const char *setting[WS_MAX_SETTINGS];  /* "NAME=VALUE", in command-line order */

@@ -17,6 +17,7 @@
 
 #include "control.h"
 #include "csv.h"
+#include "footprint.h"
 #include "options.h"
 #include "plan.h"
 #include "replay.h"
@@ -33,7 +34,10 @@ enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2, EXIT_MISSED = 3, EXIT_
 typedef struct report {
     const ws_model *m;
     FILE *out;
+    FILE *fp_out;          /* --footprint, or NULL */
+    ws_footprint fp;
     int write_errno;       /* non-zero once a write failed */
+    const char *write_what; /* the option naming the file that failed */
     unsigned long rows;
     double t, pose[3], energy0, energy, work;
     double peak_energy;    /* max T: the scale of the energy balance */
@@ -78,8 +82,14 @@ static void on_step(void *ctx, const ws_sim_row *row)
 static int on_row(void *ctx, const ws_sim_row *row)
 {
     report *r = ctx;
-    if (ws_csv_row(r->out, r->m, row)) {
+    if (ws_csv_row(r->out, r->m, r->p_plant, row)) {
         r->write_errno = errno ? errno : EIO;
+        r->write_what = "--out";
+        return -1;
+    }
+    if (r->fp_out && ws_footprint_block(r->fp_out, &r->fp, row->t, row->x, r->rows == 0)) {
+        r->write_errno = errno ? errno : EIO;
+        r->write_what = "--footprint";
         return -1;
     }
     if (r->rows == 0)
@@ -93,6 +103,23 @@ static int on_row(void *ctx, const ws_sim_row *row)
     r->work = row->work;
     track_peaks(r, row);
     return 0;
+}
+
+/* Whether path can be opened for writing, checked before --out truncates
+ * anything; a file created by the check is removed again. errno says why not. */
+static int writable(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    const int existed = f != NULL;
+    if (f)
+        fclose(f);
+    f = fopen(path, "a");
+    if (!f)
+        return 0;
+    fclose(f);
+    if (!existed)
+        remove(path);
+    return 1;
 }
 
 static const ws_model *find_model(const char *name)
@@ -147,6 +174,13 @@ static void describe(FILE *f, const ws_model *m)
     fprintf(f, "inputs tau (--torque, --torque-limit, %d values):", m->ntau);
     for (i = 0; i < m->ntau; i++)
         fprintf(f, " %s", m->tau_names[i]);
+    fprintf(f, "\nwheels (%d):", m->nwheel);
+    for (i = 0; i < m->nwheel; i++) {
+        const int sq = m->wheel_steer_q1 ? m->wheel_steer_q1[i] : 0;
+        fprintf(f, " %s %s%s%s%s", m->wheel_names[i],
+                m->wheel_type[i] == WS_WHEEL_CASTOR ? "castor" : "fixed", sq ? " steered by " : "",
+                sq ? m->q_names[sq - 1] : "", i + 1 < m->nwheel ? "," : "");
+    }
     fprintf(f, "\n");
     free(p);
 }
@@ -365,6 +399,20 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
+    if (o.footprint) {
+        status = ws_footprint_init(&r.fp, m, p_plant);
+        if (status) {
+            fprintf(stderr, "wheelsim: --footprint %s: %s\n", o.footprint, status == GSL_ENOMEM ?
+                    "out of memory" : "the model gives no wheel geometry to draw");
+            code = status == GSL_ENOMEM ? EXIT_INTEGRATION : EXIT_INPUT;
+            goto done;
+        }
+        if (!writable(o.footprint)) {
+            fprintf(stderr, "wheelsim: --footprint %s: cannot open: %s\n", o.footprint, strerror(errno));
+            code = EXIT_INPUT;
+            goto done;
+        }
+    }
     out_name = o.out ? o.out : "stdout";
     r.out = o.out ? fopen(o.out, "w") : stdout;
     if (!r.out) {
@@ -374,6 +422,12 @@ int main(int argc, char **argv)
     }
     if (ws_csv_header(r.out, m)) {
         fprintf(stderr, "wheelsim: --out %s: cannot write: %s\n", out_name,
+                strerror(errno ? errno : EIO));
+        code = EXIT_INPUT;
+        goto done;
+    }
+    if (o.footprint && (!(r.fp_out = fopen(o.footprint, "w")) || ws_footprint_header(r.fp_out, &r.fp))) {
+        fprintf(stderr, "wheelsim: --footprint %s: cannot write: %s\n", o.footprint,
                 strerror(errno ? errno : EIO));
         code = EXIT_INPUT;
         goto done;
@@ -407,8 +461,9 @@ int main(int argc, char **argv)
     wall = now() - t0;
 
     if (r.write_errno) {
-        fprintf(stderr, "wheelsim: --out %s: cannot write the row at t = %.17g s: %s\n",
-                out_name, st.t, strerror(r.write_errno));
+        fprintf(stderr, "wheelsim: %s %s: cannot write the row at t = %.17g s: %s\n", r.write_what,
+                strcmp(r.write_what, "--out") == 0 ? out_name : o.footprint, st.t,
+                strerror(r.write_errno));
         code = EXIT_INPUT;
         goto done;
     }
@@ -445,6 +500,11 @@ done:
         fprintf(stderr, "wheelsim: --out %s: cannot close: %s\n", out_name, strerror(errno));
         code = EXIT_INPUT;
     }
+    if (r.fp_out && fclose(r.fp_out) == EOF && code == EXIT_OK) {
+        fprintf(stderr, "wheelsim: --footprint %s: cannot close: %s\n", o.footprint, strerror(errno));
+        code = EXIT_INPUT;
+    }
+    ws_footprint_free(&r.fp);
     ws_replay_free(&replay);
     free(mem);
     return code;
