@@ -61,8 +61,9 @@ MODEL ?= hilare
 run: deps
 	@$(MAKE) --no-print-directory $(BUILD)/wheelsim
 	@mkdir -p $(OUT)
-	$(BUILD)/wheelsim --model $(MODEL) --out $(OUT)/$(MODEL).csv
-	scripts/plot $(OUT)/$(MODEL).csv $(OUT)
+	$(BUILD)/wheelsim --model $(MODEL) --out $(OUT)/$(MODEL).csv --footprint $(OUT)/$(MODEL).footprint.csv
+	scripts/plot --animate $(if $(wildcard models/$(MODEL).captions),--captions models/$(MODEL).captions) \
+	    $(OUT)/$(MODEL).csv $(OUT)/$(MODEL).footprint.csv $(OUT)
 
 test:
 	@scripts/deps test

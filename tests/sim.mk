@@ -47,4 +47,5 @@ TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim \
              tests/wheelsim_free_motion.sh tests/wheelsim_work.sh tests/wheelsim_models.sh \
              tests/wheelsim_bad_input.sh tests/wheelsim_inputs.sh tests/wheelsim_failure.sh tests/wheelsim_faults.sh \
              tests/wheelsim_plot.sh tests/wheelsim_valgrind.sh tests/wheelsim_slip.sh \
-             tests/wheelsim_offaxle.sh tests/wheelsim_replay.sh
+             tests/wheelsim_offaxle.sh tests/wheelsim_replay.sh tests/wheelsim_footprint.sh \
+             tests/wheelsim_residual.sh
