@@ -1,5 +1,5 @@
 #!/bin/sh
-# Valgrind memcheck of the paper run: 0 errors and 0 bytes
+# Valgrind memcheck of the paper run, with its footprint: 0 errors and 0 bytes
 # definitely lost. Skipped for a sanitizer build (make test SANITIZE=1),
 # whose AddressSanitizer already checks memory and cannot run under valgrind.
 set -eu
@@ -13,7 +13,7 @@ command -v valgrind >/dev/null 2>&1 || fail "valgrind not installed (scripts/dep
 
 set +e
 valgrind --tool=memcheck --leak-check=full --errors-for-leak-kinds=definite \
-    --error-exitcode=99 "$WS" --out "$tmp/paper.csv" >"$tmp/vg" 2>&1
+    --error-exitcode=99 "$WS" --out "$tmp/paper.csv" --footprint "$tmp/fp.csv" >"$tmp/vg" 2>&1
 status=$?
 set -e
 [ "$status" -eq 0 ] || { tail -n 30 "$tmp/vg" >&2; fail "valgrind exit status $status"; }
@@ -26,7 +26,7 @@ ok "$(grep 'ERROR SUMMARY' "$tmp/vg" | sed 's/^==[0-9]*== //'); $(grep -E 'defin
 # The failing path frees everything too.
 set +e
 valgrind --tool=memcheck --leak-check=full --errors-for-leak-kinds=definite \
-    --error-exitcode=99 "$WS" --max-steps 50 --out "$tmp/short.csv" >"$tmp/vg" 2>&1
+    --error-exitcode=99 "$WS" --max-steps 50 --out "$tmp/short.csv" --footprint "$tmp/fp.csv" >"$tmp/vg" 2>&1
 status=$?
 set -e
 [ "$status" -eq 1 ] || { tail -n 30 "$tmp/vg" >&2; fail "valgrind on a failing run: exit status $status"; }
