@@ -22,6 +22,9 @@ $(SIMT)/test_control: $(SIMT)/test_control.o $(SIMT)/unicycle_model.o \
                       $(BUILD)/runtime/plan.o $(BUILD)/runtime/control.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
+$(SIMT)/test_footprint: $(SIMT)/test_footprint.o $(SIMT)/unicycle_model.o $(BUILD)/runtime/footprint.o
+	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
+
 $(SIMT)/test_sim: $(SIMT)/test_sim.o $(SIMT)/unicycle_model.o $(WS_LIB_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
@@ -41,8 +44,9 @@ $(SIMT)/wheelsim_all: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(GSL_LIBS) -lm -o $@
 
 TEST_BINS += $(BUILD)/wheelsim $(SIMT)/wheelsim_all $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim \
+             $(SIMT)/test_footprint \
              $(SIMT)/wheelsim_unicycle
-TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim \
+TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/test_footprint \
              tests/wheelsim_paper.sh tests/wheelsim_mismatch.sh tests/wheelsim_sampled.sh \
              tests/wheelsim_free_motion.sh tests/wheelsim_work.sh tests/wheelsim_models.sh \
              tests/wheelsim_bad_input.sh tests/wheelsim_inputs.sh tests/wheelsim_failure.sh tests/wheelsim_faults.sh \
