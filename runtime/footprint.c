@@ -54,15 +54,16 @@ int ws_footprint_init(ws_footprint *f, const ws_model *m, const double p[])
     f->m = m;
     f->p = p;
     f->nhull = 0;
-    f->hull = f->geo = f->M = NULL;
+    f->hull = f->geo = f->M = f->beta = NULL;
     if (!m->wheel_geometry || nw < 1)
         return GSL_EINVAL;
     f->geo = malloc(sizeof(double) * (size_t)(WS_WHEEL_NGEO * nw));
     f->M = malloc(sizeof(double) * (size_t)(m->nq * m->nq));
+    f->beta = malloc(sizeof(double) * (size_t)(m->nsteerable > 0 ? m->nsteerable : 1));
     /* Up to two points per wheel, each padded by PAD_POINTS. */
     pts = malloc(sizeof(double) * (size_t)(2 * 2 * nw * PAD_POINTS));
     f->hull = malloc(sizeof(double) * (size_t)(2 * (2 * nw * PAD_POINTS + 1)));
-    if (!f->geo || !f->M || !pts || !f->hull) {
+    if (!f->geo || !f->M || !f->beta || !pts || !f->hull) {
         free(pts);
         ws_footprint_free(f);
         return GSL_ENOMEM;
@@ -75,7 +76,7 @@ int ws_footprint_init(ws_footprint *f, const ws_model *m, const double p[])
         /* A fixed wheel's bar is part of the body; a steered one swings, so
          * only its steering axis is. */
         static const double fixed_ends[] = { -1.0, 1.0 }, axis_only[] = { 0.0 };
-        const int steered = m->wheel_steer_q1[w] != 0;
+        const int steered = m->wheel_steer_q1[w] != 0 || m->wheel_steerable1[w] != 0;
         const double *ends = steered ? axis_only : fixed_ends;
         const double r = g[WS_WHEEL_RADIUS], dx = -sin(g[WS_WHEEL_ANGLE]), dy = cos(g[WS_WHEEL_ANGLE]);
         int e;
@@ -97,7 +98,8 @@ void ws_footprint_free(ws_footprint *f)
     free(f->hull);
     free(f->geo);
     free(f->M);
-    f->hull = f->geo = f->M = NULL;
+    free(f->beta);
+    f->hull = f->geo = f->M = f->beta = NULL;
     f->nhull = 0;
 }
 
@@ -137,10 +139,13 @@ int ws_footprint_block(FILE *out, ws_footprint *f, double t, const double q[], i
         to_world(q, f->hull + 2 * ((k + 1) % f->nhull), b);
         segment(out, t, "outline", "platform", a, b);
     }
+    if (m->nsteerable > 0)
+        m->steering_angles(q, f->p, f->beta);
     for (w = 0; w < m->nwheel; w++) {
         const double *g = f->geo + WS_WHEEL_NGEO * w;
-        const int sq = m->wheel_steer_q1[w];
-        const double ang = g[WS_WHEEL_ANGLE] + (sq ? q[sq - 1] : 0.0);
+        const int sq = m->wheel_steer_q1[w], sb = m->wheel_steerable1[w];
+        /* A castor turns by its q entry, a steerable wheel by its beta(sigma). */
+        const double ang = g[WS_WHEEL_ANGLE] + (sq ? q[sq - 1] : sb ? f->beta[sb - 1] : 0.0);
         const double r = g[WS_WHEEL_RADIUS], d = g[WS_WHEEL_OFFSET];
         /* The wheel centre: the axis plus d (sin, -cos) of the wheel angle. */
         const double cx = g[WS_WHEEL_X] + d * sin(ang), cy = g[WS_WHEEL_Y] - d * cos(ang);

@@ -30,6 +30,7 @@ typedef struct ws_footprint {
     double *hull;       /* 2 nhull: outline vertices in the body frame, counter-clockwise */
     double *geo;        /* WS_WHEEL_NGEO nwheel: wheel_geometry(p) */
     double *M;          /* nq nq: mass matrix scratch */
+    double *beta;       /* nsteerable: steering_angles(q) scratch */
 } ws_footprint;
 
 /* Prepare the footprint of model m at parameters p. Returns 0, GSL_EINVAL
