@@ -46,7 +46,8 @@ static const char usage[] =
     "                         --to exits with status 3 (default 1e-3,1e-3; H defaults to P)\n"
     "  --duration T           simulated time in s (default tf)\n"
     "  --path-gain K          gain of the cubic path (m; default the start-goal distance)\n"
-    "  --stepper NAME         rk8pd (default), rkf45, rkck, rk4 or msadams\n"
+    "  --stepper NAME         rk8pd (default), rkf45, rkck, rk4, msadams, or the implicit\n"
+    "                         msbdf, rk4imp and bsimp (with the model's rhs_jacobian)\n"
     "  --rtol R --atol A      integration tolerances (default 1e-10, 1e-12)\n"
     "  --mu MU                friction coefficient: refuse (exit 3) a run that needs more\n"
     "                         than MU at any wheel; the summary reports the run's mu_req\n"
@@ -287,7 +288,7 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
         } else if (IS("--stepper")) {
             o->stepper = ws_sim_stepper(val);
             if (!o->stepper)
-                return ws_message(err, errlen, "--stepper %s: expected rk8pd, rkf45, rkck, rk4 or msadams", val);
+                return ws_message(err, errlen, "--stepper %s: expected %s", val, ws_sim_stepper_list());
             o->stepper_name = val;
         } else if (IS("--rtol")) {
             if (number_option(name, val, &o->rtol, 1, err, errlen)) return -1;
@@ -459,6 +460,9 @@ int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
     char what[160];
     int i;
 
+    if (ws_sim_stepper_implicit(o->stepper) && !m->rhs_jacobian)
+        return ws_message(err, errlen, "--stepper %s: model %s has no rhs_jacobian (see its report), "
+                          "which an implicit stepper needs; use an explicit one", o->stepper_name, m->name);
     m->params_default(p_ctrl);
     m->params_default(p_plant);
     /* Each setting is checked as it is applied, so that the message names

@@ -9,20 +9,44 @@
 
 #include "definite.h"
 
+/* Every stepper --stepper offers; the implicit ones need the Jacobian. */
+static const struct {
+    const char *name;
+    const gsl_odeiv2_step_type *const *type;
+    int implicit;
+} steppers[] = {
+    { "rk8pd", &gsl_odeiv2_step_rk8pd, 0 },
+    { "rkf45", &gsl_odeiv2_step_rkf45, 0 },
+    { "rkck", &gsl_odeiv2_step_rkck, 0 },
+    { "rk4", &gsl_odeiv2_step_rk4, 0 },
+    { "msadams", &gsl_odeiv2_step_msadams, 0 },
+    { "msbdf", &gsl_odeiv2_step_msbdf, 1 },
+    { "rk4imp", &gsl_odeiv2_step_rk4imp, 1 },
+    { "bsimp", &gsl_odeiv2_step_bsimp, 1 },
+};
+#define NSTEPPERS (sizeof steppers / sizeof steppers[0])
+
 const gsl_odeiv2_step_type *ws_sim_stepper(const char *name)
 {
-    static const struct { const char *name; const gsl_odeiv2_step_type *const *type; } table[] = {
-        { "rk8pd", &gsl_odeiv2_step_rk8pd },
-        { "rkf45", &gsl_odeiv2_step_rkf45 },
-        { "rkck", &gsl_odeiv2_step_rkck },
-        { "rk4", &gsl_odeiv2_step_rk4 },
-        { "msadams", &gsl_odeiv2_step_msadams },
-    };
     size_t i;
-    for (i = 0; i < sizeof table / sizeof table[0]; i++)
-        if (strcmp(name, table[i].name) == 0)
-            return *table[i].type;
+    for (i = 0; i < NSTEPPERS; i++)
+        if (strcmp(name, steppers[i].name) == 0)
+            return *steppers[i].type;
     return NULL;
+}
+
+int ws_sim_stepper_implicit(const gsl_odeiv2_step_type *type)
+{
+    size_t i;
+    for (i = 0; i < NSTEPPERS; i++)
+        if (type == *steppers[i].type)
+            return steppers[i].implicit;
+    return 0;
+}
+
+const char *ws_sim_stepper_list(void)
+{
+    return "rk8pd, rkf45, rkck, rk4, msadams, msbdf, rk4imp or bsimp";
 }
 
 /* ---- the right-hand side ---------------------------------------------- */
@@ -36,7 +60,12 @@ typedef struct sim {
     double *tau;         /* ntau, scratch of the right-hand side */
     double *H;           /* nnu x nnu, scratch */
     int *saturated;      /* ntau: whether the last evaluation clipped each input */
-    unsigned long nevals;
+    /* Scratch of the Jacobian: the model's Jx (nx x nx) and Jtau (nx x ntau),
+     * the torque law's dtau/dx (ntau x nx) and dtau/dt (ntau), the torques
+     * and the state (nx + 1) of its difference stencil, and rhs (nx). */
+    double *Jx, *Jtau, *dtau_dx, *dtau_dt, *tau_p, *tau_m, *y_h, *f0;
+    double *mem;         /* the block all the scratch above lives in */
+    unsigned long nevals, njac;
     const char *what;    /* why the last evaluation failed */
 } sim;
 
@@ -46,11 +75,12 @@ static const char *control_failure(int status)
                                : "the torque law gave a value that is not finite";
 }
 
-/* dy/dt at (t, y) and the torque applied there. */
-static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
+/* The torque that reaches the plant at (t, y): the held sample or the torque
+ * law, clipped at the limits; saturated[ntau], when not NULL, records which
+ * inputs were clipped. */
+static int applied_torque(sim *s, double t, const double y[], double tau[], int *saturated)
 {
     const ws_model *m = s->m;
-    const double *p = s->cfg->p_plant;
     int i, status;
 
     if (s->held) {
@@ -65,10 +95,25 @@ static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
     }
     for (i = 0; i < m->ntau; i++) {
         const double lim = s->cfg->torque_limit ? s->cfg->torque_limit[i] : HUGE_VAL;
-        s->saturated[i] = fabs(tau[i]) > lim;
-        if (s->saturated[i])
+        const int clipped = fabs(tau[i]) > lim;
+        if (saturated)
+            saturated[i] = clipped;
+        if (clipped)
             tau[i] = tau[i] > 0.0 ? lim : -lim;
     }
+    return GSL_SUCCESS;
+}
+
+/* dy/dt at (t, y) and the torque applied there. */
+static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
+{
+    const ws_model *m = s->m;
+    const double *p = s->cfg->p_plant;
+    int i, status;
+
+    status = applied_torque(s, t, y, tau, s->saturated);
+    if (status)
+        return status;
     m->reduced_mass(y, p, s->H);
     if (ws_definite_fails(s->H, m->nnu) >= 0) {
         s->what = "the reduced mass matrix H is not finite or is numerically singular";
@@ -91,6 +136,128 @@ static int rhs(double t, const double y[], double dydt[], void *params)
     sim *s = params;
     s->nevals++;
     return eval(s, t, y, dydt, s->tau);
+}
+
+/* ---- the Jacobian of the implicit steppers ------------------------------ *
+ * The ODE is y' = f(t, y) with y = [x; W], f = [rhs(x, tau(t, x)); tau . dphi]
+ * and tau the applied torque. So df/dx = Jx + Jtau dtau/dx and
+ * df/dt = Jtau dtau/dt, with Jx and Jtau the model's generated rhs_jacobian.
+ * The torque law is a callback without derivatives: dtau/dx and dtau/dt are
+ * central differences of it (the held sample of a zero-order hold does not
+ * vary: both are zero there). Nothing depends on W: its column is zero. */
+
+/* The step of a central difference at v. Its error is the truncation
+ * h^2 |d3 tau/dv3| / 6 plus the rounding eps |tau| / h, least near
+ * h = eps^(1/3) times the scale over which tau varies; with that scale taken
+ * as max(|v|, 1) (a metre, a radian, a metre per second, a second), the
+ * derivative's relative error is about eps^(2/3) = 4e-11. That is ample:
+ * Newton's iteration in msbdf and rk4imp converges to the same solution with
+ * any Jacobian near the true one, and in bsimp's linearly implicit steps a
+ * Jacobian error of 1e-10 relative moves each step far less than the
+ * tolerance the step is held to. */
+static double diff_step(double v)
+{
+    return cbrt(DBL_EPSILON) * fmax(fabs(v), 1.0);
+}
+
+static int jacobian_at(sim *s, double t, const double y[], double *dfdy, double dfdt[])
+{
+    const ws_model *m = s->m;
+    const double *p = s->cfg->p_plant;
+    const int nx = s->nx, ny = nx + 1, nt = m->ntau;
+    double *tau0 = s->tau;
+    int i, j, k, status;
+
+    s->njac++;
+    status = applied_torque(s, t, y, tau0, NULL);
+    if (status)
+        return status;
+    if (s->held) {
+        for (i = 0; i < nt * nx; i++)
+            s->dtau_dx[i] = 0.0;
+        for (i = 0; i < nt; i++)
+            s->dtau_dt[i] = 0.0;
+    } else {
+        for (j = 0; j < ny; j++)
+            s->y_h[j] = y[j];
+        for (j = 0; j < nx; j++) {
+            const double h = diff_step(y[j]);
+            double step;
+            s->y_h[j] = y[j] + h;
+            step = s->y_h[j];
+            status = applied_torque(s, t, s->y_h, s->tau_p, NULL);
+            s->y_h[j] = y[j] - h;
+            step -= s->y_h[j];   /* the step actually taken, exact (Sterbenz) */
+            if (!status)
+                status = applied_torque(s, t, s->y_h, s->tau_m, NULL);
+            s->y_h[j] = y[j];
+            if (status)
+                return status;
+            for (k = 0; k < nt; k++)
+                s->dtau_dx[k * nx + j] = (s->tau_p[k] - s->tau_m[k]) / step;
+        }
+        {
+            /* In t the same, except near the start, where the torque law is
+             * not defined before 0: there the one-sided second-order
+             * difference (-3 tau(t) + 4 tau(t + h) - tau(t + 2h)) / 2h. */
+            const double h = diff_step(t);
+            status = applied_torque(s, t + h, y, s->tau_p, NULL);
+            if (!status)
+                status = applied_torque(s, t - h >= 0.0 ? t - h : t + 2.0 * h, y, s->tau_m, NULL);
+            if (status)
+                return status;
+            for (k = 0; k < nt; k++)
+                s->dtau_dt[k] = t - h >= 0.0
+                    ? (s->tau_p[k] - s->tau_m[k]) / ((t + h) - (t - h))
+                    : (-3.0 * tau0[k] + 4.0 * s->tau_p[k] - s->tau_m[k]) / (2.0 * h);
+        }
+    }
+
+    m->rhs_jacobian(y, tau0, p, s->Jx, s->Jtau);
+    m->rhs(y, tau0, p, s->f0);
+    for (i = 0; i < nx; i++) {
+        double *row = dfdy + (size_t)i * (size_t)ny;
+        for (j = 0; j < nx; j++) {
+            double a = s->Jx[i * nx + j];
+            for (k = 0; k < nt; k++)
+                a += s->Jtau[i * nt + k] * s->dtau_dx[k * nx + j];
+            row[j] = a;
+        }
+        row[nx] = 0.0;
+        dfdt[i] = 0.0;
+        for (k = 0; k < nt; k++)
+            dfdt[i] += s->Jtau[i * nt + k] * s->dtau_dt[k];
+    }
+    /* W' = sum_k tau_k dphi_k, dphi_k the rate of the wheel that input k drives. */
+    {
+        double *row = dfdy + (size_t)nx * (size_t)ny;
+        for (j = 0; j <= nx; j++)
+            row[j] = 0.0;
+        dfdt[nx] = 0.0;
+        for (k = 0; k < nt; k++) {
+            const int d = m->driven_q[k];
+            const double *rd = dfdy + (size_t)d * (size_t)ny;
+            for (j = 0; j < nx; j++)
+                row[j] += s->dtau_dx[k * nx + j] * s->f0[d] + tau0[k] * rd[j];
+            dfdt[nx] += s->dtau_dt[k] * s->f0[d] + tau0[k] * dfdt[d];
+        }
+    }
+    for (i = 0; i < ny * ny; i++)
+        if (!isfinite(dfdy[i])) {
+            s->what = "the Jacobian is not finite";
+            return GSL_EBADFUNC;
+        }
+    for (i = 0; i < ny; i++)
+        if (!isfinite(dfdt[i])) {
+            s->what = "the Jacobian is not finite";
+            return GSL_EBADFUNC;
+        }
+    return GSL_SUCCESS;
+}
+
+static int jacobian(double t, const double y[], double *dfdy, double dfdt[], void *params)
+{
+    return jacobian_at(params, t, y, dfdy, dfdt);
 }
 
 /* ---- output rows ------------------------------------------------------ */
@@ -160,6 +327,8 @@ static int config_ok(const ws_sim_config *c)
     int i;
     if (!m || !c->p_plant || !c->torque || !c->stepper || !c->x0 || !c->row)
         return 0;
+    if (ws_sim_stepper_implicit(c->stepper) && !m->rhs_jacobian)
+        return 0;
     if (!(isfinite(c->restart_time) && c->restart_time >= 0.0))
         return 0;
     if (!(isfinite(c->rtol) && c->rtol > 0.0 && isfinite(c->atol) && c->atol > 0.0))
@@ -217,13 +386,77 @@ static int advance(sim *s, gsl_odeiv2_driver *d, unsigned long *steps,
     return GSL_SUCCESS;
 }
 
+/* The simulator's state for cfg, its scratch in one block (s->mem), with
+ * extra[n_extra] more doubles for the caller. Returns 0 or GSL_ENOMEM. */
+static int sim_init(sim *s, const ws_sim_config *cfg, size_t n_extra, double **extra)
+{
+    const ws_model *m = cfg->model;
+    size_t nx, nt, n;
+    double *d;
+    memset(s, 0, sizeof *s);
+    s->cfg = cfg;
+    s->m = m;
+    s->nx = m->nq + m->nnu;
+    s->held = cfg->control_rate > 0.0;
+    s->what = "";
+    nx = (size_t)s->nx;
+    nt = (size_t)m->ntau;
+    /* tau, tau_held, tau_p, tau_m, dtau_dt (nt each); H (nnu^2); Jx (nx^2);
+     * Jtau, dtau_dx (nx nt each); y_h (nx + 1); f0 (nx + 1). */
+    n = 5 * nt + (size_t)(m->nnu * m->nnu) + nx * nx + 2 * nx * nt + 2 * (nx + 1) + n_extra;
+    s->mem = malloc(sizeof(double) * n);
+    s->saturated = calloc(nt + 1, sizeof(int));
+    if (!s->mem || !s->saturated)
+        return GSL_ENOMEM;
+    d = s->mem;
+    s->tau = d;        d += nt;
+    s->tau_held = d;   d += nt;
+    s->tau_p = d;      d += nt;
+    s->tau_m = d;      d += nt;
+    s->dtau_dt = d;    d += nt;
+    s->H = d;          d += m->nnu * m->nnu;
+    s->Jx = d;         d += nx * nx;
+    s->Jtau = d;       d += nx * nt;
+    s->dtau_dx = d;    d += nx * nt;
+    s->y_h = d;        d += nx + 1;
+    s->f0 = d;         d += nx + 1;
+    *extra = d;
+    return 0;
+}
+
+static void sim_free(sim *s)
+{
+    free(s->mem);
+    free(s->saturated);
+}
+
+int ws_sim_jacobian(const ws_sim_config *cfg, double t, const double y[], const double tau_held[],
+                    double dfdy[], double dfdt[])
+{
+    gsl_error_handler_t *old_handler = gsl_set_error_handler_off();
+    double *unused;
+    sim s;
+    int status = GSL_EINVAL;
+    if (config_ok(cfg) && cfg->model->rhs_jacobian) {
+        status = sim_init(&s, cfg, 0, &unused);
+        if (!status) {
+            if (s.held)
+                memcpy(s.tau_held, tau_held, sizeof(double) * (size_t)cfg->model->ntau);
+            status = jacobian_at(&s, t, y, dfdy, dfdt);
+        }
+        sim_free(&s);
+    }
+    gsl_set_error_handler(old_handler);
+    return status;
+}
+
 int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
 {
     const ws_model *m = cfg->model;
     gsl_error_handler_t *old_handler = gsl_set_error_handler_off();
     gsl_odeiv2_system sys;
     gsl_odeiv2_driver *d = NULL;
-    double *mem = NULL, *y, *dydt, *tau;
+    double *y, *dydt, *tau;
     double t = 0.0, T, snap, spacing, k_out = 1.0, k_ctl = 1.0;
     int tf_pending, status, i;
     sim s;
@@ -239,32 +472,20 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     if (cfg->saturated_time)
         for (i = 0; i < m->ntau; i++)
             cfg->saturated_time[i] = 0.0;
-    s.cfg = cfg;
-    s.m = m;
-    s.nx = m->nq + m->nnu;
-    s.held = cfg->control_rate > 0.0;
-    s.nevals = 0;
-    s.what = "";
-    /* y, dydt (nx + 1 each), tau, tau, tau_held (ntau each), H (nnu^2). */
-    mem = malloc(sizeof(double) * (size_t)(2 * (s.nx + 1) + 3 * m->ntau + m->nnu * m->nnu));
-    s.saturated = calloc((size_t)m->ntau + 1, sizeof(int));
-    if (!mem || !s.saturated) {
+    /* y, dydt (nx + 1 each), tau (ntau). */
+    if (sim_init(&s, cfg, (size_t)(2 * (m->nq + m->nnu + 1) + m->ntau), &y)) {
         st->what = "out of memory";
         status = GSL_ENOMEM;
         goto done;
     }
-    y = mem;
     dydt = y + s.nx + 1;
     tau = dydt + s.nx + 1;
-    s.tau = tau + m->ntau;
-    s.tau_held = s.tau + m->ntau;
-    s.H = s.tau_held + m->ntau;
     for (i = 0; i < s.nx; i++)
         y[i] = cfg->x0[i];
     y[s.nx] = 0.0;
 
     sys.function = rhs;
-    sys.jacobian = NULL;
+    sys.jacobian = m->rhs_jacobian ? jacobian : NULL;
     sys.dimension = (size_t)s.nx + 1;
     sys.params = &s;
     d = gsl_odeiv2_driver_alloc_y_new(&sys, cfg->stepper, 1e-6, cfg->atol, cfg->rtol);
@@ -348,6 +569,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
 
 done_sim:
     st->rhs_evals = s.nevals;
+    st->jacobian_evals = s.njac;
     st->t = t;
     st->what = status ? s.what : "";
     /* After a failure y may hold a rejected step; the last row is the truth. */
@@ -358,8 +580,7 @@ done_sim:
 done:
     if (d)
         gsl_odeiv2_driver_free(d);
-    free(mem);
-    free(s.saturated);
+    sim_free(&s);
     gsl_set_error_handler(old_handler);
     return status;
 }

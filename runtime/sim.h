@@ -73,6 +73,7 @@ typedef struct ws_sim_config {
 
 typedef struct ws_sim_stats {
     unsigned long rhs_evals;    /* right-hand side evaluations, failed steps included */
+    unsigned long jacobian_evals; /* Jacobian evaluations (implicit steppers only) */
     unsigned long steps;        /* accepted steps */
     double t;                   /* time reached: the end, or where it failed */
     double energy0;             /* T(0) */
@@ -80,8 +81,16 @@ typedef struct ws_sim_stats {
     const char *what;           /* on failure, what failed (static text) */
 } ws_sim_stats;
 
-/* The stepper named name (rk8pd, rkf45, rkck, rk4, msadams), or NULL. */
+/* The stepper named name (rk8pd, rkf45, rkck, rk4, msadams, and the
+ * implicit msbdf, rk4imp and bsimp), or NULL. */
 const gsl_odeiv2_step_type *ws_sim_stepper(const char *name);
+
+/* Whether the stepper is implicit: it needs the model's rhs_jacobian, and
+ * ws_sim_run refuses (GSL_EINVAL) a model without one. */
+int ws_sim_stepper_implicit(const gsl_odeiv2_step_type *type);
+
+/* The names ws_sim_stepper knows, as a phrase for messages ("a, b or c"). */
+const char *ws_sim_stepper_list(void);
 
 /* Run the simulation from t = 0 to cfg->duration. Returns 0, or:
  *   GSL_EINVAL    a bad configuration (non-positive time, tolerance, ...)
@@ -96,5 +105,16 @@ const gsl_odeiv2_step_type *ws_sim_stepper(const char *name);
  * what failed; every row before st->t has been delivered. GSL's error
  * handler is switched off during the run and restored afterwards. */
 int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st);
+
+/* The Jacobian the implicit steppers get, at (t, y) with y = [q; nu; W]
+ * (nq + nnu + 1 = ny entries): dfdy[ny x ny] row-major and dfdt[ny] of the
+ * closed loop y' = f(t, y) that ws_sim_run integrates. The model part is
+ * its rhs_jacobian; the torque law's derivatives are central differences
+ * (see sim.c). With a control rate the torque is the held sample
+ * tau_held[ntau] (ignored otherwise). Returns 0; GSL_EINVAL for a bad
+ * configuration or a model without rhs_jacobian; GSL_ENOMEM; GSL_EBADFUNC
+ * when the torque law fails or the result is not finite. */
+int ws_sim_jacobian(const ws_sim_config *cfg, double t, const double y[], const double tau_held[],
+                    double dfdy[], double dfdt[]);
 
 #endif

@@ -229,7 +229,11 @@ static void summary(const ws_options *o, const report *r, const ws_sim_stats *st
     if (r->slip && r->mu_wheel >= 0)
         fprintf(stderr, "  friction needed:  mu_req %.4g = |F|/N at wheel %s, t = %.4g s\n", r->mu_req,
                 ws_wheel_name(m, r->mu_wheel), r->mu_t);
-    fprintf(stderr, "  rhs evaluations:  %lu (%lu steps)\n", st->rhs_evals, st->steps);
+    if (st->jacobian_evals > 0)
+        fprintf(stderr, "  rhs evaluations:  %lu (%lu steps, %lu Jacobians)\n", st->rhs_evals,
+                st->steps, st->jacobian_evals);
+    else
+        fprintf(stderr, "  rhs evaluations:  %lu (%lu steps)\n", st->rhs_evals, st->steps);
     fprintf(stderr, "  wall time:        %.3f s\n", wall);
 }
 

@@ -52,4 +52,16 @@ TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/tes
              tests/wheelsim_bad_input.sh tests/wheelsim_inputs.sh tests/wheelsim_failure.sh tests/wheelsim_faults.sh \
              tests/wheelsim_plot.sh tests/wheelsim_valgrind.sh tests/wheelsim_slip.sh \
              tests/wheelsim_offaxle.sh tests/wheelsim_replay.sh tests/wheelsim_footprint.sh \
-             tests/wheelsim_residual.sh
+             tests/wheelsim_residual.sh tests/wheelsim_implicit.sh
+
+# The closed-loop Jacobian of the implicit steppers, on every model with
+# rhs_jacobian (models/ and tests/models/).
+$(SIMT)/test_sim_jacobian: $(SIMT)/test_sim_jacobian.o $(BUILD)/tests/model_check.o $(WS_LIB_OBJS) $(TEST_MODEL_OBJS)
+	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
+
+$(SIMT)/test_sim_jacobian.o: tests/test_sim_jacobian.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -Itests -c $< -o $@
+
+TEST_BINS += $(SIMT)/test_sim_jacobian
+TESTS     += $(SIMT)/test_sim_jacobian
