@@ -4,6 +4,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "residual.h"
+#include "slip.h"
 
 /* fflush reports the errors that buffered writes deferred (a full disk). */
 static int finish_line(FILE *out)
@@ -13,7 +14,7 @@ static int finish_line(FILE *out)
     return 0;
 }
 
-int ws_csv_header(FILE *out, const ws_model *m)
+int ws_csv_header(FILE *out, const ws_model *m, int with_mu)
 {
     int i;
     fputs("t", out);
@@ -26,10 +27,54 @@ int ws_csv_header(FILE *out, const ws_model *m)
     for (i = 0; i < m->ntau; i++)
         fprintf(out, ",%s", m->tau_names[i]);
     fputs(",x_ref,y_ref,theta_ref,energy,constraint_residual", out);
+    if (with_mu)
+        for (i = 0; i < m->nwheel; i++)
+            fprintf(out, ",mu_%s", ws_wheel_name(m, i));
     return finish_line(out);
 }
 
-int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row)
+/* Name of state i of [q; nu]. */
+static const char *state_name(const ws_model *m, int i)
+{
+    return i < m->nq ? m->q_names[i] : m->nu_names[i - m->nq];
+}
+
+int ws_csv_linear_header(FILE *out, const ws_model *m)
+{
+    const int nx = m->nq + m->nnu;
+    int i, j;
+    fputs("t", out);
+    for (i = 0; i < nx; i++)
+        fprintf(out, ",%s", state_name(m, i));
+    for (i = 0; i < m->ntau; i++)
+        fprintf(out, ",%s", m->tau_names[i]);
+    for (i = 0; i < nx; i++)
+        for (j = 0; j < nx; j++)
+            fprintf(out, ",A(%s;%s)", state_name(m, i), state_name(m, j));
+    for (i = 0; i < nx; i++)
+        for (j = 0; j < m->ntau; j++)
+            fprintf(out, ",B(%s;%s)", state_name(m, i), m->tau_names[j]);
+    return finish_line(out);
+}
+
+int ws_csv_linear_row(FILE *out, const ws_model *m, double t, const double x[], const double tau[],
+                      const double A[], const double B[])
+{
+    const int nx = m->nq + m->nnu;
+    int i;
+    fprintf(out, "%.17g", t);
+    for (i = 0; i < nx; i++)
+        fprintf(out, ",%.17g", x[i]);
+    for (i = 0; i < m->ntau; i++)
+        fprintf(out, ",%.17g", tau[i]);
+    for (i = 0; i < nx * nx; i++)
+        fprintf(out, ",%.17g", A[i]);
+    for (i = 0; i < nx * m->ntau; i++)
+        fprintf(out, ",%.17g", B[i]);
+    return finish_line(out);
+}
+
+int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row, const double *mu)
 {
     int i;
     fprintf(out, "%.17g", row->t);
@@ -43,5 +88,8 @@ int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row 
         fprintf(out, ",%.17g", row->ref[i]);
     fprintf(out, ",%.17g", row->energy);
     fprintf(out, ",%.17g", ws_constraint_residual(m, p, row->x, row->qdot));
+    if (mu)
+        for (i = 0; i < m->nwheel; i++)
+            fprintf(out, ",%.17g", mu[i]);
     return finish_line(out);
 }

@@ -2,7 +2,9 @@
  *
  * Columns: t; the state [q; nu] under the model's names; q dot as d<name>;
  * the inputs; x_ref, y_ref, theta_ref; energy; constraint_residual, the
- * norm of A(q) q dot at the plant's parameters (residual.h). Numbers are printed with
+ * norm of A(q) q dot at the plant's parameters (residual.h); with a slip
+ * check, mu_<wheel> for every wheel, |F|/N (inf where the wheel would lift,
+ * N <= 0). Numbers are printed with
  * %.17g, so every double reads back exactly. The program never calls
  * setlocale, so printf runs in the C locale and the decimal point is '.'.
  * Every call flushes, so rows already written survive a later failure. */
@@ -16,10 +18,20 @@
 
 /* Write the header line. Returns 0, or GSL_EFAILED when the stream reports
  * a write error (errno says which). */
-int ws_csv_header(FILE *out, const ws_model *m);
+int ws_csv_header(FILE *out, const ws_model *m, int with_mu);
 
-/* Write one row; p[nparam] are the plant's parameters. Returns 0, or
- * GSL_EFAILED on a write error. */
-int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row);
+/* Write one row; p[nparam] are the plant's parameters, mu[nwheel] is given
+ * when the header has its columns (else NULL). Returns 0, or GSL_EFAILED on
+ * a write error. */
+int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row, const double *mu);
+
+/* The linearization CSV (--linearize-out), one row per output row:
+ *   t; the state x* under the state names; the input tau* under the input
+ *   names; then A row-major as A(r;c) = d(rate of r)/dc for the states r, c;
+ *   then B row-major as B(r;k) = d(rate of r)/d(input k).
+ * The same number format, flushing and return values as above. */
+int ws_csv_linear_header(FILE *out, const ws_model *m);
+int ws_csv_linear_row(FILE *out, const ws_model *m, double t, const double x[], const double tau[],
+                      const double A[], const double B[]);
 
 #endif

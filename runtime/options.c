@@ -57,6 +57,10 @@ static const char usage[] =
     "  --out FILE             write the CSV to FILE (- or no --out: stdout)\n"
     "  --footprint FILE       also write the robot's outline, wheels and mass centre at\n"
     "                         every output row, for scripts/plot\n"
+    "  --linearize T          print A = df/dx and B = df/dtau of the plant about the\n"
+    "                         reference at time T (s, within the run) on stdout; the\n"
+    "                         CSV then needs --out FILE\n"
+    "  --linearize-out FILE   write the reference, A and B at every output row (CSV)\n"
     "  -h, --help             this text\n"
     "\n"
     "Exit status: 0 success; 1 the integration failed (rows so far are kept);\n"
@@ -217,7 +221,8 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
               IS("--tf") || IS("--duration") || IS("--path-gain") || IS("--stepper") ||
               IS("--rtol") || IS("--atol") || IS("--dt-out") || IS("--control-rate") ||
               IS("--max-steps") || IS("--out") || IS("--describe") || IS("--torque-limit") ||
-              IS("--goal-tol") || IS("--inputs") || IS("--mu") || IS("--footprint")))
+              IS("--goal-tol") || IS("--inputs") || IS("--mu") || IS("--footprint") ||
+              IS("--linearize") || IS("--linearize-out")))
             return ws_message(err, errlen, "unknown option '%s' (see --help)", name);
         if (!val)
             return ws_message(err, errlen, "%s needs a value", name);
@@ -321,6 +326,15 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
             if (*val == '\0')
                 return ws_message(err, errlen, "--footprint: empty file name");
             o->footprint = val;
+        } else if (IS("--linearize")) {
+            if (parse_number(val, val + strlen(val), &o->linearize_t))
+                return ws_message(err, errlen, "--linearize %s: not a finite number (a time in s)", val);
+            o->linearize = 1;
+            o->linearize_arg = val;
+        } else if (IS("--linearize-out")) {
+            if (*val == '\0')
+                return ws_message(err, errlen, "--linearize-out: empty file name");
+            o->linearize_out = val;
         }
 #undef IS
     }
@@ -351,6 +365,11 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
     }
     if (o->torque && o->controller != WS_CONTROL_NONE)
         return ws_message(err, errlen, "--torque %s: only used with --controller none", o->torque);
+    if (o->linearize && !o->out)
+        return ws_message(err, errlen, "--linearize %s: the matrices go to standard output, and so "
+                          "would the CSV: give --out FILE", o->linearize_arg);
+    if (o->linearize_out && o->out && strcmp(o->linearize_out, o->out) == 0)
+        return ws_message(err, errlen, "--linearize-out %s: the same file as --out", o->linearize_out);
     return 0;
 }
 
@@ -460,6 +479,9 @@ int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
     char what[160];
     int i;
 
+    if ((o->linearize || o->linearize_out) && !m->rhs_jacobian)
+        return ws_message(err, errlen, "%s: model %s has no rhs_jacobian (see its report)",
+                          o->linearize ? "--linearize" : "--linearize-out", m->name);
     if (ws_sim_stepper_implicit(o->stepper) && !m->rhs_jacobian)
         return ws_message(err, errlen, "--stepper %s: model %s has no rhs_jacobian (see its report), "
                           "which an implicit stepper needs; use an explicit one", o->stepper_name, m->name);

@@ -43,6 +43,10 @@ typedef struct ws_options {
     unsigned long max_steps;             /* --max-steps */
     const char *out;                     /* --out; NULL: stdout */
     const char *footprint;               /* --footprint FILE; NULL: none */
+    int linearize;                       /* --linearize T given */
+    double linearize_t;                  /* its T (s), checked against the run by the caller */
+    const char *linearize_arg;           /* as typed, for messages */
+    const char *linearize_out;           /* --linearize-out FILE; NULL: none */
     ws_gains gains;                      /* --kx --ky --ktheta --kv */
     int nsettings;
     const char *setting[WS_MAX_SETTINGS];  /* "NAME=VALUE", in command-line order */

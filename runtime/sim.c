@@ -286,6 +286,15 @@ static int sample(sim *s, double t, const double y[], double *dydt, double *tau,
     return 0;
 }
 
+static int emit_probe(sim *s, double t, const double y[], double *dydt, double *tau)
+{
+    ws_sim_row row;
+    int status = sample(s, t, y, dydt, tau, 1, &row);
+    if (!status)
+        s->cfg->probe(s->cfg->row_ctx, &row);
+    return status;
+}
+
 static int emit_row(sim *s, double t, const double y[], double *dydt, double *tau)
 {
     ws_sim_row row;
@@ -336,6 +345,8 @@ static int config_ok(const ws_sim_config *c)
     if (!(isfinite(c->duration) && c->duration > 0.0 && isfinite(c->dt_out) && c->dt_out > 0.0))
         return 0;
     if (!(isfinite(c->control_rate) && c->control_rate >= 0.0))
+        return 0;
+    if (c->probe && !(c->probe_time >= 0.0 && c->probe_time <= c->duration))
         return 0;
     if (c->torque_limit)
         for (i = 0; i < m->ntau; i++)
@@ -458,7 +469,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     gsl_odeiv2_driver *d = NULL;
     double *y, *dydt, *tau;
     double t = 0.0, T, snap, spacing, k_out = 1.0, k_ctl = 1.0;
-    int tf_pending, status, i;
+    int tf_pending, probe_pending, status, i;
     sim s;
 
     memset(st, 0, sizeof *st);
@@ -505,6 +516,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         spacing = 1.0 / cfg->control_rate;
     snap = 1e-6 * spacing + 8.0 * DBL_EPSILON * T;
     tf_pending = cfg->restart_time > 0.0 && cfg->restart_time < T - snap;
+    probe_pending = cfg->probe != NULL;
 
     if (s.held) {
         status = cfg->torque(cfg->torque_ctx, 0.0, y, s.tau_held);
@@ -518,26 +530,38 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     status = emit_row(&s, 0.0, y, dydt, tau);
     if (status)
         goto done_sim;
+    if (probe_pending && cfg->probe_time <= snap) {
+        probe_pending = 0;
+        status = emit_probe(&s, 0.0, y, dydt, tau);
+        if (status)
+            goto done_sim;
+    }
 
     while (t < T) {
         const double t_out = k_out * cfg->dt_out;
         const double t_ctl = s.held ? k_ctl / cfg->control_rate : T;
         const double t_tf = tf_pending ? cfg->restart_time : T;
+        const double t_probe = probe_pending ? cfg->probe_time : T;
         double tn = T;
-        int at_out, at_ctl, at_tf, at_end;
+        int at_out, at_ctl, at_tf, at_end, at_probe;
 
         if (t_out < tn) tn = t_out;
         if (t_ctl < tn) tn = t_ctl;
         if (t_tf < tn) tn = t_tf;
+        if (t_probe < tn) tn = t_probe;
         at_end = T - tn <= snap;
         at_out = at_end || t_out - tn <= snap;
         at_ctl = s.held && t_ctl - tn <= snap;
         at_tf = tf_pending && t_tf - tn <= snap;
-        /* Land exactly on the final time, else exactly on the output sample. */
+        at_probe = probe_pending && t_probe - tn <= snap;
+        /* Land exactly on the final time, else exactly on the output
+         * sample, else on the probe. */
         if (at_end)
             tn = T;
         else if (t_out - tn <= snap)
             tn = t_out;
+        else if (at_probe)
+            tn = t_probe;
 
         status = advance(&s, d, &st->steps, &t, tn, y, dydt, tau);
         if (status)
@@ -563,6 +587,12 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
                 goto done_sim;
             while (k_out * cfg->dt_out <= t + snap)
                 k_out += 1.0;
+        }
+        if (at_probe) {
+            probe_pending = 0;
+            status = emit_probe(&s, t, y, dydt, tau);
+            if (status)
+                goto done_sim;
         }
     }
     status = GSL_SUCCESS;

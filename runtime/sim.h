@@ -68,6 +68,12 @@ typedef struct ws_sim_config {
      * state it reached (ref NaN, energy and work included): for figures that
      * must not miss what happens between output rows, such as peaks. */
     void (*step)(void *ctx, const ws_sim_row *row);
+    /* When not NULL, called once with the row at probe_time, in
+     * [0, duration], where the run lands exactly (without restarting the
+     * stepper) unless an output row lies within 1e-6 of the output spacing,
+     * whose time it then takes. */
+    void (*probe)(void *ctx, const ws_sim_row *row);
+    double probe_time;
     void *row_ctx;
 } ws_sim_config;
 

@@ -18,6 +18,7 @@
 #include "control.h"
 #include "csv.h"
 #include "footprint.h"
+#include "linearize.h"
 #include "options.h"
 #include "plan.h"
 #include "replay.h"
@@ -31,6 +32,11 @@ enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2, EXIT_MISSED = 3, EXIT_
  * of the summary. Peaks are taken over every accepted integration step, so
  * that a coarse --dt-out cannot hide them; the pose and the energy balance
  * are those of the last output row, which is the final time. */
+/* One linearization: time, x*, tau*, A, B (see linearize.h). */
+typedef struct linear {
+    double t, *x, *tau, *A, *B;
+} linear;
+
 typedef struct report {
     const ws_model *m;
     FILE *out;
@@ -48,21 +54,34 @@ typedef struct report {
     int slip;              /* 1 if the model has contact forces and normal loads */
     double mu_req, mu_t;   /* max over steps and wheels of |F|/N, and when */
     int mu_wheel;
+    double *mu;            /* nwheel: |F|/N at the latest row or step */
+    /* The linearizations, about the plan (NULL: about the run): at the
+     * latest output row for --linearize-out, at --linearize's time. */
+    const ws_plan *plan;
+    FILE *lin_out;         /* --linearize-out, or NULL */
+    int lin_errno;         /* non-zero once a write to it failed */
+    int lin_status;        /* non-zero once ws_linearize failed */
+    double lin_t;          /* the time of the latest one */
+    linear row_lin, probe_lin;
+    int probed;            /* probe_lin holds --linearize's matrices */
 } report;
+
+/* mu at the row into r->mu; 1 if the model has a slip check. */
+static int friction(report *r, const ws_sim_row *row)
+{
+    return r->slip && ws_slip_friction(r->m, r->p_plant, row->x, row->tau, r->mu) == 0;
+}
 
 static void track_peaks(report *r, const ws_sim_row *row)
 {
     int j;
-    if (r->slip) {
-        double mu[r->m->nwheel];
-        if (ws_slip_friction(r->m, r->p_plant, row->x, row->tau, mu) == 0)
-            for (j = 0; j < r->m->nwheel; j++)
-                if (mu[j] > r->mu_req || r->mu_wheel < 0) {
-                    r->mu_req = mu[j];
-                    r->mu_wheel = j;
-                    r->mu_t = row->t;
-                }
-    }
+    if (friction(r, row))
+        for (j = 0; j < r->m->nwheel; j++)
+            if (r->mu[j] > r->mu_req || r->mu_wheel < 0) {
+                r->mu_req = r->mu[j];
+                r->mu_wheel = j;
+                r->mu_t = row->t;
+            }
     if (row->energy > r->peak_energy)
         r->peak_energy = row->energy;
     for (j = 0; j < r->m->ntau; j++) {
@@ -79,10 +98,25 @@ static void on_step(void *ctx, const ws_sim_row *row)
     track_peaks(ctx, row);
 }
 
+static int linearize_at(report *r, const ws_sim_row *row, linear *l)
+{
+    r->lin_t = l->t = row->t;
+    r->lin_status = ws_linearize(r->m, r->p_plant, r->plan, row->t, row->x, row->tau,
+                                 l->x, l->tau, l->A, l->B);
+    return r->lin_status;
+}
+
+static void on_probe(void *ctx, const ws_sim_row *row)
+{
+    report *r = ctx;
+    r->probed = linearize_at(r, row, &r->probe_lin) == 0;
+}
+
 static int on_row(void *ctx, const ws_sim_row *row)
 {
     report *r = ctx;
-    if (ws_csv_row(r->out, r->m, r->p_plant, row)) {
+    track_peaks(r, row);   /* fills r->mu for the row */
+    if (ws_csv_row(r->out, r->m, r->p_plant, row, r->slip ? r->mu : NULL)) {
         r->write_errno = errno ? errno : EIO;
         r->write_what = "--out";
         return -1;
@@ -91,6 +125,15 @@ static int on_row(void *ctx, const ws_sim_row *row)
         r->write_errno = errno ? errno : EIO;
         r->write_what = "--footprint";
         return -1;
+    }
+    if (r->lin_out) {
+        const linear *l = &r->row_lin;
+        if (linearize_at(r, row, &r->row_lin))
+            return -1;
+        if (ws_csv_linear_row(r->lin_out, r->m, row->t, l->x, l->tau, l->A, l->B)) {
+            r->lin_errno = errno ? errno : EIO;
+            return -1;
+        }
     }
     if (r->rows == 0)
         r->energy0 = row->energy;
@@ -101,7 +144,6 @@ static int on_row(void *ctx, const ws_sim_row *row)
     r->pose[2] = row->x[2];
     r->energy = row->energy;
     r->work = row->work;
-    track_peaks(r, row);
     return 0;
 }
 
@@ -120,6 +162,44 @@ static int writable(const char *path)
     if (!existed)
         remove(path);
     return 1;
+}
+
+/* --linearize: A and B, labelled, with x* and tau*. */
+static void print_linearization(FILE *f, const report *r, const linear *l)
+{
+    const ws_model *m = r->m;
+    const int nx = m->nq + m->nnu;
+    int i, j;
+#define STATE(i) ((i) < m->nq ? m->q_names[i] : m->nu_names[(i) - m->nq])
+    fprintf(f, "linearization of %s at t = %.15g s, %s; plant parameters\n", m->name, l->t,
+            ws_linearize_about(r->plan));
+    fprintf(f, "x* =");
+    for (i = 0; i < nx; i++)
+        fprintf(f, " %s %.10e%s", STATE(i), l->x[i], i + 1 < nx ? "," : "\n");
+    fprintf(f, "tau* =");
+    for (i = 0; i < m->ntau; i++)
+        fprintf(f, " %s %.10e%s", m->tau_names[i], l->tau[i], i + 1 < m->ntau ? "," : "\n");
+    fprintf(f, "A = d(xdot)/dx: row r, column c is d(rate of r)/dc\n%-14s", "");
+    for (j = 0; j < nx; j++)
+        fprintf(f, " %17s", STATE(j));
+    fputc('\n', f);
+    for (i = 0; i < nx; i++) {
+        fprintf(f, "%-14s", STATE(i));
+        for (j = 0; j < nx; j++)
+            fprintf(f, " %17.10e", l->A[i * nx + j]);
+        fputc('\n', f);
+    }
+    fprintf(f, "B = d(xdot)/dtau: row r, column k is d(rate of r)/d(input k)\n%-14s", "");
+    for (j = 0; j < m->ntau; j++)
+        fprintf(f, " %17s", m->tau_names[j]);
+    fputc('\n', f);
+    for (i = 0; i < nx; i++) {
+        fprintf(f, "%-14s", STATE(i));
+        for (j = 0; j < m->ntau; j++)
+            fprintf(f, " %17.10e", l->B[i * m->ntau + j]);
+        fputc('\n', f);
+    }
+#undef STATE
 }
 
 static const ws_model *find_model(const char *name)
@@ -307,8 +387,10 @@ int main(int argc, char **argv)
     }
 
     /* p_ctrl, p_plant (nparam each), torque, limit (ntau each), x0 (nq + nnu),
-     * peak_speed, peak_tau, saturated (ntau each) */
-    mem = calloc((size_t)(2 * m->nparam + 5 * m->ntau + m->nq + m->nnu), sizeof(double));
+     * peak_speed, peak_tau, saturated (ntau each), mu (nwheel), and two
+     * linearizations, each x (nx), tau (ntau), A (nx^2), B (nx ntau) */
+    mem = calloc((size_t)(2 * m->nparam + 5 * m->ntau + m->nwheel + m->nq + m->nnu +
+                          2 * (m->nq + m->nnu + 1) * (m->nq + m->nnu + m->ntau)), sizeof(double));
     if (!mem) {
         fprintf(stderr, "wheelsim: out of memory\n");
         return EXIT_INTEGRATION;
@@ -324,6 +406,19 @@ int main(int argc, char **argv)
     r.peak_speed = x0 + m->nq + m->nnu;
     r.peak_tau = r.peak_speed + m->ntau;
     r.saturated = r.peak_tau + m->ntau;
+    r.mu = r.saturated + m->ntau;
+    {
+        const int nx = m->nq + m->nnu;
+        linear *l[2] = { &r.row_lin, &r.probe_lin };
+        double *d = r.mu + m->nwheel;
+        for (int k = 0; k < 2; k++) {
+            l[k]->x = d;
+            l[k]->tau = d + nx;
+            l[k]->A = l[k]->tau + m->ntau;
+            l[k]->B = l[k]->A + nx * nx;
+            d = l[k]->B + nx * m->ntau;
+        }
+    }
 
     if (ws_options_resolve(&o, m, p_ctrl, p_plant, torque, limit, x0, err, sizeof err)) {
         fprintf(stderr, "wheelsim: %s\n", err);
@@ -417,6 +512,12 @@ int main(int argc, char **argv)
             goto done;
         }
     }
+    if (o.linearize && !(o.linearize_t >= 0.0 && o.linearize_t <= duration)) {
+        fprintf(stderr, "wheelsim: --linearize %s: outside the run, which spans [0, %g] s\n",
+                o.linearize_arg, duration);
+        code = EXIT_INPUT;
+        goto done;
+    }
     out_name = o.out ? o.out : "stdout";
     r.out = o.out ? fopen(o.out, "w") : stdout;
     if (!r.out) {
@@ -424,7 +525,8 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
-    if (ws_csv_header(r.out, m)) {
+    r.slip = m->contact_forces && m->normal_loads;
+    if (ws_csv_header(r.out, m, r.slip)) {
         fprintf(stderr, "wheelsim: --out %s: cannot write: %s\n", out_name,
                 strerror(errno ? errno : EIO));
         code = EXIT_INPUT;
@@ -436,11 +538,20 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
+    if (o.linearize_out) {
+        r.lin_out = fopen(o.linearize_out, "w");
+        if (!r.lin_out || ws_csv_linear_header(r.lin_out, m)) {
+            fprintf(stderr, "wheelsim: --linearize-out %s: cannot %s: %s\n", o.linearize_out,
+                    r.lin_out ? "write" : "open", strerror(errno ? errno : EIO));
+            code = EXIT_INPUT;
+            goto done;
+        }
+    }
+    r.plan = planp;
 
     cfg.model = m;
     cfg.p_plant = p_plant;
     r.p_plant = p_plant;
-    r.slip = m->contact_forces && m->normal_loads;
     cfg.torque = o.inputs ? ws_replay_torque : ws_control_torque_cb;
     cfg.torque_ctx = o.inputs ? (void *)&replay : (void *)&ctl;
     cfg.reference = planp ? ws_plan_reference : NULL;
@@ -458,6 +569,8 @@ int main(int argc, char **argv)
     cfg.saturated_time = r.saturated;
     cfg.row = on_row;
     cfg.step = on_step;
+    cfg.probe = o.linearize ? on_probe : NULL;
+    cfg.probe_time = o.linearize_t;
     cfg.row_ctx = &r;
 
     t0 = now();
@@ -471,6 +584,19 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
+    if (r.lin_errno) {
+        fprintf(stderr, "wheelsim: --linearize-out %s: cannot write the row at t = %.17g s: %s\n",
+                o.linearize_out, st.t, strerror(r.lin_errno));
+        code = EXIT_INPUT;
+        goto done;
+    }
+    if (r.lin_status) {
+        fprintf(stderr, "wheelsim: %s: no linearization at t = %.17g s: the feedforward torque "
+                "or the Jacobian is not finite there; %lu rows kept in %s\n",
+                o.linearize_out ? "--linearize-out" : "--linearize", r.lin_t, r.rows, out_name);
+        code = EXIT_INTEGRATION;
+        goto done;
+    }
     if (status == GSL_EMAXITER) {
         fprintf(stderr, "wheelsim: integration failed at t = %.17g s: the step limit "
                 "(--max-steps %lu) was reached; %lu rows kept in %s\n",
@@ -482,6 +608,18 @@ int main(int argc, char **argv)
         code = EXIT_INTEGRATION;
     }
     summary(&o, &r, &st, out_name, wall);
+    if (o.linearize && r.probed) {
+        print_linearization(stdout, &r, &r.probe_lin);
+        if (fflush(stdout) == EOF || ferror(stdout)) {
+            fprintf(stderr, "wheelsim: --linearize %s: cannot write to standard output: %s\n",
+                    o.linearize_arg, strerror(errno ? errno : EIO));
+            code = EXIT_INPUT;
+            goto done;
+        }
+    } else if (o.linearize && code == EXIT_INTEGRATION) {
+        fprintf(stderr, "wheelsim: --linearize %s: the run failed before it reached that time\n",
+                o.linearize_arg);
+    }
     if (code == EXIT_OK && o.mu > 0 && r.slip && r.mu_wheel >= 0 && !(r.mu_req <= o.mu)) {
         fprintf(stderr, "wheelsim: --mu %g: the run needs mu_req %.4g at wheel %s, t = %.4g s; "
                 "%lu rows kept in %s\n", o.mu, r.mu_req, ws_wheel_name(m, r.mu_wheel), r.mu_t, r.rows, out_name);
@@ -509,6 +647,10 @@ done:
         code = EXIT_INPUT;
     }
     ws_footprint_free(&r.fp);
+    if (r.lin_out && fclose(r.lin_out) == EOF && code == EXIT_OK) {
+        fprintf(stderr, "wheelsim: --linearize-out %s: cannot close: %s\n", o.linearize_out, strerror(errno));
+        code = EXIT_INPUT;
+    }
     ws_replay_free(&replay);
     free(mem);
     return code;

@@ -78,3 +78,16 @@ ws 2 --out /dev/full
 [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^wheelsim: --out /dev/full: cannot write: " "$tmp/err" ||
     fail "/dev/full: $(cat "$tmp/err")"
 ok "full disk: $(cat "$tmp/err")"
+
+# The same for the linearization file, and for --linearize's matrices on a
+# full standard output (the CSV itself goes to --out).
+ws 2 --linearize-out /dev/full --out "$tmp/lin_run.csv"
+[ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^wheelsim: --linearize-out /dev/full: cannot write: " "$tmp/err" ||
+    fail "--linearize-out /dev/full: $(cat "$tmp/err")"
+set +e
+"$WS" --linearize 1 --out "$tmp/lin_run.csv" >/dev/full 2>"$tmp/err"
+got=$?
+set -e
+[ "$got" -eq 2 ] && grep -q "^wheelsim: --linearize 1: cannot write to standard output" "$tmp/err" ||
+    fail "--linearize to a full stdout: exit $got, $(cat "$tmp/err")"
+ok "full disk under --linearize-out and --linearize: one line, exit 2"

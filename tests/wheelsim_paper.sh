@@ -10,7 +10,7 @@ csv=$tmp/paper.csv
 mv "$tmp/out.csv" "$csv"
 
 # The column contract, for the paper model.
-expected="t,x,y,theta,beta_castor,phi_right,phi_left,phi_castor,v,omega,dx,dy,dtheta,dbeta_castor,dphi_right,dphi_left,dphi_castor,tau_right,tau_left,x_ref,y_ref,theta_ref,energy,constraint_residual"
+expected="t,x,y,theta,beta_castor,phi_right,phi_left,phi_castor,v,omega,dx,dy,dtheta,dbeta_castor,dphi_right,dphi_left,dphi_castor,tau_right,tau_left,x_ref,y_ref,theta_ref,energy,constraint_residual,mu_right,mu_left,mu_castor"
 [ "$(head -n 1 "$csv")" = "$expected" ] || fail "header is $(head -n 1 "$csv")"
 well_formed "$csv"
 # Rows on every 0.01 s from 0 to tf = 4 s inclusive.

@@ -15,6 +15,23 @@ rows_full=$(rows "$tmp/out.csv")
 lt 0 "$mu" || fail "mu_req $mu is not positive"
 ok "the run needs mu_req $mu at wheel $wheel, t = $at s"
 
+# The CSV carries |F|/N of every wheel per row, as mu_<wheel>: one column
+# per wheel, none negative, none above mu_req (which is the maximum over every
+# step, rows included), and at the time the summary names, when a row lies
+# there, the named wheel's column is mu_req (to the summary's 4 digits).
+csv=$tmp/out.csv
+ncol=$(head -n 1 "$csv" | tr , '\n' | grep -c '^mu_')
+lt 0 "$ncol" || fail "no mu_<wheel> columns: $(head -n 1 "$csv")"
+col "$csv" "mu_$wheel" >/dev/null
+awk -F, -v mu="$mu" -v at="$at" -v c="$(col "$csv" "mu_$wheel")" '
+    NR == 1 { for (j = 1; j <= NF; j++) if ($j ~ /^mu_/) m[j] = 1; next }
+    { for (j in m) {
+          if ($j < 0) { print "row " NR ": " j " is negative"; exit 1 }
+          if ($j > mu * (1 + 5e-4)) { print "row " NR ": column " j " = " $j " above mu_req " mu; exit 1 } }
+      if ($1 + 0 == at + 0) { seen = 1; d = $c - mu; if (d < 0) d = -d; if (d > 5e-4 * mu) { print "at t = " at ": " $c ", not mu_req " mu; exit 1 } } }
+    END { if (!seen) print "(no row at t = " at ")" }' "$csv" >"$tmp/mucheck" || { cat "$tmp/mucheck" >&2; fail "mu_<wheel> columns"; }
+ok "CSV: $ncol mu_<wheel> columns, within mu_req, equal to it at wheel $wheel, t = $at s $(cat "$tmp/mucheck")"
+
 if [ "$mu" = inf ]; then
     ok "wheel $wheel lifts (N <= 0): every finite --mu refuses the run"
     ws 3 --mu 1e6
