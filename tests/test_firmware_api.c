@@ -1,7 +1,8 @@
 /* test_firmware_api.c: the generated firmware API of every model, at
  * MC_SAMPLES random states, parameters and inputs (model_check.h):
  *   - the multipliers satisfy A^T lambda = B tau - M qdd - V;
- *   - the contact forces add up to the rate of the linear momentum;
+ *   - the contact forces and their moments add up to the rates of the linear
+ *     and the angular momentum (the force and moment balance of the robot);
  *   - the normal loads carry the weight, whatever the motion;
  *   - inverse_dynamics inverts rhs;
  *   - rhs_jacobian and rhs_param_jacobian match central differences;
@@ -99,15 +100,28 @@ static void test_multipliers_balance_the_lagrangian_equations(void **state)
     }
 }
 
-/* Newton for the whole robot: the horizontal ground forces add up to the
- * rate of the linear momentum P = (M qdot)[x, y]. Each wheel's force is
- * rebuilt in the world frame from its rows of A, whose (x, y) entries are the
- * unit directions the contact forces act along; which rows belong to which
- * wheel is read from the layout (rolling rows, then no-slip rows). dP/dt is
- * taken along the flow: P at x(t +- d), one RK4 step each way (local error
- * d^5), by a central difference whose truncation error, d^2/6 P''', is
- * estimated per sample from the difference with step 2d (Richardson), plus
- * the rounding of P, 16 eps |P|_terms / d. */
+/* Newton and Euler for the whole robot: the horizontal ground forces add up
+ * to the rate of the linear momentum P = (M qdot)[x, y], and their moments
+ * about the world origin to the rate of the angular momentum about it,
+ * L = x P_y - y P_x + (M qdot)[theta], with the world origin put where the
+ * body origin is at the sample. L is the momentum conjugate to a
+ * rotation of the whole robot about the origin (x, y and theta move, wheel
+ * and steering angles do not), under which T is invariant, so dL/dt is that
+ * rotation's generalized force (Noether): the moments of the ground forces.
+ * The wheel torques act between the platform and its wheels about their
+ * horizontal axles, so they drop out of both balances, as the bearings'
+ * reactions do; the wheels' and castors' own masses and inertias are in M.
+ * Each wheel's force is rebuilt in the world frame from the wheel geometry
+ * and the documented frame of contact_forces (longitudinal along
+ * (-sin a, cos a), lateral along (cos a, sin a), a = alpha + beta plus the
+ * steering angle from q), applied at the contact point under the wheel
+ * centre, the axis plus d (sin a, -cos a): so the test checks the sign
+ * convention, the wheel frames and the points of application, not only the
+ * multipliers. The rates are taken along the flow: P and L at x(t +- d), one
+ * RK4 step each way (local error d^5), by a central difference whose
+ * truncation error, d^2/6 times the third derivative, is estimated per sample
+ * from the difference with step 2d (Richardson), plus the rounding of P and
+ * L, 16 eps times the size of their terms over d. */
 static void rk4_step(const ws_model *m, const double x[], const double tau[], const double p[], double dt,
                      double out[])
 {
@@ -123,24 +137,57 @@ static void rk4_step(const ws_model *m, const double x[], const double tau[], co
     for (int i = 0; i < nx; i++) out[i] = x[i] + dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
 }
 
-static void momentum(const ws_model *m, const double x[], const double p[], double P[2], double *terms)
+/* P (x, y) and L about the world origin at x, and the size of their terms. */
+static void momenta(const ws_model *m, const double x[], const double p[], double PL[3], double terms[3])
 {
     int nq = m->nq, nnu = m->nnu;
-    double S[nq * nnu], M[nq * nq], qd[nq];
+    double S[nq * nnu], M[nq * nq], qd[nq], Mq[3] = {0, 0, 0}, Mq_abs[3] = {0, 0, 0};
     m->null_space(x, p, S);
     m->mass_matrix(x, p, M);
     mc_mul(nq, nnu, 1, S, 0, x + nq, qd, NULL);
-    *terms = 0;
-    for (int r = 0; r < 2; r++) {
-        P[r] = 0;
+    for (int r = 0; r < 3; r++)
         for (int j = 0; j < nq; j++) {
-            P[r] += M[r * nq + j] * qd[j];
-            *terms += fabs(M[r * nq + j] * qd[j]);
+            Mq[r] += M[r * nq + j] * qd[j];
+            Mq_abs[r] += fabs(M[r * nq + j] * qd[j]);
         }
+    PL[0] = Mq[0];
+    PL[1] = Mq[1];
+    PL[2] = x[0] * Mq[1] - x[1] * Mq[0] + Mq[2];
+    terms[0] = Mq_abs[0];
+    terms[1] = Mq_abs[1];
+    terms[2] = fabs(x[0]) * Mq_abs[1] + fabs(x[1]) * Mq_abs[0] + Mq_abs[2];
+}
+
+/* The world force (x, y) and the moment about the world origin of the
+ * contact forces F at x, and the size of their terms. */
+static void ground_wrench(const ws_model *m, const double x[], const double p[], const double F[],
+                          double W[3], double size[3])
+{
+    int nw = m->nwheel;
+    double geo[WS_WHEEL_NGEO * nw];
+    const double c = cos(x[2]), s = sin(x[2]);
+    m->wheel_geometry(p, geo);
+    W[0] = W[1] = W[2] = size[0] = size[1] = size[2] = 0;
+    for (int w = 0; w < nw; w++) {
+        const double *g = geo + WS_WHEEL_NGEO * w;
+        const double a = g[WS_WHEEL_ANGLE] + (m->wheel_steer_q1[w] ? x[m->wheel_steer_q1[w] - 1] : 0);
+        const double d = g[WS_WHEEL_OFFSET];
+        const double cx = g[WS_WHEEL_X] + d * sin(a), cy = g[WS_WHEEL_Y] - d * cos(a);
+        const double fbx = -F[2 * w] * sin(a) + F[2 * w + 1] * cos(a);
+        const double fby = F[2 * w] * cos(a) + F[2 * w + 1] * sin(a);
+        const double fx = c * fbx - s * fby, fy = s * fbx + c * fby;
+        const double rx = x[0] + c * cx - s * cy, ry = x[1] + s * cx + c * cy;
+        const double f = fabs(F[2 * w]) + fabs(F[2 * w + 1]);
+        W[0] += fx;
+        W[1] += fy;
+        W[2] += rx * fy - ry * fx;
+        size[0] += f;
+        size[1] += f;
+        size[2] += f * (fabs(x[0]) + fabs(x[1]) + fabs(cx) + fabs(cy));
     }
 }
 
-static void test_contact_forces_give_the_momentum_rate(void **state)
+static void test_contact_forces_give_the_momentum_rates(void **state)
 {
     (void)state;
     const double d = 1.0 / 1024;
@@ -148,34 +195,37 @@ static void test_contact_forces_give_the_momentum_rate(void **state)
     FOR_EACH_MODEL(m)
     {
         if (!m->contact_forces) continue;
-        int nq = m->nq, nx = nq + m->nnu, nw = m->nwheel;
-        double F[2 * nw], xs[4][nx], P[4][2], terms = 0, t;
+        int nx = m->nq + m->nnu, nw = m->nwheel;
+        double F[2 * nw], xs[4][nx], PL[4][3], terms[3], t[3], W[3], size[3];
         mc_check c;
         mc_rng rng;
         mc_sample *s = mc_sample_new(m);
         assert_non_null(s);
         mc_rng_seed(&rng, SEED + 1);
-        mc_check_begin(&c, m->name, "sum of contact forces = dP/dt", 1.0);
+        mc_check_begin(&c, m->name, "ground force, moment = dP/dt, dL/dt", 1.0);
         for (int i = 0; i < MC_SAMPLES / 10; i++) {
             c.sample = i;
             mc_sample_draw(s, &rng);
-            m->contact_forces(s->x, s->tau, s->p, F);
+            /* Moments about the fixed point where the body origin is now:
+             * x and y are 0 there (nothing depends on them), so L carries
+             * no large x P_y - y P_x whose rounding and truncation would
+             * hide a small moment such as a castor's lateral force's. */
+            double x0[nx];
+            memcpy(x0, s->x, sizeof x0);
+            x0[0] = x0[1] = 0;
+            m->contact_forces(x0, s->tau, s->p, F);
+            ground_wrench(m, x0, s->p, F, W, size);
             const double steps[4] = {-2 * d, -d, d, 2 * d};
+            terms[0] = terms[1] = terms[2] = 0;
             for (int k = 0; k < 4; k++) {
-                rk4_step(m, s->x, s->tau, s->p, steps[k], xs[k]);
-                momentum(m, xs[k], s->p, P[k], &t);
-                terms = fmax(terms, t);
+                rk4_step(m, x0, s->tau, s->p, steps[k], xs[k]);
+                momenta(m, xs[k], s->p, PL[k], t);
+                for (int r = 0; r < 3; r++) terms[r] = fmax(terms[r], t[r]);
             }
-            for (int r = 0; r < 2; r++) {
-                double d1 = (P[2][r] - P[1][r]) / (2 * d), d2 = (P[3][r] - P[0][r]) / (4 * d);
-                double sum = 0, size = 0;
-                for (int w = 0; w < nw; w++) {
-                    double roll = s->A[w * nq + r], slip = s->A[(nw + w) * nq + r];
-                    sum += F[2 * w] * roll + (nw + w < m->nc ? F[2 * w + 1] * slip : 0);
-                    size += fabs(F[2 * w]) + fabs(F[2 * w + 1]);
-                }
-                double bound = fabs(d1 - d2) + 16 * DBL_EPSILON * terms / d + IDENTITY_TOL * size;
-                mc_expect_sized(&c, r, 0, sum, d1, bound, size > 0 ? size : 1);
+            for (int r = 0; r < 3; r++) {
+                double d1 = (PL[2][r] - PL[1][r]) / (2 * d), d2 = (PL[3][r] - PL[0][r]) / (4 * d);
+                double bound = fabs(d1 - d2) + 16 * DBL_EPSILON * terms[r] / d + IDENTITY_TOL * size[r];
+                mc_expect_sized(&c, r, 0, W[r], d1, bound, size[r] > 0 ? size[r] : 1);
             }
         }
         mc_check_report(&c);
@@ -432,7 +482,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_multipliers_balance_the_lagrangian_equations),
-        cmocka_unit_test(test_contact_forces_give_the_momentum_rate),
+        cmocka_unit_test(test_contact_forces_give_the_momentum_rates),
         cmocka_unit_test(test_normal_loads_carry_the_weight),
         cmocka_unit_test(test_inverse_dynamics_inverts_rhs),
         cmocka_unit_test(test_jacobians_match_central_differences),
