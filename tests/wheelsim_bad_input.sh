@@ -76,7 +76,7 @@ no parameter 'm'|--plant-param m=1
 --torque 1,2: only used with --controller none|--torque 1,2
 --controller bogus|--controller bogus
 --stepper euler|--stepper euler
---stepper bsimp|--stepper bsimp
+--stepper rk2imp|--stepper rk2imp
 --max-steps 0|--max-steps 0
 --max-steps -5|--max-steps -5
 --max-steps 1.5|--max-steps 1.5

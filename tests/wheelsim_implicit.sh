@@ -26,9 +26,9 @@ for s in msbdf rk4imp bsimp; do
     # differ by at most (n + n_ref) (atol + rtol max|y_j|) in column j.
     # The issue asks, besides, for agreement to 1e-8 of each column's size.
     # Compared over every state column at every row.
-    nx=$(head -n 1 "$tmp/out.csv" | tr , '\n' | grep -n '^energy$' | cut -d: -f1)
+    w=$(head -n 1 "$tmp/out.csv" | tr , '\n' | wc -l)
     paste -d, "$tmp/rk8pd.csv" "$tmp/out.csv" | awk -F, -v n="$((n + n_ref))" -v rtol=$rtol -v atol=$atol \
-        -v nq="$(col "$tmp/out.csv" dx)" -v w="$nx" -v s=$s '
+        -v nq="$(col "$tmp/out.csv" dx)" -v w="$w" -v s=$s '
         NR == 1 { for (j = 2; j < nq; j++) name[j] = $j; next }
         { for (j = 2; j < nq; j++) {
               d = $j - $(j + w); if (d < 0) d = -d
