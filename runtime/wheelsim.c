@@ -28,15 +28,15 @@
 
 enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2, EXIT_MISSED = 3, EXIT_SLIP = 3 };
 
-/* What the row and step callbacks keep: the output stream and the figures
- * of the summary. Peaks are taken over every accepted integration step, so
- * that a coarse --dt-out cannot hide them; the pose and the energy balance
- * are those of the last output row, which is the final time. */
 /* One linearization: time, x*, tau*, A, B (see linearize.h). */
 typedef struct linear {
     double t, *x, *tau, *A, *B;
 } linear;
 
+/* What the row and step callbacks keep: the output stream and the figures
+ * of the summary. Peaks are taken over every accepted integration step, so
+ * that a coarse --dt-out cannot hide them; the pose and the energy balance
+ * are those of the last output row, which is the final time. */
 typedef struct report {
     const ws_model *m;
     FILE *out;
@@ -169,8 +169,11 @@ static void print_linearization(FILE *f, const report *r, const linear *l)
 {
     const ws_model *m = r->m;
     const int nx = m->nq + m->nnu;
-    int i, j;
+    int i, j, w = 11;   /* the row labels' width: the longest state name */
 #define STATE(i) ((i) < m->nq ? m->q_names[i] : m->nu_names[(i) - m->nq])
+    for (i = 0; i < nx; i++)
+        if ((int)strlen(STATE(i)) > w)
+            w = (int)strlen(STATE(i));
     fprintf(f, "linearization of %s at t = %.15g s, %s; plant parameters\n", m->name, l->t,
             ws_linearize_about(r->plan));
     fprintf(f, "x* =");
@@ -179,22 +182,22 @@ static void print_linearization(FILE *f, const report *r, const linear *l)
     fprintf(f, "tau* =");
     for (i = 0; i < m->ntau; i++)
         fprintf(f, " %s %.10e%s", m->tau_names[i], l->tau[i], i + 1 < m->ntau ? "," : "\n");
-    fprintf(f, "A = d(xdot)/dx: row r, column c is d(rate of r)/dc\n%-14s", "");
+    fprintf(f, "A = d(xdot)/dx: row r, column c is d(rate of r)/dc\n%-*s", w, "");
     for (j = 0; j < nx; j++)
         fprintf(f, " %17s", STATE(j));
     fputc('\n', f);
     for (i = 0; i < nx; i++) {
-        fprintf(f, "%-14s", STATE(i));
+        fprintf(f, "%-*s", w, STATE(i));
         for (j = 0; j < nx; j++)
             fprintf(f, " %17.10e", l->A[i * nx + j]);
         fputc('\n', f);
     }
-    fprintf(f, "B = d(xdot)/dtau: row r, column k is d(rate of r)/d(input k)\n%-14s", "");
+    fprintf(f, "B = d(xdot)/dtau: row r, column k is d(rate of r)/d(input k)\n%-*s", w, "");
     for (j = 0; j < m->ntau; j++)
         fprintf(f, " %17s", m->tau_names[j]);
     fputc('\n', f);
     for (i = 0; i < nx; i++) {
-        fprintf(f, "%-14s", STATE(i));
+        fprintf(f, "%-*s", w, STATE(i));
         for (j = 0; j < m->ntau; j++)
             fprintf(f, " %17.10e", l->B[i * m->ntau + j]);
         fputc('\n', f);
