@@ -259,10 +259,10 @@ static void describe(FILE *f, const ws_model *m)
         fprintf(f, " %s", m->tau_names[i]);
     fprintf(f, "\nwheels (%d):", m->nwheel);
     for (i = 0; i < m->nwheel; i++) {
-        const int sq = m->wheel_steer_q1 ? m->wheel_steer_q1[i] : 0;
-        fprintf(f, " %s %s%s%s%s", m->wheel_names[i],
-                m->wheel_type[i] == WS_WHEEL_CASTOR ? "castor" : "fixed", sq ? " steered by " : "",
-                sq ? m->q_names[sq - 1] : "", i + 1 < m->nwheel ? "," : "");
+        static const char *const type[] = {"fixed", "castor", "steerable", "swedish"};
+        const int sq = m->wheel_steer_q1 ? m->wheel_steer_q1[i] : 0, t = m->wheel_type[i];
+        fprintf(f, " %s %s%s%s%s", m->wheel_names[i], t >= 0 && t <= WS_WHEEL_SWEDISH ? type[t] : "?",
+                sq ? " steered by " : "", sq ? m->q_names[sq - 1] : "", i + 1 < m->nwheel ? "," : "");
     }
     fprintf(f, "\n");
     free(p);

@@ -44,6 +44,7 @@ static void offset_mass_matrix(const double q[], const double p[], double M[])
 static const char *const names[] = { "right", "left", "castor" };
 static const int types[] = { WS_WHEEL_FIXED, WS_WHEEL_FIXED, WS_WHEEL_CASTOR };
 static const int steer_q1[] = { 0, 0, 5 };
+static const int steerable1[] = { 0, 0, 0 };
 
 static void geometry(const double p[], double out[])
 {
@@ -63,6 +64,7 @@ static ws_model model(void)
     m.wheel_names = names;
     m.wheel_type = types;
     m.wheel_steer_q1 = steer_q1;
+    m.wheel_steerable1 = steerable1;
     m.wheel_geometry = geometry;
     m.mass_matrix = offset_mass_matrix;
     return m;

@@ -70,9 +70,12 @@ check_footprint() {
     # r |dphi| dpsi^2 / 8 for an arc turning dpsi. Rounding adds a few ulp of
     # the coordinates to the chord, so 8 eps (|c| + 1) / s to its angle, and
     # 1e-9 rad to the bar's. Skipped where the centre moves less than 1e-9 m.
+    # A Swedish wheel's rollers let it slide across its bar: not checked.
+    swedish=$(sed -n 's/^wheels ([0-9]*)://p' "$tmp/desc" | tr ',' '\n' | awk '$2 == "swedish" { print $1 }')
     i=0
     for w in $wheels; do
         i=$((i + 1))
+        if printf '%s\n' $swedish | grep -qx "$w"; then continue; fi
         awk -F, -v k="$i" -v cphi="$(col "$csv" "phi_$w")" -v m="$model" -v w="$w" '
             FNR == 1 { file++ }
             file == 1 && FNR > 1 { phi[FNR - 2] = $cphi; next }
@@ -105,12 +108,20 @@ check_footprint() {
 }
 
 for model in $("$WS" --list-models | cut -f1); do
-    for to in 1.5,-0.4,0 1.5,-0.4,1.0; do
-        WSBIN=$WS
-        # A finer output step keeps each interval's turn small.
-        ws 0 --model "$model" --to "$to" --dt-out 0.002 --footprint "$tmp/fp.csv"
+    WSBIN=$WS
+    if "$WS" --describe "$model" | grep -q "Campion class (2,0)"; then
+        for to in 1.5,-0.4,0 1.5,-0.4,1.0; do
+            # A finer output step keeps each interval's turn small.
+            ws 0 --model "$model" --to "$to" --dt-out 0.002 --footprint "$tmp/fp.csv"
+            check_footprint "$model" "$tmp/fp.csv" "$tmp/out.csv"
+        done
+    else
+        # No planner for its class: small constant torques, open loop.
+        n=$("$WS" --describe "$model" | sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p')
+        ws 0 --model "$model" --controller none --torque "$(awk -v n="$n" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0.05", (i > 1 ? "," : "") }')" \
+            --tf 0.5 --dt-out 0.002 --footprint "$tmp/fp.csv"
         check_footprint "$model" "$tmp/fp.csv" "$tmp/out.csv"
-    done
+    fi
     ok "$model: one block per row, wheels as --describe lists them, rigid, rolling along their bars"
 done
 
