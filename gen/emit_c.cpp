@@ -291,6 +291,7 @@ void wheel_geometry(std::ostringstream &g, const Model &m, const CPrinter &pr)
             geo.push_back(w.type == WheelType::Fixed || w.type == WheelType::Swedish ? w.alpha + w.beta : w.alpha);
             geo.push_back(w.type == WheelType::Castor ? w.offset : ex(0));
             geo.push_back(w.radius);
+            geo.push_back(w.type == WheelType::Swedish ? w.gamma : ex(0));
         }
         std::set<std::string> gused;
         for (auto &e : geo) collect_symbols(e, gused);

@@ -34,6 +34,7 @@ LatexPrinter tex_names(const Model &m, const Mechanics &k)
 {
     LatexPrinter pr;
     for (auto &q : k.q) pr.names[q.get_name()] = tex_name(q.get_name());
+    for (size_t i = 0; i < k.q.size(); ++i) pr.names[k.qdot[i].get_name()] = "\\dot{" + tex_name(k.q[i].get_name()) + "}";
     for (auto &a : k.angles) {
         if (a.is_radical()) {
             pr.names[a.s.get_name()] = "\\rho_{" + a.s.get_name().substr(4) + "}";
@@ -139,6 +140,10 @@ std::string report_markdown(const Model &m, const Mechanics &k, const EmittedC &
     auto eq = [&](const std::string &n) { return m.references.source.empty() || n.empty() ? std::string() : " (" + n + ")"; };
     os << "## Constraint matrix A" << eq(m.references.constraints) << "\n\n$$A = " << tex.print(k.A) << "$$\n\n";
     os << "## Null space S" << eq(m.references.null_space) << "\n\n$$S = " << tex.print(k.S) << "$$\n\n";
+    os << "## Inertia matrix M" << eq(m.references.lagrange) << "\n\nM(q) = d²T/dq̇² of M q̈ + V = B τ − Aᵀλ.\n\n$$M = "
+       << tex.print(k.M) << "$$\n\n";
+    os << "## Bias forces V = dM/dt q̇ − dT/dq\n\n$$V = " << tex.print(k.V) << "$$\n\n";
+    os << "## Input matrix B\n\nColumn j is 1 at the coordinate input j acts on.\n\n$$B = " << tex.print(k.B) << "$$\n\n";
     os << "## Reduced inertia H = S^T M S\n\n$$H = " << tex.print(k.H) << "$$\n\n";
     os << "## Reduced bias h = S^T (M Sdot nu + V)\n\n$$h = " << tex.print(k.h) << "$$\n\n";
     os << "## Input map E = S^T B\n\n$$E = " << tex.print(k.E) << "$$\n\n";

@@ -105,20 +105,24 @@ static void wheel_geometry(const double v[], double out[])
     out[3] = ACKERMANN_LIT(0.0);
     out[4] = r;
     out[5] = ACKERMANN_LIT(0.0);
-    out[6] = ACKERMANN_LIT(0.5)*W;
-    out[7] = ACKERMANN_LIT(1.5707963267948966);
-    out[8] = ACKERMANN_LIT(0.0);
-    out[9] = r;
-    out[10] = ACKERMANN_SQRT(Lw*Lw + ACKERMANN_LIT(0.25)*W*W)*ACKERMANN_COS(-ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw));
-    out[11] = ACKERMANN_SQRT(Lw*Lw + ACKERMANN_LIT(0.25)*W*W)*ACKERMANN_SIN(-ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw));
-    out[12] = -ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw);
-    out[13] = ACKERMANN_LIT(0.0);
-    out[14] = r;
-    out[15] = ACKERMANN_SQRT(Lw*Lw + ACKERMANN_LIT(0.25)*W*W)*ACKERMANN_COS(ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw));
-    out[16] = ACKERMANN_SQRT(Lw*Lw + ACKERMANN_LIT(0.25)*W*W)*ACKERMANN_SIN(ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw));
-    out[17] = ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw);
-    out[18] = ACKERMANN_LIT(0.0);
-    out[19] = r;
+    out[6] = ACKERMANN_LIT(0.0);
+    out[7] = ACKERMANN_LIT(0.5)*W;
+    out[8] = ACKERMANN_LIT(1.5707963267948966);
+    out[9] = ACKERMANN_LIT(0.0);
+    out[10] = r;
+    out[11] = ACKERMANN_LIT(0.0);
+    out[12] = ACKERMANN_SQRT(Lw*Lw + ACKERMANN_LIT(0.25)*W*W)*ACKERMANN_COS(-ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw));
+    out[13] = ACKERMANN_SQRT(Lw*Lw + ACKERMANN_LIT(0.25)*W*W)*ACKERMANN_SIN(-ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw));
+    out[14] = -ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw);
+    out[15] = ACKERMANN_LIT(0.0);
+    out[16] = r;
+    out[17] = ACKERMANN_LIT(0.0);
+    out[18] = ACKERMANN_SQRT(Lw*Lw + ACKERMANN_LIT(0.25)*W*W)*ACKERMANN_COS(ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw));
+    out[19] = ACKERMANN_SQRT(Lw*Lw + ACKERMANN_LIT(0.25)*W*W)*ACKERMANN_SIN(ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw));
+    out[20] = ACKERMANN_ATAN2(ACKERMANN_LIT(0.5)*W, Lw);
+    out[21] = ACKERMANN_LIT(0.0);
+    out[22] = r;
+    out[23] = ACKERMANN_LIT(0.0);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])

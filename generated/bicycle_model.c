@@ -87,11 +87,13 @@ static void wheel_geometry(const double v[], double out[])
     out[2] = -BICYCLE_LIT(1.5707963267948966);
     out[3] = BICYCLE_LIT(0.0);
     out[4] = r;
-    out[5] = Lw;
-    out[6] = BICYCLE_LIT(0.0);
+    out[5] = BICYCLE_LIT(0.0);
+    out[6] = Lw;
     out[7] = BICYCLE_LIT(0.0);
     out[8] = BICYCLE_LIT(0.0);
-    out[9] = r;
+    out[9] = BICYCLE_LIT(0.0);
+    out[10] = r;
+    out[11] = BICYCLE_LIT(0.0);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])

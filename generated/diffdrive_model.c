@@ -121,20 +121,24 @@ static void wheel_geometry(const double v[], double out[])
     out[3] = DIFFDRIVE_LIT(0.0);
     out[4] = r;
     out[5] = DIFFDRIVE_LIT(0.0);
-    out[6] = L;
-    out[7] = DIFFDRIVE_LIT(1.5707963267948966);
-    out[8] = DIFFDRIVE_LIT(0.0);
-    out[9] = r;
-    out[10] = b;
+    out[6] = DIFFDRIVE_LIT(0.0);
+    out[7] = L;
+    out[8] = DIFFDRIVE_LIT(1.5707963267948966);
+    out[9] = DIFFDRIVE_LIT(0.0);
+    out[10] = r;
     out[11] = DIFFDRIVE_LIT(0.0);
-    out[12] = DIFFDRIVE_LIT(0.0);
-    out[13] = e;
-    out[14] = r_k;
-    out[15] = -b;
-    out[16] = DIFFDRIVE_LIT(0.0);
-    out[17] = DIFFDRIVE_LIT(3.141592653589793);
-    out[18] = e;
-    out[19] = r_k;
+    out[12] = b;
+    out[13] = DIFFDRIVE_LIT(0.0);
+    out[14] = DIFFDRIVE_LIT(0.0);
+    out[15] = e;
+    out[16] = r_k;
+    out[17] = DIFFDRIVE_LIT(0.0);
+    out[18] = -b;
+    out[19] = DIFFDRIVE_LIT(0.0);
+    out[20] = DIFFDRIVE_LIT(3.141592653589793);
+    out[21] = e;
+    out[22] = r_k;
+    out[23] = DIFFDRIVE_LIT(0.0);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])

@@ -92,16 +92,19 @@ static void wheel_geometry(const double v[], double out[])
     out[2] = HILARE_LIT(0.0);
     out[3] = HILARE_LIT(0.0);
     out[4] = r;
-    out[5] = -L;
-    out[6] = HILARE_LIT(0.0);
-    out[7] = HILARE_LIT(3.141592653589793);
-    out[8] = HILARE_LIT(0.0);
-    out[9] = r;
-    out[10] = HILARE_LIT(0.0);
-    out[11] = -L;
-    out[12] = -HILARE_LIT(1.5707963267948966);
-    out[13] = d;
-    out[14] = r;
+    out[5] = HILARE_LIT(0.0);
+    out[6] = -L;
+    out[7] = HILARE_LIT(0.0);
+    out[8] = HILARE_LIT(3.141592653589793);
+    out[9] = HILARE_LIT(0.0);
+    out[10] = r;
+    out[11] = HILARE_LIT(0.0);
+    out[12] = HILARE_LIT(0.0);
+    out[13] = -L;
+    out[14] = -HILARE_LIT(1.5707963267948966);
+    out[15] = d;
+    out[16] = r;
+    out[17] = HILARE_LIT(0.0);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])

@@ -103,21 +103,25 @@ static void wheel_geometry(const double v[], double out[])
     out[2] = MECANUM4_LIT(1.5707963267948966);
     out[3] = MECANUM4_LIT(0.0);
     out[4] = r;
-    out[5] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_COS(MECANUM4_ATAN2(-b, a));
-    out[6] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_SIN(MECANUM4_ATAN2(-b, a));
-    out[7] = MECANUM4_LIT(1.5707963267948966);
-    out[8] = MECANUM4_LIT(0.0);
-    out[9] = r;
-    out[10] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_COS(MECANUM4_ATAN2(b, -a));
-    out[11] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_SIN(MECANUM4_ATAN2(b, -a));
-    out[12] = MECANUM4_LIT(1.5707963267948966);
-    out[13] = MECANUM4_LIT(0.0);
-    out[14] = r;
-    out[15] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_COS(MECANUM4_ATAN2(-b, -a));
-    out[16] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_SIN(MECANUM4_ATAN2(-b, -a));
-    out[17] = MECANUM4_LIT(1.5707963267948966);
-    out[18] = MECANUM4_LIT(0.0);
-    out[19] = r;
+    out[5] = -MECANUM4_LIT(0.7853981633974483);
+    out[6] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_COS(MECANUM4_ATAN2(-b, a));
+    out[7] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_SIN(MECANUM4_ATAN2(-b, a));
+    out[8] = MECANUM4_LIT(1.5707963267948966);
+    out[9] = MECANUM4_LIT(0.0);
+    out[10] = r;
+    out[11] = MECANUM4_LIT(0.7853981633974483);
+    out[12] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_COS(MECANUM4_ATAN2(b, -a));
+    out[13] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_SIN(MECANUM4_ATAN2(b, -a));
+    out[14] = MECANUM4_LIT(1.5707963267948966);
+    out[15] = MECANUM4_LIT(0.0);
+    out[16] = r;
+    out[17] = MECANUM4_LIT(0.7853981633974483);
+    out[18] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_COS(MECANUM4_ATAN2(-b, -a));
+    out[19] = MECANUM4_SQRT(a*a + b*b)*MECANUM4_SIN(MECANUM4_ATAN2(-b, -a));
+    out[20] = MECANUM4_LIT(1.5707963267948966);
+    out[21] = MECANUM4_LIT(0.0);
+    out[22] = r;
+    out[23] = -MECANUM4_LIT(0.7853981633974483);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])

@@ -91,16 +91,19 @@ static void wheel_geometry(const double v[], double out[])
     out[2] = OMNI3_LIT(0.0);
     out[3] = OMNI3_LIT(0.0);
     out[4] = r;
-    out[5] = -OMNI3_LIT(0.5)*L;
-    out[6] = OMNI3_LIT(0.5)*OMNI3_SQRT(OMNI3_LIT(3.0))*L;
-    out[7] = OMNI3_LIT(2.0943951023931957);
-    out[8] = OMNI3_LIT(0.0);
-    out[9] = r;
-    out[10] = -OMNI3_LIT(0.5)*L;
-    out[11] = -OMNI3_LIT(0.5)*OMNI3_SQRT(OMNI3_LIT(3.0))*L;
-    out[12] = OMNI3_LIT(4.188790204786391);
-    out[13] = OMNI3_LIT(0.0);
-    out[14] = r;
+    out[5] = OMNI3_LIT(0.0);
+    out[6] = -OMNI3_LIT(0.5)*L;
+    out[7] = OMNI3_LIT(0.5)*OMNI3_SQRT(OMNI3_LIT(3.0))*L;
+    out[8] = OMNI3_LIT(2.0943951023931957);
+    out[9] = OMNI3_LIT(0.0);
+    out[10] = r;
+    out[11] = OMNI3_LIT(0.0);
+    out[12] = -OMNI3_LIT(0.5)*L;
+    out[13] = -OMNI3_LIT(0.5)*OMNI3_SQRT(OMNI3_LIT(3.0))*L;
+    out[14] = OMNI3_LIT(4.188790204786391);
+    out[15] = OMNI3_LIT(0.0);
+    out[16] = r;
+    out[17] = OMNI3_LIT(0.0);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])

@@ -113,15 +113,18 @@ static void wheel_geometry(const double v[], double out[])
     out[3] = P3DX_LIT(0.0);
     out[4] = r;
     out[5] = P3DX_LIT(0.0);
-    out[6] = L;
-    out[7] = P3DX_LIT(1.5707963267948966);
-    out[8] = P3DX_LIT(0.0);
-    out[9] = r;
-    out[10] = -b;
+    out[6] = P3DX_LIT(0.0);
+    out[7] = L;
+    out[8] = P3DX_LIT(1.5707963267948966);
+    out[9] = P3DX_LIT(0.0);
+    out[10] = r;
     out[11] = P3DX_LIT(0.0);
-    out[12] = P3DX_LIT(3.141592653589793);
-    out[13] = e;
-    out[14] = r_k;
+    out[12] = -b;
+    out[13] = P3DX_LIT(0.0);
+    out[14] = P3DX_LIT(3.141592653589793);
+    out[15] = e;
+    out[16] = r_k;
+    out[17] = P3DX_LIT(0.0);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])

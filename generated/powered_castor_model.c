@@ -94,16 +94,19 @@ static void wheel_geometry(const double v[], double out[])
     out[2] = POWERED_CASTOR_LIT(0.0);
     out[3] = d;
     out[4] = r;
-    out[5] = -POWERED_CASTOR_LIT(0.5)*L;
-    out[6] = POWERED_CASTOR_LIT(0.5)*POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L;
-    out[7] = POWERED_CASTOR_LIT(2.0943951023931957);
-    out[8] = d;
-    out[9] = r;
-    out[10] = -POWERED_CASTOR_LIT(0.5)*L;
-    out[11] = -POWERED_CASTOR_LIT(0.5)*POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L;
-    out[12] = POWERED_CASTOR_LIT(4.188790204786391);
-    out[13] = d;
-    out[14] = r;
+    out[5] = POWERED_CASTOR_LIT(0.0);
+    out[6] = -POWERED_CASTOR_LIT(0.5)*L;
+    out[7] = POWERED_CASTOR_LIT(0.5)*POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L;
+    out[8] = POWERED_CASTOR_LIT(2.0943951023931957);
+    out[9] = d;
+    out[10] = r;
+    out[11] = POWERED_CASTOR_LIT(0.0);
+    out[12] = -POWERED_CASTOR_LIT(0.5)*L;
+    out[13] = -POWERED_CASTOR_LIT(0.5)*POWERED_CASTOR_SQRT(POWERED_CASTOR_LIT(3.0))*L;
+    out[14] = POWERED_CASTOR_LIT(4.188790204786391);
+    out[15] = d;
+    out[16] = r;
+    out[17] = POWERED_CASTOR_LIT(0.0);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])

@@ -116,16 +116,19 @@ static void wheel_geometry(const double v[], double out[])
     out[2] = SWERVE_LIT(0.0);
     out[3] = SWERVE_LIT(0.0);
     out[4] = r;
-    out[5] = -Lr;
-    out[6] = SWERVE_LIT(0.0);
-    out[7] = SWERVE_LIT(3.141592653589793);
-    out[8] = SWERVE_LIT(0.0);
-    out[9] = r;
-    out[10] = SWERVE_LIT(0.0);
-    out[11] = SWERVE_LIT(0.5)*W;
-    out[12] = SWERVE_LIT(1.5707963267948966);
-    out[13] = d;
-    out[14] = r_k;
+    out[5] = SWERVE_LIT(0.0);
+    out[6] = -Lr;
+    out[7] = SWERVE_LIT(0.0);
+    out[8] = SWERVE_LIT(3.141592653589793);
+    out[9] = SWERVE_LIT(0.0);
+    out[10] = r;
+    out[11] = SWERVE_LIT(0.0);
+    out[12] = SWERVE_LIT(0.0);
+    out[13] = SWERVE_LIT(0.5)*W;
+    out[14] = SWERVE_LIT(1.5707963267948966);
+    out[15] = d;
+    out[16] = r_k;
+    out[17] = SWERVE_LIT(0.0);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])

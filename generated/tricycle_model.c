@@ -117,15 +117,18 @@ static void wheel_geometry(const double v[], double out[])
     out[3] = TRICYCLE_LIT(0.0);
     out[4] = r;
     out[5] = TRICYCLE_LIT(0.0);
-    out[6] = TRICYCLE_LIT(0.5)*W;
-    out[7] = TRICYCLE_LIT(1.5707963267948966);
-    out[8] = d;
-    out[9] = r_k;
-    out[10] = TRICYCLE_LIT(0.0);
-    out[11] = -TRICYCLE_LIT(0.5)*W;
-    out[12] = -TRICYCLE_LIT(1.5707963267948966);
-    out[13] = d;
-    out[14] = r_k;
+    out[6] = TRICYCLE_LIT(0.0);
+    out[7] = TRICYCLE_LIT(0.5)*W;
+    out[8] = TRICYCLE_LIT(1.5707963267948966);
+    out[9] = d;
+    out[10] = r_k;
+    out[11] = TRICYCLE_LIT(0.0);
+    out[12] = TRICYCLE_LIT(0.0);
+    out[13] = -TRICYCLE_LIT(0.5)*W;
+    out[14] = -TRICYCLE_LIT(1.5707963267948966);
+    out[15] = d;
+    out[16] = r_k;
+    out[17] = TRICYCLE_LIT(0.0);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])

@@ -86,7 +86,9 @@ typedef struct ws_model {
      * centre, castor steering axis) x = l cos alpha and y = l sin alpha in
      * the body frame; the angle alpha + beta of a fixed or Swedish wheel,
      * alpha of a castor or steerable wheel (add its beta); the castor's
-     * offset d (0 for the others); the radius. The wheel's axle, its no-slip
+     * offset d (0 for the others); the radius; a Swedish wheel's roller
+     * angle gamma (0 for the others), its one force direction being
+     * (-sin, cos) of alpha + beta + gamma. The wheel's axle, its no-slip
      * normal, points along (cos, sin) of alpha + beta, and it rolls along
      * (-sin, cos) of it; a castor's wheel centre is the axis plus
      * d (sin, -cos) of alpha + beta. */
@@ -98,7 +100,7 @@ typedef struct ws_model {
 } ws_model;
 
 enum { WS_WHEEL_FIXED = 0, WS_WHEEL_CASTOR = 1, WS_WHEEL_STEERABLE = 2, WS_WHEEL_SWEDISH = 3 };
-enum { WS_WHEEL_X, WS_WHEEL_Y, WS_WHEEL_ANGLE, WS_WHEEL_OFFSET, WS_WHEEL_RADIUS, WS_WHEEL_NGEO };
+enum { WS_WHEEL_X, WS_WHEEL_Y, WS_WHEEL_ANGLE, WS_WHEEL_OFFSET, WS_WHEEL_RADIUS, WS_WHEEL_ROLLER, WS_WHEEL_NGEO };
 
 /* Every model linked into wheelsim, NULL-terminated (build/model_registry.c). */
 extern const ws_model *const ws_models[];

@@ -164,13 +164,18 @@ static void ground_wrench(const ws_model *m, const double x[], const double p[],
                           double W[3], double size[3])
 {
     int nw = m->nwheel;
-    double geo[WS_WHEEL_NGEO * nw];
+    double geo[WS_WHEEL_NGEO * nw], beta[m->nsteerable > 0 ? m->nsteerable : 1];
     const double c = cos(x[2]), s = sin(x[2]);
     m->wheel_geometry(p, geo);
+    if (m->nsteerable > 0)
+        m->steering_angles(x, p, beta);
     W[0] = W[1] = W[2] = size[0] = size[1] = size[2] = 0;
     for (int w = 0; w < nw; w++) {
         const double *g = geo + WS_WHEEL_NGEO * w;
-        const double a = g[WS_WHEEL_ANGLE] + (m->wheel_steer_q1[w] ? x[m->wheel_steer_q1[w] - 1] : 0);
+        const int sq = m->wheel_steer_q1[w], sb = m->wheel_steerable1[w];
+        /* A castor turns by its q entry, a steerable wheel by beta(sigma); a
+         * Swedish wheel's one force acts along its rollers' normal, at gamma. */
+        const double a = g[WS_WHEEL_ANGLE] + (sq ? x[sq - 1] : sb ? beta[sb - 1] : 0) + g[WS_WHEEL_ROLLER];
         const double d = g[WS_WHEEL_OFFSET];
         const double cx = g[WS_WHEEL_X] + d * sin(a), cy = g[WS_WHEEL_Y] - d * cos(a);
         const double fbx = -F[2 * w] * sin(a) + F[2 * w + 1] * cos(a);
