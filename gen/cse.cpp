@@ -62,26 +62,33 @@ std::vector<Value> share_products(Arena &arena, const std::vector<Value> &values
     std::map<const Node *, std::vector<const Node *>> factors;
     for (const Node *m : muls) factors[m] = m->kids;
     for (;;) {
-        std::map<std::pair<std::string, std::string>, std::pair<Pair, int>> count;
+        // Counted by node identity (nodes are hash-consed); the choice among
+        // equally shared pairs goes by key, so that it does not depend on
+        // addresses: the pair whose (smaller key, larger key) comes first.
+        std::map<Pair, int> count;
         for (const Node *m : muls) {
             const auto &f = factors[m];
             for (size_t i = 0; i < f.size(); ++i)
-                for (size_t j = i + 1; j < f.size(); ++j) {
-                    const Node *a = f[i]->key < f[j]->key ? f[i] : f[j], *b = a == f[i] ? f[j] : f[i];
-                    auto &c = count[{a->key, b->key}];
-                    c.first = {a, b};
-                    c.second++;
-                }
+                for (size_t j = i + 1; j < f.size(); ++j) count[std::minmax(f[i], f[j])]++;
         }
+        auto by_key = [](const Pair &p) {
+            return p.first->key < p.second->key ? std::make_pair(&p.first->key, &p.second->key)
+                                                : std::make_pair(&p.second->key, &p.first->key);
+        };
+        auto key_less = [&](const Pair &x, const Pair &y) {
+            auto a = by_key(x), b = by_key(y);
+            int c = a.first->compare(*b.first);
+            return c != 0 ? c < 0 : *a.second < *b.second;
+        };
         const Pair *best = nullptr;
         int most = 1;
         for (auto &kv : count)
-            if (kv.second.second > most) {
-                most = kv.second.second;
-                best = &kv.second.first;
+            if (kv.second > most || (kv.second == most && best && key_less(kv.first, *best))) {
+                most = kv.second;
+                best = &kv.first;
             }
         if (!best) break;
-        Pair pair = *best;
+        Pair pair = by_key(*best).first == &best->first->key ? *best : Pair{best->second, best->first};
         const Node *p = arena.product_of({pair.first, pair.second});
         for (const Node *m : muls) {
             auto &f = factors[m];

@@ -142,7 +142,6 @@ std::string report_markdown(const Model &m, const Mechanics &k, const EmittedC &
     os << "## Null space S" << eq(m.references.null_space) << "\n\n$$S = " << tex.print(k.S) << "$$\n\n";
     os << "## Inertia matrix M" << eq(m.references.lagrange) << "\n\nM(q) = d²T/dq̇² of M q̈ + V = B τ − Aᵀλ.\n\n$$M = "
        << tex.print(k.M) << "$$\n\n";
-    os << "## Bias forces V = dM/dt q̇ − dT/dq\n\n$$V = " << tex.print(k.V) << "$$\n\n";
     os << "## Input matrix B\n\nColumn j is 1 at the coordinate input j acts on.\n\n$$B = " << tex.print(k.B) << "$$\n\n";
     os << "## Reduced inertia H = S^T M S\n\n$$H = " << tex.print(k.H) << "$$\n\n";
     os << "## Reduced bias h = S^T (M Sdot nu + V)\n\n$$h = " << tex.print(k.h) << "$$\n\n";

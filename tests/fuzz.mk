@@ -1,9 +1,11 @@
 # make fuzz: a bounded libFuzzer run (clang, -fsanitize=fuzzer,address) of the
 # model loader and derivation front end, seeded with every model file we have.
 # Not part of TESTS; .ci/run runs it for FUZZ_SECONDS. A crash, leak, OOM or a
-# unit over -timeout fails the run; libFuzzer's slow-unit reports (over 10 s,
-# from the symbolic firmware functions of 5-wheel models under ASan) are
-# listed but do not fail it.
+# unit over -timeout fails the run; libFuzzer's slow-unit reports (over 10 s)
+# are listed but do not fail it. -timeout is a hang detector: the slowest
+# committed model derives in 25-40 s under this instrumented build (ASan and
+# UBSan at -O1, about 13 times the plain build's time, on the 2-core build
+# machine), so 90 s leaves room for its mutations and catches a hang.
 FUZZ_SECONDS ?= 60
 FUZZ_DIR     := build/fuzz
 FUZZ_SRCS    := $(filter-out gen/main.cpp,$(GEN_SRCS))
@@ -17,7 +19,7 @@ fuzz-run: $(FUZZ_DIR)/fuzz_model
 	@rm -rf $(FUZZ_DIR)/corpus $(FUZZ_DIR)/crashes && mkdir -p $(FUZZ_DIR)/corpus $(FUZZ_DIR)/crashes
 	@cp models/*.toml tests/models/*.toml tests/bad_models/*.toml $(FUZZ_DIR)/corpus/
 	@LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp $(FUZZ_DIR)/fuzz_model \
-	    -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -timeout=20 -rss_limit_mb=4096 \
+	    -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -timeout=90 -rss_limit_mb=4096 \
 	    -artifact_prefix=$(FUZZ_DIR)/crashes/ -print_final_stats=1 $(FUZZ_DIR)/corpus >$(FUZZ_DIR)/log 2>&1; \
 	    status=$$?; grep -E 'ERROR|SUMMARY|Test unit|stat::(number_of_executed_units|new_units_added|peak_rss)' $(FUZZ_DIR)/log; \
 	    slow=$$(ls $(FUZZ_DIR)/crashes | grep -c '^slow-unit-'); \
