@@ -66,7 +66,7 @@ std::string join(const std::vector<std::string> &v, const std::string &sep)
 // (an error here) in the sanitizer build.
 std::string prefixed_sizes(const std::string &layout, const std::string &P)
 {
-    static const std::set<std::string> sizes = {"NQ", "NNU", "NTAU", "NC", "NX", "NPARAM", "NWHEEL"};
+    static const std::set<std::string> sizes = {"NQ", "NNU", "NTAU", "NC", "NX", "NPARAM", "NWHEEL", "NSTEER"};
     auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
     std::string out;
     for (size_t i = 0; i < layout.size();) {
@@ -122,15 +122,20 @@ struct Body {
 
 Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, const CPrinter &pr)
 {
+    // Locals first: each is an output of the CSE block like the others.
+    std::vector<Assignment> all = f.locals;
+    all.insert(all.end(), f.values.begin(), f.values.end());
     Block block;
-    eliminate_common(f.values, block);
+    eliminate_common(all, block);
     std::map<std::string, std::string> defined;
     CPrinter named{pr.prefix, &block.names, &defined};
     std::set<std::string> used;
-    for (auto &v : f.values) collect_symbols(v.value, used);
-    // A sine or cosine needs its angle loaded.
+    for (auto &v : all) collect_symbols(v.value, used);
+    // A radical needs what its square reads; a sine or cosine needs its angle loaded.
     for (auto &a : k.angles)
-        if (used.count(a.s.get_name()) || used.count(a.c.get_name())) used.insert(k.q_names[a.index]);
+        if (a.is_radical() && used.count(a.s.get_name())) collect_symbols(a.square, used);
+    for (auto &a : k.angles)
+        if (!a.is_radical() && (used.count(a.s.get_name()) || used.count(a.c.get_name()))) used.insert(k.q_names[a.index]);
 
     std::string real = m.name + "_real";
     std::ostringstream os;
@@ -150,8 +155,10 @@ Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, co
             any_param = true;
         }
     if (!any_param) os << "    (void)p;\n";
+    if (!f.output.empty() && f.values.empty()) os << "    (void)" << f.output << ";\n";
     Body b;
     for (auto &a : k.angles) {
+        if (a.is_radical()) continue;
         const std::string &angle = k.q_names[a.index];
         if (used.count(a.s.get_name())) {
             os << "    const " << real << " " << a.s.get_name() << " = " << pr.prefix << "_SIN(" << angle << ");\n";
@@ -162,12 +169,29 @@ Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, co
             b.ops.call++;
         }
     }
-    for (auto &t : block.temps) {
-        os << "    const " << real << " " << t.first << " = " << named.define(t.second, b.ops) << ";\n";
-        defined[t.second->key] = t.first;
-    }
-    for (auto &[target, value] : block.outputs) {
-        if (target == "return")
+    for (auto &a : k.angles)
+        if (a.is_radical() && used.count(a.s.get_name())) {
+            os << "    const " << real << " " << a.s.get_name() << " = " << pr.prefix << "_SQRT(" << pr.print(a.square, b.ops) << ");\n";
+            b.ops.call++;
+        }
+    // Without locals every temporary comes first; with them each comes just
+    // before the first output or local that reads it, since it may read a
+    // local defined earlier.
+    size_t next = 0;
+    auto temps_until = [&](size_t end) {
+        for (; next < end; ++next) {
+            const auto &t = block.temps[next];
+            os << "    const " << real << " " << t.first << " = " << named.define(t.second, b.ops) << ";\n";
+            defined[t.second->key] = t.first;
+        }
+    };
+    if (f.locals.empty()) temps_until(block.temps.size());
+    for (size_t i = 0; i < block.outputs.size(); ++i) {
+        const auto &[target, value] = block.outputs[i];
+        temps_until(block.temps_end[i]);
+        if (i < f.locals.size())
+            os << "    const " << real << " " << target << " = " << named.print(value, b.ops) << ";\n";
+        else if (target == "return")
             os << "    return " << named.print(value, b.ops) << ";\n";
         else
             os << "    " << target << " = " << named.print(value, b.ops) << ";\n";
@@ -184,6 +208,7 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     h << "/* " << n << ".h: the equations of motion of the robot '" << n << "', as pure C99.\n"
       << " * Every array is flat and row-major (element (i, j) of an R x C matrix is at i*C + j).\n"
       << " * Functions are reentrant: no globals, no allocation; outputs are caller-owned. */\n";
+    if (!m.references.source.empty()) h << "/* \"paper\" below: " << m.references.source << ". */\n";
     h << "#ifndef " << P << "_H\n#define " << P << "_H\n\n";
     h << "/* The scalar type: double, or float when " << P << "_REAL_FLOAT is defined. */\n"
       << "#ifdef " << P << "_REAL_FLOAT\n"
@@ -202,11 +227,17 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     for (auto &s : k.tau) taun.push_back(s.get_name());
     h << "#define " << P << "_NQ " << k.nq() << "     /* q = [" << join(qn, ", ") << "] */\n";
     h << "#define " << P << "_NNU " << k.nnu() << "    /* nu = [" << join(nun, ", ") << "], qdot = S nu */\n";
-    h << "#define " << P << "_NTAU " << k.ntau() << "   /* tau = [" << join(taun, ", ") << "], wheel torques */\n";
+    h << "#define " << P << "_NTAU " << k.ntau() << "   /* tau = [" << join(taun, ", ") << "], inputs */\n";
     h << "#define " << P << "_NC " << k.nc() << "     /* rows of A: rolling rows, then no-slip rows */\n";
     h << "#define " << P << "_NX " << k.nq() + k.nnu() << "     /* state = [q; nu] */\n";
     h << "#define " << P << "_NPARAM " << m.params.size() << "\n";
-    h << "#define " << P << "_NWHEEL " << m.wheels.size() << " /* wheels, in the model file's order */\n\n";
+    h << "#define " << P << "_NWHEEL " << m.wheels.size() << " /* wheels, in the model file's order */\n";
+    h << "#define " << P << "_NCASTOR " << k.castor_q.size() << "  /* castor angles: q[3 .. 3 + NCASTOR) */\n";
+    h << "#define " << P << "_NSTEER " << k.steer_q.size() << "  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */\n";
+    h << "#define " << P << "_NSTEERABLE " << k.steering_angles.size() << "  /* steerable wheels: beta = [" << join(k.steerable_names, ", ") << "] */\n";
+    h << "/* Campion's class (delta_m, delta_s): degrees of mobility and steerability. */\n";
+    h << "#define " << P << "_DELTA_M " << k.delta_m << "\n";
+    h << "#define " << P << "_DELTA_S " << k.delta_s << "\n\n";
 
     h << "/* Model parameters, in the model file's order (SI units). */\n";
     h << "typedef struct " << n << "_params {\n";
@@ -238,6 +269,7 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
         if (outs.empty()) outs.push_back("returns the energy in J");
         else for (auto &o : outs) o = "out: " + o;
         for (size_t i = 0; i < outs.size(); ++i) h << " *   " << outs[i] << (i + 1 == outs.size() ? " */\n" : "\n");
+        if (!f.output.empty() && f.values.empty()) h << "/*   (this model has none: the function writes nothing) */\n";
         h << signature(m, f) << ";\n\n";
     }
     h << "#ifdef __cplusplus\n}\n#endif\n\n#endif\n";
@@ -256,9 +288,10 @@ void wheel_geometry(std::ostringstream &g, const Model &m, const CPrinter &pr)
         for (auto &w : m.wheels) {
             geo.push_back(w.l * cos(w.alpha));
             geo.push_back(w.l * sin(w.alpha));
-            geo.push_back(w.type == WheelType::Fixed ? w.alpha + w.beta : w.alpha);
+            geo.push_back(w.type == WheelType::Fixed || w.type == WheelType::Swedish ? w.alpha + w.beta : w.alpha);
             geo.push_back(w.type == WheelType::Castor ? w.offset : ex(0));
             geo.push_back(w.radius);
+            geo.push_back(w.type == WheelType::Swedish ? w.gamma : ex(0));
         }
         std::set<std::string> gused;
         for (auto &e : geo) collect_symbols(e, gused);
@@ -382,10 +415,18 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     // C99 forbids empty initialisers: a model without checks gets one unused entry.
     strings("check_what", cw.empty() ? std::vector<std::string>{""} : cw);
     strings("check_text", ct.empty() ? std::vector<std::string>{""} : ct);
-    g << "static const double nu_body[] = {";
-    for (size_t i = 0; i < m.velocities.size(); ++i)
-        for (int j = 0; j < 3; ++j) g << (i || j ? ", " : "") << shortest_decimal(m.velocities[i].body_value[j]);
-    g << "};\n";
+    // Constant velocity rows, for the planner; rows that vary with the
+    // parameters or the steering are read through velocity_map instead.
+    bool constant_rows = true;
+    for (auto &v : k.velocities)
+        for (int j = 0; j < 3; ++j) constant_rows = constant_rows && is_a<numeric>(evalf(v.body[j]));
+    if (constant_rows) {
+        g << "static const double nu_body[] = {";
+        for (size_t i = 0; i < k.velocities.size(); ++i)
+            for (int j = 0; j < 3; ++j)
+                g << (i || j ? ", " : "") << shortest_decimal(ex_to<numeric>(evalf(k.velocities[i].body[j])).to_double());
+        g << "};\n";
+    }
     auto ints = [&](const std::string &var, const std::vector<size_t> &items) {
         // C99 forbids empty initialisers: a castor-less model gets one unused 0.
         g << "static const int " << var << "[] = {";
@@ -398,32 +439,37 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     std::vector<size_t> bounds;
     for (auto &c : m.checks) bounds.push_back(c.bound == Bound::Positive ? 1 : c.bound == Bound::NonNegative ? 2 : 0);
     ints("check_bound", bounds);
+    ints("steer_q", k.steer_q);
     {
         std::vector<std::string> wn;
-        std::vector<size_t> wt, wq;
-        size_t castor = 0;
+        std::vector<size_t> wt, wq, wb;
+        size_t castor = 0, steerable = 0;
         for (auto &w : m.wheels) {
             wn.push_back(c_string_body(w.name));
-            wt.push_back(w.type == WheelType::Castor ? 1 : 0);
-            // q index + 1 of the castor's steering angle, 0 for a fixed wheel.
+            wt.push_back(static_cast<size_t>(w.type));
+            // q index + 1 of a castor's steering angle; 1 + the index of a
+            // steerable wheel's angle in steering_angles(); 0 otherwise.
             wq.push_back(w.type == WheelType::Castor ? k.castor_q[castor++] + 1 : 0);
+            wb.push_back(w.type == WheelType::Steerable ? ++steerable : 0);
         }
         strings("wheel_names", wn);
         ints("wheel_type", wt);
         ints("wheel_steer_q1", wq);
+        ints("wheel_steerable1", wb);
     }
     g << "\nconst ws_model " << n << "_model = {\n"
       << "    .name = \"" << n << "\",\n    .source = \"" << basename_of(m.source) << "\",\n"
       << "    .nq = " << k.nq() << ",\n    .nnu = " << k.nnu() << ",\n    .ntau = " << k.ntau() << ",\n    .nc = " << k.nc()
-      << ",\n    .nparam = " << m.params.size() << ",\n    .ncastor = " << k.castor_q.size() << ",\n    .nwheel = " << m.wheels.size() << ",\n";
-    for (const char *field : {"q_names", "nu_names", "tau_names", "param_names", "param_units", "nu_body", "driven_q",
-                              "castor_q", "param_docs", "check_what", "check_text", "check_bound", "check_values",
+      << ",\n    .nparam = " << m.params.size() << ",\n    .ncastor = " << k.castor_q.size() << ",\n    .nwheel = " << m.wheels.size()
+      << ",\n    .nsteer = " << k.steer_q.size() << ",\n    .nsteerable = " << k.steering_angles.size() << ",\n";
+    for (const char *field : {"q_names", "nu_names", "tau_names", "param_names", "param_units", "driven_q",
+                              "castor_q", "steer_q", "param_docs", "check_what", "check_text", "check_bound", "check_values",
                               "params_default", "castor_trail"})
         g << "    ." << field << " = " << field << ",\n";
-    // Without steerable wheels the degree of mobility is the number of velocities.
-    g << "    .mobility_degree = " << k.nnu() << ",\n    .steer_degree = 0,\n    .ncheck = " << m.checks.size() << ",\n";
+    g << "    .nu_body = " << (constant_rows ? "nu_body" : "0") << ",\n";
+    g << "    .mobility_degree = " << k.delta_m << ",\n    .steer_degree = " << k.delta_s << ",\n    .ncheck = " << m.checks.size() << ",\n";
     for (auto &f : fs) g << "    ." << f.name << " = " << f.name << ",\n";
-    for (const char *field : {"wheel_names", "wheel_type", "wheel_steer_q1", "wheel_geometry"})
+    for (const char *field : {"wheel_names", "wheel_type", "wheel_steer_q1", "wheel_steerable1", "wheel_geometry"})
         g << "    ." << field << " = " << field << ",\n";
     g << "};\n";
     return g.str();

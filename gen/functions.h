@@ -30,6 +30,9 @@ struct FunctionSpec {
         std::string name, layout;
     };
     std::vector<Output> extra_outputs;  // further output arrays, after `output`
+    // Named intermediate values (straight_line.h), computed before the
+    // outputs in this order; targets are their names.
+    std::vector<Assignment> locals;
 };
 
 // The argument arrays every function draws from, and the symbols each kind
@@ -46,6 +49,9 @@ FunctionSpec matrix_function(const std::string &name, const std::string &doc, st
                              const std::string &output, const std::string &layout, const GiNaC::matrix &m,
                              const std::vector<GiNaC::symbol> &nest);
 
+// The function of fs called name (the firmware API builds on rhs).
+const FunctionSpec &find_function(const std::vector<FunctionSpec> &fs, const std::string &name);
+
 // ", "-separated names of the symbols, for layouts.
 std::string symbol_list(const std::vector<GiNaC::symbol> &s);
 
@@ -54,6 +60,8 @@ struct OmittedFunction {
     std::string name, reason;
 };
 
+// The functions of model m, their outputs shaped for printing (Horner nesting
+// on the state symbols, see horner.h); k itself stays unshaped.
 std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k,
                                           std::vector<OmittedFunction> *omitted = nullptr);
 

@@ -7,6 +7,7 @@
 // whose coefficients hold no theta.
 #include "firmware_api.h"
 #include "linear.h"
+#include "straight_line.h"
 
 #include <algorithm>
 #include <cmath>
@@ -28,69 +29,13 @@ Rows body_rows(const Mechanics &k)
     return a;
 }
 
-Rows identity(size_t n)
-{
-    Rows I(n, exvector(n, 0));
-    for (size_t i = 0; i < n; ++i) I[i][i] = 1;
-    return I;
-}
-
-// The `rank` equations of A_K^T lambda = r_b to solve. Any independent set
-// gives lambda where its determinant does not vanish, but most sets have one
-// that vanishes at some steering angle, where lambda would lose all accuracy
-// nearby. So each set's determinant is sampled at the parameter defaults and
-// spread angles, and the set whose |det| varies least (ideally a constant,
-// nonzero at every configuration) is taken; the first such set on a tie.
-std::vector<size_t> best_equations(const Model &m, const Mechanics &k, const Rows &equations, size_t rank)
-{
-    size_t n = equations.size();
-    std::vector<exmap> points;
-    for (int t = 0; t < 8; ++t) {
-        exmap at = m.defaults();
-        for (size_t a = 0; a < k.angles.size(); ++a) {
-            double angle = -3.0 + 0.77 * t + 1.3 * a;
-            at[k.angles[a].s] = std::sin(angle);
-            at[k.angles[a].c] = std::cos(angle);
-        }
-        points.push_back(at);
-    }
-    std::vector<size_t> best, pick(rank);
-    double best_score = 0;
-    std::vector<bool> chosen(n, false);
-    std::fill(chosen.begin(), chosen.begin() + static_cast<long>(rank), true);
-    std::sort(chosen.begin(), chosen.end(), std::greater<bool>());
-    do {
-        size_t r = 0;
-        for (size_t e = 0; e < n; ++e)
-            if (chosen[e]) pick[r++] = e;
-        double lo = INFINITY, hi = 0;
-        for (auto &at : points) {
-            matrix G(rank, rank);
-            for (size_t i = 0; i < rank; ++i)
-                for (size_t j = 0; j < rank; ++j) G(i, j) = evalf(equations[pick[i]][j].subs(at));
-            ex det = G.determinant();
-            double v = is_a<numeric>(det) ? std::fabs(ex_to<numeric>(det).to_double()) : 0;
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-        }
-        double score = hi > 0 ? lo / hi : 0;
-        if (score > best_score * (1 + 1e-9)) {
-            best_score = score;
-            best = pick;
-        }
-    } while (std::prev_permutation(chosen.begin(), chosen.end()));
-    return best;
-}
-
-// P with lambda = P r_b, the minimum-norm solution of A_b^T lambda = r_b for
-// any r_b in the range of A_b^T. With K the rows of A kept by the rank
-// analysis (full row rank) and D the others, A_D = C A_K. The minimum-norm
-// lambda lies in the range of A_b, {[mu; C mu]}, so A_K^T (I + C^T C) mu =
-// A_K^T lambda_K, where lambda_K solves A_K^T lambda_K = r_b: mu = (I + C^T C)^-1
-// lambda_K, and by Woodbury (I + C^T C)^-1 = I - C^T (I + C C^T)^-1 C, whose
-// inverse is only |D| x |D|. A_K^T lambda_K = r_b is solved on `rank` of its
-// equations (best_equations); the others hold for any consistent r_b.
-bool minimum_norm_map(const Model &m, const Mechanics &k, matrix &P)
+// The minimum-norm lambda of A_b^T lambda = r_b, on locals. With K the rows
+// of A kept by the rank analysis (full row rank) and D the others, A_D =
+// C A_K. The minimum-norm lambda lies in the range of A_b, {[mu; C mu]}, so
+// A_K^T (I + C^T C) mu = r_b, whence (I + C^T C) mu = G^-1 A_K r_b with G =
+// A_K A_K^T, and C^T = G^-1 A_K A_D^T. Both G and I + C^T C are symmetric
+// positive definite wherever A_K has full rank.
+exvector minimum_norm_lambda(const Mechanics &k, const exvector &r, Locals &L)
 {
     Rows a = body_rows(k);
     const std::vector<size_t> &K = k.independent_rows;
@@ -98,64 +43,46 @@ bool minimum_norm_map(const Model &m, const Mechanics &k, matrix &P)
     std::vector<size_t> D;
     for (size_t i = 0; i < k.nc(); ++i)
         if (std::find(K.begin(), K.end(), i) == K.end()) D.push_back(i);
-
-    Rows equations(nq, exvector(rank));  // A_K^T
-    for (size_t e = 0; e < nq; ++e)
-        for (size_t j = 0; j < rank; ++j) equations[e][j] = a[K[j]][e];
-    std::vector<size_t> J = best_equations(m, k, equations, rank);
-    if (J.size() != rank) return false;
-    Rows G, Ginv;
-    for (size_t e : J) G.push_back(equations[e]);
-    if (!symbolic_solve(G, identity(rank), k.angles, Ginv)) return false;
-
-    matrix W(rank, nq);  // lambda_K = W r_b
-    for (size_t i = 0; i < rank; ++i)
-        for (size_t e = 0; e < rank; ++e) W(i, J[e]) = Ginv[i][e];
-    matrix C(D.size(), rank);  // C^T = G^-1 a_D[J]
-    for (size_t d = 0; d < D.size(); ++d)
-        for (size_t i = 0; i < rank; ++i) {
-            ex c = 0;
-            for (size_t e = 0; e < rank; ++e) c += Ginv[i][e] * a[D[d]][J[e]];
-            C(d, i) = trig_reduce(c, k.angles);
-        }
-    matrix mu_map = W;  // mu = mu_map r_b
-    if (!D.empty()) {
-        size_t nd = D.size();
-        Rows small(nd, exvector(nd)), rhs(nd, exvector(rank)), Y;
-        for (size_t i = 0; i < nd; ++i) {
-            for (size_t j = 0; j < nd; ++j) {
-                ex s = i == j ? 1 : 0;
-                for (size_t l = 0; l < rank; ++l) s += C(i, l) * C(j, l);
-                small[i][j] = trig_reduce(s, k.angles);
-            }
-            for (size_t l = 0; l < rank; ++l) rhs[i][l] = C(i, l);
-        }
-        if (!symbolic_solve(small, rhs, k.angles, Y)) return false;
-        matrix Minv(rank, rank);
-        for (size_t i = 0; i < rank; ++i)
-            for (size_t j = 0; j < rank; ++j) {
-                ex s = i == j ? 1 : 0;
-                for (size_t d = 0; d < nd; ++d) s -= C(d, i) * Y[d][j];
-                Minv(i, j) = trig_reduce(s, k.angles);
-            }
-        mu_map = Minv.mul(W);
+    auto dot = [&](const exvector &u, const exvector &v) {
+        ex s = 0;
+        for (size_t e = 0; e < nq; ++e) s += u[e] * v[e];
+        return L.define(s);
+    };
+    Rows G(rank, exvector(rank)), R(rank, exvector(1 + D.size()));
+    for (size_t i = 0; i < rank; ++i) {
+        for (size_t j = 0; j <= i; ++j) G[i][j] = G[j][i] = dot(a[K[i]], a[K[j]]);
+        R[i][0] = dot(a[K[i]], r);
+        for (size_t d = 0; d < D.size(); ++d) R[i][1 + d] = dot(a[K[i]], a[D[d]]);
     }
-    P = matrix(k.nc(), nq);
-    for (size_t i = 0; i < rank; ++i)
-        for (size_t e = 0; e < nq; ++e) P(K[i], e) = trig_reduce(mu_map(i, e), k.angles);
-    for (size_t d = 0; d < D.size(); ++d)
-        for (size_t e = 0; e < nq; ++e) {
-            ex s = 0;
-            for (size_t i = 0; i < rank; ++i) s += C(d, i) * mu_map(i, e);
-            P(D[d], e) = trig_reduce(s, k.angles);
+    Rows X = spd_solve(G, R, L);  // [G^-1 A_K r_b, C^T]
+    exvector lambda(k.nc());
+    if (D.empty()) {
+        for (size_t i = 0; i < rank; ++i) lambda[K[i]] = X[i][0];
+        return lambda;
+    }
+    Rows G2(rank, exvector(rank)), y(rank, exvector(1));
+    for (size_t i = 0; i < rank; ++i) {
+        y[i][0] = X[i][0];
+        for (size_t j = 0; j <= i; ++j) {
+            ex s = i == j ? 1 : 0;
+            for (size_t d = 0; d < D.size(); ++d) s += X[i][1 + d] * X[j][1 + d];
+            G2[i][j] = G2[j][i] = L.define(s);
         }
-    return true;
+    }
+    Rows mu = spd_solve(G2, y, L);
+    for (size_t i = 0; i < rank; ++i) lambda[K[i]] = mu[i][0];
+    for (size_t d = 0; d < D.size(); ++d) {
+        ex s = 0;
+        for (size_t i = 0; i < rank; ++i) s += X[i][1 + d] * mu[i][0];
+        lambda[D[d]] = L.define(s);
+    }
+    return lambda;
 }
 
-// r_b = blockdiag(R, I) (B tau - M qdd - V) at qdot = S nu, qdd from rhs.
-exvector body_residual(const Mechanics &k)
+// r_b = blockdiag(R, I) (B tau - M qdd - V) at qdot = S nu, for the given nudot.
+exvector body_residual(const Mechanics &k, const exvector &nudot)
 {
-    matrix qdd = generalised_acceleration(k, k.nudot);
+    matrix qdd = generalised_acceleration(k, nudot);
     exmap on_nu;
     for (size_t i = 0; i < k.nq(); ++i) {
         ex v = 0;
@@ -201,41 +128,46 @@ void ground_force_functions(const Model &m, const Mechanics &k, const ApiInputs 
                             std::vector<OmittedFunction> &omitted)
 {
     size_t nw = m.wheels.size();
-    matrix P;
-    if (minimum_norm_map(m, k, P)) {
-        exvector r = body_residual(k);
-        matrix lambda(k.nc(), 1);
-        for (size_t i = 0; i < k.nc(); ++i) {
-            ex l = 0;
-            for (size_t e = 0; e < k.nq(); ++e)
-                if (!P(i, e).is_zero()) l += P(i, e) * r[e];
-            lambda(i, 0) = l;
-        }
-        fs.push_back(matrix_function(
+    if (k.nc() > 0) {
+        // nudot as rhs computes it, read by name from rhs's locals.
+        Locals L;
+        exvector f = straight_line(find_function(fs, "rhs").values, L), nudot;
+        for (size_t i = 0; i < k.nnu(); ++i) nudot.push_back(L.define(f[k.nq() + i]));
+        exvector r = body_residual(k, nudot);
+        for (auto &e : r) e = L.define(e);
+        exvector lambda = minimum_norm_lambda(k, r, L);
+        matrix lam(k.nc(), 1);
+        for (size_t i = 0; i < k.nc(); ++i) lam(i, 0) = lambda[i];
+        FunctionSpec cf = matrix_function(
             "constraint_forces",
             "Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu + S nudot "
             "and nudot from rhs at this state and input. Where A has dependent rows lambda is not unique: this is the "
             "minimum-norm lambda, which shares a load that only dependent rows carry equally between them (two fixed "
-            "wheels on one axle split their lateral load); only the sum over such rows is physical.",
-            {in.state, in.tau}, "lambda", "lambda[NC], one per row of A", lambda, {}));
+            "wheels on one axle split their lateral load); only the sum over such rows is physical. Computed by an "
+            "LDL^T solve of the normal equations of A's independent rows, which lose rank only where those rows do.",
+            {in.state, in.tau}, "lambda", "lambda[NC], one per row of A", lam, {});
+        cf.locals = L.needed_by(cf.values);
+        fs.push_back(cf);
 
         // The force of the ground on wheel w: -lambda of each of its rows, since
         // a row is the contact point's velocity along a unit direction.
         matrix F(nw, 2);
         for (size_t i = 0; i < k.nc(); ++i)
-            F(k.rows[i].wheel, k.rows[i].kind == ConstraintRow::Rolling ? 0 : 1) = -lambda(i, 0);
-        fs.push_back(matrix_function(
+            F(k.rows[i].wheel, k.rows[i].kind == ConstraintRow::Rolling ? 0 : 1) = -lambda[i];
+        FunctionSpec ff = matrix_function(
             "contact_forces",
             "Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own frame: "
             "F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame, F[2w+1] across "
             "it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling and no-slip rows. "
-            "A wheel without a no-slip row transmits no lateral force. The same minimum-norm choice as "
+            "A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma), cos(alpha+beta+gamma)): F[2w] is "
+            "along that direction, the only one its free rollers transmit, and F[2w+1] is 0. The same minimum-norm choice as "
             "constraint_forces.",
-            {in.state, in.tau}, "F", "F[2*NWHEEL] = [longitudinal, lateral] per wheel", F, {}));
+            {in.state, in.tau}, "F", "F[2*NWHEEL] = [longitudinal, lateral] per wheel", F, {});
+        ff.locals = L.needed_by(ff.values);
+        fs.push_back(ff);
     } else {
-        omitted.push_back({"constraint_forces", "no square, invertible subsystem of A^T lambda = r was found"});
+        omitted.push_back({"constraint_forces", "the model has no constraint rows"});
     }
-
     // Normal loads: sum N = m g and, about the ground point below the mass
     // centre G at height h, sum N_i (p_i - p_G) = -h m a_G (D'Alembert; the
     // horizontal ground forces act at height 0; no roll or pitch motion).

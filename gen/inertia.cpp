@@ -28,10 +28,13 @@ void check_inertia(const Model &m, const Mechanics &k)
     for (size_t sample = 0; sample < 3; ++sample) {
         exmap at = defaults;
         for (size_t c = 1; c < k.angles.size(); ++c) {
+            if (k.angles[c].is_radical()) continue;
             double b = sample_angle(sample, c - 1);
             at[k.angles[c].s] = std::sin(b);
             at[k.angles[c].c] = std::cos(b);
         }
+        for (auto &a : k.angles)
+            if (a.is_radical()) at[a.s] = std::sqrt(evaluate_number(a.square.subs(at), m.source + ": H"));
         std::vector<double> H(n * n);
         for (size_t i = 0; i < n; ++i)
             for (size_t j = 0; j < n; ++j) H[i * n + j] = evaluate_number(k.H(i, j).subs(at), m.source + ": H");
@@ -44,9 +47,12 @@ void check_inertia(const Model &m, const Mechanics &k)
             double d = H[j * n + j];
             for (size_t q = 0; q < j; ++q) d -= H[j * n + q] * H[j * n + q];
             if (!(d > 1e-12 * diag_max)) {
-                const Velocity &v = m.velocities[j];
-                throw gen_error(at_line(m.source, v.line),
-                                "velocity '" + v.name + "' has no inertia: the reduced mass matrix H is singular at the "
+                size_t neta = k.velocities.size();
+                long line = j < m.velocities.size() ? m.velocities[j].line
+                            : j >= neta                 ? m.steering[j - neta].line
+                                                        : 0;
+                throw gen_error(at_line(m.source, line),
+                                "velocity '" + k.nu[j].get_name() + "' has no inertia: the reduced mass matrix H is singular at the "
                                 "default parameters (give the platform or the wheels that move with it mass or inertia)");
             }
             d = std::sqrt(d);

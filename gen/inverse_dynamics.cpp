@@ -1,10 +1,11 @@
 // inverse_dynamics.cpp: the torques of a desired motion, tau from
-// H nudot + h = E tau. Exact where E is square and invertible; the
-// minimum-norm tau = E^T (E E^T)^-1 (H nudot + h) where there are more
-// independent inputs than velocities; absent where some direction of nu has
-// no input (under-actuated), since no tau reaches an arbitrary nudot.
+// H nudot + h = E tau. tau = E^T (E E^T)^-1 (H nudot + h): the exact tau
+// where E is square and invertible, the minimum-norm one where there are
+// more independent inputs than velocities; absent where some direction of nu
+// has no input (under-actuated), since no tau reaches an arbitrary nudot.
 #include "firmware_api.h"
 #include "linear.h"
+#include "straight_line.h"
 
 using namespace GiNaC;
 
@@ -21,42 +22,39 @@ void inverse_dynamics_function(const Mechanics &k, const ApiInputs &in, std::vec
                                                    std::to_string(n) + " velocities, so not every nudot has a torque"});
         return;
     }
-    exvector f(n);  // H nudot + h
+    // H and h as reduced_mass and reduced_bias print them, by name; then the
+    // LDL^T solve of E E^T y = H nudot + h on locals, since a symbolic
+    // inverse multiplies out the steering angles.
+    Locals L;
+    std::vector<Assignment> Hh = find_function(fs, "reduced_mass").values, h = find_function(fs, "reduced_bias").values;
+    Hh.insert(Hh.end(), h.begin(), h.end());
+    exvector v = straight_line(Hh, L);
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = 0; j < m; ++j) E[i][j] = L.define(E[i][j]);
+    Rows K(n, exvector(n)), f(n, exvector(1));
     for (size_t i = 0; i < n; ++i) {
-        f[i] = k.h(i, 0);
-        for (size_t j = 0; j < n; ++j) f[i] += k.H(i, j) * in.nudot.symbols[j];
-    }
-    // Y = (E E^T)^-1, or E^-1 when square; tau = E^T Y f, or Y f.
-    Rows K(n, exvector(n)), I(n, exvector(n, 0)), Y;
-    for (size_t i = 0; i < n; ++i) {
-        I[i][i] = 1;
-        for (size_t j = 0; j < n; ++j) {
+        for (size_t j = 0; j <= i; ++j) {
             ex s = 0;
-            if (m == n) s = E[i][j];
-            else
-                for (size_t l = 0; l < m; ++l) s += E[i][l] * E[j][l];
-            K[i][j] = trig_reduce(s, k.angles);
+            for (size_t l = 0; l < m; ++l) s += E[i][l] * E[j][l];
+            K[i][j] = K[j][i] = L.define(s);
         }
+        ex s = v[n * n + i];
+        for (size_t j = 0; j < n; ++j) s += v[i * n + j] * in.nudot.symbols[j];
+        f[i][0] = s;
     }
-    if (!symbolic_solve(K, I, k.angles, Y)) {
-        omitted.push_back({"inverse_dynamics", "E E^T is singular"});
-        return;
-    }
+    Rows y = spd_solve(K, f, L);
     matrix tau(m, 1);
     for (size_t t = 0; t < m; ++t) {
         ex s = 0;
-        for (size_t i = 0; i < n; ++i) {
-            ex coeff = 0;
-            if (m == n) coeff = Y[t][i];
-            else
-                for (size_t l = 0; l < n; ++l) coeff += E[l][t] * Y[l][i];
-            s += trig_reduce(coeff, k.angles) * f[i];
-        }
+        for (size_t i = 0; i < n; ++i) s += E[i][t] * y[i][0];
         tau(t, 0) = s;
     }
     std::string how = m == n ? "E is square: the exact tau = E^-1 (H nudot + h)"
-                             : "more inputs than velocities: the minimum-norm tau = E^T (E E^T)^-1 (H nudot + h)";
-    fs.push_back(matrix_function("inverse_dynamics",
-                                 "Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); " + how + ".",
-                                 {in.state, in.nudot}, "tau", "tau[NTAU] = [" + symbol_list(k.tau) + "]", tau, in.nus));
+                             : "more inputs than velocities: the minimum-norm tau";
+    FunctionSpec id = matrix_function("inverse_dynamics",
+                                      "Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); " + how +
+                                          ", computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.",
+                                      {in.state, in.nudot}, "tau", "tau[NTAU] = [" + symbol_list(k.tau) + "]", tau, {});
+    id.locals = L.needed_by(id.values);
+    fs.push_back(id);
 }

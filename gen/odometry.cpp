@@ -2,6 +2,7 @@
 // dead-reckoning step: the least-squares nu from measured wheel rates.
 #include "firmware_api.h"
 #include "linear.h"
+#include "straight_line.h"
 
 #include <algorithm>
 
@@ -10,22 +11,28 @@ using namespace GiNaC;
 void odometry_functions(const Mechanics &k, const ApiInputs &in, std::vector<FunctionSpec> &fs,
                         std::vector<OmittedFunction> &omitted)
 {
-    // The wheel angles are the last coordinates of q, one per wheel.
-    size_t nw = k.nq() - 3 - k.castor_q.size(), first = 3 + k.castor_q.size(), n = k.nnu();
+    // q = [pose, castor angles, steering coordinates, wheel angles], and
+    // nu = [eta; zeta] with zeta the steering rates.
+    size_t ns = k.steer_q.size(), first = 3 + k.castor_q.size() + ns, nw = k.nq() - first, n = k.nnu(), neta = n - ns;
     matrix rates(nw, 1);
-    std::vector<symbol> measured;
+    std::vector<symbol> wheel, measured;
+    for (size_t i : k.steer_q) measured.push_back(k.qdot[i]);
     for (size_t w = 0; w < nw; ++w) {
         ex v = 0;
         for (size_t j = 0; j < n; ++j) v += k.S(first + w, j) * k.nu[j];
         rates(w, 0) = v;
-        measured.push_back(k.qdot[first + w]);
+        wheel.push_back(k.qdot[first + w]);
     }
+    measured.insert(measured.end(), wheel.begin(), wheel.end());
     fs.push_back(matrix_function("wheel_speeds", "Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.",
-                                 {in.state}, "dphi", "dphi[NWHEEL] = [" + symbol_list(measured) + "]",
+                                 {in.state}, "dphi", "dphi[NWHEEL] = [" + symbol_list(wheel) + "]",
                                  rates, in.nus));
 
-    // Least squares over the driven wheels when their rates determine nu
-    // (the usual encoders), otherwise over all wheels: nu = (S_w^T S_w)^-1 S_w^T dphi.
+    // zeta is measured (the steering encoders); eta is the least-squares fit
+    // of the wheel rates less zeta's share, over the driven wheels when their
+    // rates determine eta (the usual encoders), otherwise over all wheels:
+    // eta = (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta), S_e and S_z the wheel rows'
+    // eta and zeta columns.
     auto rows_of = [&](bool driven_only) {
         std::vector<size_t> w;
         for (size_t i = 0; i < nw; ++i)
@@ -36,46 +43,72 @@ void odometry_functions(const Mechanics &k, const ApiInputs &in, std::vector<Fun
     auto rank_of = [&](const std::vector<size_t> &w) {
         Rows r;
         for (size_t i : w) {
-            exvector row(n);
-            for (size_t j = 0; j < n; ++j) row[j] = k.S(first + i, j);
+            exvector row(neta);
+            for (size_t j = 0; j < neta; ++j) row[j] = k.S(first + i, j);
             r.push_back(row);
         }
         return row_structure(r, k.angles).kept.size();
     };
-    bool driven = rank_of(used) == n;
+    bool driven = rank_of(used) == neta;
     if (!driven) used = rows_of(false);
-    if (rank_of(used) < n) {
-        omitted.push_back({"odometry", "the wheel rates do not determine nu"});
+    if (rank_of(used) < neta) {
+        omitted.push_back({"odometry", "the wheel rates do not determine the platform velocities"});
         return;
     }
-    Rows K(n, exvector(n)), I(n, exvector(n, 0)), Y;
-    for (size_t i = 0; i < n; ++i) {
-        I[i][i] = 1;
-        for (size_t j = 0; j < n; ++j) {
+    // The normal equations, solved by LDL^T on locals: a symbolic inverse
+    // would multiply out the steering angles.
+    Locals L;
+    Rows Se, K(neta, exvector(neta)), R(neta, exvector(1));
+    exvector residual;
+    for (size_t w : used) {
+        exvector row(neta);
+        for (size_t j = 0; j < neta; ++j) row[j] = L.define(k.S(first + w, j));
+        Se.push_back(row);
+        ex d = wheel[w];
+        for (size_t z = 0; z < ns; ++z) d -= k.S(first + w, neta + z) * measured[z];
+        residual.push_back(d);
+    }
+    for (size_t i = 0; i < neta; ++i) {
+        for (size_t j = 0; j <= i; ++j) {
             ex s = 0;
-            for (size_t w : used) s += k.S(first + w, i) * k.S(first + w, j);
-            K[i][j] = trig_reduce(s, k.angles);
+            for (auto &row : Se) s += row[i] * row[j];
+            K[i][j] = K[j][i] = L.define(s);
         }
-    }
-    if (!symbolic_solve(K, I, k.angles, Y)) {
-        omitted.push_back({"odometry", "S_w^T S_w is singular"});
-        return;
-    }
-    matrix nu(n, 1);
-    for (size_t i = 0; i < n; ++i) {
         ex s = 0;
-        for (size_t w : used) {
-            ex coeff = 0;
-            for (size_t j = 0; j < n; ++j) coeff += Y[i][j] * k.S(first + w, j);
-            s += trig_reduce(coeff, k.angles) * measured[w];
-        }
-        nu(i, 0) = s;
+        for (size_t w = 0; w < used.size(); ++w) s += Se[w][i] * residual[w];
+        R[i][0] = s;
     }
-    std::string which = driven ? "the driven wheels" : "all wheels (the driven ones alone do not determine nu)";
-    fs.push_back(matrix_function(
+    // The normal equations square S_e's condition number; one step of
+    // refinement on the residual (the corrected semi-normal equations)
+    // brings the error of a consistent fit back to about cond(S_e) eps.
+    Ldl factors = ldl_factor(K, L);
+    Rows X = ldl_solve(factors, R, L), R2(neta, exvector(1));
+    exvector left(used.size());
+    for (size_t w = 0; w < used.size(); ++w) {
+        ex d = residual[w];
+        for (size_t j = 0; j < neta; ++j) d -= Se[w][j] * X[j][0];
+        left[w] = L.define(d);
+    }
+    for (size_t i = 0; i < neta; ++i) {
+        ex s = 0;
+        for (size_t w = 0; w < used.size(); ++w) s += Se[w][i] * left[w];
+        R2[i][0] = s;
+    }
+    Rows dX = ldl_solve(factors, R2, L);
+    for (size_t i = 0; i < neta; ++i) X[i][0] = X[i][0] + dX[i][0];
+    matrix nu(n, 1);
+    for (size_t i = 0; i < neta; ++i) nu(i, 0) = X[i][0];
+    for (size_t z = 0; z < ns; ++z) nu(neta + z, 0) = measured[z];
+    std::string which = driven ? "the driven wheels" : "all wheels (the driven ones alone do not determine them)";
+    FunctionSpec odo = matrix_function(
         "odometry",
-        "Dead reckoning: the least-squares nu = (S_w^T S_w)^-1 S_w^T dphi from the measured rates of " + which +
-            ", S_w their rows of S at q. Rates of the other wheels are read but not used. Exact on the constraint manifold.",
-        {in.q, InputArray{"dphi_measured", measured, "dphi_measured[NWHEEL] = [" + symbol_list(measured) + "]"}},
-        "nu", "nu[NNU] = [" + symbol_list(k.nu) + "]", nu, in.trig));
+        "Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the platform "
+        "velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the wheel rates of " + which +
+            ", S_e and S_z the eta and zeta columns of their rows of S at q. Rates of the other wheels are read but "
+            "not used. Exact on the constraint manifold.",
+        {in.q, InputArray{"dphi_measured", measured,
+                          "dphi_measured[NSTEER+NWHEEL] = [" + symbol_list(measured) + "]: steering, then wheel rates"}},
+        "nu", "nu[NNU] = [" + symbol_list(k.nu) + "]", nu, {});
+    odo.locals = L.needed_by(odo.values);
+    fs.push_back(odo);
 }

@@ -33,11 +33,17 @@ typedef double diffdrive_real;
 
 #define DIFFDRIVE_NQ 9     /* q = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back] */
 #define DIFFDRIVE_NNU 2    /* nu = [v, omega], qdot = S nu */
-#define DIFFDRIVE_NTAU 2   /* tau = [tau_right, tau_left], wheel torques */
+#define DIFFDRIVE_NTAU 2   /* tau = [tau_right, tau_left], inputs */
 #define DIFFDRIVE_NC 8     /* rows of A: rolling rows, then no-slip rows */
 #define DIFFDRIVE_NX 11     /* state = [q; nu] */
 #define DIFFDRIVE_NPARAM 14
 #define DIFFDRIVE_NWHEEL 4 /* wheels, in the model file's order */
+#define DIFFDRIVE_NCASTOR 2  /* castor angles: q[3 .. 3 + NCASTOR) */
+#define DIFFDRIVE_NSTEER 0  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
+#define DIFFDRIVE_NSTEERABLE 0  /* steerable wheels: beta = [] */
+/* Campion's class (delta_m, delta_s): degrees of mobility and steerability. */
+#define DIFFDRIVE_DELTA_M 2
+#define DIFFDRIVE_DELTA_S 0
 
 /* Model parameters, in the model file's order (SI units). */
 typedef struct diffdrive_params {
@@ -69,48 +75,51 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void diffdrive_params_default(diffdrive_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then
- * its no-slip row.
+/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
+ * every wheel that has one.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: A[DIFFDRIVE_NC*DIFFDRIVE_NQ], row-major */
 void diffdrive_constraint_matrix(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real A[]);
 
-/* Null-space matrix S(q) with A S = 0 and qdot = S nu (paper eq. 12).
+/* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: S[DIFFDRIVE_NQ*DIFFDRIVE_NNU], row-major */
 void diffdrive_null_space(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real S[]);
 
-/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda
- * (paper eq. 2).
+/* Velocity rows N(q) with nu = N qdot and N S = I.
+ *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   out: N[DIFFDRIVE_NNU*DIFFDRIVE_NQ], row-major */
+void diffdrive_velocity_map(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real N[]);
+
+/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: M[DIFFDRIVE_NQ*DIFFDRIVE_NQ], row-major, symmetric */
 void diffdrive_mass_matrix(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no
- * gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
+ * (planar: no gravity).
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   in:  qdot[DIFFDRIVE_NQ] = [dx, dy, dtheta, dbeta_front, dbeta_back, dphi_right, dphi_left, dphi_front, dphi_back]
  *   out: V[DIFFDRIVE_NQ] */
 void diffdrive_bias_forces(const diffdrive_real q[], const diffdrive_real qdot[], const diffdrive_params *p, diffdrive_real V[]);
 
-/* Reduced inertia H(q) = S^T M S of the state-space form (paper eq. 3).
+/* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: H[DIFFDRIVE_NNU*DIFFDRIVE_NNU], row-major, symmetric */
 void diffdrive_reduced_mass(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real H[]);
 
-/* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau (paper eq. 3, corrected).
+/* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   in:  nu[DIFFDRIVE_NNU] = [v, omega]
  *   out: h[DIFFDRIVE_NNU] */
 void diffdrive_reduced_bias(const diffdrive_real q[], const diffdrive_real nu[], const diffdrive_params *p, diffdrive_real h[]);
 
-/* Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).
+/* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: E[DIFFDRIVE_NNU*DIFFDRIVE_NTAU], row-major */
 void diffdrive_input_map(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real E[]);
 
-/* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau -
- * h)].
+/* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: state_dot[DIFFDRIVE_NX] = [qdot; nudot] */
@@ -121,11 +130,24 @@ void diffdrive_rhs(const diffdrive_real state[], const diffdrive_real tau[], con
  *   returns the energy in J */
 diffdrive_real diffdrive_kinetic_energy(const diffdrive_real state[], const diffdrive_params *p);
 
+/* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
+ *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   in:  nu[DIFFDRIVE_NNU] = [v, omega]
+ *   out: twist[3] = [v_x, v_y, omega] */
+void diffdrive_body_twist(const diffdrive_real q[], const diffdrive_real nu[], const diffdrive_params *p, diffdrive_real twist[]);
+
+/* Plane angle beta of every steerable wheel, from the steering coordinates.
+ *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   out: beta[NSTEERABLE] = [] */
+/*   (this model has none: the function writes nothing) */
+void diffdrive_steering_angles(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real beta[]);
+
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
  * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
  * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
- * such rows is physical.
+ * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
+ * rows, which lose rank only where those rows do.
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: lambda[DIFFDRIVE_NC], one per row of A */
@@ -134,8 +156,9 @@ void diffdrive_constraint_forces(const diffdrive_real state[], const diffdrive_r
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
  * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
  * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
- * and no-slip rows. A wheel without a no-slip row transmits no lateral force. The same
- * minimum-norm choice as constraint_forces.
+ * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
+ * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: F[2*DIFFDRIVE_NWHEEL] = [longitudinal, lateral] per wheel */
@@ -152,7 +175,7 @@ void diffdrive_contact_forces(const diffdrive_real state[], const diffdrive_real
 void diffdrive_normal_loads(const diffdrive_real state[], const diffdrive_real nudot[], const diffdrive_params *p, diffdrive_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
- * tau = E^-1 (H nudot + h).
+ * tau = E^-1 (H nudot + h), computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  nudot[DIFFDRIVE_NNU] = [dv, domega]
  *   out: tau[DIFFDRIVE_NTAU] = [tau_right, tau_left] */
@@ -179,11 +202,12 @@ void diffdrive_rhs_param_jacobian(const diffdrive_real state[], const diffdrive_
  *   out: dphi[DIFFDRIVE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_back] */
 void diffdrive_wheel_speeds(const diffdrive_real state[], const diffdrive_params *p, diffdrive_real dphi[]);
 
-/* Dead reckoning: the least-squares nu = (S_w^T S_w)^-1 S_w^T dphi from the measured rates of the
- * driven wheels, S_w their rows of S at q. Rates of the other wheels are read but not used. Exact
- * on the constraint manifold.
+/* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
+ * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
+ * wheel rates of the driven wheels, S_e and S_z the eta and zeta columns of their rows of S at q.
+ * Rates of the other wheels are read but not used. Exact on the constraint manifold.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
- *   in:  dphi_measured[DIFFDRIVE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_back]
+ *   in:  dphi_measured[DIFFDRIVE_NSTEER+DIFFDRIVE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_back]: steering, then wheel rates
  *   out: nu[DIFFDRIVE_NNU] = [v, omega] */
 void diffdrive_odometry(const diffdrive_real q[], const diffdrive_real dphi_measured[], const diffdrive_params *p, diffdrive_real nu[]);
 

@@ -53,8 +53,9 @@ static void params_default(double v[])
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double b = v[8];
-    beta[0] = DIFFDRIVE_ATAN2(-twist[0], b*twist[2] + twist[1]);
-    beta[1] = (DIFFDRIVE_ATAN2(-twist[0], -(b*twist[2] - twist[1])) - DIFFDRIVE_LIT(3.141592653589793));
+    const double e = v[9];
+    beta[0] = (DIFFDRIVE_ATAN2(b*twist[2] + twist[1], twist[0]) - DIFFDRIVE_ATAN2(DIFFDRIVE_SQRT(-(e*e*twist[2]*twist[2] - (b*twist[2] + twist[1])*(b*twist[2] + twist[1]) - twist[0]*twist[0])), -e*twist[2]));
+    beta[1] = (DIFFDRIVE_ATAN2(-(b*twist[2] - twist[1]), twist[0]) - DIFFDRIVE_ATAN2(DIFFDRIVE_SQRT(-(e*e*twist[2]*twist[2] - (b*twist[2] - twist[1])*(b*twist[2] - twist[1]) - twist[0]*twist[0])), -e*twist[2]) - DIFFDRIVE_LIT(3.141592653589793));
 }
 
 static void check_values(const double v[], double out[])
@@ -120,20 +121,24 @@ static void wheel_geometry(const double v[], double out[])
     out[3] = DIFFDRIVE_LIT(0.0);
     out[4] = r;
     out[5] = DIFFDRIVE_LIT(0.0);
-    out[6] = L;
-    out[7] = DIFFDRIVE_LIT(1.5707963267948966);
-    out[8] = DIFFDRIVE_LIT(0.0);
-    out[9] = r;
-    out[10] = b;
+    out[6] = DIFFDRIVE_LIT(0.0);
+    out[7] = L;
+    out[8] = DIFFDRIVE_LIT(1.5707963267948966);
+    out[9] = DIFFDRIVE_LIT(0.0);
+    out[10] = r;
     out[11] = DIFFDRIVE_LIT(0.0);
-    out[12] = DIFFDRIVE_LIT(0.0);
-    out[13] = e;
-    out[14] = r_k;
-    out[15] = -b;
-    out[16] = DIFFDRIVE_LIT(0.0);
-    out[17] = DIFFDRIVE_LIT(3.141592653589793);
-    out[18] = e;
-    out[19] = r_k;
+    out[12] = b;
+    out[13] = DIFFDRIVE_LIT(0.0);
+    out[14] = DIFFDRIVE_LIT(0.0);
+    out[15] = e;
+    out[16] = r_k;
+    out[17] = DIFFDRIVE_LIT(0.0);
+    out[18] = -b;
+    out[19] = DIFFDRIVE_LIT(0.0);
+    out[20] = DIFFDRIVE_LIT(3.141592653589793);
+    out[21] = e;
+    out[22] = r_k;
+    out[23] = DIFFDRIVE_LIT(0.0);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])
@@ -148,6 +153,13 @@ static void null_space(const double q[], const double v[], double S[])
     diffdrive_params p;
     unpack(v, &p);
     diffdrive_null_space(q, &p, S);
+}
+
+static void velocity_map(const double q[], const double v[], double N[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_velocity_map(q, &p, N);
 }
 
 static void mass_matrix(const double q[], const double v[], double M[])
@@ -197,6 +209,20 @@ static double kinetic_energy(const double state[], const double v[])
     diffdrive_params p;
     unpack(v, &p);
     return diffdrive_kinetic_energy(state, &p);
+}
+
+static void body_twist(const double q[], const double nu[], const double v[], double twist[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_body_twist(q, nu, &p, twist);
+}
+
+static void steering_angles(const double q[], const double v[], double beta[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_steering_angles(q, &p, beta);
 }
 
 static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
@@ -267,9 +293,11 @@ static const double nu_body[] = {1, 0, 0, 0, 0, 1};
 static const int driven_q[] = {5, 6};
 static const int castor_q[] = {3, 4};
 static const int check_bound[] = {1, 2, 0, 0, 0, 2, 0, 1, 2, 2, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
+static const int steer_q[] = {0};
 static const char *const wheel_names[] = {"right", "left", "front", "back"};
 static const int wheel_type[] = {0, 0, 1, 1};
 static const int wheel_steer_q1[] = {0, 0, 4, 5};
+static const int wheel_steerable1[] = {0, 0, 0, 0};
 
 const ws_model diffdrive_model = {
     .name = "diffdrive",
@@ -281,14 +309,16 @@ const ws_model diffdrive_model = {
     .nparam = 14,
     .ncastor = 2,
     .nwheel = 4,
+    .nsteer = 0,
+    .nsteerable = 0,
     .q_names = q_names,
     .nu_names = nu_names,
     .tau_names = tau_names,
     .param_names = param_names,
     .param_units = param_units,
-    .nu_body = nu_body,
     .driven_q = driven_q,
     .castor_q = castor_q,
+    .steer_q = steer_q,
     .param_docs = param_docs,
     .check_what = check_what,
     .check_text = check_text,
@@ -296,11 +326,13 @@ const ws_model diffdrive_model = {
     .check_values = check_values,
     .params_default = params_default,
     .castor_trail = castor_trail,
+    .nu_body = nu_body,
     .mobility_degree = 2,
     .steer_degree = 0,
     .ncheck = 32,
     .constraint_matrix = constraint_matrix,
     .null_space = null_space,
+    .velocity_map = velocity_map,
     .mass_matrix = mass_matrix,
     .bias_forces = bias_forces,
     .reduced_mass = reduced_mass,
@@ -308,6 +340,8 @@ const ws_model diffdrive_model = {
     .input_map = input_map,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
+    .body_twist = body_twist,
+    .steering_angles = steering_angles,
     .constraint_forces = constraint_forces,
     .contact_forces = contact_forces,
     .normal_loads = normal_loads,
@@ -319,5 +353,6 @@ const ws_model diffdrive_model = {
     .wheel_names = wheel_names,
     .wheel_type = wheel_type,
     .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
 };

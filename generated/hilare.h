@@ -3,6 +3,7 @@
 /* hilare.h: the equations of motion of the robot 'hilare', as pure C99.
  * Every array is flat and row-major (element (i, j) of an R x C matrix is at i*C + j).
  * Functions are reentrant: no globals, no allocation; outputs are caller-owned. */
+/* "paper" below: The Mobile Robot HILARE: Dynamic Modeling and Motion Simulation. */
 #ifndef HILARE_H
 #define HILARE_H
 
@@ -33,11 +34,17 @@ typedef double hilare_real;
 
 #define HILARE_NQ 7     /* q = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor] */
 #define HILARE_NNU 2    /* nu = [v, omega], qdot = S nu */
-#define HILARE_NTAU 2   /* tau = [tau_right, tau_left], wheel torques */
+#define HILARE_NTAU 2   /* tau = [tau_right, tau_left], inputs */
 #define HILARE_NC 6     /* rows of A: rolling rows, then no-slip rows */
 #define HILARE_NX 9     /* state = [q; nu] */
 #define HILARE_NPARAM 8
 #define HILARE_NWHEEL 3 /* wheels, in the model file's order */
+#define HILARE_NCASTOR 1  /* castor angles: q[3 .. 3 + NCASTOR) */
+#define HILARE_NSTEER 0  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
+#define HILARE_NSTEERABLE 0  /* steerable wheels: beta = [] */
+/* Campion's class (delta_m, delta_s): degrees of mobility and steerability. */
+#define HILARE_DELTA_M 2
+#define HILARE_DELTA_S 0
 
 /* Model parameters, in the model file's order (SI units). */
 typedef struct hilare_params {
@@ -63,8 +70,8 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void hilare_params_default(hilare_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then
- * its no-slip row.
+/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 11): the rolling row of every wheel, then the
+ * no-slip row of every wheel that has one.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: A[HILARE_NC*HILARE_NQ], row-major */
 void hilare_constraint_matrix(const hilare_real q[], const hilare_params *p, hilare_real A[]);
@@ -74,14 +81,19 @@ void hilare_constraint_matrix(const hilare_real q[], const hilare_params *p, hil
  *   out: S[HILARE_NQ*HILARE_NNU], row-major */
 void hilare_null_space(const hilare_real q[], const hilare_params *p, hilare_real S[]);
 
+/* Velocity rows N(q) with nu = N qdot and N S = I.
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: N[HILARE_NNU*HILARE_NQ], row-major */
+void hilare_velocity_map(const hilare_real q[], const hilare_params *p, hilare_real N[]);
+
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda
  * (paper eq. 2).
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: M[HILARE_NQ*HILARE_NQ], row-major, symmetric */
 void hilare_mass_matrix(const hilare_real q[], const hilare_params *p, hilare_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no
- * gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
+ * (planar: no gravity).
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  qdot[HILARE_NQ] = [dx, dy, dtheta, dbeta_castor, dphi_right, dphi_left, dphi_castor]
  *   out: V[HILARE_NQ] */
@@ -92,18 +104,18 @@ void hilare_bias_forces(const hilare_real q[], const hilare_real qdot[], const h
  *   out: H[HILARE_NNU*HILARE_NNU], row-major, symmetric */
 void hilare_reduced_mass(const hilare_real q[], const hilare_params *p, hilare_real H[]);
 
-/* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau (paper eq. 3, corrected).
+/* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  nu[HILARE_NNU] = [v, omega]
  *   out: h[HILARE_NNU] */
 void hilare_reduced_bias(const hilare_real q[], const hilare_real nu[], const hilare_params *p, hilare_real h[]);
 
-/* Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).
+/* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: E[HILARE_NNU*HILARE_NTAU], row-major */
 void hilare_input_map(const hilare_real q[], const hilare_params *p, hilare_real E[]);
 
-/* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau -
+/* State-space right-hand side (paper eq. 3), written with S^T B: state_dot = [S nu; H^-1 (E tau -
  * h)].
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
@@ -115,11 +127,24 @@ void hilare_rhs(const hilare_real state[], const hilare_real tau[], const hilare
  *   returns the energy in J */
 hilare_real hilare_kinetic_energy(const hilare_real state[], const hilare_params *p);
 
+/* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   in:  nu[HILARE_NNU] = [v, omega]
+ *   out: twist[3] = [v_x, v_y, omega] */
+void hilare_body_twist(const hilare_real q[], const hilare_real nu[], const hilare_params *p, hilare_real twist[]);
+
+/* Plane angle beta of every steerable wheel, from the steering coordinates.
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: beta[NSTEERABLE] = [] */
+/*   (this model has none: the function writes nothing) */
+void hilare_steering_angles(const hilare_real q[], const hilare_params *p, hilare_real beta[]);
+
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
  * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
  * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
- * such rows is physical.
+ * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
+ * rows, which lose rank only where those rows do.
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
  *   out: lambda[HILARE_NC], one per row of A */
@@ -128,8 +153,9 @@ void hilare_constraint_forces(const hilare_real state[], const hilare_real tau[]
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
  * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
  * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
- * and no-slip rows. A wheel without a no-slip row transmits no lateral force. The same
- * minimum-norm choice as constraint_forces.
+ * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
+ * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
  *   out: F[2*HILARE_NWHEEL] = [longitudinal, lateral] per wheel */
@@ -146,7 +172,7 @@ void hilare_contact_forces(const hilare_real state[], const hilare_real tau[], c
 void hilare_normal_loads(const hilare_real state[], const hilare_real nudot[], const hilare_params *p, hilare_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
- * tau = E^-1 (H nudot + h).
+ * tau = E^-1 (H nudot + h), computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  nudot[HILARE_NNU] = [dv, domega]
  *   out: tau[HILARE_NTAU] = [tau_right, tau_left] */
@@ -173,11 +199,12 @@ void hilare_rhs_param_jacobian(const hilare_real state[], const hilare_real tau[
  *   out: dphi[HILARE_NWHEEL] = [dphi_right, dphi_left, dphi_castor] */
 void hilare_wheel_speeds(const hilare_real state[], const hilare_params *p, hilare_real dphi[]);
 
-/* Dead reckoning: the least-squares nu = (S_w^T S_w)^-1 S_w^T dphi from the measured rates of the
- * driven wheels, S_w their rows of S at q. Rates of the other wheels are read but not used. Exact
- * on the constraint manifold.
+/* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
+ * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
+ * wheel rates of the driven wheels, S_e and S_z the eta and zeta columns of their rows of S at q.
+ * Rates of the other wheels are read but not used. Exact on the constraint manifold.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   in:  dphi_measured[HILARE_NWHEEL] = [dphi_right, dphi_left, dphi_castor]
+ *   in:  dphi_measured[HILARE_NSTEER+HILARE_NWHEEL] = [dphi_right, dphi_left, dphi_castor]: steering, then wheel rates
  *   out: nu[HILARE_NNU] = [v, omega] */
 void hilare_odometry(const hilare_real q[], const hilare_real dphi_measured[], const hilare_params *p, hilare_real nu[]);
 

@@ -41,7 +41,8 @@ static void params_default(double v[])
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double L = v[6];
-    beta[0] = (HILARE_ATAN2(-(L*twist[2] + twist[0]), twist[1]) + HILARE_LIT(1.5707963267948966));
+    const double d = v[7];
+    beta[0] = -(HILARE_ATAN2(HILARE_SQRT(-(d*d*twist[2]*twist[2] - (L*twist[2] + twist[0])*(L*twist[2] + twist[0]) - twist[1]*twist[1])), -d*twist[2]) - HILARE_ATAN2(twist[1], L*twist[2] + twist[0]) - HILARE_LIT(1.5707963267948966));
 }
 
 static void check_values(const double v[], double out[])
@@ -91,16 +92,19 @@ static void wheel_geometry(const double v[], double out[])
     out[2] = HILARE_LIT(0.0);
     out[3] = HILARE_LIT(0.0);
     out[4] = r;
-    out[5] = -L;
-    out[6] = HILARE_LIT(0.0);
-    out[7] = HILARE_LIT(3.141592653589793);
-    out[8] = HILARE_LIT(0.0);
-    out[9] = r;
-    out[10] = HILARE_LIT(0.0);
-    out[11] = -L;
-    out[12] = -HILARE_LIT(1.5707963267948966);
-    out[13] = d;
-    out[14] = r;
+    out[5] = HILARE_LIT(0.0);
+    out[6] = -L;
+    out[7] = HILARE_LIT(0.0);
+    out[8] = HILARE_LIT(3.141592653589793);
+    out[9] = HILARE_LIT(0.0);
+    out[10] = r;
+    out[11] = HILARE_LIT(0.0);
+    out[12] = HILARE_LIT(0.0);
+    out[13] = -L;
+    out[14] = -HILARE_LIT(1.5707963267948966);
+    out[15] = d;
+    out[16] = r;
+    out[17] = HILARE_LIT(0.0);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])
@@ -115,6 +119,13 @@ static void null_space(const double q[], const double v[], double S[])
     hilare_params p;
     unpack(v, &p);
     hilare_null_space(q, &p, S);
+}
+
+static void velocity_map(const double q[], const double v[], double N[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_velocity_map(q, &p, N);
 }
 
 static void mass_matrix(const double q[], const double v[], double M[])
@@ -164,6 +175,20 @@ static double kinetic_energy(const double state[], const double v[])
     hilare_params p;
     unpack(v, &p);
     return hilare_kinetic_energy(state, &p);
+}
+
+static void body_twist(const double q[], const double nu[], const double v[], double twist[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_body_twist(q, nu, &p, twist);
+}
+
+static void steering_angles(const double q[], const double v[], double beta[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_steering_angles(q, &p, beta);
 }
 
 static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
@@ -234,9 +259,11 @@ static const double nu_body[] = {0, 1, 0, 0, 0, 1};
 static const int driven_q[] = {4, 5};
 static const int castor_q[] = {3};
 static const int check_bound[] = {1, 2, 0, 0, 0, 2, 0, 1, 2, 2, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
+static const int steer_q[] = {0};
 static const char *const wheel_names[] = {"right", "left", "castor"};
 static const int wheel_type[] = {0, 0, 1};
 static const int wheel_steer_q1[] = {0, 0, 4};
+static const int wheel_steerable1[] = {0, 0, 0};
 
 const ws_model hilare_model = {
     .name = "hilare",
@@ -248,14 +275,16 @@ const ws_model hilare_model = {
     .nparam = 8,
     .ncastor = 1,
     .nwheel = 3,
+    .nsteer = 0,
+    .nsteerable = 0,
     .q_names = q_names,
     .nu_names = nu_names,
     .tau_names = tau_names,
     .param_names = param_names,
     .param_units = param_units,
-    .nu_body = nu_body,
     .driven_q = driven_q,
     .castor_q = castor_q,
+    .steer_q = steer_q,
     .param_docs = param_docs,
     .check_what = check_what,
     .check_text = check_text,
@@ -263,11 +292,13 @@ const ws_model hilare_model = {
     .check_values = check_values,
     .params_default = params_default,
     .castor_trail = castor_trail,
+    .nu_body = nu_body,
     .mobility_degree = 2,
     .steer_degree = 0,
     .ncheck = 25,
     .constraint_matrix = constraint_matrix,
     .null_space = null_space,
+    .velocity_map = velocity_map,
     .mass_matrix = mass_matrix,
     .bias_forces = bias_forces,
     .reduced_mass = reduced_mass,
@@ -275,6 +306,8 @@ const ws_model hilare_model = {
     .input_map = input_map,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
+    .body_twist = body_twist,
+    .steering_angles = steering_angles,
     .constraint_forces = constraint_forces,
     .contact_forces = contact_forces,
     .normal_loads = normal_loads,
@@ -286,5 +319,6 @@ const ws_model hilare_model = {
     .wheel_names = wheel_names,
     .wheel_type = wheel_type,
     .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
 };

@@ -33,11 +33,17 @@ typedef double offaxle_real;
 
 #define OFFAXLE_NQ 11     /* q = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left] */
 #define OFFAXLE_NNU 2    /* nu = [v, omega], qdot = S nu */
-#define OFFAXLE_NTAU 2   /* tau = [tau_right, tau_left], wheel torques */
+#define OFFAXLE_NTAU 2   /* tau = [tau_right, tau_left], inputs */
 #define OFFAXLE_NC 10     /* rows of A: rolling rows, then no-slip rows */
 #define OFFAXLE_NX 13     /* state = [q; nu] */
 #define OFFAXLE_NPARAM 14
 #define OFFAXLE_NWHEEL 5 /* wheels, in the model file's order */
+#define OFFAXLE_NCASTOR 3  /* castor angles: q[3 .. 3 + NCASTOR) */
+#define OFFAXLE_NSTEER 0  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */
+#define OFFAXLE_NSTEERABLE 0  /* steerable wheels: beta = [] */
+/* Campion's class (delta_m, delta_s): degrees of mobility and steerability. */
+#define OFFAXLE_DELTA_M 2
+#define OFFAXLE_DELTA_S 0
 
 /* Model parameters, in the model file's order (SI units). */
 typedef struct offaxle_params {
@@ -69,48 +75,51 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void offaxle_params_default(offaxle_params *p);
 
-/* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 9-11): the rolling row of every wheel, then
- * its no-slip row.
+/* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
+ * every wheel that has one.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: A[OFFAXLE_NC*OFFAXLE_NQ], row-major */
 void offaxle_constraint_matrix(const offaxle_real q[], const offaxle_params *p, offaxle_real A[]);
 
-/* Null-space matrix S(q) with A S = 0 and qdot = S nu (paper eq. 12).
+/* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: S[OFFAXLE_NQ*OFFAXLE_NNU], row-major */
 void offaxle_null_space(const offaxle_real q[], const offaxle_params *p, offaxle_real S[]);
 
-/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda
- * (paper eq. 2).
+/* Velocity rows N(q) with nu = N qdot and N S = I.
+ *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
+ *   out: N[OFFAXLE_NNU*OFFAXLE_NQ], row-major */
+void offaxle_velocity_map(const offaxle_real q[], const offaxle_params *p, offaxle_real N[]);
+
+/* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: M[OFFAXLE_NQ*OFFAXLE_NQ], row-major, symmetric */
 void offaxle_mass_matrix(const offaxle_real q[], const offaxle_params *p, offaxle_real M[]);
 
-/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of paper eq. 2 (planar: no
- * gravity).
+/* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
+ * (planar: no gravity).
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   in:  qdot[OFFAXLE_NQ] = [dx, dy, dtheta, dbeta_front, dbeta_rear_right, dbeta_rear_left, dphi_right, dphi_left, dphi_front, dphi_rear_right, dphi_rear_left]
  *   out: V[OFFAXLE_NQ] */
 void offaxle_bias_forces(const offaxle_real q[], const offaxle_real qdot[], const offaxle_params *p, offaxle_real V[]);
 
-/* Reduced inertia H(q) = S^T M S of the state-space form (paper eq. 3).
+/* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: H[OFFAXLE_NNU*OFFAXLE_NNU], row-major, symmetric */
 void offaxle_reduced_mass(const offaxle_real q[], const offaxle_params *p, offaxle_real H[]);
 
-/* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau (paper eq. 3, corrected).
+/* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   in:  nu[OFFAXLE_NNU] = [v, omega]
  *   out: h[OFFAXLE_NNU] */
 void offaxle_reduced_bias(const offaxle_real q[], const offaxle_real nu[], const offaxle_params *p, offaxle_real h[]);
 
-/* Input matrix E = S^T B: the torques' generalised force on nu (omitted from the paper's eq. 3).
+/* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: E[OFFAXLE_NNU*OFFAXLE_NTAU], row-major */
 void offaxle_input_map(const offaxle_real q[], const offaxle_params *p, offaxle_real E[]);
 
-/* State-space right-hand side of paper eq. 3, written with S^T B: state_dot = [S nu; H^-1 (E tau -
- * h)].
+/* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: state_dot[OFFAXLE_NX] = [qdot; nudot] */
@@ -121,11 +130,24 @@ void offaxle_rhs(const offaxle_real state[], const offaxle_real tau[], const off
  *   returns the energy in J */
 offaxle_real offaxle_kinetic_energy(const offaxle_real state[], const offaxle_params *p);
 
+/* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
+ *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
+ *   in:  nu[OFFAXLE_NNU] = [v, omega]
+ *   out: twist[3] = [v_x, v_y, omega] */
+void offaxle_body_twist(const offaxle_real q[], const offaxle_real nu[], const offaxle_params *p, offaxle_real twist[]);
+
+/* Plane angle beta of every steerable wheel, from the steering coordinates.
+ *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
+ *   out: beta[NSTEERABLE] = [] */
+/*   (this model has none: the function writes nothing) */
+void offaxle_steering_angles(const offaxle_real q[], const offaxle_params *p, offaxle_real beta[]);
+
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
  * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
  * equally between them (two fixed wheels on one axle split their lateral load); only the sum over
- * such rows is physical.
+ * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
+ * rows, which lose rank only where those rows do.
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: lambda[OFFAXLE_NC], one per row of A */
@@ -134,8 +156,9 @@ void offaxle_constraint_forces(const offaxle_real state[], const offaxle_real ta
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
  * frame: F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame,
  * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
- * and no-slip rows. A wheel without a no-slip row transmits no lateral force. The same
- * minimum-norm choice as constraint_forces.
+ * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
+ * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: F[2*OFFAXLE_NWHEEL] = [longitudinal, lateral] per wheel */
@@ -152,7 +175,7 @@ void offaxle_contact_forces(const offaxle_real state[], const offaxle_real tau[]
 void offaxle_normal_loads(const offaxle_real state[], const offaxle_real nudot[], const offaxle_params *p, offaxle_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
- * tau = E^-1 (H nudot + h).
+ * tau = E^-1 (H nudot + h), computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  nudot[OFFAXLE_NNU] = [dv, domega]
  *   out: tau[OFFAXLE_NTAU] = [tau_right, tau_left] */
@@ -179,11 +202,12 @@ void offaxle_rhs_param_jacobian(const offaxle_real state[], const offaxle_real t
  *   out: dphi[OFFAXLE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_rear_right, dphi_rear_left] */
 void offaxle_wheel_speeds(const offaxle_real state[], const offaxle_params *p, offaxle_real dphi[]);
 
-/* Dead reckoning: the least-squares nu = (S_w^T S_w)^-1 S_w^T dphi from the measured rates of the
- * driven wheels, S_w their rows of S at q. Rates of the other wheels are read but not used. Exact
- * on the constraint manifold.
+/* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
+ * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
+ * wheel rates of the driven wheels, S_e and S_z the eta and zeta columns of their rows of S at q.
+ * Rates of the other wheels are read but not used. Exact on the constraint manifold.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
- *   in:  dphi_measured[OFFAXLE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_rear_right, dphi_rear_left]
+ *   in:  dphi_measured[OFFAXLE_NSTEER+OFFAXLE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_rear_right, dphi_rear_left]: steering, then wheel rates
  *   out: nu[OFFAXLE_NNU] = [v, omega] */
 void offaxle_odometry(const offaxle_real q[], const offaxle_real dphi_measured[], const offaxle_params *p, offaxle_real nu[]);
 

@@ -54,9 +54,10 @@ static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double d = v[3];
     const double b = v[8];
-    beta[0] = OFFAXLE_ATAN2(-twist[0], (b + d)*twist[2] + twist[1]);
-    beta[1] = (OFFAXLE_ATAN2(-(b*twist[2] + twist[0]), -(b*twist[2] - twist[1])) + OFFAXLE_LIT(2.356194490192345));
-    beta[2] = (OFFAXLE_ATAN2(b*twist[2] - twist[0], -(b*twist[2] - twist[1])) - OFFAXLE_LIT(2.356194490192345));
+    const double e = v[9];
+    beta[0] = (OFFAXLE_ATAN2((b + d)*twist[2] + twist[1], twist[0]) - OFFAXLE_ATAN2(OFFAXLE_SQRT(-(e*e*twist[2]*twist[2] - ((b + d)*twist[2] + twist[1])*((b + d)*twist[2] + twist[1]) - twist[0]*twist[0])), -e*twist[2]));
+    beta[1] = (OFFAXLE_ATAN2(-(b*twist[2] - twist[1]), b*twist[2] + twist[0]) - OFFAXLE_ATAN2(OFFAXLE_SQRT(-(e*e*twist[2]*twist[2] - (b*twist[2] - twist[1])*(b*twist[2] - twist[1]) - (b*twist[2] + twist[0])*(b*twist[2] + twist[0]))), -e*twist[2]) + OFFAXLE_LIT(2.356194490192345));
+    beta[2] = (OFFAXLE_ATAN2(-(b*twist[2] - twist[1]), -(b*twist[2] - twist[0])) - OFFAXLE_ATAN2(OFFAXLE_SQRT(-(e*e*twist[2]*twist[2] - (b*twist[2] - twist[0])*(b*twist[2] - twist[0]) - (b*twist[2] - twist[1])*(b*twist[2] - twist[1]))), -e*twist[2]) - OFFAXLE_LIT(2.356194490192345));
 }
 
 static void check_values(const double v[], double out[])
@@ -128,26 +129,31 @@ static void wheel_geometry(const double v[], double out[])
     out[2] = OFFAXLE_LIT(1.5707963267948966);
     out[3] = OFFAXLE_LIT(0.0);
     out[4] = r;
-    out[5] = d;
+    out[5] = OFFAXLE_LIT(0.0);
     out[6] = d;
-    out[7] = OFFAXLE_LIT(1.5707963267948966);
-    out[8] = OFFAXLE_LIT(0.0);
-    out[9] = r;
-    out[10] = (b + d);
+    out[7] = d;
+    out[8] = OFFAXLE_LIT(1.5707963267948966);
+    out[9] = OFFAXLE_LIT(0.0);
+    out[10] = r;
     out[11] = OFFAXLE_LIT(0.0);
-    out[12] = OFFAXLE_LIT(0.0);
-    out[13] = e;
-    out[14] = r_k;
-    out[15] = -b;
-    out[16] = -b;
-    out[17] = -OFFAXLE_LIT(2.356194490192345);
-    out[18] = e;
-    out[19] = r_k;
-    out[20] = -b;
-    out[21] = b;
-    out[22] = OFFAXLE_LIT(2.356194490192345);
-    out[23] = e;
-    out[24] = r_k;
+    out[12] = (b + d);
+    out[13] = OFFAXLE_LIT(0.0);
+    out[14] = OFFAXLE_LIT(0.0);
+    out[15] = e;
+    out[16] = r_k;
+    out[17] = OFFAXLE_LIT(0.0);
+    out[18] = -b;
+    out[19] = -b;
+    out[20] = -OFFAXLE_LIT(2.356194490192345);
+    out[21] = e;
+    out[22] = r_k;
+    out[23] = OFFAXLE_LIT(0.0);
+    out[24] = -b;
+    out[25] = b;
+    out[26] = OFFAXLE_LIT(2.356194490192345);
+    out[27] = e;
+    out[28] = r_k;
+    out[29] = OFFAXLE_LIT(0.0);
 }
 
 static void constraint_matrix(const double q[], const double v[], double A[])
@@ -162,6 +168,13 @@ static void null_space(const double q[], const double v[], double S[])
     offaxle_params p;
     unpack(v, &p);
     offaxle_null_space(q, &p, S);
+}
+
+static void velocity_map(const double q[], const double v[], double N[])
+{
+    offaxle_params p;
+    unpack(v, &p);
+    offaxle_velocity_map(q, &p, N);
 }
 
 static void mass_matrix(const double q[], const double v[], double M[])
@@ -211,6 +224,20 @@ static double kinetic_energy(const double state[], const double v[])
     offaxle_params p;
     unpack(v, &p);
     return offaxle_kinetic_energy(state, &p);
+}
+
+static void body_twist(const double q[], const double nu[], const double v[], double twist[])
+{
+    offaxle_params p;
+    unpack(v, &p);
+    offaxle_body_twist(q, nu, &p, twist);
+}
+
+static void steering_angles(const double q[], const double v[], double beta[])
+{
+    offaxle_params p;
+    unpack(v, &p);
+    offaxle_steering_angles(q, &p, beta);
 }
 
 static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
@@ -281,9 +308,11 @@ static const double nu_body[] = {1, 0, 0, 0, 0, 1};
 static const int driven_q[] = {6, 7};
 static const int castor_q[] = {3, 4, 5};
 static const int check_bound[] = {1, 2, 0, 0, 0, 2, 0, 1, 2, 2, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
+static const int steer_q[] = {0};
 static const char *const wheel_names[] = {"right", "left", "front", "rear_right", "rear_left"};
 static const int wheel_type[] = {0, 0, 1, 1, 1};
 static const int wheel_steer_q1[] = {0, 0, 4, 5, 6};
+static const int wheel_steerable1[] = {0, 0, 0, 0, 0};
 
 const ws_model offaxle_model = {
     .name = "offaxle",
@@ -295,14 +324,16 @@ const ws_model offaxle_model = {
     .nparam = 14,
     .ncastor = 3,
     .nwheel = 5,
+    .nsteer = 0,
+    .nsteerable = 0,
     .q_names = q_names,
     .nu_names = nu_names,
     .tau_names = tau_names,
     .param_names = param_names,
     .param_units = param_units,
-    .nu_body = nu_body,
     .driven_q = driven_q,
     .castor_q = castor_q,
+    .steer_q = steer_q,
     .param_docs = param_docs,
     .check_what = check_what,
     .check_text = check_text,
@@ -310,11 +341,13 @@ const ws_model offaxle_model = {
     .check_values = check_values,
     .params_default = params_default,
     .castor_trail = castor_trail,
+    .nu_body = nu_body,
     .mobility_degree = 2,
     .steer_degree = 0,
     .ncheck = 39,
     .constraint_matrix = constraint_matrix,
     .null_space = null_space,
+    .velocity_map = velocity_map,
     .mass_matrix = mass_matrix,
     .bias_forces = bias_forces,
     .reduced_mass = reduced_mass,
@@ -322,6 +355,8 @@ const ws_model offaxle_model = {
     .input_map = input_map,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
+    .body_twist = body_twist,
+    .steering_angles = steering_angles,
     .constraint_forces = constraint_forces,
     .contact_forces = contact_forces,
     .normal_loads = normal_loads,
@@ -333,5 +368,6 @@ const ws_model offaxle_model = {
     .wheel_names = wheel_names,
     .wheel_type = wheel_type,
     .wheel_steer_q1 = wheel_steer_q1,
+    .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
 };

@@ -46,7 +46,8 @@ static const char usage[] =
     "                         --to exits with status 3 (default 1e-3,1e-3; H defaults to P)\n"
     "  --duration T           simulated time in s (default tf)\n"
     "  --path-gain K          gain of the cubic path (m; default the start-goal distance)\n"
-    "  --stepper NAME         rk8pd (default), rkf45, rkck, rk4 or msadams\n"
+    "  --stepper NAME         rk8pd (default), rkf45, rkck, rk4, msadams, or the implicit\n"
+    "                         msbdf, rk4imp and bsimp (with the model's rhs_jacobian)\n"
     "  --rtol R --atol A      integration tolerances (default 1e-10, 1e-12)\n"
     "  --mu MU                friction coefficient: refuse (exit 3) a run that needs more\n"
     "                         than MU at any wheel; the summary reports the run's mu_req\n"
@@ -54,6 +55,12 @@ static const char usage[] =
     "  --control-rate HZ      sample the controller with a zero-order hold (default: continuous)\n"
     "  --max-steps N          fail after N accepted integration steps (default 1000000)\n"
     "  --out FILE             write the CSV to FILE (- or no --out: stdout)\n"
+    "  --footprint FILE       also write the robot's outline, wheels and mass centre at\n"
+    "                         every output row, for scripts/plot\n"
+    "  --linearize T          print A = df/dx and B = df/dtau of the plant about the\n"
+    "                         reference at time T (s, within the run) on stdout; the\n"
+    "                         CSV then needs --out FILE\n"
+    "  --linearize-out FILE   write the reference, A and B at every output row (CSV)\n"
     "  -h, --help             this text\n"
     "\n"
     "Exit status: 0 success; 1 the integration failed (rows so far are kept);\n"
@@ -214,7 +221,8 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
               IS("--tf") || IS("--duration") || IS("--path-gain") || IS("--stepper") ||
               IS("--rtol") || IS("--atol") || IS("--dt-out") || IS("--control-rate") ||
               IS("--max-steps") || IS("--out") || IS("--describe") || IS("--torque-limit") ||
-              IS("--goal-tol") || IS("--inputs") || IS("--mu")))
+              IS("--goal-tol") || IS("--inputs") || IS("--mu") || IS("--footprint") ||
+              IS("--linearize") || IS("--linearize-out")))
             return ws_message(err, errlen, "unknown option '%s' (see --help)", name);
         if (!val)
             return ws_message(err, errlen, "%s needs a value", name);
@@ -285,7 +293,7 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
         } else if (IS("--stepper")) {
             o->stepper = ws_sim_stepper(val);
             if (!o->stepper)
-                return ws_message(err, errlen, "--stepper %s: expected rk8pd, rkf45, rkck, rk4 or msadams", val);
+                return ws_message(err, errlen, "--stepper %s: expected %s", val, ws_sim_stepper_list());
             o->stepper_name = val;
         } else if (IS("--rtol")) {
             if (number_option(name, val, &o->rtol, 1, err, errlen)) return -1;
@@ -314,6 +322,19 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
             if (*val == '\0')
                 return ws_message(err, errlen, "--out: empty file name");
             o->out = strcmp(val, "-") == 0 ? NULL : val;
+        } else if (IS("--footprint")) {
+            if (*val == '\0')
+                return ws_message(err, errlen, "--footprint: empty file name");
+            o->footprint = val;
+        } else if (IS("--linearize")) {
+            if (parse_number(val, val + strlen(val), &o->linearize_t))
+                return ws_message(err, errlen, "--linearize %s: not a finite number (a time in s)", val);
+            o->linearize = 1;
+            o->linearize_arg = val;
+        } else if (IS("--linearize-out")) {
+            if (*val == '\0')
+                return ws_message(err, errlen, "--linearize-out: empty file name");
+            o->linearize_out = val;
         }
 #undef IS
     }
@@ -344,6 +365,11 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
     }
     if (o->torque && o->controller != WS_CONTROL_NONE)
         return ws_message(err, errlen, "--torque %s: only used with --controller none", o->torque);
+    if (o->linearize && !o->out)
+        return ws_message(err, errlen, "--linearize %s: the matrices go to standard output, and so "
+                          "would the CSV: give --out FILE", o->linearize_arg);
+    if (o->linearize_out && o->out && strcmp(o->linearize_out, o->out) == 0)
+        return ws_message(err, errlen, "--linearize-out %s: the same file as --out", o->linearize_out);
     return 0;
 }
 
@@ -453,6 +479,12 @@ int ws_options_resolve(const ws_options *o, const ws_model *m, double p_ctrl[],
     char what[160];
     int i;
 
+    if ((o->linearize || o->linearize_out) && !m->rhs_jacobian)
+        return ws_message(err, errlen, "%s: model %s has no rhs_jacobian (see its report)",
+                          o->linearize ? "--linearize" : "--linearize-out", m->name);
+    if (ws_sim_stepper_implicit(o->stepper) && !m->rhs_jacobian)
+        return ws_message(err, errlen, "--stepper %s: model %s has no rhs_jacobian (see its report), "
+                          "which an implicit stepper needs; use an explicit one", o->stepper_name, m->name);
     m->params_default(p_ctrl);
     m->params_default(p_plant);
     /* Each setting is checked as it is applied, so that the message names

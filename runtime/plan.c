@@ -31,6 +31,8 @@ int ws_plan_find_axes(const ws_model *m, const double p[], ws_plan_axes *ax, con
     if (m->mobility_degree != 2 || m->steer_degree != 0 || m->nnu != 2)
         return refuse(why, "the planner plans only Campion's class (2,0), robots whose fixed "
                            "wheels share one axle line");
+    if (!m->nu_body)
+        return refuse(why, "the planner needs constant velocity rows");
     if (m->ntau < m->nnu)
         return refuse(why, "the controller needs at least as many inputs as velocities");
     for (i = 0; i < m->nwheel && fixed < 0; i++)

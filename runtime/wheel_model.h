@@ -12,21 +12,26 @@
 typedef struct ws_model {
     const char *name;          /* model name, the prefix of its generated C */
     const char *source;        /* model file it was generated from */
-    int nq;                    /* generalised coordinates q = [x y theta beta.. phi..] */
-    int nnu;                   /* independent velocities nu (the mobility) */
-    int ntau;                  /* inputs: one torque per driven wheel */
+    int nq;                    /* generalised coordinates q = [x y theta beta.. sigma.. phi..] */
+    int nnu;                   /* independent velocities nu = [eta; zeta]: delta_m + nsteer */
+    int ntau;                  /* inputs: wheel torques, steering torques, castor steering torques */
     int nc;                    /* constraint rows of A */
     int nparam;                /* parameters */
     int ncastor;               /* castors, whose steering angles follow theta in q */
     int nwheel;                /* wheels, whose angles end q */
+    int nsteer;                /* steering coordinates sigma, after the castors in q; zeta = their rates */
+    int nsteerable;            /* steerable wheels, whose beta steering_angles gives */
     const char *const *q_names;      /* nq:     "x", "y", "theta", "beta_castor", "phi_right", ... */
     const char *const *nu_names;     /* nnu:    "v", "omega" */
     const char *const *tau_names;    /* ntau:   "tau_right", "tau_left" */
     const char *const *param_names;  /* nparam: in model-file order */
     const char *const *param_units;  /* nparam */
-    const double *nu_body;     /* nnu x 3: row k of nu on the body twist (v_x, v_y, omega) */
-    const int *driven_q;       /* ntau: index into q of the wheel angle each input drives */
+    const double *nu_body;     /* delta_m x 3: row k of eta on the body twist (v_x, v_y, omega),
+                                * when these rows are constants; NULL when they vary with the
+                                * parameters or the steering (velocity_map gives them then) */
+    const int *driven_q;       /* ntau: index into q of the coordinate each input drives */
     const int *castor_q;       /* ncastor: index into q of each castor's steering angle */
+    const int *steer_q;        /* nsteer: index into q of each steering coordinate */
     const char *const *param_docs;   /* nparam: each parameter's doc string */
     int mobility_degree;       /* Campion's class (delta_m, delta_s): the platform's */
     int steer_degree;          /* degrees of freedom, and of steering */
@@ -66,28 +71,36 @@ typedef struct ws_model {
     void (*rhs_jacobian)(const double x[], const double tau[], const double p[], double Jx[], double Jtau[]);
     void (*rhs_param_jacobian)(const double x[], const double tau[], const double p[], double Jp[]);
     void (*wheel_speeds)(const double x[], const double p[], double dphi[]);                     /* 1 per wheel */
+    /* dphi_measured[nsteer + nwheel]: the steering rates, then the wheel rates. */
     void (*odometry)(const double q[], const double dphi_measured[], const double p[], double nu[]); /* nnu */
+    void (*velocity_map)(const double q[], const double p[], double N[]);       /* nnu x nq */
+    void (*body_twist)(const double q[], const double nu[], const double p[], double twist[]); /* 3 */
+    void (*steering_angles)(const double q[], const double p[], double beta[]); /* nsteerable */
 
     /* Wheel geometry, in model-file order, for planners and drawings.
-     * wheel_type[k] is WS_WHEEL_FIXED or WS_WHEEL_CASTOR; wheel_steer_q1[k]
-     * is 1 + the index into q of a castor's steering angle, 0 for a fixed
-     * wheel. wheel_geometry(p, out) fills out[WS_WHEEL_NGEO * nwheel] at the
-     * parameters p: per wheel (Campion's alpha, l, beta) the axis (fixed
-     * wheel centre, castor steering axis) x = l cos alpha and y = l sin alpha
-     * in the body frame; the angle alpha + beta of a fixed wheel, alpha of a
-     * castor (add its steering angle beta from q); the castor's offset d
-     * (0 for a fixed wheel); the radius. The wheel's axle, its no-slip
+     * wheel_type[k] is one of WS_WHEEL_*; wheel_steer_q1[k] is 1 + the index
+     * into q of a castor's steering angle, else 0; wheel_steerable1[k] is
+     * 1 + the index of a steerable wheel's angle in steering_angles(), else 0.
+     * wheel_geometry(p, out) fills out[WS_WHEEL_NGEO * nwheel] at the
+     * parameters p: per wheel (Campion's alpha, l, beta) the axis (wheel
+     * centre, castor steering axis) x = l cos alpha and y = l sin alpha in
+     * the body frame; the angle alpha + beta of a fixed or Swedish wheel,
+     * alpha of a castor or steerable wheel (add its beta); the castor's
+     * offset d (0 for the others); the radius; a Swedish wheel's roller
+     * angle gamma (0 for the others), its one force direction being
+     * (-sin, cos) of alpha + beta + gamma. The wheel's axle, its no-slip
      * normal, points along (cos, sin) of alpha + beta, and it rolls along
      * (-sin, cos) of it; a castor's wheel centre is the axis plus
      * d (sin, -cos) of alpha + beta. */
     const char *const *wheel_names;
     const int *wheel_type;
     const int *wheel_steer_q1;
+    const int *wheel_steerable1;
     void (*wheel_geometry)(const double p[], double out[]);
 } ws_model;
 
-enum { WS_WHEEL_FIXED = 0, WS_WHEEL_CASTOR = 1 };
-enum { WS_WHEEL_X, WS_WHEEL_Y, WS_WHEEL_ANGLE, WS_WHEEL_OFFSET, WS_WHEEL_RADIUS, WS_WHEEL_NGEO };
+enum { WS_WHEEL_FIXED = 0, WS_WHEEL_CASTOR = 1, WS_WHEEL_STEERABLE = 2, WS_WHEEL_SWEDISH = 3 };
+enum { WS_WHEEL_X, WS_WHEEL_Y, WS_WHEEL_ANGLE, WS_WHEEL_OFFSET, WS_WHEEL_RADIUS, WS_WHEEL_ROLLER, WS_WHEEL_NGEO };
 
 /* Every model linked into wheelsim, NULL-terminated (build/model_registry.c). */
 extern const ws_model *const ws_models[];

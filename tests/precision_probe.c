@@ -18,6 +18,8 @@
 #define NTAU CAT(MODEL_UPPER, _NTAU)
 #define NX CAT(MODEL_UPPER, _NX)
 #define NPARAM CAT(MODEL_UPPER, _NPARAM)
+#define NCASTOR CAT(MODEL_UPPER, _NCASTOR)
+#define NSTEER CAT(MODEL_UPPER, _NSTEER)
 
 /* splitmix64: a fixed, portable sequence. */
 static unsigned long long state = 0x2545F4914F6CDD1DULL;
@@ -50,7 +52,12 @@ int main(void)
     for (k = 0; k < points; ++k) {
         REAL x[NX], tau[NTAU], pv[NPARAM], xdot[NX], H[NNU * NNU], h[NNU], Jx[NX * NX], Jtau[NX * NTAU];
         PARAMS p;
-        for (i = 0; i < NQ; ++i) x[i] = (REAL)uniform(-3.1, 3.1);
+        /* Steering coordinates within +-1 rad, as mechanisms allow: a car's
+         * velocity rows degenerate at pi/2, where no evaluation is accurate. */
+        for (i = 0; i < NQ; ++i) {
+            int steer = i >= 3 + NCASTOR && i < 3 + NCASTOR + NSTEER;
+            x[i] = (REAL)(steer ? uniform(-1.0, 1.0) : uniform(-3.1, 3.1));
+        }
         for (i = 0; i < NNU; ++i) x[NQ + i] = (REAL)uniform(-2.0, 2.0);
         for (i = 0; i < NTAU; ++i) tau[i] = (REAL)uniform(-5.0, 5.0);
         /* Each default scaled into [0.5, 2]; a zero default (massless part) stays zero. */

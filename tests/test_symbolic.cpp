@@ -2,6 +2,7 @@
 // the same stages as wheelgen and checks a property symbolically, exactly
 // (zero tests modulo s^2 + c^2 = 1), against the paper's printed matrices and
 // the closed forms at the trailing castor (H, E) and of Fierro & Lewis (1997).
+#include "angle_trig.h"
 #include "checks.h"
 #include "mechanics.h"
 #include "model_file.h"
@@ -195,6 +196,81 @@ void test_every_model_passes_the_derivation_checks(void **)
     }
 }
 
+// Campion's class of every model is consistent with its velocities: nu holds
+// delta_m platform velocities and one rate per steering coordinate, and the
+// steering coordinates number delta_s.
+void test_every_model_has_a_campion_class(void **)
+{
+    for (const std::string &path : every_model()) {
+        const Derived &d = derived(path.c_str());
+        size_t dm = d.k.delta_m, ds = d.k.delta_s;
+        assert_int_equal(d.k.nnu(), dm + d.k.steer_q.size());
+        assert_int_equal(d.k.steer_q.size(), ds);
+        assert_true((dm == 3 && ds == 0) || (dm == 2 && ds <= 1) || (dm == 1 && (ds == 1 || ds == 2)));
+    }
+}
+
+// The bicycle with massless wheels and steering inertia J_s, t = tan delta:
+//   H = [[m + (m b^2 + I_z + J_s) t^2 / Lw^2, J_s t / Lw], [J_s t / Lw, J_s]],
+//   h = [(m b^2 + I_z + J_s) t sec^2(delta) ddelta v / Lw^2, J_s sec^2(delta) ddelta v / Lw].
+void test_bicycle_closed_form(void **)
+{
+    const Derived &b = derived("tests/models/bicycle_massless.toml");
+    const Model &m = b.model;
+    assert_int_equal(b.k.delta_m, 1);
+    assert_int_equal(b.k.delta_s, 1);
+    ex mc = param(m, "m_c"), Iz = param(m, "I_z"), bb = param(m, "b"), Lw = param(m, "Lw"), Js = param(m, "J_s");
+    const Angle &delta = b.k.angles[b.k.angles.size() - 1];
+    assert_true(delta.index == b.k.steer_q[0]);
+    ex t = delta.s / delta.c, sec2 = 1 / (delta.c * delta.c);
+    ex v = b.k.nu[0], dd = b.k.nu[1];
+    ex K = mc * bb * bb + Iz + Js;
+    ex H[2][2] = {{mc + K * t * t / (Lw * Lw), Js * t / Lw}, {Js * t / Lw, Js}};
+    ex h[2] = {K * t * sec2 * dd * v / (Lw * Lw), Js * sec2 * dd * v / Lw};
+    for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 2; ++j) assert_same(b.k.H(i, j), H[i][j], b.k.angles, "H", i, j);
+        assert_same(b.k.h(i, 0), h[i], b.k.angles, "h", i, 0);
+    }
+}
+
+// Mecanum, rollers massless, wheels at (+-a, +-b): in the model's signs
+// phi_dot = (1/r)[v_x -+ v_y -+ (a + b) omega], and
+// H = diag(m + 4 m_w + 4 I_w/r^2, the same, I + 4 I_d + 4 m_w (a^2 + b^2) + 4 I_w (a + b)^2 / r^2).
+void test_mecanum_inverse_kinematics_and_H(void **)
+{
+    const Derived &d = derived("tests/models/mecanum4_frozen.toml");
+    const Model &m = d.model;
+    assert_int_equal(d.k.delta_m, 3);
+    ex a = param(m, "a"), bb = param(m, "b"), r = param(m, "r"), mc = param(m, "m_c"), Ic = param(m, "I_c"),
+       mw = param(m, "m_w"), Iw = param(m, "I_w"), Id = param(m, "I_d");
+    // front_left, front_right, rear_left, rear_right: signs of v_y and of (a + b) omega
+    int sy[4] = {-1, 1, 1, -1}, sw[4] = {-1, 1, -1, 1};
+    size_t first_phi = 3;
+    for (int w = 0; w < 4; ++w) {
+        ex want[3] = {1 / r, sy[w] / r, sw[w] * (a + bb) / r};
+        for (int j = 0; j < 3; ++j) assert_same(d.k.S(first_phi + w, j), want[j], d.k.angles, "S phi", w, j);
+    }
+    ex H[3] = {mc + 4 * mw + 4 * Iw / (r * r), mc + 4 * mw + 4 * Iw / (r * r),
+               Ic + 4 * Id + 4 * mw * (a * a + bb * bb) + 4 * Iw * pow(a + bb, 2) / (r * r)};
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) assert_same(d.k.H(i, j), i == j ? H[i] : ex(0), d.k.angles, "H", i, j);
+}
+
+// cos and sin of atan2(y, x) are x / rho and y / rho with rho^2 = x^2 + y^2,
+// so that cos^2 + sin^2 reduces to 1 exactly.
+void test_atan2_has_exact_sine_and_cosine(void **)
+{
+    symbol s("s"), c("c"), sigma("sigma"), L("L");
+    std::vector<Angle> angles{{0, s, c}};
+    std::vector<SteerSymbol> steer{{sigma, angles[0]}};
+    auto cs = cos_sin(atan2(L * sin(sigma), L * cos(sigma) + 2), steer, angles, "test");
+    assert_int_equal(angles.size(), 2);
+    assert_true(angles[1].is_radical());
+    assert_true(trig_is_zero(cs.first * cs.first + cs.second * cs.second - 1, angles));
+    assert_true(trig_is_zero(cs.first * angles[1].s - (L * c + 2), angles));
+    assert_false(trig_is_zero(cs.first - c, angles));
+}
+
 void test_trig_reduce_is_canonical(void **)
 {
     symbol s("s"), c("c");
@@ -218,6 +294,10 @@ int main(void)
         cmocka_unit_test(test_input_map_at_the_paper_s_wheels),
         cmocka_unit_test(test_massless_castors_give_fierro_lewis_closed_form),
         cmocka_unit_test(test_every_model_passes_the_derivation_checks),
+        cmocka_unit_test(test_every_model_has_a_campion_class),
+        cmocka_unit_test(test_bicycle_closed_form),
+        cmocka_unit_test(test_mecanum_inverse_kinematics_and_H),
+        cmocka_unit_test(test_atan2_has_exact_sine_and_cosine),
         cmocka_unit_test(test_trig_reduce_is_canonical),
     };
     return cmocka_run_group_tests_name("symbolic", tests, nullptr, nullptr);

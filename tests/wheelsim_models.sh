@@ -3,7 +3,9 @@
 # each (2,0) model reaches the paper scenario's goal and one that turns by
 # 1 rad, under its own forward axis (diffdrive: body +x, so the same goal is
 # an S-turn), exactly and with a 20 % heavier plant. A model of a class the
-# planner does not serve is refused on one line, and simulates open loop.
+# planner does not serve is refused on one line naming its class. Every
+# model runs open loop under small constant torques, and the work of those
+# torques balances its kinetic energy.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
 
@@ -25,33 +27,46 @@ for f in "$(dirname "$0")"/../models/*.toml; do
         ws 2 --model "$m"
         [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^wheelsim: --model $m: Campion class ([0-9],[0-9]): the planner cannot plan" "$tmp/err" ||
             fail "$m: refusal is not one line naming the class: $(cat "$tmp/err")"
-        n=$(sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p' "$tmp/describe")
-        ws 0 --model "$m" --controller none --torque "$(awk -v n="$n" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0.1", (i > 1 ? "," : "") }')" --duration 1
-        well_formed "$tmp/out.csv"
-        ok "$m: its class has no planner yet, refused on one line; it simulates open loop"
-        continue
+        ok "$m: its class has no planner yet, refused on one line"
+    else
+        for goal in 1.5,-0.4,0 1.5,-0.4,1.0; do
+            ws 0 --model "$m" --to "$goal"
+            head -n 1 "$tmp/out.csv" | grep -q '^t,x,y,theta,' || fail "$m: header $(head -n 1 "$tmp/out.csv")"
+            well_formed "$tmp/out.csv"
+            # As for HILARE: the exact model, so only integration error remains.
+            # shellcheck disable=SC2046
+            set -- $(pose_error "$tmp/out.csv" $(echo "$goal" | tr , ' '))
+            lt "$1" 1e-6 && lt "$2" 1e-6 || fail "$m --to $goal: final error $1 m, $2 rad"
+            ok "$m reaches $goal: error $1 m, $2 rad"
+            plant=$(heavy "$m")
+            if [ "$(echo $plant | wc -w)" -ne 4 ]; then
+                echo "wheelsim_models: $m names its platform mass and inertia other than m_c, I_c: no mismatch run"
+                continue
+            fi
+            # shellcheck disable=SC2086
+            ws 0 --model "$m" --to "$goal" $plant --goal-tol 0.01,0.02
+            # shellcheck disable=SC2046
+            set -- $(pose_error "$tmp/out.csv" $(echo "$goal" | tr , ' '))
+            lt "$1" 0.01 && lt "$2" 0.02 || fail "$m --to $goal, +20 % mass and inertia: final error $1 m, $2 rad"
+            ok "$m reaches $goal with +20 % mass and inertia: error $1 m, $2 rad"
+        done
     fi
-    for goal in 1.5,-0.4,0 1.5,-0.4,1.0; do
-        ws 0 --model "$m" --to "$goal"
-        head -n 1 "$tmp/out.csv" | grep -q '^t,x,y,theta,' || fail "$m: header $(head -n 1 "$tmp/out.csv")"
-        well_formed "$tmp/out.csv"
-        # As for HILARE: the exact model, so only integration error remains.
-        # shellcheck disable=SC2046
-        set -- $(pose_error "$tmp/out.csv" $(echo "$goal" | tr , ' '))
-        lt "$1" 1e-6 && lt "$2" 1e-6 || fail "$m --to $goal: final error $1 m, $2 rad"
-        ok "$m reaches $goal: error $1 m, $2 rad"
-        plant=$(heavy "$m")
-        if [ "$(echo $plant | wc -w)" -ne 4 ]; then
-            echo "wheelsim_models: $m names its platform mass and inertia other than m_c, I_c: no mismatch run"
-            continue
-        fi
-        # shellcheck disable=SC2086
-        ws 0 --model "$m" --to "$goal" $plant --goal-tol 0.01,0.02
-        # shellcheck disable=SC2046
-        set -- $(pose_error "$tmp/out.csv" $(echo "$goal" | tr , ' '))
-        lt "$1" 0.01 && lt "$2" 0.02 || fail "$m --to $goal, +20 % mass and inertia: final error $1 m, $2 rad"
-        ok "$m reaches $goal with +20 % mass and inertia: error $1 m, $2 rad"
-    done
+    # Open loop: small torques for a short time keep every model away from
+    # its singular configurations (a steering angle of pi/2 for a car).
+    n=$(sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p' "$tmp/describe")
+    [ -n "$n" ] || fail "$m: --describe does not give the number of inputs"
+    ws 0 --model "$m" --controller none --torque "$(awk -v n="$n" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0.05", (i > 1 ? "," : "") }')" --tf 0.5
+    # Without a plan the *_ref columns are NaN by design; all others must be finite.
+    awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = $i !~ /_ref$/ }
+        { s = ""; for (i = 1; i <= NF; i++) if (keep[i]) s = s (s == "" ? "" : ",") $i; print s }' \
+        "$tmp/out.csv" >"$tmp/open.csv"
+    well_formed "$tmp/open.csv"
+    [ "$(rows "$tmp/out.csv")" -gt 10 ] || fail "$m: open loop wrote $(rows "$tmp/out.csv") rows"
+    # |T - T(0) - W| relative to the peak T: integration error only (rtol 1e-10).
+    rel=$(sed -n 's/.*energy balance:.* J, \([^ ]*\) of the peak T.*/\1/p' "$tmp/err")
+    [ -n "$rel" ] || fail "$m: no energy balance in the summary"
+    lt "$rel" 1e-8 || fail "$m: open-loop energy balance off by $rel of the peak T"
+    ok "$m open loop: energy balance $rel of the peak T"
 done
 [ "$(wc -l <"$tmp/models")" -eq "$(ls "$(dirname "$0")"/../models/*.toml | wc -l)" ] ||
     fail "--list-models lists models that are not in models/"
