@@ -109,8 +109,13 @@ void check_precision(const char *precision, double bound)
         Mechanics k = derive(m);
         std::vector<Probe> probes = run_probe(std::string(build) + "/tests/probe_" + m.name + "_" + precision);
         assert_true(probes.size() >= 100);
+        // WS_PRECISION_POINTS caps the points, and the Jacobian's at 2 (the
+        // sanitized suite sets it); the plain suite checks them all.
+        const char *cap = std::getenv("WS_PRECISION_POINTS");
+        const bool capped = cap && std::atoi(cap) > 0;
+        if (capped && probes.size() > static_cast<size_t>(std::atoi(cap))) probes.resize(static_cast<size_t>(std::atoi(cap)));
         double worst[3] = {0, 0, 0}, worst_jacobian = 0;
-        size_t point = 0, jacobian_points = 10;  // each costs 2 (NX + NTAU) reference evaluations
+        size_t point = 0, jacobian_points = capped ? 2 : 10;  // each costs 2 (NX + NTAU) reference evaluations
         for (auto &pr : probes) {
             EvalPoint x;
             for (double v : pr.fields["q"]) x.q.push_back(exact(v));
