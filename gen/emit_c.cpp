@@ -104,12 +104,21 @@ void collect_symbols(const ex &e, std::set<std::string> &used)
     for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), used);
 }
 
-std::string signature(const Model &m, const FunctionSpec &f)
+// A variant of the files: the regular one takes the parameters as an
+// argument; a baked one has them folded in and takes none.
+struct Variant {
+    bool params = true;
+    std::string intro;  // the header's opening comment, after the provenance
+    std::string extra;  // more declarations, after the sizes
+    std::map<std::string, std::string> notes;  // per function: a last line of its doc comment
+};
+
+std::string signature(const Model &m, const FunctionSpec &f, const Variant &v)
 {
     std::string real = m.name + "_real";
     std::vector<std::string> args;
     for (auto &in : f.inputs) args.push_back("const " + real + " " + in.name + "[]");
-    args.push_back("const " + m.name + "_params *p");
+    if (v.params) args.push_back("const " + m.name + "_params *p");
     if (!f.output.empty()) args.push_back(real + " " + f.output + "[]");
     for (auto &o : f.extra_outputs) args.push_back(real + " " + o.name + "[]");
     return (f.output.empty() ? real : std::string("void")) + " " + m.name + "_" + f.name + "(" + join(args, ", ") + ")";
@@ -120,8 +129,18 @@ struct Body {
     OpCount ops;
 };
 
-Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, const CPrinter &pr)
+Body function_body(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs, const FunctionSpec &f,
+                   const CPrinter &pr, const Variant &variant)
 {
+    // The inputs handed on to a called function; each must be one of ours.
+    std::set<std::string> passed;
+    for (auto &c : f.calls)
+        for (auto &in : find_function(fs, c.function).inputs) {
+            bool ours = false;
+            for (auto &mine : f.inputs) ours = ours || mine.name == in.name;
+            if (!ours) throw std::logic_error(f.name + " calls " + c.function + " without its input " + in.name);
+            passed.insert(in.name);
+        }
     // Locals first: each is an output of the CSE block like the others.
     std::vector<Assignment> all = f.locals;
     all.insert(all.end(), f.values.begin(), f.values.end());
@@ -146,7 +165,7 @@ Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, co
                 os << "    const " << real << " " << in.symbols[i].get_name() << " = " << in.name << "[" << i << "];\n";
                 any = true;
             }
-        if (!any) os << "    (void)" << in.name << ";\n";
+        if (!any && !passed.count(in.name)) os << "    (void)" << in.name << ";\n";
     }
     bool any_param = false;
     for (auto &p : m.params)
@@ -154,9 +173,19 @@ Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, co
             os << "    const " << real << " " << p.name << " = p->" << p.name << ";\n";
             any_param = true;
         }
-    if (!any_param) os << "    (void)p;\n";
+    if (variant.params && !any_param && f.calls.empty()) os << "    (void)p;\n";
     if (!f.output.empty() && f.values.empty()) os << "    (void)" << f.output << ";\n";
     Body b;
+    for (auto &c : f.calls) {
+        const FunctionSpec &callee = find_function(fs, c.function);
+        std::vector<std::string> args;
+        for (auto &in : callee.inputs) args.push_back(in.name);
+        if (variant.params) args.push_back("p");
+        args.push_back(callee.output);
+        os << "    " << real << " " << callee.output << "[" << prefixed_sizes(c.size, pr.prefix) << "];\n";
+        os << "    " << m.name << "_" << callee.name << "(" << join(args, ", ") << ");\n";
+        b.ops.call++;
+    }
     for (auto &a : k.angles) {
         if (a.is_radical()) continue;
         const std::string &angle = k.q_names[a.index];
@@ -200,14 +229,12 @@ Body function_body(const Model &m, const Mechanics &k, const FunctionSpec &f, co
     return b;
 }
 
-std::string header(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs)
+std::string header(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs, const Variant &v)
 {
     std::string P = upper(m.name), n = m.name;
     std::ostringstream h;
     h << provenance(m);
-    h << "/* " << n << ".h: the equations of motion of the robot '" << n << "', as pure C99.\n"
-      << " * Every array is flat and row-major (element (i, j) of an R x C matrix is at i*C + j).\n"
-      << " * Functions are reentrant: no globals, no allocation; outputs are caller-owned. */\n";
+    h << v.intro;
     if (!m.references.source.empty()) h << "/* \"paper\" below: " << m.references.source << ". */\n";
     h << "#ifndef " << P << "_H\n#define " << P << "_H\n\n";
     h << "/* The scalar type: double, or float when " << P << "_REAL_FLOAT is defined. */\n"
@@ -230,7 +257,7 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     h << "#define " << P << "_NTAU " << k.ntau() << "   /* tau = [" << join(taun, ", ") << "], inputs */\n";
     h << "#define " << P << "_NC " << k.nc() << "     /* rows of A: rolling rows, then no-slip rows */\n";
     h << "#define " << P << "_NX " << k.nq() + k.nnu() << "     /* state = [q; nu] */\n";
-    h << "#define " << P << "_NPARAM " << m.params.size() << "\n";
+    if (v.params) h << "#define " << P << "_NPARAM " << m.params.size() << "\n";
     h << "#define " << P << "_NWHEEL " << m.wheels.size() << " /* wheels, in the model file's order */\n";
     h << "#define " << P << "_NCASTOR " << k.castor_q.size() << "  /* castor angles: q[3 .. 3 + NCASTOR) */\n";
     h << "#define " << P << "_NSTEER " << k.steer_q.size() << "  /* steering coordinates: q[3 + NCASTOR .. 3 + NCASTOR + NSTEER) */\n";
@@ -238,11 +265,14 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     h << "/* Campion's class (delta_m, delta_s): degrees of mobility and steerability. */\n";
     h << "#define " << P << "_DELTA_M " << k.delta_m << "\n";
     h << "#define " << P << "_DELTA_S " << k.delta_s << "\n\n";
+    h << v.extra;
 
-    h << "/* Model parameters, in the model file's order (SI units). */\n";
-    h << "typedef struct " << n << "_params {\n";
-    for (auto &p : m.params) h << "    " << n << "_real " << p.name << ";  /* [" << p.unit << "] " << p.doc << " */\n";
-    h << "} " << n << "_params;\n\n";
+    if (v.params) {
+        h << "/* Model parameters, in the model file's order (SI units). */\n";
+        h << "typedef struct " << n << "_params {\n";
+        for (auto &p : m.params) h << "    " << n << "_real " << p.name << ";  /* [" << p.unit << "] " << p.doc << " */\n";
+        h << "} " << n << "_params;\n\n";
+    }
     // Constant data, not globals: each including file gets its own read-only copy.
     auto names = [&](const std::string &table, const std::string &size, const std::vector<std::string> &items) {
         if (items.empty()) return;  // C99 has no empty initialiser
@@ -252,14 +282,16 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     };
     std::vector<std::string> staten = qn, paramn;
     staten.insert(staten.end(), nun.begin(), nun.end());
-    for (auto &p : m.params) paramn.push_back(p.name);
-    h << "/* Names of the entries of the state, the inputs and the parameters, for logs and tools. */\n";
+    if (v.params) for (auto &p : m.params) paramn.push_back(p.name);
+    h << "/* Names of the entries of the state" << (v.params ? ", the inputs and the parameters" : " and the inputs") << ", for logs and tools. */\n";
     names("state_names", "NX", staten);
     names("input_names", "NTAU", taun);
     names("param_names", "NPARAM", paramn);
     h << "\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
-    h << "/* Fill p with the model file's default parameter values. */\n";
-    h << "void " << n << "_params_default(" << n << "_params *p);\n\n";
+    if (v.params) {
+        h << "/* Fill p with the model file's default parameter values. */\n";
+        h << "void " << n << "_params_default(" << n << "_params *p);\n\n";
+    }
     for (auto &f : fs) {
         h << "/* " << wrapped(f.doc, " * ") << "\n";
         for (auto &in : f.inputs) h << " *   in:  " << prefixed_sizes(in.layout, P) << "\n";
@@ -270,7 +302,8 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
         else for (auto &o : outs) o = "out: " + o;
         for (size_t i = 0; i < outs.size(); ++i) h << " *   " << outs[i] << (i + 1 == outs.size() ? " */\n" : "\n");
         if (!f.output.empty() && f.values.empty()) h << "/*   (this model has none: the function writes nothing) */\n";
-        h << signature(m, f) << ";\n\n";
+        if (v.notes.count(f.name)) h << "/*   " << v.notes.at(f.name) << " */\n";
+        h << signature(m, f, v) << ";\n\n";
     }
     h << "#ifdef __cplusplus\n}\n#endif\n\n#endif\n";
     return h.str();
@@ -475,35 +508,96 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     return g.str();
 }
 
+// The regular files' intro: what the header is and how its arrays are laid out.
+std::string regular_intro(const Model &m)
+{
+    return "/* " + m.name + ".h: the equations of motion of the robot '" + m.name + "', as pure C99.\n"
+           " * Every array is flat and row-major (element (i, j) of an R x C matrix is at i*C + j).\n"
+           " * Functions are reentrant: no globals, no allocation; outputs are caller-owned. */\n";
+}
+
+// The .c file: the includes, params_default when the variant has parameters,
+// then every function; ops receives each one's count.
+std::string source(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs, const Variant &v,
+                   std::vector<std::pair<std::string, OpCount>> &ops)
+{
+    CPrinter pr{upper(m.name)};
+    std::ostringstream s;
+    s << provenance(m);
+    s << "/* " << m.name << ".c: see " << m.name << ".h for what each function computes and its array layouts. */\n";
+    s << "#include <math.h>\n\n#include \"" << m.name << ".h\"\n";
+    if (v.params) {
+        s << "\nvoid " << m.name << "_params_default(" << m.name << "_params *p)\n{\n";
+        for (auto &p : m.params) {
+            s << "    p->" << p.name << " = " << pr.literal(p.value) << ";";
+            if (!is_a<numeric>(p.definition)) s << "  /* " << p.text << " */";
+            s << "\n";
+        }
+        s << "}\n";
+    }
+    try {
+        for (auto &f : fs) {
+            Body b = function_body(m, k, fs, f, pr, v);
+            s << "\n" << signature(m, f, v) << "\n{\n" << b.text << "}\n";
+            ops.emplace_back(f.name, b.ops);
+        }
+    } catch (const std::runtime_error &err) {
+        throw gen_error(m.source, err.what());
+    }
+    return s.str();
+}
+
 }  // namespace
 
 EmittedC emit_c(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs)
 {
-    CPrinter pr{upper(m.name)};
+    Variant v;
+    v.intro = regular_intro(m);
     EmittedC out;
-    out.header = header(m, k, fs);
-
-    std::ostringstream s;
-    s << provenance(m);
-    s << "/* " << m.name << ".c: see " << m.name << ".h for what each function computes and its array layouts. */\n";
-    s << "#include <math.h>\n\n#include \"" << m.name << ".h\"\n\n";
-    s << "void " << m.name << "_params_default(" << m.name << "_params *p)\n{\n";
-    for (auto &p : m.params) {
-        s << "    p->" << p.name << " = " << pr.literal(p.value) << ";";
-        if (!is_a<numeric>(p.definition)) s << "  /* " << p.text << " */";
-        s << "\n";
-    }
-    s << "}\n";
+    out.header = header(m, k, fs, v);
+    out.source = source(m, k, fs, v, out.ops);
     try {
-        for (auto &f : fs) {
-            Body b = function_body(m, k, f, pr);
-            s << "\n" << signature(m, f) << "\n{\n" << b.text << "}\n";
-            out.ops.emplace_back(f.name, b.ops);
-        }
-        out.glue = glue(m, k, fs, pr);
+        out.glue = glue(m, k, fs, CPrinter{upper(m.name)});
     } catch (const std::runtime_error &err) {
         throw gen_error(m.source, err.what());
     }
-    out.source = s.str();
+    return out;
+}
+
+EmittedC emit_baked_c(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &baked,
+                      const std::vector<std::pair<std::string, OpCount>> &regular_ops)
+{
+    // The baked files are those of a model named <name>_baked without
+    // parameters: their own prefix, so that both variants link together.
+    Model b = m;
+    b.name = m.name + "_baked";
+    std::string P = upper(b.name);
+    Variant v;
+    v.params = false;
+    std::ostringstream intro;
+    intro << "/* " << b.name << ".h: the equations of motion of the robot '" << m.name << "', as pure C99, with the\n"
+          << " * model file's default parameter values folded in as constants: the functions of " << m.name << ".h\n"
+          << " * without their params argument, for targets whose flash or cycles are short. Every array is\n"
+          << " * flat and row-major; functions are reentrant: no globals, no allocation. Folded in:\n";
+    for (auto &p : m.params)
+        intro << " *   " << p.name << " = " << shortest_decimal(p.value) << " [" << p.unit << "]\n";
+    if (m.params.empty()) intro << " *   (the model has no parameters)\n";
+    intro << " * Not here: rhs_param_jacobian, whose parameters are what it differentiates by. */\n";
+    v.intro = intro.str();
+    std::ostringstream extra;
+    extra << "/* The functions of this file, for tools and tests: X(name, function) for each, with name its\n"
+          << " * name in " << m.name << ".h without the prefix. */\n"
+          << "#define " << P << "_FUNCTIONS(X)";
+    for (auto &f : baked) extra << " \\\n    X(" << f.name << ", " << b.name << "_" << f.name << ")";
+    extra << "\n\n";
+    v.extra = extra.str();
+    EmittedC out;
+    out.source = source(b, k, baked, v, out.ops);
+    for (auto &[name, ops] : out.ops)
+        for (auto &[rname, rops] : regular_ops)
+            if (rname == name)
+                v.notes[name] = std::to_string(ops.total()) + " operations; " + m.name + "_" + name + ": " +
+                                std::to_string(rops.total());
+    out.header = header(b, k, baked, v);
     return out;
 }

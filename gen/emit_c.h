@@ -19,4 +19,11 @@ struct EmittedC {
 
 EmittedC emit_c(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs);
 
+// The baked variant generated/<name>_baked.h and .c (no glue): the functions
+// `baked` (see bake.h) under the prefix <name>_baked, without a params
+// argument. regular_ops, emit_c's counts, go beside each function's own in
+// the header.
+EmittedC emit_baked_c(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &baked,
+                      const std::vector<std::pair<std::string, OpCount>> &regular_ops);
+
 #endif

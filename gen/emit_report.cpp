@@ -131,7 +131,9 @@ std::string report_markdown(const Model &m, const Mechanics &k, const EmittedC &
     os << "- proven symbolically: A S = 0, N S = I, M and H symmetric, H and h free of theta\n\n";
     os << "## Operations per generated function\n\n" << op_table(c) << "\n";
     os << "Counted as printed: each binary + - * / is one operation, a negation one addition, and each "
-          "call (sin, cos, sqrt, ...) one call; sin and cos of each angle are computed once per function.\n\n";
+          "call (sin, cos, sqrt, ...) one call, a call of another generated function too (contact_forces "
+          "calls constraint_forces: its own count is the projection only); sin and cos of each angle are computed "
+          "once per function.\n\n";
     if (!omitted.empty()) {
         os << "Functions this model does not get:\n\n";
         for (auto &o : omitted) os << "- " << m.name << "_" << o.name << ": " << o.reason << "\n";

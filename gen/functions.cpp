@@ -38,7 +38,7 @@ FunctionSpec matrix_function(const std::string &name, const std::string &doc, st
                              const std::string &output, const std::string &layout, const matrix &m,
                              const std::vector<symbol> &nest)
 {
-    FunctionSpec f{name, doc, std::move(inputs), output, m.rows(), m.cols(), layout, {}, {}, {}};
+    FunctionSpec f{name, doc, std::move(inputs), output, m.rows(), m.cols(), layout, {}, {}, {}, {}};
     for (unsigned i = 0; i < m.rows(); ++i)
         for (unsigned j = 0; j < m.cols(); ++j)
             f.values.push_back({output + "[" + std::to_string(i * m.cols() + j) + "]", nest.empty() ? m(i, j) : horner(m(i, j), nest)});
@@ -137,13 +137,13 @@ std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, st
                                  "Input matrix E = S^T B: the inputs' generalised force on nu.",
                                  {q}, "E", "E[NNU*NTAU], row-major", k.E, trig));
 
-    FunctionSpec f{"rhs", "State-space right-hand side" + cite(ref, ref.state_space) + ", written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}, {}, {}};
+    FunctionSpec f{"rhs", "State-space right-hand side" + cite(ref, ref.state_space) + ", written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}, {}, {}, {}};
     matrix snu = k.S.mul(column(k.nu));
     for (size_t i = 0; i < k.nq(); ++i) f.values.push_back({"state_dot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
     for (size_t i = 0; i < k.nnu(); ++i) f.values.push_back({"state_dot[" + std::to_string(k.nq() + i) + "]", nudot[i]});
     fs.push_back(f);
 
-    f = {"kinetic_energy", "Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.", {x}, "", 0, 0, "", {}, {}, {}};
+    f = {"kinetic_energy", "Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.", {x}, "", 0, 0, "", {}, {}, {}, {}};
     f.values.push_back({"return", horner(energy, nus)});
     fs.push_back(f);
 
@@ -152,7 +152,7 @@ std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, st
                                  {q, nu}, "twist", "twist[3] = [v_x, v_y, omega]", k.twist_map.mul(column(k.nu)), nus));
 
     f = {"steering_angles", "Plane angle beta of every steerable wheel, from the steering coordinates.", {q}, "beta",
-         k.steering_angles.size(), 1, "beta[NSTEERABLE] = [" + join(k.steerable_names) + "]", {}, {}, {}};
+         k.steering_angles.size(), 1, "beta[NSTEERABLE] = [" + join(k.steerable_names) + "]", {}, {}, {}, {}};
     for (size_t i = 0; i < k.steering_angles.size(); ++i) f.values.push_back({"beta[" + std::to_string(i) + "]", k.steering_angles[i]});
     fs.push_back(f);
 

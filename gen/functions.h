@@ -33,6 +33,16 @@ struct FunctionSpec {
     // Named intermediate values (straight_line.h), computed before the
     // outputs in this order; targets are their names.
     std::vector<Assignment> locals;
+    // An earlier function of the same file whose output this one builds on:
+    // it is called first, with this function's inputs of the same names, into
+    // a local array of its output's name; values read its elements as the
+    // symbols `elements`, named "<output>[i]".
+    struct Call {
+        std::string function;                 // without the model prefix
+        std::string size;                     // the array's size, e.g. "NC"
+        std::vector<GiNaC::symbol> elements;  // element i of the array
+    };
+    std::vector<Call> calls;
 };
 
 // The argument arrays every function draws from, and the symbols each kind

@@ -150,10 +150,14 @@ void ground_force_functions(const Model &m, const Mechanics &k, const ApiInputs 
         fs.push_back(cf);
 
         // The force of the ground on wheel w: -lambda of each of its rows, since
-        // a row is the contact point's velocity along a unit direction.
+        // a row is the contact point's velocity along a unit direction. The
+        // multipliers come from a call of constraint_forces, not a second copy
+        // of its solve.
+        FunctionSpec::Call call{cf.name, "NC", {}};
+        for (size_t i = 0; i < k.nc(); ++i) call.elements.push_back(symbol(cf.output + "[" + std::to_string(i) + "]"));
         matrix F(nw, 2);
         for (size_t i = 0; i < k.nc(); ++i)
-            F(k.rows[i].wheel, k.rows[i].kind == ConstraintRow::Rolling ? 0 : 1) = -lambda[i];
+            F(k.rows[i].wheel, k.rows[i].kind == ConstraintRow::Rolling ? 0 : 1) = -call.elements[i];
         FunctionSpec ff = matrix_function(
             "contact_forces",
             "Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own frame: "
@@ -161,9 +165,9 @@ void ground_force_functions(const Model &m, const Mechanics &k, const ApiInputs 
             "it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling and no-slip rows. "
             "A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma), cos(alpha+beta+gamma)): F[2w] is "
             "along that direction, the only one its free rollers transmit, and F[2w+1] is 0. The same minimum-norm choice as "
-            "constraint_forces.",
+            "constraint_forces, which it calls.",
             {in.state, in.tau}, "F", "F[2*NWHEEL] = [longitudinal, lateral] per wheel", F, {});
-        ff.locals = L.needed_by(ff.values);
+        ff.calls.push_back(call);
         fs.push_back(ff);
     } else {
         omitted.push_back({"constraint_forces", "the model has no constraint rows"});

@@ -153,7 +153,7 @@ void ackermann_constraint_forces(const ackermann_real state[], const ackermann_r
  * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
  * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
  * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
- * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces, which it calls.
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: F[2*ACKERMANN_NWHEEL] = [longitudinal, lateral] per wheel */

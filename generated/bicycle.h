@@ -152,7 +152,7 @@ void bicycle_constraint_forces(const bicycle_real state[], const bicycle_real ta
  * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
  * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
  * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
- * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces, which it calls.
  *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
  *   in:  tau[BICYCLE_NTAU] = [tau_rear, tau_delta]
  *   out: F[2*BICYCLE_NWHEEL] = [longitudinal, lateral] per wheel */

@@ -152,7 +152,7 @@ void mecanum4_constraint_forces(const mecanum4_real state[], const mecanum4_real
  * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
  * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
  * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
- * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces, which it calls.
  *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
  *   in:  tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right]
  *   out: F[2*MECANUM4_NWHEEL] = [longitudinal, lateral] per wheel */

@@ -151,7 +151,7 @@ void omni3_constraint_forces(const omni3_real state[], const omni3_real tau[], c
  * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
  * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
  * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
- * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces, which it calls.
  *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
  *   in:  tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3]
  *   out: F[2*OMNI3_NWHEEL] = [longitudinal, lateral] per wheel */

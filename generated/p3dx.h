@@ -158,7 +158,7 @@ void p3dx_constraint_forces(const p3dx_real state[], const p3dx_real tau[], cons
  * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
  * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
  * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
- * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces, which it calls.
  *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
  *   out: F[2*P3DX_NWHEEL] = [longitudinal, lateral] per wheel */

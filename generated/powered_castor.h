@@ -152,7 +152,7 @@ void powered_castor_constraint_forces(const powered_castor_real state[], const p
  * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
  * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
  * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
- * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces, which it calls.
  *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   in:  tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
  *   out: F[2*POWERED_CASTOR_NWHEEL] = [longitudinal, lateral] per wheel */

@@ -158,7 +158,7 @@ void swerve_constraint_forces(const swerve_real state[], const swerve_real tau[]
  * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
  * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
  * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
- * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces, which it calls.
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: F[2*SWERVE_NWHEEL] = [longitudinal, lateral] per wheel */

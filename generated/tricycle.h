@@ -158,7 +158,7 @@ void tricycle_constraint_forces(const tricycle_real state[], const tricycle_real
  * F[2w+1] across it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling
  * and no-slip rows. A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma),
  * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
- * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
+ * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces, which it calls.
  *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]
  *   out: F[2*TRICYCLE_NWHEEL] = [longitudinal, lateral] per wheel */
