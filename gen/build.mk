@@ -24,18 +24,20 @@ $(BUILD)/gen/%.o: gen/%.cpp
 $(BUILD)/wheelgen: $(BUILD)/gen/main.o $(GEN_LIB_OBJS)
 	$(CXX) $(LDFLAGS_SAN) $^ $(GINAC_LIBS) -o $@
 
-# The four files wheelgen writes per model, for a directory and model names.
+# The four files wheelgen writes per model, for a directory and model names,
+# and the two more of --bake, which generated/ holds for every model.
 model_files = $(foreach m,$(2),$(1)/$(m).h $(1)/$(m).c $(1)/$(m)_model.c $(1)/$(m).md)
-GENERATED_FILES := $(call model_files,generated,$(MODEL_NAMES))
+baked_files = $(foreach m,$(2),$(1)/$(m)_baked.h $(1)/$(m)_baked.c)
+GENERATED_FILES := $(call model_files,generated,$(MODEL_NAMES)) $(call baked_files,generated,$(MODEL_NAMES))
 
 # One model at a time (a pattern rule's targets are made together). wheelgen
 # refuses a file whose `name` is not its basename, the stem of these targets.
-generated/%.h generated/%.c generated/%_model.c generated/%.md: models/%.toml $(BUILD)/wheelgen
-	$(BUILD)/wheelgen -o generated $< >/dev/null
+generated/%.h generated/%.c generated/%_model.c generated/%.md generated/%_baked.h generated/%_baked.c: models/%.toml $(BUILD)/wheelgen
+	$(BUILD)/wheelgen --bake -o generated $< >/dev/null
 
 # Regenerate every committed file and delete those of removed models.
 generate: $(BUILD)/wheelgen
-	$(BUILD)/wheelgen -o generated $(MODELS)
+	$(BUILD)/wheelgen --bake -o generated $(MODELS)
 	@for f in generated/*; do \
 	    case " $(GENERATED_FILES) " in *" $$f "*) ;; *) echo "generate: removing $$f (no models/ file)"; rm -f "$$f" ;; esac; \
 	done
@@ -47,7 +49,7 @@ generate: $(BUILD)/wheelgen
 GENERATED_DIR ?=
 check-generated: $(BUILD)/wheelgen
 	@rm -rf $(BUILD)/check-generated $(BUILD)/committed && mkdir -p $(BUILD)/check-generated $(BUILD)/committed
-	@$(BUILD)/wheelgen -o $(BUILD)/check-generated $(MODELS) >/dev/null
+	@$(BUILD)/wheelgen --bake -o $(BUILD)/check-generated $(MODELS) >/dev/null
 	@if [ -n "$(GENERATED_DIR)" ]; then ref="$(GENERATED_DIR)"; \
 	elif git rev-parse --is-inside-work-tree >/dev/null 2>&1; then \
 	    git archive HEAD generated | tar -x -C $(BUILD)/committed && ref=$(BUILD)/committed/generated; \
@@ -111,5 +113,5 @@ $(TGEN)/model_registry.o: $(TGEN)/model_registry.c
 
 # The generated sources are real outputs of wheelgen, not intermediates to
 # delete after the build: generated_compile.sh checks the test models' too.
-.PRECIOUS: generated/%.h generated/%.c generated/%_model.c generated/%.md \
+.PRECIOUS: generated/%.h generated/%.c generated/%_model.c generated/%.md generated/%_baked.h generated/%_baked.c \
            $(TGEN)/%.h $(TGEN)/%.c $(TGEN)/%_model.c $(TGEN)/%.md

@@ -584,20 +584,31 @@ EmittedC emit_baked_c(const Model &m, const Mechanics &k, const std::vector<Func
     if (m.params.empty()) intro << " *   (the model has no parameters)\n";
     intro << " * Not here: rhs_param_jacobian, whose parameters are what it differentiates by. */\n";
     v.intro = intro.str();
-    std::ostringstream extra;
-    extra << "/* The functions of this file, for tools and tests: X(name, function) for each, with name its\n"
-          << " * name in " << m.name << ".h without the prefix. */\n"
-          << "#define " << P << "_FUNCTIONS(X)";
-    for (auto &f : baked) extra << " \\\n    X(" << f.name << ", " << b.name << "_" << f.name << ")";
-    extra << "\n\n";
-    v.extra = extra.str();
     EmittedC out;
     out.source = source(b, k, baked, v, out.ops);
-    for (auto &[name, ops] : out.ops)
+    std::ostringstream extra;
+    extra << "/* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,\n"
+          << " * with name its name in " << m.name << ".h without the prefix, ops its operation count and\n"
+          << " * regular_ops that of " << m.name << "_<name>, counted alike (see " << m.name << ".md), both with\n"
+          << " * the functions it calls. */\n"
+          << "#define " << P << "_FUNCTIONS(X)";
+    // Counts with those of the functions each one calls: what it costs.
+    std::map<std::string, size_t> total, regular_total;
+    for (size_t i = 0; i < baked.size(); ++i) {
+        const std::string &name = baked[i].name;
+        total[name] = out.ops[i].second.total();
         for (auto &[rname, rops] : regular_ops)
-            if (rname == name)
-                v.notes[name] = std::to_string(ops.total()) + " operations; " + m.name + "_" + name + ": " +
-                                std::to_string(rops.total());
+            if (rname == name) regular_total[name] = rops.total();
+        for (auto &c : baked[i].calls) {
+            total[name] += total[c.function];
+            regular_total[name] += regular_total[c.function];
+        }
+        extra << " \\\n    X(" << name << ", " << b.name << "_" << name << ", " << total[name] << ", " << regular_total[name] << ")";
+        v.notes[name] = std::to_string(total[name]) + " operations; " + m.name + "_" + name + ": " + std::to_string(regular_total[name]) +
+                        (baked[i].calls.empty() ? "" : " (with the functions it calls)");
+    }
+    extra << "\n\n";
+    v.extra = extra.str();
     out.header = header(b, k, baked, v);
     return out;
 }

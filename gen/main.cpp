@@ -1,12 +1,13 @@
 // wheelgen: robot model files -> equations of motion as standalone C.
 //
-//   wheelgen [-o DIR] MODEL.toml...
+//   wheelgen [-o DIR] [--bake] MODEL.toml...
 //
 // The pipeline, one file per stage: model_file (TOML -> Model), mechanics
 // (symbolic derivation), checks (symbolic proofs), functions (the API as
 // data), cse + c_printer + emit_c (C text), emit_report (markdown), and
 // output_files (all files or none). Errors are gen_error exceptions carrying
 // FILE:LINE, caught here only.
+#include "bake.h"
 #include "checks.h"
 #include "emit_c.h"
 #include "emit_report.h"
@@ -26,10 +27,12 @@
 namespace {
 
 const char *usage =
-    "usage: wheelgen [-o DIR] MODEL.toml...\n"
+    "usage: wheelgen [-o DIR] [--bake] MODEL.toml...\n"
     "  Derives each model's constrained and reduced dynamics and writes DIR/<name>.h,\n"
     "  <name>.c, <name>_model.c and <name>.md (default DIR: generated). All files or none.\n"
     "  -o DIR            output folder (must exist)\n"
+    "  --bake            also write <name>_baked.h and <name>_baked.c: the functions with the\n"
+    "                    default parameter values folded in, without a params argument\n"
     "  --fail-after N    testing hook: fail as if writing output file N (0-based) failed\n";
 
 // Errors are one line, whatever a library put in its message.
@@ -44,6 +47,7 @@ struct Options {
     std::string dir = "generated";
     std::vector<std::string> models;
     long fail_after = -1;
+    bool bake = false;
 };
 
 Options parse_options(int argc, char **argv)
@@ -54,6 +58,9 @@ Options parse_options(int argc, char **argv)
         if (a == "-h" || a == "--help") {
             std::cout << usage;
             std::exit(0);
+        } else if (a == "--bake") {
+            if (o.bake) throw gen_error("wheelgen", "--bake given twice");
+            o.bake = true;
         } else if (a == "-o" || a == "--fail-after") {
             if (i + 1 >= argc) throw gen_error("wheelgen", "option " + a + " needs a value");
             std::string v = argv[++i];
@@ -74,6 +81,24 @@ Options parse_options(int argc, char **argv)
     struct stat st;
     if (stat(o.dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) throw gen_error(o.dir, "output folder does not exist");
     return o;
+}
+
+// The baked variant's counts beside the regular ones, over the functions it carries.
+std::string baked_summary(const Model &m, const EmittedC &regular, const EmittedC &baked)
+{
+    size_t total = 0, regular_total = 0, rhs = 0, regular_rhs = 0;
+    for (auto &[name, ops] : baked.ops) {
+        total += ops.total();
+        if (name == "rhs") rhs = ops.total();
+        for (auto &[rname, rops] : regular.ops)
+            if (rname == name) {
+                regular_total += rops.total();
+                if (name == "rhs") regular_rhs = rops.total();
+            }
+    }
+    return "  baked " + m.name + "_baked: rhs " + std::to_string(rhs) + " ops (regular " + std::to_string(regular_rhs) +
+           "), its " + std::to_string(baked.ops.size()) + " functions " + std::to_string(total) + " ops (regular " +
+           std::to_string(regular_total) + ")\n";
 }
 
 }  // namespace
@@ -105,7 +130,8 @@ int main(int argc, char **argv)
                 throw gen_error(at_line(path, m.name_line), "name '" + m.name + "' differs from the file name '" + file +
                                                                 "': the file must be " + m.name + ".toml");
             std::vector<OmittedFunction> omitted;
-            EmittedC c = emit_c(m, k, model_functions(m, k, &omitted));
+            std::vector<FunctionSpec> fs = model_functions(m, k, &omitted);
+            EmittedC c = emit_c(m, k, fs);
             std::string md = report_markdown(m, k, c, omitted);
             double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             std::string base = opt.dir + "/" + m.name;
@@ -114,7 +140,20 @@ int main(int argc, char **argv)
             files.push_back({base + "_model.c", c.glue});
             files.push_back({base + ".md", md});
             summary += report_summary(m, k, c, seconds);
+            if (opt.bake) {
+                Baked baked = bake(m, k, fs);
+                EmittedC b = emit_baked_c(m, baked.k, baked.fs, c.ops);
+                files.push_back({base + "_baked.h", b.header});
+                files.push_back({base + "_baked.c", b.source});
+                summary += baked_summary(m, c, b);
+            }
         }
+        // A model named <other>_baked would be overwritten by other's baked files.
+        if (opt.bake)
+            for (auto &n : names)
+                if (names.count(n + "_baked"))
+                    throw gen_error("wheelgen", "--bake: model '" + n + "' would write " + n +
+                                                    "_baked.h and .c, the files of model '" + n + "_baked'");
         write_all(files, opt.fail_after);
         std::cout << summary;
     } catch (const gen_error &e) {

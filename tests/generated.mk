@@ -47,3 +47,21 @@ $(BUILD)/tests/cxx_consumer: tests/cxx_consumer.cpp generated/hilare.h $(BUILD)/
 
 TEST_BINS += $(BUILD)/tests/cxx_consumer
 TESTS     += $(BUILD)/tests/cxx_consumer
+
+# The baked variant (generated/<name>_baked.c) against the regular functions
+# at the defaults, every model of models/. The test reads the baked headers
+# through a list the build writes, rewritten when the model list changes.
+BAKED_TEST_OBJS = $(foreach m,$(MODEL_NAMES),$(BUILD)/generated/$(m).o $(BUILD)/generated/$(m)_model.o $(BUILD)/generated/$(m)_baked.o)
+
+$(BUILD)/tests/baked_models.h: $(BUILD)/generated/model_names
+	@mkdir -p $(dir $@)
+	@{ for m in $(MODEL_NAMES); do echo "#include \"$${m}_baked.h\""; done; \
+	   printf '#define BAKED_MODELS(M)'; \
+	   for m in $(MODEL_NAMES); do printf ' M(%s, %s)' $$m $$(echo $$m | tr '[:lower:]' '[:upper:]'); done; echo; } >$@
+
+$(BUILD)/tests/test_baked: tests/test_baked.c $(BUILD)/tests/baked_models.h $(BUILD)/tests/model_check.o $(BAKED_TEST_OBJS) \
+                           $(foreach m,$(MODEL_NAMES),generated/$(m)_baked.h)
+	$(CC) $(GENTEST_CFLAGS) -I$(BUILD)/tests tests/test_baked.c $(BUILD)/tests/model_check.o $(BAKED_TEST_OBJS) -o $@ $(LDFLAGS_SAN) $(GENTEST_LIBS)
+
+TEST_BINS += $(BUILD)/tests/test_baked
+TESTS     += $(BUILD)/tests/test_baked

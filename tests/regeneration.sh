@@ -4,7 +4,10 @@
 #  2. so does generating from another working directory under LC_ALL=de_DE.UTF-8
 #     (a decimal comma must not creep into printed numbers);
 #  3. make check-generated passes on generated/ and fails on a stale copy;
-#  4. a write that fails after the first file leaves the folder as it was.
+#  4. a write that fails after the first file leaves the folder as it was;
+#  5. --bake adds <name>_baked.h/.c for every model (generated/ holds them),
+#     and refuses in one line what makes no sense: --bake twice, or a model
+#     named <other>_baked beside <other>, whose files the baked ones would be.
 set -u
 BUILD=${BUILD:-build}
 top=$(pwd)
@@ -16,7 +19,7 @@ check() { if [ "$1" -eq 0 ]; then echo "ok: $2"; else echo "FAIL: $2"; failed=$(
 
 models=$(ls models/*.toml)
 mkdir "$tmp/a" "$tmp/b" "$tmp/c"
-"$gen" -o "$tmp/a" $models >/dev/null && "$gen" -o "$tmp/b" $models >/dev/null
+"$gen" --bake -o "$tmp/a" $models >/dev/null && "$gen" --bake -o "$tmp/b" $models >/dev/null
 diff -r "$tmp/a" "$tmp/b" >/dev/null
 check $? "generating twice gives identical files"
 diff -r generated "$tmp/a" >/dev/null
@@ -24,7 +27,7 @@ check $? "regeneration reproduces the committed generated/ byte for byte"
 
 if locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'; then
     cp -r models "$tmp/elsewhere-models"
-    (cd "$tmp" && LC_ALL=de_DE.UTF-8 "$gen" -o "$tmp/c" elsewhere-models/*.toml >/dev/null)
+    (cd "$tmp" && LC_ALL=de_DE.UTF-8 "$gen" --bake -o "$tmp/c" elsewhere-models/*.toml >/dev/null)
     diff -r "$tmp/a" "$tmp/c" >/dev/null
     check $? "another working directory and LC_ALL=de_DE.UTF-8 give identical files"
 else
@@ -56,5 +59,29 @@ check $? "a failed write leaves the output folder exactly as it was (no temporar
 "$gen" -o "$tmp/atomic" models/hilare.toml >/dev/null && cmp -s "$tmp/atomic/hilare.c" generated/hilare.c &&
     [ "$(ls "$tmp/atomic" | wc -l)" -eq 4 ]
 check $? "a successful write replaces the old files and leaves no temporaries"
+
+# --bake: two more files per model, beside the regular ones.
+n_models=$(echo "$models" | wc -w)
+[ "$(ls "$tmp/a" | wc -l)" -eq $((6 * n_models)) ] && [ "$(ls "$tmp/a"/*_baked.c | wc -l)" -eq "$n_models" ]
+check $? "--bake writes <name>_baked.h and .c beside the four regular files of every model"
+
+mkdir "$tmp/bad"
+"$gen" --bake --bake -o "$tmp/bad" $models >/dev/null 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 2 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q -- '--bake given twice' "$tmp/err" && [ -z "$(ls "$tmp/bad")" ]
+check $? "--bake twice is refused in one line (exit 2), nothing written"
+# Any model, and a copy of it named <its name>_baked.
+src=$(echo "$models" | head -n 1)
+name=$(basename "$src" .toml)
+mkdir "$tmp/clash"
+cp "$src" "$tmp/clash/$name.toml"
+sed "0,/^name = \".*\"/s//name = \"${name}_baked\"/" "$src" >"$tmp/clash/${name}_baked.toml"
+"$gen" -o "$tmp/bad" "$tmp/clash/$name.toml" "$tmp/clash/${name}_baked.toml" >/dev/null 2>&1
+check $? "test set-up: without --bake, the model and its copy named ${name}_baked generate"
+rm -f "$tmp/bad"/*
+"$gen" --bake -o "$tmp/bad" "$tmp/clash/$name.toml" "$tmp/clash/${name}_baked.toml" >/dev/null 2>"$tmp/err"
+rc=$?
+[ "$rc" -eq 1 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "${name}_baked" "$tmp/err" && [ -z "$(ls "$tmp/bad")" ]
+check $? "--bake with models '$name' and '${name}_baked' is refused in one line (exit 1), nothing written"
 
 [ "$failed" -eq 0 ]
