@@ -589,23 +589,25 @@ EmittedC emit_baked_c(const Model &m, const Mechanics &k, const std::vector<Func
     std::ostringstream extra;
     extra << "/* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,\n"
           << " * with name its name in " << m.name << ".h without the prefix, ops its operation count and\n"
-          << " * regular_ops that of " << m.name << "_<name>, counted alike (see " << m.name << ".md), both with\n"
-          << " * the functions it calls. */\n"
+          << " * regular_ops that of " << m.name << "_<name>, counted alike (see " << m.name << ".md): the\n"
+          << " * operations of its own body, without those of a function it calls. */\n"
           << "#define " << P << "_FUNCTIONS(X)";
-    // Counts with those of the functions each one calls: what it costs.
-    std::map<std::string, size_t> total, regular_total;
+    // Each function's own count, as in the report; the header's note adds
+    // those of the functions it calls, which are what a call costs.
+    std::map<std::string, size_t> own, regular_own;
     for (size_t i = 0; i < baked.size(); ++i) {
         const std::string &name = baked[i].name;
-        total[name] = out.ops[i].second.total();
+        own[name] = out.ops[i].second.total();
         for (auto &[rname, rops] : regular_ops)
-            if (rname == name) regular_total[name] = rops.total();
+            if (rname == name) regular_own[name] = rops.total();
+        extra << " \\\n    X(" << name << ", " << b.name << "_" << name << ", " << own[name] << ", " << regular_own[name] << ")";
+        size_t with = own[name], regular_with = regular_own[name];
         for (auto &c : baked[i].calls) {
-            total[name] += total[c.function];
-            regular_total[name] += regular_total[c.function];
+            with += own[c.function];
+            regular_with += regular_own[c.function];
         }
-        extra << " \\\n    X(" << name << ", " << b.name << "_" << name << ", " << total[name] << ", " << regular_total[name] << ")";
-        v.notes[name] = std::to_string(total[name]) + " operations; " + m.name + "_" + name + ": " + std::to_string(regular_total[name]) +
-                        (baked[i].calls.empty() ? "" : " (with the functions it calls)");
+        v.notes[name] = std::to_string(with) + " operations; " + m.name + "_" + name + ": " + std::to_string(regular_with) +
+                        (baked[i].calls.empty() ? "" : " (both with the functions they call)");
     }
     extra << "\n\n";
     v.extra = extra.str();

@@ -58,8 +58,8 @@ typedef double ackermann_baked_real;
 
 /* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,
  * with name its name in ackermann.h without the prefix, ops its operation count and
- * regular_ops that of ackermann_<name>, counted alike (see ackermann.md), both with
- * the functions it calls. */
+ * regular_ops that of ackermann_<name>, counted alike (see ackermann.md): the
+ * operations of its own body, without those of a function it calls. */
 #define ACKERMANN_BAKED_FUNCTIONS(X) \
     X(constraint_matrix, ackermann_baked_constraint_matrix, 69, 110) \
     X(null_space, ackermann_baked_null_space, 42, 68) \
@@ -74,7 +74,7 @@ typedef double ackermann_baked_real;
     X(body_twist, ackermann_baked_body_twist, 5, 5) \
     X(steering_angles, ackermann_baked_steering_angles, 13, 17) \
     X(constraint_forces, ackermann_baked_constraint_forces, 1289, 1818) \
-    X(contact_forces, ackermann_baked_contact_forces, 1298, 1827) \
+    X(contact_forces, ackermann_baked_contact_forces, 9, 9) \
     X(normal_loads, ackermann_baked_normal_loads, 0, 140) \
     X(inverse_dynamics, ackermann_baked_inverse_dynamics, 429, 878) \
     X(rhs_jacobian, ackermann_baked_rhs_jacobian, 1074, 1663) \
@@ -188,7 +188,7 @@ void ackermann_baked_constraint_forces(const ackermann_baked_real state[], const
  *   in:  state[ACKERMANN_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_BAKED_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: F[2*ACKERMANN_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1298 operations; ackermann_contact_forces: 1827 (with the functions it calls) */
+/*   1298 operations; ackermann_contact_forces: 1827 (both with the functions they call) */
 void ackermann_baked_contact_forces(const ackermann_baked_real state[], const ackermann_baked_real tau[], ackermann_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity

@@ -57,8 +57,8 @@ typedef double bicycle_baked_real;
 
 /* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,
  * with name its name in bicycle.h without the prefix, ops its operation count and
- * regular_ops that of bicycle_<name>, counted alike (see bicycle.md), both with
- * the functions it calls. */
+ * regular_ops that of bicycle_<name>, counted alike (see bicycle.md): the
+ * operations of its own body, without those of a function it calls. */
 #define BICYCLE_BAKED_FUNCTIONS(X) \
     X(constraint_matrix, bicycle_baked_constraint_matrix, 15, 15) \
     X(null_space, bicycle_baked_null_space, 10, 11) \
@@ -73,7 +73,7 @@ typedef double bicycle_baked_real;
     X(body_twist, bicycle_baked_body_twist, 5, 5) \
     X(steering_angles, bicycle_baked_steering_angles, 1, 1) \
     X(constraint_forces, bicycle_baked_constraint_forces, 194, 246) \
-    X(contact_forces, bicycle_baked_contact_forces, 199, 251) \
+    X(contact_forces, bicycle_baked_contact_forces, 5, 5) \
     X(inverse_dynamics, bicycle_baked_inverse_dynamics, 30, 67) \
     X(rhs_jacobian, bicycle_baked_rhs_jacobian, 128, 167) \
     X(wheel_speeds, bicycle_baked_wheel_speeds, 6, 5) \
@@ -186,7 +186,7 @@ void bicycle_baked_constraint_forces(const bicycle_baked_real state[], const bic
  *   in:  state[BICYCLE_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
  *   in:  tau[BICYCLE_BAKED_NTAU] = [tau_rear, tau_delta]
  *   out: F[2*BICYCLE_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   199 operations; bicycle_contact_forces: 251 (with the functions it calls) */
+/*   199 operations; bicycle_contact_forces: 251 (both with the functions they call) */
 void bicycle_baked_contact_forces(const bicycle_baked_real state[], const bicycle_baked_real tau[], bicycle_baked_real F[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact

@@ -62,8 +62,8 @@ typedef double diffdrive_baked_real;
 
 /* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,
  * with name its name in diffdrive.h without the prefix, ops its operation count and
- * regular_ops that of diffdrive_<name>, counted alike (see diffdrive.md), both with
- * the functions it calls. */
+ * regular_ops that of diffdrive_<name>, counted alike (see diffdrive.md): the
+ * operations of its own body, without those of a function it calls. */
 #define DIFFDRIVE_BAKED_FUNCTIONS(X) \
     X(constraint_matrix, diffdrive_baked_constraint_matrix, 35, 35) \
     X(null_space, diffdrive_baked_null_space, 23, 29) \
@@ -78,7 +78,7 @@ typedef double diffdrive_baked_real;
     X(body_twist, diffdrive_baked_body_twist, 0, 0) \
     X(steering_angles, diffdrive_baked_steering_angles, 0, 0) \
     X(constraint_forces, diffdrive_baked_constraint_forces, 1173, 1195) \
-    X(contact_forces, diffdrive_baked_contact_forces, 1182, 1204) \
+    X(contact_forces, diffdrive_baked_contact_forces, 9, 9) \
     X(normal_loads, diffdrive_baked_normal_loads, 125, 132) \
     X(inverse_dynamics, diffdrive_baked_inverse_dynamics, 111, 185) \
     X(rhs_jacobian, diffdrive_baked_rhs_jacobian, 380, 424) \
@@ -193,7 +193,7 @@ void diffdrive_baked_constraint_forces(const diffdrive_baked_real state[], const
  *   in:  state[DIFFDRIVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_BAKED_NTAU] = [tau_right, tau_left]
  *   out: F[2*DIFFDRIVE_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1182 operations; diffdrive_contact_forces: 1204 (with the functions it calls) */
+/*   1182 operations; diffdrive_contact_forces: 1204 (both with the functions they call) */
 void diffdrive_baked_contact_forces(const diffdrive_baked_real state[], const diffdrive_baked_real tau[], diffdrive_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity

@@ -57,8 +57,8 @@ typedef double hilare_baked_real;
 
 /* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,
  * with name its name in hilare.h without the prefix, ops its operation count and
- * regular_ops that of hilare_<name>, counted alike (see hilare.md), both with
- * the functions it calls. */
+ * regular_ops that of hilare_<name>, counted alike (see hilare.md): the
+ * operations of its own body, without those of a function it calls. */
 #define HILARE_BAKED_FUNCTIONS(X) \
     X(constraint_matrix, hilare_baked_constraint_matrix, 18, 18) \
     X(null_space, hilare_baked_null_space, 16, 20) \
@@ -73,7 +73,7 @@ typedef double hilare_baked_real;
     X(body_twist, hilare_baked_body_twist, 0, 0) \
     X(steering_angles, hilare_baked_steering_angles, 0, 0) \
     X(constraint_forces, hilare_baked_constraint_forces, 563, 598) \
-    X(contact_forces, hilare_baked_contact_forces, 570, 605) \
+    X(contact_forces, hilare_baked_contact_forces, 7, 7) \
     X(normal_loads, hilare_baked_normal_loads, 33, 36) \
     X(inverse_dynamics, hilare_baked_inverse_dynamics, 70, 132) \
     X(rhs_jacobian, hilare_baked_rhs_jacobian, 237, 278) \
@@ -190,7 +190,7 @@ void hilare_baked_constraint_forces(const hilare_baked_real state[], const hilar
  *   in:  state[HILARE_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[HILARE_BAKED_NTAU] = [tau_right, tau_left]
  *   out: F[2*HILARE_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   570 operations; hilare_contact_forces: 605 (with the functions it calls) */
+/*   570 operations; hilare_contact_forces: 605 (both with the functions they call) */
 void hilare_baked_contact_forces(const hilare_baked_real state[], const hilare_baked_real tau[], hilare_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity

@@ -56,8 +56,8 @@ typedef double mecanum4_baked_real;
 
 /* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,
  * with name its name in mecanum4.h without the prefix, ops its operation count and
- * regular_ops that of mecanum4_<name>, counted alike (see mecanum4.md), both with
- * the functions it calls. */
+ * regular_ops that of mecanum4_<name>, counted alike (see mecanum4.md): the
+ * operations of its own body, without those of a function it calls. */
 #define MECANUM4_BAKED_FUNCTIONS(X) \
     X(constraint_matrix, mecanum4_baked_constraint_matrix, 16, 40) \
     X(null_space, mecanum4_baked_null_space, 7, 10) \
@@ -72,7 +72,7 @@ typedef double mecanum4_baked_real;
     X(body_twist, mecanum4_baked_body_twist, 0, 0) \
     X(steering_angles, mecanum4_baked_steering_angles, 0, 0) \
     X(constraint_forces, mecanum4_baked_constraint_forces, 155, 255) \
-    X(contact_forces, mecanum4_baked_contact_forces, 160, 260) \
+    X(contact_forces, mecanum4_baked_contact_forces, 5, 5) \
     X(normal_loads, mecanum4_baked_normal_loads, 0, 192) \
     X(inverse_dynamics, mecanum4_baked_inverse_dynamics, 34, 142) \
     X(rhs_jacobian, mecanum4_baked_rhs_jacobian, 25, 62) \
@@ -187,7 +187,7 @@ void mecanum4_baked_constraint_forces(const mecanum4_baked_real state[], const m
  *   in:  state[MECANUM4_BAKED_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
  *   in:  tau[MECANUM4_BAKED_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right]
  *   out: F[2*MECANUM4_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   160 operations; mecanum4_contact_forces: 260 (with the functions it calls) */
+/*   160 operations; mecanum4_contact_forces: 260 (both with the functions they call) */
 void mecanum4_baked_contact_forces(const mecanum4_baked_real state[], const mecanum4_baked_real tau[], mecanum4_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity

@@ -62,8 +62,8 @@ typedef double offaxle_baked_real;
 
 /* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,
  * with name its name in offaxle.h without the prefix, ops its operation count and
- * regular_ops that of offaxle_<name>, counted alike (see offaxle.md), both with
- * the functions it calls. */
+ * regular_ops that of offaxle_<name>, counted alike (see offaxle.md): the
+ * operations of its own body, without those of a function it calls. */
 #define OFFAXLE_BAKED_FUNCTIONS(X) \
     X(constraint_matrix, offaxle_baked_constraint_matrix, 69, 68) \
     X(null_space, offaxle_baked_null_space, 50, 83) \
@@ -78,7 +78,7 @@ typedef double offaxle_baked_real;
     X(body_twist, offaxle_baked_body_twist, 2, 2) \
     X(steering_angles, offaxle_baked_steering_angles, 0, 0) \
     X(constraint_forces, offaxle_baked_constraint_forces, 2397, 2809) \
-    X(contact_forces, offaxle_baked_contact_forces, 2408, 2820) \
+    X(contact_forces, offaxle_baked_contact_forces, 11, 11) \
     X(normal_loads, offaxle_baked_normal_loads, 193, 214) \
     X(inverse_dynamics, offaxle_baked_inverse_dynamics, 253, 646) \
     X(rhs_jacobian, offaxle_baked_rhs_jacobian, 830, 1240) \
@@ -193,7 +193,7 @@ void offaxle_baked_constraint_forces(const offaxle_baked_real state[], const off
  *   in:  state[OFFAXLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_BAKED_NTAU] = [tau_right, tau_left]
  *   out: F[2*OFFAXLE_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   2408 operations; offaxle_contact_forces: 2820 (with the functions it calls) */
+/*   2408 operations; offaxle_contact_forces: 2820 (both with the functions they call) */
 void offaxle_baked_contact_forces(const offaxle_baked_real state[], const offaxle_baked_real tau[], offaxle_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity

@@ -55,8 +55,8 @@ typedef double omni3_baked_real;
 
 /* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,
  * with name its name in omni3.h without the prefix, ops its operation count and
- * regular_ops that of omni3_<name>, counted alike (see omni3.md), both with
- * the functions it calls. */
+ * regular_ops that of omni3_<name>, counted alike (see omni3.md): the
+ * operations of its own body, without those of a function it calls. */
 #define OMNI3_BAKED_FUNCTIONS(X) \
     X(constraint_matrix, omni3_baked_constraint_matrix, 18, 20) \
     X(null_space, omni3_baked_null_space, 8, 16) \
@@ -71,7 +71,7 @@ typedef double omni3_baked_real;
     X(body_twist, omni3_baked_body_twist, 0, 0) \
     X(steering_angles, omni3_baked_steering_angles, 0, 0) \
     X(constraint_forces, omni3_baked_constraint_forces, 104, 164) \
-    X(contact_forces, omni3_baked_contact_forces, 108, 168) \
+    X(contact_forces, omni3_baked_contact_forces, 4, 4) \
     X(normal_loads, omni3_baked_normal_loads, 0, 5) \
     X(inverse_dynamics, omni3_baked_inverse_dynamics, 28, 111) \
     X(rhs_jacobian, omni3_baked_rhs_jacobian, 27, 62) \
@@ -186,7 +186,7 @@ void omni3_baked_constraint_forces(const omni3_baked_real state[], const omni3_b
  *   in:  state[OMNI3_BAKED_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
  *   in:  tau[OMNI3_BAKED_NTAU] = [tau_w1, tau_w2, tau_w3]
  *   out: F[2*OMNI3_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   108 operations; omni3_contact_forces: 168 (with the functions it calls) */
+/*   108 operations; omni3_contact_forces: 168 (both with the functions they call) */
 void omni3_baked_contact_forces(const omni3_baked_real state[], const omni3_baked_real tau[], omni3_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity

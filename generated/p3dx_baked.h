@@ -62,8 +62,8 @@ typedef double p3dx_baked_real;
 
 /* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,
  * with name its name in p3dx.h without the prefix, ops its operation count and
- * regular_ops that of p3dx_<name>, counted alike (see p3dx.md), both with
- * the functions it calls. */
+ * regular_ops that of p3dx_<name>, counted alike (see p3dx.md): the
+ * operations of its own body, without those of a function it calls. */
 #define P3DX_BAKED_FUNCTIONS(X) \
     X(constraint_matrix, p3dx_baked_constraint_matrix, 23, 23) \
     X(null_space, p3dx_baked_null_space, 13, 19) \
@@ -78,7 +78,7 @@ typedef double p3dx_baked_real;
     X(body_twist, p3dx_baked_body_twist, 0, 0) \
     X(steering_angles, p3dx_baked_steering_angles, 0, 0) \
     X(constraint_forces, p3dx_baked_constraint_forces, 570, 639) \
-    X(contact_forces, p3dx_baked_contact_forces, 577, 646) \
+    X(contact_forces, p3dx_baked_contact_forces, 7, 7) \
     X(normal_loads, p3dx_baked_normal_loads, 33, 42) \
     X(inverse_dynamics, p3dx_baked_inverse_dynamics, 69, 143) \
     X(rhs_jacobian, p3dx_baked_rhs_jacobian, 231, 295) \
@@ -193,7 +193,7 @@ void p3dx_baked_constraint_forces(const p3dx_baked_real state[], const p3dx_bake
  *   in:  state[P3DX_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[P3DX_BAKED_NTAU] = [tau_right, tau_left]
  *   out: F[2*P3DX_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   577 operations; p3dx_contact_forces: 646 (with the functions it calls) */
+/*   577 operations; p3dx_contact_forces: 646 (both with the functions they call) */
 void p3dx_baked_contact_forces(const p3dx_baked_real state[], const p3dx_baked_real tau[], p3dx_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity

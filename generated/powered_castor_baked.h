@@ -56,8 +56,8 @@ typedef double powered_castor_baked_real;
 
 /* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,
  * with name its name in powered_castor.h without the prefix, ops its operation count and
- * regular_ops that of powered_castor_<name>, counted alike (see powered_castor.md), both with
- * the functions it calls. */
+ * regular_ops that of powered_castor_<name>, counted alike (see powered_castor.md): the
+ * operations of its own body, without those of a function it calls. */
 #define POWERED_CASTOR_BAKED_FUNCTIONS(X) \
     X(constraint_matrix, powered_castor_baked_constraint_matrix, 58, 57) \
     X(null_space, powered_castor_baked_null_space, 45, 82) \
@@ -72,7 +72,7 @@ typedef double powered_castor_baked_real;
     X(body_twist, powered_castor_baked_body_twist, 0, 0) \
     X(steering_angles, powered_castor_baked_steering_angles, 0, 0) \
     X(constraint_forces, powered_castor_baked_constraint_forces, 1553, 1701) \
-    X(contact_forces, powered_castor_baked_contact_forces, 1560, 1708) \
+    X(contact_forces, powered_castor_baked_contact_forces, 7, 7) \
     X(normal_loads, powered_castor_baked_normal_loads, 134, 126) \
     X(inverse_dynamics, powered_castor_baked_inverse_dynamics, 636, 816) \
     X(rhs_jacobian, powered_castor_baked_rhs_jacobian, 1985, 2158) \
@@ -187,7 +187,7 @@ void powered_castor_baked_constraint_forces(const powered_castor_baked_real stat
  *   in:  state[POWERED_CASTOR_BAKED_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   in:  tau[POWERED_CASTOR_BAKED_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
  *   out: F[2*POWERED_CASTOR_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1560 operations; powered_castor_contact_forces: 1708 (with the functions it calls) */
+/*   1560 operations; powered_castor_contact_forces: 1708 (both with the functions they call) */
 void powered_castor_baked_contact_forces(const powered_castor_baked_real state[], const powered_castor_baked_real tau[], powered_castor_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity

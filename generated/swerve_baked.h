@@ -63,8 +63,8 @@ typedef double swerve_baked_real;
 
 /* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,
  * with name its name in swerve.h without the prefix, ops its operation count and
- * regular_ops that of swerve_<name>, counted alike (see swerve.md), both with
- * the functions it calls. */
+ * regular_ops that of swerve_<name>, counted alike (see swerve.md): the
+ * operations of its own body, without those of a function it calls. */
 #define SWERVE_BAKED_FUNCTIONS(X) \
     X(constraint_matrix, swerve_baked_constraint_matrix, 40, 42) \
     X(null_space, swerve_baked_null_space, 59, 78) \
@@ -79,7 +79,7 @@ typedef double swerve_baked_real;
     X(body_twist, swerve_baked_body_twist, 17, 19) \
     X(steering_angles, swerve_baked_steering_angles, 2, 2) \
     X(constraint_forces, swerve_baked_constraint_forces, 1106, 3220) \
-    X(contact_forces, swerve_baked_contact_forces, 1113, 3227) \
+    X(contact_forces, swerve_baked_contact_forces, 7, 7) \
     X(normal_loads, swerve_baked_normal_loads, 37, 51) \
     X(inverse_dynamics, swerve_baked_inverse_dynamics, 393, 2399) \
     X(rhs_jacobian, swerve_baked_rhs_jacobian, 1522, 3653) \
@@ -193,7 +193,7 @@ void swerve_baked_constraint_forces(const swerve_baked_real state[], const swerv
  *   in:  state[SWERVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  tau[SWERVE_BAKED_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: F[2*SWERVE_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1113 operations; swerve_contact_forces: 3227 (with the functions it calls) */
+/*   1113 operations; swerve_contact_forces: 3227 (both with the functions they call) */
 void swerve_baked_contact_forces(const swerve_baked_real state[], const swerve_baked_real tau[], swerve_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity

@@ -63,8 +63,8 @@ typedef double tricycle_baked_real;
 
 /* The functions of this file, for tools and tests: X(name, function, ops, regular_ops) for each,
  * with name its name in tricycle.h without the prefix, ops its operation count and
- * regular_ops that of tricycle_<name>, counted alike (see tricycle.md), both with
- * the functions it calls. */
+ * regular_ops that of tricycle_<name>, counted alike (see tricycle.md): the
+ * operations of its own body, without those of a function it calls. */
 #define TRICYCLE_BAKED_FUNCTIONS(X) \
     X(constraint_matrix, tricycle_baked_constraint_matrix, 40, 44) \
     X(null_space, tricycle_baked_null_space, 55, 62) \
@@ -79,7 +79,7 @@ typedef double tricycle_baked_real;
     X(body_twist, tricycle_baked_body_twist, 6, 6) \
     X(steering_angles, tricycle_baked_steering_angles, 1, 1) \
     X(constraint_forces, tricycle_baked_constraint_forces, 1150, 1402) \
-    X(contact_forces, tricycle_baked_contact_forces, 1157, 1409) \
+    X(contact_forces, tricycle_baked_contact_forces, 7, 7) \
     X(normal_loads, tricycle_baked_normal_loads, 72, 77) \
     X(rhs_jacobian, tricycle_baked_rhs_jacobian, 1303, 1570) \
     X(wheel_speeds, tricycle_baked_wheel_speeds, 35, 38) \
@@ -192,7 +192,7 @@ void tricycle_baked_constraint_forces(const tricycle_baked_real state[], const t
  *   in:  state[TRICYCLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_BAKED_NTAU] = [tau_front, tau_delta]
  *   out: F[2*TRICYCLE_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1157 operations; tricycle_contact_forces: 1409 (with the functions it calls) */
+/*   1157 operations; tricycle_contact_forces: 1409 (both with the functions they call) */
 void tricycle_baked_contact_forces(const tricycle_baked_real state[], const tricycle_baked_real tau[], tricycle_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity

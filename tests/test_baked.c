@@ -61,7 +61,9 @@ typedef struct baked_api {
     void (*odometry)(const double q[], const double dphi_measured[], double nu[]);
 } baked_api;
 
-/* Operation counts, baked + regular, by the same names: the bound's n. */
+/* Operation counts, baked + regular, by the same names: the bound's n, to
+ * which a function that calls another (contact_forces projects the result of
+ * constraint_forces) adds the callee's. */
 typedef struct baked_ops {
     int constraint_matrix, null_space, velocity_map, mass_matrix, bias_forces, reduced_mass, reduced_bias,
         input_map, rhs, kinetic_energy, body_twist, steering_angles, constraint_forces, contact_forces,
@@ -194,37 +196,37 @@ static void test_baked_equals_regular_at_the_defaults(void **state)
                 amplification amp = amplification_at(m, q, p);
                 int compared = 0;
                 /* Each function the baked file has must be one the regular file has. */
-#define SAME(fn, n, a, regular_call, baked_call)            \
-    if (f->fn) {                                            \
-        assert_non_null(m->fn);                             \
-        int c = check_index(&set, m->name, #fn, b->ops.fn); \
+#define SAME(fn, n, a, called_ops, regular_call, baked_call)              \
+    if (f->fn) {                                                          \
+        assert_non_null(m->fn);                                           \
+        int c = check_index(&set, m->name, #fn, b->ops.fn + (called_ops)); \
         set.c[c].sample = i;                                \
         regular_call;                                       \
         baked_call;                                         \
         compare(&set, c, pass, (n), g, r, (a));             \
         compared++;                                         \
     }
-                SAME(constraint_matrix, nc * nq, 1, m->constraint_matrix(q, p, r), f->constraint_matrix(q, g))
-                SAME(null_space, nq * nnu, 1, m->null_space(q, p, r), f->null_space(q, g))
-                SAME(velocity_map, nnu * nq, 1, m->velocity_map(q, p, r), f->velocity_map(q, g))
-                SAME(mass_matrix, nq * nq, 1, m->mass_matrix(q, p, r), f->mass_matrix(q, g))
-                SAME(bias_forces, nq, 1, m->bias_forces(q, qdot, p, r), f->bias_forces(q, qdot, g))
-                SAME(reduced_mass, nnu * nnu, 1, m->reduced_mass(q, p, r), f->reduced_mass(q, g))
-                SAME(reduced_bias, nnu, 1, m->reduced_bias(q, nu, p, r), f->reduced_bias(q, nu, g))
-                SAME(input_map, nnu * ntau, 1, m->input_map(q, p, r), f->input_map(q, g))
-                SAME(rhs, nx, amp.rhs, m->rhs(x, tau, p, r), f->rhs(x, tau, g))
-                SAME(kinetic_energy, 1, 1, r[0] = m->kinetic_energy(x, p), g[0] = f->kinetic_energy(x))
-                SAME(body_twist, 3, 1, m->body_twist(q, nu, p, r), f->body_twist(q, nu, g))
-                SAME(steering_angles, m->nsteerable, 1, m->steering_angles(q, p, r), f->steering_angles(q, g))
-                SAME(constraint_forces, nc, amp.forces, m->constraint_forces(x, tau, p, r), f->constraint_forces(x, tau, g))
-                SAME(contact_forces, 2 * nw, amp.forces, m->contact_forces(x, tau, p, r), f->contact_forces(x, tau, g))
-                SAME(normal_loads, nw, 1, m->normal_loads(x, nudot, p, r), f->normal_loads(x, nudot, g))
-                SAME(inverse_dynamics, ntau, amp.inverse, m->inverse_dynamics(x, nudot, p, r),
+                SAME(constraint_matrix, nc * nq, 1, 0, m->constraint_matrix(q, p, r), f->constraint_matrix(q, g))
+                SAME(null_space, nq * nnu, 1, 0, m->null_space(q, p, r), f->null_space(q, g))
+                SAME(velocity_map, nnu * nq, 1, 0, m->velocity_map(q, p, r), f->velocity_map(q, g))
+                SAME(mass_matrix, nq * nq, 1, 0, m->mass_matrix(q, p, r), f->mass_matrix(q, g))
+                SAME(bias_forces, nq, 1, 0, m->bias_forces(q, qdot, p, r), f->bias_forces(q, qdot, g))
+                SAME(reduced_mass, nnu * nnu, 1, 0, m->reduced_mass(q, p, r), f->reduced_mass(q, g))
+                SAME(reduced_bias, nnu, 1, 0, m->reduced_bias(q, nu, p, r), f->reduced_bias(q, nu, g))
+                SAME(input_map, nnu * ntau, 1, 0, m->input_map(q, p, r), f->input_map(q, g))
+                SAME(rhs, nx, amp.rhs, 0, m->rhs(x, tau, p, r), f->rhs(x, tau, g))
+                SAME(kinetic_energy, 1, 1, 0, r[0] = m->kinetic_energy(x, p), g[0] = f->kinetic_energy(x))
+                SAME(body_twist, 3, 1, 0, m->body_twist(q, nu, p, r), f->body_twist(q, nu, g))
+                SAME(steering_angles, m->nsteerable, 1, 0, m->steering_angles(q, p, r), f->steering_angles(q, g))
+                SAME(constraint_forces, nc, amp.forces, 0, m->constraint_forces(x, tau, p, r), f->constraint_forces(x, tau, g))
+                SAME(contact_forces, 2 * nw, amp.forces, b->ops.constraint_forces, m->contact_forces(x, tau, p, r), f->contact_forces(x, tau, g))
+                SAME(normal_loads, nw, 1, 0, m->normal_loads(x, nudot, p, r), f->normal_loads(x, nudot, g))
+                SAME(inverse_dynamics, ntau, amp.inverse, 0, m->inverse_dynamics(x, nudot, p, r),
                      f->inverse_dynamics(x, nudot, g))
-                SAME(rhs_jacobian, nx * nx + nx * ntau, amp.jacobian, m->rhs_jacobian(x, tau, p, r, r + nx * nx),
+                SAME(rhs_jacobian, nx * nx + nx * ntau, amp.jacobian, 0, m->rhs_jacobian(x, tau, p, r, r + nx * nx),
                      f->rhs_jacobian(x, tau, g, g + nx * nx))
-                SAME(wheel_speeds, nw, 1, m->wheel_speeds(x, p, r), f->wheel_speeds(x, g))
-                SAME(odometry, nnu, amp.odometry, m->odometry(q, dphi, p, r), f->odometry(q, dphi, g))
+                SAME(wheel_speeds, nw, 1, 0, m->wheel_speeds(x, p, r), f->wheel_speeds(x, g))
+                SAME(odometry, nnu, amp.odometry, 0, m->odometry(q, dphi, p, r), f->odometry(q, dphi, g))
 #undef SAME
                 /* No function of the X list goes unchecked. */
                 assert_int_equal(compared, b->listed);
