@@ -1,8 +1,8 @@
 #!/bin/sh
 # The build follows models/: in a copy of the tree (with this build's
 # objects, so that only what changed is rebuilt),
-#  1. a new model file is generated, compiled, registered and simulated by
-#     a plain `make`;
+#  1. a new model file is generated (its baked variant too), compiled,
+#     registered and simulated by a plain `make`;
 #  2. an edit of its mass reaches the simulation with `make` alone;
 #  3. removing it leaves a build that links and lists it no more, and
 #     `make generate` deletes its generated files;
@@ -35,8 +35,9 @@ rename() { sed "0,/^name = \".*\"/s//name = \"$2\"/" "$1"; }
 rename "$src" newbot >models/newbot.toml
 mk "$ws"
 check $? "make builds wheelsim after a model file is added"
-[ -f generated/newbot.c ] && [ -f generated/newbot.h ] && [ -f generated/newbot_model.c ] && [ -f generated/newbot.md ]
-check $? "make generated generated/newbot.*"
+[ -f generated/newbot.c ] && [ -f generated/newbot.h ] && [ -f generated/newbot_model.c ] && [ -f generated/newbot.md ] &&
+    [ -f generated/newbot_baked.c ] && [ -f generated/newbot_baked.h ]
+check $? "make generated generated/newbot.*, the baked variant included"
 "$ws" --list-models | grep -q '^newbot	'
 check $? "wheelsim lists the new model"
 "$ws" --model newbot --controller none --torque "$("$ws" --describe newbot | awk '/^inputs tau/ { n = split($0, a, ":"); split(a[2], t, " "); for (i in t) s = s "1,"; print substr(s, 1, length(s) - 1) }')" \
@@ -67,7 +68,8 @@ check $? "make links wheelsim after the model file is removed"
 ! "$ws" --list-models | grep -q '^newbot	'
 check $? "wheelsim no longer lists the removed model"
 mk generate
-[ ! -e generated/newbot.c ] && [ ! -e generated/newbot.h ] && [ ! -e generated/newbot_model.c ] && [ ! -e generated/newbot.md ]
+[ ! -e generated/newbot.c ] && [ ! -e generated/newbot.h ] && [ ! -e generated/newbot_model.c ] && [ ! -e generated/newbot.md ] &&
+    [ ! -e generated/newbot_baked.c ] && [ ! -e generated/newbot_baked.h ]
 check $? "make generate deletes the removed model's generated files"
 mk "$ws"
 check $? "make still builds after make generate"
