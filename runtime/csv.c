@@ -14,6 +14,17 @@ static int finish_line(FILE *out)
     return 0;
 }
 
+/* A steering coordinate's rate is its zeta, already a state column under the
+ * same name d<name>, and equal to it exactly (q dot = S nu has a unit row
+ * there), so its q dot column is left out. */
+static int rate_is_state(const ws_model *m, int i)
+{
+    for (int k = 0; k < m->nsteer; k++)
+        if (m->steer_q[k] == i)
+            return 1;
+    return 0;
+}
+
 int ws_csv_header(FILE *out, const ws_model *m, int with_mu)
 {
     int i;
@@ -23,7 +34,8 @@ int ws_csv_header(FILE *out, const ws_model *m, int with_mu)
     for (i = 0; i < m->nnu; i++)
         fprintf(out, ",%s", m->nu_names[i]);
     for (i = 0; i < m->nq; i++)
-        fprintf(out, ",d%s", m->q_names[i]);
+        if (!rate_is_state(m, i))
+            fprintf(out, ",d%s", m->q_names[i]);
     for (i = 0; i < m->ntau; i++)
         fprintf(out, ",%s", m->tau_names[i]);
     fputs(",x_ref,y_ref,theta_ref,energy,constraint_residual", out);
@@ -81,7 +93,8 @@ int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row 
     for (i = 0; i < m->nq + m->nnu; i++)
         fprintf(out, ",%.17g", row->x[i]);
     for (i = 0; i < m->nq; i++)
-        fprintf(out, ",%.17g", row->qdot[i]);
+        if (!rate_is_state(m, i))
+            fprintf(out, ",%.17g", row->qdot[i]);
     for (i = 0; i < m->ntau; i++)
         fprintf(out, ",%.17g", row->tau[i]);
     for (i = 0; i < 3; i++)

@@ -1,6 +1,7 @@
 /* csv.h: the simulation's CSV output.
  *
- * Columns: t; the state [q; nu] under the model's names; q dot as d<name>;
+ * Columns: t; the state [q; nu] under the model's names; q dot as d<name>
+ * (but for the steering coordinates, whose rates zeta are state columns);
  * the inputs; x_ref, y_ref, theta_ref; energy; constraint_residual, the
  * norm of A(q) q dot at the plant's parameters (residual.h); with a slip
  * check, mu_<wheel> for every wheel, |F|/N (inf where the wheel would lift,
