@@ -1,0 +1,135 @@
+// report_form.cpp: angle sums, collection and factoring for the report.
+#include "report_form.h"
+
+#include "error.h"
+
+using namespace GiNaC;
+
+namespace {
+
+// Sizes are lengths as printed: GiNaC's trees of equal expressions differ
+// from run to run, the canonical printer's text does not.
+// Entries longer than this are printed expanded only: shaping them costs
+// seconds and the result is no easier to read.
+const size_t max_shaped = 40000;
+// Coefficients longer than this are left expanded: factoring them costs
+// seconds (its gcds grow with the number of terms).
+const size_t max_factored = 3000;
+// Entries this short read well expanded.
+const size_t min_factored = 40;
+
+}  // namespace
+
+size_t ReportForm::size(const ex &e) const
+{
+    return tex_.print(e).size();
+}
+
+// factor() returns its factors in a form, and with signs, that follow GiNaC's
+// run-dependent internal order: each factor is expanded, and signed so that
+// its first term as printed is positive, which makes the report the same in
+// every run.
+ex ReportForm::canonical_factors(const ex &f) const
+{
+    ex sign = 1, out = 1;
+    for (const ex &x : is_a<mul>(f) ? f : ex(lst{f})) {
+        if (is_a<numeric>(x)) {
+            sign *= x;
+            continue;
+        }
+        const bool pw = is_a<power>(x);
+        ex base = expand(pw ? x.op(0) : x), expo = pw ? x.op(1) : ex(1);
+        if (tex_.print(base)[0] == '-') {
+            base = -base;
+            sign *= pow(-1, expo);
+        }
+        out *= pow(base, expo);
+    }
+    return sign * out;
+}
+
+ReportForm::ReportForm(const Mechanics &k, LatexPrinter &tex) : angles_(k.angles), tex_(tex)
+{
+    for (size_t i = 0; i < k.angles.size(); ++i) {
+        for (size_t j = i + 1; j < k.angles.size(); ++j) {
+            const Angle &a = k.angles[i], &b = k.angles[j];
+            if (a.is_radical() || b.is_radical()) continue;
+            const std::string na = k.q_names[a.index], nb = k.q_names[b.index];
+            auto texa = tex.names.at(k.q[a.index].get_name()), texb = tex.names.at(k.q[b.index].get_name());
+            auto add = [&](const char *f, const char *op, const ex &expansion, const ex &from, const ex &rest) {
+                symbol s(std::string(f) + "(" + na + op + nb + ")");
+                tex.names[s.get_name()] = std::string("{\\") + f + "(" + texa + " " + op + " " + texb + ")}";
+                sums_.push_back({s, expansion, from, s + rest, a.s, b.s});
+            };
+            add("cos", "+", a.c * b.c - a.s * b.s, a.c * b.c, a.s * b.s);
+            add("cos", "-", a.c * b.c + a.s * b.s, a.c * b.c, -a.s * b.s);
+            add("sin", "+", a.s * b.c + a.c * b.s, a.s * b.c, -a.c * b.s);
+            add("sin", "-", a.s * b.c - a.c * b.s, a.s * b.c, a.c * b.s);
+        }
+    }
+}
+
+// Greedy: any rewrite that shortens the expanded entry is kept, until none does.
+ex ReportForm::contract(ex e) const
+{
+    for (bool shrunk = true; shrunk;) {
+        shrunk = false;
+        for (const Sum &s : sums_) {
+            if (!e.has(s.sa) || !e.has(s.sb)) continue;
+            ex t = expand(e.subs(s.from == s.to, subs_options::algebraic));
+            if (size(t) < size(e)) {
+                e = t;
+                shrunk = true;
+            }
+        }
+    }
+    return e;
+}
+
+ex ReportForm::shape(const ex &entry, const lst &rates) const
+{
+    ex e = trig_expand(entry, angles_);
+    if (size(e) > max_shaped) return e;
+    e = contract(e);
+    if (size(e) >= min_factored) {
+        // Collected by the monomials of the rates, each coefficient factored
+        // where that makes it smaller (numerator and denominator apart:
+        // factor takes polynomials).
+        ex c = rates.nops() ? collect(e, rates, true) : e, out = 0;
+        for (const ex &term : rates.nops() && is_a<add>(c) ? c : ex(lst{c})) {
+            ex coeff = term, mono = 1;
+            for (const ex &r : rates) {
+                int d = coeff.degree(r);
+                if (d > 0) {
+                    mono *= pow(r, d);
+                    coeff = coeff.coeff(r, d);
+                }
+            }
+            coeff = expand(coeff);  // collect's grouping follows the internal order too
+            if (size(coeff) <= max_factored) {
+                ex nd = normal(coeff).numer_denom();
+                ex f = canonical_factors(factor(nd.op(0))) / canonical_factors(factor(nd.op(1)));
+                if (size(f) < size(coeff)) coeff = f;
+            }
+            out += coeff * mono;
+        }
+        e = out;
+    }
+    // Proof that the shape is the entry: the sums expanded back, the
+    // difference vanishes on the circles.
+    exmap back;
+    for (const Sum &s : sums_) back[s.sym] = s.expansion;
+    if (!trig_is_zero(e.subs(back) - entry, angles_))
+        throw gen_error("report", "internal: a shaped report entry differs from the derived one");
+    return e;
+}
+
+matrix ReportForm::shape(const matrix &m, const std::vector<symbol> &rates) const
+{
+    lst r;
+    for (const symbol &s : rates) r.append(s);
+    matrix out(m.rows(), m.cols());
+    for (unsigned i = 0; i < m.rows(); ++i)
+        for (unsigned j = 0; j < m.cols(); ++j) out(i, j) = shape(m(i, j), r);
+    return out;
+}
