@@ -26,6 +26,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (!f) return 0;
     std::fwrite(data, 1, size, f);
     std::fclose(f);
+    // Each input's file goes with it, on every return: a run leaves nothing
+    // in /tmp (a crash input is saved by libFuzzer itself).
+    struct Remove {
+        const std::string &p;
+        ~Remove() { unlink(p.c_str()); }
+    } remove{path};
     try {
         Model m = load_model(path);
         if (m.wheels.size() > 5) return 0;
