@@ -65,3 +65,14 @@ $(SIMT)/test_sim_jacobian.o: tests/test_sim_jacobian.c
 
 TEST_BINS += $(SIMT)/test_sim_jacobian
 TESTS     += $(SIMT)/test_sim_jacobian
+
+# The steering solver on every steered model (models/ and tests/models/).
+$(SIMT)/test_steer: $(SIMT)/test_steer.o $(BUILD)/tests/model_check.o $(BUILD)/runtime/steer.o $(TEST_MODEL_OBJS)
+	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
+
+$(SIMT)/test_steer.o: tests/test_steer.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -Itests -c $< -o $@
+
+TEST_BINS += $(SIMT)/test_steer
+TESTS     += $(SIMT)/test_steer
