@@ -16,11 +16,13 @@
 #include <gsl/gsl_errno.h>
 
 #include "control.h"
+#include "control_posture.h"
 #include "csv.h"
 #include "footprint.h"
 #include "linearize.h"
 #include "options.h"
 #include "plan.h"
+#include "plan_posture.h"
 #include "replay.h"
 #include "sim.h"
 #include "slip.h"
@@ -341,6 +343,81 @@ static void miss_reason(const ws_options *o, const report *r, char *buf, size_t 
                  "from the controller's model (--plant-param) or the gains are too low");
 }
 
+/* The posture plan and its controller for a class (3,0), (2,1) or (1,2)
+ * model: plans from --from to --to, starts the run's steering (and castors,
+ * trailing) along the plan's first motion unless --init gave the state, and
+ * refuses a plan through a steering singularity or a model whose inputs do
+ * not reach every velocity. Returns an exit status, the message printed. */
+static int posture_setup(const ws_options *o, const ws_model *m, const double p_ctrl[],
+                         const double p_plant[], double x0[], ws_posture_plan *pl,
+                         ws_posture_control *c)
+{
+    double sigma0[WS_POSTURE_MAX_NU], where = 0.0;
+    const char *why = "";
+    ws_posture_gains g;
+    int k, status, miss;
+    for (k = 0; k < m->nsteer; k++)
+        sigma0[k] = x0[m->steer_q[k]];
+    status = ws_posture_plan_init(pl, m, p_ctrl, o->from, o->to, o->tf, sigma0, &why, &where);
+    if (status == GSL_ESING) {
+        fprintf(stderr, "wheelsim: --from %g,%g,%g --to %g,%g,%g: the plan passes through a "
+                "steering singularity at t = %.4g s: %s\n", o->from[0], o->from[1], o->from[2],
+                o->to[0], o->to[1], o->to[2], where, why);
+        return EXIT_INPUT;
+    }
+    if (status) {
+        fprintf(stderr, "wheelsim: --from, --to, --tf: the posture planner refused them\n");
+        return EXIT_INPUT;
+    }
+    if (!o->init) {
+        ws_posture_ref ref;
+        double w[3], beta[WS_POSTURE_MAX_Q];
+        if (ws_posture_plan_eval(pl, 0.0, &ref)) {
+            fprintf(stderr, "wheelsim: --from %g,%g,%g: no steering for the plan's start\n",
+                    o->from[0], o->from[1], o->from[2]);
+            return EXIT_INPUT;
+        }
+        for (k = 0; k < m->nsteer; k++)
+            x0[m->steer_q[k]] = ref.sigma[k];
+        ws_posture_plan_start_direction(pl, w);
+        if (m->ncastor > 0 && (w[0] != 0.0 || w[1] != 0.0 || w[2] != 0.0) &&
+            m->ncastor <= WS_POSTURE_MAX_Q) {
+            m->castor_trail(p_plant, w, beta);
+            for (k = 0; k < m->ncastor; k++)
+                if (isfinite(beta[k]))
+                    x0[m->castor_q[k]] = beta[k];
+        }
+    }
+    miss = ws_posture_unreached(m, p_ctrl, x0);
+    if (miss != -1) {
+        const int dm = m->nnu - m->nsteer;
+        if (miss < 0)
+            fprintf(stderr, "wheelsim: --model %s: the input map E is not finite at the start\n",
+                    m->name);
+        else
+            fprintf(stderr, "wheelsim: --model %s: Campion class (%d,%d): the controller needs "
+                    "every velocity driven, but no input reaches %s%s (E has rank below %d at "
+                    "the start); simulate it with --controller none --torque\n", m->name,
+                    m->mobility_degree, m->steer_degree, miss < dm ? "the velocity " :
+                    "the steering coordinate ", miss < dm ? m->nu_names[miss] :
+                    m->q_names[m->steer_q[miss - dm]], m->nnu);
+        return EXIT_INPUT;
+    }
+    ws_posture_gains_default(&g, o->gains.kv[0]);
+    if (o->control_rate > 0.0 && !(g.kv < 2.0 * o->control_rate)) {
+        fprintf(stderr, "wheelsim: --control-rate %s: the sampled control cannot hold k_v = %g /s: "
+                "a zero-order hold needs k_v/rate < 2 (raise --control-rate or lower --kv)\n",
+                o->rate_arg, g.kv);
+        return EXIT_INPUT;
+    }
+    if (ws_posture_control_init(c, o->controller, m, p_ctrl, pl, &g)) {
+        fprintf(stderr, "wheelsim: --controller %s: cannot be set up for model %s\n",
+                o->controller_name, m->name);
+        return EXIT_INPUT;
+    }
+    return EXIT_OK;
+}
+
 int main(int argc, char **argv)
 {
     ws_options o;
@@ -352,6 +429,9 @@ int main(int argc, char **argv)
     ws_plan plan;
     const ws_plan *planp = &plan;
     ws_control ctl;
+    ws_posture_plan pplan;
+    ws_posture_control pctl;
+    int posture = 0;       /* a posture plan and its controller drive the run */
     ws_replay replay = { 0, 0, 0, NULL, NULL };
     double duration;
     ws_sim_config cfg;
@@ -455,6 +535,13 @@ int main(int argc, char **argv)
     }
     if (o.inputs) {
         planp = NULL;   /* a replay has no reference: its columns are NaN */
+    } else if (ws_plan_find_axes(m, p_ctrl, &axes, &why) && o.controller != WS_CONTROL_NONE &&
+               ws_posture_plan_supports(m, NULL)) {
+        planp = NULL;
+        posture = 1;
+        code = posture_setup(&o, m, p_ctrl, p_plant, x0, &pplan, &pctl);
+        if (code != EXIT_OK)
+            goto done;
     } else if (ws_plan_find_axes(m, p_ctrl, &axes, &why)) {
         if (o.controller != WS_CONTROL_NONE) {
             fprintf(stderr, "wheelsim: --model %s: Campion class (%d,%d): the planner cannot plan "
@@ -475,7 +562,7 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
-    status = planp ? ws_plan_init(&plan, m, p_ctrl, o.from, o.to, o.tf, o.path_gain) : 0;
+    status = planp && !posture ? ws_plan_init(&plan, m, p_ctrl, o.from, o.to, o.tf, o.path_gain) : 0;
     if (status == GSL_ESING) {
         fprintf(stderr, "wheelsim: --from %g,%g,%g --to %g,%g,%g --path-gain %g: the planned "
                 "path has a cusp, where its heading is undefined; change the poses or the gain\n",
@@ -488,7 +575,7 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
-    if (ws_control_init(&ctl, o.controller, m, p_ctrl, planp, &o.gains, torque)) {
+    if (!posture && ws_control_init(&ctl, o.controller, m, p_ctrl, planp, &o.gains, torque)) {
         fprintf(stderr, "wheelsim: --controller %s: cannot be set up for model %s\n",
                 o.controller_name, m->name);
         code = EXIT_INPUT;
@@ -555,11 +642,11 @@ int main(int argc, char **argv)
     cfg.model = m;
     cfg.p_plant = p_plant;
     r.p_plant = p_plant;
-    cfg.torque = o.inputs ? ws_replay_torque : ws_control_torque_cb;
-    cfg.torque_ctx = o.inputs ? (void *)&replay : (void *)&ctl;
-    cfg.reference = planp ? ws_plan_reference : NULL;
-    cfg.reference_ctx = &plan;
-    cfg.restart_time = planp ? plan.tf : 0.0;
+    cfg.torque = o.inputs ? ws_replay_torque : posture ? ws_posture_control_torque_cb : ws_control_torque_cb;
+    cfg.torque_ctx = o.inputs ? (void *)&replay : posture ? (void *)&pctl : (void *)&ctl;
+    cfg.reference = planp ? ws_plan_reference : posture ? ws_posture_plan_reference : NULL;
+    cfg.reference_ctx = posture ? (void *)&pplan : (void *)&plan;
+    cfg.restart_time = planp ? plan.tf : posture ? pplan.tf : 0.0;
     cfg.stepper = o.stepper;
     cfg.rtol = o.rtol;
     cfg.atol = o.atol;
@@ -628,7 +715,7 @@ int main(int argc, char **argv)
                 "%lu rows kept in %s\n", o.mu, r.mu_req, ws_wheel_name(m, r.mu_wheel), r.mu_t, r.rows, out_name);
         code = EXIT_SLIP;
     }
-    if (code == EXIT_OK && planp && o.controller != WS_CONTROL_NONE && r.rows > 0) {
+    if (code == EXIT_OK && (planp || posture) && o.controller != WS_CONTROL_NONE && r.rows > 0) {
         const double pos = hypot(r.pose[0] - o.to[0], r.pose[1] - o.to[1]);
         const double head = fabs(ws_wrap_angle(r.pose[2] - o.to[2]));
         if (!(pos <= o.goal_tol[0] && head <= o.goal_tol[1])) {
