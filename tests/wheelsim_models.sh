@@ -1,11 +1,15 @@
 #!/bin/sh
 # One wheelsim serves every model in models/: --list-models names them, and
-# each (2,0) model reaches the paper scenario's goal and one that turns by
-# 1 rad, under its own forward axis (diffdrive: body +x, so the same goal is
-# an S-turn), exactly and with a 20 % heavier plant. A model of a class the
-# planner does not serve is refused on one line naming its class. Every
-# model runs open loop under small constant torques, and the work of those
-# torques balances its kinetic energy.
+# each model the runtime plans for reaches the paper scenario's goal and one
+# that turns by 1 rad, exactly and with a 20 % heavier plant: class (2,0)
+# under its own forward axis (diffdrive: body +x, so the same goal is an
+# S-turn), and the classes with delta_m + delta_s = 3 ((3,0), (2,1), (1,2)),
+# which turn while they translate. A posture-class model whose inputs do not
+# reach every velocity (fewer inputs than velocities, or a rank-deficient E,
+# which test_posture checks against the SVD) is refused on one line naming
+# the velocity; a model of a class no planner serves is refused on one line
+# naming its class. Every model runs open loop under small constant torques,
+# and the work of those torques balances its kinetic energy.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
 
@@ -22,7 +26,32 @@ for f in "$(dirname "$0")"/../models/*.toml; do
     m=$(basename "$f" .toml)
     grep -q "^$m	" "$tmp/models" || fail "--list-models lacks $m"
     "$WS" --describe "$m" >"$tmp/describe" || fail "--describe $m failed"
-    if ! grep -q "Campion class (2,0)" "$tmp/describe"; then
+    n=$(sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p' "$tmp/describe")
+    nnu=$(sed -n 's/^model .*: Campion class (\([0-9]\),\([0-9]\)), mobility \([0-9]*\),.*/\3/p' "$tmp/describe")
+    class=$(sed -n 's/^model .*: Campion class (\([0-9]\),\([0-9]\)),.*/\1 \2/p' "$tmp/describe")
+    [ -n "$n" ] && [ -n "$nnu" ] && [ -n "$class" ] || fail "$m: --describe lacks the inputs, velocities or class"
+    # shellcheck disable=SC2086
+    set -- $class
+    planned=0   # 1: a planner serves it; 2: refused for its inputs
+    if [ "$1" -eq 2 ] && [ "$2" -eq 0 ]; then
+        planned=1
+    elif [ $(($1 + $2)) -eq 3 ]; then
+        set +e
+        "$WS" --model "$m" >/dev/null 2>"$tmp/err"
+        got=$?
+        set -e
+        if [ "$got" -eq 2 ] && grep -q "^wheelsim: --model $m: Campion class ([0-9],[0-9]): the controller needs every velocity driven, but no input reaches the \(velocity\|steering coordinate\) [a-z_0-9]* " "$tmp/err"; then
+            [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "$m: under-actuation refusal is not one line: $(cat "$tmp/err")"
+            ok "$m: $n inputs on $nnu velocities do not reach every velocity, refused on one line"
+            planned=2
+        else
+            [ "$n" -ge "$nnu" ] || fail "$m: $n inputs on $nnu velocities, but not refused: $(cat "$tmp/err")"
+            planned=1
+        fi
+    fi
+    if [ "$planned" -eq 2 ]; then
+        :   # refused for its inputs, above
+    elif [ "$planned" -eq 0 ]; then
         # No planner for this class yet: one line, exit 2, naming the class.
         ws 2 --model "$m"
         [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^wheelsim: --model $m: Campion class ([0-9],[0-9]): the planner cannot plan" "$tmp/err" ||
@@ -53,8 +82,6 @@ for f in "$(dirname "$0")"/../models/*.toml; do
     fi
     # Open loop: small torques for a short time keep every model away from
     # its singular configurations (a steering angle of pi/2 for a car).
-    n=$(sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p' "$tmp/describe")
-    [ -n "$n" ] || fail "$m: --describe does not give the number of inputs"
     ws 0 --model "$m" --controller none --torque "$(awk -v n="$n" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0.05", (i > 1 ? "," : "") }')" --tf 0.5
     # Without a plan the *_ref columns are NaN by design; all others must be finite.
     awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = $i !~ /_ref$/ }
