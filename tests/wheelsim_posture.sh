@@ -40,12 +40,24 @@ for f in "$(dirname "$0")"/../models/*.toml; do
     ok "$m feedforward on the exact model: error $1 m, $2 rad"
     plant=$(heavy "$m")
     if [ "$(echo $plant | wc -w)" -eq 4 ]; then
+        # Without posture feedback the heavier plant ends where its velocity
+        # loop lets it: within --goal-tol (exit 0) or off it, exit 3 with
+        # the feedforward's reason on one line, never a silent miss.
+        set +e
         # shellcheck disable=SC2086
-        ws 3 --model "$m" --controller feedforward --to 1.5,-0.4,1.0 $plant
-        [ "$(wc -l <"$tmp/err")" -gt 0 ] && tail -n 1 "$tmp/err" |
-            grep -q "^wheelsim: missed the goal by .*: feedforward has no pose feedback" ||
-            fail "$m feedforward under mismatch: $(tail -n 1 "$tmp/err")"
-        ok "$m feedforward under +20 % mass and inertia misses, exit 3 with its reason"
+        "$WS" --model "$m" --controller feedforward --to 1.5,-0.4,1.0 $plant >"$tmp/out.csv" 2>"$tmp/err"
+        got=$?
+        set -e
+        # shellcheck disable=SC2046
+        set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 1.0)
+        if [ "$got" -eq 0 ]; then
+            lt "$1" 1e-3 && lt "$2" 1e-3 || fail "$m feedforward under mismatch: exit 0 at $1 m, $2 rad"
+        else
+            [ "$got" -eq 3 ] && tail -n 1 "$tmp/err" |
+                grep -q "^wheelsim: missed the goal by .*: feedforward has no pose feedback" ||
+                fail "$m feedforward under mismatch: exit $got, $(tail -n 1 "$tmp/err")"
+        fi
+        ok "$m feedforward under +20 % mass and inertia: exit $got at $1 m, $2 rad"
     fi
 
     # Eight directions, 1 m away, turning by 0.5 rad, and a turn in place
