@@ -148,11 +148,9 @@ static int at_s(const ws_posture_plan *pl, double s, double sigma[], double eta[
     direction(pl, s, w, NULL);
     for (k = 0; k < m->nsteer; k++)
         sigma[k] = pl->sigma_grid[j * WS_POSTURE_MAX_NU + k];
-    if (m->nsteer > 0 && (w[0] != 0.0 || w[1] != 0.0 || w[2] != 0.0)) {
-        ws_steer st;
-        if (ws_steer_init(&st, m, pl->p) || ws_steer_solve(&st, w, WS_STEER_NEAREST, sigma, NULL))
-            return GSL_ESING;
-    }
+    if (m->nsteer > 0 && (w[0] != 0.0 || w[1] != 0.0 || w[2] != 0.0) &&
+        ws_steer_solve(&pl->steer, w, WS_STEER_NEAREST, sigma, NULL))
+        return GSL_ESING;
     steer_q(m, sigma, q);
     return ws_posture_eta(m, pl->p, q, w, eta);
 }
@@ -162,7 +160,7 @@ int ws_posture_plan_init(ws_posture_plan *pl, const ws_model *m, const double p[
                          const double sigma0[], const char **why, double *where)
 {
     double sigma[WS_POSTURE_MAX_NU], scale;
-    ws_steer st;
+    const ws_steer *st = &pl->steer;
     int i, j, k;
 
     if (!ws_posture_plan_supports(m, why) || !p || !(isfinite(tf) && tf > 0.0))
@@ -171,6 +169,7 @@ int ws_posture_plan_init(ws_posture_plan *pl, const ws_model *m, const double p[
         if (!isfinite(from[i]) || !isfinite(to[i]))
             return GSL_EINVAL;
     memset(pl, 0, sizeof *pl);
+    pl->singular_wheel = -1;
     pl->m = m;
     pl->p = p;
     pl->tf = tf;
@@ -179,14 +178,12 @@ int ws_posture_plan_init(ws_posture_plan *pl, const ws_model *m, const double p[
     pl->delta[0] = to[0] - from[0];
     pl->delta[1] = to[1] - from[1];
     pl->delta[2] = ws_wrap_angle(to[2] - from[2]);
-    if (m->wheel_geometry)
-        m->wheel_geometry(p, pl->geo);
-    if (m->nsteer > 0 && ws_steer_init(&st, m, p))
+    if (m->nsteer > 0 && ws_steer_init(&pl->steer, m, p))
         return GSL_EINVAL;
     for (k = 0; k < m->nsteer; k++)
         sigma[k] = sigma0 ? sigma0[k] : 0.0;
     /* A length that makes the rotation comparable with the translation. */
-    scale = m->nsteer > 0 ? st.scale : 1.0;
+    scale = m->nsteer > 0 ? st->scale : 1.0;
 
     /* Walk the grid: each steering solve starts from the previous one, so
      * the steering is continuous; a wheel centre that (nearly) stops while
@@ -210,14 +207,15 @@ int ws_posture_plan_init(ws_posture_plan *pl, const ws_model *m, const double p[
             for (k = 0; k < m->nsteerable; k++) {
                 /* 1e-3 of the platform's motion: the steering rate, ~1/|u|,
                  * would be a thousand times the plan's turning rate. */
-                if (hypot(w[0] - w[2] * st.y[k], w[1] + w[2] * st.x[k]) <= 1e-3 * platform) {
+                if (hypot(w[0] - w[2] * st->y[k], w[1] + w[2] * st->x[k]) <= 1e-3 * platform) {
+                    pl->singular_wheel = st->wheel[k];
                     if (why)
                         *why = "the instantaneous centre of rotation crosses a steerable wheel's "
                                "centre, where its steering is undefined";
                     return GSL_ESING;
                 }
             }
-            status = ws_steer_solve(&st, w, WS_STEER_NEAREST, sigma, NULL);
+            status = ws_steer_solve(st, w, WS_STEER_NEAREST, sigma, &pl->singular_wheel);
             if (status) {
                 if (why)
                     *why = ws_steer_status_text(status);
@@ -225,6 +223,7 @@ int ws_posture_plan_init(ws_posture_plan *pl, const ws_model *m, const double p[
             }
             for (k = 0; k < m->nsteer; k++)
                 if (j > 0 && fabs(sigma[k] - prev[k]) > 0.25) {
+                    pl->singular_wheel = -1;
                     if (why)
                         *why = "the steering turns by more than 0.25 rad within 1/512 of the "
                                "plan: the path passes (nearly) through a steering singularity";

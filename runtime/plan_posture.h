@@ -24,6 +24,7 @@
 #ifndef WS_PLAN_POSTURE_H
 #define WS_PLAN_POSTURE_H
 
+#include "steer.h"
 #include "wheel_model.h"
 
 /* The largest model the plan handles: fixed-size arrays, no allocation. */
@@ -38,7 +39,8 @@ typedef struct ws_posture_plan {
     const double *p;        /* nparam: the planner's (the controller's) parameters */
     double from[3], delta[3]; /* start posture and displacement (heading: the short way) */
     double tf;
-    double geo[WS_WHEEL_NGEO * WS_POSTURE_MAX_WHEEL]; /* wheel_geometry at p */
+    ws_steer steer;         /* the steering solver at p (nsteer > 0) */
+    int singular_wheel;     /* after a refused init: the wheel concerned, or -1 */
     double sigma_grid[(WS_POSTURE_NGRID + 1) * WS_POSTURE_MAX_NU]; /* sigma at s = j/NGRID */
 } ws_posture_plan;
 
@@ -60,8 +62,9 @@ int ws_posture_plan_supports(const ws_model *m, const char **why);
  * parameters p, the steering starting from sigma0[nsteer] (NULL: from 0)
  * and continuing continuously. Returns 0; GSL_EINVAL for an unsupported
  * model or bad numbers; GSL_ESING for a plan through a steering
- * singularity, with *why (when not NULL) a static sentence and *where the
- * time it happens. The pointers m and p are kept. */
+ * singularity, with *why (when not NULL) a static sentence, *where the
+ * time it happens and plan->singular_wheel the model's index of the wheel
+ * concerned (-1: none in particular). The pointers m and p are kept. */
 int ws_posture_plan_init(ws_posture_plan *plan, const ws_model *m, const double p[],
                          const double from[3], const double to[3], double tf,
                          const double sigma0[], const char **why, double *where);

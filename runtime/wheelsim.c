@@ -361,8 +361,11 @@ static int posture_setup(const ws_options *o, const ws_model *m, const double p_
     status = ws_posture_plan_init(pl, m, p_ctrl, o->from, o->to, o->tf, sigma0, &why, &where);
     if (status == GSL_ESING) {
         fprintf(stderr, "wheelsim: --from %g,%g,%g --to %g,%g,%g: the plan passes through a "
-                "steering singularity at t = %.4g s: %s\n", o->from[0], o->from[1], o->from[2],
-                o->to[0], o->to[1], o->to[2], where, why);
+                "steering singularity at t = %.4g s: %s%s%s%s\n", o->from[0], o->from[1],
+                o->from[2], o->to[0], o->to[1], o->to[2], where, why,
+                pl->singular_wheel >= 0 ? " (wheel " : "",
+                pl->singular_wheel >= 0 ? ws_wheel_name(m, pl->singular_wheel) : "",
+                pl->singular_wheel >= 0 ? ")" : "");
         return EXIT_INPUT;
     }
     if (status) {
