@@ -14,7 +14,11 @@
  * computed torque must be faster than that pose loop for the backstepping
  * to hold (timescale separation): k_v = 50 /s, a 20 ms time constant,
  * which a 500 Hz zero-order hold still samples 10 times. With these the
- * +20 % mass mismatch ends 0.2 mm and 7 mrad from the goal. */
+ * +20 % mass mismatch ends 0.2 mm and 7 mrad from the goal.
+ * The steering loop of class (1,1) cascades k_sigma into the velocity
+ * loop: the steering error obeys e'' + k_v e' + k_v k_sigma e = 0, which
+ * k_sigma = k_v / 4 = 12.5 /s damps critically, both poles at 25 rad/s,
+ * three times the pose loop's 8 rad/s. */
 void ws_gains_default(ws_gains *g)
 {
     g->kx = 10.0;
@@ -22,6 +26,7 @@ void ws_gains_default(ws_gains *g)
     g->kth = 16.0;
     g->kv[0] = 50.0;
     g->kv[1] = 50.0;
+    g->ksigma = 12.5;
 }
 
 int ws_control_rate_ok(const ws_gains *g, double rate)
@@ -32,6 +37,18 @@ int ws_control_rate_ok(const ws_gains *g, double rate)
 static int gain_ok(double k)
 {
     return isfinite(k) && k >= 0.0;
+}
+
+int ws_control_passive_steering(const ws_model *m)
+{
+    int j, i;
+    for (j = 0; j < m->nsteer; j++) {
+        for (i = 0; i < m->ntau && m->driven_q[i] != m->steer_q[j]; i++)
+            ;
+        if (i == m->ntau)
+            return j;
+    }
+    return -1;
 }
 
 int ws_control_init(ws_control *c, ws_control_kind kind, const ws_model *m,
@@ -54,7 +71,9 @@ int ws_control_init(ws_control *c, ws_control_kind kind, const ws_model *m,
         if (!p || !plan || !g || ws_plan_find_axes(m, p, &ax, NULL))
             return GSL_EINVAL;
         if (!(gain_ok(g->kx) && gain_ok(g->ky) && gain_ok(g->kth) &&
-              gain_ok(g->kv[0]) && gain_ok(g->kv[1])))
+              gain_ok(g->kv[0]) && gain_ok(g->kv[1]) && gain_ok(g->ksigma)))
+            return GSL_EINVAL;
+        if (ax.steered && ws_control_passive_steering(m) >= 0)
             return GSL_EINVAL;
         c->gains = *g;
         return 0;
@@ -62,29 +81,69 @@ int ws_control_init(ws_control *c, ws_control_kind kind, const ws_model *m,
     return GSL_EINVAL;
 }
 
-void ws_control_kinematic(const ws_control *c, const double x[],
-                          const ws_ref *ref, double nu_c[2])
+/* The pose error of the flat point in the robot frame: e_x along the world
+ * forward axis Rot(theta) f, e_y along its left normal; e_th the heading's. */
+static void pose_errors(const ws_control *c, const double x[], const ws_ref *ref, double e[3])
 {
     const double *f = c->plan->ax.f, *fp = c->plan->ax.c;
     const double th = x[2];
     const double ct = cos(th), st = sin(th);
-    /* World forward axis Rot(theta) f and its left normal J Rot(theta) f;
-     * the errors are those of the flat point, origin + Rot(theta) c. */
+    /* The flat point is origin + Rot(theta) c. */
     const double fw0 = ct * f[0] - st * f[1], fw1 = st * f[0] + ct * f[1];
     const double dx = ref->cx - (x[0] + (ct * fp[0] - st * fp[1]));
     const double dy = ref->cy - (x[1] + (st * fp[0] + ct * fp[1]));
-    const double ex = fw0 * dx + fw1 * dy;
-    const double ey = -fw1 * dx + fw0 * dy;
-    const double eth = ws_wrap_angle(ref->theta - th);
+    e[0] = fw0 * dx + fw1 * dy;
+    e[1] = -fw1 * dx + fw0 * dy;
+    e[2] = ws_wrap_angle(ref->theta - th);
+}
+
+void ws_control_kinematic(const ws_control *c, const double x[],
+                          const ws_ref *ref, double nu_c[2])
+{
     const ws_gains *g = &c->gains;
+    double e[3];
 
     if (c->kind == WS_CONTROL_FEEDFORWARD) {
         nu_c[0] = ref->nu[0];
         nu_c[1] = ref->nu[1];
         return;
     }
-    nu_c[0] = ref->nu[0] * cos(eth) + g->kx * ex;
-    nu_c[1] = ref->nu[1] + ref->nu[0] * (g->ky * ey + g->kth * sin(eth));
+    pose_errors(c, x, ref, e);
+    nu_c[0] = ref->nu[0] * cos(e[2]) + g->kx * e[0];
+    nu_c[1] = ref->nu[1] + ref->nu[0] * (g->ky * e[1] + g->kth * sin(e[2]));
+}
+
+/* Class (1,1): the commanded nu_c = [nu_0; zeta] and the planned nudot
+ * (see control.h). The curvature command divides Kanayama's yaw feedback
+ * by v_r rather than v_c, so it stays finite at rest, and the car's yaw
+ * rate v_c kappa_c agrees with Kanayama's omega_c to first order in the
+ * errors. sigma_c is solved from the present steering (continuity). */
+static int steered_command(const ws_control *c, const double x[], const ws_ref *ref,
+                           double nu_c[2], double ud[2])
+{
+    const ws_plan *pl = c->plan;
+    const ws_model *m = c->model;
+    const double sigma = x[m->steer_q[0]];
+    double kappa_c, sigma_c, w[3], dw[3], nu_r[2], e[3];
+    int status;
+    if (ref->steer_status)
+        return GSL_ESING;
+    ws_plan_model_nu(pl, ref, nu_r, ud);
+    if (c->kind == WS_CONTROL_FEEDFORWARD) {
+        nu_c[0] = nu_r[0];
+        nu_c[1] = nu_r[1];
+        return 0;
+    }
+    pose_errors(c, x, ref, e);
+    kappa_c = ref->kappa + c->gains.ky * e[1] + c->gains.kth * sin(e[2]);
+    nu_c[0] = (ref->nu[0] * cos(e[2]) + c->gains.kx * e[0]) * (pl->ax.G[0] + pl->ax.G[1] * kappa_c);
+    ws_plan_unit_twist(&pl->ax, kappa_c, w, dw);
+    sigma_c = sigma;
+    status = ws_steer_solve(&pl->steer, w, WS_STEER_NEAREST, &sigma_c, NULL);
+    if (status)
+        return GSL_ESING;
+    nu_c[1] = ref->zeta + c->gains.ksigma * (sigma_c - sigma);
+    return 0;
 }
 
 /* Solve the 2 x 2 system E tau = y. Singular when the determinant is lost
@@ -145,13 +204,21 @@ int ws_control_torque(const ws_control *c, double t, const double x[], double ta
     G = c->plan->ax.G;
     ws_plan_eval(c->plan, t, &ref);
     ws_control_kinematic(c, x, &ref, uc);
-    /* The commanded and planned unicycle rates at the flat point, in the
-     * model's nu: nu = G (v, omega). The velocity loop acts per nu. */
-    for (i = 0; i < 2; i++) {
-        nu_c[i] = G[2 * i] * uc[0] + G[2 * i + 1] * uc[1];
-        ud[i] = G[2 * i] * ref.nudot[0] + G[2 * i + 1] * ref.nudot[1];
-        a[i] = ud[i] + c->gains.kv[i] * (nu_c[i] - nu[i]);
+    if (c->plan->ax.steered) {
+        status = steered_command(c, x, &ref, nu_c, ud);
+        if (status)
+            return status;
+    } else {
+        /* The commanded and planned unicycle rates at the flat point, in
+         * the model's nu: nu = G (v, omega). */
+        for (i = 0; i < 2; i++) {
+            nu_c[i] = G[2 * i] * uc[0] + G[2 * i + 1] * uc[1];
+            ud[i] = G[2 * i] * ref.nudot[0] + G[2 * i + 1] * ref.nudot[1];
+        }
     }
+    /* The velocity loop acts per nu. */
+    for (i = 0; i < 2; i++)
+        a[i] = ud[i] + c->gains.kv[i] * (nu_c[i] - nu[i]);
     if (m->inverse_dynamics && m->ntau == m->nnu) {
         /* The generated tau = E^-1 (H a + h), exact where E is square. */
         m->inverse_dynamics(x, a, c->p, tau);

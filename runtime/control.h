@@ -8,6 +8,13 @@
  *                inputs as velocities; with more (over-actuated) tau is the
  *                least-norm solution E^T (E E^T)^-1 (...); with fewer the
  *                controller refuses the model.
+ *                For class (1,1) (see plan.h) the same errors command the
+ *                curvature, kappa_c = kappa_r + k_y e_y + k_th sin e_th
+ *                (Kanayama's omega_c / v_r: finite at rest), the steering
+ *                solver turns it into sigma_c, and the steering rate is
+ *                commanded as zeta_c = zeta_r + k_sigma (sigma_c - sigma);
+ *                nu_c = [G (v_c, v_c kappa_c); zeta_c]. A passive steering
+ *                coordinate (no input drives it) is refused.
  *   feedforward  the same computed torque on the planned velocities
  *                (nu_c = nu_r): velocity feedback, no pose feedback
  *   none         constant torques
@@ -31,6 +38,7 @@ typedef struct ws_gains {
     double ky;     /* 1/m^2: lateral error to yaw rate, per unit speed */
     double kth;    /* 1/m:   heading error to yaw rate, per unit speed */
     double kv[2];  /* 1/s:   velocity loop of the computed torque, per nu in model order */
+    double ksigma; /* 1/s:   steering error to steering rate, class (1,1) */
 } ws_gains;
 
 typedef struct ws_control {
@@ -59,6 +67,10 @@ int ws_control_init(ws_control *c, ws_control_kind kind, const ws_model *m,
                     const double p[], const ws_plan *plan, const ws_gains *g,
                     const double torque[]);
 
+/* The index into steer_q of the first steering coordinate that no input
+ * drives, or -1 when every one is driven. */
+int ws_control_passive_steering(const ws_model *m);
+
 /* Kanayama's kinematic law: the commanded unicycle (v_c, omega_c) of the
  * flat point from the state x = [q; nu] and the reference. For feedforward
  * it is the reference's (v_r, omega_r). Errors are taken in the
@@ -67,7 +79,8 @@ void ws_control_kinematic(const ws_control *c, const double x[],
                           const ws_ref *ref, double nu_c[2]);
 
 /* The torque tau[ntau] at time t in state x = [q; nu]. Returns 0;
- * GSL_ESING when E is numerically singular; GSL_EBADFUNC when the model's
+ * GSL_ESING when E is numerically singular, or (class (1,1)) when no
+ * steering realises the planned or commanded curvature; GSL_EBADFUNC when the model's
  * H, h or E, or the torque, is not finite. tau is unspecified on failure. */
 int ws_control_torque(const ws_control *c, double t, const double x[], double tau[]);
 

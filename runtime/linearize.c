@@ -25,11 +25,12 @@ int ws_linearize(const ws_model *m, const double p[], const ws_plan *plan, doubl
         if (ws_control_init(&ff, WS_CONTROL_FEEDFORWARD, m, p, plan, &g, NULL))
             return GSL_EINVAL;
         ws_plan_eval(plan, t, &ref);
+        double nudot[2];
         x_star[0] = ref.x;
         x_star[1] = ref.y;
         x_star[2] = ref.theta;
-        for (i = 0; i < 2; i++)
-            x_star[m->nq + i] = plan->ax.G[2 * i] * ref.nu[0] + plan->ax.G[2 * i + 1] * ref.nu[1];
+        ws_plan_model_steer(plan, m, &ref, x_star);
+        ws_plan_model_nu(plan, &ref, x_star + m->nq, nudot);
         status = ws_control_torque(&ff, t, x_star, tau_star);
         if (status)
             return status;

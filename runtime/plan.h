@@ -14,10 +14,24 @@
  * follows exactly, origin = c_world - Rot(theta) c. The planner's velocities
  * are the unicycle's (v, omega) at c; nu = G (v, omega) maps them to the
  * model's velocities. ws_plan_find_axes finds f, c and G from the model's
- * wheel geometry and velocity rows. */
+ * wheel geometry and velocity rows.
+ *
+ * Class (1,1) (a car: fixed wheels on one axle, one steering coordinate
+ * sigma) has the same flat output and the same path. Its one velocity row
+ * measures the flat point's motion, nu_0 = G[0] v + G[1] omega, and the
+ * steering follows the path: with the path's geometric curvature kappa(s),
+ * which stays finite at rest, the twist per unit speed is
+ *   w(kappa) = (f + kappa (c_y, -c_x), kappa),
+ * and sigma solves the steerable wheels' rows at w (steer.h), continued
+ * along s from the straight-ahead steering nearest sigma = 0. Its rates
+ * follow by the chain rule: zeta = sigma_kappa kappa_dot, zeta_dot =
+ * sigma_kappa_kappa kappa_dot^2 + sigma_kappa kappa_ddot, with sigma_kappa
+ * by the implicit-function theorem and sigma_kappa_kappa a central
+ * difference of it (WS_PLAN_DKAPPA). The model's nu is [nu_0; zeta]. */
 #ifndef WS_PLAN_H
 #define WS_PLAN_H
 
+#include "steer.h"
 #include "wheel_model.h"
 
 /* Heading samples along s used to keep theta_ref continuous (see plan.c). */
@@ -27,8 +41,26 @@
 typedef struct ws_plan_axes {
     double f[2];           /* forward axis: unit, perpendicular to the axle line */
     double c[2];           /* flat point: the axle line's point nearest the origin */
-    double G[4];           /* 2 x 2: nu = G (v, omega), v the speed of c along f */
+    double G[4];           /* (2,0): 2 x 2, nu = G (v, omega), v the speed of c along f;
+                            * (1,1): G[0], G[1] only, nu_0 = G[0] v + G[1] omega */
+    int steered;           /* 1 for class (1,1): the steering follows the curvature */
+    double ell;            /* (1,1): the farthest steerable wheel from c (m), the length
+                            * that weighs omega against v in the singularity test */
 } ws_plan_axes;
+
+/* (1,1): a plan is refused where the velocity row, weighed in the metric
+ * (v_x, v_y, ell omega), makes an angle with w(kappa) whose cosine is below
+ * this: nu_0 then measures hardly any of the motion, and the model's H, which
+ * grows as 1/cos^2 (tan^2 of the bicycle's steering angle), is singular in
+ * the limit. For a bicycle the cosine is that of its steering angle: 0.05 is
+ * 87 degrees. */
+#define WS_PLAN_MIN_ROW_COS 0.05
+/* (1,1): the curvature step of sigma's second derivative, times ell: its
+ * truncation error ~(1e-3)^2 relative is smooth along the path (a small
+ * feedforward error that the pose feedback removes), and its rounding,
+ * ~1e-13 / 1e-3 of sigma_kappa's (steer.h), too small to make the
+ * reference jitter for the integrator. */
+#define WS_PLAN_DKAPPA 1e-3
 
 typedef struct ws_plan {
     ws_plan_axes ax;
@@ -36,6 +68,9 @@ typedef struct ws_plan {
     double a[2], b[2];     /* cubic coefficients alpha, beta */
     double tf;             /* plan duration */
     double head[WS_PLAN_NHEAD + 1]; /* continuous heading at s = j / NHEAD */
+    ws_steer steer;        /* (1,1): the steerable wheels */
+    double sigma[WS_PLAN_NHEAD + 1]; /* (1,1): the steering at s = j / NHEAD */
+    char why[200];         /* why ws_plan_init refused, when it did */
 } ws_plan;
 
 /* Reference at one instant: the origin's posture, the flat point, and the
@@ -45,6 +80,12 @@ typedef struct ws_ref {
     double cx, cy;         /* the flat point in the world */
     double nu[2];          /* (v, omega); G nu is the model's nu */
     double nudot[2];
+    /* (1,1) only (0 otherwise): the path's curvature, the steering and its
+     * rates, and the steering solver's status (non-zero: sigma is the
+     * nearest grid value's, and the reference is not to be followed). */
+    double kappa;          /* 1/m */
+    double sigma, zeta, zetadot;
+    int steer_status;
 } ws_ref;
 
 /* The axes of a model the planner supports, at the model's parameters p
@@ -61,6 +102,20 @@ int ws_plan_find_axes(const ws_model *m, const double p[], ws_plan_axes *ax, con
  * On failure *plan is unspecified. */
 int ws_plan_init(ws_plan *plan, const ws_model *m, const double p[], const double from[3],
                  const double to[3], double tf, double k);
+/* (1,1) adds, with plan->why saying where along the path and why:
+ * GSL_ERANGE when the curvature needs a steering at which the velocity row
+ * is singular (WS_PLAN_MIN_ROW_COS), and GSL_EDOM when no steering makes the
+ * path's twist admissible (steer.h). plan->p must outlive the plan. */
+
+/* The model's velocities nu[nnu] at the reference: G (v, omega) for (2,0),
+ * [nu_0; zeta] for (1,1); and its steering coordinates into q (nothing for
+ * (2,0)). */
+void ws_plan_model_nu(const ws_plan *plan, const ws_ref *ref, double nu[], double nudot[]);
+void ws_plan_model_steer(const ws_plan *plan, const ws_model *m, const ws_ref *ref, double q[]);
+
+/* (1,1): the twist per unit speed w(kappa) of the flat point, and
+ * dw/dkappa. */
+void ws_plan_unit_twist(const ws_plan_axes *ax, double kappa, double w[3], double dw[3]);
 
 /* The reference at time t (any t >= 0; t > tf holds the goal at rest). */
 void ws_plan_eval(const ws_plan *plan, double t, ws_ref *ref);

@@ -19,8 +19,11 @@
  * the branch nearest the start. */
 #define MAX_STEP 0.5
 #define MAX_ITER 100
-/* Central-difference step for dbeta/dsigma (rad); see steer.h. */
-#define DIFF_STEP 1e-6
+/* Step of the five-point difference of dbeta/dsigma (rad): its truncation
+ * error h^4 beta^(5) / 30 ~ 3e-14 and its rounding ~1e-16 / h = 1e-13 are
+ * both far below the rows' tolerance, and, unlike a smaller step's, the
+ * rounding is too small to make the rates jitter for an integrator. */
+#define DIFF_STEP 1e-3
 /* A coordinate that turns the rows less than this (in the normal matrix,
  * relative to its largest diagonal) is not determined by them. */
 #define RANK_TOL 1e-12
@@ -93,17 +96,22 @@ static void angles(const ws_steer *s, const double sigma[], double beta[])
  * jump by 2 pi between the two points: take the difference modulo 2 pi. */
 static void angle_jacobian(const ws_steer *s, const double sigma[], double D[])
 {
-    double sp[WS_STEER_MAX], bp[WS_STEER_MAX], bm[WS_STEER_MAX];
+    double sp[WS_STEER_MAX], b1[WS_STEER_MAX], bm1[WS_STEER_MAX], b2[WS_STEER_MAX], bm2[WS_STEER_MAX];
     int j, k;
     memcpy(sp, sigma, sizeof(double) * (size_t)s->nsteer);
     for (j = 0; j < s->nsteer; j++) {
         sp[j] = sigma[j] + DIFF_STEP;
-        angles(s, sp, bp);
+        angles(s, sp, b1);
         sp[j] = sigma[j] - DIFF_STEP;
-        angles(s, sp, bm);
+        angles(s, sp, bm1);
+        sp[j] = sigma[j] + 2.0 * DIFF_STEP;
+        angles(s, sp, b2);
+        sp[j] = sigma[j] - 2.0 * DIFF_STEP;
+        angles(s, sp, bm2);
         sp[j] = sigma[j];
         for (k = 0; k < s->nrow; k++)
-            D[k * s->nsteer + j] = remainder(bp[k] - bm[k], 2.0 * WS_PI) / (2.0 * DIFF_STEP);
+            D[k * s->nsteer + j] = (8.0 * remainder(b1[k] - bm1[k], 2.0 * WS_PI) -
+                                    remainder(b2[k] - bm2[k], 2.0 * WS_PI)) / (12.0 * DIFF_STEP);
     }
 }
 
@@ -275,13 +283,17 @@ static int gauss_newton(const ws_steer *s, const double tw[3], double sigma[], i
         double dmax, lambda = 1.0;
         int halvings;
         if (max_abs(r, s->nrow) <= ROW_TOL) {
-            /* Converged; the rows must still fix every coordinate. */
+            /* Converged; the rows must still fix every coordinate. One more
+             * (quadratic) step takes sigma to rounding, whatever iterate
+             * crossed the tolerance: the solution is then a smooth function
+             * of the twist, as an integrator that differentiates it needs. */
             status = least_squares(s, J, r, 0.0, d);
             if (status) {
                 *row = -1;
                 return status;
             }
-            memcpy(sigma, x, sizeof(double) * (size_t)n);
+            for (i = 0; i < n; i++)
+                sigma[i] = x[i] + d[i];
             return WS_STEER_OK;
         }
         status = least_squares(s, J, r, 0.0, d);

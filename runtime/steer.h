@@ -17,7 +17,11 @@
  * Newton from the previous sigma stays on the branch nearest it, which keeps
  * sigma continuous along a motion; WS_STEER_ROLL_FORWARD instead asks for the
  * branch on which every wheel's rolling direction (-sin(a+b), cos(a+b))
- * points along its centre's velocity, where the coordinates allow it.
+ * points along its centre's velocity, where the coordinates allow it. That
+ * direction is Campion's convention, which a model file may orient either
+ * way (a wheel whose phi grows when the robot backs up): a planner that
+ * wants the steering the model calls straight ahead continues from sigma = 0
+ * instead.
  *
  * Library code: no printing; failures are status codes (ws_steer_status). */
 #ifndef WS_STEER_H
@@ -73,10 +77,9 @@ int ws_steer_solve(const ws_steer *s, const double twist[3], int mode, double si
  *   J zeta = -D twist_dot,  J_kj = (r_k . u_k) dbeta_k/dsigma_j,
  *   D_k = (n_kx, n_ky, x_k n_ky - y_k n_kx),
  * r_k the rolling direction, solved in the least-squares sense (exact for an
- * admissible motion). dbeta/dsigma is a central difference of
- * steering_angles (step 1e-6 rad: its error, ~1e-12 relative, is far below
- * the rows' own). Same statuses as ws_steer_solve; zeta is unspecified on
- * failure. */
+ * admissible motion). dbeta/dsigma is a five-point difference of
+ * steering_angles (step 1e-3 rad; error ~1e-13 relative, see steer.c).
+ * Same statuses as ws_steer_solve; zeta is unspecified on failure. */
 int ws_steer_rate(const ws_steer *s, const double sigma[], const double twist[3],
                   const double twist_dot[3], double zeta[], int *wheel);
 

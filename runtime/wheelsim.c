@@ -483,10 +483,34 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
+    if ((status == GSL_ERANGE || status == GSL_EDOM) && plan.why[0]) {
+        fprintf(stderr, "wheelsim: --from %g,%g,%g --to %g,%g,%g --path-gain %g: the planned "
+                "path cannot be steered: %s; change the poses or the gain\n",
+                o.from[0], o.from[1], o.from[2], o.to[0], o.to[1], o.to[2], o.path_gain, plan.why);
+        code = EXIT_INPUT;
+        goto done;
+    }
     if (status) {
         fprintf(stderr, "wheelsim: --from, --to, --tf, --path-gain: the planner refused them\n");
         code = EXIT_INPUT;
         goto done;
+    }
+    if (planp && plan.ax.steered) {
+        const int j = ws_control_passive_steering(m);
+        if (j >= 0 && o.controller != WS_CONTROL_NONE) {
+            fprintf(stderr, "wheelsim: --controller %s: model %s's steering coordinate %s is "
+                    "passive (driven = false in %s): the controller must steer it; simulate it "
+                    "with --controller none --torque\n", o.controller_name, m->name,
+                    m->q_names[m->steer_q[j]], m->source);
+            code = EXIT_INPUT;
+            goto done;
+        }
+        if (!o.init) {
+            /* The initial steering is the plan's, unless --init gave one. */
+            ws_ref r0;
+            ws_plan_eval(&plan, 0.0, &r0);
+            ws_plan_model_steer(&plan, m, &r0, x0);
+        }
     }
     if (ws_control_init(&ctl, o.controller, m, p_ctrl, planp, &o.gains, torque)) {
         fprintf(stderr, "wheelsim: --controller %s: cannot be set up for model %s\n",

@@ -15,11 +15,11 @@ $(SIMT)/%.o: tests/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -c $< -o $@
 
-$(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o
+$(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_control: $(SIMT)/test_control.o $(SIMT)/unicycle_model.o \
-                      $(BUILD)/runtime/plan.o $(BUILD)/runtime/control.o $(TEST_MODEL_OBJS)
+                      $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o $(BUILD)/runtime/control.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_footprint: $(SIMT)/test_footprint.o $(SIMT)/unicycle_model.o $(BUILD)/runtime/footprint.o

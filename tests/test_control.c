@@ -228,7 +228,7 @@ static void test_kanayama_errors_are_taken_in_the_robot_frame(void **state)
     ws_model m = unicycle_model;
     ws_plan pl;
     ws_control c;
-    ws_gains g = { 2.0, 30.0, 5.0, { 1.0, 1.0 } };
+    ws_gains g = { 2.0, 30.0, 5.0, { 1.0, 1.0 }, 0.0 };
     ws_ref r;
     double p[3], x[7] = { 0.2, -0.5, 0.4, 0, 0, 0.1, 0.2 }, nu_c[2];
     const double a = 0.03, b = -0.02, e = 0.1, v_r = 0.7, w_r = -0.3;

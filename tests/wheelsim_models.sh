@@ -1,9 +1,11 @@
 #!/bin/sh
 # One wheelsim serves every model in models/: --list-models names them, and
-# each (2,0) model reaches the paper scenario's goal and one that turns by
-# 1 rad, under its own forward axis (diffdrive: body +x, so the same goal is
-# an S-turn), exactly and with a 20 % heavier plant. A model of a class the
-# planner does not serve is refused on one line naming its class. Every
+# each model of a class the planner serves ((2,0), and (1,1) with its
+# steering from the path's curvature) reaches the paper scenario's goal and
+# one that turns by 1 rad, under its own forward axis (diffdrive: body +x,
+# so the same goal is an S-turn), exactly and with a 20 % heavier plant. A
+# model of a class the planner does not serve is refused on one line naming
+# its class. Every
 # model runs open loop under small constant torques, and the work of those
 # torques balances its kinetic energy.
 set -eu
@@ -12,17 +14,19 @@ set -eu
 ws 0 --list-models
 cp "$tmp/out.csv" "$tmp/models"
 # Mass and inertia 20 % heavier in the plant than in the controller, from
-# the model's own defaults: the parameters the platform's mass and inertia
-# are named by in the model file.
+# the model's own defaults: the parameters that the model file's [platform]
+# mass and inertia name (when each is a bare parameter name).
 heavy() {
-    "$WS" --describe "$1" | awk '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 }
-        on && ($1 == "m_c" || $1 == "I_c") { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }'
+    names=$(awk '/^\[/ { on = ($0 == "[platform]"); next }
+        on && ($1 == "mass" || $1 == "inertia") { v = $0; sub(/^[^=]*= *"/, "", v); sub(/".*/, "", v); print v }' "$2")
+    "$WS" --describe "$1" | awk -v names=" $(echo $names) " '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 }
+        on && index(names, " " $1 " ") { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }'
 }
 for f in "$(dirname "$0")"/../models/*.toml; do
     m=$(basename "$f" .toml)
     grep -q "^$m	" "$tmp/models" || fail "--list-models lacks $m"
     "$WS" --describe "$m" >"$tmp/describe" || fail "--describe $m failed"
-    if ! grep -q "Campion class (2,0)" "$tmp/describe"; then
+    if ! grep -Eq "Campion class \((2,0|1,1)\)" "$tmp/describe"; then
         # No planner for this class yet: one line, exit 2, naming the class.
         ws 2 --model "$m"
         [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^wheelsim: --model $m: Campion class ([0-9],[0-9]): the planner cannot plan" "$tmp/err" ||
@@ -38,9 +42,9 @@ for f in "$(dirname "$0")"/../models/*.toml; do
             set -- $(pose_error "$tmp/out.csv" $(echo "$goal" | tr , ' '))
             lt "$1" 1e-6 && lt "$2" 1e-6 || fail "$m --to $goal: final error $1 m, $2 rad"
             ok "$m reaches $goal: error $1 m, $2 rad"
-            plant=$(heavy "$m")
+            plant=$(heavy "$m" "$f")
             if [ "$(echo $plant | wc -w)" -ne 4 ]; then
-                echo "wheelsim_models: $m names its platform mass and inertia other than m_c, I_c: no mismatch run"
+                echo "wheelsim_models: $m's platform mass and inertia are not two parameters: no mismatch run"
                 continue
             fi
             # shellcheck disable=SC2086
