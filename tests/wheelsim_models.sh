@@ -1,26 +1,29 @@
 #!/bin/sh
 # One wheelsim serves every model in models/: --list-models names them, and
 # each model the runtime plans for reaches the paper scenario's goal and one
-# that turns by 1 rad, exactly and with a 20 % heavier plant: class (2,0)
-# under its own forward axis (diffdrive: body +x, so the same goal is an
-# S-turn), and the classes with delta_m + delta_s = 3 ((3,0), (2,1), (1,2)),
-# which turn while they translate. A posture-class model whose inputs do not
-# reach every velocity (fewer inputs than velocities, or a rank-deficient E,
-# which test_posture checks against the SVD) is refused on one line naming
-# the velocity; a model of a class no planner serves is refused on one line
-# naming its class. Every model runs open loop under small constant torques,
-# and the work of those torques balances its kinetic energy.
+# that turns by 1 rad, exactly and with a 20 % heavier plant: classes (2,0)
+# and (1,1) (its steering from the path's curvature) under their own forward
+# axis (diffdrive: body +x, so the same goal is an S-turn), and the classes
+# with delta_m + delta_s = 3 ((3,0), (2,1), (1,2)), which turn while they
+# translate. A posture-class model whose inputs do not reach every velocity
+# (fewer inputs than velocities, or a rank-deficient E, which test_posture
+# checks against the SVD) is refused on one line naming the velocity; a model
+# of a class no planner serves is refused on one line naming its class. Every
+# model runs open loop under small constant torques, and the work of those
+# torques balances its kinetic energy.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
 
 ws 0 --list-models
 cp "$tmp/out.csv" "$tmp/models"
 # Mass and inertia 20 % heavier in the plant than in the controller, from
-# the model's own defaults: the parameters the platform's mass and inertia
-# are named by in the model file.
+# the model's own defaults: the parameters that the model file's [platform]
+# mass and inertia name (when each is a bare parameter name).
 heavy() {
-    "$WS" --describe "$1" | awk '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 }
-        on && ($1 == "m_c" || $1 == "I_c") { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }'
+    names=$(awk '/^\[/ { on = ($0 == "[platform]"); next }
+        on && ($1 == "mass" || $1 == "inertia") { v = $0; sub(/^[^=]*= *"/, "", v); sub(/".*/, "", v); print v }' "$2")
+    "$WS" --describe "$1" | awk -v names=" $(echo $names) " '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 }
+        on && index(names, " " $1 " ") { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }'
 }
 for f in "$(dirname "$0")"/../models/*.toml; do
     m=$(basename "$f" .toml)
@@ -33,7 +36,7 @@ for f in "$(dirname "$0")"/../models/*.toml; do
     # shellcheck disable=SC2086
     set -- $class
     planned=0   # 1: a planner serves it; 2: refused for its inputs
-    if [ "$1" -eq 2 ] && [ "$2" -eq 0 ]; then
+    if [ "$1$2" = 20 ] || [ "$1$2" = 11 ]; then
         planned=1
     elif [ $(($1 + $2)) -eq 3 ]; then
         set +e
@@ -67,9 +70,9 @@ for f in "$(dirname "$0")"/../models/*.toml; do
             set -- $(pose_error "$tmp/out.csv" $(echo "$goal" | tr , ' '))
             lt "$1" 1e-6 && lt "$2" 1e-6 || fail "$m --to $goal: final error $1 m, $2 rad"
             ok "$m reaches $goal: error $1 m, $2 rad"
-            plant=$(heavy "$m")
+            plant=$(heavy "$m" "$f")
             if [ "$(echo $plant | wc -w)" -ne 4 ]; then
-                echo "wheelsim_models: $m names its platform mass and inertia other than m_c, I_c: no mismatch run"
+                echo "wheelsim_models: $m's platform mass and inertia are not two parameters: no mismatch run"
                 continue
             fi
             # shellcheck disable=SC2086
