@@ -33,7 +33,7 @@ typedef double tricycle_powered_real;
 
 #define TRICYCLE_POWERED_NQ 9     /* q = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right] */
 #define TRICYCLE_POWERED_NNU 3    /* nu = [v_x, omega, ddelta], qdot = S nu */
-#define TRICYCLE_POWERED_NTAU 4   /* tau = [tau_front, tau_left, tau_delta, tau_steer_left], inputs */
+#define TRICYCLE_POWERED_NTAU 3   /* tau = [tau_front, tau_delta, tau_steer_left], inputs */
 #define TRICYCLE_POWERED_NC 6     /* rows of A: rolling rows, then no-slip rows */
 #define TRICYCLE_POWERED_NX 12     /* state = [q; nu] */
 #define TRICYCLE_POWERED_NPARAM 15
@@ -66,7 +66,7 @@ typedef struct tricycle_powered_params {
 
 /* Names of the entries of the state, the inputs and the parameters, for logs and tools. */
 static const char *const tricycle_powered_state_names[TRICYCLE_POWERED_NX] = {"x", "y", "theta", "beta_left", "beta_right", "delta", "phi_front", "phi_left", "phi_right", "v_x", "omega", "ddelta"};
-static const char *const tricycle_powered_input_names[TRICYCLE_POWERED_NTAU] = {"tau_front", "tau_left", "tau_delta", "tau_steer_left"};
+static const char *const tricycle_powered_input_names[TRICYCLE_POWERED_NTAU] = {"tau_front", "tau_delta", "tau_steer_left"};
 static const char *const tricycle_powered_param_names[TRICYCLE_POWERED_NPARAM] = {"m_c", "I_c", "b", "Lw", "W", "r", "m_w", "I_w", "I_d", "J_s", "d", "r_k", "m_k", "I_k", "J_k"};
 
 #ifdef __cplusplus
@@ -122,7 +122,7 @@ void tricycle_powered_input_map(const tricycle_powered_real q[], const tricycle_
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
- *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_left, tau_delta, tau_steer_left]
+ *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: state_dot[TRICYCLE_POWERED_NX] = [qdot; nudot] */
 void tricycle_powered_rhs(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real state_dot[]);
 
@@ -149,7 +149,7 @@ void tricycle_powered_steering_angles(const tricycle_powered_real q[], const tri
  * such rows is physical. Computed by an LDL^T solve of the normal equations of A's independent
  * rows, which lose rank only where those rows do.
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
- *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_left, tau_delta, tau_steer_left]
+ *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: lambda[TRICYCLE_POWERED_NC], one per row of A */
 void tricycle_powered_constraint_forces(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real lambda[]);
 
@@ -160,7 +160,7 @@ void tricycle_powered_constraint_forces(const tricycle_powered_real state[], con
  * cos(alpha+beta+gamma)): F[2w] is along that direction, the only one its free rollers transmit,
  * and F[2w+1] is 0. The same minimum-norm choice as constraint_forces.
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
- *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_left, tau_delta, tau_steer_left]
+ *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: F[2*TRICYCLE_POWERED_NWHEEL] = [longitudinal, lateral] per wheel */
 void tricycle_powered_contact_forces(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real F[]);
 
@@ -174,17 +174,17 @@ void tricycle_powered_contact_forces(const tricycle_powered_real state[], const 
  *   out: N[TRICYCLE_POWERED_NWHEEL], one per wheel */
 void tricycle_powered_normal_loads(const tricycle_powered_real state[], const tricycle_powered_real nudot[], const tricycle_powered_params *p, tricycle_powered_real N[]);
 
-/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); more inputs than
- * velocities: the minimum-norm tau, computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
+/* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
+ * tau = E^-1 (H nudot + h), computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  nudot[TRICYCLE_POWERED_NNU] = [dv_x, domega, dddelta]
- *   out: tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_left, tau_delta, tau_steer_left] */
+ *   out: tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left] */
 void tricycle_powered_inverse_dynamics(const tricycle_powered_real state[], const tricycle_powered_real nudot[], const tricycle_powered_params *p, tricycle_powered_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
  * linearisation: delta state_dot = Jx delta state + Jtau delta tau.
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
- *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_left, tau_delta, tau_steer_left]
+ *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: Jx[TRICYCLE_POWERED_NX*TRICYCLE_POWERED_NX], row-major
  *   out: Jtau[TRICYCLE_POWERED_NX*TRICYCLE_POWERED_NTAU], row-major */
 void tricycle_powered_rhs_jacobian(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real Jx[], tricycle_powered_real Jtau[]);
@@ -193,7 +193,7 @@ void tricycle_powered_rhs_jacobian(const tricycle_powered_real state[], const tr
  * the params struct in its order, each field varied alone (a default that is an expression of
  * other parameters is not followed).
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
- *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_left, tau_delta, tau_steer_left]
+ *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: Jp[TRICYCLE_POWERED_NX*TRICYCLE_POWERED_NPARAM], row-major */
 void tricycle_powered_rhs_param_jacobian(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real Jp[]);
 
@@ -204,8 +204,9 @@ void tricycle_powered_wheel_speeds(const tricycle_powered_real state[], const tr
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
  * platform velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the
- * wheel rates of the driven wheels, S_e and S_z the eta and zeta columns of their rows of S at q.
- * Rates of the other wheels are read but not used. Exact on the constraint manifold.
+ * wheel rates of all wheels (the driven ones alone do not determine them), S_e and S_z the eta and
+ * zeta columns of their rows of S at q. Rates of the other wheels are read but not used. Exact on
+ * the constraint manifold.
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   in:  dphi_measured[TRICYCLE_POWERED_NSTEER+TRICYCLE_POWERED_NWHEEL] = [ddelta, dphi_front, dphi_left, dphi_right]: steering, then wheel rates
  *   out: nu[TRICYCLE_POWERED_NNU] = [v_x, omega, ddelta] */

@@ -273,14 +273,14 @@ static void odometry(const double q[], const double dphi_measured[], const doubl
 
 static const char *const q_names[] = {"x", "y", "theta", "beta_left", "beta_right", "delta", "phi_front", "phi_left", "phi_right"};
 static const char *const nu_names[] = {"v_x", "omega", "ddelta"};
-static const char *const tau_names[] = {"tau_front", "tau_left", "tau_delta", "tau_steer_left"};
+static const char *const tau_names[] = {"tau_front", "tau_delta", "tau_steer_left"};
 static const char *const param_names[] = {"m_c", "I_c", "b", "Lw", "W", "r", "m_w", "I_w", "I_d", "J_s", "d", "r_k", "m_k", "I_k", "J_k"};
 static const char *const param_units[] = {"kg", "kg m^2", "m", "m", "m", "m", "kg", "kg m^2", "kg m^2", "kg m^2", "m", "m", "kg", "kg m^2", "kg m^2"};
 static const char *const param_docs[] = {"frame mass", "frame yaw inertia about its mass centre", "mass centre ahead of the rear axle line", "rear axle line to the front wheel", "distance between the two castors' steering axes", "front wheel radius", "front wheel mass", "front wheel spin inertia (disc)", "front wheel yaw inertia (disc)", "steering fork inertia", "castor offset (trail)", "castor wheel radius", "castor wheel mass", "castor wheel spin inertia (disc)", "castor wheel yaw inertia (disc)"};
 static const char *const check_what[] = {"platform mass", "platform inertia", "platform com x", "platform com y", "steering coordinate 'delta' inertia", "wheel 'front' alpha", "wheel 'front' l", "wheel 'front' radius", "wheel 'front' mass", "wheel 'front' spin_inertia", "wheel 'front' yaw_inertia", "wheel 'left' alpha", "wheel 'left' l", "wheel 'left' offset", "wheel 'left' radius", "wheel 'left' mass", "wheel 'left' spin_inertia", "wheel 'left' yaw_inertia", "wheel 'right' alpha", "wheel 'right' l", "wheel 'right' offset", "wheel 'right' radius", "wheel 'right' mass", "wheel 'right' spin_inertia", "wheel 'right' yaw_inertia"};
 static const char *const check_text[] = {"m_c", "I_c", "b", "0", "J_s", "0", "Lw", "r", "m_w", "I_w", "I_d", "pi/2", "W/2", "d", "r_k", "m_k", "I_k", "J_k", "-pi/2", "W/2", "d", "r_k", "m_k", "I_k", "J_k"};
 static const double nu_body[] = {1, 0, 0, 0, 0, 1};
-static const int driven_q[] = {6, 7, 5, 3};
+static const int driven_q[] = {6, 5, 3};
 static const int castor_q[] = {3, 4};
 static const int check_bound[] = {1, 2, 0, 0, 2, 0, 2, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
 static const int steer_q[] = {5};
@@ -294,7 +294,7 @@ const ws_model tricycle_powered_model = {
     .source = "tricycle_powered.toml",
     .nq = 9,
     .nnu = 3,
-    .ntau = 4,
+    .ntau = 3,
     .nc = 6,
     .nparam = 15,
     .ncastor = 2,

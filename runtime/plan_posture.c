@@ -34,18 +34,35 @@ int ws_posture_plan_supports(const ws_model *m, const char **why)
     return no == NULL;
 }
 
-/* The body twist direction w(s) = (R(theta(s))^T dp, dtheta) and w'(s). */
-static void direction(const ws_posture_plan *pl, double s, double w[3], double wd[3])
+/* The body twist direction w(s) = (R(theta(s))^T dp, dtheta). */
+static void direction(const ws_posture_plan *pl, double s, double w[3])
 {
     const double th = pl->from[2] + s * pl->delta[2], c = cos(th), sn = sin(th);
     w[0] = c * pl->delta[0] + sn * pl->delta[1];
     w[1] = -sn * pl->delta[0] + c * pl->delta[1];
     w[2] = pl->delta[2];
-    if (wd) {
-        wd[0] = pl->delta[2] * w[1];
-        wd[1] = -pl->delta[2] * w[0];
-        wd[2] = 0.0;
+}
+
+/* The timing law s(u) = 10u^3 - 15u^4 + 6u^5 on u = t/tf in [0, 1]. */
+static double timing(double u)
+{
+    return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+}
+
+/* The time at which the plan reaches s in [0, 1]: s(u) increases strictly,
+ * so bisection to 1e-12 of tf (60 halvings) finds it. */
+static double time_of(double s, double tf)
+{
+    double lo = 0.0, hi = 1.0;
+    int i;
+    for (i = 0; i < 60; i++) {
+        const double mid = 0.5 * (lo + hi);
+        if (timing(mid) < s)
+            lo = mid;
+        else
+            hi = mid;
     }
+    return tf * 0.5 * (lo + hi);
 }
 
 int ws_posture_eta(const ws_model *m, const double p[], const double q[], const double twist[3],
@@ -145,7 +162,7 @@ static int at_s(const ws_posture_plan *pl, double s, double sigma[], double eta[
     double w[3], q[WS_POSTURE_MAX_Q];
     int j = (int)floor(s * WS_POSTURE_NGRID + 0.5), k;
     j = j < 0 ? 0 : j > WS_POSTURE_NGRID ? WS_POSTURE_NGRID : j;
-    direction(pl, s, w, NULL);
+    direction(pl, s, w);
     for (k = 0; k < m->nsteer; k++)
         sigma[k] = pl->sigma_grid[j * WS_POSTURE_MAX_NU + k];
     if (m->nsteer > 0 && (w[0] != 0.0 || w[1] != 0.0 || w[2] != 0.0) &&
@@ -192,9 +209,9 @@ int ws_posture_plan_init(ws_posture_plan *pl, const ws_model *m, const double p[
     for (j = 0; j <= WS_POSTURE_NGRID; j++) {
         const double s = (double)j / WS_POSTURE_NGRID;
         double w[3], q[WS_POSTURE_MAX_Q], eta[WS_POSTURE_MAX_NU], prev[WS_POSTURE_MAX_NU];
-        direction(pl, s, w, NULL);
+        direction(pl, s, w);
         if (where)
-            *where = tf * s;   /* the time of the grid point being checked */
+            *where = j == 0 ? 0.0 : time_of(s, tf);   /* the grid point being checked */
         if (m->nsteer > 0 && hypot(hypot(w[0], w[1]), w[2]) == 0.0) {
             /* No motion at all (from = to): the steering stays where it is. */
             for (k = 0; k < m->nsteer; k++)
@@ -263,12 +280,12 @@ int ws_posture_plan_eval(const ws_posture_plan *pl, double t, ws_posture_ref *re
         sd = u * u * (30.0 + u * (-60.0 + 30.0 * u)) / pl->tf;
         sdd = u * (60.0 + u * (-180.0 + 120.0 * u)) / (pl->tf * pl->tf);
     }
-    s = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+    s = timing(u);
     for (i = 0; i < 3; i++) {
         ref->pose[i] = pl->from[i] + s * pl->delta[i];
         ref->rate[i] = sd * pl->delta[i];
     }
-    direction(pl, s, w, NULL);
+    direction(pl, s, w);
     for (i = 0; i < 3; i++)
         ref->twist[i] = sd * w[i];
 
@@ -304,8 +321,7 @@ int ws_posture_plan_eval(const ws_posture_plan *pl, double t, ws_posture_ref *re
 void ws_posture_plan_reference(void *ctx, double t, double pose[3])
 {
     const ws_posture_plan *pl = ctx;
-    const double u = t >= pl->tf ? 1.0 : t > 0.0 ? t / pl->tf : 0.0;
-    const double s = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+    const double s = timing(t >= pl->tf ? 1.0 : t > 0.0 ? t / pl->tf : 0.0);
     int i;
     for (i = 0; i < 3; i++)
         pose[i] = pl->from[i] + s * pl->delta[i];
@@ -313,5 +329,5 @@ void ws_posture_plan_reference(void *ctx, double t, double pose[3])
 
 void ws_posture_plan_start_direction(const ws_posture_plan *pl, double w[3])
 {
-    direction(pl, 0.0, w, NULL);
+    direction(pl, 0.0, w);
 }

@@ -150,9 +150,13 @@ static void test_rates_match_differences(void **state)
     }
 }
 
-/* A start whose instantaneous centre of rotation is a steerable wheel's
- * centre: w(0) = (dp, dtheta) with dp = dtheta (y_k, -x_k) leaves that
- * wheel's centre at rest, so its steering is undefined. */
+/* A plan whose instantaneous centre of rotation is a steerable wheel's
+ * centre: w(s) = (R(theta(s))^T dp, dtheta) with R(theta(s))^T dp =
+ * dtheta (y_k, -x_k) leaves that wheel's centre at rest, so its steering is
+ * undefined. At the start (s = 0), and half-way (s = 1/2, which the
+ * symmetric timing law reaches at tf/2): the refusal names the time, to
+ * within the grid's detection band (the wheel's speed below 1e-3 of the
+ * platform's: |s - 1/2| < ~1e-3, far inside 1 % of tf). */
 static void test_icr_on_a_steerable_wheel_is_refused(void **state)
 {
     (void)state;
@@ -176,6 +180,19 @@ static void test_icr_on_a_steerable_wheel_is_refused(void **state)
             assert_non_null(why);
             assert_true(strstr(why, "instantaneous centre") != NULL);
             assert_true(where == 0.0);
+            assert_int_equal(pl.singular_wheel, w);
+            {
+                /* dp = dtheta R(theta*) (y_k, -x_k) at theta* = 0.5 dtheta = 0.25. */
+                const double th = 0.25, dth = 0.5, yk = g[WS_WHEEL_Y], xk = g[WS_WHEEL_X];
+                const double mid[3] = { dth * (cos(th) * yk + sin(th) * xk),
+                                        dth * (sin(th) * yk - cos(th) * xk), dth };
+                assert_int_equal(ws_posture_plan_init(&pl, m, p, from0, mid, TF, NULL, &why,
+                                                      &where), GSL_ESING);
+                if (!(fabs(where - 0.5 * TF) < 0.01 * TF))
+                    fail_msg("%s: the ICR crosses wheel %d at t = %g s, reported at %g s",
+                             m->name, w, 0.5 * TF, where);
+                assert_int_equal(pl.singular_wheel, w);
+            }
         }
     }
 }
