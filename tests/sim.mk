@@ -52,7 +52,8 @@ TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/tes
              tests/wheelsim_bad_input.sh tests/wheelsim_inputs.sh tests/wheelsim_failure.sh tests/wheelsim_faults.sh \
              tests/wheelsim_plot.sh tests/wheelsim_valgrind.sh tests/wheelsim_slip.sh \
              tests/wheelsim_offaxle.sh tests/wheelsim_replay.sh tests/wheelsim_footprint.sh \
-             tests/wheelsim_residual.sh tests/wheelsim_implicit.sh tests/wheelsim_linearize.sh
+             tests/wheelsim_residual.sh tests/wheelsim_implicit.sh tests/wheelsim_linearize.sh \
+             tests/wheelsim_steered.sh
 
 # The closed-loop Jacobian of the implicit steppers, on every model with
 # rhs_jacobian (models/ and tests/models/).
@@ -76,3 +77,11 @@ $(SIMT)/test_steer.o: tests/test_steer.c
 
 TEST_BINS += $(SIMT)/test_steer
 TESTS     += $(SIMT)/test_steer
+
+# The (1,1) planner and controller on every car-like model of the registry.
+$(SIMT)/test_car: $(SIMT)/test_car.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o \
+                  $(BUILD)/runtime/control.o $(TEST_MODEL_OBJS)
+	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
+
+TEST_BINS += $(SIMT)/test_car
+TESTS     += $(SIMT)/test_car
