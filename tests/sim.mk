@@ -15,11 +15,11 @@ $(SIMT)/%.o: tests/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -c $< -o $@
 
-$(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o
+$(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_control: $(SIMT)/test_control.o $(SIMT)/unicycle_model.o \
-                      $(BUILD)/runtime/plan.o $(BUILD)/runtime/control.o $(TEST_MODEL_OBJS)
+                      $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o $(BUILD)/runtime/control.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_footprint: $(SIMT)/test_footprint.o $(SIMT)/unicycle_model.o $(BUILD)/runtime/footprint.o
@@ -53,7 +53,7 @@ TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/tes
              tests/wheelsim_plot.sh tests/wheelsim_valgrind.sh tests/wheelsim_slip.sh \
              tests/wheelsim_offaxle.sh tests/wheelsim_replay.sh tests/wheelsim_footprint.sh \
              tests/wheelsim_residual.sh tests/wheelsim_implicit.sh tests/wheelsim_linearize.sh \
-             tests/wheelsim_columns.sh
+             tests/wheelsim_columns.sh tests/wheelsim_steered.sh
 
 # The closed-loop Jacobian of the implicit steppers, on every model with
 # rhs_jacobian (models/ and tests/models/).
@@ -66,3 +66,22 @@ $(SIMT)/test_sim_jacobian.o: tests/test_sim_jacobian.c
 
 TEST_BINS += $(SIMT)/test_sim_jacobian
 TESTS     += $(SIMT)/test_sim_jacobian
+
+# The steering solver on every steered model (models/ and tests/models/).
+$(SIMT)/test_steer: $(SIMT)/test_steer.o $(BUILD)/tests/model_check.o $(BUILD)/runtime/steer.o $(TEST_MODEL_OBJS)
+	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
+
+$(SIMT)/test_steer.o: tests/test_steer.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -Itests -c $< -o $@
+
+TEST_BINS += $(SIMT)/test_steer
+TESTS     += $(SIMT)/test_steer
+
+# The (1,1) planner and controller on every car-like model of the registry.
+$(SIMT)/test_car: $(SIMT)/test_car.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o \
+                  $(BUILD)/runtime/control.o $(TEST_MODEL_OBJS)
+	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
+
+TEST_BINS += $(SIMT)/test_car
+TESTS     += $(SIMT)/test_car
