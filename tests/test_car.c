@@ -23,6 +23,8 @@
 #define FOR_EACH_CAR(m) \
     for (const ws_model *const *mp_ = ws_models; (m = *mp_) != NULL; mp_++) \
         if (m->mobility_degree == 1 && m->steer_degree == 1)
+/* The cars whose every steering coordinate an input drives: the controller's. */
+#define FOR_EACH_STEERED_CAR(m) FOR_EACH_CAR(m) if (ws_control_passive_steering(m) < 0)
 
 /* The paper's goal and the one that turns by 1 rad. */
 static const double from[3] = { 0, 0, 0 };
@@ -191,7 +193,7 @@ static void test_on_the_reference_track_is_the_inverse_dynamics(void **state)
 {
     const ws_model *m;
     (void)state;
-    FOR_EACH_CAR(m) {
+    FOR_EACH_STEERED_CAR(m) {
         double p[MAX_N], x[MAX_N], nudot[2], tt[16], tf[16];
         ws_plan pl;
         ws_control ct, cf;
@@ -220,7 +222,7 @@ static void test_a_steering_error_is_fed_back(void **state)
 {
     const ws_model *m;
     (void)state;
-    FOR_EACH_CAR(m) {
+    FOR_EACH_STEERED_CAR(m) {
         const double e = 0.01, t = 1.3;
         double p[MAX_N], x[MAX_N], nudot[2], tau[16], a[2];
         ws_plan pl;
@@ -239,14 +241,27 @@ static void test_a_steering_error_is_fed_back(void **state)
     }
 }
 
-/* The same model with its steering motor moved to an undriven wheel's
- * spin: as many inputs as before, but the steering coordinate is passive,
- * and the controller refuses it. */
+/* A model whose steering no input drives is refused by the controller;
+ * so is each driven one with its steering motor moved to an undriven
+ * wheel's spin (as many inputs as before, but the steering passive). */
 static void test_passive_steering_is_refused(void **state)
 {
     const ws_model *m;
     (void)state;
     FOR_EACH_CAR(m) {
+        if (ws_control_passive_steering(m) >= 0) {
+            double p[MAX_N];
+            ws_plan pl;
+            ws_control c;
+            ws_gains g;
+            plan_for(m, p, &pl, 0);
+            ws_gains_default(&g);
+            assert_int_equal(ws_control_passive_steering(m), 0);
+            assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, m, p, &pl, &g, NULL), GSL_EINVAL);
+            printf("%s: passive steering, refused\n", m->name);
+        }
+    }
+    FOR_EACH_STEERED_CAR(m) {
         int driven[16], n = 0;
         ws_model passive = *m;
         double p[MAX_N];
@@ -255,7 +270,6 @@ static void test_passive_steering_is_refused(void **state)
         ws_gains g;
         plan_for(m, p, &pl, 0);
         ws_gains_default(&g);
-        assert_int_equal(ws_control_passive_steering(m), -1);
         int spare = -1;
         for (int i = m->nq - m->nwheel; i < m->nq && spare < 0; i++) {
             int used = 0;

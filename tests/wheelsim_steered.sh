@@ -54,3 +54,16 @@ for f in "$(dirname "$0")"/../models/*.toml; do
     ok "$m: $(tail -n 1 "$tmp/err" | cut -c1-120)..."
 done
 [ "$n" -ge 1 ] || fail "no model of class (1,1) in models/"
+
+# A frozen bicycle whose steering has no motor (its front wheel is driven
+# instead, so it has as many inputs as velocities): refused on one line
+# naming the coordinate; open loop still runs.
+WSBIN=$WSALL
+ws 2 --model bicycle_passive_steer
+[ "$(wc -l <"$tmp/err")" -eq 1 ] &&
+    grep -q "^wheelsim: --controller track: model bicycle_passive_steer's steering coordinate delta is passive (driven = false in bicycle_passive_steer.toml)" "$tmp/err" ||
+    fail "passive steering not refused on one line: $(cat "$tmp/err")"
+[ ! -s "$tmp/out.csv" ] || fail "the refused run wrote rows"
+ok "$(cut -c1-150 "$tmp/err")..."
+ws 0 --model bicycle_passive_steer --controller none --torque 0.05,0.05 --tf 0.5
+ok "bicycle_passive_steer runs open loop"
