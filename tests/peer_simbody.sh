@@ -16,7 +16,8 @@
 #      10 s; the bicycle: v = 2 m/s, delta = 0.3 rad, ddelta = 0.1 rad/s, 6 s,
 #      through a turn and the steering's drift);
 #   b. constant torques from rest (HILARE (1, 2) N m, 4 s; the bicycle
-#      tau_rear = -3 N m, tau_delta = 0.02 N m, 3 s, steering to about 0.5 rad).
+#      tau_rear = -3 N m, tau_delta = 0.02 N m, 3 s, steering to about 0.5 rad);
+#   c. the bicycle: a closed-loop run's logged torques, replayed (below).
 # For (a) and (b): the initial kinetic energies agree, the final states agree,
 # and in (a) Simbody conserves energy (a lateral no-slip row placed at the
 # contact point instead of the wheel centre makes it lose about 6 % per s).
@@ -93,19 +94,24 @@ kinematics "$init0" "eq. 12" '
     e[7] = -(v * sin(b) + L * w * cos(b)) / r' -v r="$r" -v L="$L" -v d="$d" || fail=1
 
 # --- a and b: Simbody against wheelsim ---------------------------------------
-# compare NAME INIT TORQUE DURATION CHECK_DRIFT (1: also bound Simbody's
-# energy drift). The peer prints the model's state, in --describe's order,
-# and the energy.
+# compare NAME INIT INPUTS DURATION CHECK_DRIFT (1: also bound Simbody's
+# energy drift). INPUTS is a constant torque list, or a CSV input history
+# (a path) that both replay, interpolated linearly. The peer prints the
+# model's state, in --describe's order, and the energy.
 compare() {
-    name="$MODEL $1" init=$2 torque=$3 duration=$4
+    name="$MODEL $1" init=$2 duration=$4
+    case $3 in
+        */*) sim_in="--inputs $3" ws_in="--inputs $3" ;;
+        *) sim_in="--torque $3" ws_in="--controller none --torque $3" ;;
+    esac
     states=$("$WHEELSIM" --describe "$MODEL" | sed -n 's/^state x = \[q; nu\] ([^)]*): *//p')
     # shellcheck disable=SC2086
-    if ! "$SIMBODY" $params --init "$init" --torque "$torque" --duration "$duration" \
+    if ! "$SIMBODY" $params --init "$init" $sim_in --duration "$duration" \
             --accuracy $SIM_ACC --stats >"$tmp/$1.simbody" 2>"$tmp/$1.stats"; then
         cat "$tmp/$1.stats"; echo "FAIL: $name: $SIMBODY failed"; return 1
     fi
     # shellcheck disable=SC2086
-    if ! "$WHEELSIM" --model $MODEL --controller none --torque "$torque" --init "$init" \
+    if ! "$WHEELSIM" --model $MODEL $ws_in --init "$init" \
             --duration "$duration" $WS_TOL --out "$tmp/$1.csv" 2>"$tmp/$1.wheelsim"; then
         cat "$tmp/$1.wheelsim"; echo "FAIL: $name: wheelsim failed"; return 1
     fi
@@ -165,6 +171,29 @@ kinematics "0.1,0.2,0.3,0.4,0.5,0.6,1.5,0.3" "the bicycle's closed form" '
     e[5] = -v / r; e[6] = -v / (r * cos(dl))' -v r="$(value r)" -v Lw="$(value Lw)" || fail=1
 compare free "0,0,0,0.3,0,0,2,0.1" 0,0 6 1 || fail=1
 compare torque "0,0,0,0,0,0,0,0" -3,0.02 3 0 || fail=1
+
+# A closed-loop run: wheelsim's tracking controller drives the bicycle to
+# (1.5, -0.4, 1.0), turning hard (the plan starts with the steering at
+# -1.14 rad); its torques, logged every 5 ms, are replayed in Simbody and in
+# wheelsim. The two replays must agree as above. Simbody's replay must also
+# reach the goal within the default --goal-tol, 1 mm and 1 mrad: it differs
+# from the closed loop only by the linear interpolation of the torques
+# between rows, an O(h^2) error at h = 5 ms (measured 1.4e-5 m).
+goal=1.5,-0.4,1.0
+# shellcheck disable=SC2086
+if ! "$WHEELSIM" --model $MODEL --to $goal $WS_TOL --dt-out 0.005 --out "$tmp/closed.csv" 2>"$tmp/closed.err"; then
+    cat "$tmp/closed.err"; echo "FAIL: $MODEL: the closed-loop run missed its goal"; fail=1
+else
+    nx=$("$WHEELSIM" --describe "$MODEL" | sed -n 's/^state x = \[q; nu\] (--init, \([0-9]*\) values).*/\1/p')
+    init=$(sed -n 2p "$tmp/closed.csv" | cut -d, -f2-$((nx + 1)))
+    duration=$(tail -n 1 "$tmp/closed.csv" | cut -d, -f1)
+    compare closed_loop "$init" "$tmp/closed.csv" "$duration" 0 || fail=1
+    awk -v goal="$goal" '{ split(goal, g, ","); h = $3 - g[3]; h = atan2(sin(h), cos(h))
+        d = sqrt(($1 - g[1])^2 + ($2 - g[2])^2)
+        printf "closed loop: Simbody replays the controller to %.3g m and %.3g rad of the goal\n", d, (h < 0 ? -h : h)
+        exit !(d <= 1e-3 && (h < 0 ? -h : h) <= 1e-3) }' "$tmp/closed_loop.simbody" ||
+        { echo "FAIL: $MODEL: Simbody's replay of the closed loop ends beyond 1 mm / 1 mrad"; fail=1; }
+fi
 
 [ "$fail" -eq 0 ] && echo "peer_simbody: Simbody and wheelsim agree"
 exit "$fail"

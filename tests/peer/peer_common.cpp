@@ -7,9 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
 #include <exception>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 using namespace SimTK;
@@ -21,6 +24,7 @@ enum Method { MERSON, FELDBERG, RK3 };
 
 struct Options {
     std::vector<double> p, x0, tau;
+    std::string inputs;  /* --inputs: an input history, else the constant tau */
     double duration = 1.0;
     double accuracy = 1e-10;
     Method method = MERSON;
@@ -87,11 +91,13 @@ void parse_param(const Robot &r, const char *text, std::vector<double> &p)
 void usage(const Robot &r)
 {
     std::printf("usage: %s [--param NAME=VALUE]... [--init X (%d values: q then nu)]\n"
-                "       [--torque TAU (%d values)] [--duration T] [--accuracy A]\n"
+                "       [--torque TAU (%d values) | --inputs CSV] [--duration T] [--accuracy A]\n"
                 "       [--integrator merson|feldberg|rk3] [--stats] [--qdot]\n"
                 "  Simulates the robot in Simbody and prints the final state x = [q; nu] and the\n"
                 "  kinetic energy T on one line. --qdot prints the initial q dot instead and does\n"
-                "  not integrate. --stats prints steps, realizations, the initial energy and the\n"
+                "  not integrate. --inputs replays an input history: a CSV with a header line\n"
+                "  naming t and every input (wheelsim's own CSV), interpolated linearly in t and\n"
+                "  held beyond its ends. --stats prints steps, realizations, the initial energy and the\n"
                 "  wall time on stderr. Parameters:",
                 r.prog(), r.nq() + r.nnu(), r.ntau());
     for (const std::string &n : r.param_names())
@@ -119,6 +125,8 @@ Options parse_args(const Robot &r, int argc, char **argv)
             parse_list(a, value(), o.x0);
         else if (!std::strcmp(a, "--torque"))
             parse_list(a, value(), o.tau);
+        else if (!std::strcmp(a, "--inputs"))
+            o.inputs = value();
         else if (!std::strcmp(a, "--duration"))
             o.duration = parse_positive(a, value());
         else if (!std::strcmp(a, "--accuracy"))
@@ -142,6 +150,82 @@ Options parse_args(const Robot &r, int argc, char **argv)
     r.check_params(o.p.data());
     return o;
 }
+
+/* An input history: rows of t and the inputs, t increasing. */
+struct History {
+    std::vector<double> t;
+    std::vector<std::vector<double>> tau;  /* per row, ntau */
+};
+
+History load_history(const Robot &r, const std::string &path)
+{
+    std::ifstream in(path);
+    if (!in)
+        throw UsageError{"--inputs " + path + ": cannot open"};
+    auto split = [](const std::string &line) {
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+        return cells;
+    };
+    std::string line;
+    if (!std::getline(in, line))
+        throw UsageError{"--inputs " + path + ": empty"};
+    const std::vector<std::string> head = split(line);
+    auto column = [&](const std::string &name) {
+        for (size_t i = 0; i < head.size(); i++)
+            if (head[i] == name) return i;
+        throw UsageError{"--inputs " + path + ":1: no column '" + name + "'"};
+    };
+    const size_t ct = column("t");
+    std::vector<size_t> ck;
+    for (const std::string &n : r.tau_names()) ck.push_back(column(n));
+    History h;
+    for (int lineno = 2; std::getline(in, line); lineno++) {
+        const std::vector<std::string> cells = split(line);
+        const std::string where = "--inputs " + path + ":" + std::to_string(lineno);
+        if (cells.size() != head.size())
+            throw UsageError{where + ": " + std::to_string(cells.size()) + " fields, the header has " +
+                             std::to_string(head.size())};
+        const double t = parse_number(where.c_str(), cells[ct].c_str());
+        if (!h.t.empty() && !(t > h.t.back()))
+            throw UsageError{where + ": t does not increase"};
+        h.t.push_back(t);
+        h.tau.emplace_back();
+        for (size_t c : ck) h.tau.back().push_back(parse_number(where.c_str(), cells[c].c_str()));
+    }
+    if (h.t.empty())
+        throw UsageError{"--inputs " + path + ": no rows"};
+    return h;
+}
+
+/* The history's inputs at time t on the driven mobilities: linear between
+ * rows, held beyond the ends, as wheelsim --inputs does by default. */
+class ReplayedInputs : public Force::Custom::Implementation {
+public:
+    ReplayedInputs(History h, std::vector<const MobilizedBody *> driven) : h_(std::move(h)), driven_(std::move(driven)) {}
+    void calcForce(const State &s, Vector_<SpatialVec> &, Vector_<Vec3> &, Vector &mobility) const override
+    {
+        const double t = s.getTime();
+        const size_t n = h_.t.size();
+        size_t hi = std::upper_bound(h_.t.begin(), h_.t.end(), t) - h_.t.begin();
+        for (size_t k = 0; k < driven_.size(); k++) {
+            double tau;
+            if (hi == 0) tau = h_.tau[0][k];
+            else if (hi == n) tau = h_.tau[n - 1][k];
+            else {
+                const double w = (t - h_.t[hi - 1]) / (h_.t[hi] - h_.t[hi - 1]);
+                tau = (1 - w) * h_.tau[hi - 1][k] + w * h_.tau[hi][k];
+            }
+            driven_[k]->applyOneMobilityForce(s, 0, tau, mobility);
+        }
+    }
+    Real calcPotentialEnergy(const State &) const override { return 0; }
+
+private:
+    History h_;
+    std::vector<const MobilizedBody *> driven_;
+};
 
 /* After set_known, the remaining speeds from Simbody's own constraint
  * Jacobian G: with the known columns moved to the right, G_rest u_rest =
@@ -196,7 +280,14 @@ void print_row(const std::vector<double> &v)
 
 int run(Robot &r, const Options &o)
 {
-    r.build(o.p.data(), o.tau.data());
+    r.build(o.p.data());
+    const std::vector<const MobilizedBody *> driven = r.driven();
+    if (o.inputs.empty())
+        for (size_t k = 0; k < driven.size(); k++)
+            Force::MobilityConstantForce(r.forces, *driven[k], 0, o.tau[k]);
+    else
+        Force::Custom(r.forces, new ReplayedInputs(load_history(r, o.inputs), driven));
+    r.system.realizeTopology();
     State s = r.system.getDefaultState();
     set_initial_state(r, s, o.x0.data());
 

@@ -36,9 +36,13 @@ public:
     virtual int ntau() const = 0;
     /* Throws UsageError for values Simbody cannot take (say which). */
     virtual void check_params(const double p[]) const = 0;
-    /* Bodies, joints, constraints and the constant inputs tau[ntau]; ends
-     * with realizeTopology. */
-    virtual void build(const double p[], const double tau[]) = 0;
+    /* Names of the inputs, in the model's order, as wheelsim's CSV heads them. */
+    virtual const std::vector<std::string> &tau_names() const = 0;
+    /* Bodies, joints and constraints. */
+    virtual void build(const double p[]) = 0;
+    /* After build: the mobilizer each input drives, as a generalized force on
+     * its first mobility (the model's B: +tau on that coordinate). */
+    virtual std::vector<const SimTK::MobilizedBody *> driven() const = 0;
     /* q from x[0..nq), and the speeds that x's nu fixes (the platform's and
      * the steering's); the mobilities it leaves at zero are the dependent
      * ones, which set_initial_state solves from the constraints. */

@@ -29,7 +29,7 @@
  * rolling direction, and lateral no-slip at each wheel centre, a material
  * point of the carrier, so that both rows are exact (see simbody_hilare.cpp).
  *
- * Inputs: Force::MobilityConstantForce on the rear wheel's pin (tau_rear) and
+ * Inputs: generalized forces on the rear wheel's pin (tau_rear) and
  * on the fork's pin (tau_delta), the generalized forces on phi_rear and delta.
  *
  * Output: x y theta delta phi_rear phi_front v ddelta T at the final time, v
@@ -72,6 +72,12 @@ public:
     int nq() const override { return 6; }
     int nnu() const override { return 2; }
     int ntau() const override { return 2; }
+    const std::vector<std::string> &tau_names() const override
+    {
+        static const std::vector<std::string> names = {"tau_rear", "tau_delta"};
+        return names;
+    }
+    std::vector<const MobilizedBody *> driven() const override { return {&rear, &fork}; }
 
     /* Simbody needs positive masses and inertias that a rigid body can have
      * (the wheel's I_w <= 2 I_d, a hoop's limit; Simbody allows rounding). */
@@ -86,7 +92,7 @@ public:
             throw peer::UsageError{"--param: wheel inertia is not physical: need I_w <= 2*I_d"};
     }
 
-    void build(const double p[], const double tau[]) override
+    void build(const double p[]) override
     {
         const double r = p[P_R];
         MobilizedBody &ground = matter.Ground();
@@ -112,10 +118,6 @@ public:
         Constraint::NoSlip1D(platform, Vec3(0, 0, r), UnitVec3(0, 1, 0), ground, platform);
         Constraint::NoSlip1D(fork, Vec3(0, 0, r), UnitVec3(0, 1, 0), ground, fork);
 
-        Force::MobilityConstantForce(forces, rear, 0, tau[0]);
-        Force::MobilityConstantForce(forces, fork, 0, tau[1]);
-
-        system.realizeTopology();
         lw_ = p[P_LW];
     }
 

@@ -40,7 +40,7 @@
  * Simbody's multiplier solve is rank-revealing, so the redundancy is kept as
  * in the paper.
  *
- * Inputs: Force::MobilityConstantForce on the right and left pins, so the
+ * Inputs: generalized forces (constant, or replayed) on the right and left pins, so the
  * generalised force on phi1 and phi2 is +tau, as in the paper's B.
  *
  * Output (stdout, one line, %.17g): x y theta beta3 phi1 phi2 phi3 v omega T
@@ -100,6 +100,12 @@ public:
     int nq() const override { return 7; }
     int nnu() const override { return 2; }
     int ntau() const override { return 2; }
+    const std::vector<std::string> &tau_names() const override
+    {
+        static const std::vector<std::string> names = {"tau_right", "tau_left"};
+        return names;
+    }
+    std::vector<const MobilizedBody *> driven() const override { return {&right, &left}; }
 
     /* Simbody needs a non-singular mass matrix and physically valid inertias,
      * so every parameter must be positive and the wheel (spin I_w, transverse
@@ -113,7 +119,7 @@ public:
             throw peer::UsageError{"--param: wheel inertia is not physical: need I_w <= 2*I_d"};
     }
 
-    void build(const double p[], const double tau[]) override
+    void build(const double p[]) override
     {
         const double r = p[P_R], L = p[P_L], d = p[P_D];
         MobilizedBody &ground = matter.Ground();
@@ -138,10 +144,6 @@ public:
         Constraint::NoSlip1D(platform, Vec3(-L, 0, r), UnitVec3(1, 0, 0), ground, platform);
         Constraint::NoSlip1D(fork, Vec3(-d, 0, r), UnitVec3(0, 1, 0), ground, fork);
 
-        Force::MobilityConstantForce(forces, right, 0, tau[0]);
-        Force::MobilityConstantForce(forces, left, 0, tau[1]);
-
-        system.realizeTopology();
     }
 
     /* The platform's speeds from (v, omega); the fork and wheel speeds are
