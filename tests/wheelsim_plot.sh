@@ -40,7 +40,7 @@ inputs=$(sed -n 's/^inputs tau ([^)]*)://p' "$tmp/desc")
 figures="path.png x.png y.png theta.png"
 for w in $wheels; do figures="$figures wheel_$w.png"; done
 figures="$figures wheel_speeds.png"
-! grep -q "steered by" "$tmp/desc" || figures="$figures steering.png"
+! grep -q "steered by\| steerable" "$tmp/desc" || figures="$figures steering.png"
 figures="$figures torques.png"
 for t in $inputs; do figures="$figures torque_${t#tau_}.png"; done
 figures="$figures error.png residual.png"
@@ -143,3 +143,18 @@ printf 'x.png a\nx.png b\n' >"$tmp/c3"
 refuse "c3:2: x.png has a note already" --captions "$tmp/c3" "$csv" "$fp" "$tmp/f"
 refuse "$tmp/c4: no such readable file" --captions "$tmp/c4" "$csv" "$fp" "$tmp/f"
 ok "malformed captions refused, naming the line"
+
+# Every model with steering coordinates (a steerable wheel, as --describe
+# lists them) gets its steering figure, with one curve per coordinate
+# between theta and the wheel angles in the CSV: a short open-loop run each.
+for model in $("$WS" --list-models | cut -f1); do
+    "$WS" --describe "$model" | grep -q "^wheels.* steerable" || continue
+    ntau=$("$WS" --describe "$model" | sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p')
+    torque=$(awk -v n="$ntau" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0.1", (i > 1 ? "," : "") }')
+    "$WS" --model "$model" --controller none --torque "$torque" --duration 0.5 --footprint "$tmp/sfp.csv" \
+        --out "$tmp/s.csv" 2>"$tmp/err" || { cat "$tmp/err" >&2; fail "$model: open-loop run failed"; }
+    rm -rf "$tmp/sfig"
+    "$plot" "$tmp/s.csv" "$tmp/sfp.csv" "$tmp/sfig" >"$tmp/log" 2>&1 || { cat "$tmp/log" >&2; fail "$model: scripts/plot failed"; }
+    [ -s "$tmp/sfig/steering.png" ] || fail "$model: no steering.png: $(ls "$tmp/sfig")"
+    ok "$model: steering.png drawn"
+done
