@@ -253,3 +253,17 @@ int ws_control_torque_cb(void *ctx, double t, const double x[], double tau[])
 {
     return ws_control_torque(ctx, t, x, tau);
 }
+
+int ws_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[])
+{
+    const ws_control *c = ctx;
+    ws_ref ref;
+    double nudot[2];   /* the flat plans' nu: (v, omega) for (2,0), [v; zeta] for (1,1) */
+    ws_plan_eval(c->plan, t, &ref);
+    x_star[0] = ref.x;
+    x_star[1] = ref.y;
+    x_star[2] = ref.theta;
+    ws_plan_model_steer(c->plan, c->model, &ref, x_star);
+    ws_plan_model_nu(c->plan, &ref, x_star + c->model->nq, nudot);
+    return ws_control_torque(c, t, x_star, tau_star);
+}

@@ -84,6 +84,11 @@ void ws_control_kinematic(const ws_control *c, const double x[],
  * H, h or E, or the torque, is not finite. tau is unspecified on failure. */
 int ws_control_torque(const ws_control *c, double t, const double x[], double tau[]);
 
+/* The reference state and feedforward torque at t (linearize.h's
+ * ws_reference_state_fn): the planned posture, steering and nu into x_star,
+ * and the torque that holds them; ctx is a feedforward ws_control. */
+int ws_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[]);
+
 /* ws_control_torque as the simulator's torque callback; ctx is a ws_control. */
 int ws_control_torque_cb(void *ctx, double t, const double x[], double tau[]);
 

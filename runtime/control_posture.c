@@ -147,3 +147,20 @@ int ws_posture_control_torque_cb(void *ctx, double t, const double x[], double t
 {
     return ws_posture_control_torque(ctx, t, x, tau);
 }
+
+int ws_posture_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[])
+{
+    const ws_posture_control *c = ctx;
+    const ws_model *m = c->model;
+    ws_posture_ref ref;
+    int i, status = ws_posture_plan_eval(c->plan, t, &ref);
+    if (status)
+        return status;
+    for (i = 0; i < 3; i++)
+        x_star[i] = ref.pose[i];
+    for (i = 0; i < m->nsteer; i++)
+        x_star[m->steer_q[i]] = ref.sigma[i];
+    for (i = 0; i < m->nnu; i++)
+        x_star[m->nq + i] = ref.nu[i];
+    return ws_posture_control_torque(c, t, x_star, tau_star);
+}

@@ -59,6 +59,11 @@ int ws_posture_control_init(ws_posture_control *c, ws_control_kind kind, const w
  * GSL_EBADFUNC when a result is not finite. */
 int ws_posture_control_torque(const ws_posture_control *c, double t, const double x[], double tau[]);
 
+/* The reference state and feedforward torque at t (linearize.h's
+ * ws_reference_state_fn): the planned posture, steering and nu into x_star,
+ * and the torque that holds them; ctx is a feedforward ws_posture_control. */
+int ws_posture_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[]);
+
 /* ws_posture_control_torque as the simulator's torque callback. */
 int ws_posture_control_torque_cb(void *ctx, double t, const double x[], double tau[]);
 

@@ -57,9 +57,10 @@ typedef struct report {
     double mu_req, mu_t;   /* max over steps and wheels of |F|/N, and when */
     int mu_wheel;
     double *mu;            /* nwheel: |F|/N at the latest row or step */
-    /* The linearizations, about the plan (NULL: about the run): at the
-     * latest output row for --linearize-out, at --linearize's time. */
-    const ws_plan *plan;
+    /* The linearizations, about the plan's reference (NULL: about the run):
+     * at the latest output row for --linearize-out, at --linearize's time. */
+    ws_reference_state_fn reference;
+    const void *reference_ctx;
     FILE *lin_out;         /* --linearize-out, or NULL */
     int lin_errno;         /* non-zero once a write to it failed */
     int lin_status;        /* non-zero once ws_linearize failed */
@@ -103,8 +104,8 @@ static void on_step(void *ctx, const ws_sim_row *row)
 static int linearize_at(report *r, const ws_sim_row *row, linear *l)
 {
     r->lin_t = l->t = row->t;
-    r->lin_status = ws_linearize(r->m, r->p_plant, r->plan, row->t, row->x, row->tau,
-                                 l->x, l->tau, l->A, l->B);
+    r->lin_status = ws_linearize(r->m, r->p_plant, r->reference, r->reference_ctx, row->t, row->x,
+                                 row->tau, l->x, l->tau, l->A, l->B);
     return r->lin_status;
 }
 
@@ -177,7 +178,7 @@ static void print_linearization(FILE *f, const report *r, const linear *l)
         if ((int)strlen(STATE(i)) > w)
             w = (int)strlen(STATE(i));
     fprintf(f, "linearization of %s at t = %.15g s, %s; plant parameters\n", m->name, l->t,
-            ws_linearize_about(r->plan));
+            ws_linearize_about(r->reference != NULL));
     fprintf(f, "x* =");
     for (i = 0; i < nx; i++)
         fprintf(f, " %s %.10e%s", STATE(i), l->x[i], i + 1 < nx ? "," : "\n");
@@ -434,6 +435,8 @@ int main(int argc, char **argv)
     ws_control ctl;
     ws_posture_plan pplan;
     ws_posture_control pctl;
+    ws_control lin_ff;            /* the feedforward about which to linearize, */
+    ws_posture_control lin_pff;   /* at the plant's parameters */
     int posture = 0;       /* a posture plan and its controller drive the run */
     ws_replay replay = { 0, 0, 0, NULL, NULL };
     double duration;
@@ -635,6 +638,11 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
+    if (o.linearize_out && !writable(o.linearize_out)) {
+        fprintf(stderr, "wheelsim: --linearize-out %s: cannot open: %s\n", o.linearize_out, strerror(errno));
+        code = EXIT_INPUT;
+        goto done;
+    }
     out_name = o.out ? o.out : "stdout";
     r.out = o.out ? fopen(o.out, "w") : stdout;
     if (!r.out) {
@@ -664,7 +672,14 @@ int main(int argc, char **argv)
             goto done;
         }
     }
-    r.plan = planp;
+    if (planp && !ws_control_init(&lin_ff, WS_CONTROL_FEEDFORWARD, m, p_plant, planp, &o.gains, NULL)) {
+        r.reference = ws_control_reference_state;
+        r.reference_ctx = &lin_ff;
+    } else if (posture && !ws_posture_control_init(&lin_pff, WS_CONTROL_FEEDFORWARD, m, p_plant, &pplan,
+                                                   &pctl.gains)) {
+        r.reference = ws_posture_control_reference_state;
+        r.reference_ctx = &lin_pff;
+    }
 
     cfg.model = m;
     cfg.p_plant = p_plant;

@@ -131,6 +131,52 @@ ts=$(sed -n 's/^tau\* =//p' "$tmp/out.csv" | tr -d , | awk '{ for (j = 2; j <= N
 [ "$ts" = "$torque" ] || fail "open loop: tau* = $ts, the run applies $torque"
 ok "replay (no plan): x* and tau* are the run's own state and torque"
 
+# Every model wheelsim plans for (any class: the flat planner's and the
+# posture planner's) is linearized about its reference: x*'s posture is the
+# plan's at T (the CSV's x_ref, y_ref, theta_ref), every other state the
+# exact-model run's, which tracks the plan, to 1e-6 of that state's peak
+# (the runs are held to 1e-6 at their goals; the paper's stays within 1e-12,
+# ackermann's steering rate, whose reference rate comes from differences,
+# within 5.6e-8), and tau* the run's torque to 1e-6 of its peak (the
+# feedback terms vanish with the tracking error). A reference at another
+# time or state is off by order one. A model the planner refuses is skipped.
+for model in $("$WS" --list-models | cut -f1); do
+    "$WS" --model "$model" --linearize 2 --out "$tmp/m.csv" >"$tmp/m.txt" 2>"$tmp/m.err" || continue
+    grep -q "^linearization of $model at t = 2 s, about the reference" "$tmp/m.txt" ||
+        fail "$model: not about the reference: $(head -n 1 "$tmp/m.txt")"
+    awk -v txt="$tmp/m.txt" -v model="$model" '
+        function abs(a) { return a < 0 ? -a : a }
+        BEGIN {
+            while ((getline line < txt) > 0) {
+                if (line ~ /^x\* = / || line ~ /^tau\* = /) {
+                    which = substr(line, 1, index(line, " ") - 1); sub(/^[^=]*= /, "", line)
+                    n = split(line, kv, ", ")
+                    for (k = 1; k <= n; k++) { split(kv[k], e, " "); star[e[1]] = e[2]; kind[e[1]] = which }
+                }
+            }
+            FS = ","
+        }
+        NR == 1 { for (j = 1; j <= NF; j++) col[$j] = j; next }
+        { for (name in kind) { a = abs($col[name]); if (kind[name] == "tau*" && a > peak) peak = a
+                                 if (a > big[name]) big[name] = a } }
+        $1 == 2 { for (j = 1; j <= NF; j++) at[j] = $j }
+        END {
+            if (!(1 in at)) { print model ": no row at t = 2"; exit 1 }
+            split("x_ref y_ref theta_ref", refc, " "); split("x y theta", pose, " ")
+            for (k = 1; k <= 3; k++)   # printed to 11 digits: 5e-11 relative
+                if (abs(star[pose[k]] - at[col[refc[k]]]) > 5e-11 * abs(at[col[refc[k]]]) + 1e-15) {
+                    print model ": x* " pose[k] " = " star[pose[k]] ", the plan has " at[col[refc[k]]]; exit 1 }
+            for (name in kind) {
+                if (!(name in col)) { print model ": no column " name; exit 1 }
+                d = abs(star[name] - at[col[name]])
+                if (kind[name] == "x*" && d > 1e-6 * (big[name] > 1 ? big[name] : 1)) {
+                    print model ": the run is " d " off x* in " name; exit 1 }
+                if (kind[name] == "tau*" && d > 1e-6 * peak) { print model ": tau* " name " = " star[name] ", the run applies " at[col[name]]; exit 1 }
+            }
+        }' "$tmp/m.csv" >&2 || fail "$model: x* or tau* is not the reference"
+    ok "$model: linearized about its reference (class $("$WS" --describe "$model" | sed -n 's/.*Campion class \(([0-9],[0-9])\).*/\1/p'))"
+done
+
 # Bad T: one line naming the option, exit 2, nothing written.
 for bad in -0.5 4.01 abc nan inf 1e400 ''; do
     rm -f "$tmp/never.csv"
