@@ -188,3 +188,11 @@ ws 2 --linearize 1
 grep -q "^wheelsim: --linearize 1: .*give --out FILE" "$tmp/err" || fail "--linearize without --out: $(cat "$tmp/err")"
 ws 2 --linearize-out "$tmp/a.csv" --out "$tmp/a.csv"
 ok "--linearize outside [0, tf], not a number, or without --out: refused on one line, exit 2"
+
+# An unwritable --linearize-out is refused before --out is opened: the CSV
+# already there is kept as it was.
+echo "keep" >"$tmp/kept.csv"
+ws 2 --linearize-out "$tmp/no/such/dir/lin.csv" --out "$tmp/kept.csv"
+grep -q "^wheelsim: --linearize-out $tmp/no/such/dir/lin.csv: cannot open" "$tmp/err" || fail "unwritable --linearize-out: $(cat "$tmp/err")"
+[ "$(cat "$tmp/kept.csv")" = "keep" ] || fail "an unwritable --linearize-out truncated --out"
+ok "an unwritable --linearize-out is refused on one line before --out is touched"
