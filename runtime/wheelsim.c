@@ -233,7 +233,7 @@ static void describe(FILE *f, const ws_model *m)
 {
     double *p = malloc(sizeof(double) * (size_t)(m->nparam > 0 ? m->nparam : 1));
     int i;
-    fprintf(f, "model %s (from %s): Campion class (%d,%d), mobility %d, %d constraint rows\n",
+    fprintf(f, "model %s (from %s): Campion class (%d,%d), %d velocities in nu, %d constraint rows\n",
             m->name, m->source, m->mobility_degree, m->steer_degree, m->nnu, m->nc);
     fprintf(f, "parameters (--param NAME=VALUE; each sets that one field only):\n");
     if (p)

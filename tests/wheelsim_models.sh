@@ -30,7 +30,7 @@ for f in "$(dirname "$0")"/../models/*.toml; do
     grep -q "^$m	" "$tmp/models" || fail "--list-models lacks $m"
     "$WS" --describe "$m" >"$tmp/describe" || fail "--describe $m failed"
     n=$(sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p' "$tmp/describe")
-    nnu=$(sed -n 's/^model .*: Campion class (\([0-9]\),\([0-9]\)), mobility \([0-9]*\),.*/\3/p' "$tmp/describe")
+    nnu=$(sed -n 's/^model .*: Campion class (\([0-9]\),\([0-9]\)), \([0-9]*\) velocities in nu,.*/\3/p' "$tmp/describe")
     class=$(sed -n 's/^model .*: Campion class (\([0-9]\),\([0-9]\)),.*/\1 \2/p' "$tmp/describe")
     [ -n "$n" ] && [ -n "$nnu" ] && [ -n "$class" ] || fail "$m: --describe lacks the inputs, velocities or class"
     # shellcheck disable=SC2086
