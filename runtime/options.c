@@ -347,12 +347,10 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
     if (o->duration * o->control_rate > MAX_EVENTS)
         return ws_message(err, errlen, "--control-rate %s: more than %.0e samples over %g s",
                     o->rate_arg, MAX_EVENTS, o->duration);
-    if (o->path_gain == 0.0) {
+    /* Left 0 for a turn in place: the flat planner refuses it then (its
+     * cubic needs a size), the posture planner needs none. */
+    if (o->path_gain == 0.0)
         o->path_gain = hypot(o->to[0] - o->from[0], o->to[1] - o->from[1]);
-        if (!(o->path_gain > 0.0))
-            return ws_message(err, errlen, "--from and --to are at the same position: "
-                        "give --path-gain to set the size of the manoeuvre");
-    }
     if (o->inputs && o->controller_given)
         return ws_message(err, errlen, "--inputs %s: a replay is open loop; it takes no --controller", o->inputs);
     if (o->inputs && o->torque)

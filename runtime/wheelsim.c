@@ -568,6 +568,13 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
+    /* The flat plan's cubic needs a size; the posture plan turns in place. */
+    if (planp && !posture && !(o.path_gain > 0.0)) {
+        fprintf(stderr, "wheelsim: --from and --to are at the same position: give --path-gain to "
+                "set the size of the manoeuvre\n");
+        code = EXIT_INPUT;
+        goto done;
+    }
     status = planp && !posture ? ws_plan_init(&plan, m, p_ctrl, o.from, o.to, o.tf, o.path_gain) : 0;
     if (status == GSL_ESING) {
         fprintf(stderr, "wheelsim: --from %g,%g,%g --to %g,%g,%g --path-gain %g: the planned "

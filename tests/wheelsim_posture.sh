@@ -72,7 +72,7 @@ for f in "$(dirname "$0")"/../models/*.toml; do
         fi
         echo "keep" >"$tmp/kept.csv"
         set +e
-        "$WS" --model "$m" --to "$goal" --path-gain 1 --out "$tmp/kept.csv" 2>"$tmp/err"
+        "$WS" --model "$m" --to "$goal" --out "$tmp/kept.csv" 2>"$tmp/err"
         got=$?
         set -e
         if [ "$got" -eq 0 ]; then
