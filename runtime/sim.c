@@ -104,6 +104,17 @@ static int applied_torque(sim *s, double t, const double y[], double tau[], int 
     return GSL_SUCCESS;
 }
 
+static const char *const h_singular = "the reduced mass matrix H is not finite or is numerically singular";
+
+/* Whether H(y) is positive definite to working precision. Checked at the
+ * start and once per accepted step, and to name the cause when the rhs is
+ * not finite; not on every evaluation, where it repeated the work of rhs. */
+static int h_definite(sim *s, const double y[])
+{
+    s->m->reduced_mass(y, s->cfg->p_plant, s->H);
+    return ws_definite_fails(s->H, s->m->nnu) < 0;
+}
+
 /* dy/dt at (t, y) and the torque applied there. */
 static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
 {
@@ -114,18 +125,13 @@ static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
     status = applied_torque(s, t, y, tau, s->saturated);
     if (status)
         return status;
-    m->reduced_mass(y, p, s->H);
-    if (ws_definite_fails(s->H, m->nnu) >= 0) {
-        s->what = "the reduced mass matrix H is not finite or is numerically singular";
-        return GSL_EBADFUNC;
-    }
     m->rhs(y, tau, p, dydt);
     dydt[s->nx] = 0.0;
     for (i = 0; i < m->ntau; i++)
         dydt[s->nx] += tau[i] * dydt[m->driven_q[i]];
     for (i = 0; i <= s->nx; i++)
         if (!isfinite(dydt[i])) {
-            s->what = "the state derivative is not finite";
+            s->what = h_definite(s, y) ? "the state derivative is not finite" : h_singular;
             return GSL_EBADFUNC;
         }
     return GSL_SUCCESS;
@@ -388,6 +394,11 @@ static int advance(sim *s, gsl_odeiv2_driver *d, unsigned long *steps,
                 s->what = "the state is not finite";
                 return GSL_EBADFUNC;
             }
+        if (!h_definite(s, y)) {
+            *t = t0;
+            s->what = h_singular;
+            return GSL_EBADFUNC;
+        }
         status = after_step(s, t0, *t, y, dydt, tau);
         if (status) {
             *t = t0;
@@ -494,6 +505,11 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     for (i = 0; i < s.nx; i++)
         y[i] = cfg->x0[i];
     y[s.nx] = 0.0;
+    if (!h_definite(&s, y)) {
+        st->what = h_singular;
+        status = GSL_EBADFUNC;
+        goto done;
+    }
 
     sys.function = rhs;
     sys.jacobian = m->rhs_jacobian ? jacobian : NULL;
