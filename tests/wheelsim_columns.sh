@@ -9,9 +9,9 @@ set -eu
 
 for model in $("$WS" --list-models | cut -f1); do
     "$WS" --describe "$model" >"$tmp/desc"
-    ntau=$(sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p' "$tmp/desc")
+    ntau=$(ninputs "$model")
     [ -n "$ntau" ] || fail "$model: --describe gives no input count"
-    torque=$(awk -v n="$ntau" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0.1", (i > 1 ? "," : "") }')
+    torque=$(repeat "$ntau" 0.1)
     ws 0 --model "$model" --controller none --torque "$torque" --duration 0.2 --dt-out 0.1
     dup=$(head -n 1 "$tmp/out.csv" | tr ',' '\n' | sort | uniq -d | tr '\n' ' ')
     [ -z "$dup" ] || fail "$model: the CSV header repeats $dup"

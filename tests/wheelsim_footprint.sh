@@ -117,8 +117,8 @@ for model in $("$WS" --list-models | cut -f1); do
         done
     else
         # No planner for its class: small constant torques, open loop.
-        n=$("$WS" --describe "$model" | sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p')
-        ws 0 --model "$model" --controller none --torque "$(awk -v n="$n" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0.05", (i > 1 ? "," : "") }')" \
+        n=$(ninputs "$model")
+        ws 0 --model "$model" --controller none --torque "$(repeat "$n" 0.05)" \
             --tf 0.5 --dt-out 0.002 --footprint "$tmp/fp.csv"
         check_footprint "$model" "$tmp/fp.csv" "$tmp/out.csv"
     fi

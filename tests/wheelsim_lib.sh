@@ -70,3 +70,9 @@ well_formed() {
               print FILENAME ":" NR ": field " i " is " $i; exit 1 } }' "$1" >&2 ||
         fail "$1 is not a well-formed CSV"
 }
+
+# repeat N VALUE: VALUE N times, comma-separated (a --torque or --init list).
+repeat() { awk -v n="$1" -v v="$2" 'BEGIN { for (i = 1; i <= n; i++) printf "%s%s", (i > 1 ? "," : ""), v }'; }
+
+# ninputs MODEL: how many inputs --describe lists for MODEL.
+ninputs() { "$WS" --describe "$1" | sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p'; }

@@ -85,7 +85,7 @@ for f in "$(dirname "$0")"/../models/*.toml; do
     fi
     # Open loop: small torques for a short time keep every model away from
     # its singular configurations (a steering angle of pi/2 for a car).
-    ws 0 --model "$m" --controller none --torque "$(awk -v n="$n" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0.05", (i > 1 ? "," : "") }')" --tf 0.5
+    ws 0 --model "$m" --controller none --torque "$(repeat "$n" 0.05)" --tf 0.5
     # Without a plan the *_ref columns are NaN by design; all others must be finite.
     awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = $i !~ /_ref$/ }
         { s = ""; for (i = 1; i <= NF; i++) if (keep[i]) s = s (s == "" ? "" : ",") $i; print s }' \

@@ -149,8 +149,7 @@ ok "malformed captions refused, naming the line"
 # between theta and the wheel angles in the CSV: a short open-loop run each.
 for model in $("$WS" --list-models | cut -f1); do
     "$WS" --describe "$model" | grep -q "^wheels.* steerable" || continue
-    ntau=$("$WS" --describe "$model" | sed -n 's/^inputs tau (--torque, --torque-limit, \([0-9]*\) values).*/\1/p')
-    torque=$(awk -v n="$ntau" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0.1", (i > 1 ? "," : "") }')
+    torque=$(repeat "$(ninputs "$model")" 0.1)
     "$WS" --model "$model" --controller none --torque "$torque" --duration 0.5 --footprint "$tmp/sfp.csv" \
         --out "$tmp/s.csv" 2>"$tmp/err" || { cat "$tmp/err" >&2; fail "$model: open-loop run failed"; }
     rm -rf "$tmp/sfig"

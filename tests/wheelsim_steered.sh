@@ -28,7 +28,7 @@ for f in "$(dirname "$0")"/../models/*.toml; do
 
     # --init is the user's: straight ahead stays straight ahead at t = 0.
     nx=$(sed -n 's/^state x = \[q; nu\] (--init, \([0-9]*\) values).*/\1/p' "$tmp/describe")
-    zeros=$(awk -v n="$nx" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0", (i > 1 ? "," : "") }')
+    zeros=$(repeat "$nx" 0)
     ws 0 --model "$m" --init "$zeros" --goal-tol 0.01,0.02
     s0=$(awk -F, -v c="$(col "$tmp/out.csv" "$sigma")" 'NR == 2 { print $c }' "$tmp/out.csv")
     [ "$s0" = 0 ] || fail "$m --init zeros: the run starts at $sigma = $s0"
