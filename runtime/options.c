@@ -52,6 +52,9 @@ static const char usage[] =
     "  --mu MU                friction coefficient: refuse (exit 3) a run that needs more\n"
     "                         than MU at any wheel; the summary reports the run's mu_req\n"
     "  --dt-out DT            output interval in s (default 0.01)\n"
+    "  --exact-output         end an integration step at every output time (default: the\n"
+    "                         tolerances choose the steps; rows between them are\n"
+    "                         interpolated to the same tolerances)\n"
     "  --control-rate HZ      sample the controller with a zero-order hold (default: continuous)\n"
     "  --max-steps N          fail after N accepted integration steps (default 1000000)\n"
     "  --out FILE             write the CSV to FILE (- or no --out: stdout)\n"
@@ -198,13 +201,15 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
         name[len] = '\0';
 
         if (strcmp(name, "--help") == 0 || strcmp(name, "--list-models") == 0 ||
-            strcmp(name, "--hold") == 0) {
+            strcmp(name, "--hold") == 0 || strcmp(name, "--exact-output") == 0) {
             if (eq)
                 return ws_message(err, errlen, "%s takes no value", name);
             if (strcmp(name, "--help") == 0)
                 o->help = 1;
             else if (strcmp(name, "--hold") == 0)
                 o->hold = 1;
+            else if (strcmp(name, "--exact-output") == 0)
+                o->exact_output = 1;
             else
                 o->list_models = 1;
             continue;

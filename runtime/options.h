@@ -37,6 +37,7 @@ typedef struct ws_options {
     const gsl_odeiv2_step_type *stepper;
     double rtol, atol;                   /* --rtol, --atol */
     double dt_out;                       /* --dt-out */
+    int exact_output;                    /* --exact-output: land on every output time */
     double control_rate;                 /* --control-rate; 0: continuous */
     double mu;                           /* --mu; 0: no slip check against a limit */
     const char *dt_out_arg, *rate_arg;   /* as typed, for messages */

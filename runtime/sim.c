@@ -8,6 +8,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "definite.h"
+#include "dense.h"
 
 /* Every stepper --stepper offers; the implicit ones need the Jacobian. */
 static const struct {
@@ -51,6 +52,18 @@ const char *ws_sim_stepper_list(void)
 
 /* ---- the right-hand side ---------------------------------------------- */
 
+/* Dense output: the interpolant over the current stretch of steps and the
+ * rows it owes (see dense_rows). */
+typedef struct dense_out {
+    ws_dense d;
+    double *yi;          /* nx + 1: the interpolated state of a row */
+    double limit;        /* rows from here on wait for the landing at the stretch's end */
+    double h_cap;        /* the largest step the interpolant's accuracy allows */
+    int f_in, f_out;     /* the stepper leaves f at a step's start in dydt_in, at its end in dydt_out */
+    double *f_start;     /* a stretch's first node, whose f the first step's dydt_in fills */
+    double t_row;        /* the time of the latest row */
+} dense_out;
+
 typedef struct sim {
     const ws_sim_config *cfg;
     const ws_model *m;
@@ -67,6 +80,8 @@ typedef struct sim {
     double *mem;         /* the block all the scratch above lives in */
     unsigned long nevals, njac;
     const char *what;    /* why the last evaluation failed */
+    double k_out;        /* the next output row is at k_out dt_out */
+    dense_out *dense;    /* NULL with exact_output */
 } sim;
 
 static const char *control_failure(int status)
@@ -301,6 +316,8 @@ static int emit_probe(sim *s, double t, const double y[], double *dydt, double *
     return status;
 }
 
+static const char row_failed[] = "writing an output row failed";
+
 static int emit_row(sim *s, double t, const double y[], double *dydt, double *tau)
 {
     ws_sim_row row;
@@ -309,7 +326,7 @@ static int emit_row(sim *s, double t, const double y[], double *dydt, double *ta
         return status;
     status = s->cfg->row(s->cfg->row_ctx, &row);
     if (status)
-        s->what = "writing an output row failed";
+        s->what = row_failed;
     return status;
 }
 
@@ -332,6 +349,112 @@ static int after_step(sim *s, double t0, double t, const double y[], double *dyd
     if (cfg->step)
         cfg->step(cfg->row_ctx, &row);
     return 0;
+}
+
+/* ---- dense output ------------------------------------------------------ *
+ * Rows between landings come from a Hermite interpolant through y and f at
+ * the ends of the accepted steps (dense.h): an interval's two ends and its
+ * neighbours, the next step's end and the previous step's start, so degree
+ * 7 inside a stretch of steps, 5 or 3 in stretches of two steps or one. Its
+ * error on a step of size h is O(h^8) against rk8pd's local O(h^9), and the
+ * nodes carry the stepper's own error, so the rows are as good as the
+ * states at the steps wherever the steps are short enough for the
+ * interpolant; rk8pd's tolerance alone does not make them so.
+ *
+ * The error control: the interpolant less its last neighbour (degree two
+ * lower) differs from it by about that lower one's error, an estimate (and
+ * so a bound for the higher degree's error, which is smaller by a factor of
+ * order h^2) in units of the stepper's tolerance, atol + rtol |y|,
+ * component by component. It is taken at the interval's rows and at a
+ * quarter, half and three quarters of the way, where the error polynomial
+ * of the interval peaks. When it is e on an interval of length h, with the
+ * lower degree's error growing as h^p, the step that would meet the
+ * tolerance is h e^(-1/p); the steps after it are capped at 0.9 of that.
+ * The rows of that interval are out already (re-taking two steps to redo
+ * them would cost what the cap saves); on a smooth solution the error
+ * constant changes slowly from step to step, so the cap set by one interval
+ * holds the next ones. Only intervals that carry rows set the cap: where
+ * dt_out is coarser than the steps, no row reads the interpolant between
+ * them, and the steps are the stepper's alone.
+ *
+ * f at the nodes costs nothing: GSL's explicit steppers evaluate it at the
+ * new state into the evolve's dydt_out, and at a step's start into its
+ * dydt_in; only steppers that do not give it are asked for it (counted). */
+
+/* The rows the fitted intervals now allow: every output time in (ta, tb]
+ * before the limit, and the cap from those intervals. final: the stretch
+ * ends at its last node. */
+static int dense_rows(sim *s, int final, double *dydt, double *tau)
+{
+    dense_out *o = s->dense;
+    const double dt = s->cfg->dt_out, atol = s->cfg->atol, rtol = s->cfg->rtol;
+    while (ws_dense_fit_next(&o->d, final) > 0) {
+        const double ta = o->d.ta, h = o->d.tb - ta;
+        double e = 0.0;
+        int rows = 0, k;
+        for (;;) {
+            const double to = s->k_out * dt;
+            int status;
+            if (!(to <= o->d.tb && to < o->limit))
+                break;
+            ws_dense_eval(&o->d, to, o->yi);
+            e = fmax(e, ws_dense_error(&o->d, to, atol, rtol));
+            o->t_row = to;
+            status = emit_row(s, to, o->yi, dydt, tau);
+            if (status)
+                return status;
+            s->k_out += 1.0;
+            rows++;
+        }
+        if (!rows)
+            continue;
+        for (k = 1; k <= 3; k++)
+            e = fmax(e, ws_dense_error(&o->d, ta + 0.25 * k * h, atol, rtol));
+        o->h_cap = e > 0.0 ? 0.9 * h * pow(e, -1.0 / ws_dense_error_order(&o->d)) : HUGE_VAL;
+    }
+    return 0;
+}
+
+/* The stretch ends at the last accepted step (a landing, or a failure):
+ * its remaining rows, and no node carries over. */
+static int dense_end(sim *s, double *dydt, double *tau)
+{
+    int status = dense_rows(s, 1, dydt, tau);
+    ws_dense_clear(&s->dense->d);
+    return status;
+}
+
+/* The node of an accepted step that reached (t, y) from the state the
+ * evolve kept, and the rows it allows. */
+static int dense_step(sim *s, gsl_odeiv2_driver *d, double t, const double y[], double *dydt, double *tau)
+{
+    dense_out *o = s->dense;
+    double *f;
+    int status;
+    if (o->f_start) {
+        memcpy(o->f_start, d->e->dydt_in, sizeof(double) * (size_t)(s->nx + 1));
+        o->f_start = NULL;
+    }
+    f = ws_dense_push(&o->d, t, y, o->f_out ? d->e->dydt_out : NULL);
+    if (!o->f_out) {
+        status = rhs(t, y, f, s);
+        if (status)
+            return status;
+    }
+    return dense_rows(s, 0, dydt, tau);
+}
+
+/* A stretch starts at (t, y): its first node, whose f comes with the first
+ * step when the stepper computes it there. */
+static int dense_start(sim *s, double t, const double y[])
+{
+    dense_out *o = s->dense;
+    double *f = ws_dense_push(&o->d, t, y, NULL);
+    if (o->f_in) {
+        o->f_start = f;
+        return 0;
+    }
+    return rhs(t, y, f, s);
 }
 
 /* ---- the run ---------------------------------------------------------- */
@@ -371,6 +494,11 @@ static int advance(sim *s, gsl_odeiv2_driver *d, unsigned long *steps,
                    double *t, double t1, double y[], double *dydt, double *tau)
 {
     const unsigned long max_steps = s->cfg->max_steps;
+    if (s->dense && s->dense->d.pushed == 0 && *t < t1) {
+        int status = dense_start(s, *t, y);
+        if (status)
+            return status;
+    }
     while (*t < t1) {
         const double t0 = *t;
         int i, status;
@@ -378,6 +506,8 @@ static int advance(sim *s, gsl_odeiv2_driver *d, unsigned long *steps,
             s->what = "the step limit was reached";
             return GSL_EMAXITER;
         }
+        if (s->dense && d->h > s->dense->h_cap)
+            d->h = s->dense->h_cap;
         status = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, d->sys, t, t1, &d->h, y);
         if (status) {
             *t = t0;
@@ -400,6 +530,8 @@ static int advance(sim *s, gsl_odeiv2_driver *d, unsigned long *steps,
             return GSL_EBADFUNC;
         }
         status = after_step(s, t0, *t, y, dydt, tau);
+        if (!status && s->dense)
+            status = dense_step(s, d, *t, y, dydt, tau);
         if (status) {
             *t = t0;
             return status;
@@ -479,8 +611,9 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     gsl_odeiv2_system sys;
     gsl_odeiv2_driver *d = NULL;
     double *y, *dydt, *tau;
-    double t = 0.0, T, snap, spacing, k_out = 1.0, k_ctl = 1.0;
+    double t = 0.0, T, snap, spacing, k_ctl = 1.0;
     int tf_pending, probe_pending, status, i;
+    dense_out dense;
     sim s;
 
     memset(st, 0, sizeof *st);
@@ -494,14 +627,29 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     if (cfg->saturated_time)
         for (i = 0; i < m->ntau; i++)
             cfg->saturated_time[i] = 0.0;
-    /* y, dydt (nx + 1 each), tau (ntau). */
-    if (sim_init(&s, cfg, (size_t)(2 * (m->nq + m->nnu + 1) + m->ntau), &y)) {
-        st->what = "out of memory";
-        status = GSL_ENOMEM;
-        goto done;
+    /* y, dydt (nx + 1 each), tau (ntau); for dense output the interpolated
+     * state (nx + 1) and the interpolant. */
+    {
+        const size_t ny = (size_t)(m->nq + m->nnu + 1);
+        const size_t n_dense = cfg->exact_output ? 0 : ny + ws_dense_size((int)ny);
+        if (sim_init(&s, cfg, 2 * ny + (size_t)m->ntau + n_dense, &y)) {
+            st->what = "out of memory";
+            status = GSL_ENOMEM;
+            goto done;
+        }
     }
     dydt = y + s.nx + 1;
     tau = dydt + s.nx + 1;
+    s.k_out = 1.0;
+    if (!cfg->exact_output) {
+        memset(&dense, 0, sizeof dense);
+        dense.yi = tau + m->ntau;
+        ws_dense_init(&dense.d, s.nx + 1, dense.yi + s.nx + 1);
+        dense.h_cap = HUGE_VAL;
+        dense.f_in = cfg->stepper->can_use_dydt_in;
+        dense.f_out = cfg->stepper->gives_exact_dydt_out;
+        s.dense = &dense;
+    }
     for (i = 0; i < s.nx; i++)
         y[i] = cfg->x0[i];
     y[s.nx] = 0.0;
@@ -554,19 +702,24 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     }
 
     while (t < T) {
-        const double t_out = k_out * cfg->dt_out;
         const double t_ctl = s.held ? k_ctl / cfg->control_rate : T;
         const double t_tf = tf_pending ? cfg->restart_time : T;
         const double t_probe = probe_pending ? cfg->probe_time : T;
+        double t_out = s.k_out * cfg->dt_out;
         double tn = T;
         int at_out, at_ctl, at_tf, at_end, at_probe;
 
-        if (t_out < tn) tn = t_out;
+        /* With dense output only the other events are landings; the rows
+         * before one come from the interpolant, and one within snap of it
+         * is taken there, as when every row is a landing. */
+        if (!s.dense && t_out < tn) tn = t_out;
         if (t_ctl < tn) tn = t_ctl;
         if (t_tf < tn) tn = t_tf;
         if (t_probe < tn) tn = t_probe;
+        if (s.dense)
+            t_out = fmax(t_out, floor(tn / cfg->dt_out + 0.5) * cfg->dt_out);
         at_end = T - tn <= snap;
-        at_out = at_end || t_out - tn <= snap;
+        at_out = at_end || fabs(t_out - tn) <= snap;
         at_ctl = s.held && t_ctl - tn <= snap;
         at_tf = tf_pending && t_tf - tn <= snap;
         at_probe = probe_pending && t_probe - tn <= snap;
@@ -574,12 +727,23 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
          * sample, else on the probe. */
         if (at_end)
             tn = T;
-        else if (t_out - tn <= snap)
+        else if (fabs(t_out - tn) <= snap)
             tn = t_out;
         else if (at_probe)
             tn = t_probe;
 
+        if (s.dense)
+            dense.limit = tn - snap;
         status = advance(&s, d, &st->steps, &t, tn, y, dydt, tau);
+        if (s.dense && s.what != row_failed) {
+            /* The rows up to the last accepted step, after a failure too. */
+            const int end_status = dense_end(&s, dydt, tau);
+            if (!status)
+                status = end_status;
+        }
+        /* A row that could not be written stops the run at its time. */
+        if (s.dense && s.what == row_failed)
+            t = dense.t_row;
         if (status)
             goto done_sim;
         t = tn;
@@ -601,8 +765,8 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
             status = emit_row(&s, t, y, dydt, tau);
             if (status)
                 goto done_sim;
-            while (k_out * cfg->dt_out <= t + snap)
-                k_out += 1.0;
+            while (s.k_out * cfg->dt_out <= t + snap)
+                s.k_out += 1.0;
         }
         if (at_probe) {
             probe_pending = 0;

@@ -8,10 +8,15 @@
  * work W(t) = integral of tau . phi_dot_driven, integrated alongside so that
  * the energy balance T(t) - T(0) = W(t) holds to integration accuracy.
  *
- * Output rows land exactly on every multiple of dt_out and on the final
- * time. With a control rate, the torque is computed at every multiple of
- * 1/rate and held (zero-order hold), and the driver restarts at each of
- * those instants; it restarts too at restart_time, where the torque law's
+ * Output rows are at every multiple of dt_out and at the final time. The
+ * step size is the tolerances' choice: the stepper steps past output times
+ * and a row's state comes from a Hermite interpolant over the accepted
+ * steps (dense.h), whose estimated error is held to the same tolerances
+ * (see sim.c); with exact_output the run lands on every output time
+ * instead. The run lands exactly on the final time and on the probe time.
+ * With a control rate, the torque is computed at every multiple of 1/rate
+ * and held (zero-order hold), and the driver restarts at each of those
+ * instants; it restarts too at restart_time, where the torque law's
  * derivatives jump (a plan's end, where the reference's third derivative
  * does). */
 #ifndef WS_SIM_H
@@ -52,6 +57,9 @@ typedef struct ws_sim_config {
     double rtol, atol;          /* > 0 */
     double duration;            /* > 0 */
     double dt_out;              /* > 0 */
+    /* Non-zero: land on every output time (each output interval ends a
+     * step); 0: interpolate the rows between the steps. */
+    int exact_output;
     double control_rate;        /* Hz; 0 for continuous control */
     unsigned long max_steps;    /* accepted steps over the run; 0: no limit */
     const double *x0;           /* nq + nnu */

@@ -701,6 +701,7 @@ int main(int argc, char **argv)
     cfg.atol = o.atol;
     cfg.duration = duration;
     cfg.dt_out = o.dt_out;
+    cfg.exact_output = o.exact_output;
     cfg.control_rate = o.control_rate;
     cfg.max_steps = o.max_steps;
     cfg.x0 = x0;
