@@ -102,6 +102,7 @@ int ws_dense_fit_next(ws_dense *d, int final)
     }
     fit(d, slots, nodes);
     d->ta = d->t[slots[0]];
+    d->ya = d->y + slots[0] * d->n;
     d->tb = d->t[slots[1]];
     d->fitted++;
     return nodes;

@@ -31,6 +31,7 @@ typedef struct ws_dense {
     long pushed;                 /* nodes pushed since the last clear */
     long fitted;                 /* intervals fitted since then */
     double ta, tb;               /* the fitted interval */
+    const double *ya;            /* the state at ta */
 } ws_dense;
 
 /* The doubles ws_dense_init needs for n components. */
@@ -52,7 +53,7 @@ double *ws_dense_push(ws_dense *d, double t, const double y[], const double f[])
  * and node k - 1, or at the start nodes k + 2 and k + 3. With final (no
  * more nodes will come), any interval left, with the neighbours held.
  * Returns the number of nodes used (2 to 4), 0 when none is ready; the
- * interval is [d->ta, d->tb]. */
+ * interval is [d->ta, d->tb], the state at ta d->ya. */
 int ws_dense_fit_next(ws_dense *d, int final);
 
 /* The fitted interpolant at t into y[n]. */

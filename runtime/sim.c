@@ -62,6 +62,10 @@ typedef struct dense_out {
     int f_in, f_out;     /* the stepper leaves f at a step's start in dydt_in, at its end in dydt_out */
     double *f_start;     /* a stretch's first node, whose f the first step's dydt_in fills */
     double t_row;        /* the time of the latest row */
+    /* Integrates the rows of an interval the interpolant cannot serve from
+     * its start; allocated when first needed. */
+    const gsl_odeiv2_system *sys;
+    gsl_odeiv2_driver *redo;
 } dense_out;
 
 typedef struct sim {
@@ -370,12 +374,16 @@ static int after_step(sim *s, double t0, double t, const double y[], double *dyd
  * of the interval peaks. When it is e on an interval of length h, with the
  * lower degree's error growing as h^p, the step that would meet the
  * tolerance is h e^(-1/p); the steps after it are capped at 0.9 of that.
- * The rows of that interval are out already (re-taking two steps to redo
- * them would cost what the cap saves); on a smooth solution the error
- * constant changes slowly from step to step, so the cap set by one interval
- * holds the next ones. Only intervals that carry rows set the cap: where
- * dt_out is coarser than the steps, no row reads the interpolant between
- * them, and the steps are the stepper's alone.
+ * On a smooth solution the error constant changes slowly from step to
+ * step, so the cap set by one interval holds the next ones. Where it does
+ * not (a stretch of one step between two control samples gets a cubic, not
+ * the degree 7 the cap came from), an interval whose estimate exceeds the
+ * tolerance does not give its rows: they are integrated from its start
+ * instead, by a driver of the same stepper and tolerances (its rhs
+ * evaluations counted, its steps not: they are not steps of the run). Only
+ * intervals that carry rows set the cap: where dt_out is coarser than the
+ * steps, no row reads the interpolant between them, and the steps are the
+ * stepper's alone.
  *
  * f at the nodes costs nothing: GSL's explicit steppers evaluate it at the
  * new state into the evolve's dydt_out, and at a step's start into its
@@ -390,27 +398,44 @@ static int dense_rows(sim *s, int final, double *dydt, double *tau)
     const double dt = s->cfg->dt_out, atol = s->cfg->atol, rtol = s->cfg->rtol;
     while (ws_dense_fit_next(&o->d, final) > 0) {
         const double ta = o->d.ta, h = o->d.tb - ta;
-        double e = 0.0;
-        int rows = 0, k;
-        for (;;) {
-            const double to = s->k_out * dt;
-            int status;
-            if (!(to <= o->d.tb && to < o->limit))
-                break;
-            ws_dense_eval(&o->d, to, o->yi);
+        double e = 0.0, t = ta, to;
+        int k, redo, status;
+        const double k0 = s->k_out;
+        for (k = 0; (to = (k0 + k) * dt) <= o->d.tb && to < o->limit; k++)
             e = fmax(e, ws_dense_error(&o->d, to, atol, rtol));
-            o->t_row = to;
-            status = emit_row(s, to, o->yi, dydt, tau);
-            if (status)
-                return status;
-            s->k_out += 1.0;
-            rows++;
-        }
-        if (!rows)
+        if (k == 0)
             continue;
         for (k = 1; k <= 3; k++)
             e = fmax(e, ws_dense_error(&o->d, ta + 0.25 * k * h, atol, rtol));
         o->h_cap = e > 0.0 ? 0.9 * h * pow(e, -1.0 / ws_dense_error_order(&o->d)) : HUGE_VAL;
+        redo = !(e <= 1.0);
+        if (redo) {
+            if (!o->redo) {
+                o->redo = gsl_odeiv2_driver_alloc_y_new(o->sys, s->cfg->stepper, h, atol, rtol);
+                if (!o->redo) {
+                    s->what = "out of memory";
+                    return GSL_ENOMEM;
+                }
+            }
+            gsl_odeiv2_driver_reset_hstart(o->redo, h);
+            memcpy(o->yi, o->d.ya, sizeof(double) * (size_t)(s->nx + 1));
+        }
+        for (; (to = s->k_out * dt) <= o->d.tb && to < o->limit; s->k_out += 1.0) {
+            if (redo) {
+                status = gsl_odeiv2_driver_apply(o->redo, &t, to, o->yi);
+                if (status) {
+                    if (status != GSL_EBADFUNC)
+                        s->what = "the step size underflowed: the tolerance cannot be met";
+                    return status;
+                }
+            } else {
+                ws_dense_eval(&o->d, to, o->yi);
+            }
+            o->t_row = to;
+            status = emit_row(s, to, o->yi, dydt, tau);
+            if (status)
+                return status;
+        }
     }
     return 0;
 }
@@ -648,6 +673,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         dense.h_cap = HUGE_VAL;
         dense.f_in = cfg->stepper->can_use_dydt_in;
         dense.f_out = cfg->stepper->gives_exact_dydt_out;
+        dense.sys = &sys;
         s.dense = &dense;
     }
     for (i = 0; i < s.nx; i++)
@@ -790,6 +816,8 @@ done_sim:
 done:
     if (d)
         gsl_odeiv2_driver_free(d);
+    if (s.dense && s.dense->redo)
+        gsl_odeiv2_driver_free(s.dense->redo);
     sim_free(&s);
     gsl_set_error_handler(old_handler);
     return status;
