@@ -82,23 +82,26 @@ static void fit(ws_dense *d, const int slots[], int nodes)
 
 int ws_dense_fit_next(ws_dense *d, int final)
 {
-    /* The neighbours in order of preference: the nearer first, the next
-     * step's end before the previous step's start (it is the one missing at
-     * a segment's start, where the stencil then reaches two steps ahead). */
-    static const int offset[] = { 2, -1, 3, -2 };
+    /* The nodes in order of preference: the interval's ends, then outward,
+     * the later side first; at a stretch's start, where there is nothing
+     * before, the stencil reaches further ahead. */
+    static const int offset[] = { 0, 1, 2, -1, 3, -2, 4, -3, 5, -4, 6, -5 };
     const long k = d->fitted, newest = d->pushed - 1;
-    int slots[WS_DENSE_NODES], nodes = 2, i;
+    int slots[WS_DENSE_NODES], nodes = 0, i;
 
     if (k + 1 > newest)
         return 0;
-    if (!final && !((k >= 1 && k + 2 <= newest) || k + 3 <= newest))
-        return 0;
-    slots[0] = slot_of(d, k);
-    slots[1] = slot_of(d, k + 1);
-    for (i = 0; i < 4 && nodes < WS_DENSE_NODES; i++) {
-        const int s = slot_of(d, k + offset[i]);
-        if (s >= 0)
-            slots[nodes++] = s;
+    for (i = 0; i < (int)(sizeof offset / sizeof offset[0]) && nodes < WS_DENSE_NODES; i++) {
+        const long g = k + offset[i];
+        if (g < 0)
+            continue;
+        if (g > newest) {
+            if (!final)
+                return 0;   /* wait for it */
+            continue;
+        }
+        if (slot_of(d, g) >= 0)
+            slots[nodes++] = slot_of(d, g);
     }
     fit(d, slots, nodes);
     d->ta = d->t[slots[0]];

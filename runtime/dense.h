@@ -1,20 +1,21 @@
 /* dense.h: dense output of an ODE solution between accepted steps.
  *
  * A Hermite interpolant through the states y and derivatives f = y' at the
- * ends of consecutive accepted steps: an interval's own two ends and up to
- * two neighbours (the next step's end, then the previous step's start), so
- * degree 3, 5 or 7. All nodes must lie in one smooth stretch of the
- * solution: clear the nodes wherever f may jump (a restart of the stepper).
+ * ends of consecutive accepted steps: an interval's own two ends and the
+ * nearest others up to WS_DENSE_NODES in all (outward, the later side
+ * first), so degree up to 2 WS_DENSE_NODES - 1. All nodes must lie in one
+ * smooth stretch of the solution: clear the nodes wherever f may jump (a
+ * restart of the stepper).
  *
  * Its error estimate is the difference to the interpolant without the last
- * neighbour added (two orders lower): it estimates the lower one's error,
- * and so bounds the returned interpolant's conservatively. */
+ * node added (two orders lower): it estimates the lower one's error, and so
+ * bounds the returned interpolant's conservatively. */
 #ifndef WS_DENSE_H
 #define WS_DENSE_H
 
 #include <stddef.h>
 
-#define WS_DENSE_NODES 4
+#define WS_DENSE_NODES 6
 
 typedef struct ws_dense {
     int n;                       /* components */
@@ -49,10 +50,11 @@ void ws_dense_clear(ws_dense *d);
 double *ws_dense_push(ws_dense *d, double t, const double y[], const double f[]);
 
 /* Fit the interpolant for the next interval not fitted yet, from node k to
- * k + 1 (counted from the last clear), if its neighbours are in: node k + 2
- * and node k - 1, or at the start nodes k + 2 and k + 3. With final (no
- * more nodes will come), any interval left, with the neighbours held.
- * Returns the number of nodes used (2 to 4), 0 when none is ready; the
+ * k + 1 (counted from the last clear), once every node its stencil wants
+ * is in: k + 2, k - 1, k + 3, k - 2, ... as far as they exist, up to
+ * WS_DENSE_NODES. With final (no more nodes will come), any interval left,
+ * with the nodes held.
+ * Returns the number of nodes used (2 to WS_DENSE_NODES), 0 when none is ready; the
  * interval is [d->ta, d->tb], the state at ta d->ya. */
 int ws_dense_fit_next(ws_dense *d, int final);
 

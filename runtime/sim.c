@@ -357,37 +357,42 @@ static int after_step(sim *s, double t0, double t, const double y[], double *dyd
 
 /* ---- dense output ------------------------------------------------------ *
  * Rows between landings come from a Hermite interpolant through y and f at
- * the ends of the accepted steps (dense.h): an interval's two ends and its
- * neighbours, the next step's end and the previous step's start, so degree
- * 7 inside a stretch of steps, 5 or 3 in stretches of two steps or one. Its
- * error on a step of size h is O(h^8) against rk8pd's local O(h^9), and the
- * nodes carry the stepper's own error, so the rows are as good as the
- * states at the steps wherever the steps are short enough for the
- * interpolant; rk8pd's tolerance alone does not make them so.
+ * the ends of the accepted steps (dense.h): an interval's two ends and the
+ * four nearest step ends around it, so degree 11 inside a stretch of five
+ * steps or more, lower in shorter ones. Its error on steps of size h is
+ * O(h^12), beyond rk8pd's local O(h^9), and the nodes carry the stepper's
+ * own error, so the rows are as good as the states at the steps wherever
+ * the steps are short enough for the interpolant; the stepper's tolerance
+ * alone does not make them so.
  *
- * The error control: the interpolant less its last neighbour (degree two
- * lower) differs from it by about that lower one's error, an estimate (and
- * so a bound for the higher degree's error, which is smaller by a factor of
- * order h^2) in units of the stepper's tolerance, atol + rtol |y|,
- * component by component. It is taken at the interval's rows and at a
- * quarter, half and three quarters of the way, where the error polynomial
- * of the interval peaks. When it is e on an interval of length h, with the
- * lower degree's error growing as h^p, the step that would meet the
- * tolerance is h e^(-1/p); the steps after it are capped at 0.9 of that.
- * On a smooth solution the error constant changes slowly from step to
- * step, so the cap set by one interval holds the next ones. Where it does
- * not (a stretch of one step between two control samples gets a cubic, not
- * the degree 7 the cap came from), an interval whose estimate exceeds the
- * tolerance does not give its rows: they are integrated from its start
- * instead, by a driver of the same stepper and tolerances (its rhs
- * evaluations counted, its steps not: they are not steps of the run). Only
- * intervals that carry rows set the cap: where dt_out is coarser than the
- * steps, no row reads the interpolant between them, and the steps are the
- * stepper's alone.
+ * The error control: the interpolant less its last node (degree two lower)
+ * differs from it by about that lower one's error, an estimate (and so a
+ * bound for the full degree's error, smaller by a factor of order h^2) in
+ * units of the stepper's tolerance, atol + rtol |y|, component by
+ * component. It is taken at the interval's rows and at a quarter, half and
+ * three quarters of the way, where the error polynomial of the interval
+ * peaks. When it is e on an interval of length h, with the lower degree's
+ * error growing as h^p, the step that meets the target error e_t is
+ * h (e_t / e)^(1/p); the steps after it are capped at that. On a smooth
+ * solution the error constant changes slowly from step to step, so the cap
+ * set by one interval holds the next ones. Where it does not, an interval
+ * whose estimate exceeds the tolerance does not give its rows: they are
+ * integrated from its start instead, by a driver of the same stepper and
+ * tolerances (its rhs evaluations counted, its steps not: they are not
+ * steps of the run). Only intervals that carry rows set the cap: where
+ * dt_out is coarser than the steps, no row reads the interpolant between
+ * them, and the steps are the stepper's alone.
  *
  * f at the nodes costs nothing: GSL's explicit steppers evaluate it at the
  * new state into the evolve's dydt_out, and at a step's start into its
  * dydt_in; only steppers that do not give it are asked for it (counted). */
+
+/* The error the cap aims at, in units of the tolerance. The estimate varies
+ * by a factor of 3 to 10 from one interval to the next, and the cap acts
+ * two or three steps after the interval that set it, so it aims well below
+ * the tolerance, which costs little at the estimate's order of 10 inside a
+ * stretch: 0.03^(1/10) = 0.7 of the step that would just meet it. */
+#define CAP_TARGET 0.03
 
 /* The rows the fitted intervals now allow: every output time in (ta, tb]
  * before the limit, and the cap from those intervals. final: the stretch
@@ -407,7 +412,7 @@ static int dense_rows(sim *s, int final, double *dydt, double *tau)
             continue;
         for (k = 1; k <= 3; k++)
             e = fmax(e, ws_dense_error(&o->d, ta + 0.25 * k * h, atol, rtol));
-        o->h_cap = e > 0.0 ? 0.9 * h * pow(e, -1.0 / ws_dense_error_order(&o->d)) : HUGE_VAL;
+        o->h_cap = e > 0.0 ? h * pow(CAP_TARGET / e, 1.0 / ws_dense_error_order(&o->d)) : HUGE_VAL;
         redo = !(e <= 1.0);
         if (redo) {
             if (!o->redo) {
@@ -737,11 +742,18 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
 
         /* With dense output only the other events are landings; the rows
          * before one come from the interpolant, and one within snap of it
-         * is taken there, as when every row is a landing. */
-        if (!s.dense && t_out < tn) tn = t_out;
+         * is taken there, as when every row is a landing. A stretch to the
+         * next landing shorter than the interpolant's stencil of
+         * WS_DENSE_NODES - 1 steps (the control period of a fast zero-order
+         * hold) would get a low degree and then integrate its rows again:
+         * there the rows are landings too. d->h is the stepper's proposal
+         * (GSL does not shorten it for a step cut short at a landing). */
         if (t_ctl < tn) tn = t_ctl;
         if (t_tf < tn) tn = t_tf;
         if (t_probe < tn) tn = t_probe;
+        if (t_out < tn &&
+            (!s.dense || tn - t < (WS_DENSE_NODES - 1) * fmin(d->h, dense.h_cap)))
+            tn = t_out;
         if (s.dense)
             t_out = fmax(t_out, floor(tn / cfg->dt_out + 0.5) * cfg->dt_out);
         at_end = T - tn <= snap;

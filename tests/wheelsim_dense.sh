@@ -2,8 +2,8 @@
 # Dense output: rows interpolated between the steps the tolerances chose
 # agree with --exact-output's rows, which end a step at every output time,
 # for every model the planner accepts (the paper scenario), every model in
-# free motion, HILARE over 6 s of free motion and under a sampled (zero-order
-# hold) controller; and at a fine --dt-out the dense run takes far fewer steps.
+# free motion, HILARE over 6 s of free motion and under sampled (zero-order
+# hold) torques; and at a fine --dt-out the dense run takes far fewer steps.
 #
 # The bound. Each run holds every step's local error to atol + rtol |y|
 # (GSL's y control, per component), so each run's global error at a row is
@@ -55,7 +55,7 @@ agree() {
                 if (r > w) { w = r; wc = name[i]; wt = $1 }
             }
         }
-        END { printf "%.3g %s %s\n", w, wc, wt }' "$tmp/exact.csv" "$tmp/out.csv") ||
+        END { printf "%.3g %s %s\n", w, wc == "" ? "none" : wc, wt == "" ? "-" : wt }' "$tmp/exact.csv" "$tmp/out.csv") ||
         fail "$name: $worst"
     # shellcheck disable=SC2086
     set -- $worst
@@ -78,6 +78,10 @@ for f in "$(dirname "$0")"/../models/*.toml; do
     agree "$m free motion" --model "$m" --controller none --torque "$(repeat "$(ninputs "$m")" 0.05)" --tf 0.5
 done
 agree "hilare 6 s free motion" --controller none --torque 0.5,0.3 --tf 6
+# A zero-order hold restarts the stepper at every sample: at 1 Hz the
+# stretches between samples are long enough to interpolate in; at 50 Hz
+# they are shorter than the interpolant's stencil, and the rows land.
+agree "hilare free motion, 1 Hz hold" --controller none --torque 0.5,0.3 --tf 6 --control-rate 1
 agree "hilare at 50 Hz control" --control-rate 50 --dt-out 0.005
 
 # Fine output: the exact run ends a step at each of its 6000 rows; the dense
