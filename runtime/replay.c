@@ -183,6 +183,25 @@ void ws_replay_free(ws_replay *r)
     r->nrow = 0;
 }
 
+double ws_replay_next_row(void *ctx, double t)
+{
+    const ws_replay *r = ctx;
+    long lo = 0, hi = r->nrow - 1;
+    if (t >= r->t[hi])
+        return HUGE_VAL;
+    if (t < r->t[0])
+        return r->t[0];
+    /* t[lo] <= t < t[hi] */
+    while (hi - lo > 1) {
+        const long mid = lo + (hi - lo) / 2;
+        if (r->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return r->t[hi];
+}
+
 int ws_replay_torque(void *ctx, double t, const double x[], double tau[])
 {
     const ws_replay *r = ctx;

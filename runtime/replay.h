@@ -36,4 +36,9 @@ void ws_replay_free(ws_replay *r);
 /* The simulator's torque callback; ctx is a ws_replay. Always returns 0. */
 int ws_replay_torque(void *ctx, double t, const double x[], double tau[]);
 
+/* The simulator's break callback (sim.h): the first row's time after t,
+ * where the torque jumps (held) or its slope does (linear); HUGE_VAL past
+ * the last row. ctx is a ws_replay. */
+double ws_replay_next_row(void *ctx, double t);
+
 #endif

@@ -702,7 +702,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     }
 
     /* Event times: outputs k dt_out, control samples k / rate, the plan's
-     * end and the final time. Those closer than `snap` are one event: the
+     * end, the torque law's breaks and the final time. Those closer than `snap` are one event: the
      * products k dt carry rounding of a few ulp of t, far below snap, and
      * snap is far below any spacing the user asked for. */
     T = cfg->duration;
@@ -736,9 +736,10 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         const double t_ctl = s.held ? k_ctl / cfg->control_rate : T;
         const double t_tf = tf_pending ? cfg->restart_time : T;
         const double t_probe = probe_pending ? cfg->probe_time : T;
+        const double t_brk = cfg->next_break ? cfg->next_break(cfg->torque_ctx, t + snap) : T;
         double t_out = s.k_out * cfg->dt_out;
         double tn = T;
-        int at_out, at_ctl, at_tf, at_end, at_probe;
+        int at_out, at_ctl, at_tf, at_brk, at_end, at_probe;
 
         /* With dense output only the other events are landings; the rows
          * before one come from the interpolant, and one within snap of it
@@ -751,6 +752,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         if (t_ctl < tn) tn = t_ctl;
         if (t_tf < tn) tn = t_tf;
         if (t_probe < tn) tn = t_probe;
+        if (t_brk < tn) tn = t_brk;
         if (t_out < tn &&
             (!s.dense || tn - t < (WS_DENSE_NODES - 1) * fmin(d->h, dense.h_cap)))
             tn = t_out;
@@ -760,6 +762,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         at_out = at_end || fabs(t_out - tn) <= snap;
         at_ctl = s.held && t_ctl - tn <= snap;
         at_tf = tf_pending && t_tf - tn <= snap;
+        at_brk = cfg->next_break && t_brk - tn <= snap;
         at_probe = probe_pending && t_probe - tn <= snap;
         /* Land exactly on the final time, else exactly on the output
          * sample, else on the probe. */
@@ -785,7 +788,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         if (status)
             goto done_sim;
         t = tn;
-        if (at_ctl || at_tf)
+        if (at_ctl || at_tf || at_brk)
             gsl_odeiv2_driver_reset(d);
         if (at_ctl) {
             status = cfg->torque(cfg->torque_ctx, t, y, s.tau_held);

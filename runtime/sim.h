@@ -18,7 +18,7 @@
  * and held (zero-order hold), and the driver restarts at each of those
  * instants; it restarts too at restart_time, where the torque law's
  * derivatives jump (a plan's end, where the reference's third derivative
- * does). */
+ * does), and at the torque law's own breaks (next_break). */
 #ifndef WS_SIM_H
 #define WS_SIM_H
 
@@ -53,6 +53,10 @@ typedef struct ws_sim_config {
     /* A time in (0, duration) where the torque law's derivatives jump (a
      * plan's end), at which the stepper restarts; 0: none. */
     double restart_time;
+    /* When not NULL, the first time after t at which the torque law or one
+     * of its derivatives jumps (a logged input's next row), HUGE_VAL for
+     * none; called with torque_ctx. The run lands and restarts there. */
+    double (*next_break)(void *ctx, double t);
     const gsl_odeiv2_step_type *stepper;
     double rtol, atol;          /* > 0 */
     double duration;            /* > 0 */

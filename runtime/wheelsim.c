@@ -696,6 +696,7 @@ int main(int argc, char **argv)
     cfg.reference = planp ? ws_plan_reference : posture ? ws_posture_plan_reference : NULL;
     cfg.reference_ctx = posture ? (void *)&pplan : (void *)&plan;
     cfg.restart_time = planp ? plan.tf : posture ? pplan.tf : 0.0;
+    cfg.next_break = o.inputs ? ws_replay_next_row : NULL;
     cfg.stepper = o.stepper;
     cfg.rtol = o.rtol;
     cfg.atol = o.atol;

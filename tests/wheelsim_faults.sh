@@ -7,7 +7,11 @@ set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
 paper_model
 
-ws 0
+# The step-limit check below compares rows byte for byte, which holds where
+# every row is a landing: dense output fits the rows before a failure from
+# the steps up to it alone, not from the steps after them as the good run
+# does, so they differ in their last digits.
+ws 0 --exact-output
 cp "$tmp/out.csv" "$tmp/full.csv"
 
 # expect_failure CAUSE [GOOD.csv]: exit 1 was checked by ws; the first line
@@ -68,7 +72,7 @@ lt 0 "$(rows "$tmp/out.csv")" || fail "--atol 1e-300: no rows kept"
 ok "absurd tolerances: refused (exit 2) or stopped cleanly (exit 1, $(rows "$tmp/out.csv") rows kept)"
 
 # The step limit, on the paper run: the rows are the good run's.
-ws 1 --max-steps 50
+ws 1 --max-steps 50 --exact-output
 expect_failure "step limit \(--max-steps 50\)" "$tmp/full.csv"
 lt 0 "$(rows "$tmp/out.csv")" || fail "--max-steps 50: no rows kept"
 ok "--max-steps 50: exit 1, $(rows "$tmp/out.csv") rows kept, identical to the good run's"

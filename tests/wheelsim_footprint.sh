@@ -107,19 +107,25 @@ check_footprint() {
     done
 }
 
+# The rolling check holds a wheel's chord to its bar's direction to 1e-9
+# rad where the centre has moved as little as 1e-9 m: at the first rows,
+# starting from rest, that asks the castor angles for far less than the
+# tolerance rtol |beta| (1.6e-10 rad) that interpolated rows are held to,
+# while the first steps of a run, still tiny, land on those rows with
+# rounding errors only. So these runs land on every row (--exact-output).
 for model in $("$WS" --list-models | cut -f1); do
     WSBIN=$WS
     if "$WS" --describe "$model" | grep -q "Campion class (2,0)"; then
         for to in 1.5,-0.4,0 1.5,-0.4,1.0; do
             # A finer output step keeps each interval's turn small.
-            ws 0 --model "$model" --to "$to" --dt-out 0.002 --footprint "$tmp/fp.csv"
+            ws 0 --model "$model" --to "$to" --dt-out 0.002 --exact-output --footprint "$tmp/fp.csv"
             check_footprint "$model" "$tmp/fp.csv" "$tmp/out.csv"
         done
     else
         # No planner for its class: small constant torques, open loop.
         n=$(ninputs "$model")
         ws 0 --model "$model" --controller none --torque "$(repeat "$n" 0.05)" \
-            --tf 0.5 --dt-out 0.002 --footprint "$tmp/fp.csv"
+            --tf 0.5 --dt-out 0.002 --exact-output --footprint "$tmp/fp.csv"
         check_footprint "$model" "$tmp/fp.csv" "$tmp/out.csv"
     fi
     ok "$model: one block per row, wheels as --describe lists them, rigid, rolling along their bars"
@@ -127,7 +133,7 @@ done
 
 # The same file, with no goal: an open-loop run of the paper's model.
 paper_model
-ws 0 --controller none --torque 1,2 --duration 1 --dt-out 0.002 --footprint "$tmp/fp.csv"
+ws 0 --controller none --torque 1,2 --duration 1 --dt-out 0.002 --exact-output --footprint "$tmp/fp.csv"
 check_footprint "$PAPER" "$tmp/fp.csv" "$tmp/out.csv"
 ok "open loop: footprint written"
 
