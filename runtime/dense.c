@@ -80,7 +80,7 @@ static void fit(ws_dense *d, const int slots[], int nodes)
     }
 }
 
-int ws_dense_fit_next(ws_dense *d, int final)
+int ws_dense_fit_next(ws_dense *d, int final, double t_row)
 {
     /* The nodes in order of preference: the interval's ends, then outward,
      * the later side first; at a stretch's start, where there is nothing
@@ -103,10 +103,12 @@ int ws_dense_fit_next(ws_dense *d, int final)
         if (slot_of(d, g) >= 0)
             slots[nodes++] = slot_of(d, g);
     }
-    fit(d, slots, nodes);
     d->ta = d->t[slots[0]];
     d->ya = d->y + slots[0] * d->n;
     d->tb = d->t[slots[1]];
+    d->nz = 0;
+    if (t_row <= d->tb)
+        fit(d, slots, nodes);
     d->fitted++;
     return nodes;
 }

@@ -55,8 +55,11 @@ double *ws_dense_push(ws_dense *d, double t, const double y[], const double f[])
  * WS_DENSE_NODES. With final (no more nodes will come), any interval left,
  * with the nodes held.
  * Returns the number of nodes used (2 to WS_DENSE_NODES), 0 when none is ready; the
- * interval is [d->ta, d->tb], the state at ta d->ya. */
-int ws_dense_fit_next(ws_dense *d, int final);
+ * interval is [d->ta, d->tb], the state at ta d->ya. The interpolant is
+ * built only when t_row, the next time it is wanted at, is at most tb
+ * (d->nz is 0 otherwise): most intervals carry no row when the output is
+ * sparse. */
+int ws_dense_fit_next(ws_dense *d, int final, double t_row);
 
 /* The fitted interpolant at t into y[n]. */
 void ws_dense_eval(const ws_dense *d, double t, double y[]);

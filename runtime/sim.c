@@ -401,7 +401,7 @@ static int dense_rows(sim *s, int final, double *dydt, double *tau)
 {
     dense_out *o = s->dense;
     const double dt = s->cfg->dt_out, atol = s->cfg->atol, rtol = s->cfg->rtol;
-    while (ws_dense_fit_next(&o->d, final) > 0) {
+    while (ws_dense_fit_next(&o->d, final, s->k_out * dt) > 0) {
         const double ta = o->d.ta, h = o->d.tb - ta;
         double e = 0.0, t = ta, to;
         int k, redo, status;

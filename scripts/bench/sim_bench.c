@@ -3,7 +3,9 @@
  *   sim_bench MODEL DURATION TOL TAU,TAU.. X0,X0..
  *
  * Runs ws_sim_run, the loop wheelsim runs, with rk8pd at rtol = atol = TOL,
- * controller none, and one output row at the end. Prints the final state
+ * controller none, and one output row at the end, where the run lands: no
+ * row is interpolated, so the accuracy compared is the integration's at
+ * the final state, as wheelsim's --dt-out DURATION run in the same row. Prints the final state
  * (%.17g, space-separated) on the first line, then "wall_s W" (the
  * ws_sim_run call alone, as simbody_hilare --stats times its integrator loop
  * alone) and "rhs_evals N". The process's start-up, option parsing and CSV
