@@ -86,9 +86,15 @@ int ws_dense_fit_next(ws_dense *d, int final, double t_row)
      * the later side first; at a stretch's start, where there is nothing
      * before, the stencil reaches further ahead. */
     static const int offset[] = { 0, 1, 2, -1, 3, -2, 4, -3, 5, -4, 6, -5 };
-    const long k = d->fitted, newest = d->pushed - 1;
+    const long newest = d->pushed - 1;
+    long k;
     int slots[WS_DENSE_NODES], nodes = 0, i;
 
+    /* Intervals whose start was dropped before they were fitted (the
+     * caller pushed past them) cannot be any more. */
+    if (d->fitted < d->pushed - d->count)
+        d->fitted = d->pushed - d->count;
+    k = d->fitted;
     if (k + 1 > newest)
         return 0;
     for (i = 0; i < (int)(sizeof offset / sizeof offset[0]) && nodes < WS_DENSE_NODES; i++) {

@@ -53,7 +53,8 @@ double *ws_dense_push(ws_dense *d, double t, const double y[], const double f[])
  * k + 1 (counted from the last clear), once every node its stencil wants
  * is in: k + 2, k - 1, k + 3, k - 2, ... as far as they exist, up to
  * WS_DENSE_NODES. With final (no more nodes will come), any interval left,
- * with the nodes held.
+ * with the nodes held. Call it after every push until it returns 0: an
+ * interval whose start has been dropped is skipped.
  * Returns the number of nodes used (2 to WS_DENSE_NODES), 0 when none is ready; the
  * interval is [d->ta, d->tb], the state at ta d->ya. The interpolant is
  * built only when t_row, the next time it is wanted at, is at most tb

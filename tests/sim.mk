@@ -1,7 +1,7 @@
 # wheelsim tests, with the valgrind check and fault injection.
 #
-# Unit tests (cmocka) of the planner, the controller and the integration
-# loop run on tests/unicycle_model.c, a hand-written model with closed-form
+# Unit tests (cmocka) of the planner, the controller, the dense-output
+# interpolant and the integration loop run on tests/unicycle_model.c, a hand-written model with closed-form
 # dynamics. $(SIMT)/wheelsim_unicycle is wheelsim's own main() linked with
 # that model only: its fail_x parameter forces an integration failure.
 # The tests/wheelsim_*.sh scripts drive the real $(BUILD)/wheelsim, and
@@ -28,6 +28,9 @@ $(SIMT)/test_footprint: $(SIMT)/test_footprint.o $(SIMT)/unicycle_model.o $(BUIL
 $(SIMT)/test_sim: $(SIMT)/test_sim.o $(SIMT)/unicycle_model.o $(WS_LIB_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
+$(SIMT)/test_dense: $(SIMT)/test_dense.o $(BUILD)/runtime/dense.o
+	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
+
 $(SIMT)/unicycle_registry.c: scripts/model-registry
 	@mkdir -p $(dir $@)
 	scripts/model-registry unicycle >$@
@@ -43,10 +46,10 @@ $(SIMT)/wheelsim_all: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(TEST_MODEL_OBJS)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS_SAN) $^ $(GSL_LIBS) -lm -o $@
 
-TEST_BINS += $(BUILD)/wheelsim $(SIMT)/wheelsim_all $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim \
+TEST_BINS += $(BUILD)/wheelsim $(SIMT)/wheelsim_all $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/test_dense \
              $(SIMT)/test_footprint \
              $(SIMT)/wheelsim_unicycle
-TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/test_footprint \
+TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/test_dense $(SIMT)/test_footprint \
              tests/wheelsim_paper.sh tests/wheelsim_mismatch.sh tests/wheelsim_sampled.sh \
              tests/wheelsim_free_motion.sh tests/wheelsim_work.sh tests/wheelsim_models.sh \
              tests/wheelsim_bad_input.sh tests/wheelsim_inputs.sh tests/wheelsim_failure.sh tests/wheelsim_faults.sh \

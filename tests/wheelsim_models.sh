@@ -104,7 +104,7 @@ done
 # --help documents every option and exits 0.
 ws 0 --help
 for o in --model --controller --torque --param --plant-param --from --to --init --tf \
-         --duration --path-gain --stepper --rtol --atol --dt-out --control-rate --max-steps --out \
+         --duration --path-gain --stepper --rtol --atol --dt-out --exact-output --control-rate --max-steps --out \
          --goal-tol; do
     grep -q -- "$o " "$tmp/out.csv" || fail "--help does not document $o"
 done
