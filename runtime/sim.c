@@ -62,6 +62,7 @@ typedef struct dense_out {
     int f_in, f_out;     /* the stepper leaves f at a step's start in dydt_in, at its end in dydt_out */
     double *f_start;     /* a stretch's first node, whose f the first step's dydt_in fills */
     double t_row;        /* the time of the latest row */
+    int failed;          /* a row failed: no more are written */
     /* Integrates the rows of an interval the interpolant cannot serve from
      * its start; allocated when first needed. */
     const gsl_odeiv2_system *sys;
@@ -401,7 +402,7 @@ static int dense_rows(sim *s, int final, double *dydt, double *tau)
 {
     dense_out *o = s->dense;
     const double dt = s->cfg->dt_out, atol = s->cfg->atol, rtol = s->cfg->rtol;
-    while (ws_dense_fit_next(&o->d, final, s->k_out * dt) > 0) {
+    while (!o->failed && ws_dense_fit_next(&o->d, final, s->k_out * dt) > 0) {
         const double ta = o->d.ta, h = o->d.tb - ta;
         double e = 0.0, t = ta, to;
         int k, redo, status;
@@ -431,6 +432,7 @@ static int dense_rows(sim *s, int final, double *dydt, double *tau)
                 if (status) {
                     if (status != GSL_EBADFUNC)
                         s->what = "the step size underflowed: the tolerance cannot be met";
+                    o->failed = 1;
                     return status;
                 }
             } else {
@@ -438,8 +440,10 @@ static int dense_rows(sim *s, int final, double *dydt, double *tau)
             }
             o->t_row = to;
             status = emit_row(s, to, o->yi, dydt, tau);
-            if (status)
+            if (status) {
+                o->failed = 1;
                 return status;
+            }
         }
     }
     return 0;
@@ -451,6 +455,7 @@ static int dense_end(sim *s, double *dydt, double *tau)
 {
     int status = dense_rows(s, 1, dydt, tau);
     ws_dense_clear(&s->dense->d);
+    s->dense->f_start = NULL;
     return status;
 }
 
@@ -702,9 +707,10 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     }
 
     /* Event times: outputs k dt_out, control samples k / rate, the plan's
-     * end, the torque law's breaks and the final time. Those closer than `snap` are one event: the
-     * products k dt carry rounding of a few ulp of t, far below snap, and
-     * snap is far below any spacing the user asked for. */
+     * end, the torque law's breaks and the final time. Those closer than
+     * `snap` are one event: the products k dt carry rounding of a few ulp
+     * of t, far below snap, and snap is far below any spacing the user
+     * asked for. */
     T = cfg->duration;
     spacing = cfg->dt_out;
     if (s.held && 1.0 / cfg->control_rate < spacing)
@@ -776,15 +782,15 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         if (s.dense)
             dense.limit = tn - snap;
         status = advance(&s, d, &st->steps, &t, tn, y, dydt, tau);
-        if (s.dense && s.what != row_failed) {
-            /* The rows up to the last accepted step, after a failure too. */
+        if (s.dense) {
+            /* The rows up to the last accepted step, after a failure of
+             * the stepping too; a row that failed stops the run at its time. */
             const int end_status = dense_end(&s, dydt, tau);
             if (!status)
                 status = end_status;
+            if (dense.failed && s.what == row_failed)
+                t = dense.t_row;
         }
-        /* A row that could not be written stops the run at its time. */
-        if (s.dense && s.what == row_failed)
-            t = dense.t_row;
         if (status)
             goto done_sim;
         t = tn;
