@@ -770,11 +770,16 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         at_tf = tf_pending && t_tf - tn <= snap;
         at_brk = cfg->next_break && t_brk - tn <= snap;
         at_probe = probe_pending && t_probe - tn <= snap;
-        /* Land exactly on the final time, else exactly on the output
-         * sample, else on the probe. */
-        if (at_end)
+        /* Land exactly on the final time, else on a break (a step across
+         * it, even by an ulp, would meet the jump at its last stage and
+         * shrink towards nothing), the output row then an ulp away coming
+         * next, else exactly on the output sample, else on the probe. */
+        if (at_end) {
             tn = T;
-        else if (fabs(t_out - tn) <= snap)
+        } else if (at_brk) {
+            tn = t_brk;
+            at_out = t_out == t_brk;
+        } else if (fabs(t_out - tn) <= snap)
             tn = t_out;
         else if (at_probe)
             tn = t_probe;
