@@ -137,8 +137,22 @@ std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, st
                                  "Input matrix E = S^T B: the inputs' generalised force on nu.",
                                  {q}, "E", "E[NNU*NTAU], row-major", k.E, trig));
 
-    FunctionSpec f{"rhs", "State-space right-hand side" + cite(ref, ref.state_space) + ", written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}, {}, {}, {}};
+    // H, h, E and qdot in one function, so that a plant and a computed-torque
+    // controller at the same parameters share one evaluation of the sines and
+    // cosines (the CSE runs over the four outputs together).
+    FunctionSpec dyn = matrix_function("dynamics",
+                                       "H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: "
+                                       "what a plant and a computed-torque law at the same parameters both need.",
+                                       {x}, "H", "H[NNU*NNU], row-major, symmetric", H, {});
+    dyn.extra_outputs = {{"h", "h[NNU]"}, {"E", "E[NNU*NTAU], row-major"}, {"qdot", "qdot[NQ] = S nu"}};
+    for (size_t i = 0; i < k.nnu(); ++i) dyn.values.push_back({"h[" + std::to_string(i) + "]", h(i, 0)});
+    matrix E = nested(k.E, trig);
+    for (size_t i = 0; i < E.nops(); ++i) dyn.values.push_back({"E[" + std::to_string(i) + "]", E.op(i)});
     matrix snu = k.S.mul(column(k.nu));
+    for (size_t i = 0; i < k.nq(); ++i) dyn.values.push_back({"qdot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
+    fs.push_back(dyn);
+
+    FunctionSpec f{"rhs", "State-space right-hand side" + cite(ref, ref.state_space) + ", written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}, {}, {}, {}};
     for (size_t i = 0; i < k.nq(); ++i) f.values.push_back({"state_dot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
     for (size_t i = 0; i < k.nnu(); ++i) f.values.push_back({"state_dot[" + std::to_string(k.nq() + i) + "]", nudot[i]});
     fs.push_back(f);

@@ -115,6 +115,15 @@ void ackermann_reduced_bias(const ackermann_real q[], const ackermann_real nu[],
  *   out: E[ACKERMANN_NNU*ACKERMANN_NTAU], row-major */
 void ackermann_input_map(const ackermann_real q[], const ackermann_params *p, ackermann_real E[]);
 
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
+ *   out: H[ACKERMANN_NNU*ACKERMANN_NNU], row-major, symmetric
+ *   out: h[ACKERMANN_NNU]
+ *   out: E[ACKERMANN_NNU*ACKERMANN_NTAU], row-major
+ *   out: qdot[ACKERMANN_NQ] = S nu */
+void ackermann_dynamics(const ackermann_real state[], const ackermann_params *p, ackermann_real H[], ackermann_real h[], ackermann_real E[], ackermann_real qdot[]);
+
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]

@@ -325,6 +325,70 @@ void ackermann_baked_input_map(const ackermann_baked_real q[], ackermann_baked_r
     E[5] = ACKERMANN_BAKED_LIT(1.0);
 }
 
+void ackermann_baked_dynamics(const ackermann_baked_real state[], ackermann_baked_real H[], ackermann_baked_real h[], ackermann_baked_real E[], ackermann_baked_real qdot[])
+{
+    const ackermann_baked_real theta = state[2];
+    const ackermann_baked_real delta = state[3];
+    const ackermann_baked_real v = state[8];
+    const ackermann_baked_real ddelta = state[9];
+    const ackermann_baked_real s_theta = ACKERMANN_BAKED_SIN(theta);
+    const ackermann_baked_real c_theta = ACKERMANN_BAKED_COS(theta);
+    const ackermann_baked_real s_delta = ACKERMANN_BAKED_SIN(delta);
+    const ackermann_baked_real c_delta = ACKERMANN_BAKED_COS(delta);
+    const ackermann_baked_real sqrt3 = ACKERMANN_BAKED_SQRT((ACKERMANN_BAKED_LIT(15.600000000000001)*c_delta*s_delta - ACKERMANN_BAKED_LIT(2.25)*c_delta*c_delta + ACKERMANN_BAKED_LIT(29.290000000000003)));
+    const ackermann_baked_real sqrt4 = ACKERMANN_BAKED_SQRT(-(ACKERMANN_BAKED_LIT(15.600000000000001)*c_delta*s_delta + ACKERMANN_BAKED_LIT(2.25)*c_delta*c_delta - ACKERMANN_BAKED_LIT(29.290000000000003)));
+    const ackermann_baked_real tmp0 = ACKERMANN_BAKED_LIT(1.0)/c_delta;
+    const ackermann_baked_real tmp1 = ACKERMANN_BAKED_LIT(1.0)/(sqrt3*sqrt3);
+    const ackermann_baked_real tmp2 = ACKERMANN_BAKED_LIT(1.0)/(sqrt4*sqrt4);
+    const ackermann_baked_real tmp3 = tmp1*c_delta;
+    const ackermann_baked_real tmp4 = tmp2*c_delta;
+    const ackermann_baked_real tmp5 = tmp0*tmp0;
+    const ackermann_baked_real tmp6 = tmp5*tmp1;
+    const ackermann_baked_real tmp7 = tmp5*tmp2;
+    const ackermann_baked_real tmp8 = c_delta*c_delta;
+    const ackermann_baked_real tmp9 = tmp8*tmp1;
+    const ackermann_baked_real tmp10 = tmp8*tmp2;
+    const ackermann_baked_real tmp11 = tmp8*c_delta;
+    const ackermann_baked_real tmp12 = tmp11*c_delta;
+    const ackermann_baked_real tmp13 = ACKERMANN_BAKED_LIT(375.165)*tmp8 - ACKERMANN_BAKED_LIT(248.4225)*tmp12 - ACKERMANN_BAKED_LIT(857.9041000000001);
+    const ackermann_baked_real tmp14 = ACKERMANN_BAKED_LIT(1.0)/tmp13;
+    const ackermann_baked_real tmp15 = (ACKERMANN_BAKED_LIT(865.5420307692308)*tmp0 + ACKERMANN_BAKED_LIT(191.09423076923076)*tmp11 - ACKERMANN_BAKED_LIT(304.3834615384616)*c_delta)*tmp14*s_delta;
+    const ackermann_baked_real tmp16 = tmp12*tmp8;
+    const ackermann_baked_real tmp17 = tmp16*tmp8;
+    const ackermann_baked_real tmp18 = ACKERMANN_BAKED_LIT(643711.1833530001)*tmp8 - ACKERMANN_BAKED_LIT(566994.1397895002)*tmp12 + ACKERMANN_BAKED_LIT(186398.85442500003)*tmp16 - ACKERMANN_BAKED_LIT(61713.73850625001)*tmp17 - ACKERMANN_BAKED_LIT(735999.4447968102);
+    const ackermann_baked_real tmp19 = ACKERMANN_BAKED_LIT(1.0)/tmp18;
+    const ackermann_baked_real tmp20 = ddelta*v;
+    const ackermann_baked_real tmp21 = tmp1*tmp1;
+    const ackermann_baked_real tmp22 = tmp2*tmp2;
+    const ackermann_baked_real tmp23 = tmp5*tmp0;
+    const ackermann_baked_real tmp24 = ddelta*ddelta;
+    const ackermann_baked_real tmp25 = ACKERMANN_BAKED_LIT(69458504.12009186)*tmp17*tmp8 - ACKERMANN_BAKED_LIT(15331081.204068894)*tmp17*tmp12 + ACKERMANN_BAKED_LIT(828363695.121586)*tmp8 - ACKERMANN_BAKED_LIT(910763325.3790492)*tmp12 + ACKERMANN_BAKED_LIT(532541039.3471492)*tmp16 - ACKERMANN_BAKED_LIT(263728897.203052)*tmp17 - ACKERMANN_BAKED_LIT(631416941.2889072);
+    const ackermann_baked_real tmp26 = tmp0*s_delta;
+    const ackermann_baked_real tmp27 = ACKERMANN_BAKED_LIT(11.265384615384615)*tmp0 - ACKERMANN_BAKED_LIT(0.8653846153846153)*c_delta;
+    const ackermann_baked_real tmp28 = ACKERMANN_BAKED_LIT(1.0)/sqrt3;
+    const ackermann_baked_real tmp29 = ACKERMANN_BAKED_LIT(1.0)/sqrt4;
+    H[0] = (ACKERMANN_BAKED_LIT(22.5)*(ACKERMANN_BAKED_LIT(11.265384615384615)*tmp0*tmp1 - ACKERMANN_BAKED_LIT(11.265384615384615)*tmp0*tmp2 - ACKERMANN_BAKED_LIT(0.8653846153846153)*tmp3 + ACKERMANN_BAKED_LIT(0.8653846153846153)*tmp4)*s_delta + ACKERMANN_BAKED_LIT(237.9541697485207)*tmp6 + ACKERMANN_BAKED_LIT(237.9541697485207)*tmp7 - ACKERMANN_BAKED_LIT(66.09583025147928)*tmp9 - ACKERMANN_BAKED_LIT(66.09583025147928)*tmp10 + ACKERMANN_BAKED_LIT(514.2511094674555)*tmp5 + ACKERMANN_BAKED_LIT(30.94166050295858)*tmp1 + ACKERMANN_BAKED_LIT(30.94166050295858)*tmp2 + ACKERMANN_BAKED_LIT(760.7488905325445));
+    H[1] = -tmp15;
+    H[2] = -tmp15;
+    H[3] = (ACKERMANN_BAKED_LIT(1232366.1724116001)*tmp8 - ACKERMANN_BAKED_LIT(1016380.3421502002)*tmp12 + ACKERMANN_BAKED_LIT(372797.70885000005)*tmp16 - ACKERMANN_BAKED_LIT(123427.47701250002)*tmp17 - ACKERMANN_BAKED_LIT(1895403.8003153484))*tmp19;
+    h[0] = (ACKERMANN_BAKED_LIT(0.25)*tmp20*((ACKERMANN_BAKED_LIT(5766.712472263313)*tmp0*tmp21 + ACKERMANN_BAKED_LIT(5766.712472263313)*tmp0*tmp22 + ACKERMANN_BAKED_LIT(951.8166789940828)*tmp23*tmp1 + ACKERMANN_BAKED_LIT(951.8166789940828)*tmp23*tmp2 + ACKERMANN_BAKED_LIT(1809.8624722633135)*tmp11*tmp21 + ACKERMANN_BAKED_LIT(1809.8624722633135)*tmp11*tmp22 + ACKERMANN_BAKED_LIT(264.38332100591714)*tmp3 - ACKERMANN_BAKED_LIT(16702.574944526626)*tmp21*c_delta + ACKERMANN_BAKED_LIT(264.38332100591714)*tmp4 - ACKERMANN_BAKED_LIT(16702.574944526626)*tmp22*c_delta + ACKERMANN_BAKED_LIT(2057.004437869822)*tmp23)*s_delta + ACKERMANN_BAKED_LIT(506.9423076923077)*tmp6 + ACKERMANN_BAKED_LIT(7424.170096153846)*tmp5*tmp21 - ACKERMANN_BAKED_LIT(506.9423076923077)*tmp7 - ACKERMANN_BAKED_LIT(7424.170096153846)*tmp5*tmp22 - ACKERMANN_BAKED_LIT(77.88461538461539)*tmp9 - ACKERMANN_BAKED_LIT(1536.46875)*tmp8*tmp21 + ACKERMANN_BAKED_LIT(77.88461538461539)*tmp10 + ACKERMANN_BAKED_LIT(1536.46875)*tmp8*tmp22 + ACKERMANN_BAKED_LIT(3949.1394230769233)*tmp12*tmp21 - ACKERMANN_BAKED_LIT(3949.1394230769233)*tmp12*tmp22 + ACKERMANN_BAKED_LIT(38.94230769230769)*tmp1 - ACKERMANN_BAKED_LIT(16164.20076923077)*tmp21 - ACKERMANN_BAKED_LIT(38.94230769230769)*tmp2 + ACKERMANN_BAKED_LIT(16164.20076923077)*tmp22) - ACKERMANN_BAKED_LIT(31.589999999999996)*(ACKERMANN_BAKED_LIT(10493.7283)*tmp8 - ACKERMANN_BAKED_LIT(6716.240300000001)*tmp12 + ACKERMANN_BAKED_LIT(248.4225)*tmp16 - ACKERMANN_BAKED_LIT(4025.9105000000004))*tmp19*tmp24);
+    h[1] = -(ACKERMANN_BAKED_LIT(2220.9033600000002)*(ACKERMANN_BAKED_LIT(271002.6662430001)*tmp8 + ACKERMANN_BAKED_LIT(18475.181325)*tmp12 - ACKERMANN_BAKED_LIT(26310.426975000002)*tmp16 - ACKERMANN_BAKED_LIT(164314.37227300004))*tmp24*c_delta*s_delta/tmp25 + tmp20*(ACKERMANN_BAKED_LIT(865.5420307692308)*tmp5 + ACKERMANN_BAKED_LIT(191.09423076923076)*tmp8 - ACKERMANN_BAKED_LIT(304.3834615384616))*tmp14);
+    E[0] = (ACKERMANN_BAKED_LIT(0.9615384615384616)*tmp26 + ACKERMANN_BAKED_LIT(3.3333333333333335));
+    E[1] = -(ACKERMANN_BAKED_LIT(0.9615384615384616)*tmp26 - ACKERMANN_BAKED_LIT(3.3333333333333335));
+    E[2] = ACKERMANN_BAKED_LIT(0.0);
+    E[3] = ACKERMANN_BAKED_LIT(0.0);
+    E[4] = ACKERMANN_BAKED_LIT(0.0);
+    E[5] = ACKERMANN_BAKED_LIT(1.0);
+    qdot[0] = c_theta*v;
+    qdot[1] = s_theta*v;
+    qdot[2] = ACKERMANN_BAKED_LIT(0.3846153846153846)*tmp26*v;
+    qdot[3] = ddelta;
+    qdot[4] = ACKERMANN_BAKED_LIT(0.5)*(ACKERMANN_BAKED_LIT(1.9230769230769231)*tmp26 + ACKERMANN_BAKED_LIT(6.666666666666667))*v;
+    qdot[5] = -ACKERMANN_BAKED_LIT(0.5)*(ACKERMANN_BAKED_LIT(1.9230769230769231)*tmp26 - ACKERMANN_BAKED_LIT(6.666666666666667))*v;
+    qdot[6] = ACKERMANN_BAKED_LIT(0.5)*(ACKERMANN_BAKED_LIT(3.3333333333333335)*tmp27*tmp28 + ACKERMANN_BAKED_LIT(2e+01)*tmp28*s_delta)*v;
+    qdot[7] = ACKERMANN_BAKED_LIT(0.5)*(ACKERMANN_BAKED_LIT(3.3333333333333335)*tmp27*tmp29 - ACKERMANN_BAKED_LIT(2e+01)*tmp29*s_delta)*v;
+}
+
 void ackermann_baked_rhs(const ackermann_baked_real state[], const ackermann_baked_real tau[], ackermann_baked_real state_dot[])
 {
     const ackermann_baked_real theta = state[2];

@@ -69,6 +69,7 @@ typedef double ackermann_baked_real;
     X(reduced_mass, ackermann_baked_reduced_mass, 90, 344) \
     X(reduced_bias, ackermann_baked_reduced_bias, 168, 550) \
     X(input_map, ackermann_baked_input_map, 8, 12) \
+    X(dynamics, ackermann_baked_dynamics, 246, 792) \
     X(rhs, ackermann_baked_rhs, 267, 816) \
     X(kinetic_energy, ackermann_baked_kinetic_energy, 98, 362) \
     X(body_twist, ackermann_baked_body_twist, 5, 5) \
@@ -140,6 +141,16 @@ void ackermann_baked_reduced_bias(const ackermann_baked_real q[], const ackerman
  *   out: E[ACKERMANN_BAKED_NNU*ACKERMANN_BAKED_NTAU], row-major */
 /*   8 operations; ackermann_input_map: 12 */
 void ackermann_baked_input_map(const ackermann_baked_real q[], ackermann_baked_real E[]);
+
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[ACKERMANN_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
+ *   out: H[ACKERMANN_BAKED_NNU*ACKERMANN_BAKED_NNU], row-major, symmetric
+ *   out: h[ACKERMANN_BAKED_NNU]
+ *   out: E[ACKERMANN_BAKED_NNU*ACKERMANN_BAKED_NTAU], row-major
+ *   out: qdot[ACKERMANN_BAKED_NQ] = S nu */
+/*   246 operations; ackermann_dynamics: 792 */
+void ackermann_baked_dynamics(const ackermann_baked_real state[], ackermann_baked_real H[], ackermann_baked_real h[], ackermann_baked_real E[], ackermann_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[ACKERMANN_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]

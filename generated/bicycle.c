@@ -236,6 +236,61 @@ void bicycle_input_map(const bicycle_real q[], const bicycle_params *p, bicycle_
     E[3] = BICYCLE_LIT(1.0);
 }
 
+void bicycle_dynamics(const bicycle_real state[], const bicycle_params *p, bicycle_real H[], bicycle_real h[], bicycle_real E[], bicycle_real qdot[])
+{
+    const bicycle_real theta = state[2];
+    const bicycle_real delta = state[3];
+    const bicycle_real v = state[6];
+    const bicycle_real ddelta = state[7];
+    const bicycle_real m_c = p->m_c;
+    const bicycle_real I_z = p->I_z;
+    const bicycle_real b = p->b;
+    const bicycle_real Lw = p->Lw;
+    const bicycle_real r = p->r;
+    const bicycle_real m_w = p->m_w;
+    const bicycle_real I_w = p->I_w;
+    const bicycle_real I_d = p->I_d;
+    const bicycle_real J_s = p->J_s;
+    const bicycle_real s_theta = BICYCLE_SIN(theta);
+    const bicycle_real c_theta = BICYCLE_COS(theta);
+    const bicycle_real s_delta = BICYCLE_SIN(delta);
+    const bicycle_real c_delta = BICYCLE_COS(delta);
+    const bicycle_real tmp0 = BICYCLE_LIT(1.0)/(Lw*Lw);
+    const bicycle_real tmp1 = BICYCLE_LIT(1.0)/(c_delta*c_delta);
+    const bicycle_real tmp2 = tmp0*tmp1;
+    const bicycle_real tmp3 = b*b*m_c;
+    const bicycle_real tmp4 = tmp3*tmp0;
+    const bicycle_real tmp5 = tmp0*I_d;
+    const bicycle_real tmp6 = tmp0*I_z;
+    const bicycle_real tmp7 = tmp0*J_s;
+    const bicycle_real tmp8 = I_w/(r*r);
+    const bicycle_real tmp9 = I_d + J_s;
+    const bicycle_real tmp10 = BICYCLE_LIT(1.0)/Lw;
+    const bicycle_real tmp11 = tmp9*tmp10;
+    const bicycle_real tmp12 = BICYCLE_LIT(1.0)/c_delta;
+    const bicycle_real tmp13 = tmp12*s_delta;
+    const bicycle_real tmp14 = tmp11*tmp13;
+    const bicycle_real tmp15 = ddelta*v;
+    const bicycle_real tmp16 = BICYCLE_LIT(1.0)/r;
+    const bicycle_real tmp17 = tmp16*v;
+    H[0] = (tmp2*tmp3 - tmp4 + BICYCLE_LIT(2.0)*tmp2*I_d + tmp2*I_z + tmp2*J_s - BICYCLE_LIT(2.0)*tmp5 - tmp6 - tmp7 + tmp8*tmp1 + tmp1*m_w + tmp8 + m_c + m_w);
+    H[1] = tmp14;
+    H[2] = tmp14;
+    H[3] = tmp9;
+    h[0] = tmp15*(tmp4 + BICYCLE_LIT(2.0)*tmp5 + tmp6 + tmp7 + tmp8 + m_w)*s_delta*tmp1*tmp12;
+    h[1] = tmp11*tmp15*tmp1;
+    E[0] = -tmp16;
+    E[1] = BICYCLE_LIT(0.0);
+    E[2] = BICYCLE_LIT(0.0);
+    E[3] = BICYCLE_LIT(1.0);
+    qdot[0] = c_theta*v;
+    qdot[1] = s_theta*v;
+    qdot[2] = tmp13*tmp10*v;
+    qdot[3] = ddelta;
+    qdot[4] = -tmp17;
+    qdot[5] = -tmp17*tmp12;
+}
+
 void bicycle_rhs(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real state_dot[])
 {
     const bicycle_real theta = state[2];

@@ -114,6 +114,15 @@ void bicycle_reduced_bias(const bicycle_real q[], const bicycle_real nu[], const
  *   out: E[BICYCLE_NNU*BICYCLE_NTAU], row-major */
 void bicycle_input_map(const bicycle_real q[], const bicycle_params *p, bicycle_real E[]);
 
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
+ *   out: H[BICYCLE_NNU*BICYCLE_NNU], row-major, symmetric
+ *   out: h[BICYCLE_NNU]
+ *   out: E[BICYCLE_NNU*BICYCLE_NTAU], row-major
+ *   out: qdot[BICYCLE_NQ] = S nu */
+void bicycle_dynamics(const bicycle_real state[], const bicycle_params *p, bicycle_real H[], bicycle_real h[], bicycle_real E[], bicycle_real qdot[]);
+
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
  *   in:  tau[BICYCLE_NTAU] = [tau_rear, tau_delta]

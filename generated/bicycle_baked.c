@@ -174,6 +174,38 @@ void bicycle_baked_input_map(const bicycle_baked_real q[], bicycle_baked_real E[
     E[3] = BICYCLE_BAKED_LIT(1.0);
 }
 
+void bicycle_baked_dynamics(const bicycle_baked_real state[], bicycle_baked_real H[], bicycle_baked_real h[], bicycle_baked_real E[], bicycle_baked_real qdot[])
+{
+    const bicycle_baked_real theta = state[2];
+    const bicycle_baked_real delta = state[3];
+    const bicycle_baked_real v = state[6];
+    const bicycle_baked_real ddelta = state[7];
+    const bicycle_baked_real s_theta = BICYCLE_BAKED_SIN(theta);
+    const bicycle_baked_real c_theta = BICYCLE_BAKED_COS(theta);
+    const bicycle_baked_real s_delta = BICYCLE_BAKED_SIN(delta);
+    const bicycle_baked_real c_delta = BICYCLE_BAKED_COS(delta);
+    const bicycle_baked_real tmp0 = BICYCLE_BAKED_LIT(1.0)/(c_delta*c_delta);
+    const bicycle_baked_real tmp1 = BICYCLE_BAKED_LIT(1.0)/c_delta;
+    const bicycle_baked_real tmp2 = tmp1*s_delta;
+    const bicycle_baked_real tmp3 = ddelta*v;
+    H[0] = (BICYCLE_BAKED_LIT(22.110730158730156)*tmp0 + BICYCLE_BAKED_LIT(45.08926984126984));
+    H[1] = BICYCLE_BAKED_LIT(0.14670476190476192)*tmp2;
+    H[2] = BICYCLE_BAKED_LIT(0.14670476190476192)*tmp2;
+    H[3] = BICYCLE_BAKED_LIT(0.15404);
+    h[0] = BICYCLE_BAKED_LIT(22.110730158730156)*tmp3*s_delta*tmp0*tmp1;
+    h[1] = BICYCLE_BAKED_LIT(0.14670476190476192)*tmp3*tmp0;
+    E[0] = -BICYCLE_BAKED_LIT(2.941176470588235);
+    E[1] = BICYCLE_BAKED_LIT(0.0);
+    E[2] = BICYCLE_BAKED_LIT(0.0);
+    E[3] = BICYCLE_BAKED_LIT(1.0);
+    qdot[0] = c_theta*v;
+    qdot[1] = s_theta*v;
+    qdot[2] = BICYCLE_BAKED_LIT(0.9523809523809523)*tmp2*v;
+    qdot[3] = ddelta;
+    qdot[4] = -BICYCLE_BAKED_LIT(2.941176470588235)*v;
+    qdot[5] = -BICYCLE_BAKED_LIT(2.941176470588235)*tmp1*v;
+}
+
 void bicycle_baked_rhs(const bicycle_baked_real state[], const bicycle_baked_real tau[], bicycle_baked_real state_dot[])
 {
     const bicycle_baked_real theta = state[2];

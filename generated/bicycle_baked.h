@@ -68,6 +68,7 @@ typedef double bicycle_baked_real;
     X(reduced_mass, bicycle_baked_reduced_mass, 8, 39) \
     X(reduced_bias, bicycle_baked_reduced_bias, 11, 29) \
     X(input_map, bicycle_baked_input_map, 1, 2) \
+    X(dynamics, bicycle_baked_dynamics, 29, 66) \
     X(rhs, bicycle_baked_rhs, 48, 83) \
     X(kinetic_energy, bicycle_baked_kinetic_energy, 15, 49) \
     X(body_twist, bicycle_baked_body_twist, 5, 5) \
@@ -138,6 +139,16 @@ void bicycle_baked_reduced_bias(const bicycle_baked_real q[], const bicycle_bake
  *   out: E[BICYCLE_BAKED_NNU*BICYCLE_BAKED_NTAU], row-major */
 /*   1 operations; bicycle_input_map: 2 */
 void bicycle_baked_input_map(const bicycle_baked_real q[], bicycle_baked_real E[]);
+
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[BICYCLE_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
+ *   out: H[BICYCLE_BAKED_NNU*BICYCLE_BAKED_NNU], row-major, symmetric
+ *   out: h[BICYCLE_BAKED_NNU]
+ *   out: E[BICYCLE_BAKED_NNU*BICYCLE_BAKED_NTAU], row-major
+ *   out: qdot[BICYCLE_BAKED_NQ] = S nu */
+/*   29 operations; bicycle_dynamics: 66 */
+void bicycle_baked_dynamics(const bicycle_baked_real state[], bicycle_baked_real H[], bicycle_baked_real h[], bicycle_baked_real E[], bicycle_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[BICYCLE_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]

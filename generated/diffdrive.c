@@ -458,6 +458,97 @@ void diffdrive_input_map(const diffdrive_real q[], const diffdrive_params *p, di
     E[3] = -tmp1;
 }
 
+void diffdrive_dynamics(const diffdrive_real state[], const diffdrive_params *p, diffdrive_real H[], diffdrive_real h[], diffdrive_real E[], diffdrive_real qdot[])
+{
+    const diffdrive_real theta = state[2];
+    const diffdrive_real beta_front = state[3];
+    const diffdrive_real beta_back = state[4];
+    const diffdrive_real v = state[9];
+    const diffdrive_real omega = state[10];
+    const diffdrive_real m_c = p->m_c;
+    const diffdrive_real I_c = p->I_c;
+    const diffdrive_real a = p->a;
+    const diffdrive_real L = p->L;
+    const diffdrive_real r = p->r;
+    const diffdrive_real m_w = p->m_w;
+    const diffdrive_real I_w = p->I_w;
+    const diffdrive_real I_d = p->I_d;
+    const diffdrive_real b = p->b;
+    const diffdrive_real e = p->e;
+    const diffdrive_real r_k = p->r_k;
+    const diffdrive_real m_k = p->m_k;
+    const diffdrive_real I_k = p->I_k;
+    const diffdrive_real J_k = p->J_k;
+    const diffdrive_real s_theta = DIFFDRIVE_SIN(theta);
+    const diffdrive_real c_theta = DIFFDRIVE_COS(theta);
+    const diffdrive_real s_beta_front = DIFFDRIVE_SIN(beta_front);
+    const diffdrive_real c_beta_front = DIFFDRIVE_COS(beta_front);
+    const diffdrive_real s_beta_back = DIFFDRIVE_SIN(beta_back);
+    const diffdrive_real c_beta_back = DIFFDRIVE_COS(beta_back);
+    const diffdrive_real tmp0 = DIFFDRIVE_LIT(1.0)/(e*e);
+    const diffdrive_real tmp1 = tmp0*J_k;
+    const diffdrive_real tmp2 = I_k/(r_k*r_k);
+    const diffdrive_real tmp3 = tmp1 - tmp2 - m_k;
+    const diffdrive_real tmp4 = c_beta_back*c_beta_back;
+    const diffdrive_real tmp5 = c_beta_front*c_beta_front;
+    const diffdrive_real tmp6 = I_w/(r*r);
+    const diffdrive_real tmp7 = tmp3*b;
+    const diffdrive_real tmp8 = c_beta_back*s_beta_back;
+    const diffdrive_real tmp9 = c_beta_front*s_beta_front;
+    const diffdrive_real tmp10 = tmp7*tmp8 - tmp7*tmp9;
+    const diffdrive_real tmp11 = b*b;
+    const diffdrive_real tmp12 = tmp3*tmp11;
+    const diffdrive_real tmp13 = L*L;
+    const diffdrive_real tmp14 = tmp11*J_k;
+    const diffdrive_real tmp15 = DIFFDRIVE_LIT(1.0)/e;
+    const diffdrive_real tmp16 = tmp3*tmp15;
+    const diffdrive_real tmp17 = tmp16*tmp4;
+    const diffdrive_real tmp18 = tmp17*tmp11;
+    const diffdrive_real tmp19 = (tmp2 + m_k)*tmp11*tmp15;
+    const diffdrive_real tmp20 = tmp16*tmp5;
+    const diffdrive_real tmp21 = tmp20*tmp11;
+    const diffdrive_real tmp22 = tmp7*tmp4;
+    const diffdrive_real tmp23 = tmp7*tmp5;
+    const diffdrive_real tmp24 = a*m_c;
+    const diffdrive_real tmp25 = omega*omega;
+    const diffdrive_real tmp26 = tmp17*b;
+    const diffdrive_real tmp27 = tmp15*b;
+    const diffdrive_real tmp28 = tmp27*(tmp1 - DIFFDRIVE_LIT(2.0)*tmp2 - DIFFDRIVE_LIT(2.0)*m_k);
+    const diffdrive_real tmp29 = tmp20*b;
+    const diffdrive_real tmp30 = tmp0*tmp15;
+    const diffdrive_real tmp31 = tmp30*J_k*b;
+    const diffdrive_real tmp32 = tmp14*tmp30;
+    const diffdrive_real tmp33 = tmp11*b;
+    const diffdrive_real tmp34 = tmp16*tmp33;
+    const diffdrive_real tmp35 = DIFFDRIVE_LIT(1.0)/r;
+    const diffdrive_real tmp36 = tmp35*L;
+    const diffdrive_real tmp37 = tmp15*v;
+    const diffdrive_real tmp38 = tmp36*omega;
+    const diffdrive_real tmp39 = tmp35*v;
+    const diffdrive_real tmp40 = DIFFDRIVE_LIT(1.0)/r_k;
+    const diffdrive_real tmp41 = tmp40*b*omega;
+    const diffdrive_real tmp42 = tmp40*v;
+    H[0] = (tmp3*tmp4 + tmp3*tmp5 + DIFFDRIVE_LIT(2.0)*tmp6 + DIFFDRIVE_LIT(2.0)*tmp2 + m_c + DIFFDRIVE_LIT(2.0)*m_k + DIFFDRIVE_LIT(2.0)*m_w);
+    H[1] = -tmp10;
+    H[2] = -tmp10;
+    H[3] = -(tmp12*tmp4 + tmp12*tmp5 - DIFFDRIVE_LIT(2.0)*tmp6*tmp13 - DIFFDRIVE_LIT(2.0)*tmp13*m_w - a*a*m_c - DIFFDRIVE_LIT(2.0)*tmp14*tmp0 - I_c - DIFFDRIVE_LIT(2.0)*I_d);
+    h[0] = (((tmp18 + tmp19)*s_beta_back - (tmp21 + tmp19)*s_beta_front + tmp22 - tmp23 - tmp24)*tmp25 - ((tmp17*s_beta_back - tmp20*s_beta_front)*v - (tmp8*tmp3 + tmp9*tmp3 - (DIFFDRIVE_LIT(2.0)*tmp26 - tmp28)*c_beta_back - (DIFFDRIVE_LIT(2.0)*tmp29 - tmp28)*c_beta_front)*omega)*v);
+    h[1] = -((((tmp26 - tmp31)*c_beta_back + (tmp29 - tmp31)*c_beta_front)*v - (tmp22 - tmp23 + (DIFFDRIVE_LIT(2.0)*tmp18 - tmp32)*s_beta_back - (DIFFDRIVE_LIT(2.0)*tmp21 - tmp32)*s_beta_front + tmp24)*omega)*v - ((tmp17*tmp33 - tmp34)*c_beta_back + (tmp20*tmp33 - tmp34)*c_beta_front - tmp12*tmp8 - tmp12*tmp9)*tmp25);
+    E[0] = tmp35;
+    E[1] = tmp35;
+    E[2] = tmp36;
+    E[3] = -tmp36;
+    qdot[0] = c_theta*v;
+    qdot[1] = s_theta*v;
+    qdot[2] = omega;
+    qdot[3] = -((tmp27*s_beta_front + DIFFDRIVE_LIT(1.0))*omega + tmp37*c_beta_front);
+    qdot[4] = -((tmp27*s_beta_back + DIFFDRIVE_LIT(1.0))*omega - tmp37*c_beta_back);
+    qdot[5] = (tmp38 + tmp39);
+    qdot[6] = -(tmp38 - tmp39);
+    qdot[7] = -(tmp41*c_beta_front - tmp42*s_beta_front);
+    qdot[8] = -(tmp41*c_beta_back + tmp42*s_beta_back);
+}
+
 void diffdrive_rhs(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real state_dot[])
 {
     const diffdrive_real theta = state[2];

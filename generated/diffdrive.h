@@ -119,6 +119,15 @@ void diffdrive_reduced_bias(const diffdrive_real q[], const diffdrive_real nu[],
  *   out: E[DIFFDRIVE_NNU*DIFFDRIVE_NTAU], row-major */
 void diffdrive_input_map(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real E[]);
 
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
+ *   out: H[DIFFDRIVE_NNU*DIFFDRIVE_NNU], row-major, symmetric
+ *   out: h[DIFFDRIVE_NNU]
+ *   out: E[DIFFDRIVE_NNU*DIFFDRIVE_NTAU], row-major
+ *   out: qdot[DIFFDRIVE_NQ] = S nu */
+void diffdrive_dynamics(const diffdrive_real state[], const diffdrive_params *p, diffdrive_real H[], diffdrive_real h[], diffdrive_real E[], diffdrive_real qdot[]);
+
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]

@@ -333,6 +333,46 @@ void diffdrive_baked_input_map(const diffdrive_baked_real q[], diffdrive_baked_r
     E[3] = -DIFFDRIVE_BAKED_LIT(3.4);
 }
 
+void diffdrive_baked_dynamics(const diffdrive_baked_real state[], diffdrive_baked_real H[], diffdrive_baked_real h[], diffdrive_baked_real E[], diffdrive_baked_real qdot[])
+{
+    const diffdrive_baked_real theta = state[2];
+    const diffdrive_baked_real beta_front = state[3];
+    const diffdrive_baked_real beta_back = state[4];
+    const diffdrive_baked_real v = state[9];
+    const diffdrive_baked_real omega = state[10];
+    const diffdrive_baked_real s_theta = DIFFDRIVE_BAKED_SIN(theta);
+    const diffdrive_baked_real c_theta = DIFFDRIVE_BAKED_COS(theta);
+    const diffdrive_baked_real s_beta_front = DIFFDRIVE_BAKED_SIN(beta_front);
+    const diffdrive_baked_real c_beta_front = DIFFDRIVE_BAKED_COS(beta_front);
+    const diffdrive_baked_real s_beta_back = DIFFDRIVE_BAKED_SIN(beta_back);
+    const diffdrive_baked_real c_beta_back = DIFFDRIVE_BAKED_COS(beta_back);
+    const diffdrive_baked_real tmp0 = c_beta_back*c_beta_back;
+    const diffdrive_baked_real tmp1 = c_beta_front*c_beta_front;
+    const diffdrive_baked_real tmp2 = c_beta_back*s_beta_back;
+    const diffdrive_baked_real tmp3 = c_beta_front*s_beta_front;
+    const diffdrive_baked_real tmp4 = DIFFDRIVE_BAKED_LIT(0.029843749999999995)*tmp2 - DIFFDRIVE_BAKED_LIT(0.029843749999999995)*tmp3;
+    const diffdrive_baked_real tmp5 = omega*omega;
+    H[0] = -(DIFFDRIVE_BAKED_LIT(0.19895833333333332)*tmp0 + DIFFDRIVE_BAKED_LIT(0.19895833333333332)*tmp1 - DIFFDRIVE_BAKED_LIT(34.05));
+    H[1] = tmp4;
+    H[2] = tmp4;
+    H[3] = (DIFFDRIVE_BAKED_LIT(0.0044765625)*tmp0 + DIFFDRIVE_BAKED_LIT(0.0044765625)*tmp1 + DIFFDRIVE_BAKED_LIT(0.806711875));
+    h[0] = -(((DIFFDRIVE_BAKED_LIT(0.14921874999999998)*tmp0 - DIFFDRIVE_BAKED_LIT(0.16874999999999998))*s_beta_back - (DIFFDRIVE_BAKED_LIT(0.14921874999999998)*tmp1 - DIFFDRIVE_BAKED_LIT(0.16874999999999998))*s_beta_front + DIFFDRIVE_BAKED_LIT(0.029843749999999995)*tmp0 - DIFFDRIVE_BAKED_LIT(0.029843749999999995)*tmp1 + DIFFDRIVE_BAKED_LIT(1.5))*tmp5 - (((DIFFDRIVE_BAKED_LIT(1.9895833333333333)*tmp0 - DIFFDRIVE_BAKED_LIT(2.1197916666666665))*c_beta_back + (DIFFDRIVE_BAKED_LIT(1.9895833333333333)*tmp1 - DIFFDRIVE_BAKED_LIT(2.1197916666666665))*c_beta_front - DIFFDRIVE_BAKED_LIT(0.19895833333333332)*tmp2 - DIFFDRIVE_BAKED_LIT(0.19895833333333332)*tmp3)*omega + (DIFFDRIVE_BAKED_LIT(6.631944444444444)*tmp0*s_beta_back - DIFFDRIVE_BAKED_LIT(6.631944444444444)*tmp1*s_beta_front)*v)*v);
+    h[1] = -(((DIFFDRIVE_BAKED_LIT(0.022382812499999998)*tmp0 - DIFFDRIVE_BAKED_LIT(0.022382812499999998))*c_beta_back + (DIFFDRIVE_BAKED_LIT(0.022382812499999998)*tmp1 - DIFFDRIVE_BAKED_LIT(0.022382812499999998))*c_beta_front - DIFFDRIVE_BAKED_LIT(0.0044765625)*tmp2 - DIFFDRIVE_BAKED_LIT(0.0044765625)*tmp3)*tmp5 + (((DIFFDRIVE_BAKED_LIT(0.29843749999999997)*tmp0 + DIFFDRIVE_BAKED_LIT(0.01953125))*s_beta_back - (DIFFDRIVE_BAKED_LIT(0.29843749999999997)*tmp1 + DIFFDRIVE_BAKED_LIT(0.01953125))*s_beta_front + DIFFDRIVE_BAKED_LIT(0.029843749999999995)*tmp0 - DIFFDRIVE_BAKED_LIT(0.029843749999999995)*tmp1 - DIFFDRIVE_BAKED_LIT(1.5))*omega - ((DIFFDRIVE_BAKED_LIT(0.9947916666666666)*tmp0 + DIFFDRIVE_BAKED_LIT(0.13020833333333334))*c_beta_back + (DIFFDRIVE_BAKED_LIT(0.9947916666666666)*tmp1 + DIFFDRIVE_BAKED_LIT(0.13020833333333334))*c_beta_front)*v)*v);
+    E[0] = DIFFDRIVE_BAKED_LIT(2e+01);
+    E[1] = DIFFDRIVE_BAKED_LIT(2e+01);
+    E[2] = DIFFDRIVE_BAKED_LIT(3.4);
+    E[3] = -DIFFDRIVE_BAKED_LIT(3.4);
+    qdot[0] = c_theta*v;
+    qdot[1] = s_theta*v;
+    qdot[2] = omega;
+    qdot[3] = -((DIFFDRIVE_BAKED_LIT(5.0)*s_beta_front + DIFFDRIVE_BAKED_LIT(1.0))*omega + DIFFDRIVE_BAKED_LIT(33.333333333333336)*c_beta_front*v);
+    qdot[4] = -((DIFFDRIVE_BAKED_LIT(5.0)*s_beta_back + DIFFDRIVE_BAKED_LIT(1.0))*omega - DIFFDRIVE_BAKED_LIT(33.333333333333336)*c_beta_back*v);
+    qdot[5] = (DIFFDRIVE_BAKED_LIT(3.4)*omega + DIFFDRIVE_BAKED_LIT(2e+01)*v);
+    qdot[6] = -(DIFFDRIVE_BAKED_LIT(3.4)*omega - DIFFDRIVE_BAKED_LIT(2e+01)*v);
+    qdot[7] = -(DIFFDRIVE_BAKED_LIT(5.999999999999999)*c_beta_front*omega - DIFFDRIVE_BAKED_LIT(4e+01)*s_beta_front*v);
+    qdot[8] = -(DIFFDRIVE_BAKED_LIT(5.999999999999999)*c_beta_back*omega + DIFFDRIVE_BAKED_LIT(4e+01)*s_beta_back*v);
+}
+
 void diffdrive_baked_rhs(const diffdrive_baked_real state[], const diffdrive_baked_real tau[], diffdrive_baked_real state_dot[])
 {
     const diffdrive_baked_real theta = state[2];

@@ -73,6 +73,7 @@ typedef double diffdrive_baked_real;
     X(reduced_mass, diffdrive_baked_reduced_mass, 20, 56) \
     X(reduced_bias, diffdrive_baked_reduced_bias, 81, 106) \
     X(input_map, diffdrive_baked_input_map, 1, 3) \
+    X(dynamics, diffdrive_baked_dynamics, 131, 183) \
     X(rhs, diffdrive_baked_rhs, 148, 199) \
     X(kinetic_energy, diffdrive_baked_kinetic_energy, 29, 63) \
     X(body_twist, diffdrive_baked_body_twist, 0, 0) \
@@ -144,6 +145,16 @@ void diffdrive_baked_reduced_bias(const diffdrive_baked_real q[], const diffdriv
  *   out: E[DIFFDRIVE_BAKED_NNU*DIFFDRIVE_BAKED_NTAU], row-major */
 /*   1 operations; diffdrive_input_map: 3 */
 void diffdrive_baked_input_map(const diffdrive_baked_real q[], diffdrive_baked_real E[]);
+
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[DIFFDRIVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
+ *   out: H[DIFFDRIVE_BAKED_NNU*DIFFDRIVE_BAKED_NNU], row-major, symmetric
+ *   out: h[DIFFDRIVE_BAKED_NNU]
+ *   out: E[DIFFDRIVE_BAKED_NNU*DIFFDRIVE_BAKED_NTAU], row-major
+ *   out: qdot[DIFFDRIVE_BAKED_NQ] = S nu */
+/*   131 operations; diffdrive_dynamics: 183 */
+void diffdrive_baked_dynamics(const diffdrive_baked_real state[], diffdrive_baked_real H[], diffdrive_baked_real h[], diffdrive_baked_real E[], diffdrive_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[DIFFDRIVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]

@@ -308,6 +308,65 @@ void hilare_input_map(const hilare_real q[], const hilare_params *p, hilare_real
     E[3] = -tmp1;
 }
 
+void hilare_dynamics(const hilare_real state[], const hilare_params *p, hilare_real H[], hilare_real h[], hilare_real E[], hilare_real qdot[])
+{
+    const hilare_real theta = state[2];
+    const hilare_real beta_castor = state[3];
+    const hilare_real v = state[7];
+    const hilare_real omega = state[8];
+    const hilare_real m_c = p->m_c;
+    const hilare_real I_c = p->I_c;
+    const hilare_real m_w = p->m_w;
+    const hilare_real I_w = p->I_w;
+    const hilare_real I_d = p->I_d;
+    const hilare_real r = p->r;
+    const hilare_real L = p->L;
+    const hilare_real d = p->d;
+    const hilare_real s_theta = HILARE_SIN(theta);
+    const hilare_real c_theta = HILARE_COS(theta);
+    const hilare_real s_beta_castor = HILARE_SIN(beta_castor);
+    const hilare_real c_beta_castor = HILARE_COS(beta_castor);
+    const hilare_real tmp0 = I_d/(d*d);
+    const hilare_real tmp1 = I_w/(r*r);
+    const hilare_real tmp2 = tmp0 - tmp1 - m_w;
+    const hilare_real tmp3 = tmp2*c_beta_castor*c_beta_castor;
+    const hilare_real tmp4 = tmp2*c_beta_castor*s_beta_castor;
+    const hilare_real tmp5 = tmp4*L;
+    const hilare_real tmp6 = L*L;
+    const hilare_real tmp7 = HILARE_LIT(1.0)/d;
+    const hilare_real tmp8 = tmp3*tmp7;
+    const hilare_real tmp9 = tmp8*tmp6;
+    const hilare_real tmp10 = tmp1 + m_w;
+    const hilare_real tmp11 = tmp3*L;
+    const hilare_real tmp12 = omega*omega;
+    const hilare_real tmp13 = tmp8*L;
+    const hilare_real tmp14 = tmp7*L;
+    const hilare_real tmp15 = tmp6*L;
+    const hilare_real tmp16 = c_beta_castor*v;
+    const hilare_real tmp17 = I_d*tmp7*tmp7*tmp7;
+    const hilare_real tmp18 = HILARE_LIT(1.0)/r;
+    const hilare_real tmp19 = tmp18*L;
+    const hilare_real tmp20 = tmp19*omega;
+    const hilare_real tmp21 = tmp18*v;
+    H[0] = (tmp3 + HILARE_LIT(3.0)*tmp1 + m_c + HILARE_LIT(3.0)*m_w);
+    H[1] = -tmp5;
+    H[2] = -tmp5;
+    H[3] = -(tmp3*tmp6 - tmp0*tmp6 - HILARE_LIT(2.0)*tmp1*tmp6 - HILARE_LIT(2.0)*tmp6*m_w - I_c - HILARE_LIT(2.0)*I_d);
+    h[0] = (((tmp9 + tmp10*tmp6*tmp7)*s_beta_castor + tmp11 + tmp10*L)*tmp12 + ((tmp4 - (HILARE_LIT(2.0)*tmp13 - tmp14*(tmp0 - HILARE_LIT(2.0)*tmp1 - HILARE_LIT(2.0)*m_w))*c_beta_castor)*omega - tmp8*s_beta_castor*v)*v);
+    h[1] = (((tmp8*tmp15 - tmp2*tmp15*tmp7)*c_beta_castor - tmp4*tmp6)*tmp12 - (tmp16*(tmp13 - tmp17*L) - (tmp11 + (HILARE_LIT(2.0)*tmp9 - tmp17*tmp6)*s_beta_castor - tmp0*L)*omega)*v);
+    E[0] = -tmp18;
+    E[1] = tmp18;
+    E[2] = -tmp19;
+    E[3] = -tmp19;
+    qdot[0] = -s_theta*v;
+    qdot[1] = c_theta*v;
+    qdot[2] = omega;
+    qdot[3] = -((tmp14*s_beta_castor + HILARE_LIT(1.0))*omega - tmp16*tmp7);
+    qdot[4] = -(tmp20 + tmp21);
+    qdot[5] = -(tmp20 - tmp21);
+    qdot[6] = -(tmp20*c_beta_castor + tmp21*s_beta_castor);
+}
+
 void hilare_rhs(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real state_dot[])
 {
     const hilare_real theta = state[2];

@@ -115,6 +115,15 @@ void hilare_reduced_bias(const hilare_real q[], const hilare_real nu[], const hi
  *   out: E[HILARE_NNU*HILARE_NTAU], row-major */
 void hilare_input_map(const hilare_real q[], const hilare_params *p, hilare_real E[]);
 
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   out: H[HILARE_NNU*HILARE_NNU], row-major, symmetric
+ *   out: h[HILARE_NNU]
+ *   out: E[HILARE_NNU*HILARE_NTAU], row-major
+ *   out: qdot[HILARE_NQ] = S nu */
+void hilare_dynamics(const hilare_real state[], const hilare_params *p, hilare_real H[], hilare_real h[], hilare_real E[], hilare_real qdot[]);
+
 /* State-space right-hand side (paper eq. 3), written with S^T B: state_dot = [S nu; H^-1 (E tau -
  * h)].
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]

@@ -232,6 +232,40 @@ void hilare_baked_input_map(const hilare_baked_real q[], hilare_baked_real E[])
     E[3] = -HILARE_BAKED_LIT(1.625);
 }
 
+void hilare_baked_dynamics(const hilare_baked_real state[], hilare_baked_real H[], hilare_baked_real h[], hilare_baked_real E[], hilare_baked_real qdot[])
+{
+    const hilare_baked_real theta = state[2];
+    const hilare_baked_real beta_castor = state[3];
+    const hilare_baked_real v = state[7];
+    const hilare_baked_real omega = state[8];
+    const hilare_baked_real s_theta = HILARE_BAKED_SIN(theta);
+    const hilare_baked_real c_theta = HILARE_BAKED_COS(theta);
+    const hilare_baked_real s_beta_castor = HILARE_BAKED_SIN(beta_castor);
+    const hilare_baked_real c_beta_castor = HILARE_BAKED_COS(beta_castor);
+    const hilare_baked_real tmp0 = c_beta_castor*c_beta_castor;
+    const hilare_baked_real tmp1 = c_beta_castor*s_beta_castor;
+    const hilare_baked_real tmp2 = s_beta_castor*v;
+    const hilare_baked_real tmp3 = omega*omega;
+    const hilare_baked_real tmp4 = c_beta_castor*v;
+    H[0] = -(HILARE_BAKED_LIT(6.968)*tmp0 - HILARE_BAKED_LIT(117.4));
+    H[1] = HILARE_BAKED_LIT(0.9058400000000001)*tmp1;
+    H[2] = HILARE_BAKED_LIT(0.9058400000000001)*tmp1;
+    H[3] = (HILARE_BAKED_LIT(0.11775920000000001)*tmp0 + HILARE_BAKED_LIT(3.2318408));
+    h[0] = ((((HILARE_BAKED_LIT(18.1168)*tmp0 - HILARE_BAKED_LIT(19.1984))*c_beta_castor - HILARE_BAKED_LIT(6.968)*tmp1)*omega + HILARE_BAKED_LIT(69.68)*tmp2*tmp0)*v - ((HILARE_BAKED_LIT(1.177592)*tmp0 - HILARE_BAKED_LIT(1.3182))*s_beta_castor + HILARE_BAKED_LIT(0.9058400000000001)*tmp0 - HILARE_BAKED_LIT(1.014))*tmp3);
+    h[1] = -(((HILARE_BAKED_LIT(0.15308696000000002)*tmp0 - HILARE_BAKED_LIT(0.15308696000000002))*c_beta_castor - HILARE_BAKED_LIT(0.11775920000000001)*tmp1)*tmp3 + (((HILARE_BAKED_LIT(2.355184)*tmp0 + HILARE_BAKED_LIT(0.140608))*s_beta_castor + HILARE_BAKED_LIT(0.9058400000000001)*tmp0 + HILARE_BAKED_LIT(0.10816))*omega - tmp4*(HILARE_BAKED_LIT(9.0584)*tmp0 + HILARE_BAKED_LIT(1.0816)))*v);
+    E[0] = -HILARE_BAKED_LIT(12.5);
+    E[1] = HILARE_BAKED_LIT(12.5);
+    E[2] = -HILARE_BAKED_LIT(1.625);
+    E[3] = -HILARE_BAKED_LIT(1.625);
+    qdot[0] = -s_theta*v;
+    qdot[1] = c_theta*v;
+    qdot[2] = omega;
+    qdot[3] = -((HILARE_BAKED_LIT(1.3)*s_beta_castor + HILARE_BAKED_LIT(1.0))*omega - HILARE_BAKED_LIT(1e+01)*tmp4);
+    qdot[4] = -(HILARE_BAKED_LIT(1.625)*omega + HILARE_BAKED_LIT(12.5)*v);
+    qdot[5] = -(HILARE_BAKED_LIT(1.625)*omega - HILARE_BAKED_LIT(12.5)*v);
+    qdot[6] = -(HILARE_BAKED_LIT(1.625)*c_beta_castor*omega + HILARE_BAKED_LIT(12.5)*tmp2);
+}
+
 void hilare_baked_rhs(const hilare_baked_real state[], const hilare_baked_real tau[], hilare_baked_real state_dot[])
 {
     const hilare_baked_real theta = state[2];

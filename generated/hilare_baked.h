@@ -68,6 +68,7 @@ typedef double hilare_baked_real;
     X(reduced_mass, hilare_baked_reduced_mass, 11, 34) \
     X(reduced_bias, hilare_baked_reduced_bias, 45, 71) \
     X(input_map, hilare_baked_input_map, 3, 5) \
+    X(dynamics, hilare_baked_dynamics, 79, 118) \
     X(rhs, hilare_baked_rhs, 96, 137) \
     X(kinetic_energy, hilare_baked_kinetic_energy, 18, 41) \
     X(body_twist, hilare_baked_body_twist, 0, 0) \
@@ -140,6 +141,16 @@ void hilare_baked_reduced_bias(const hilare_baked_real q[], const hilare_baked_r
  *   out: E[HILARE_BAKED_NNU*HILARE_BAKED_NTAU], row-major */
 /*   3 operations; hilare_input_map: 5 */
 void hilare_baked_input_map(const hilare_baked_real q[], hilare_baked_real E[]);
+
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[HILARE_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   out: H[HILARE_BAKED_NNU*HILARE_BAKED_NNU], row-major, symmetric
+ *   out: h[HILARE_BAKED_NNU]
+ *   out: E[HILARE_BAKED_NNU*HILARE_BAKED_NTAU], row-major
+ *   out: qdot[HILARE_BAKED_NQ] = S nu */
+/*   79 operations; hilare_dynamics: 118 */
+void hilare_baked_dynamics(const hilare_baked_real state[], hilare_baked_real H[], hilare_baked_real h[], hilare_baked_real E[], hilare_baked_real qdot[]);
 
 /* State-space right-hand side (paper eq. 3), written with S^T B: state_dot = [S nu; H^-1 (E tau -
  * h)].

@@ -163,6 +163,13 @@ static void input_map(const double q[], const double v[], double E[])
     hilare_input_map(q, &p, E);
 }
 
+static void dynamics(const double state[], const double v[], double H[], double h[], double E[], double qdot[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_dynamics(state, &p, H, h, E, qdot);
+}
+
 static void rhs(const double state[], const double tau[], const double v[], double state_dot[])
 {
     hilare_params p;
@@ -304,6 +311,7 @@ const ws_model hilare_model = {
     .reduced_mass = reduced_mass,
     .reduced_bias = reduced_bias,
     .input_map = input_map,
+    .dynamics = dynamics,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,

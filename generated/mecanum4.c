@@ -264,6 +264,65 @@ void mecanum4_input_map(const mecanum4_real q[], const mecanum4_params *p, mecan
     E[11] = tmp1;
 }
 
+void mecanum4_dynamics(const mecanum4_real state[], const mecanum4_params *p, mecanum4_real H[], mecanum4_real h[], mecanum4_real E[], mecanum4_real qdot[])
+{
+    const mecanum4_real theta = state[2];
+    const mecanum4_real v_x = state[7];
+    const mecanum4_real v_y = state[8];
+    const mecanum4_real omega = state[9];
+    const mecanum4_real m_c = p->m_c;
+    const mecanum4_real I_c = p->I_c;
+    const mecanum4_real a = p->a;
+    const mecanum4_real b = p->b;
+    const mecanum4_real r = p->r;
+    const mecanum4_real m_w = p->m_w;
+    const mecanum4_real I_w = p->I_w;
+    const mecanum4_real I_d = p->I_d;
+    const mecanum4_real s_theta = MECANUM4_SIN(theta);
+    const mecanum4_real c_theta = MECANUM4_COS(theta);
+    const mecanum4_real tmp0 = I_w/(r*r);
+    const mecanum4_real tmp1 = MECANUM4_LIT(4.0)*tmp0 + m_c + MECANUM4_LIT(4.0)*m_w;
+    const mecanum4_real tmp2 = a*a;
+    const mecanum4_real tmp3 = b*b;
+    const mecanum4_real tmp4 = (m_c + MECANUM4_LIT(4.0)*m_w)*omega;
+    const mecanum4_real tmp5 = MECANUM4_LIT(1.0)/r;
+    const mecanum4_real tmp6 = (a + b)*tmp5;
+    const mecanum4_real tmp7 = tmp6*omega;
+    const mecanum4_real tmp8 = tmp5*v_x;
+    const mecanum4_real tmp9 = tmp5*v_y;
+    H[0] = tmp1;
+    H[1] = MECANUM4_LIT(0.0);
+    H[2] = MECANUM4_LIT(0.0);
+    H[3] = MECANUM4_LIT(0.0);
+    H[4] = tmp1;
+    H[5] = MECANUM4_LIT(0.0);
+    H[6] = MECANUM4_LIT(0.0);
+    H[7] = MECANUM4_LIT(0.0);
+    H[8] = (MECANUM4_LIT(4.0)*tmp0*tmp2 + MECANUM4_LIT(4.0)*tmp2*m_w + MECANUM4_LIT(4.0)*tmp0*tmp3 + MECANUM4_LIT(4.0)*tmp3*m_w + MECANUM4_LIT(8.0)*tmp0*a*b + I_c + MECANUM4_LIT(4.0)*I_d);
+    h[0] = -tmp4*v_y;
+    h[1] = tmp4*v_x;
+    h[2] = MECANUM4_LIT(0.0);
+    E[0] = tmp5;
+    E[1] = tmp5;
+    E[2] = tmp5;
+    E[3] = tmp5;
+    E[4] = -tmp5;
+    E[5] = tmp5;
+    E[6] = tmp5;
+    E[7] = -tmp5;
+    E[8] = -tmp6;
+    E[9] = tmp6;
+    E[10] = -tmp6;
+    E[11] = tmp6;
+    qdot[0] = (c_theta*v_x - s_theta*v_y);
+    qdot[1] = (c_theta*v_y + s_theta*v_x);
+    qdot[2] = omega;
+    qdot[3] = -(tmp7 - tmp8 + tmp9);
+    qdot[4] = (tmp7 + tmp8 + tmp9);
+    qdot[5] = -(tmp7 - tmp8 - tmp9);
+    qdot[6] = (tmp7 + tmp8 - tmp9);
+}
+
 void mecanum4_rhs(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real state_dot[])
 {
     const mecanum4_real theta = state[2];

@@ -113,6 +113,15 @@ void mecanum4_reduced_bias(const mecanum4_real q[], const mecanum4_real nu[], co
  *   out: E[MECANUM4_NNU*MECANUM4_NTAU], row-major */
 void mecanum4_input_map(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real E[]);
 
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
+ *   out: H[MECANUM4_NNU*MECANUM4_NNU], row-major, symmetric
+ *   out: h[MECANUM4_NNU]
+ *   out: E[MECANUM4_NNU*MECANUM4_NTAU], row-major
+ *   out: qdot[MECANUM4_NQ] = S nu */
+void mecanum4_dynamics(const mecanum4_real state[], const mecanum4_params *p, mecanum4_real H[], mecanum4_real h[], mecanum4_real E[], mecanum4_real qdot[]);
+
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
  *   in:  tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right]

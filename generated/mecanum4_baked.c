@@ -207,6 +207,47 @@ void mecanum4_baked_input_map(const mecanum4_baked_real q[], mecanum4_baked_real
     E[11] = MECANUM4_BAKED_LIT(7.6);
 }
 
+void mecanum4_baked_dynamics(const mecanum4_baked_real state[], mecanum4_baked_real H[], mecanum4_baked_real h[], mecanum4_baked_real E[], mecanum4_baked_real qdot[])
+{
+    const mecanum4_baked_real theta = state[2];
+    const mecanum4_baked_real v_x = state[7];
+    const mecanum4_baked_real v_y = state[8];
+    const mecanum4_baked_real omega = state[9];
+    const mecanum4_baked_real s_theta = MECANUM4_BAKED_SIN(theta);
+    const mecanum4_baked_real c_theta = MECANUM4_BAKED_COS(theta);
+    H[0] = MECANUM4_BAKED_LIT(23.6);
+    H[1] = MECANUM4_BAKED_LIT(0.0);
+    H[2] = MECANUM4_BAKED_LIT(0.0);
+    H[3] = MECANUM4_BAKED_LIT(0.0);
+    H[4] = MECANUM4_BAKED_LIT(23.6);
+    H[5] = MECANUM4_BAKED_LIT(0.0);
+    H[6] = MECANUM4_BAKED_LIT(0.0);
+    H[7] = MECANUM4_BAKED_LIT(0.0);
+    H[8] = MECANUM4_BAKED_LIT(1.0318733333333334);
+    h[0] = -MECANUM4_BAKED_LIT(22.4)*omega*v_y;
+    h[1] = MECANUM4_BAKED_LIT(22.4)*omega*v_x;
+    h[2] = MECANUM4_BAKED_LIT(0.0);
+    E[0] = MECANUM4_BAKED_LIT(2e+01);
+    E[1] = MECANUM4_BAKED_LIT(2e+01);
+    E[2] = MECANUM4_BAKED_LIT(2e+01);
+    E[3] = MECANUM4_BAKED_LIT(2e+01);
+    E[4] = -MECANUM4_BAKED_LIT(2e+01);
+    E[5] = MECANUM4_BAKED_LIT(2e+01);
+    E[6] = MECANUM4_BAKED_LIT(2e+01);
+    E[7] = -MECANUM4_BAKED_LIT(2e+01);
+    E[8] = -MECANUM4_BAKED_LIT(7.6);
+    E[9] = MECANUM4_BAKED_LIT(7.6);
+    E[10] = -MECANUM4_BAKED_LIT(7.6);
+    E[11] = MECANUM4_BAKED_LIT(7.6);
+    qdot[0] = (c_theta*v_x - s_theta*v_y);
+    qdot[1] = (c_theta*v_y + s_theta*v_x);
+    qdot[2] = omega;
+    qdot[3] = -(MECANUM4_BAKED_LIT(7.6)*omega - MECANUM4_BAKED_LIT(2e+01)*v_x + MECANUM4_BAKED_LIT(2e+01)*v_y);
+    qdot[4] = (MECANUM4_BAKED_LIT(7.6)*omega + MECANUM4_BAKED_LIT(2e+01)*v_x + MECANUM4_BAKED_LIT(2e+01)*v_y);
+    qdot[5] = -(MECANUM4_BAKED_LIT(7.6)*omega - MECANUM4_BAKED_LIT(2e+01)*v_x - MECANUM4_BAKED_LIT(2e+01)*v_y);
+    qdot[6] = (MECANUM4_BAKED_LIT(7.6)*omega + MECANUM4_BAKED_LIT(2e+01)*v_x - MECANUM4_BAKED_LIT(2e+01)*v_y);
+}
+
 void mecanum4_baked_rhs(const mecanum4_baked_real state[], const mecanum4_baked_real tau[], mecanum4_baked_real state_dot[])
 {
     const mecanum4_baked_real theta = state[2];

@@ -67,6 +67,7 @@ typedef double mecanum4_baked_real;
     X(reduced_mass, mecanum4_baked_reduced_mass, 0, 26) \
     X(reduced_bias, mecanum4_baked_reduced_bias, 5, 6) \
     X(input_map, mecanum4_baked_input_map, 4, 7) \
+    X(dynamics, mecanum4_baked_dynamics, 39, 60) \
     X(rhs, mecanum4_baked_rhs, 59, 83) \
     X(kinetic_energy, mecanum4_baked_kinetic_energy, 8, 37) \
     X(body_twist, mecanum4_baked_body_twist, 0, 0) \
@@ -138,6 +139,16 @@ void mecanum4_baked_reduced_bias(const mecanum4_baked_real q[], const mecanum4_b
  *   out: E[MECANUM4_BAKED_NNU*MECANUM4_BAKED_NTAU], row-major */
 /*   4 operations; mecanum4_input_map: 7 */
 void mecanum4_baked_input_map(const mecanum4_baked_real q[], mecanum4_baked_real E[]);
+
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[MECANUM4_BAKED_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
+ *   out: H[MECANUM4_BAKED_NNU*MECANUM4_BAKED_NNU], row-major, symmetric
+ *   out: h[MECANUM4_BAKED_NNU]
+ *   out: E[MECANUM4_BAKED_NNU*MECANUM4_BAKED_NTAU], row-major
+ *   out: qdot[MECANUM4_BAKED_NQ] = S nu */
+/*   39 operations; mecanum4_dynamics: 60 */
+void mecanum4_baked_dynamics(const mecanum4_baked_real state[], mecanum4_baked_real H[], mecanum4_baked_real h[], mecanum4_baked_real E[], mecanum4_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[MECANUM4_BAKED_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]

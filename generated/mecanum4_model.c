@@ -180,6 +180,13 @@ static void input_map(const double q[], const double v[], double E[])
     mecanum4_input_map(q, &p, E);
 }
 
+static void dynamics(const double state[], const double v[], double H[], double h[], double E[], double qdot[])
+{
+    mecanum4_params p;
+    unpack(v, &p);
+    mecanum4_dynamics(state, &p, H, h, E, qdot);
+}
+
 static void rhs(const double state[], const double tau[], const double v[], double state_dot[])
 {
     mecanum4_params p;
@@ -321,6 +328,7 @@ const ws_model mecanum4_model = {
     .reduced_mass = reduced_mass,
     .reduced_bias = reduced_bias,
     .input_map = input_map,
+    .dynamics = dynamics,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,

@@ -119,6 +119,15 @@ void offaxle_reduced_bias(const offaxle_real q[], const offaxle_real nu[], const
  *   out: E[OFFAXLE_NNU*OFFAXLE_NTAU], row-major */
 void offaxle_input_map(const offaxle_real q[], const offaxle_params *p, offaxle_real E[]);
 
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
+ *   out: H[OFFAXLE_NNU*OFFAXLE_NNU], row-major, symmetric
+ *   out: h[OFFAXLE_NNU]
+ *   out: E[OFFAXLE_NNU*OFFAXLE_NTAU], row-major
+ *   out: qdot[OFFAXLE_NQ] = S nu */
+void offaxle_dynamics(const offaxle_real state[], const offaxle_params *p, offaxle_real H[], offaxle_real h[], offaxle_real E[], offaxle_real qdot[]);
+
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]

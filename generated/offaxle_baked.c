@@ -465,6 +465,55 @@ void offaxle_baked_input_map(const offaxle_baked_real q[], offaxle_baked_real E[
     E[3] = -OFFAXLE_BAKED_LIT(3.5999999999999996);
 }
 
+void offaxle_baked_dynamics(const offaxle_baked_real state[], offaxle_baked_real H[], offaxle_baked_real h[], offaxle_baked_real E[], offaxle_baked_real qdot[])
+{
+    const offaxle_baked_real theta = state[2];
+    const offaxle_baked_real beta_front = state[3];
+    const offaxle_baked_real beta_rear_right = state[4];
+    const offaxle_baked_real beta_rear_left = state[5];
+    const offaxle_baked_real v = state[11];
+    const offaxle_baked_real omega = state[12];
+    const offaxle_baked_real s_theta = OFFAXLE_BAKED_SIN(theta);
+    const offaxle_baked_real c_theta = OFFAXLE_BAKED_COS(theta);
+    const offaxle_baked_real s_beta_front = OFFAXLE_BAKED_SIN(beta_front);
+    const offaxle_baked_real c_beta_front = OFFAXLE_BAKED_COS(beta_front);
+    const offaxle_baked_real s_beta_rear_right = OFFAXLE_BAKED_SIN(beta_rear_right);
+    const offaxle_baked_real c_beta_rear_right = OFFAXLE_BAKED_COS(beta_rear_right);
+    const offaxle_baked_real s_beta_rear_left = OFFAXLE_BAKED_SIN(beta_rear_left);
+    const offaxle_baked_real c_beta_rear_left = OFFAXLE_BAKED_COS(beta_rear_left);
+    const offaxle_baked_real tmp0 = c_beta_rear_left*s_beta_rear_left;
+    const offaxle_baked_real tmp1 = c_beta_rear_right*s_beta_rear_right;
+    const offaxle_baked_real tmp2 = c_beta_front*c_beta_front;
+    const offaxle_baked_real tmp3 = c_beta_front*s_beta_front;
+    const offaxle_baked_real tmp4 = c_beta_rear_left*c_beta_rear_left;
+    const offaxle_baked_real tmp5 = c_beta_rear_right*c_beta_rear_right;
+    const offaxle_baked_real tmp6 = OFFAXLE_BAKED_LIT(0.029843749999999995)*tmp3 - OFFAXLE_BAKED_LIT(0.029843749999999995)*tmp0 - OFFAXLE_BAKED_LIT(0.029843749999999995)*tmp1 + OFFAXLE_BAKED_LIT(0.06565625)*tmp4 - OFFAXLE_BAKED_LIT(0.06565625)*tmp5;
+    const offaxle_baked_real tmp7 = OFFAXLE_BAKED_LIT(18.75797155647647)*tmp4 - OFFAXLE_BAKED_LIT(9.378985778238235);
+    const offaxle_baked_real tmp8 = OFFAXLE_BAKED_LIT(18.75797155647647)*tmp5 - OFFAXLE_BAKED_LIT(9.378985778238235);
+    const offaxle_baked_real tmp9 = omega*omega;
+    H[0] = -(OFFAXLE_BAKED_LIT(0.19895833333333332)*tmp0 - OFFAXLE_BAKED_LIT(0.19895833333333332)*tmp1 + OFFAXLE_BAKED_LIT(0.19895833333333332)*tmp2 - OFFAXLE_BAKED_LIT(34.07604166666667));
+    H[1] = -tmp6;
+    H[2] = -tmp6;
+    H[3] = (OFFAXLE_BAKED_LIT(0.017189999999999997)*tmp0 - OFFAXLE_BAKED_LIT(0.017189999999999997)*tmp1 + OFFAXLE_BAKED_LIT(0.0044765625)*tmp2 + OFFAXLE_BAKED_LIT(0.019696874999999996)*tmp4 + OFFAXLE_BAKED_LIT(0.019696874999999996)*tmp5 + OFFAXLE_BAKED_LIT(1.6640159374999999));
+    h[0] = -(OFFAXLE_BAKED_LIT(0.25)*((tmp7*c_beta_rear_left + tmp7*s_beta_rear_left - tmp8*c_beta_rear_right + tmp8*s_beta_rear_right + OFFAXLE_BAKED_LIT(26.527777777777775)*tmp2*s_beta_front)*v - OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(1.9895833333333333)*tmp2 - OFFAXLE_BAKED_LIT(2.1197916666666665))*c_beta_front - (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(1.688217440082882)*c_beta_rear_left - OFFAXLE_BAKED_LIT(0.19895833333333332))*c_beta_rear_left - OFFAXLE_BAKED_LIT(1.2831041800280891))*c_beta_rear_left - (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(1.688217440082882)*c_beta_rear_right + OFFAXLE_BAKED_LIT(0.19895833333333332))*c_beta_rear_right - OFFAXLE_BAKED_LIT(1.2831041800280891))*c_beta_rear_right + (OFFAXLE_BAKED_LIT(9.003826347108705)*tmp4 - OFFAXLE_BAKED_LIT(4.907026433609145))*s_beta_rear_left - (OFFAXLE_BAKED_LIT(9.003826347108705)*tmp5 - OFFAXLE_BAKED_LIT(4.907026433609145))*s_beta_rear_right - OFFAXLE_BAKED_LIT(0.39791666666666664)*tmp3)*omega)*v - OFFAXLE_BAKED_LIT(0.25)*(OFFAXLE_BAKED_LIT(4.0)*(OFFAXLE_BAKED_LIT(0.14921874999999998)*tmp2 - OFFAXLE_BAKED_LIT(0.16874999999999998))*s_beta_front - (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(0.11817522080580174)*c_beta_rear_left + OFFAXLE_BAKED_LIT(0.1313125))*c_beta_rear_left - OFFAXLE_BAKED_LIT(2.54982705295869))*s_beta_rear_left - (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(0.11817522080580174)*c_beta_rear_right - OFFAXLE_BAKED_LIT(0.1313125))*c_beta_rear_right - OFFAXLE_BAKED_LIT(2.54982705295869))*s_beta_rear_right + (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(1.7388639632853684)*c_beta_rear_left - OFFAXLE_BAKED_LIT(0.05968749999999999))*c_beta_rear_left - OFFAXLE_BAKED_LIT(3.927447839405381))*c_beta_rear_left - (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(1.7388639632853684)*c_beta_rear_right + OFFAXLE_BAKED_LIT(0.05968749999999999))*c_beta_rear_right - OFFAXLE_BAKED_LIT(3.927447839405381))*c_beta_rear_right + OFFAXLE_BAKED_LIT(0.11937499999999998)*tmp2 + OFFAXLE_BAKED_LIT(15.91575))*tmp9);
+    h[1] = (OFFAXLE_BAKED_LIT(0.25)*(OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(0.29843749999999997)*tmp2 + OFFAXLE_BAKED_LIT(0.01953125))*s_beta_front - (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(0.11817522080580174)*c_beta_rear_left + OFFAXLE_BAKED_LIT(0.06565625))*c_beta_rear_left + OFFAXLE_BAKED_LIT(1.004798736066084))*s_beta_rear_left - (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(0.11817522080580174)*c_beta_rear_right - OFFAXLE_BAKED_LIT(0.06565625))*c_beta_rear_right + OFFAXLE_BAKED_LIT(1.004798736066084))*s_beta_rear_right + (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(1.7388639632853684)*c_beta_rear_left - OFFAXLE_BAKED_LIT(0.029843749999999995))*c_beta_rear_left - OFFAXLE_BAKED_LIT(2.594463168521091))*c_beta_rear_left - (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(1.7388639632853684)*c_beta_rear_right + OFFAXLE_BAKED_LIT(0.029843749999999995))*c_beta_rear_right - OFFAXLE_BAKED_LIT(2.594463168521091))*c_beta_rear_right + OFFAXLE_BAKED_LIT(0.05968749999999999)*tmp2 - OFFAXLE_BAKED_LIT(7.8981875))*omega + (OFFAXLE_BAKED_LIT(4.0)*(OFFAXLE_BAKED_LIT(0.9947916666666666)*tmp2 + OFFAXLE_BAKED_LIT(0.13020833333333334))*c_beta_front - (OFFAXLE_BAKED_LIT(3.376434880165764)*tmp4 - OFFAXLE_BAKED_LIT(8.688574573829703))*c_beta_rear_left - (OFFAXLE_BAKED_LIT(3.376434880165764)*tmp5 - OFFAXLE_BAKED_LIT(8.688574573829703))*c_beta_rear_right + (OFFAXLE_BAKED_LIT(9.003826347108705)*tmp4 + OFFAXLE_BAKED_LIT(2.4984439601924677))*s_beta_rear_left - (OFFAXLE_BAKED_LIT(9.003826347108705)*tmp5 + OFFAXLE_BAKED_LIT(2.4984439601924677))*s_beta_rear_right)*v)*v - OFFAXLE_BAKED_LIT(0.25)*(OFFAXLE_BAKED_LIT(4.0)*(OFFAXLE_BAKED_LIT(0.022382812499999998)*tmp2 - OFFAXLE_BAKED_LIT(0.022382812499999998))*c_beta_front + (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(0.2998274173587198)*c_beta_rear_left + OFFAXLE_BAKED_LIT(0.034379999999999994))*c_beta_rear_left - OFFAXLE_BAKED_LIT(0.7455168215406007))*c_beta_rear_left + (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(0.2998274173587198)*c_beta_rear_right - OFFAXLE_BAKED_LIT(0.034379999999999994))*c_beta_rear_right - OFFAXLE_BAKED_LIT(0.7455168215406007))*c_beta_rear_right + (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(0.5560988247633013)*c_beta_rear_left - OFFAXLE_BAKED_LIT(0.03939374999999999))*c_beta_rear_left - OFFAXLE_BAKED_LIT(0.388965298195096))*s_beta_rear_left - (OFFAXLE_BAKED_LIT(2.0)*(OFFAXLE_BAKED_LIT(0.5560988247633013)*c_beta_rear_right + OFFAXLE_BAKED_LIT(0.03939374999999999))*c_beta_rear_right - OFFAXLE_BAKED_LIT(0.388965298195096))*s_beta_rear_right - OFFAXLE_BAKED_LIT(0.01790625)*tmp3)*tmp9);
+    E[0] = OFFAXLE_BAKED_LIT(2e+01);
+    E[1] = OFFAXLE_BAKED_LIT(2e+01);
+    E[2] = OFFAXLE_BAKED_LIT(3.5999999999999996);
+    E[3] = -OFFAXLE_BAKED_LIT(3.5999999999999996);
+    qdot[0] = (c_theta*v + OFFAXLE_BAKED_LIT(0.18)*omega*s_theta);
+    qdot[1] = -(OFFAXLE_BAKED_LIT(0.18)*c_theta*omega - s_theta*v);
+    qdot[2] = omega;
+    qdot[3] = -((OFFAXLE_BAKED_LIT(5.0)*s_beta_front + OFFAXLE_BAKED_LIT(1.0))*omega + OFFAXLE_BAKED_LIT(33.333333333333336)*c_beta_front*v);
+    qdot[4] = (OFFAXLE_BAKED_LIT(0.5)*(OFFAXLE_BAKED_LIT(47.14045207910317)*c_beta_rear_right - OFFAXLE_BAKED_LIT(47.14045207910317)*s_beta_rear_right)*v - OFFAXLE_BAKED_LIT(0.5)*(OFFAXLE_BAKED_LIT(8.48528137423857)*c_beta_rear_right + OFFAXLE_BAKED_LIT(22.627416997969522)*s_beta_rear_right + OFFAXLE_BAKED_LIT(2.0))*omega);
+    qdot[5] = (OFFAXLE_BAKED_LIT(0.5)*(OFFAXLE_BAKED_LIT(47.14045207910317)*c_beta_rear_left + OFFAXLE_BAKED_LIT(47.14045207910317)*s_beta_rear_left)*v + OFFAXLE_BAKED_LIT(0.5)*(OFFAXLE_BAKED_LIT(8.48528137423857)*c_beta_rear_left - OFFAXLE_BAKED_LIT(22.627416997969522)*s_beta_rear_left - OFFAXLE_BAKED_LIT(2.0))*omega);
+    qdot[6] = (OFFAXLE_BAKED_LIT(3.5999999999999996)*omega + OFFAXLE_BAKED_LIT(2e+01)*v);
+    qdot[7] = -(OFFAXLE_BAKED_LIT(3.5999999999999996)*omega - OFFAXLE_BAKED_LIT(2e+01)*v);
+    qdot[8] = -(OFFAXLE_BAKED_LIT(5.999999999999999)*c_beta_front*omega - OFFAXLE_BAKED_LIT(4e+01)*s_beta_front*v);
+    qdot[9] = -(OFFAXLE_BAKED_LIT(0.5)*(OFFAXLE_BAKED_LIT(27.15290039756342)*c_beta_rear_right - OFFAXLE_BAKED_LIT(10.182337649086284)*s_beta_rear_right)*omega + OFFAXLE_BAKED_LIT(0.5)*(OFFAXLE_BAKED_LIT(56.5685424949238)*c_beta_rear_right + OFFAXLE_BAKED_LIT(56.5685424949238)*s_beta_rear_right)*v);
+    qdot[10] = -(OFFAXLE_BAKED_LIT(0.5)*(OFFAXLE_BAKED_LIT(27.15290039756342)*c_beta_rear_left + OFFAXLE_BAKED_LIT(10.182337649086284)*s_beta_rear_left)*omega - OFFAXLE_BAKED_LIT(0.5)*(OFFAXLE_BAKED_LIT(56.5685424949238)*c_beta_rear_left - OFFAXLE_BAKED_LIT(56.5685424949238)*s_beta_rear_left)*v);
+}
+
 void offaxle_baked_rhs(const offaxle_baked_real state[], const offaxle_baked_real tau[], offaxle_baked_real state_dot[])
 {
     const offaxle_baked_real theta = state[2];

@@ -73,6 +73,7 @@ typedef double offaxle_baked_real;
     X(reduced_mass, offaxle_baked_reduced_mass, 40, 109) \
     X(reduced_bias, offaxle_baked_reduced_bias, 196, 536) \
     X(input_map, offaxle_baked_input_map, 1, 3) \
+    X(dynamics, offaxle_baked_dynamics, 306, 696) \
     X(rhs, offaxle_baked_rhs, 321, 717) \
     X(kinetic_energy, offaxle_baked_kinetic_energy, 47, 118) \
     X(body_twist, offaxle_baked_body_twist, 2, 2) \
@@ -144,6 +145,16 @@ void offaxle_baked_reduced_bias(const offaxle_baked_real q[], const offaxle_bake
  *   out: E[OFFAXLE_BAKED_NNU*OFFAXLE_BAKED_NTAU], row-major */
 /*   1 operations; offaxle_input_map: 3 */
 void offaxle_baked_input_map(const offaxle_baked_real q[], offaxle_baked_real E[]);
+
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[OFFAXLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
+ *   out: H[OFFAXLE_BAKED_NNU*OFFAXLE_BAKED_NNU], row-major, symmetric
+ *   out: h[OFFAXLE_BAKED_NNU]
+ *   out: E[OFFAXLE_BAKED_NNU*OFFAXLE_BAKED_NTAU], row-major
+ *   out: qdot[OFFAXLE_BAKED_NQ] = S nu */
+/*   306 operations; offaxle_dynamics: 696 */
+void offaxle_baked_dynamics(const offaxle_baked_real state[], offaxle_baked_real H[], offaxle_baked_real h[], offaxle_baked_real E[], offaxle_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[OFFAXLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]

@@ -220,6 +220,60 @@ void omni3_input_map(const omni3_real q[], const omni3_params *p, omni3_real E[]
     E[8] = -tmp2;
 }
 
+void omni3_dynamics(const omni3_real state[], const omni3_params *p, omni3_real H[], omni3_real h[], omni3_real E[], omni3_real qdot[])
+{
+    const omni3_real theta = state[2];
+    const omni3_real v_x = state[6];
+    const omni3_real v_y = state[7];
+    const omni3_real omega = state[8];
+    const omni3_real m_c = p->m_c;
+    const omni3_real I_c = p->I_c;
+    const omni3_real L = p->L;
+    const omni3_real r = p->r;
+    const omni3_real m_w = p->m_w;
+    const omni3_real I_w = p->I_w;
+    const omni3_real I_d = p->I_d;
+    const omni3_real s_theta = OMNI3_SIN(theta);
+    const omni3_real c_theta = OMNI3_COS(theta);
+    const omni3_real tmp0 = I_w/(r*r);
+    const omni3_real tmp1 = OMNI3_LIT(1.5)*tmp0 + m_c + OMNI3_LIT(3.0)*m_w;
+    const omni3_real tmp2 = L*L;
+    const omni3_real tmp3 = (m_c + OMNI3_LIT(3.0)*m_w)*omega;
+    const omni3_real tmp4 = OMNI3_LIT(1.0)/r;
+    const omni3_real tmp5 = OMNI3_SQRT(OMNI3_LIT(3.0))*tmp4;
+    const omni3_real tmp6 = tmp4*L;
+    const omni3_real tmp7 = tmp6*omega;
+    const omni3_real tmp8 = tmp4*v_y;
+    const omni3_real tmp9 = tmp5*v_x;
+    H[0] = tmp1;
+    H[1] = OMNI3_LIT(0.0);
+    H[2] = OMNI3_LIT(0.0);
+    H[3] = OMNI3_LIT(0.0);
+    H[4] = tmp1;
+    H[5] = OMNI3_LIT(0.0);
+    H[6] = OMNI3_LIT(0.0);
+    H[7] = OMNI3_LIT(0.0);
+    H[8] = (OMNI3_LIT(3.0)*tmp0*tmp2 + OMNI3_LIT(3.0)*tmp2*m_w + I_c + OMNI3_LIT(3.0)*I_d);
+    h[0] = -tmp3*v_y;
+    h[1] = tmp3*v_x;
+    h[2] = OMNI3_LIT(0.0);
+    E[0] = OMNI3_LIT(0.0);
+    E[1] = OMNI3_LIT(0.5)*tmp5;
+    E[2] = -OMNI3_LIT(0.5)*tmp5;
+    E[3] = -tmp4;
+    E[4] = OMNI3_LIT(0.5)*tmp4;
+    E[5] = OMNI3_LIT(0.5)*tmp4;
+    E[6] = -tmp6;
+    E[7] = -tmp6;
+    E[8] = -tmp6;
+    qdot[0] = (c_theta*v_x - s_theta*v_y);
+    qdot[1] = (c_theta*v_y + s_theta*v_x);
+    qdot[2] = omega;
+    qdot[3] = -(tmp7 + tmp8);
+    qdot[4] = (OMNI3_LIT(0.5)*tmp9 - tmp7 + OMNI3_LIT(0.5)*tmp8);
+    qdot[5] = -(OMNI3_LIT(0.5)*tmp9 + tmp7 - OMNI3_LIT(0.5)*tmp8);
+}
+
 void omni3_rhs(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real state_dot[])
 {
     const omni3_real theta = state[2];

@@ -112,6 +112,15 @@ void omni3_reduced_bias(const omni3_real q[], const omni3_real nu[], const omni3
  *   out: E[OMNI3_NNU*OMNI3_NTAU], row-major */
 void omni3_input_map(const omni3_real q[], const omni3_params *p, omni3_real E[]);
 
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
+ *   out: H[OMNI3_NNU*OMNI3_NNU], row-major, symmetric
+ *   out: h[OMNI3_NNU]
+ *   out: E[OMNI3_NNU*OMNI3_NTAU], row-major
+ *   out: qdot[OMNI3_NQ] = S nu */
+void omni3_dynamics(const omni3_real state[], const omni3_params *p, omni3_real H[], omni3_real h[], omni3_real E[], omni3_real qdot[]);
+
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
  *   in:  tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3]

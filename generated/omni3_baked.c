@@ -172,6 +172,43 @@ void omni3_baked_input_map(const omni3_baked_real q[], omni3_baked_real E[])
     E[8] = -OMNI3_BAKED_LIT(4.5);
 }
 
+void omni3_baked_dynamics(const omni3_baked_real state[], omni3_baked_real H[], omni3_baked_real h[], omni3_baked_real E[], omni3_baked_real qdot[])
+{
+    const omni3_baked_real theta = state[2];
+    const omni3_baked_real v_x = state[6];
+    const omni3_baked_real v_y = state[7];
+    const omni3_baked_real omega = state[8];
+    const omni3_baked_real s_theta = OMNI3_BAKED_SIN(theta);
+    const omni3_baked_real c_theta = OMNI3_BAKED_COS(theta);
+    H[0] = OMNI3_BAKED_LIT(13.125);
+    H[1] = OMNI3_BAKED_LIT(0.0);
+    H[2] = OMNI3_BAKED_LIT(0.0);
+    H[3] = OMNI3_BAKED_LIT(0.0);
+    H[4] = OMNI3_BAKED_LIT(13.125);
+    H[5] = OMNI3_BAKED_LIT(0.0);
+    H[6] = OMNI3_BAKED_LIT(0.0);
+    H[7] = OMNI3_BAKED_LIT(0.0);
+    H[8] = OMNI3_BAKED_LIT(0.28409999999999996);
+    h[0] = -OMNI3_BAKED_LIT(12.9)*omega*v_y;
+    h[1] = OMNI3_BAKED_LIT(12.9)*omega*v_x;
+    h[2] = OMNI3_BAKED_LIT(0.0);
+    E[0] = OMNI3_BAKED_LIT(0.0);
+    E[1] = OMNI3_BAKED_LIT(21.650635094610966);
+    E[2] = -OMNI3_BAKED_LIT(21.650635094610966);
+    E[3] = -OMNI3_BAKED_LIT(25.0);
+    E[4] = OMNI3_BAKED_LIT(12.5);
+    E[5] = OMNI3_BAKED_LIT(12.5);
+    E[6] = -OMNI3_BAKED_LIT(4.5);
+    E[7] = -OMNI3_BAKED_LIT(4.5);
+    E[8] = -OMNI3_BAKED_LIT(4.5);
+    qdot[0] = (c_theta*v_x - s_theta*v_y);
+    qdot[1] = (c_theta*v_y + s_theta*v_x);
+    qdot[2] = omega;
+    qdot[3] = -(OMNI3_BAKED_LIT(4.5)*omega + OMNI3_BAKED_LIT(25.0)*v_y);
+    qdot[4] = -(OMNI3_BAKED_LIT(4.5)*omega - OMNI3_BAKED_LIT(21.650635094610966)*v_x - OMNI3_BAKED_LIT(12.5)*v_y);
+    qdot[5] = -(OMNI3_BAKED_LIT(4.5)*omega + OMNI3_BAKED_LIT(21.650635094610966)*v_x - OMNI3_BAKED_LIT(12.5)*v_y);
+}
+
 void omni3_baked_rhs(const omni3_baked_real state[], const omni3_baked_real tau[], omni3_baked_real state_dot[])
 {
     const omni3_baked_real theta = state[2];

@@ -66,6 +66,7 @@ typedef double omni3_baked_real;
     X(reduced_mass, omni3_baked_reduced_mass, 0, 15) \
     X(reduced_bias, omni3_baked_reduced_bias, 5, 6) \
     X(input_map, omni3_baked_input_map, 5, 13) \
+    X(dynamics, omni3_baked_dynamics, 34, 56) \
     X(rhs, omni3_baked_rhs, 45, 71) \
     X(kinetic_energy, omni3_baked_kinetic_energy, 8, 27) \
     X(body_twist, omni3_baked_body_twist, 0, 0) \
@@ -137,6 +138,16 @@ void omni3_baked_reduced_bias(const omni3_baked_real q[], const omni3_baked_real
  *   out: E[OMNI3_BAKED_NNU*OMNI3_BAKED_NTAU], row-major */
 /*   5 operations; omni3_input_map: 13 */
 void omni3_baked_input_map(const omni3_baked_real q[], omni3_baked_real E[]);
+
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[OMNI3_BAKED_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
+ *   out: H[OMNI3_BAKED_NNU*OMNI3_BAKED_NNU], row-major, symmetric
+ *   out: h[OMNI3_BAKED_NNU]
+ *   out: E[OMNI3_BAKED_NNU*OMNI3_BAKED_NTAU], row-major
+ *   out: qdot[OMNI3_BAKED_NQ] = S nu */
+/*   34 operations; omni3_dynamics: 56 */
+void omni3_baked_dynamics(const omni3_baked_real state[], omni3_baked_real H[], omni3_baked_real h[], omni3_baked_real E[], omni3_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[OMNI3_BAKED_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]

@@ -336,6 +336,75 @@ void p3dx_input_map(const p3dx_real q[], const p3dx_params *p, p3dx_real E[])
     E[3] = -tmp1;
 }
 
+void p3dx_dynamics(const p3dx_real state[], const p3dx_params *p, p3dx_real H[], p3dx_real h[], p3dx_real E[], p3dx_real qdot[])
+{
+    const p3dx_real theta = state[2];
+    const p3dx_real beta_castor = state[3];
+    const p3dx_real v = state[7];
+    const p3dx_real omega = state[8];
+    const p3dx_real m_c = p->m_c;
+    const p3dx_real I_c = p->I_c;
+    const p3dx_real a = p->a;
+    const p3dx_real L = p->L;
+    const p3dx_real r = p->r;
+    const p3dx_real m_w = p->m_w;
+    const p3dx_real I_w = p->I_w;
+    const p3dx_real I_d = p->I_d;
+    const p3dx_real b = p->b;
+    const p3dx_real e = p->e;
+    const p3dx_real r_k = p->r_k;
+    const p3dx_real m_k = p->m_k;
+    const p3dx_real I_k = p->I_k;
+    const p3dx_real J_k = p->J_k;
+    const p3dx_real s_theta = P3DX_SIN(theta);
+    const p3dx_real c_theta = P3DX_COS(theta);
+    const p3dx_real s_beta_castor = P3DX_SIN(beta_castor);
+    const p3dx_real c_beta_castor = P3DX_COS(beta_castor);
+    const p3dx_real tmp0 = J_k/(e*e);
+    const p3dx_real tmp1 = I_k/(r_k*r_k);
+    const p3dx_real tmp2 = tmp0 - tmp1 - m_k;
+    const p3dx_real tmp3 = tmp2*c_beta_castor*c_beta_castor;
+    const p3dx_real tmp4 = I_w/(r*r);
+    const p3dx_real tmp5 = tmp2*c_beta_castor*s_beta_castor;
+    const p3dx_real tmp6 = tmp5*b;
+    const p3dx_real tmp7 = b*b;
+    const p3dx_real tmp8 = L*L;
+    const p3dx_real tmp9 = P3DX_LIT(1.0)/e;
+    const p3dx_real tmp10 = tmp3*tmp9;
+    const p3dx_real tmp11 = tmp10*tmp7;
+    const p3dx_real tmp12 = tmp3*b;
+    const p3dx_real tmp13 = a*m_c;
+    const p3dx_real tmp14 = omega*omega;
+    const p3dx_real tmp15 = tmp10*b;
+    const p3dx_real tmp16 = tmp9*b;
+    const p3dx_real tmp17 = s_beta_castor*v;
+    const p3dx_real tmp18 = tmp7*b;
+    const p3dx_real tmp19 = c_beta_castor*v;
+    const p3dx_real tmp20 = J_k*tmp9*tmp9*tmp9;
+    const p3dx_real tmp21 = P3DX_LIT(1.0)/r;
+    const p3dx_real tmp22 = tmp21*L;
+    const p3dx_real tmp23 = tmp22*omega;
+    const p3dx_real tmp24 = tmp21*v;
+    const p3dx_real tmp25 = P3DX_LIT(1.0)/r_k;
+    H[0] = (tmp3 + P3DX_LIT(2.0)*tmp4 + tmp1 + m_c + m_k + P3DX_LIT(2.0)*m_w);
+    H[1] = -tmp6;
+    H[2] = -tmp6;
+    H[3] = -(tmp3*tmp7 - P3DX_LIT(2.0)*tmp4*tmp8 - P3DX_LIT(2.0)*tmp8*m_w - a*a*m_c - tmp0*tmp7 - I_c - P3DX_LIT(2.0)*I_d);
+    h[0] = (((tmp11 + (tmp1 + m_k)*tmp7*tmp9)*s_beta_castor + tmp12 + tmp1*b - tmp13 + b*m_k)*tmp14 + ((tmp5 - (P3DX_LIT(2.0)*tmp15 - tmp16*(tmp0 - P3DX_LIT(2.0)*tmp1 - P3DX_LIT(2.0)*m_k))*c_beta_castor)*omega - tmp10*tmp17)*v);
+    h[1] = (((tmp10*tmp18 - tmp2*tmp18*tmp9)*c_beta_castor - tmp5*tmp7)*tmp14 - (tmp19*(tmp15 - tmp20*b) - (tmp12 + (P3DX_LIT(2.0)*tmp11 - tmp20*tmp7)*s_beta_castor - tmp0*b + tmp13)*omega)*v);
+    E[0] = tmp21;
+    E[1] = tmp21;
+    E[2] = tmp22;
+    E[3] = -tmp22;
+    qdot[0] = c_theta*v;
+    qdot[1] = s_theta*v;
+    qdot[2] = omega;
+    qdot[3] = -((tmp16*s_beta_castor + P3DX_LIT(1.0))*omega - tmp19*tmp9);
+    qdot[4] = (tmp23 + tmp24);
+    qdot[5] = -(tmp23 - tmp24);
+    qdot[6] = -(tmp25*b*c_beta_castor*omega + tmp17*tmp25);
+}
+
 void p3dx_rhs(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real state_dot[])
 {
     const p3dx_real theta = state[2];

@@ -119,6 +119,15 @@ void p3dx_reduced_bias(const p3dx_real q[], const p3dx_real nu[], const p3dx_par
  *   out: E[P3DX_NNU*P3DX_NTAU], row-major */
 void p3dx_input_map(const p3dx_real q[], const p3dx_params *p, p3dx_real E[]);
 
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   out: H[P3DX_NNU*P3DX_NNU], row-major, symmetric
+ *   out: h[P3DX_NNU]
+ *   out: E[P3DX_NNU*P3DX_NTAU], row-major
+ *   out: qdot[P3DX_NQ] = S nu */
+void p3dx_dynamics(const p3dx_real state[], const p3dx_params *p, p3dx_real H[], p3dx_real h[], p3dx_real E[], p3dx_real qdot[]);
+
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]

@@ -232,6 +232,40 @@ void p3dx_baked_input_map(const p3dx_baked_real q[], p3dx_baked_real E[])
     E[3] = -P3DX_BAKED_LIT(1.6923076923076923);
 }
 
+void p3dx_baked_dynamics(const p3dx_baked_real state[], p3dx_baked_real H[], p3dx_baked_real h[], p3dx_baked_real E[], p3dx_baked_real qdot[])
+{
+    const p3dx_baked_real theta = state[2];
+    const p3dx_baked_real beta_castor = state[3];
+    const p3dx_baked_real v = state[7];
+    const p3dx_baked_real omega = state[8];
+    const p3dx_baked_real s_theta = P3DX_BAKED_SIN(theta);
+    const p3dx_baked_real c_theta = P3DX_BAKED_COS(theta);
+    const p3dx_baked_real s_beta_castor = P3DX_BAKED_SIN(beta_castor);
+    const p3dx_baked_real c_beta_castor = P3DX_BAKED_COS(beta_castor);
+    const p3dx_baked_real tmp0 = c_beta_castor*c_beta_castor;
+    const p3dx_baked_real tmp1 = c_beta_castor*s_beta_castor;
+    const p3dx_baked_real tmp2 = omega*omega;
+    const p3dx_baked_real tmp3 = s_beta_castor*v;
+    const p3dx_baked_real tmp4 = c_beta_castor*v;
+    H[0] = -(P3DX_BAKED_LIT(0.24260204081632655)*tmp0 - P3DX_BAKED_LIT(10.8));
+    H[1] = P3DX_BAKED_LIT(0.046094387755102044)*tmp1;
+    H[2] = P3DX_BAKED_LIT(0.046094387755102044)*tmp1;
+    H[3] = (P3DX_BAKED_LIT(0.008757933673469389)*tmp0 + P3DX_BAKED_LIT(0.3090611288265306));
+    h[0] = -(((P3DX_BAKED_LIT(0.25022667638483964)*tmp0 - P3DX_BAKED_LIT(0.30942857142857144))*s_beta_castor + P3DX_BAKED_LIT(0.046094387755102044)*tmp0 - P3DX_BAKED_LIT(0.23700000000000002))*tmp2 - (((P3DX_BAKED_LIT(2.6339650145772597)*tmp0 - P3DX_BAKED_LIT(2.945553935860058))*c_beta_castor - P3DX_BAKED_LIT(0.24260204081632655)*tmp1)*omega + P3DX_BAKED_LIT(6.931486880466473)*tmp3*tmp0)*v);
+    h[1] = -(((P3DX_BAKED_LIT(0.047543068513119534)*tmp0 - P3DX_BAKED_LIT(0.047543068513119534))*c_beta_castor - P3DX_BAKED_LIT(0.008757933673469389)*tmp1)*tmp2 + (((P3DX_BAKED_LIT(0.5004533527696793)*tmp0 + P3DX_BAKED_LIT(0.05920189504373176))*s_beta_castor + P3DX_BAKED_LIT(0.046094387755102044)*tmp0 + P3DX_BAKED_LIT(0.19090561224489797))*omega - tmp4*(P3DX_BAKED_LIT(1.3169825072886299)*tmp0 + P3DX_BAKED_LIT(0.31158892128279875)))*v);
+    E[0] = P3DX_BAKED_LIT(10.256410256410255);
+    E[1] = P3DX_BAKED_LIT(10.256410256410255);
+    E[2] = P3DX_BAKED_LIT(1.6923076923076923);
+    E[3] = -P3DX_BAKED_LIT(1.6923076923076923);
+    qdot[0] = c_theta*v;
+    qdot[1] = s_theta*v;
+    qdot[2] = omega;
+    qdot[3] = -((P3DX_BAKED_LIT(5.428571428571428)*s_beta_castor + P3DX_BAKED_LIT(1.0))*omega - P3DX_BAKED_LIT(28.57142857142857)*tmp4);
+    qdot[4] = (P3DX_BAKED_LIT(1.6923076923076923)*omega + P3DX_BAKED_LIT(10.256410256410255)*v);
+    qdot[5] = -(P3DX_BAKED_LIT(1.6923076923076923)*omega - P3DX_BAKED_LIT(10.256410256410255)*v);
+    qdot[6] = -(P3DX_BAKED_LIT(5.066666666666667)*c_beta_castor*omega + P3DX_BAKED_LIT(26.666666666666668)*tmp3);
+}
+
 void p3dx_baked_rhs(const p3dx_baked_real state[], const p3dx_baked_real tau[], p3dx_baked_real state_dot[])
 {
     const p3dx_baked_real theta = state[2];

@@ -73,6 +73,7 @@ typedef double p3dx_baked_real;
     X(reduced_mass, p3dx_baked_reduced_mass, 11, 42) \
     X(reduced_bias, p3dx_baked_reduced_bias, 46, 76) \
     X(input_map, p3dx_baked_input_map, 1, 3) \
+    X(dynamics, p3dx_baked_dynamics, 76, 130) \
     X(rhs, p3dx_baked_rhs, 95, 151) \
     X(kinetic_energy, p3dx_baked_kinetic_energy, 18, 49) \
     X(body_twist, p3dx_baked_body_twist, 0, 0) \
@@ -144,6 +145,16 @@ void p3dx_baked_reduced_bias(const p3dx_baked_real q[], const p3dx_baked_real nu
  *   out: E[P3DX_BAKED_NNU*P3DX_BAKED_NTAU], row-major */
 /*   1 operations; p3dx_input_map: 3 */
 void p3dx_baked_input_map(const p3dx_baked_real q[], p3dx_baked_real E[]);
+
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[P3DX_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
+ *   out: H[P3DX_BAKED_NNU*P3DX_BAKED_NNU], row-major, symmetric
+ *   out: h[P3DX_BAKED_NNU]
+ *   out: E[P3DX_BAKED_NNU*P3DX_BAKED_NTAU], row-major
+ *   out: qdot[P3DX_BAKED_NQ] = S nu */
+/*   76 operations; p3dx_dynamics: 130 */
+void p3dx_baked_dynamics(const p3dx_baked_real state[], p3dx_baked_real H[], p3dx_baked_real h[], p3dx_baked_real E[], p3dx_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[P3DX_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]

@@ -183,6 +183,13 @@ static void input_map(const double q[], const double v[], double E[])
     p3dx_input_map(q, &p, E);
 }
 
+static void dynamics(const double state[], const double v[], double H[], double h[], double E[], double qdot[])
+{
+    p3dx_params p;
+    unpack(v, &p);
+    p3dx_dynamics(state, &p, H, h, E, qdot);
+}
+
 static void rhs(const double state[], const double tau[], const double v[], double state_dot[])
 {
     p3dx_params p;
@@ -324,6 +331,7 @@ const ws_model p3dx_model = {
     .reduced_mass = reduced_mass,
     .reduced_bias = reduced_bias,
     .input_map = input_map,
+    .dynamics = dynamics,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,

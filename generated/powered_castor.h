@@ -113,6 +113,15 @@ void powered_castor_reduced_bias(const powered_castor_real q[], const powered_ca
  *   out: E[POWERED_CASTOR_NNU*POWERED_CASTOR_NTAU], row-major */
 void powered_castor_input_map(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real E[]);
 
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
+ *   out: H[POWERED_CASTOR_NNU*POWERED_CASTOR_NNU], row-major, symmetric
+ *   out: h[POWERED_CASTOR_NNU]
+ *   out: E[POWERED_CASTOR_NNU*POWERED_CASTOR_NTAU], row-major
+ *   out: qdot[POWERED_CASTOR_NQ] = S nu */
+void powered_castor_dynamics(const powered_castor_real state[], const powered_castor_params *p, powered_castor_real H[], powered_castor_real h[], powered_castor_real E[], powered_castor_real qdot[]);
+
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   in:  tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]

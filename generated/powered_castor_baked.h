@@ -67,6 +67,7 @@ typedef double powered_castor_baked_real;
     X(reduced_mass, powered_castor_baked_reduced_mass, 72, 115) \
     X(reduced_bias, powered_castor_baked_reduced_bias, 413, 575) \
     X(input_map, powered_castor_baked_input_map, 28, 45) \
+    X(dynamics, powered_castor_baked_dynamics, 566, 769) \
     X(rhs, powered_castor_baked_rhs, 620, 815) \
     X(kinetic_energy, powered_castor_baked_kinetic_energy, 85, 119) \
     X(body_twist, powered_castor_baked_body_twist, 0, 0) \
@@ -138,6 +139,16 @@ void powered_castor_baked_reduced_bias(const powered_castor_baked_real q[], cons
  *   out: E[POWERED_CASTOR_BAKED_NNU*POWERED_CASTOR_BAKED_NTAU], row-major */
 /*   28 operations; powered_castor_input_map: 45 */
 void powered_castor_baked_input_map(const powered_castor_baked_real q[], powered_castor_baked_real E[]);
+
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[POWERED_CASTOR_BAKED_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
+ *   out: H[POWERED_CASTOR_BAKED_NNU*POWERED_CASTOR_BAKED_NNU], row-major, symmetric
+ *   out: h[POWERED_CASTOR_BAKED_NNU]
+ *   out: E[POWERED_CASTOR_BAKED_NNU*POWERED_CASTOR_BAKED_NTAU], row-major
+ *   out: qdot[POWERED_CASTOR_BAKED_NQ] = S nu */
+/*   566 operations; powered_castor_dynamics: 769 */
+void powered_castor_baked_dynamics(const powered_castor_baked_real state[], powered_castor_baked_real H[], powered_castor_baked_real h[], powered_castor_baked_real E[], powered_castor_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[POWERED_CASTOR_BAKED_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]

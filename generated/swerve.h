@@ -120,6 +120,15 @@ void swerve_reduced_bias(const swerve_real q[], const swerve_real nu[], const sw
  *   out: E[SWERVE_NNU*SWERVE_NTAU], row-major */
 void swerve_input_map(const swerve_real q[], const swerve_params *p, swerve_real E[]);
 
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
+ *   out: H[SWERVE_NNU*SWERVE_NNU], row-major, symmetric
+ *   out: h[SWERVE_NNU]
+ *   out: E[SWERVE_NNU*SWERVE_NTAU], row-major
+ *   out: qdot[SWERVE_NQ] = S nu */
+void swerve_dynamics(const swerve_real state[], const swerve_params *p, swerve_real H[], swerve_real h[], swerve_real E[], swerve_real qdot[]);
+
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]

@@ -372,6 +372,81 @@ void swerve_baked_input_map(const swerve_baked_real q[], swerve_baked_real E[])
     E[11] = SWERVE_BAKED_LIT(1.0);
 }
 
+void swerve_baked_dynamics(const swerve_baked_real state[], swerve_baked_real H[], swerve_baked_real h[], swerve_baked_real E[], swerve_baked_real qdot[])
+{
+    const swerve_baked_real theta = state[2];
+    const swerve_baked_real beta_castor = state[3];
+    const swerve_baked_real sigma_f = state[4];
+    const swerve_baked_real sigma_r = state[5];
+    const swerve_baked_real v = state[9];
+    const swerve_baked_real dsigma_f = state[10];
+    const swerve_baked_real dsigma_r = state[11];
+    const swerve_baked_real s_theta = SWERVE_BAKED_SIN(theta);
+    const swerve_baked_real c_theta = SWERVE_BAKED_COS(theta);
+    const swerve_baked_real s_beta_castor = SWERVE_BAKED_SIN(beta_castor);
+    const swerve_baked_real c_beta_castor = SWERVE_BAKED_COS(beta_castor);
+    const swerve_baked_real s_sigma_f = SWERVE_BAKED_SIN(sigma_f);
+    const swerve_baked_real c_sigma_f = SWERVE_BAKED_COS(sigma_f);
+    const swerve_baked_real s_sigma_r = SWERVE_BAKED_SIN(sigma_r);
+    const swerve_baked_real c_sigma_r = SWERVE_BAKED_COS(sigma_r);
+    const swerve_baked_real tmp0 = c_sigma_r*s_sigma_r;
+    const swerve_baked_real tmp1 = c_sigma_r*c_sigma_r;
+    const swerve_baked_real tmp2 = SWERVE_BAKED_LIT(0.29629629629629634)*tmp0 + SWERVE_BAKED_LIT(22.480987654320987)*tmp1 + SWERVE_BAKED_LIT(44.937283950617285);
+    const swerve_baked_real tmp3 = c_sigma_f*c_sigma_f;
+    const swerve_baked_real tmp4 = c_beta_castor*s_beta_castor;
+    const swerve_baked_real tmp5 = SWERVE_BAKED_LIT(0.2111111111111111)*tmp0 + SWERVE_BAKED_LIT(0.08796296296296297);
+    const swerve_baked_real tmp6 = c_sigma_f*s_sigma_f;
+    const swerve_baked_real tmp7 = SWERVE_BAKED_LIT(11.662716049382716)*tmp0 - SWERVE_BAKED_LIT(0.14814814814814817)*tmp1;
+    const swerve_baked_real tmp8 = SWERVE_BAKED_LIT(0.35771604938271606)*tmp0 + SWERVE_BAKED_LIT(0.35185185185185186)*tmp1;
+    const swerve_baked_real tmp9 = SWERVE_BAKED_LIT(0.7037037037037037)*tmp0 + SWERVE_BAKED_LIT(0.9734567901234568)*tmp1 - SWERVE_BAKED_LIT(0.06450617283950616);
+    const swerve_baked_real tmp10 = c_beta_castor*c_beta_castor;
+    const swerve_baked_real tmp11 = c_sigma_f*s_sigma_r;
+    const swerve_baked_real tmp12 = c_sigma_r*s_sigma_f;
+    const swerve_baked_real tmp13 = SWERVE_BAKED_LIT(0.018166666666666668)*tmp11 - SWERVE_BAKED_LIT(0.018166666666666668)*tmp12;
+    const swerve_baked_real tmp14 = tmp3*c_sigma_r;
+    const swerve_baked_real tmp15 = tmp1*c_sigma_r;
+    const swerve_baked_real tmp16 = (SWERVE_BAKED_LIT(0.14660493827160495)*tmp14 - SWERVE_BAKED_LIT(0.14660493827160495)*tmp15)*s_sigma_f;
+    const swerve_baked_real tmp17 = tmp1*s_sigma_r;
+    const swerve_baked_real tmp18 = ((SWERVE_BAKED_LIT(0.35185185185185186)*c_sigma_r + SWERVE_BAKED_LIT(0.14660493827160495)*s_sigma_r)*tmp3 - SWERVE_BAKED_LIT(0.14660493827160495)*tmp17 - SWERVE_BAKED_LIT(0.35185185185185186)*tmp15)*c_sigma_f;
+    const swerve_baked_real tmp19 = c_sigma_f*c_sigma_r;
+    const swerve_baked_real tmp20 = SWERVE_BAKED_LIT(0.018166666666666668)*tmp19 + SWERVE_BAKED_LIT(0.018166666666666668)*s_sigma_f*s_sigma_r;
+    const swerve_baked_real tmp21 = (tmp20*dsigma_f - tmp20*dsigma_r)*v;
+    const swerve_baked_real tmp22 = SWERVE_BAKED_LIT(0.5)*tmp11 + SWERVE_BAKED_LIT(0.5)*tmp12;
+    H[0] = (SWERVE_BAKED_LIT(0.25)*tmp2*tmp3 + tmp4*(tmp5*tmp3 + SWERVE_BAKED_LIT(0.2111111111111111)*tmp6*tmp1 - SWERVE_BAKED_LIT(0.08796296296296297)*tmp1) + SWERVE_BAKED_LIT(0.5)*tmp6*tmp7 - SWERVE_BAKED_LIT(0.25)*(SWERVE_BAKED_LIT(2.0)*tmp6*tmp8 - tmp9*tmp3 + SWERVE_BAKED_LIT(0.06450617283950616)*tmp1)*tmp10 + SWERVE_BAKED_LIT(11.234320987654321)*tmp1);
+    H[1] = -tmp13;
+    H[2] = -tmp13;
+    H[3] = -tmp13;
+    H[4] = SWERVE_BAKED_LIT(0.0109);
+    H[5] = SWERVE_BAKED_LIT(0.0);
+    H[6] = -tmp13;
+    H[7] = SWERVE_BAKED_LIT(0.0);
+    H[8] = SWERVE_BAKED_LIT(0.0109);
+    h[0] = -SWERVE_BAKED_LIT(0.125)*(SWERVE_BAKED_LIT(2.0)*(tmp6*tmp2 - SWERVE_BAKED_LIT(2.0)*tmp7*tmp3 + SWERVE_BAKED_LIT(2.0)*tmp4*(SWERVE_BAKED_LIT(2.0)*tmp6*tmp5 - SWERVE_BAKED_LIT(0.4222222222222222)*tmp3*tmp1 + SWERVE_BAKED_LIT(0.2111111111111111)*tmp1) + (SWERVE_BAKED_LIT(2.0)*tmp8*tmp3 + tmp6*tmp9 - SWERVE_BAKED_LIT(0.35771604938271606)*tmp0 - SWERVE_BAKED_LIT(0.35185185185185186)*tmp1)*tmp10 + SWERVE_BAKED_LIT(11.662716049382716)*tmp0 - SWERVE_BAKED_LIT(0.14814814814814817)*tmp1)*dsigma_f - SWERVE_BAKED_LIT(2.0)*(tmp6*(SWERVE_BAKED_LIT(0.29629629629629634)*tmp0 + SWERVE_BAKED_LIT(23.325432098765432)*tmp1 - SWERVE_BAKED_LIT(11.662716049382716)) - SWERVE_BAKED_LIT(2.0)*(SWERVE_BAKED_LIT(11.240493827160494)*tmp0 - SWERVE_BAKED_LIT(0.14814814814814817)*tmp1 + SWERVE_BAKED_LIT(0.07407407407407408))*tmp3 + SWERVE_BAKED_LIT(2.0)*tmp4*(SWERVE_BAKED_LIT(2.0)*(SWERVE_BAKED_LIT(0.2111111111111111)*tmp1 - SWERVE_BAKED_LIT(0.10555555555555556))*tmp3 - SWERVE_BAKED_LIT(0.4222222222222222)*tmp6*tmp0 + SWERVE_BAKED_LIT(0.17592592592592593)*tmp0) - (SWERVE_BAKED_LIT(2.0)*(SWERVE_BAKED_LIT(0.4867283950617284)*tmp0 - SWERVE_BAKED_LIT(0.35185185185185186)*tmp1 + SWERVE_BAKED_LIT(0.17592592592592593))*tmp3 - tmp6*(SWERVE_BAKED_LIT(0.7037037037037037)*tmp0 - SWERVE_BAKED_LIT(0.7154320987654321)*tmp1 + SWERVE_BAKED_LIT(0.35771604938271606)) - SWERVE_BAKED_LIT(0.06450617283950616)*tmp0)*tmp10 - SWERVE_BAKED_LIT(44.937283950617285)*tmp0)*dsigma_r - (SWERVE_BAKED_LIT(4.0)*tmp16 - SWERVE_BAKED_LIT(4.0)*tmp18 - SWERVE_BAKED_LIT(2.0)*(((((SWERVE_BAKED_LIT(0.4300411522633744)*tmp1 - SWERVE_BAKED_LIT(0.1075102880658436))*s_sigma_r - SWERVE_BAKED_LIT(2.0)*(SWERVE_BAKED_LIT(1.1728395061728396)*tmp1 - SWERVE_BAKED_LIT(0.5864197530864198))*c_sigma_r)*tmp3 + SWERVE_BAKED_LIT(1.0848765432098766)*tmp17 + SWERVE_BAKED_LIT(1.1728395061728396)*tmp15)*c_sigma_f - (((SWERVE_BAKED_LIT(0.4300411522633744)*tmp1 + SWERVE_BAKED_LIT(1.0848765432098766))*c_sigma_r + SWERVE_BAKED_LIT(2.345679012345679)*tmp17)*tmp3 - SWERVE_BAKED_LIT(0.1075102880658436)*tmp15)*s_sigma_f - ((((SWERVE_BAKED_LIT(56.2962962962963)*tmp1 + SWERVE_BAKED_LIT(3.811728395061729))*s_sigma_r + SWERVE_BAKED_LIT(35.18518518518519)*c_sigma_r)*tmp3 - SWERVE_BAKED_LIT(17.885802469135804)*tmp17 - SWERVE_BAKED_LIT(35.18518518518519)*tmp15)*c_sigma_f + (tmp14*(SWERVE_BAKED_LIT(56.2962962962963)*tmp1 - SWERVE_BAKED_LIT(17.885802469135804)) + SWERVE_BAKED_LIT(3.811728395061729)*tmp15)*s_sigma_f)*c_beta_castor)*c_beta_castor + (((SWERVE_BAKED_LIT(14.074074074074074)*tmp1 + SWERVE_BAKED_LIT(2.4434156378600824))*s_sigma_r + SWERVE_BAKED_LIT(11.728395061728396)*c_sigma_r)*tmp3 - SWERVE_BAKED_LIT(2.4434156378600824)*tmp17 - SWERVE_BAKED_LIT(11.728395061728396)*tmp15)*c_sigma_f + (tmp14*(SWERVE_BAKED_LIT(14.074074074074074)*tmp1 - SWERVE_BAKED_LIT(2.4434156378600824)) + SWERVE_BAKED_LIT(2.4434156378600824)*tmp15)*s_sigma_f)*s_beta_castor + ((((SWERVE_BAKED_LIT(54.08093278463649)*tmp1 + SWERVE_BAKED_LIT(23.945473251028808))*c_sigma_r + SWERVE_BAKED_LIT(114.93827160493828)*tmp17)*tmp3 - SWERVE_BAKED_LIT(7.656035665294925)*tmp15)*s_sigma_f - ((SWERVE_BAKED_LIT(2.0)*(SWERVE_BAKED_LIT(26.975308641975307)*tmp1 + SWERVE_BAKED_LIT(0.5864197530864209))*c_sigma_r + (SWERVE_BAKED_LIT(54.08093278463649)*tmp1 - SWERVE_BAKED_LIT(7.656035665294925))*s_sigma_r)*tmp3 + SWERVE_BAKED_LIT(23.945473251028808)*tmp17 + SWERVE_BAKED_LIT(1.1728395061728418)*tmp15)*c_sigma_f - (SWERVE_BAKED_LIT(8.0)*tmp16 - SWERVE_BAKED_LIT(8.0)*tmp18 + ((((SWERVE_BAKED_LIT(54.08093278463649)*tmp1 + SWERVE_BAKED_LIT(29.809670781893008))*c_sigma_r + SWERVE_BAKED_LIT(143.08641975308643)*tmp17)*tmp3 - SWERVE_BAKED_LIT(13.520233196159122)*tmp15)*s_sigma_f - ((SWERVE_BAKED_LIT(2.0)*(SWERVE_BAKED_LIT(41.04938271604938)*tmp1 - SWERVE_BAKED_LIT(6.450617283950616))*c_sigma_r + (SWERVE_BAKED_LIT(54.08093278463649)*tmp1 - SWERVE_BAKED_LIT(13.520233196159122))*s_sigma_r)*tmp3 + SWERVE_BAKED_LIT(29.809670781893008)*tmp17 - SWERVE_BAKED_LIT(12.901234567901232)*tmp15)*c_sigma_f)*c_beta_castor)*c_beta_castor)*c_beta_castor)*v)*v;
+    h[1] = tmp21;
+    h[2] = tmp21;
+    E[0] = -SWERVE_BAKED_LIT(16.666666666666668)*c_sigma_r;
+    E[1] = -SWERVE_BAKED_LIT(16.666666666666668)*c_sigma_f;
+    E[2] = SWERVE_BAKED_LIT(0.0);
+    E[3] = SWERVE_BAKED_LIT(0.0);
+    E[4] = SWERVE_BAKED_LIT(0.0);
+    E[5] = SWERVE_BAKED_LIT(0.0);
+    E[6] = SWERVE_BAKED_LIT(1.0);
+    E[7] = SWERVE_BAKED_LIT(0.0);
+    E[8] = SWERVE_BAKED_LIT(0.0);
+    E[9] = SWERVE_BAKED_LIT(0.0);
+    E[10] = SWERVE_BAKED_LIT(0.0);
+    E[11] = SWERVE_BAKED_LIT(1.0);
+    qdot[0] = -(tmp22*s_theta - tmp19*c_theta)*v;
+    qdot[1] = (tmp22*c_theta + tmp19*s_theta)*v;
+    qdot[2] = -(SWERVE_BAKED_LIT(1.6666666666666667)*tmp11 - SWERVE_BAKED_LIT(1.6666666666666667)*tmp12)*v;
+    qdot[3] = SWERVE_BAKED_LIT(0.5)*(((SWERVE_BAKED_LIT(66.66666666666667)*c_sigma_r + SWERVE_BAKED_LIT(27.77777777777778)*s_sigma_r)*c_sigma_f - SWERVE_BAKED_LIT(27.77777777777778)*tmp12)*s_beta_castor - SWERVE_BAKED_LIT(2.0)*(SWERVE_BAKED_LIT(16.666666666666668)*tmp11 + SWERVE_BAKED_LIT(16.666666666666668)*tmp12)*c_beta_castor + SWERVE_BAKED_LIT(3.3333333333333335)*tmp11 - SWERVE_BAKED_LIT(3.3333333333333335)*tmp12)*v;
+    qdot[4] = dsigma_f;
+    qdot[5] = dsigma_r;
+    qdot[6] = -SWERVE_BAKED_LIT(16.666666666666668)*c_sigma_r*v;
+    qdot[7] = -SWERVE_BAKED_LIT(16.666666666666668)*c_sigma_f*v;
+    qdot[8] = SWERVE_BAKED_LIT(0.5)*(((SWERVE_BAKED_LIT(5e+01)*c_sigma_r + SWERVE_BAKED_LIT(20.833333333333332)*s_sigma_r)*c_sigma_f - SWERVE_BAKED_LIT(20.833333333333332)*tmp12)*c_beta_castor + SWERVE_BAKED_LIT(2.0)*(SWERVE_BAKED_LIT(12.5)*tmp11 + SWERVE_BAKED_LIT(12.5)*tmp12)*s_beta_castor)*v;
+}
+
 void swerve_baked_rhs(const swerve_baked_real state[], const swerve_baked_real tau[], swerve_baked_real state_dot[])
 {
     const swerve_baked_real theta = state[2];

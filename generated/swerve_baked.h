@@ -74,6 +74,7 @@ typedef double swerve_baked_real;
     X(reduced_mass, swerve_baked_reduced_mass, 61, 490) \
     X(reduced_bias, swerve_baked_reduced_bias, 260, 2312) \
     X(input_map, swerve_baked_input_map, 6, 7) \
+    X(dynamics, swerve_baked_dynamics, 356, 2434) \
     X(rhs, swerve_baked_rhs, 405, 2470) \
     X(kinetic_energy, swerve_baked_kinetic_energy, 72, 501) \
     X(body_twist, swerve_baked_body_twist, 17, 19) \
@@ -145,6 +146,16 @@ void swerve_baked_reduced_bias(const swerve_baked_real q[], const swerve_baked_r
  *   out: E[SWERVE_BAKED_NNU*SWERVE_BAKED_NTAU], row-major */
 /*   6 operations; swerve_input_map: 7 */
 void swerve_baked_input_map(const swerve_baked_real q[], swerve_baked_real E[]);
+
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[SWERVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
+ *   out: H[SWERVE_BAKED_NNU*SWERVE_BAKED_NNU], row-major, symmetric
+ *   out: h[SWERVE_BAKED_NNU]
+ *   out: E[SWERVE_BAKED_NNU*SWERVE_BAKED_NTAU], row-major
+ *   out: qdot[SWERVE_BAKED_NQ] = S nu */
+/*   356 operations; swerve_dynamics: 2434 */
+void swerve_baked_dynamics(const swerve_baked_real state[], swerve_baked_real H[], swerve_baked_real h[], swerve_baked_real E[], swerve_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[SWERVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]

@@ -187,6 +187,13 @@ static void input_map(const double q[], const double v[], double E[])
     swerve_input_map(q, &p, E);
 }
 
+static void dynamics(const double state[], const double v[], double H[], double h[], double E[], double qdot[])
+{
+    swerve_params p;
+    unpack(v, &p);
+    swerve_dynamics(state, &p, H, h, E, qdot);
+}
+
 static void rhs(const double state[], const double tau[], const double v[], double state_dot[])
 {
     swerve_params p;
@@ -327,6 +334,7 @@ const ws_model swerve_model = {
     .reduced_mass = reduced_mass,
     .reduced_bias = reduced_bias,
     .input_map = input_map,
+    .dynamics = dynamics,
     .rhs = rhs,
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,

@@ -120,6 +120,15 @@ void tricycle_reduced_bias(const tricycle_real q[], const tricycle_real nu[], co
  *   out: E[TRICYCLE_NNU*TRICYCLE_NTAU], row-major */
 void tricycle_input_map(const tricycle_real q[], const tricycle_params *p, tricycle_real E[]);
 
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
+ *   out: H[TRICYCLE_NNU*TRICYCLE_NNU], row-major, symmetric
+ *   out: h[TRICYCLE_NNU]
+ *   out: E[TRICYCLE_NNU*TRICYCLE_NTAU], row-major
+ *   out: qdot[TRICYCLE_NQ] = S nu */
+void tricycle_dynamics(const tricycle_real state[], const tricycle_params *p, tricycle_real H[], tricycle_real h[], tricycle_real E[], tricycle_real qdot[]);
+
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]

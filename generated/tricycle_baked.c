@@ -377,6 +377,75 @@ void tricycle_baked_input_map(const tricycle_baked_real q[], tricycle_baked_real
     E[5] = TRICYCLE_BAKED_LIT(1.0);
 }
 
+void tricycle_baked_dynamics(const tricycle_baked_real state[], tricycle_baked_real H[], tricycle_baked_real h[], tricycle_baked_real E[], tricycle_baked_real qdot[])
+{
+    const tricycle_baked_real theta = state[2];
+    const tricycle_baked_real beta_left = state[3];
+    const tricycle_baked_real beta_right = state[4];
+    const tricycle_baked_real delta = state[5];
+    const tricycle_baked_real v_x = state[9];
+    const tricycle_baked_real omega = state[10];
+    const tricycle_baked_real ddelta = state[11];
+    const tricycle_baked_real s_theta = TRICYCLE_BAKED_SIN(theta);
+    const tricycle_baked_real c_theta = TRICYCLE_BAKED_COS(theta);
+    const tricycle_baked_real s_beta_left = TRICYCLE_BAKED_SIN(beta_left);
+    const tricycle_baked_real c_beta_left = TRICYCLE_BAKED_COS(beta_left);
+    const tricycle_baked_real s_beta_right = TRICYCLE_BAKED_SIN(beta_right);
+    const tricycle_baked_real c_beta_right = TRICYCLE_BAKED_COS(beta_right);
+    const tricycle_baked_real s_delta = TRICYCLE_BAKED_SIN(delta);
+    const tricycle_baked_real c_delta = TRICYCLE_BAKED_COS(delta);
+    const tricycle_baked_real tmp0 = TRICYCLE_BAKED_LIT(1.0)/(c_delta*c_delta);
+    const tricycle_baked_real tmp1 = TRICYCLE_BAKED_LIT(0.44375000000000003)*tmp0 - TRICYCLE_BAKED_LIT(0.8875000000000001);
+    const tricycle_baked_real tmp2 = c_beta_left*c_beta_left;
+    const tricycle_baked_real tmp3 = c_beta_right*c_beta_right;
+    const tricycle_baked_real tmp4 = TRICYCLE_BAKED_LIT(1.0)/c_delta;
+    const tricycle_baked_real tmp5 = tmp4*s_delta;
+    const tricycle_baked_real tmp6 = c_beta_left*s_beta_left;
+    const tricycle_baked_real tmp7 = c_beta_right*s_beta_right;
+    const tricycle_baked_real tmp8 = TRICYCLE_BAKED_LIT(0.5)*tmp7*(TRICYCLE_BAKED_LIT(0.310625)*tmp5 - TRICYCLE_BAKED_LIT(0.7987500000000001)) - TRICYCLE_BAKED_LIT(0.5)*tmp6*(TRICYCLE_BAKED_LIT(0.310625)*tmp5 + TRICYCLE_BAKED_LIT(0.7987500000000001)) + TRICYCLE_BAKED_LIT(0.5)*(TRICYCLE_BAKED_LIT(0.7987500000000001)*tmp5 - TRICYCLE_BAKED_LIT(0.310625))*tmp2 + TRICYCLE_BAKED_LIT(0.5)*(TRICYCLE_BAKED_LIT(0.7987500000000001)*tmp5 + TRICYCLE_BAKED_LIT(0.310625))*tmp3 - TRICYCLE_BAKED_LIT(25.080000000000002)*tmp5;
+    const tricycle_baked_real tmp9 = (TRICYCLE_BAKED_LIT(27.95625)*tmp5 - TRICYCLE_BAKED_LIT(30.507812500000004))*c_beta_right;
+    const tricycle_baked_real tmp10 = (TRICYCLE_BAKED_LIT(27.95625)*tmp5 + TRICYCLE_BAKED_LIT(30.507812500000004))*c_beta_left;
+    const tricycle_baked_real tmp11 = (TRICYCLE_BAKED_LIT(30.507812500000004)*tmp5 - TRICYCLE_BAKED_LIT(27.95625))*c_beta_left;
+    const tricycle_baked_real tmp12 = (TRICYCLE_BAKED_LIT(30.507812500000004)*tmp5 + TRICYCLE_BAKED_LIT(27.95625))*c_beta_right;
+    const tricycle_baked_real tmp13 = omega*omega;
+    const tricycle_baked_real tmp14 = s_delta*tmp0*tmp4;
+    const tricycle_baked_real tmp15 = tmp6*tmp0;
+    const tricycle_baked_real tmp16 = tmp7*tmp0;
+    const tricycle_baked_real tmp17 = TRICYCLE_BAKED_LIT(39.9375)*tmp5 - TRICYCLE_BAKED_LIT(7.765625)*tmp0 + TRICYCLE_BAKED_LIT(15.53125);
+    const tricycle_baked_real tmp18 = TRICYCLE_BAKED_LIT(39.9375)*tmp5 + TRICYCLE_BAKED_LIT(7.765625)*tmp0 - TRICYCLE_BAKED_LIT(15.53125);
+    const tricycle_baked_real tmp19 = TRICYCLE_BAKED_LIT(7.765625)*tmp5 - TRICYCLE_BAKED_LIT(9.984375)*tmp0 + TRICYCLE_BAKED_LIT(19.96875);
+    const tricycle_baked_real tmp20 = TRICYCLE_BAKED_LIT(7.765625)*tmp5 + TRICYCLE_BAKED_LIT(9.984375)*tmp0 - TRICYCLE_BAKED_LIT(19.96875);
+    const tricycle_baked_real tmp21 = tmp5*(TRICYCLE_BAKED_LIT(0.44375000000000003)*tmp0 - TRICYCLE_BAKED_LIT(1.7750000000000001));
+    const tricycle_baked_real tmp22 = TRICYCLE_BAKED_LIT(1.33125)*tmp0 - TRICYCLE_BAKED_LIT(1.7750000000000001);
+    H[0] = -(tmp1*tmp2 + tmp1*tmp3 - TRICYCLE_BAKED_LIT(0.8875000000000001)*tmp5*tmp6 - TRICYCLE_BAKED_LIT(0.8875000000000001)*tmp5*tmp7 - TRICYCLE_BAKED_LIT(44.2)*tmp0 + TRICYCLE_BAKED_LIT(0.8875000000000001));
+    H[1] = tmp8;
+    H[2] = TRICYCLE_BAKED_LIT(0.0);
+    H[3] = tmp8;
+    H[4] = (TRICYCLE_BAKED_LIT(0.2795625)*tmp6 - TRICYCLE_BAKED_LIT(0.2795625)*tmp7 - TRICYCLE_BAKED_LIT(0.30507812500000003)*tmp2 - TRICYCLE_BAKED_LIT(0.30507812500000003)*tmp3 + TRICYCLE_BAKED_LIT(18.521531250000002));
+    H[5] = TRICYCLE_BAKED_LIT(0.11125);
+    H[6] = TRICYCLE_BAKED_LIT(0.0);
+    H[7] = TRICYCLE_BAKED_LIT(0.11125);
+    H[8] = TRICYCLE_BAKED_LIT(0.11125);
+    h[0] = -(TRICYCLE_BAKED_LIT(0.25)*(((tmp9 + TRICYCLE_BAKED_LIT(0.62125)*tmp5 - TRICYCLE_BAKED_LIT(1.5975000000000001))*c_beta_right - TRICYCLE_BAKED_LIT(32.878125)*tmp5 - TRICYCLE_BAKED_LIT(18.0921875))*c_beta_right + ((tmp10 - TRICYCLE_BAKED_LIT(0.62125)*tmp5 - TRICYCLE_BAKED_LIT(1.5975000000000001))*c_beta_left - TRICYCLE_BAKED_LIT(32.878125)*tmp5 + TRICYCLE_BAKED_LIT(18.0921875))*c_beta_left + ((tmp11 - TRICYCLE_BAKED_LIT(1.5975000000000001)*tmp5 + TRICYCLE_BAKED_LIT(0.62125))*c_beta_left + TRICYCLE_BAKED_LIT(7.35)*tmp5 - TRICYCLE_BAKED_LIT(4.921875000000001))*s_beta_left - ((tmp12 + TRICYCLE_BAKED_LIT(1.5975000000000001)*tmp5 + TRICYCLE_BAKED_LIT(0.62125))*c_beta_right + TRICYCLE_BAKED_LIT(7.35)*tmp5 + TRICYCLE_BAKED_LIT(4.921875000000001))*s_beta_right - TRICYCLE_BAKED_LIT(97.125))*tmp13 + TRICYCLE_BAKED_LIT(0.5)*(TRICYCLE_BAKED_LIT(2.0)*(TRICYCLE_BAKED_LIT(0.44375000000000003)*tmp14*tmp2 + TRICYCLE_BAKED_LIT(0.44375000000000003)*tmp14*tmp3 - TRICYCLE_BAKED_LIT(0.44375000000000003)*tmp15 - TRICYCLE_BAKED_LIT(0.44375000000000003)*tmp16 - TRICYCLE_BAKED_LIT(44.2)*tmp14)*ddelta + ((TRICYCLE_BAKED_LIT(2.0)*(tmp17*c_beta_right + TRICYCLE_BAKED_LIT(0.8875000000000001)*tmp5)*c_beta_right - TRICYCLE_BAKED_LIT(32.90625)*tmp5 + TRICYCLE_BAKED_LIT(18.265625)*tmp0 - TRICYCLE_BAKED_LIT(33.796875))*c_beta_right - (TRICYCLE_BAKED_LIT(2.0)*(tmp18*c_beta_left - TRICYCLE_BAKED_LIT(0.8875000000000001)*tmp5)*c_beta_left - TRICYCLE_BAKED_LIT(32.90625)*tmp5 - TRICYCLE_BAKED_LIT(18.265625)*tmp0 + TRICYCLE_BAKED_LIT(33.796875))*c_beta_left + (TRICYCLE_BAKED_LIT(2.0)*(TRICYCLE_BAKED_LIT(2.0)*tmp19*c_beta_left + TRICYCLE_BAKED_LIT(0.44375000000000003)*tmp0 - TRICYCLE_BAKED_LIT(0.8875000000000001))*c_beta_left - TRICYCLE_BAKED_LIT(18.265625)*tmp5 + TRICYCLE_BAKED_LIT(7.031250000000002))*s_beta_left + (TRICYCLE_BAKED_LIT(2.0)*(TRICYCLE_BAKED_LIT(2.0)*tmp20*c_beta_right + TRICYCLE_BAKED_LIT(0.44375000000000003)*tmp0 - TRICYCLE_BAKED_LIT(0.8875000000000001))*c_beta_right - TRICYCLE_BAKED_LIT(18.265625)*tmp5 - TRICYCLE_BAKED_LIT(7.031250000000002))*s_beta_right - TRICYCLE_BAKED_LIT(1.7750000000000001)*tmp5)*omega + TRICYCLE_BAKED_LIT(2.0)*((TRICYCLE_BAKED_LIT(25.0)*tmp21*tmp2 + TRICYCLE_BAKED_LIT(11.09375)*tmp5)*s_beta_left - (TRICYCLE_BAKED_LIT(25.0)*tmp21*tmp3 + TRICYCLE_BAKED_LIT(11.09375)*tmp5)*s_beta_right + (TRICYCLE_BAKED_LIT(25.0)*tmp22*tmp2 - TRICYCLE_BAKED_LIT(22.1875)*tmp0 + TRICYCLE_BAKED_LIT(33.28125))*c_beta_left - (TRICYCLE_BAKED_LIT(25.0)*tmp22*tmp3 - TRICYCLE_BAKED_LIT(22.1875)*tmp0 + TRICYCLE_BAKED_LIT(33.28125))*c_beta_right)*v_x)*v_x);
+    h[1] = (TRICYCLE_BAKED_LIT(0.25)*(TRICYCLE_BAKED_LIT(2.0)*(TRICYCLE_BAKED_LIT(0.7987500000000001)*tmp2*tmp0 + TRICYCLE_BAKED_LIT(0.7987500000000001)*tmp3*tmp0 - TRICYCLE_BAKED_LIT(0.310625)*tmp15 + TRICYCLE_BAKED_LIT(0.310625)*tmp16 - TRICYCLE_BAKED_LIT(50.160000000000004)*tmp0)*ddelta - TRICYCLE_BAKED_LIT(2.0)*((tmp17*tmp3 - TRICYCLE_BAKED_LIT(46.96875)*tmp5 - TRICYCLE_BAKED_LIT(2.7343750000000004)*tmp0 - TRICYCLE_BAKED_LIT(5.031249999999999))*c_beta_right - (tmp18*tmp2 - TRICYCLE_BAKED_LIT(46.96875)*tmp5 + TRICYCLE_BAKED_LIT(2.7343750000000004)*tmp0 + TRICYCLE_BAKED_LIT(5.031249999999999))*c_beta_left + (TRICYCLE_BAKED_LIT(2.0)*tmp19*tmp2 + TRICYCLE_BAKED_LIT(2.7343750000000004)*tmp5 - TRICYCLE_BAKED_LIT(27.000000000000004))*s_beta_left + (TRICYCLE_BAKED_LIT(2.0)*tmp20*tmp3 + TRICYCLE_BAKED_LIT(2.7343750000000004)*tmp5 + TRICYCLE_BAKED_LIT(27.000000000000004))*s_beta_right)*v_x - (TRICYCLE_BAKED_LIT(2.0)*((tmp9 + TRICYCLE_BAKED_LIT(0.310625)*tmp5 - TRICYCLE_BAKED_LIT(0.7987500000000001))*c_beta_right - TRICYCLE_BAKED_LIT(11.517187499999999)*tmp5 + TRICYCLE_BAKED_LIT(36.83593750000001))*c_beta_right + TRICYCLE_BAKED_LIT(2.0)*((tmp10 - TRICYCLE_BAKED_LIT(0.310625)*tmp5 - TRICYCLE_BAKED_LIT(0.7987500000000001))*c_beta_left - TRICYCLE_BAKED_LIT(11.517187499999999)*tmp5 - TRICYCLE_BAKED_LIT(36.83593750000001))*c_beta_left + (TRICYCLE_BAKED_LIT(2.0)*(tmp11 - TRICYCLE_BAKED_LIT(0.7987500000000001)*tmp5 + TRICYCLE_BAKED_LIT(0.310625))*c_beta_left - TRICYCLE_BAKED_LIT(1.9140625)*tmp5 + TRICYCLE_BAKED_LIT(32.878125))*s_beta_left - (TRICYCLE_BAKED_LIT(2.0)*(tmp12 + TRICYCLE_BAKED_LIT(0.7987500000000001)*tmp5 + TRICYCLE_BAKED_LIT(0.310625))*c_beta_right - TRICYCLE_BAKED_LIT(1.9140625)*tmp5 - TRICYCLE_BAKED_LIT(32.878125))*s_beta_right + TRICYCLE_BAKED_LIT(100.32000000000001))*omega)*v_x + TRICYCLE_BAKED_LIT(0.125)*(TRICYCLE_BAKED_LIT(2.0)*((TRICYCLE_BAKED_LIT(17.672343750000003)*c_beta_left - TRICYCLE_BAKED_LIT(1.2203125000000001))*c_beta_left + TRICYCLE_BAKED_LIT(4.892343749999999))*s_beta_left - TRICYCLE_BAKED_LIT(2.0)*((TRICYCLE_BAKED_LIT(17.672343750000003)*c_beta_right + TRICYCLE_BAKED_LIT(1.2203125000000001))*c_beta_right + TRICYCLE_BAKED_LIT(4.892343749999999))*s_beta_right + ((TRICYCLE_BAKED_LIT(71.67671875)*c_beta_left - TRICYCLE_BAKED_LIT(2.2365))*c_beta_left - TRICYCLE_BAKED_LIT(46.51609375))*c_beta_left + ((TRICYCLE_BAKED_LIT(71.67671875)*c_beta_right + TRICYCLE_BAKED_LIT(2.2365))*c_beta_right - TRICYCLE_BAKED_LIT(46.51609375))*c_beta_right)*tmp13);
+    h[2] = TRICYCLE_BAKED_LIT(0.0);
+    E[0] = -TRICYCLE_BAKED_LIT(6.666666666666667)*tmp4;
+    E[1] = TRICYCLE_BAKED_LIT(0.0);
+    E[2] = TRICYCLE_BAKED_LIT(0.0);
+    E[3] = TRICYCLE_BAKED_LIT(0.0);
+    E[4] = TRICYCLE_BAKED_LIT(0.0);
+    E[5] = TRICYCLE_BAKED_LIT(1.0);
+    qdot[0] = -((tmp5*s_theta - c_theta)*v_x - TRICYCLE_BAKED_LIT(0.9)*omega*s_theta);
+    qdot[1] = ((tmp5*c_theta + s_theta)*v_x - TRICYCLE_BAKED_LIT(0.9)*c_theta*omega);
+    qdot[2] = omega;
+    qdot[3] = -((TRICYCLE_BAKED_LIT(25.0)*tmp5*c_beta_left - TRICYCLE_BAKED_LIT(25.0)*s_beta_left)*v_x - TRICYCLE_BAKED_LIT(0.5)*(TRICYCLE_BAKED_LIT(45.0)*c_beta_left - TRICYCLE_BAKED_LIT(17.5)*s_beta_left - TRICYCLE_BAKED_LIT(2.0))*omega);
+    qdot[4] = ((TRICYCLE_BAKED_LIT(25.0)*tmp5*c_beta_right - TRICYCLE_BAKED_LIT(25.0)*s_beta_right)*v_x - TRICYCLE_BAKED_LIT(0.5)*(TRICYCLE_BAKED_LIT(45.0)*c_beta_right + TRICYCLE_BAKED_LIT(17.5)*s_beta_right + TRICYCLE_BAKED_LIT(2.0))*omega);
+    qdot[5] = ddelta;
+    qdot[6] = -TRICYCLE_BAKED_LIT(6.666666666666667)*tmp4*v_x;
+    qdot[7] = -(TRICYCLE_BAKED_LIT(0.5)*(TRICYCLE_BAKED_LIT(13.999999999999998)*c_beta_left + TRICYCLE_BAKED_LIT(36.0)*s_beta_left)*omega - (TRICYCLE_BAKED_LIT(2e+01)*tmp5*s_beta_left + TRICYCLE_BAKED_LIT(2e+01)*c_beta_left)*v_x);
+    qdot[8] = -(TRICYCLE_BAKED_LIT(0.5)*(TRICYCLE_BAKED_LIT(13.999999999999998)*c_beta_right - TRICYCLE_BAKED_LIT(36.0)*s_beta_right)*omega + (TRICYCLE_BAKED_LIT(2e+01)*tmp5*s_beta_right + TRICYCLE_BAKED_LIT(2e+01)*c_beta_right)*v_x);
+}
+
 void tricycle_baked_rhs(const tricycle_baked_real state[], const tricycle_baked_real tau[], tricycle_baked_real state_dot[])
 {
     const tricycle_baked_real theta = state[2];

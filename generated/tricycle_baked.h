@@ -74,6 +74,7 @@ typedef double tricycle_baked_real;
     X(reduced_mass, tricycle_baked_reduced_mass, 57, 139) \
     X(reduced_bias, tricycle_baked_reduced_bias, 303, 509) \
     X(input_map, tricycle_baked_input_map, 3, 4) \
+    X(dynamics, tricycle_baked_dynamics, 416, 655) \
     X(rhs, tricycle_baked_rhs, 453, 689) \
     X(kinetic_energy, tricycle_baked_kinetic_energy, 66, 155) \
     X(body_twist, tricycle_baked_body_twist, 6, 6) \
@@ -144,6 +145,16 @@ void tricycle_baked_reduced_bias(const tricycle_baked_real q[], const tricycle_b
  *   out: E[TRICYCLE_BAKED_NNU*TRICYCLE_BAKED_NTAU], row-major */
 /*   3 operations; tricycle_input_map: 4 */
 void tricycle_baked_input_map(const tricycle_baked_real q[], tricycle_baked_real E[]);
+
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[TRICYCLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
+ *   out: H[TRICYCLE_BAKED_NNU*TRICYCLE_BAKED_NNU], row-major, symmetric
+ *   out: h[TRICYCLE_BAKED_NNU]
+ *   out: E[TRICYCLE_BAKED_NNU*TRICYCLE_BAKED_NTAU], row-major
+ *   out: qdot[TRICYCLE_BAKED_NQ] = S nu */
+/*   416 operations; tricycle_dynamics: 655 */
+void tricycle_baked_dynamics(const tricycle_baked_real state[], tricycle_baked_real H[], tricycle_baked_real h[], tricycle_baked_real E[], tricycle_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[TRICYCLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]

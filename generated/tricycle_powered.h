@@ -120,6 +120,15 @@ void tricycle_powered_reduced_bias(const tricycle_powered_real q[], const tricyc
  *   out: E[TRICYCLE_POWERED_NNU*TRICYCLE_POWERED_NTAU], row-major */
 void tricycle_powered_input_map(const tricycle_powered_real q[], const tricycle_powered_params *p, tricycle_powered_real E[]);
 
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
+ *   out: H[TRICYCLE_POWERED_NNU*TRICYCLE_POWERED_NNU], row-major, symmetric
+ *   out: h[TRICYCLE_POWERED_NNU]
+ *   out: E[TRICYCLE_POWERED_NNU*TRICYCLE_POWERED_NTAU], row-major
+ *   out: qdot[TRICYCLE_POWERED_NQ] = S nu */
+void tricycle_powered_dynamics(const tricycle_powered_real state[], const tricycle_powered_params *p, tricycle_powered_real H[], tricycle_powered_real h[], tricycle_powered_real E[], tricycle_powered_real qdot[]);
+
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]

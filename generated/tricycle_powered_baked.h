@@ -74,6 +74,7 @@ typedef double tricycle_powered_baked_real;
     X(reduced_mass, tricycle_powered_baked_reduced_mass, 57, 139) \
     X(reduced_bias, tricycle_powered_baked_reduced_bias, 303, 509) \
     X(input_map, tricycle_powered_baked_input_map, 17, 19) \
+    X(dynamics, tricycle_powered_baked_dynamics, 421, 659) \
     X(rhs, tricycle_powered_baked_rhs, 459, 695) \
     X(kinetic_energy, tricycle_powered_baked_kinetic_energy, 66, 155) \
     X(body_twist, tricycle_powered_baked_body_twist, 6, 6) \
@@ -145,6 +146,16 @@ void tricycle_powered_baked_reduced_bias(const tricycle_powered_baked_real q[], 
  *   out: E[TRICYCLE_POWERED_BAKED_NNU*TRICYCLE_POWERED_BAKED_NTAU], row-major */
 /*   17 operations; tricycle_powered_input_map: 19 */
 void tricycle_powered_baked_input_map(const tricycle_powered_baked_real q[], tricycle_powered_baked_real E[]);
+
+/* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
+ * plant and a computed-torque law at the same parameters both need.
+ *   in:  state[TRICYCLE_POWERED_BAKED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
+ *   out: H[TRICYCLE_POWERED_BAKED_NNU*TRICYCLE_POWERED_BAKED_NNU], row-major, symmetric
+ *   out: h[TRICYCLE_POWERED_BAKED_NNU]
+ *   out: E[TRICYCLE_POWERED_BAKED_NNU*TRICYCLE_POWERED_BAKED_NTAU], row-major
+ *   out: qdot[TRICYCLE_POWERED_BAKED_NQ] = S nu */
+/*   421 operations; tricycle_powered_dynamics: 659 */
+void tricycle_powered_baked_dynamics(const tricycle_powered_baked_real state[], tricycle_powered_baked_real H[], tricycle_powered_baked_real h[], tricycle_powered_baked_real E[], tricycle_powered_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[TRICYCLE_POWERED_BAKED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]

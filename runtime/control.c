@@ -146,50 +146,16 @@ static int steered_command(const ws_control *c, const double x[], const ws_ref *
     return 0;
 }
 
-/* Solve the 2 x 2 system E tau = y. Singular when the determinant is lost
- * in rounding: below 1e-12 of its terms' size, more than 12 of the 16
- * digits of tau would be noise. */
-static int solve2(const double E[4], const double y[2], double tau[2])
-{
-    const double det = E[0] * E[3] - E[1] * E[2];
-    const double size = fabs(E[0] * E[3]) + fabs(E[1] * E[2]);
-    if (!(fabs(det) > 1e-12 * size))
-        return GSL_ESING;
-    tau[0] = (E[3] * y[0] - E[1] * y[1]) / det;
-    tau[1] = (E[0] * y[1] - E[2] * y[0]) / det;
-    return 0;
-}
-
-/* E tau = y for E of 2 x n, n >= 2. With more inputs than velocities
- * (over-actuated) many tau give y: take the one of least Euclidean norm,
- * tau = E^T (E E^T)^-1 y, which spreads the effort over all inputs. */
-static int solve_inputs(const double *E, int n, const double y[2], double tau[])
-{
-    double EEt[4] = { 0, 0, 0, 0 }, z[2];
-    int i, status;
-    if (n == 2)
-        return solve2(E, y, tau);
-    for (i = 0; i < n; i++) {
-        EEt[0] += E[i] * E[i];
-        EEt[1] += E[i] * E[n + i];
-        EEt[3] += E[n + i] * E[n + i];
-    }
-    EEt[2] = EEt[1];
-    status = solve2(EEt, y, z);
-    if (status)
-        return status;
-    for (i = 0; i < n; i++)
-        tau[i] = E[i] * z[0] + E[n + i] * z[1];
-    return 0;
-}
-
 /* The most inputs the torque law handles: a fixed-size E on the stack. */
-#define WS_CONTROL_MAX_TAU 16
+#define WS_CONTROL_MAX_TAU WS_DYN_MAX_TAU
 
-int ws_control_torque(const ws_control *c, double t, const double x[], double tau[])
+/* The torque at (t, x); plant, when not NULL, is the plant's dynamics at x,
+ * used when it was evaluated at this law's parameters. */
+static int control_torque(const ws_control *c, double t, const double x[], const ws_dynamics *plant,
+                          double tau[])
 {
     const ws_model *m = c->model;
-    double H[4], h[2], E[2 * WS_CONTROL_MAX_TAU], nu_c[2], uc[2], ud[2], a[2], y[2];
+    double H[4], h[2], E[2 * WS_CONTROL_MAX_TAU], nu_c[2], uc[2], ud[2], a[2];
     const double *q = x, *nu = x + m->nq, *G;
     ws_ref ref;
     int i, status;
@@ -219,28 +185,27 @@ int ws_control_torque(const ws_control *c, double t, const double x[], double ta
     /* The velocity loop acts per nu. */
     for (i = 0; i < 2; i++)
         a[i] = ud[i] + c->gains.kv[i] * (nu_c[i] - nu[i]);
-    if (m->inverse_dynamics && m->ntau == m->nnu) {
+    if (ws_dynamics_at(plant, m, c->p)) {
+        /* The plant's H, h and E at x serve here too: E^+ (H a + h). */
+        status = ws_computed_torque(m->nnu, m->ntau, plant->H, plant->h, plant->E, a, tau);
+    } else if (m->inverse_dynamics && m->ntau == m->nnu) {
         /* The generated tau = E^-1 (H a + h), exact where E is square. */
         m->inverse_dynamics(x, a, c->p, tau);
-        for (i = 0; i < m->ntau; i++)
-            if (!isfinite(tau[i]))
+        status = 0;
+    } else {
+        /* Over-actuated, or a hand-written model without inverse_dynamics:
+         * assemble H, h and E here. */
+        m->reduced_mass(q, c->p, H);
+        m->reduced_bias(q, nu, c->p, h);
+        m->input_map(q, c->p, E);
+        for (i = 0; i < 4; i++)
+            if (!isfinite(H[i]))
                 return GSL_EBADFUNC;
-        return 0;
+        for (i = 0; i < 2 * m->ntau; i++)
+            if (!isfinite(E[i]))
+                return GSL_EBADFUNC;
+        status = ws_computed_torque(2, m->ntau, H, h, E, a, tau);
     }
-    /* Otherwise (over-actuated, or a hand-written model without it):
-     * assemble H, h and E here. */
-    m->reduced_mass(q, c->p, H);
-    m->reduced_bias(q, nu, c->p, h);
-    m->input_map(q, c->p, E);
-    for (i = 0; i < 4; i++)
-        if (!isfinite(H[i]))
-            return GSL_EBADFUNC;
-    for (i = 0; i < 2 * m->ntau; i++)
-        if (!isfinite(E[i]))
-            return GSL_EBADFUNC;
-    y[0] = H[0] * a[0] + H[1] * a[1] + h[0];
-    y[1] = H[2] * a[0] + H[3] * a[1] + h[1];
-    status = solve_inputs(E, m->ntau, y, tau);
     if (status)
         return status;
     for (i = 0; i < m->ntau; i++)
@@ -249,9 +214,14 @@ int ws_control_torque(const ws_control *c, double t, const double x[], double ta
     return 0;
 }
 
-int ws_control_torque_cb(void *ctx, double t, const double x[], double tau[])
+int ws_control_torque(const ws_control *c, double t, const double x[], double tau[])
 {
-    return ws_control_torque(ctx, t, x, tau);
+    return control_torque(c, t, x, NULL, tau);
+}
+
+int ws_control_torque_cb(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[])
+{
+    return control_torque(ctx, t, x, plant, tau);
 }
 
 int ws_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[])

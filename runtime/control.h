@@ -24,6 +24,7 @@
 #ifndef WS_CONTROL_H
 #define WS_CONTROL_H
 
+#include "dynamics.h"
 #include "plan.h"
 #include "wheel_model.h"
 
@@ -89,7 +90,8 @@ int ws_control_torque(const ws_control *c, double t, const double x[], double ta
  * and the torque that holds them; ctx is a feedforward ws_control. */
 int ws_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[]);
 
-/* ws_control_torque as the simulator's torque callback; ctx is a ws_control. */
-int ws_control_torque_cb(void *ctx, double t, const double x[], double tau[]);
+/* ws_control_torque as the simulator's torque callback; ctx is a ws_control.
+ * The plant's dynamics, at this law's parameters, replace its own. */
+int ws_control_torque_cb(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[]);
 
 #endif

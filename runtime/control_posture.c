@@ -96,7 +96,9 @@ int ws_posture_control_init(ws_posture_control *c, ws_control_kind kind, const w
     return 0;
 }
 
-int ws_posture_control_torque(const ws_posture_control *c, double t, const double x[], double tau[])
+/* The torque at (t, x); plant as in control.c's control_torque. */
+static int posture_torque(const ws_posture_control *c, double t, const double x[], const ws_dynamics *plant,
+                          double tau[])
 {
     const ws_model *m = c->model;
     const int dm = m->nnu - m->nsteer;
@@ -134,18 +136,30 @@ int ws_posture_control_torque(const ws_posture_control *c, double t, const doubl
         if (!isfinite(a[i]))
             return GSL_EBADFUNC;
     }
-    /* The generated tau = E^+ (H a + h): exact where E is square, the
-     * minimum-norm solution where the robot is over-actuated. */
-    m->inverse_dynamics(x, a, c->p, tau);
+    /* tau = E^+ (H a + h): exact where E is square, the minimum-norm
+     * solution where the robot is over-actuated; from the plant's H, h and
+     * E when they are at these parameters, else the generated one. */
+    if (ws_dynamics_at(plant, m, c->p)) {
+        status = ws_computed_torque(m->nnu, m->ntau, plant->H, plant->h, plant->E, a, tau);
+        if (status)
+            return status;
+    } else {
+        m->inverse_dynamics(x, a, c->p, tau);
+    }
     for (i = 0; i < m->ntau; i++)
         if (!isfinite(tau[i]))
             return GSL_EBADFUNC;
     return 0;
 }
 
-int ws_posture_control_torque_cb(void *ctx, double t, const double x[], double tau[])
+int ws_posture_control_torque(const ws_posture_control *c, double t, const double x[], double tau[])
 {
-    return ws_posture_control_torque(ctx, t, x, tau);
+    return posture_torque(c, t, x, NULL, tau);
+}
+
+int ws_posture_control_torque_cb(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[])
+{
+    return posture_torque(ctx, t, x, plant, tau);
 }
 
 int ws_posture_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[])

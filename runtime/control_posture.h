@@ -65,6 +65,6 @@ int ws_posture_control_torque(const ws_posture_control *c, double t, const doubl
 int ws_posture_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[]);
 
 /* ws_posture_control_torque as the simulator's torque callback. */
-int ws_posture_control_torque_cb(void *ctx, double t, const double x[], double tau[]);
+int ws_posture_control_torque_cb(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[]);
 
 #endif

@@ -7,31 +7,47 @@
  * eigenvalue, while the largest diagonal entry is at most its largest:
  * max A_jj / min d_j is a lower bound on the condition number. Above 1e12
  * (in the model's SI units; real robots sit near 1e2) a solve with A keeps
- * fewer than 4 of its 16 digits: numerically singular. */
+ * fewer than 4 of its 16 digits: numerically singular. The factorisation is
+ * L D L^T without square roots; the pivots are stored as 1 / d_j, so that a
+ * solve multiplies where it would divide. */
 int ws_definite_fails(double *A, int n)
 {
     double diag_max = 0.0;
-    int i, j, k;
-    for (i = 0; i < n * n; i++)
-        if (!isfinite(A[i]))
+    int j, k, m;
+    for (j = 0; j < n * n; j++)
+        if (!isfinite(A[j]))
             return 0;
     for (j = 0; j < n; j++)
         if (A[j * n + j] > diag_max)
             diag_max = A[j * n + j];
+    /* Row by row: w_k = l_jk d_k goes to the upper triangle A[k][j], l_jk
+     * to A[j][k], 1 / d_j to A[j][j]. */
     for (j = 0; j < n; j++) {
         double d = A[j * n + j];
-        for (k = 0; k < j; k++)
-            d -= A[j * n + k] * A[j * n + k];
+        for (k = 0; k < j; k++) {
+            double w = A[j * n + k];
+            for (m = 0; m < k; m++)
+                w -= A[m * n + j] * A[k * n + m];
+            A[k * n + j] = w;
+            A[j * n + k] = w * A[k * n + k];
+            d -= w * A[j * n + k];
+        }
         if (!(d > 1e-12 * diag_max))
             return j;
-        d = sqrt(d);
-        A[j * n + j] = d;
-        for (i = j + 1; i < n; i++) {
-            double s = A[i * n + j];
-            for (k = 0; k < j; k++)
-                s -= A[i * n + k] * A[j * n + k];
-            A[i * n + j] = s / d;
-        }
+        A[j * n + j] = 1.0 / d;
     }
     return -1;
+}
+
+void ws_definite_solve(const double *L, int n, double b[])
+{
+    int i, k;
+    for (i = 0; i < n; i++)
+        for (k = 0; k < i; k++)
+            b[i] -= L[i * n + k] * b[k];
+    for (i = 0; i < n; i++)
+        b[i] *= L[i * n + i];
+    for (i = n - 1; i >= 0; i--)
+        for (k = i + 1; k < n; k++)
+            b[i] -= L[k * n + i] * b[k];
 }

@@ -183,12 +183,13 @@ void ws_replay_free(ws_replay *r)
     r->nrow = 0;
 }
 
-int ws_replay_torque(void *ctx, double t, const double x[], double tau[])
+int ws_replay_torque(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[])
 {
     const ws_replay *r = ctx;
     long lo = 0, hi = r->nrow - 1;
     int k;
     (void)x;
+    (void)plant;
     if (t >= r->t[hi] || hi == 0) {
         for (k = 0; k < r->ntau; k++)
             tau[k] = r->tau[hi * r->ntau + k];

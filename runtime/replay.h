@@ -13,6 +13,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "dynamics.h"
 #include "wheel_model.h"
 
 typedef struct ws_replay {
@@ -34,6 +35,6 @@ double ws_replay_end(const ws_replay *r);
 void ws_replay_free(ws_replay *r);
 
 /* The simulator's torque callback; ctx is a ws_replay. Always returns 0. */
-int ws_replay_torque(void *ctx, double t, const double x[], double tau[]);
+int ws_replay_torque(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[]);
 
 #endif

@@ -56,9 +56,13 @@ typedef struct sim {
     const ws_model *m;
     int nx;              /* nq + nnu; the ODE has nx + 1 components (work last) */
     int held;            /* zero-order hold: tau_held applies between samples */
+    int dyn;             /* the model's dynamics function gives the rhs */
     double *tau_held;    /* ntau */
     double *tau;         /* ntau, scratch of the right-hand side */
     double *H;           /* nnu x nnu, scratch */
+    /* The plant's dynamics at the state being evaluated (models that have
+     * a dynamics function): H, h, E and qdot, in mem. */
+    double *dH, *dh, *dE, *dqdot;
     int *saturated;      /* ntau: whether the last evaluation clipped each input */
     /* Scratch of the Jacobian: the model's Jx (nx x nx) and Jtau (nx x ntau),
      * the torque law's dtau/dx (ntau x nx) and dtau/dt (ntau), the torques
@@ -78,7 +82,8 @@ static const char *control_failure(int status)
 /* The torque that reaches the plant at (t, y): the held sample or the torque
  * law, clipped at the limits; saturated[ntau], when not NULL, records which
  * inputs were clipped. */
-static int applied_torque(sim *s, double t, const double y[], double tau[], int *saturated)
+static int applied_torque(sim *s, double t, const double y[], const ws_dynamics *plant,
+                          double tau[], int *saturated)
 {
     const ws_model *m = s->m;
     int i, status;
@@ -87,7 +92,7 @@ static int applied_torque(sim *s, double t, const double y[], double tau[], int 
         for (i = 0; i < m->ntau; i++)
             tau[i] = s->tau_held[i];
     } else {
-        status = s->cfg->torque(s->cfg->torque_ctx, t, y, tau);
+        status = s->cfg->torque(s->cfg->torque_ctx, t, y, plant, tau);
         if (status) {
             s->what = control_failure(status);
             return GSL_EBADFUNC;
@@ -107,31 +112,47 @@ static int applied_torque(sim *s, double t, const double y[], double tau[], int 
 static const char *const h_singular = "the reduced mass matrix H is not finite or is numerically singular";
 
 /* Whether H(y) is positive definite to working precision. Checked at the
- * start and once per accepted step, and to name the cause when the rhs is
- * not finite; not on every evaluation, where it repeated the work of rhs. */
+ * start and, for a model without a dynamics function, once per accepted
+ * step and to name the cause when the rhs is not finite (with one, every
+ * evaluation factors H anyway). */
 static int h_definite(sim *s, const double y[])
 {
     s->m->reduced_mass(y, s->cfg->p_plant, s->H);
     return ws_definite_fails(s->H, s->m->nnu) < 0;
 }
 
-/* dy/dt at (t, y) and the torque applied there. */
+/* dy/dt at (t, y) and the torque applied there. With the model's dynamics
+ * function, H, h, E and qdot are evaluated once, for the torque law and for
+ * nudot = H^-1 (E tau - h); else the torque law and rhs evaluate their own. */
 static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
 {
     const ws_model *m = s->m;
     const double *p = s->cfg->p_plant;
     int i, status;
 
-    status = applied_torque(s, t, y, tau, s->saturated);
-    if (status)
-        return status;
-    m->rhs(y, tau, p, dydt);
+    if (s->dyn) {
+        const ws_dynamics plant = { p, s->dH, s->dh, s->dE, s->dqdot };
+        m->dynamics(y, p, s->dH, s->dh, s->dE, s->dqdot);
+        status = applied_torque(s, t, y, &plant, tau, s->saturated);
+        if (status)
+            return status;
+        if (ws_dynamics_nudot(m, &plant, tau, dydt + m->nq)) {
+            s->what = h_singular;
+            return GSL_EBADFUNC;
+        }
+        memcpy(dydt, s->dqdot, sizeof(double) * (size_t)m->nq);
+    } else {
+        status = applied_torque(s, t, y, NULL, tau, s->saturated);
+        if (status)
+            return status;
+        m->rhs(y, tau, p, dydt);
+    }
     dydt[s->nx] = 0.0;
     for (i = 0; i < m->ntau; i++)
         dydt[s->nx] += tau[i] * dydt[m->driven_q[i]];
     for (i = 0; i <= s->nx; i++)
         if (!isfinite(dydt[i])) {
-            s->what = h_definite(s, y) ? "the state derivative is not finite" : h_singular;
+            s->what = s->dyn || h_definite(s, y) ? "the state derivative is not finite" : h_singular;
             return GSL_EBADFUNC;
         }
     return GSL_SUCCESS;
@@ -175,7 +196,7 @@ static int jacobian_at(sim *s, double t, const double y[], double *dfdy, double 
     int i, j, k, status;
 
     s->njac++;
-    status = applied_torque(s, t, y, tau0, NULL);
+    status = applied_torque(s, t, y, NULL, tau0, NULL);
     if (status)
         return status;
     if (s->held) {
@@ -191,11 +212,11 @@ static int jacobian_at(sim *s, double t, const double y[], double *dfdy, double 
             double step;
             s->y_h[j] = y[j] + h;
             step = s->y_h[j];
-            status = applied_torque(s, t, s->y_h, s->tau_p, NULL);
+            status = applied_torque(s, t, s->y_h, NULL, s->tau_p, NULL);
             s->y_h[j] = y[j] - h;
             step -= s->y_h[j];   /* the step actually taken, exact (Sterbenz) */
             if (!status)
-                status = applied_torque(s, t, s->y_h, s->tau_m, NULL);
+                status = applied_torque(s, t, s->y_h, NULL, s->tau_m, NULL);
             s->y_h[j] = y[j];
             if (status)
                 return status;
@@ -207,9 +228,9 @@ static int jacobian_at(sim *s, double t, const double y[], double *dfdy, double 
              * not defined before 0: there the one-sided second-order
              * difference (-3 tau(t) + 4 tau(t + h) - tau(t + 2h)) / 2h. */
             const double h = diff_step(t);
-            status = applied_torque(s, t + h, y, s->tau_p, NULL);
+            status = applied_torque(s, t + h, y, NULL, s->tau_p, NULL);
             if (!status)
-                status = applied_torque(s, t - h >= 0.0 ? t - h : t + 2.0 * h, y, s->tau_m, NULL);
+                status = applied_torque(s, t - h >= 0.0 ? t - h : t + 2.0 * h, y, NULL, s->tau_m, NULL);
             if (status)
                 return status;
             for (k = 0; k < nt; k++)
@@ -394,7 +415,7 @@ static int advance(sim *s, gsl_odeiv2_driver *d, unsigned long *steps,
                 s->what = "the state is not finite";
                 return GSL_EBADFUNC;
             }
-        if (!h_definite(s, y)) {
+        if (!s->dyn && !h_definite(s, y)) {
             *t = t0;
             s->what = h_singular;
             return GSL_EBADFUNC;
@@ -420,12 +441,15 @@ static int sim_init(sim *s, const ws_sim_config *cfg, size_t n_extra, double **e
     s->m = m;
     s->nx = m->nq + m->nnu;
     s->held = cfg->control_rate > 0.0;
+    s->dyn = m->dynamics && m->nnu <= WS_DYN_MAX_NU && m->ntau <= WS_DYN_MAX_TAU;
     s->what = "";
     nx = (size_t)s->nx;
     nt = (size_t)m->ntau;
     /* tau, tau_held, tau_p, tau_m, dtau_dt (nt each); H (nnu^2); Jx (nx^2);
-     * Jtau, dtau_dx (nx nt each); y_h (nx + 1); f0 (nx + 1). */
-    n = 5 * nt + (size_t)(m->nnu * m->nnu) + nx * nx + 2 * nx * nt + 2 * (nx + 1) + n_extra;
+     * Jtau, dtau_dx (nx nt each); y_h (nx + 1); f0 (nx + 1); the plant's
+     * dH (nnu^2), dh (nnu), dE (nnu nt), dqdot (nq). */
+    n = 5 * nt + (size_t)(m->nnu * m->nnu) + nx * nx + 2 * nx * nt + 2 * (nx + 1) +
+        (size_t)(m->nnu * m->nnu + m->nnu + m->nq) + (size_t)m->nnu * nt + n_extra;
     s->mem = malloc(sizeof(double) * n);
     s->saturated = calloc(nt + 1, sizeof(int));
     if (!s->mem || !s->saturated)
@@ -442,6 +466,10 @@ static int sim_init(sim *s, const ws_sim_config *cfg, size_t n_extra, double **e
     s->dtau_dx = d;    d += nx * nt;
     s->y_h = d;        d += nx + 1;
     s->f0 = d;         d += nx + 1;
+    s->dH = d;         d += m->nnu * m->nnu;
+    s->dh = d;         d += m->nnu;
+    s->dE = d;         d += (size_t)m->nnu * nt;
+    s->dqdot = d;      d += m->nq;
     *extra = d;
     return 0;
 }
@@ -535,7 +563,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     probe_pending = cfg->probe != NULL;
 
     if (s.held) {
-        status = cfg->torque(cfg->torque_ctx, 0.0, y, s.tau_held);
+        status = cfg->torque(cfg->torque_ctx, 0.0, y, NULL, s.tau_held);
         if (status) {
             s.what = control_failure(status);
             status = GSL_EBADFUNC;
@@ -586,7 +614,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         if (at_ctl || at_tf)
             gsl_odeiv2_driver_reset(d);
         if (at_ctl) {
-            status = cfg->torque(cfg->torque_ctx, t, y, s.tau_held);
+            status = cfg->torque(cfg->torque_ctx, t, y, NULL, s.tau_held);
             if (status) {
                 s.what = control_failure(status);
                 status = GSL_EBADFUNC;

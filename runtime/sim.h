@@ -19,6 +19,7 @@
 
 #include <gsl/gsl_odeiv2.h>
 
+#include "dynamics.h"
 #include "wheel_model.h"
 
 /* One output sample. The arrays belong to the simulator and are valid only
@@ -36,10 +37,13 @@ typedef struct ws_sim_row {
 typedef struct ws_sim_config {
     const ws_model *model;
     const double *p_plant;      /* nparam: the plant's parameters */
-    /* The torque law: tau[ntau] at time t in state x = [q; nu]. Returns 0,
-     * or a GSL status that stops the run with GSL_EBADFUNC: GSL_ESING for a
-     * singular matrix, any other for a value that is not finite. */
-    int (*torque)(void *ctx, double t, const double x[], double tau[]);
+    /* The torque law: tau[ntau] at time t in state x = [q; nu]. plant, when
+     * not NULL, is the plant's dynamics at x, evaluated once for the torque
+     * law and the state derivative (a law at other parameters ignores it,
+     * see ws_dynamics_at). Returns 0, or a GSL status that stops the run
+     * with GSL_EBADFUNC: GSL_ESING for a singular matrix, any other for a
+     * value that is not finite. */
+    int (*torque)(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[]);
     void *torque_ctx;
     /* The reference posture (x, y, theta) at t for the output rows; NULL:
      * the reference columns are NaN. */

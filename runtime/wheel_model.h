@@ -62,6 +62,9 @@ typedef struct ws_model {
     void (*reduced_bias)(const double q[], const double nu[], const double p[], double h[]); /* nnu */
     void (*input_map)(const double q[], const double p[], double E[]);           /* nnu x ntau */
     void (*rhs)(const double x[], const double tau[], const double p[], double xdot[]); /* nq+nnu */
+    /* H, h, E and qdot = S nu at x in one call that shares the sines and
+     * cosines; NULL in a hand-written model without it. */
+    void (*dynamics)(const double x[], const double p[], double H[], double h[], double E[], double qdot[]);
     double (*kinetic_energy)(const double x[], const double p[]);
     /* The firmware API. A model without one (see its report) leaves it NULL. */
     void (*constraint_forces)(const double x[], const double tau[], const double p[], double lambda[]); /* nc */

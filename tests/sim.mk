@@ -19,7 +19,8 @@ $(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_control: $(SIMT)/test_control.o $(SIMT)/unicycle_model.o \
-                      $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o $(BUILD)/runtime/control.o $(TEST_MODEL_OBJS)
+                      $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o $(BUILD)/runtime/control.o \
+                      $(BUILD)/runtime/dynamics.o $(BUILD)/runtime/definite.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_footprint: $(SIMT)/test_footprint.o $(SIMT)/unicycle_model.o $(BUILD)/runtime/footprint.o
@@ -80,8 +81,21 @@ TESTS     += $(SIMT)/test_steer
 
 # The (1,1) planner and controller on every car-like model of the registry.
 $(SIMT)/test_car: $(SIMT)/test_car.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o \
-                  $(BUILD)/runtime/control.o $(TEST_MODEL_OBJS)
+                  $(BUILD)/runtime/control.o $(BUILD)/runtime/dynamics.o $(BUILD)/runtime/definite.o \
+                  $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 TEST_BINS += $(SIMT)/test_car
 TESTS     += $(SIMT)/test_car
+
+# The shared evaluation of H, h and E and the solves on it, every model.
+$(SIMT)/test_dynamics: $(SIMT)/test_dynamics.o $(BUILD)/tests/model_check.o $(BUILD)/runtime/dynamics.o \
+                       $(BUILD)/runtime/definite.o $(TEST_MODEL_OBJS)
+	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
+
+$(SIMT)/test_dynamics.o: tests/test_dynamics.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -Itests -c $< -o $@
+
+TEST_BINS += $(SIMT)/test_dynamics
+TESTS     += $(SIMT)/test_dynamics

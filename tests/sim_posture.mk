@@ -3,6 +3,7 @@
 # runs are in tests/wheelsim_posture.sh and tests/wheelsim_models.sh.
 $(SIMT)/test_posture: $(SIMT)/test_posture.o $(BUILD)/runtime/plan_posture.o \
                       $(BUILD)/runtime/control_posture.o $(BUILD)/runtime/steer.o \
+                      $(BUILD)/runtime/dynamics.o $(BUILD)/runtime/definite.o \
                       $(BUILD)/runtime/plan.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 

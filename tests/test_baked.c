@@ -49,6 +49,7 @@ typedef struct baked_api {
     void (*reduced_bias)(const double q[], const double nu[], double h[]);
     void (*input_map)(const double q[], double E[]);
     void (*rhs)(const double x[], const double tau[], double xdot[]);
+    void (*dynamics)(const double x[], double H[], double h[], double E[], double qdot[]);
     double (*kinetic_energy)(const double x[]);
     void (*body_twist)(const double q[], const double nu[], double twist[]);
     void (*steering_angles)(const double q[], double beta[]);
@@ -66,7 +67,7 @@ typedef struct baked_api {
  * constraint_forces) adds the callee's. */
 typedef struct baked_ops {
     int constraint_matrix, null_space, velocity_map, mass_matrix, bias_forces, reduced_mass, reduced_bias,
-        input_map, rhs, kinetic_energy, body_twist, steering_angles, constraint_forces, contact_forces,
+        input_map, rhs, dynamics, kinetic_energy, body_twist, steering_angles, constraint_forces, contact_forces,
         normal_loads, inverse_dynamics, rhs_jacobian, wheel_speeds, odometry;
 } baked_ops;
 
@@ -110,8 +111,8 @@ static double condition(int r, int c, const double *a)
  * which bounds the size of its terms at every sample, also where an entry
  * cancels (h, for one, vanishes wherever nu does). */
 typedef struct check_set {
-    mc_check c[19];
-    double size[19];
+    mc_check c[20];
+    double size[20];
     int n;
 } check_set;
 
@@ -215,6 +216,9 @@ static void test_baked_equals_regular_at_the_defaults(void **state)
                 SAME(reduced_bias, nnu, 1, 0, m->reduced_bias(q, nu, p, r), f->reduced_bias(q, nu, g))
                 SAME(input_map, nnu * ntau, 1, 0, m->input_map(q, p, r), f->input_map(q, g))
                 SAME(rhs, nx, amp.rhs, 0, m->rhs(x, tau, p, r), f->rhs(x, tau, g))
+                SAME(dynamics, nnu * nnu + nnu + nnu * ntau + nq, 1, 0,
+                     m->dynamics(x, p, r, r + nnu * nnu, r + nnu * nnu + nnu, r + nnu * nnu + nnu + nnu * ntau),
+                     f->dynamics(x, g, g + nnu * nnu, g + nnu * nnu + nnu, g + nnu * nnu + nnu + nnu * ntau))
                 SAME(kinetic_energy, 1, 1, 0, r[0] = m->kinetic_energy(x, p), g[0] = f->kinetic_energy(x))
                 SAME(body_twist, 3, 1, 0, m->body_twist(q, nu, p, r), f->body_twist(q, nu, g))
                 SAME(steering_angles, m->nsteerable, 1, 0, m->steering_angles(q, p, r), f->steering_angles(q, g))

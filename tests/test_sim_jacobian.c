@@ -33,9 +33,10 @@ typedef struct law {
     double tau0[MAX_TAU], K[MAX_TAU * MAX_NX], c[MAX_TAU];
 } law;
 
-static int affine(void *ctx, double t, const double x[], double tau[])
+static int affine(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[])
 {
     const law *l = ctx;
+    (void)plant;
     int nx = l->m->nq + l->m->nnu;
     for (int k = 0; k < l->m->ntau; k++) {
         tau[k] = l->tau0[k] + l->c[k] * t;
@@ -60,7 +61,7 @@ static void closed_loop(const ws_model *m, const double p[], const law *l, doubl
 {
     int nx = m->nq + m->nnu;
     double tau[MAX_TAU];
-    affine((void *)l, t, y, tau);
+    affine((void *)l, t, y, NULL, tau);
     m->rhs(y, tau, p, f);
     f[nx] = 0;
     for (int k = 0; k < m->ntau; k++) f[nx] += tau[k] * f[m->driven_q[k]];
@@ -109,7 +110,7 @@ static double worst_ratio(const ws_model *m, const double p[], const law *l, dou
     double Jx[MAX_NX * MAX_NX], Jtau[MAX_NX * MAX_TAU], f0[MAX_NX + 1], T[MAX_TAU], yh[MAX_NX + 1];
     double f[4][MAX_NX + 1], worst = 0;
     double tau0[MAX_TAU];
-    affine((void *)l, t, y, tau0);
+    affine((void *)l, t, y, NULL, tau0);
     m->rhs_jacobian(y, tau0, p, Jx, Jtau);
     closed_loop(m, p, l, t, y, f0);
     affine_terms(l, t, y, T);
@@ -260,7 +261,7 @@ static void test_a_constant_torque_adds_nothing(void **state)
                     for (int k = 0; k < nt; k++) tau[k] = mc_uniform(&rng, -5, 5);
                 } else {
                     /* Limits far below |tau|: every input sits at +-lim. */
-                    affine(&l, t, y, tau);
+                    affine(&l, t, y, NULL, tau);
                     for (int k = 0; k < nt; k++) {
                         lim[k] = 1e-3 * fabs(tau[k]) + 1e-300;
                         tau[k] = tau[k] > 0 ? lim[k] : -lim[k];
