@@ -10,7 +10,7 @@
  * fewer than 4 of its 16 digits: numerically singular. The factorisation is
  * L D L^T without square roots; the pivots are stored as 1 / d_j, so that a
  * solve multiplies where it would divide. */
-int ws_definite_fails(double *A, int n)
+static inline int ldl(double *A, int n)
 {
     double diag_max = 0.0;
     int j, k, m;
@@ -39,7 +39,7 @@ int ws_definite_fails(double *A, int n)
     return -1;
 }
 
-void ws_definite_solve(const double *L, int n, double b[])
+static inline void ldl_solve(const double *L, int n, double b[])
 {
     int i, k;
     for (i = 0; i < n; i++)
@@ -50,4 +50,27 @@ void ws_definite_solve(const double *L, int n, double b[])
     for (i = n - 1; i >= 0; i--)
         for (k = i + 1; k < n; k++)
             b[i] -= L[k * n + i] * b[k];
+}
+
+/* The sizes of real robots' H (two to four velocities) as constants, so
+ * that the compiler unrolls the loops: several times faster than the
+ * general loop at these sizes. */
+int ws_definite_fails(double *A, int n)
+{
+    switch (n) {
+    case 2: return ldl(A, 2);
+    case 3: return ldl(A, 3);
+    case 4: return ldl(A, 4);
+    default: return ldl(A, n);
+    }
+}
+
+void ws_definite_solve(const double *L, int n, double b[])
+{
+    switch (n) {
+    case 2: ldl_solve(L, 2, b); break;
+    case 3: ldl_solve(L, 3, b); break;
+    case 4: ldl_solve(L, 4, b); break;
+    default: ldl_solve(L, n, b); break;
+    }
 }

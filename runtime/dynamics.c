@@ -90,8 +90,8 @@ static int solve_square(int n, const double E[], const double y[], double tau[])
     return 0;
 }
 
-int ws_computed_torque(int nnu, int ntau, const double H[], const double h[], const double E[],
-                       const double a[], double tau[])
+static inline int computed_torque(int nnu, int ntau, const double H[], const double h[], const double E[],
+                                  const double a[], double tau[])
 {
     double y[WS_DYN_MAX_NU], G[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
     int i, j, k;
@@ -122,4 +122,15 @@ int ws_computed_torque(int nnu, int ntau, const double H[], const double h[], co
         tau[k] = s;
     }
     return 0;
+}
+
+/* As in definite.c, the common sizes as constants so that the loops unroll. */
+int ws_computed_torque(int nnu, int ntau, const double H[], const double h[], const double E[],
+                       const double a[], double tau[])
+{
+    switch (nnu) {
+    case 2: return computed_torque(2, ntau, H, h, E, a, tau);
+    case 3: return computed_torque(3, ntau, H, h, E, a, tau);
+    default: return computed_torque(nnu, ntau, H, h, E, a, tau);
+    }
 }
