@@ -175,7 +175,8 @@ compare torque "0,0,0,0,0,0,0,0" -3,0.02 3 0 || fail=1
 # A closed-loop run: wheelsim's tracking controller drives the bicycle to
 # (1.5, -0.4, 1.0), turning hard (the plan starts with the steering at
 # -1.14 rad); its torques, logged every 5 ms, are replayed in Simbody and in
-# wheelsim. The two replays must agree as above. Simbody's replay must also
+# wheelsim, both ending a step on every row, where the interpolated torques
+# kink. The two replays must agree as above. Simbody's replay must also
 # reach the goal within the default --goal-tol, 1 mm and 1 mrad: it differs
 # from the closed loop only by the linear interpolation of the torques
 # between rows, an O(h^2) error at h = 5 ms (measured 1.4e-5 m).

@@ -282,11 +282,15 @@ int run(Robot &r, const Options &o)
 {
     r.build(o.p.data());
     const std::vector<const MobilizedBody *> driven = r.driven();
-    if (o.inputs.empty())
+    std::vector<double> breaks;  /* a history's row times, where its inputs kink */
+    if (o.inputs.empty()) {
         for (size_t k = 0; k < driven.size(); k++)
             Force::MobilityConstantForce(r.forces, *driven[k], 0, o.tau[k]);
-    else
-        Force::Custom(r.forces, new ReplayedInputs(load_history(r, o.inputs), driven));
+    } else {
+        History h = load_history(r, o.inputs);
+        breaks = h.t;
+        Force::Custom(r.forces, new ReplayedInputs(std::move(h), driven));
+    }
     r.system.realizeTopology();
     State s = r.system.getDefaultState();
     set_initial_state(r, s, o.x0.data());
@@ -310,6 +314,15 @@ int run(Robot &r, const Options &o)
 
     const auto t0 = std::chrono::steady_clock::now();
     integ->initialize(s);
+    /* The replayed inputs are linear between rows: their slope jumps at each
+     * row, and a step across one has an error its own estimate misses (4e-8
+     * on the bicycle's closed-loop log at accuracy 1e-12). Without
+     * interpolation, stepTo ends a step exactly on each row, as wheelsim
+     * lands on them. */
+    for (double tb : breaks)
+        if (tb > integ->getTime() && tb < o.duration)
+            while (!integ->isSimulationOver() && integ->getTime() < tb)
+                integ->stepTo(tb);
     while (!integ->isSimulationOver())
         integ->stepTo(o.duration);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
