@@ -4,14 +4,28 @@
 #   $(BUILD)/wheelsim   the simulator, linked with every model in models/
 #   WS_LIB_OBJS         the runtime's objects without main(), for unit tests
 #   WS_MAIN_OBJ         main() alone, to link a wheelsim with other models
+#   WS_LINE_OBJS        the number printer and line writer alone (line_buf.h)
+#   WS_LIBS             the libraries every link of runtime objects needs
+#
+# The runtime is C99 but for one C++ file, the number printer
+# (shortest_double.cc, fmt header-only); its C++ runtime is libstdc++.
 
 WS_SRCS     := $(filter-out runtime/wheelsim.c,$(wildcard runtime/*.c))
-WS_LIB_OBJS := $(patsubst runtime/%.c,$(BUILD)/runtime/%.o,$(WS_SRCS))
+WS_CXX_SRCS := $(wildcard runtime/*.cc)
+WS_LIB_OBJS := $(patsubst runtime/%.c,$(BUILD)/runtime/%.o,$(WS_SRCS)) \
+               $(patsubst runtime/%.cc,$(BUILD)/runtime/%.o,$(WS_CXX_SRCS))
 WS_MAIN_OBJ := $(BUILD)/runtime/wheelsim.o
+WS_LINE_OBJS := $(BUILD)/runtime/line_buf.o $(BUILD)/runtime/shortest_double.o
+WS_LIBS      = $(GSL_LIBS) -lstdc++ -lm
 
 $(BUILD)/runtime/%.o: runtime/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -c $< -o $@
 
+# No exceptions or RTTI: the printer throws nothing a C caller could catch.
+$(BUILD)/runtime/%.o: runtime/%.cc
+	@mkdir -p $(dir $@)
+	$(CXX) -std=c++17 $(WARN) $(CXXFLAGS) $(SAN) -fno-exceptions -fno-rtti -Iruntime $(DEPFLAGS) -c $< -o $@
+
 $(BUILD)/wheelsim: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(MODEL_OBJS)
-	$(CC) $(LDFLAGS_SAN) $^ $(GSL_LIBS) -lm -o $@
+	$(CC) $(LDFLAGS_SAN) $^ $(WS_LIBS) -o $@

@@ -3,6 +3,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "line_buf.h"
 #include "residual.h"
 #include "slip.h"
 
@@ -73,36 +74,40 @@ int ws_csv_linear_row(FILE *out, const ws_model *m, double t, const double x[], 
                       const double A[], const double B[])
 {
     const int nx = m->nq + m->nnu;
+    ws_line l;
     int i;
-    fprintf(out, "%.17g", t);
+    ws_line_start(&l, out);
+    ws_line_num(&l, t);
     for (i = 0; i < nx; i++)
-        fprintf(out, ",%.17g", x[i]);
+        ws_line_num(&l, x[i]);
     for (i = 0; i < m->ntau; i++)
-        fprintf(out, ",%.17g", tau[i]);
+        ws_line_num(&l, tau[i]);
     for (i = 0; i < nx * nx; i++)
-        fprintf(out, ",%.17g", A[i]);
+        ws_line_num(&l, A[i]);
     for (i = 0; i < nx * m->ntau; i++)
-        fprintf(out, ",%.17g", B[i]);
-    return finish_line(out);
+        ws_line_num(&l, B[i]);
+    return ws_line_end(&l, 1) ? GSL_EFAILED : 0;
 }
 
 int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row, const double *mu)
 {
+    ws_line l;
     int i;
-    fprintf(out, "%.17g", row->t);
+    ws_line_start(&l, out);
+    ws_line_num(&l, row->t);
     for (i = 0; i < m->nq + m->nnu; i++)
-        fprintf(out, ",%.17g", row->x[i]);
+        ws_line_num(&l, row->x[i]);
     for (i = 0; i < m->nq; i++)
         if (!rate_is_state(m, i))
-            fprintf(out, ",%.17g", row->qdot[i]);
+            ws_line_num(&l, row->qdot[i]);
     for (i = 0; i < m->ntau; i++)
-        fprintf(out, ",%.17g", row->tau[i]);
+        ws_line_num(&l, row->tau[i]);
     for (i = 0; i < 3; i++)
-        fprintf(out, ",%.17g", row->ref[i]);
-    fprintf(out, ",%.17g", row->energy);
-    fprintf(out, ",%.17g", ws_constraint_residual(m, p, row->x, row->qdot));
+        ws_line_num(&l, row->ref[i]);
+    ws_line_num(&l, row->energy);
+    ws_line_num(&l, ws_constraint_residual(m, p, row->x, row->qdot));
     if (mu)
         for (i = 0; i < m->nwheel; i++)
-            fprintf(out, ",%.17g", mu[i]);
-    return finish_line(out);
+            ws_line_num(&l, mu[i]);
+    return ws_line_end(&l, 1) ? GSL_EFAILED : 0;
 }

@@ -5,10 +5,10 @@
  * the inputs; x_ref, y_ref, theta_ref; energy; constraint_residual, the
  * norm of A(q) q dot at the plant's parameters (residual.h); with a slip
  * check, mu_<wheel> for every wheel, |F|/N (inf where the wheel would lift,
- * N <= 0). Numbers are printed with
- * %.17g, so every double reads back exactly. The program never calls
- * setlocale, so printf runs in the C locale and the decimal point is '.'.
- * Every call flushes, so rows already written survive a later failure. */
+ * N <= 0). Numbers are printed as the shortest text that reads back as
+ * the same double (shortest_double.h), with '.' as the decimal point
+ * whatever the locale. Each row goes out in one fwrite (line_buf.h), and
+ * every call flushes, so rows already written survive a later failure. */
 #ifndef WS_CSV_H
 #define WS_CSV_H
 

@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <gsl/gsl_errno.h>
 
+#include "line_buf.h"
+
 /* Points around each hull point: an octagon approximates the padding disc. */
 enum { PAD_POINTS = 8 };
 
@@ -119,10 +121,20 @@ static void to_world(const double q[], const double b[2], double w[2])
     w[1] = q[1] + s * b[0] + c * b[1];
 }
 
+/* Write errors stay on the stream, where ws_footprint_block's ferror sees them. */
 static void segment(FILE *out, double t, const char *part, const char *name, const double a[2],
                     const double b[2])
 {
-    fprintf(out, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g\n", t, part, name, a[0], a[1], b[0], b[1]);
+    ws_line l;
+    ws_line_start(&l, out);
+    ws_line_num(&l, t);
+    ws_line_str(&l, part);
+    ws_line_str(&l, name);
+    ws_line_num(&l, a[0]);
+    ws_line_num(&l, a[1]);
+    ws_line_num(&l, b[0]);
+    ws_line_num(&l, b[1]);
+    (void)ws_line_end(&l, 0);
 }
 
 int ws_footprint_block(FILE *out, ws_footprint *f, double t, const double q[], int first)

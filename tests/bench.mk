@@ -10,7 +10,7 @@ BENCH_BINS := $(BUILD)/wheelgen $(BUILD)/tests/sim/wheelsim_all $(BUILD)/peer/si
 # It links the test models too: the benchmarks run the frozen paper model.
 $(BUILD)/bench/sim_bench: scripts/bench/sim_bench.c $(WS_LIB_OBJS) $(TEST_MODEL_OBJS)
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) $< $(WS_LIB_OBJS) $(TEST_MODEL_OBJS) $(LDFLAGS_SAN) $(GSL_LIBS) -lm -o $@
+	$(CC) $(ALL_CFLAGS) $(GSL_CFLAGS) $< $(WS_LIB_OBJS) $(TEST_MODEL_OBJS) $(LDFLAGS_SAN) $(WS_LIBS) -o $@
 
 TEST_BINS += $(BENCH_BINS)
 TESTS     += tests/bench_smoke.sh

@@ -9,7 +9,7 @@
 # (the frozen paper model among them).
 
 SIMT := $(BUILD)/tests/sim
-SIM_TEST_LIBS = $(CMOCKA_LIBS) $(GSL_LIBS) -lm
+SIM_TEST_LIBS = $(CMOCKA_LIBS) $(WS_LIBS)
 
 $(SIMT)/%.o: tests/%.c
 	@mkdir -p $(dir $@)
@@ -22,7 +22,7 @@ $(SIMT)/test_control: $(SIMT)/test_control.o $(SIMT)/unicycle_model.o \
                       $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o $(BUILD)/runtime/control.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
-$(SIMT)/test_footprint: $(SIMT)/test_footprint.o $(SIMT)/unicycle_model.o $(BUILD)/runtime/footprint.o
+$(SIMT)/test_footprint: $(SIMT)/test_footprint.o $(SIMT)/unicycle_model.o $(BUILD)/runtime/footprint.o $(WS_LINE_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_sim: $(SIMT)/test_sim.o $(SIMT)/unicycle_model.o $(WS_LIB_OBJS)
@@ -36,12 +36,12 @@ $(SIMT)/unicycle_registry.o: $(SIMT)/unicycle_registry.c
 	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(SIMT)/wheelsim_unicycle: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(SIMT)/unicycle_model.o $(SIMT)/unicycle_registry.o
-	$(CC) $(LDFLAGS_SAN) $^ $(GSL_LIBS) -lm -o $@
+	$(CC) $(LDFLAGS_SAN) $^ $(WS_LIBS) -o $@
 
 # Its objects all live elsewhere, so nothing else creates $(SIMT) first.
 $(SIMT)/wheelsim_all: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(TEST_MODEL_OBJS)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS_SAN) $^ $(GSL_LIBS) -lm -o $@
+	$(CC) $(LDFLAGS_SAN) $^ $(WS_LIBS) -o $@
 
 TEST_BINS += $(BUILD)/wheelsim $(SIMT)/wheelsim_all $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim \
              $(SIMT)/test_footprint \
@@ -85,3 +85,10 @@ $(SIMT)/test_car: $(SIMT)/test_car.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/st
 
 TEST_BINS += $(SIMT)/test_car
 TESTS     += $(SIMT)/test_car
+
+# The number printer and the line writer (runtime/shortest_double.h, line_buf.h).
+$(SIMT)/test_number_output: $(SIMT)/test_number_output.o $(WS_LINE_OBJS)
+	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
+
+TEST_BINS += $(SIMT)/test_number_output
+TESTS     += $(SIMT)/test_number_output
