@@ -8,7 +8,7 @@
 #   WS_LIBS             the libraries every link of runtime objects needs
 #
 # The runtime is C99 but for one C++ file, the number printer
-# (shortest_double.cc, fmt header-only); its C++ runtime is libstdc++.
+# (shortest_double.cc, fmt header-only), which needs libstdc++.
 
 WS_SRCS     := $(filter-out runtime/wheelsim.c,$(wildcard runtime/*.c))
 WS_CXX_SRCS := $(wildcard runtime/*.cc)
@@ -16,7 +16,12 @@ WS_LIB_OBJS := $(patsubst runtime/%.c,$(BUILD)/runtime/%.o,$(WS_SRCS)) \
                $(patsubst runtime/%.cc,$(BUILD)/runtime/%.o,$(WS_CXX_SRCS))
 WS_MAIN_OBJ := $(BUILD)/runtime/wheelsim.o
 WS_LINE_OBJS := $(BUILD)/runtime/line_buf.o $(BUILD)/runtime/shortest_double.o
-WS_LIBS      = $(GSL_LIBS) -lstdc++ -lm
+# GSL and libstdc++ are linked statically (Debian's -dev packages ship the
+# .a): resolving their symbols at every start was a good part of a short
+# run. Against the same objects linked with both shared (50 alternating runs,
+# median ratio), start-up alone (--list-models) takes 0.69 of the time, the
+# whole 6 s free-motion run at rtol = atol = 1e-10 0.84.
+WS_LIBS      = -Wl,-Bstatic $(filter-out -lm,$(GSL_LIBS)) -lstdc++ -Wl,-Bdynamic -lm
 
 $(BUILD)/runtime/%.o: runtime/%.c
 	@mkdir -p $(dir $@)
