@@ -26,23 +26,71 @@ static int rate_is_state(const ws_model *m, int i)
     return 0;
 }
 
-int ws_csv_header(FILE *out, const ws_model *m, int with_mu)
+void ws_csv_columns(const ws_model *m, int with_mu, ws_column_fn *column, void *ctx)
 {
+    static const char *const tail[] = { "x_ref", "y_ref", "theta_ref", "energy", "constraint_residual" };
     int i;
-    fputs("t", out);
+    column(ctx, "", "t");
     for (i = 0; i < m->nq; i++)
-        fprintf(out, ",%s", m->q_names[i]);
+        column(ctx, "", m->q_names[i]);
     for (i = 0; i < m->nnu; i++)
-        fprintf(out, ",%s", m->nu_names[i]);
+        column(ctx, "", m->nu_names[i]);
     for (i = 0; i < m->nq; i++)
         if (!rate_is_state(m, i))
-            fprintf(out, ",d%s", m->q_names[i]);
+            column(ctx, "d", m->q_names[i]);
     for (i = 0; i < m->ntau; i++)
-        fprintf(out, ",%s", m->tau_names[i]);
-    fputs(",x_ref,y_ref,theta_ref,energy,constraint_residual", out);
+        column(ctx, "", m->tau_names[i]);
+    for (i = 0; i < 5; i++)
+        column(ctx, "", tail[i]);
     if (with_mu)
         for (i = 0; i < m->nwheel; i++)
-            fprintf(out, ",mu_%s", ws_wheel_name(m, i));
+            column(ctx, "mu_", ws_wheel_name(m, i));
+}
+
+int ws_csv_ncolumns(const ws_model *m, int with_mu)
+{
+    int n = 1 + m->nq + m->nnu + m->ntau + 5 + (with_mu ? m->nwheel : 0);
+    for (int i = 0; i < m->nq; i++)
+        n += !rate_is_state(m, i);
+    return n;
+}
+
+int ws_csv_values(const ws_model *m, const double p[], const ws_sim_row *row, const double *mu, double v[])
+{
+    int i, n = 0;
+    v[n++] = row->t;
+    for (i = 0; i < m->nq + m->nnu; i++)
+        v[n++] = row->x[i];
+    for (i = 0; i < m->nq; i++)
+        if (!rate_is_state(m, i))
+            v[n++] = row->qdot[i];
+    for (i = 0; i < m->ntau; i++)
+        v[n++] = row->tau[i];
+    for (i = 0; i < 3; i++)
+        v[n++] = row->ref[i];
+    v[n++] = row->energy;
+    v[n++] = ws_constraint_residual(m, p, row->x, row->qdot);
+    if (mu)
+        for (i = 0; i < m->nwheel; i++)
+            v[n++] = mu[i];
+    return n;
+}
+
+typedef struct header_line {
+    FILE *out;
+    int n;
+} header_line;
+
+static void header_column(void *ctx, const char *prefix, const char *name)
+{
+    header_line *h = ctx;
+    fprintf(h->out, "%s%s%s", h->n++ ? "," : "", prefix, name);
+}
+
+int ws_csv_header(FILE *out, const ws_model *m, int with_mu)
+{
+    header_line h = { out, 0 };
+    ws_csv_columns(m, with_mu, header_column, &h);
     return finish_line(out);
 }
 
@@ -91,23 +139,11 @@ int ws_csv_linear_row(FILE *out, const ws_model *m, double t, const double x[], 
 
 int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row, const double *mu)
 {
+    double v[ws_csv_ncolumns(m, mu != NULL)];
+    const int n = ws_csv_values(m, p, row, mu, v);
     ws_line l;
-    int i;
     ws_line_start(&l, out);
-    ws_line_num(&l, row->t);
-    for (i = 0; i < m->nq + m->nnu; i++)
-        ws_line_num(&l, row->x[i]);
-    for (i = 0; i < m->nq; i++)
-        if (!rate_is_state(m, i))
-            ws_line_num(&l, row->qdot[i]);
-    for (i = 0; i < m->ntau; i++)
-        ws_line_num(&l, row->tau[i]);
-    for (i = 0; i < 3; i++)
-        ws_line_num(&l, row->ref[i]);
-    ws_line_num(&l, row->energy);
-    ws_line_num(&l, ws_constraint_residual(m, p, row->x, row->qdot));
-    if (mu)
-        for (i = 0; i < m->nwheel; i++)
-            ws_line_num(&l, mu[i]);
+    for (int i = 0; i < n; i++)
+        ws_line_num(&l, v[i]);
     return ws_line_end(&l, 1) ? GSL_EFAILED : 0;
 }

@@ -17,6 +17,16 @@
 #include "sim.h"
 #include "wheel_model.h"
 
+/* The columns, in order: column(ctx, prefix, name) for each, its name the
+ * two concatenated ("d" and "x" for dx). */
+typedef void ws_column_fn(void *ctx, const char *prefix, const char *name);
+void ws_csv_columns(const ws_model *m, int with_mu, ws_column_fn *column, void *ctx);
+int ws_csv_ncolumns(const ws_model *m, int with_mu);
+
+/* One row's values, in column order, into v[ws_csv_ncolumns]; mu as for
+ * ws_csv_row. Returns their count. */
+int ws_csv_values(const ws_model *m, const double p[], const ws_sim_row *row, const double *mu, double v[]);
+
 /* Write the header line. Returns 0, or GSL_EFAILED when the stream reports
  * a write error (errno says which). */
 int ws_csv_header(FILE *out, const ws_model *m, int with_mu);

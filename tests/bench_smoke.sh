@@ -19,8 +19,8 @@ fi
 fail=0
 # Rows per benchmark: 1 derivation (processes, in-process, trigsimp),
 # 2 rhs (ops and ns against two SymPy variants), 3 simulation (two runs,
-# processes and integration), 4 scaling (time, ops, ns).
-for want in "1 3" "2 4" "3 4" "4 3"; do
+# processes and integration), 4 scaling (time, ops, ns), 5 output (one).
+for want in "1 3" "2 4" "3 4" "4 3" "5 1"; do
     set -- $want
     got=$(grep -c "^| $1 |" "$tmp/table" || true)
     if [ "$got" -ne "$2" ]; then
@@ -32,7 +32,7 @@ done
 # reporting no tolerance reaching the target has neither and fails here. With
 # one repetition on tiny robots a growth exponent may come out negative (the
 # 4-wheel run timed faster than the 3-wheel one): that is still a measurement.
-bad=$(awk -F'|' '/^\| [1-4] \|/ && ($4 !~ /[0-9]/ || $6 !~ /^ *(n\^-?)?[0-9.]+(×)? *$/)' "$tmp/table")
+bad=$(awk -F'|' '/^\| [1-5] \|/ && ($4 !~ /[0-9]/ || $6 !~ /^ *(n\^-?)?[0-9.]+(×)? *$/)' "$tmp/table")
 if [ -n "$bad" ]; then
     echo "bench_smoke: rows without a measurement:"
     echo "$bad"
@@ -41,9 +41,9 @@ fi
 grep -q "nproc [0-9]" "$tmp/table" || { echo "bench_smoke: the machine line lacks nproc"; fail=1; }
 # The results file holds the table printed.
 if ! grep -F -x -f "$tmp/table" "$tmp/results.md" >/dev/null || \
-   [ "$(grep -c '^| [1-4] |' "$tmp/results.md")" -ne 14 ]; then
+   [ "$(grep -c '^| [1-5] |' "$tmp/results.md")" -ne 15 ]; then
     echo "bench_smoke: $tmp/results.md does not hold the printed table"
     fail=1
 fi
-[ "$fail" -eq 0 ] && echo "bench_smoke: table complete (14 rows)"
+[ "$fail" -eq 0 ] && echo "bench_smoke: table complete (15 rows)"
 exit "$fail"

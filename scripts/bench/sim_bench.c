@@ -1,13 +1,17 @@
 /* sim_bench.c: one wheelsim integration at constant torques, timed in-process.
  *
- *   sim_bench MODEL DURATION TOL TAU,TAU.. X0,X0..
+ *   sim_bench MODEL DURATION TOL TAU,TAU.. X0,X0.. [DT_OUT CSV]
  *
  * Runs ws_sim_run, the loop wheelsim runs, with rk8pd at rtol = atol = TOL,
  * controller none, and one output row at the end. Prints the final state
  * (%.17g, space-separated) on the first line, then "wall_s W" (the
  * ws_sim_run call alone, as simbody_hilare --stats times its integrator loop
  * alone) and "rhs_evals N". The process's start-up, option parsing and CSV
- * output are what wheelsim adds on top; the run script times those too. */
+ * output are what wheelsim adds on top; the run script times those too.
+ *
+ * With DT_OUT and CSV, a row every DT_OUT s is written to CSV by ws_csv_row,
+ * as wheelsim writes its rows, and "rows N" and "row_write_s W" (the
+ * ws_csv_row calls alone, within wall_s) follow. */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,20 +19,35 @@
 #include <time.h>
 
 #include "control.h"
+#include "csv.h"
 #include "sim.h"
 #include "wheel_model.h"
 
 #define MAXN 256
 
+static double now_s(void);
+
 typedef struct last_row {
     int n;
     double x[MAXN];
+    FILE *csv;                /* or NULL */
+    const ws_model *m;
+    const double *p;
+    unsigned long rows;
+    double write_s;
 } last_row;
 
 static int keep_row(void *ctx, const ws_sim_row *row)
 {
     last_row *l = ctx;
     memcpy(l->x, row->x, (size_t)l->n * sizeof(double));
+    if (l->csv) {
+        const double t0 = now_s();
+        if (ws_csv_row(l->csv, l->m, l->p, row, NULL))
+            return -1;
+        l->write_s += now_s() - t0;
+        l->rows++;
+    }
     return 0;
 }
 
@@ -66,8 +85,8 @@ int main(int argc, char **argv)
     last_row last;
     int i, status;
 
-    if (argc != 6) {
-        fprintf(stderr, "usage: sim_bench MODEL DURATION TOL TAU,TAU.. X0,X0..\n");
+    if (argc != 6 && argc != 8) {
+        fprintf(stderr, "usage: sim_bench MODEL DURATION TOL TAU,TAU.. X0,X0.. [DT_OUT CSV]\n");
         return 2;
     }
     for (i = 0; ws_models[i]; i++)
@@ -96,7 +115,20 @@ int main(int argc, char **argv)
         fprintf(stderr, "sim_bench: cannot set up constant torques for %s\n", m->name);
         return 1;
     }
+    memset(&last, 0, sizeof last);
     last.n = m->nq + m->nnu;
+    last.m = m;
+    last.p = p;
+    if (argc == 8) {
+        if (!(strtod(argv[6], NULL) > 0)) {
+            fprintf(stderr, "sim_bench: DT_OUT must be a positive number\n");
+            return 2;
+        }
+        if (!(last.csv = fopen(argv[7], "w")) || ws_csv_header(last.csv, m, 0)) {
+            fprintf(stderr, "sim_bench: %s: cannot write\n", argv[7]);
+            return 2;
+        }
+    }
     memset(&cfg, 0, sizeof cfg);
     cfg.model = m;
     cfg.p_plant = p;
@@ -109,7 +141,7 @@ int main(int argc, char **argv)
     cfg.rtol = tol;
     cfg.atol = tol;
     cfg.duration = duration;
-    cfg.dt_out = duration;
+    cfg.dt_out = argc == 8 ? strtod(argv[6], NULL) : duration;
     cfg.control_rate = 0.0;
     cfg.max_steps = 0;
     cfg.x0 = x0;
@@ -126,5 +158,12 @@ int main(int argc, char **argv)
     for (i = 0; i < last.n; i++)
         printf("%s%.17g", i ? " " : "", last.x[i]);
     printf("\nwall_s %.9f\nrhs_evals %lu\n", wall, st.rhs_evals);
+    if (last.csv) {
+        printf("rows %lu\nrow_write_s %.9f\n", last.rows, last.write_s);
+        if (fclose(last.csv)) {
+            fprintf(stderr, "sim_bench: %s: cannot write\n", argv[7]);
+            return 1;
+        }
+    }
     return 0;
 }
