@@ -55,6 +55,9 @@ static const char usage[] =
     "  --control-rate HZ      sample the controller with a zero-order hold (default: continuous)\n"
     "  --max-steps N          fail after N accepted integration steps (default 1000000)\n"
     "  --out FILE             write the CSV to FILE (- or no --out: stdout)\n"
+    "  --format csv|npy       the --out file's format (default csv); npy is a NumPy .npy\n"
+    "                         file of one record per row, its fields the CSV's columns\n"
+    "                         ('<f8' each), for long runs; it needs --out FILE\n"
     "  --footprint FILE       also write the robot's outline, wheels and mass centre at\n"
     "                         every output row, for scripts/plot\n"
     "  --linearize T          print A = df/dx and B = df/dtau of the plant about the\n"
@@ -222,7 +225,7 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
               IS("--rtol") || IS("--atol") || IS("--dt-out") || IS("--control-rate") ||
               IS("--max-steps") || IS("--out") || IS("--describe") || IS("--torque-limit") ||
               IS("--goal-tol") || IS("--inputs") || IS("--mu") || IS("--footprint") ||
-              IS("--linearize") || IS("--linearize-out")))
+              IS("--linearize") || IS("--linearize-out") || IS("--format")))
             return ws_message(err, errlen, "unknown option '%s' (see --help)", name);
         if (!val)
             return ws_message(err, errlen, "%s needs a value", name);
@@ -322,6 +325,10 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
             if (*val == '\0')
                 return ws_message(err, errlen, "--out: empty file name");
             o->out = strcmp(val, "-") == 0 ? NULL : val;
+        } else if (IS("--format")) {
+            if (strcmp(val, "csv") != 0 && strcmp(val, "npy") != 0)
+                return ws_message(err, errlen, "--format %s: expected csv or npy", val);
+            o->npy = strcmp(val, "npy") == 0;
         } else if (IS("--footprint")) {
             if (*val == '\0')
                 return ws_message(err, errlen, "--footprint: empty file name");
@@ -366,6 +373,9 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
     if (o->linearize && !o->out)
         return ws_message(err, errlen, "--linearize %s: the matrices go to standard output, and so "
                           "would the CSV: give --out FILE", o->linearize_arg);
+    if (o->npy && !o->out)
+        return ws_message(err, errlen, "--format npy: the row count is written into the header at the "
+                          "end, which standard output cannot take: give --out FILE");
     if (o->linearize_out && o->out && strcmp(o->linearize_out, o->out) == 0)
         return ws_message(err, errlen, "--linearize-out %s: the same file as --out", o->linearize_out);
     return 0;

@@ -42,6 +42,7 @@ typedef struct ws_options {
     const char *dt_out_arg, *rate_arg;   /* as typed, for messages */
     unsigned long max_steps;             /* --max-steps */
     const char *out;                     /* --out; NULL: stdout */
+    int npy;                             /* --format npy (else csv) */
     const char *footprint;               /* --footprint FILE; NULL: none */
     int linearize;                       /* --linearize T given */
     double linearize_t;                  /* its T (s), checked against the run by the caller */

@@ -20,6 +20,7 @@
 #include "csv.h"
 #include "footprint.h"
 #include "linearize.h"
+#include "npy.h"
 #include "options.h"
 #include "plan.h"
 #include "plan_posture.h"
@@ -42,6 +43,7 @@ typedef struct linear {
 typedef struct report {
     const ws_model *m;
     FILE *out;
+    ws_npy *npy;           /* --format npy, once its header is written; else NULL (CSV) */
     FILE *fp_out;          /* --footprint, or NULL */
     ws_footprint fp;
     int write_errno;       /* non-zero once a write failed */
@@ -119,7 +121,8 @@ static int on_row(void *ctx, const ws_sim_row *row)
 {
     report *r = ctx;
     track_peaks(r, row);   /* fills r->mu for the row */
-    if (ws_csv_row(r->out, r->m, r->p_plant, row, r->slip ? r->mu : NULL)) {
+    if (r->npy ? ws_npy_row(r->out, r->npy, r->m, r->p_plant, row, r->slip ? r->mu : NULL)
+               : ws_csv_row(r->out, r->m, r->p_plant, row, r->slip ? r->mu : NULL)) {
         r->write_errno = errno ? errno : EIO;
         r->write_what = "--out";
         return -1;
@@ -443,6 +446,7 @@ int main(int argc, char **argv)
     ws_sim_config cfg;
     ws_sim_stats st;
     report r;
+    ws_npy npy;
     const char *out_name = "stdout";
     double t0, wall;
     int status, code = EXIT_OK;
@@ -658,12 +662,14 @@ int main(int argc, char **argv)
         goto done;
     }
     r.slip = m->contact_forces && m->normal_loads;
-    if (ws_csv_header(r.out, m, r.slip)) {
+    if (o.npy ? ws_npy_header(r.out, &npy, m, r.slip) : ws_csv_header(r.out, m, r.slip)) {
         fprintf(stderr, "wheelsim: --out %s: cannot write: %s\n", out_name,
                 strerror(errno ? errno : EIO));
         code = EXIT_INPUT;
         goto done;
     }
+    if (o.npy)
+        r.npy = &npy;
     if (o.footprint && (!(r.fp_out = fopen(o.footprint, "w")) || ws_footprint_header(r.fp_out, &r.fp))) {
         fprintf(stderr, "wheelsim: --footprint %s: cannot write: %s\n", o.footprint,
                 strerror(errno ? errno : EIO));
@@ -777,6 +783,13 @@ int main(int argc, char **argv)
     }
 
 done:
+    /* Also after a failed run: the shape then counts the rows kept. */
+    if (r.npy && ws_npy_finish(r.out, r.npy)) {
+        fprintf(stderr, "wheelsim: --out %s: cannot write the row count into the header: %s\n", out_name,
+                strerror(errno ? errno : EIO));
+        if (code == EXIT_OK)
+            code = EXIT_INPUT;
+    }
     if (r.out && r.out != stdout && fclose(r.out) == EOF && code == EXIT_OK) {
         fprintf(stderr, "wheelsim: --out %s: cannot close: %s\n", out_name, strerror(errno));
         code = EXIT_INPUT;

@@ -53,7 +53,7 @@ TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/tes
              tests/wheelsim_plot.sh tests/wheelsim_valgrind.sh tests/wheelsim_slip.sh \
              tests/wheelsim_offaxle.sh tests/wheelsim_replay.sh tests/wheelsim_footprint.sh \
              tests/wheelsim_residual.sh tests/wheelsim_implicit.sh tests/wheelsim_linearize.sh \
-             tests/wheelsim_columns.sh tests/wheelsim_steered.sh
+             tests/wheelsim_columns.sh tests/wheelsim_steered.sh tests/wheelsim_npy.sh
 
 # The closed-loop Jacobian of the implicit steppers, on every model with
 # rhs_jacobian (models/ and tests/models/).

@@ -1,0 +1,106 @@
+/* npy.c: the .npy output (see npy.h). */
+#include "npy.h"
+
+#include <stdint.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "csv.h"
+
+enum {
+    PREAMBLE = 10,       /* magic (6), version (2), header length (2) */
+    ALIGN = 64,          /* NumPy pads the header so that the data start aligned */
+    COUNT_WIDTH = 20,    /* digits of the largest unsigned long */
+    HEADER_MAX = 65535   /* version 1.0's 16-bit header length */
+};
+
+typedef struct header_text {
+    char *s;
+    size_t n, cap;
+} header_text;
+
+static void append(header_text *h, const char *s)
+{
+    const size_t len = strlen(s);
+    if (h->n + len < h->cap)
+        memcpy(h->s + h->n, s, len);
+    h->n += len;   /* past cap: the caller sees the overflow */
+}
+
+static void field(void *ctx, const char *prefix, const char *name)
+{
+    header_text *h = ctx;
+    append(h, "('");
+    append(h, prefix);
+    append(h, name);
+    append(h, "', '<f8'), ");
+}
+
+static int write_count(FILE *out, unsigned long rows)
+{
+    char count[COUNT_WIDTH + 1];
+    snprintf(count, sizeof count, "%*lu", COUNT_WIDTH, rows);
+    return fwrite(count, 1, COUNT_WIDTH, out) == COUNT_WIDTH ? 0 : -1;
+}
+
+int ws_npy_header(FILE *out, ws_npy *w, const ws_model *m, int with_mu)
+{
+    static char buf[HEADER_MAX + 1];
+    header_text h = { buf, 0, sizeof buf };
+    size_t count_at, total;
+    unsigned char pre[PREAMBLE] = { 0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0, 0, 0 };
+
+    append(&h, "{'descr': [");
+    ws_csv_columns(m, with_mu, field, &h);
+    append(&h, "], 'fortran_order': False, 'shape': (");
+    count_at = h.n;
+    h.n += COUNT_WIDTH;   /* written below by write_count */
+    append(&h, ",), }");
+    /* Spaces, then a newline, up to the alignment. */
+    total = (PREAMBLE + h.n + 1 + ALIGN - 1) / ALIGN * ALIGN;
+    if (total - PREAMBLE > HEADER_MAX)
+        return GSL_EFAILED;
+    while (PREAMBLE + h.n + 1 < total)
+        append(&h, " ");
+    append(&h, "\n");
+    pre[8] = (unsigned char)(h.n & 0xff);
+    pre[9] = (unsigned char)(h.n >> 8);
+
+    w->rows = 0;
+    w->shape_at = (long)(PREAMBLE + count_at);
+    if (fwrite(pre, 1, PREAMBLE, out) != PREAMBLE || fwrite(buf, 1, count_at, out) != count_at ||
+        write_count(out, 0) ||
+        fwrite(buf + count_at + COUNT_WIDTH, 1, h.n - count_at - COUNT_WIDTH, out) != h.n - count_at - COUNT_WIDTH ||
+        fflush(out) == EOF)
+        return GSL_EFAILED;
+    return 0;
+}
+
+int ws_npy_row(FILE *out, ws_npy *w, const ws_model *m, const double p[], const ws_sim_row *row,
+               const double *mu)
+{
+    const int n = ws_csv_ncolumns(m, mu != NULL);
+    double v[n];
+    unsigned char rec[8 * n];
+    ws_csv_values(m, p, row, mu, v);
+    /* '<f8' whatever the host's byte order. */
+    for (int i = 0; i < n; i++) {
+        uint64_t u;
+        memcpy(&u, &v[i], sizeof u);
+        for (int k = 0; k < 8; k++)
+            rec[8 * i + k] = (unsigned char)(u >> (8 * k));
+    }
+    if (fwrite(rec, 1, sizeof rec, out) != sizeof rec || ferror(out))
+        return GSL_EFAILED;
+    w->rows++;
+    return 0;
+}
+
+int ws_npy_finish(FILE *out, const ws_npy *w)
+{
+    if (fflush(out) == EOF || fseek(out, w->shape_at, SEEK_SET) || write_count(out, w->rows) ||
+        fseek(out, 0, SEEK_END) || fflush(out) == EOF || ferror(out))
+        return GSL_EFAILED;
+    return 0;
+}
