@@ -1,7 +1,8 @@
 // shortest_double.cc: ws_format_double (shortest_double.h).
 //
 // The digits come from fmt's Dragonbox (fmt::detail::dragonbox::to_decimal,
-// the routine behind fmt's own "{}"), the layout is written here: fmt's "{}"
+// the routine behind fmt's own "{}", and fmt's decimal writer), the layout
+// is written here: fmt's "{}"
 // turns to exponent notation from 1e16, where %.17g, and so the length
 // guarantee, keeps fixed notation up to 1e17. Debian ships fmt only as a
 // shared library; header-only keeps wheelsim free of one more library to
@@ -18,16 +19,11 @@
 namespace {
 
 // Decimal digits of n, most significant first, into d; returns their count.
+// fmt's own writer, two digits per step.
 int digits_of(uint64_t n, char d[20])
 {
-    char tmp[20];
-    int k = 0;
-    do {
-        tmp[k++] = static_cast<char>('0' + n % 10);
-        n /= 10;
-    } while (n != 0);
-    for (int i = 0; i < k; i++)
-        d[i] = tmp[k - 1 - i];
+    const int k = fmt::detail::count_digits(n);
+    fmt::detail::format_decimal(d, n, k);
     return k;
 }
 
