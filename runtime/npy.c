@@ -2,6 +2,7 @@
 #include "npy.h"
 
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -46,10 +47,14 @@ static int write_count(FILE *out, unsigned long rows)
 
 int ws_npy_header(FILE *out, ws_npy *w, const ws_model *m, int with_mu)
 {
-    static char buf[HEADER_MAX + 1];
-    header_text h = { buf, 0, sizeof buf };
+    char *buf = malloc(HEADER_MAX + 1);
+    header_text h = { buf, 0, HEADER_MAX + 1 };
     size_t count_at, total;
     unsigned char pre[PREAMBLE] = { 0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0, 0, 0 };
+    int status = 0;
+
+    if (!buf)
+        return GSL_ENOMEM;
 
     append(&h, "{'descr': [");
     ws_csv_columns(m, with_mu, field, &h);
@@ -59,8 +64,10 @@ int ws_npy_header(FILE *out, ws_npy *w, const ws_model *m, int with_mu)
     append(&h, ",), }");
     /* Spaces, then a newline, up to the alignment. */
     total = (PREAMBLE + h.n + 1 + ALIGN - 1) / ALIGN * ALIGN;
-    if (total - PREAMBLE > HEADER_MAX)
+    if (total - PREAMBLE > HEADER_MAX) {
+        free(buf);
         return GSL_EFAILED;
+    }
     while (PREAMBLE + h.n + 1 < total)
         append(&h, " ");
     append(&h, "\n");
@@ -73,8 +80,9 @@ int ws_npy_header(FILE *out, ws_npy *w, const ws_model *m, int with_mu)
         write_count(out, 0) ||
         fwrite(buf + count_at + COUNT_WIDTH, 1, h.n - count_at - COUNT_WIDTH, out) != h.n - count_at - COUNT_WIDTH ||
         fflush(out) == EOF)
-        return GSL_EFAILED;
-    return 0;
+        status = GSL_EFAILED;
+    free(buf);
+    return status;
 }
 
 int ws_npy_row(FILE *out, ws_npy *w, const ws_model *m, const double p[], const ws_sim_row *row,

@@ -22,9 +22,9 @@ typedef struct ws_npy {
     unsigned long rows;
 } ws_npy;
 
-/* Write the header (shape 0). Returns 0, or GSL_EFAILED on a write error or
- * a header that does not fit version 1.0 (65535 bytes: thousands of
- * columns). */
+/* Write the header (shape 0). Returns 0, GSL_ENOMEM, or GSL_EFAILED on a
+ * write error or a header that does not fit version 1.0 (65535 bytes:
+ * thousands of columns). */
 int ws_npy_header(FILE *out, ws_npy *w, const ws_model *m, int with_mu);
 
 /* Append one record; arguments as for ws_csv_row. Returns 0, or GSL_EFAILED
