@@ -1,9 +1,13 @@
 /* npy.c: the .npy output (see npy.h). */
+#define _POSIX_C_SOURCE 200809L   /* fileno, fstat, pwrite */
+
 #include "npy.h"
 
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <gsl/gsl_errno.h>
 
@@ -74,8 +78,9 @@ int ws_npy_header(FILE *out, ws_npy *w, const ws_model *m, int with_mu)
     pre[8] = (unsigned char)(h.n & 0xff);
     pre[9] = (unsigned char)(h.n >> 8);
 
-    w->rows = 0;
     w->shape_at = (long)(PREAMBLE + count_at);
+    w->data_at = (long)total;
+    w->record = 8L * ws_csv_ncolumns(m, with_mu);
     if (fwrite(pre, 1, PREAMBLE, out) != PREAMBLE || fwrite(buf, 1, count_at, out) != count_at ||
         write_count(out, 0) ||
         fwrite(buf + count_at + COUNT_WIDTH, 1, h.n - count_at - COUNT_WIDTH, out) != h.n - count_at - COUNT_WIDTH ||
@@ -85,7 +90,7 @@ int ws_npy_header(FILE *out, ws_npy *w, const ws_model *m, int with_mu)
     return status;
 }
 
-int ws_npy_row(FILE *out, ws_npy *w, const ws_model *m, const double p[], const ws_sim_row *row,
+int ws_npy_row(FILE *out, const ws_npy *w, const ws_model *m, const double p[], const ws_sim_row *row,
                const double *mu)
 {
     const int n = ws_csv_ncolumns(m, mu != NULL);
@@ -99,16 +104,22 @@ int ws_npy_row(FILE *out, ws_npy *w, const ws_model *m, const double p[], const 
         for (int k = 0; k < 8; k++)
             rec[8 * i + k] = (unsigned char)(u >> (8 * k));
     }
-    if (fwrite(rec, 1, sizeof rec, out) != sizeof rec || ferror(out))
-        return GSL_EFAILED;
-    w->rows++;
-    return 0;
+    (void)w;
+    return fwrite(rec, 1, sizeof rec, out) != sizeof rec || ferror(out) ? GSL_EFAILED : 0;
 }
 
 int ws_npy_finish(FILE *out, const ws_npy *w)
 {
-    if (fflush(out) == EOF || fseek(out, w->shape_at, SEEK_SET) || write_count(out, w->rows) ||
-        fseek(out, 0, SEEK_END) || fflush(out) == EOF || ferror(out))
+    char count[COUNT_WIDTH + 1];
+    struct stat st;
+    /* The count goes through the descriptor: after a failed flush stdio may
+     * still hold records it would try to write again before any seek. The
+     * file's size says how many whole records reached it. */
+    const int flushed = fflush(out) != EOF;
+    if (fstat(fileno(out), &st) || st.st_size < w->data_at)
+        return GSL_EFAILED;
+    snprintf(count, sizeof count, "%*lu", COUNT_WIDTH, (unsigned long)((st.st_size - w->data_at) / w->record));
+    if (pwrite(fileno(out), count, COUNT_WIDTH, w->shape_at) != COUNT_WIDTH || !flushed)
         return GSL_EFAILED;
     return 0;
 }

@@ -5,10 +5,10 @@
  * columns (csv.h), in the same order and under the same names, each '<f8'
  * (little-endian double): numpy.load(path)['x'] is the x column. The shape
  * in the header is the number of rows; it is written in a fixed-width field
- * and rewritten by ws_npy_finish, so the file needs a seekable stream. Rows
- * are not flushed one by one (stdio buffers them); ws_npy_finish writes the
- * row count and flushes, after a successful run and after a failed one, so
- * the rows written so far are kept and the shape counts them. */
+ * and rewritten by ws_npy_finish, so the file must be a regular file. Rows
+ * are not flushed one by one (stdio buffers them); ws_npy_finish flushes and
+ * writes the count, after a successful run and after a failed one, so the
+ * rows written so far are kept and the shape counts them. */
 #ifndef WS_NPY_H
 #define WS_NPY_H
 
@@ -19,7 +19,8 @@
 
 typedef struct ws_npy {
     long shape_at;        /* file offset of the shape's fixed-width count */
-    unsigned long rows;
+    long data_at;         /* file offset of the first record */
+    long record;          /* bytes per record */
 } ws_npy;
 
 /* Write the header (shape 0). Returns 0, GSL_ENOMEM, or GSL_EFAILED on a
@@ -29,11 +30,13 @@ int ws_npy_header(FILE *out, ws_npy *w, const ws_model *m, int with_mu);
 
 /* Append one record; arguments as for ws_csv_row. Returns 0, or GSL_EFAILED
  * on a write error. */
-int ws_npy_row(FILE *out, ws_npy *w, const ws_model *m, const double p[], const ws_sim_row *row,
+int ws_npy_row(FILE *out, const ws_npy *w, const ws_model *m, const double p[], const ws_sim_row *row,
                const double *mu);
 
-/* Rewrite the shape with the rows written, leave the stream at its end and
- * flush it. Returns 0, or GSL_EFAILED (errno says why; ESPIPE on a pipe). */
+/* Flush the stream and rewrite the shape with the number of whole records
+ * in the file (after a write error, those that reached it). Returns 0, or
+ * GSL_EFAILED (errno says why; ESPIPE on a pipe); the shape is rewritten
+ * even when flushing the last records failed. */
 int ws_npy_finish(FILE *out, const ws_npy *w);
 
 #endif

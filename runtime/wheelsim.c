@@ -783,8 +783,9 @@ int main(int argc, char **argv)
     }
 
 done:
-    /* Also after a failed run: the shape then counts the rows kept. */
-    if (r.npy && ws_npy_finish(r.out, r.npy)) {
+    /* Also after a failed run: the shape then counts the rows kept. A row
+     * that could not be written has had its message already. */
+    if (r.npy && ws_npy_finish(r.out, r.npy) && !(r.write_errno && strcmp(r.write_what, "--out") == 0)) {
         fprintf(stderr, "wheelsim: --out %s: cannot write the row count into the header: %s\n", out_name,
                 strerror(errno ? errno : EIO));
         if (code == EXIT_OK)

@@ -7,11 +7,14 @@
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
 
-# check_npy NPY CSV: the .npy against the CSV of the same run.
+# check_npy NPY CSV [partial]: the .npy against the CSV of the same run;
+# with partial, the .npy may end in part of one more record, and the CSV
+# may have more rows.
 check_npy() {
-    python3 - "$1" "$2" <<'PY' || fail "$1 does not match $2"
+    python3 - "$@" <<'PY' || fail "$1 does not match $2"
 import ast, math, struct, sys
 npy, csv = sys.argv[1], sys.argv[2]
+partial = len(sys.argv) > 3
 data = open(npy, 'rb').read()
 assert data[:6] == b'\x93NUMPY', 'magic'
 assert data[6:8] == b'\x01\x00', 'version %r' % data[6:8]
@@ -28,9 +31,15 @@ names = lines[0].split(',')
 assert [n for n, _ in h['descr']] == names, 'fields %r, columns %r' % (h['descr'], names)
 assert all(t == '<f8' for _, t in h['descr'])
 rows = lines[1:]
-assert h['shape'] == (len(rows),), 'shape %r, %d CSV rows' % (h['shape'], len(rows))
+rec = 8 * len(names)
 body = data[start:]
-assert len(body) == 8 * len(names) * len(rows), 'data %d bytes for %d rows' % (len(body), len(rows))
+if partial:
+    assert h['shape'] == (len(body) // rec,), 'shape %r, %d bytes of records' % (h['shape'], len(body))
+    assert len(rows) >= h['shape'][0]
+    rows = rows[:h['shape'][0]]
+    body = body[:rec * len(rows)]
+assert h['shape'] == (len(rows),), 'shape %r, %d CSV rows' % (h['shape'], len(rows))
+assert len(body) == rec * len(rows), 'data %d bytes for %d rows' % (len(body), len(rows))
 vals = struct.unpack('<%dd' % (len(body) // 8), body)
 k = 0
 for r in rows:
@@ -62,6 +71,21 @@ kept=$(sed -n 's/.*; \([0-9]*\) rows kept in .*/\1/p' "$tmp/err")
 n=$(check_npy "$tmp/failed.npy" "$tmp/failed.csv")
 [ "$n" = "$kept" ] && [ "$n" -gt 0 ] || fail "failed run: $n records, the message says '$kept' kept"
 ok "failed run: $n records kept, the shape says so"
+
+# A file size limit stops the writes mid-run: one line, exit 2, and the
+# shape counts the whole records that reached the file.
+WSBIN=$WS
+ws 0 --dt-out 0.001 --out "$tmp/fine.csv"
+set +e
+(trap '' XFSZ; ulimit -f 40; exec "$WS" --format npy --dt-out 0.001 --out "$tmp/cut.npy") 2>"$tmp/err"
+status=$?
+set -e
+[ "$status" -eq 2 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] &&
+    grep -q "^wheelsim: --out $tmp/cut.npy: cannot write the row at t = " "$tmp/err" ||
+    fail "size limit: exit $status, $(cat "$tmp/err")"
+n=$(check_npy "$tmp/cut.npy" "$tmp/fine.csv" partial)
+[ "$n" -gt 0 ] || fail "size limit: no record kept"
+ok "size limit: $n whole records kept and counted"
 
 # Bad uses: one line naming the option, exit 2, no file written.
 WSBIN=$WS
