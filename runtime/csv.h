@@ -5,10 +5,10 @@
  * the inputs; x_ref, y_ref, theta_ref; energy; constraint_residual, the
  * norm of A(q) q dot at the plant's parameters (residual.h); with a slip
  * check, mu_<wheel> for every wheel, |F|/N (inf where the wheel would lift,
- * N <= 0). Numbers are printed with
- * %.17g, so every double reads back exactly. The program never calls
- * setlocale, so printf runs in the C locale and the decimal point is '.'.
- * Every call flushes, so rows already written survive a later failure. */
+ * N <= 0). Numbers are printed as the shortest text that reads back as
+ * the same double (shortest_double.h), with '.' as the decimal point
+ * whatever the locale. Each row goes out in one fwrite (line_buf.h), and
+ * every call flushes, so rows already written survive a later failure. */
 #ifndef WS_CSV_H
 #define WS_CSV_H
 
@@ -16,6 +16,16 @@
 
 #include "sim.h"
 #include "wheel_model.h"
+
+/* The columns, in order: column(ctx, prefix, name) for each, its name the
+ * two concatenated ("d" and "x" for dx). */
+typedef void ws_column_fn(void *ctx, const char *prefix, const char *name);
+void ws_csv_columns(const ws_model *m, int with_mu, ws_column_fn *column, void *ctx);
+int ws_csv_ncolumns(const ws_model *m, int with_mu);
+
+/* One row's values, in column order, into v[ws_csv_ncolumns]; mu as for
+ * ws_csv_row. Returns their count. */
+int ws_csv_values(const ws_model *m, const double p[], const ws_sim_row *row, const double *mu, double v[]);
 
 /* Write the header line. Returns 0, or GSL_EFAILED when the stream reports
  * a write error (errno says which). */

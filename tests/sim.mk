@@ -9,7 +9,7 @@
 # (the frozen paper model among them).
 
 SIMT := $(BUILD)/tests/sim
-SIM_TEST_LIBS = $(CMOCKA_LIBS) $(GSL_LIBS) -lm
+SIM_TEST_LIBS = $(CMOCKA_LIBS) $(WS_LIBS)
 
 $(SIMT)/%.o: tests/%.c
 	@mkdir -p $(dir $@)
@@ -23,7 +23,7 @@ $(SIMT)/test_control: $(SIMT)/test_control.o $(SIMT)/unicycle_model.o \
                       $(BUILD)/runtime/dynamics.o $(BUILD)/runtime/definite.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
-$(SIMT)/test_footprint: $(SIMT)/test_footprint.o $(SIMT)/unicycle_model.o $(BUILD)/runtime/footprint.o
+$(SIMT)/test_footprint: $(SIMT)/test_footprint.o $(SIMT)/unicycle_model.o $(BUILD)/runtime/footprint.o $(WS_LINE_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_sim: $(SIMT)/test_sim.o $(SIMT)/unicycle_model.o $(WS_LIB_OBJS)
@@ -40,12 +40,12 @@ $(SIMT)/unicycle_registry.o: $(SIMT)/unicycle_registry.c
 	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(SIMT)/wheelsim_unicycle: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(SIMT)/unicycle_model.o $(SIMT)/unicycle_registry.o
-	$(CC) $(LDFLAGS_SAN) $^ $(GSL_LIBS) -lm -o $@
+	$(CC) $(LDFLAGS_SAN) $^ $(WS_LIBS) -o $@
 
 # Its objects all live elsewhere, so nothing else creates $(SIMT) first.
 $(SIMT)/wheelsim_all: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(TEST_MODEL_OBJS)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS_SAN) $^ $(GSL_LIBS) -lm -o $@
+	$(CC) $(LDFLAGS_SAN) $^ $(WS_LIBS) -o $@
 
 TEST_BINS += $(BUILD)/wheelsim $(SIMT)/wheelsim_all $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/test_dense \
              $(SIMT)/test_footprint \
@@ -57,7 +57,8 @@ TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/tes
              tests/wheelsim_plot.sh tests/wheelsim_valgrind.sh tests/wheelsim_slip.sh \
              tests/wheelsim_offaxle.sh tests/wheelsim_replay.sh tests/wheelsim_footprint.sh \
              tests/wheelsim_residual.sh tests/wheelsim_implicit.sh tests/wheelsim_linearize.sh \
-             tests/wheelsim_columns.sh tests/wheelsim_steered.sh tests/wheelsim_dense.sh
+             tests/wheelsim_columns.sh tests/wheelsim_steered.sh tests/wheelsim_dense.sh \
+             tests/wheelsim_npy.sh
 
 # The closed-loop Jacobian of the implicit steppers, on every model with
 # rhs_jacobian (models/ and tests/models/).
@@ -102,3 +103,10 @@ $(SIMT)/test_dynamics.o: tests/test_dynamics.c
 
 TEST_BINS += $(SIMT)/test_dynamics
 TESTS     += $(SIMT)/test_dynamics
+
+# The number printer and the line writer (runtime/shortest_double.h, line_buf.h).
+$(SIMT)/test_number_output: $(SIMT)/test_number_output.o $(WS_LINE_OBJS)
+	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
+
+TEST_BINS += $(SIMT)/test_number_output
+TESTS     += $(SIMT)/test_number_output
