@@ -119,7 +119,7 @@ int ws_csv_linear_header(FILE *out, const ws_model *m)
 }
 
 int ws_csv_linear_row(FILE *out, const ws_model *m, double t, const double x[], const double tau[],
-                      const double A[], const double B[])
+                      const double A[], const double B[], int flush)
 {
     const int nx = m->nq + m->nnu;
     ws_line l;
@@ -134,10 +134,11 @@ int ws_csv_linear_row(FILE *out, const ws_model *m, double t, const double x[], 
         ws_line_num(&l, A[i]);
     for (i = 0; i < nx * m->ntau; i++)
         ws_line_num(&l, B[i]);
-    return ws_line_end(&l, 1) ? GSL_EFAILED : 0;
+    return ws_line_end(&l, flush) ? GSL_EFAILED : 0;
 }
 
-int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row, const double *mu)
+int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row, const double *mu,
+               int flush)
 {
     double v[ws_csv_ncolumns(m, mu != NULL)];
     const int n = ws_csv_values(m, p, row, mu, v);
@@ -145,5 +146,5 @@ int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row 
     ws_line_start(&l, out);
     for (int i = 0; i < n; i++)
         ws_line_num(&l, v[i]);
-    return ws_line_end(&l, 1) ? GSL_EFAILED : 0;
+    return ws_line_end(&l, flush) ? GSL_EFAILED : 0;
 }

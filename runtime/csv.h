@@ -7,8 +7,9 @@
  * check, mu_<wheel> for every wheel, |F|/N (inf where the wheel would lift,
  * N <= 0). Numbers are printed as the shortest text that reads back as
  * the same double (shortest_double.h), with '.' as the decimal point
- * whatever the locale. Each row goes out in one fwrite (line_buf.h), and
- * every call flushes, so rows already written survive a later failure. */
+ * whatever the locale. Each row goes out in one fwrite (line_buf.h); the
+ * caller says when to flush the stream (wheelsim: at least every 0.1 s of
+ * wall time and at the end), and a write error shows at the latest there. */
 #ifndef WS_CSV_H
 #define WS_CSV_H
 
@@ -31,10 +32,11 @@ int ws_csv_values(const ws_model *m, const double p[], const ws_sim_row *row, co
  * a write error (errno says which). */
 int ws_csv_header(FILE *out, const ws_model *m, int with_mu);
 
-/* Write one row; p[nparam] are the plant's parameters, mu[nwheel] is given
- * when the header has its columns (else NULL). Returns 0, or GSL_EFAILED on
- * a write error. */
-int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row, const double *mu);
+/* Write one row, and fflush the stream if flush; p[nparam] are the plant's
+ * parameters, mu[nwheel] is given when the header has its columns (else
+ * NULL). Returns 0, or GSL_EFAILED on a write error. */
+int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row, const double *mu,
+               int flush);
 
 /* The linearization CSV (--linearize-out), one row per output row:
  *   t; the state x* under the state names; the input tau* under the input
@@ -43,6 +45,6 @@ int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row 
  * The same number format, flushing and return values as above. */
 int ws_csv_linear_header(FILE *out, const ws_model *m);
 int ws_csv_linear_row(FILE *out, const ws_model *m, double t, const double x[], const double tau[],
-                      const double A[], const double B[]);
+                      const double A[], const double B[], int flush);
 
 #endif

@@ -137,7 +137,7 @@ static void segment(FILE *out, double t, const char *part, const char *name, con
     (void)ws_line_end(&l, 0);
 }
 
-int ws_footprint_block(FILE *out, ws_footprint *f, double t, const double q[], int first)
+int ws_footprint_block(FILE *out, ws_footprint *f, double t, const double q[], int first, int flush)
 {
     const ws_model *m = f->m;
     const int nq = m->nq;
@@ -176,5 +176,5 @@ int ws_footprint_block(FILE *out, ws_footprint *f, double t, const double q[], i
         a[1] = q[1] - f->M[2] / f->M[0];
         segment(out, t, "com", "mass_centre", a, a);
     }
-    return fflush(out) == EOF || ferror(out) ? GSL_EFAILED : 0;
+    return (flush && fflush(out) == EOF) || ferror(out) ? GSL_EFAILED : 0;
 }

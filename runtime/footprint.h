@@ -42,7 +42,8 @@ void ws_footprint_free(ws_footprint *f);
 int ws_footprint_header(FILE *out, const ws_footprint *f);
 
 /* Write the block of time t at the coordinates q[nq], preceded by a blank
- * line unless it is the first. Returns 0, or GSL_EFAILED on a write error. */
-int ws_footprint_block(FILE *out, ws_footprint *f, double t, const double q[], int first);
+ * line unless it is the first, and fflush the stream if flush. Returns 0,
+ * or GSL_EFAILED on a write error. */
+int ws_footprint_block(FILE *out, ws_footprint *f, double t, const double q[], int first, int flush);
 
 #endif

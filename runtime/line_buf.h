@@ -3,8 +3,7 @@
  *
  * Numbers are written by ws_format_double (shortest_double.h), so every
  * double reads back exactly. A line longer than the buffer is written in
- * pieces; ws_line_end flushes, so lines already ended survive a later
- * failure. */
+ * pieces; ws_line_end flushes when asked. */
 #ifndef WS_LINE_BUF_H
 #define WS_LINE_BUF_H
 

@@ -66,6 +66,7 @@ typedef struct report {
     FILE *lin_out;         /* --linearize-out, or NULL */
     int lin_errno;         /* non-zero once a write to it failed */
     int lin_status;        /* non-zero once ws_linearize failed */
+    double flushed;        /* wall time of the latest flush of the row files */
     double lin_t;          /* the time of the latest one */
     linear row_lin, probe_lin;
     int probed;            /* probe_lin holds --linearize's matrices */
@@ -117,17 +118,35 @@ static void on_probe(void *ctx, const ws_sim_row *row)
     r->probed = linearize_at(r, row, &r->probe_lin) == 0;
 }
 
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Rows are flushed at least every FLUSH_S of wall time, and the files are
+ * closed (and checked) at the end, whatever ends the run: a flush is a
+ * write call that costs more than a row of a fast run, and rows held back
+ * are lost only if the process is killed. 0.1 s is what a person watching
+ * the file grow notices. */
+#define FLUSH_S 0.1
+
 static int on_row(void *ctx, const ws_sim_row *row)
 {
     report *r = ctx;
+    const double t_wall = now();
+    const int flush = t_wall - r->flushed >= FLUSH_S;
+    if (flush)
+        r->flushed = t_wall;
     track_peaks(r, row);   /* fills r->mu for the row */
     if (r->npy ? ws_npy_row(r->out, r->npy, r->m, r->p_plant, row, r->slip ? r->mu : NULL)
-               : ws_csv_row(r->out, r->m, r->p_plant, row, r->slip ? r->mu : NULL)) {
+               : ws_csv_row(r->out, r->m, r->p_plant, row, r->slip ? r->mu : NULL, flush)) {
         r->write_errno = errno ? errno : EIO;
         r->write_what = "--out";
         return -1;
     }
-    if (r->fp_out && ws_footprint_block(r->fp_out, &r->fp, row->t, row->x, r->rows == 0)) {
+    if (r->fp_out && ws_footprint_block(r->fp_out, &r->fp, row->t, row->x, r->rows == 0, flush)) {
         r->write_errno = errno ? errno : EIO;
         r->write_what = "--footprint";
         return -1;
@@ -136,7 +155,7 @@ static int on_row(void *ctx, const ws_sim_row *row)
         const linear *l = &r->row_lin;
         if (linearize_at(r, row, &r->row_lin))
             return -1;
-        if (ws_csv_linear_row(r->lin_out, r->m, row->t, l->x, l->tau, l->A, l->B)) {
+        if (ws_csv_linear_row(r->lin_out, r->m, row->t, l->x, l->tau, l->A, l->B, flush)) {
             r->lin_errno = errno ? errno : EIO;
             return -1;
         }
@@ -272,13 +291,6 @@ static void describe(FILE *f, const ws_model *m)
     }
     fprintf(f, "\n");
     free(p);
-}
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 static void summary(const ws_options *o, const report *r, const ws_sim_stats *st,

@@ -145,7 +145,7 @@ static void test_block_in_the_world_frame(void **state)
     m.params_default(p);
     assert_int_equal(ws_footprint_init(&fp, &m, p), 0);
     assert_int_equal(ws_footprint_header(f, &fp), 0);
-    assert_int_equal(ws_footprint_block(f, &fp, 0.5, q, 1), 0);
+    assert_int_equal(ws_footprint_block(f, &fp, 0.5, q, 1, 1), 0);
     n = read_block(f, s, 32);
     for (k = 0; k < n && strcmp(s[k].part, "outline") == 0; k++)
         nout++;

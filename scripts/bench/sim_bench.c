@@ -45,7 +45,7 @@ static int keep_row(void *ctx, const ws_sim_row *row)
     memcpy(l->x, row->x, (size_t)l->n * sizeof(double));
     if (l->csv) {
         const double t0 = now_s();
-        if (ws_csv_row(l->csv, l->m, l->p, row, NULL))
+        if (ws_csv_row(l->csv, l->m, l->p, row, NULL, 0))
             return -1;
         l->write_s += now_s() - t0;
         l->rows++;
