@@ -8,7 +8,8 @@
  * the final state, as wheelsim's --dt-out DURATION run in the same row. Prints the final state
  * (%.17g, space-separated) on the first line, then "wall_s W" (the
  * ws_sim_run call alone, as simbody_hilare --stats times its integrator loop
- * alone) and "rhs_evals N". The process's start-up, option parsing and CSV
+ * alone: the median of 5 runs after a first, "cold_wall_s C", see main) and
+ * "rhs_evals N". The process's start-up, option parsing and CSV
  * output are what wheelsim adds on top; the run script times those too.
  *
  * With DT_OUT and CSV, a row every DT_OUT s is written to CSV by ws_csv_row,
@@ -28,6 +29,12 @@
 #define MAXN 256
 
 static double now_s(void);
+
+static int by_value(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
 
 typedef struct last_row {
     int n;
@@ -79,7 +86,7 @@ static double now_s(void)
 int main(int argc, char **argv)
 {
     const ws_model *m = NULL;
-    double p[MAXN], tau[MAXN], x0[MAXN], duration, tol, t0, wall;
+    double p[MAXN], tau[MAXN], x0[MAXN], duration, tol, t0, wall, cold;
     ws_gains gains;
     ws_control ctl;
     ws_sim_config cfg;
@@ -150,16 +157,31 @@ int main(int argc, char **argv)
     cfg.row = keep_row;
     cfg.row_ctx = &last;
 
-    t0 = now_s();
-    status = ws_sim_run(&cfg, &st);
-    wall = now_s() - t0;
-    if (status) {
-        fprintf(stderr, "sim_bench: integration failed at t = %g s: %s\n", st.t, st.what ? st.what : "?");
-        return 1;
+    /* The first run pays once for what a process's first pass through the
+     * code costs (page faults on the code and data it touches, cold
+     * caches): cold_wall_s. wall_s is the median of the WARM runs after it,
+     * the loop's own cost, as Simbody's loop of 0.1 s and more amortises
+     * its first steps. With a CSV the one run writes it. */
+    {
+        enum { WARM = 5 };
+        double w[WARM + 1];
+        const int runs = last.csv ? 1 : WARM + 1;
+        for (i = 0; i < runs; i++) {
+            t0 = now_s();
+            status = ws_sim_run(&cfg, &st);
+            w[i] = now_s() - t0;
+            if (status) {
+                fprintf(stderr, "sim_bench: integration failed at t = %g s: %s\n", st.t, st.what ? st.what : "?");
+                return 1;
+            }
+        }
+        cold = w[0];
+        qsort(w + 1, (size_t)(runs - 1), sizeof w[0], by_value);
+        wall = runs > 1 ? w[1 + (runs - 1) / 2] : w[0];
     }
     for (i = 0; i < last.n; i++)
         printf("%s%.17g", i ? " " : "", last.x[i]);
-    printf("\nwall_s %.9f\nrhs_evals %lu\n", wall, st.rhs_evals);
+    printf("\nwall_s %.9f\ncold_wall_s %.9f\nrhs_evals %lu\n", wall, cold, st.rhs_evals);
     if (last.csv) {
         printf("rows %lu\nrow_write_s %.9f\n", last.rows, last.write_s);
         if (fclose(last.csv)) {
