@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <functional>
 #include <set>
+#include <unordered_map>
 
 namespace {
 
@@ -51,7 +52,10 @@ void collect_products(const Node *n, std::set<const Node *> &seen, std::vector<c
 // Products that share two factors: the pair shared by most products becomes
 // one product node of its own, greedily, until no pair is shared by two
 // products. Whole-node CSE alone misses a*b*c beside a*b*d; this is the
-// pairwise step that SymPy's cse also takes for n-ary products.
+// pairwise step that SymPy's cse also takes for n-ary products. The pair
+// counts are kept up to date as products are rewritten, in a set ranked by
+// count: a rewrite touches only the products holding the pair, so the cost
+// follows the rewrites, not their number times all products.
 std::vector<Value> share_products(Arena &arena, const std::vector<Value> &values)
 {
     std::set<const Node *> seen;
@@ -59,38 +63,47 @@ std::vector<Value> share_products(Arena &arena, const std::vector<Value> &values
     for (auto &v : values)
         if (v.node) collect_products(v.node, seen, muls);
     std::sort(muls.begin(), muls.end(), [](const Node *a, const Node *b) { return a->key < b->key; });
-    std::map<const Node *, std::vector<const Node *>> factors;
-    for (const Node *m : muls) factors[m] = m->kids;
-    for (;;) {
-        // Counted by node identity (nodes are hash-consed); the choice among
-        // equally shared pairs goes by key, so that it does not depend on
-        // addresses: the pair whose (smaller key, larger key) comes first.
-        std::map<Pair, int> count;
-        for (const Node *m : muls) {
-            const auto &f = factors[m];
-            for (size_t i = 0; i < f.size(); ++i)
-                for (size_t j = i + 1; j < f.size(); ++j) count[std::minmax(f[i], f[j])]++;
-        }
-        auto by_key = [](const Pair &p) {
-            return p.first->key < p.second->key ? std::make_pair(&p.first->key, &p.second->key)
-                                                : std::make_pair(&p.second->key, &p.first->key);
-        };
-        auto key_less = [&](const Pair &x, const Pair &y) {
-            auto a = by_key(x), b = by_key(y);
-            int c = a.first->compare(*b.first);
-            return c != 0 ? c < 0 : *a.second < *b.second;
-        };
-        const Pair *best = nullptr;
-        int most = 1;
-        for (auto &kv : count)
-            if (kv.second > most || (kv.second == most && best && key_less(kv.first, *best))) {
-                most = kv.second;
-                best = &kv.first;
+    std::vector<std::vector<const Node *>> factors;
+    std::map<const Node *, std::vector<size_t>> holders;  // factor -> the products that held it
+    for (size_t m = 0; m < muls.size(); ++m) {
+        factors.push_back(muls[m]->kids);
+        for (const Node *f : muls[m]->kids) holders[f].push_back(m);
+    }
+    // Counted by node identity (nodes are hash-consed); the choice among
+    // equally shared pairs goes by key, so that it does not depend on
+    // addresses: the pair whose (smaller key, larger key) comes first.
+    auto by_key = [](const Pair &p) {
+        return p.first->key < p.second->key ? std::make_pair(&p.first->key, &p.second->key)
+                                            : std::make_pair(&p.second->key, &p.first->key);
+    };
+    auto key_less = [&](const Pair &x, const Pair &y) {
+        auto a = by_key(x), b = by_key(y);
+        int c = a.first->compare(*b.first);
+        return c != 0 ? c < 0 : *a.second < *b.second;
+    };
+    using Ranked = std::pair<int, Pair>;
+    auto rank_less = [&](const Ranked &x, const Ranked &y) {
+        return x.first != y.first ? x.first > y.first : key_less(x.second, y.second);
+    };
+    std::map<Pair, int> count;
+    std::set<Ranked, decltype(rank_less)> ranked(rank_less);  // the pairs shared by two or more products
+    auto add_pairs = [&](const std::vector<const Node *> &f, int delta) {
+        for (size_t i = 0; i < f.size(); ++i)
+            for (size_t j = i + 1; j < f.size(); ++j) {
+                Pair p = std::minmax(f[i], f[j]);
+                int &c = count[p];
+                if (c >= 2) ranked.erase({c, p});
+                c += delta;
+                if (c >= 2) ranked.insert({c, p});
             }
-        if (!best) break;
-        Pair pair = by_key(*best).first == &best->first->key ? *best : Pair{best->second, best->first};
+    };
+    for (auto &f : factors) add_pairs(f, 1);
+    while (!ranked.empty()) {
+        const Pair best = ranked.begin()->second;
+        Pair pair = by_key(best).first == &best.first->key ? best : Pair{best.second, best.first};
         const Node *p = arena.product_of({pair.first, pair.second});
-        for (const Node *m : muls) {
+        const std::vector<size_t> held = holders[pair.first];
+        for (size_t m : held) {
             auto &f = factors[m];
             auto a = std::find(f.begin(), f.end(), pair.first), b = std::find(f.begin(), f.end(), pair.second);
             if (a == f.end() || b == f.end() || f.size() == 2) continue;  // a product that is the pair stays p
@@ -98,18 +111,24 @@ std::vector<Value> share_products(Arena &arena, const std::vector<Value> &values
             for (const Node *x : f)
                 if (x != pair.first && x != pair.second) rest.push_back(x);
             rest.push_back(p);
+            add_pairs(f, -1);
+            add_pairs(rest, 1);
             f = rest;
+            holders[p].push_back(m);
         }
     }
+    std::unordered_map<const Node *, size_t> index;  // product -> its entry in factors
+    for (size_t m = 0; m < muls.size(); ++m) index[muls[m]] = m;
     std::map<const Node *, const Node *> memo;
     std::function<const Node *(const Node *)> rebuild = [&](const Node *n) -> const Node * {
         if (!compound(n)) return n;
         auto hit = memo.find(n);
         if (hit != memo.end()) return hit->second;
-        auto f = factors.find(n);
+        auto f = index.find(n);
+        bool product = f != index.end();
         std::vector<const Node *> kids;
-        for (const Node *k : f != factors.end() ? f->second : n->kids) kids.push_back(rebuild(k));
-        const Node *out = f != factors.end() ? arena.product_of(kids) : arena.with_kids(n, kids);
+        for (const Node *k : product ? factors[f->second] : n->kids) kids.push_back(rebuild(k));
+        const Node *out = product ? arena.product_of(kids) : arena.with_kids(n, kids);
         memo[n] = out;
         return out;
     };

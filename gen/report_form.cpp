@@ -50,6 +50,7 @@ ex ReportForm::canonical_factors(const ex &f) const
 
 ReportForm::ReportForm(const Mechanics &k, LatexPrinter &tex) : angles_(k.angles), tex_(tex)
 {
+    for (size_t i = 0; i < k.angles.size(); ++i) sine_of_[k.angles[i].s] = i;
     for (size_t i = 0; i < k.angles.size(); ++i) {
         for (size_t j = i + 1; j < k.angles.size(); ++j) {
             const Angle &a = k.angles[i], &b = k.angles[j];
@@ -59,7 +60,7 @@ ReportForm::ReportForm(const Mechanics &k, LatexPrinter &tex) : angles_(k.angles
             auto add = [&](const char *f, const char *op, const ex &expansion, const ex &from, const ex &rest) {
                 symbol s(std::string(f) + "(" + na + op + nb + ")");
                 tex.names[s.get_name()] = std::string("{\\") + f + "(" + texa + " " + op + " " + texb + ")}";
-                sums_.push_back({s, expansion, from, s + rest, a.s, b.s});
+                sums_.push_back({s, expansion, from, s + rest, i, j});
             };
             add("cos", "+", a.c * b.c - a.s * b.s, a.c * b.c, a.s * b.s);
             add("cos", "-", a.c * b.c + a.s * b.s, a.c * b.c, -a.s * b.s);
@@ -69,17 +70,42 @@ ReportForm::ReportForm(const Mechanics &k, LatexPrinter &tex) : angles_(k.angles
     }
 }
 
+// The sums from index `from` on whose two angles' sines both occur in e, in
+// order: sums_ runs over the angle pairs (i < j), so only the pairs of angles
+// e holds are visited, not all of them.
+std::vector<size_t> ReportForm::candidates(const ex &e, size_t from) const
+{
+    std::vector<bool> in(angles_.size(), false);
+    for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (is_a<symbol>(*it)) {
+            auto hit = sine_of_.find(*it);
+            if (hit != sine_of_.end()) in[hit->second] = true;
+        }
+    std::vector<size_t> out;
+    for (size_t n = from; n < sums_.size(); ++n)
+        if (in[sums_[n].a] && in[sums_[n].b]) out.push_back(n);
+    return out;
+}
+
 // Greedy: any rewrite that shortens the expanded entry is kept, until none does.
 ex ReportForm::contract(ex e) const
 {
+    size_t len = size(e);
     for (bool shrunk = true; shrunk;) {
         shrunk = false;
-        for (const Sum &s : sums_) {
-            if (!e.has(s.sa) || !e.has(s.sb)) continue;
+        std::vector<size_t> todo = candidates(e, 0);
+        for (size_t c = 0; c < todo.size(); ++c) {
+            const Sum &s = sums_[todo[c]];
             ex t = expand(e.subs(s.from == s.to, subs_options::algebraic));
-            if (size(t) < size(e)) {
+            size_t tlen = size(t);
+            if (tlen < len) {
                 e = t;
+                len = tlen;
                 shrunk = true;
+                // The rewrite may bring sines in or take them out.
+                std::vector<size_t> rest = candidates(e, todo[c] + 1);
+                todo.resize(c + 1);
+                todo.insert(todo.end(), rest.begin(), rest.end());
             }
         }
     }
@@ -119,7 +145,7 @@ ex ReportForm::shape(const ex &entry, const lst &rates) const
     // difference vanishes on the circles.
     exmap back;
     for (const Sum &s : sums_) back[s.sym] = s.expansion;
-    if (!trig_is_zero(e.subs(back) - entry, angles_))
+    if (!trig_is_zero(e.subs(back, subs_options::no_pattern) - entry, angles_))
         throw gen_error("report", "internal: a shaped report entry differs from the derived one");
     return e;
 }

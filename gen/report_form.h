@@ -10,6 +10,7 @@
 #include "mechanics.h"
 
 #include <ginac/ginac.h>
+#include <map>
 #include <vector>
 
 class ReportForm {
@@ -25,13 +26,15 @@ private:
         GiNaC::symbol sym;         // sin or cos of a + b or a - b
         GiNaC::ex expansion;       // in the angles' s and c
         GiNaC::ex from, to;        // the rewrite from -> to that brings sym in
-        GiNaC::symbol sa, sb;      // the two angles' sines, to skip entries without them
+        size_t a, b;               // the two angles (indices into angles_)
     };
     const std::vector<Angle> &angles_;
     const LatexPrinter &tex_;
     std::vector<Sum> sums_;
+    std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> sine_of_;  // an angle's sine -> its index
     GiNaC::ex shape(const GiNaC::ex &e, const GiNaC::lst &rates) const;
     GiNaC::ex contract(GiNaC::ex e) const;
+    std::vector<size_t> candidates(const GiNaC::ex &e, size_t from) const;
     GiNaC::ex canonical_factors(const GiNaC::ex &f) const;
     size_t size(const GiNaC::ex &e) const;
 };
