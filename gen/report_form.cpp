@@ -3,6 +3,8 @@
 
 #include "error.h"
 
+#include <set>
+
 using namespace GiNaC;
 
 namespace {
@@ -50,7 +52,10 @@ ex ReportForm::canonical_factors(const ex &f) const
 
 ReportForm::ReportForm(const Mechanics &k, LatexPrinter &tex) : angles_(k.angles), tex_(tex)
 {
-    for (size_t i = 0; i < k.angles.size(); ++i) sine_of_[k.angles[i].s] = i;
+    for (size_t i = 0; i < k.angles.size(); ++i) {
+        trig_id_[k.angles[i].s] = 2 * i;
+        if (!k.angles[i].is_radical()) trig_id_[k.angles[i].c] = 2 * i + 1;
+    }
     for (size_t i = 0; i < k.angles.size(); ++i) {
         for (size_t j = i + 1; j < k.angles.size(); ++j) {
             const Angle &a = k.angles[i], &b = k.angles[j];
@@ -62,6 +67,7 @@ ReportForm::ReportForm(const Mechanics &k, LatexPrinter &tex) : angles_(k.angles
                 tex.names[s.get_name()] = std::string("{\\") + f + "(" + texa + " " + op + " " + texb + ")}";
                 sums_.push_back({s, expansion, from, s + rest, i, j});
             };
+            first_sum_[{i, j}] = sums_.size();
             add("cos", "+", a.c * b.c - a.s * b.s, a.c * b.c, a.s * b.s);
             add("cos", "-", a.c * b.c + a.s * b.s, a.c * b.c, -a.s * b.s);
             add("sin", "+", a.s * b.c + a.c * b.s, a.s * b.c, -a.c * b.s);
@@ -70,21 +76,41 @@ ReportForm::ReportForm(const Mechanics &k, LatexPrinter &tex) : angles_(k.angles
     }
 }
 
-// The sums from index `from` on whose two angles' sines both occur in e, in
-// order: sums_ runs over the angle pairs (i < j), so only the pairs of angles
-// e holds are visited, not all of them.
+// The sums from index `from` on that can rewrite e, in order: both angles'
+// sines occur in e, and some product in e holds the two factors the sum
+// replaces (c_a c_b, or s_a c_b); any other rewrite leaves e as it is. Only
+// the pairs of angles that e's products hold are visited, not all pairs.
 std::vector<size_t> ReportForm::candidates(const ex &e, size_t from) const
 {
-    std::vector<bool> in(angles_.size(), false);
-    for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    std::vector<bool> sine(angles_.size(), false);
+    std::set<std::pair<size_t, size_t>> together;  // trig ids that share a product
+    std::vector<size_t> ids;
+    for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
         if (is_a<symbol>(*it)) {
-            auto hit = sine_of_.find(*it);
-            if (hit != sine_of_.end()) in[hit->second] = true;
+            auto hit = trig_id_.find(*it);
+            if (hit != trig_id_.end() && hit->second % 2 == 0) sine[hit->second / 2] = true;
+        } else if (is_a<mul>(*it)) {
+            ids.clear();
+            for (const ex &f : *it) {
+                auto hit = trig_id_.find(is_a<power>(f) ? f.op(0) : f);
+                if (hit != trig_id_.end()) ids.push_back(hit->second);
+            }
+            for (size_t x : ids)
+                for (size_t y : ids)
+                    if (x / 2 < y / 2) together.insert({x, y});
         }
-    std::vector<size_t> out;
-    for (size_t n = from; n < sums_.size(); ++n)
-        if (in[sums_[n].a] && in[sums_[n].b]) out.push_back(n);
-    return out;
+    }
+    std::set<size_t> out;
+    for (auto &[x, y] : together) {
+        size_t a = x / 2, b = y / 2;
+        if (!sine[a] || !sine[b] || y % 2 == 0) continue;  // every sum replaces the cosine of its second angle
+        auto first = first_sum_.find({a, b});
+        if (first == first_sum_.end()) continue;
+        size_t n = first->second + (x % 2 ? 0 : 2);  // c_a c_b: the two cosines of sums; s_a c_b: the two sines
+        if (n >= from) out.insert(n);
+        if (n + 1 >= from) out.insert(n + 1);
+    }
+    return std::vector<size_t>(out.begin(), out.end());
 }
 
 // Greedy: any rewrite that shortens the expanded entry is kept, until none does.

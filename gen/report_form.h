@@ -31,7 +31,10 @@ private:
     const std::vector<Angle> &angles_;
     const LatexPrinter &tex_;
     std::vector<Sum> sums_;
-    std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> sine_of_;  // an angle's sine -> its index
+    // An angle's sine -> 2 index, its cosine -> 2 index + 1; the first of the
+    // four sums of each pair of angles.
+    std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> trig_id_;
+    std::map<std::pair<size_t, size_t>, size_t> first_sum_;
     GiNaC::ex shape(const GiNaC::ex &e, const GiNaC::lst &rates) const;
     GiNaC::ex contract(GiNaC::ex e) const;
     std::vector<size_t> candidates(const GiNaC::ex &e, size_t from) const;
