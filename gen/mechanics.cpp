@@ -378,12 +378,15 @@ std::vector<ex> singular_factors(const Rows &s_body, const std::vector<Angle> &a
     return out;
 }
 
-ex kinetic_energy_body(const Model &m, Mechanics &k, const std::vector<WheelAngle> &ang, const exvector &eta)
+// The kinetic energy as one expanded term per body: the platform, each wheel,
+// each steering mechanism. A body's term holds only its own coordinates.
+std::vector<ex> kinetic_energy_bodies(const Model &m, Mechanics &k, const std::vector<WheelAngle> &ang, const exvector &eta)
 {
     const ex half = numeric(1, 2);
     ex w = eta[2];
-    ex T = half * m.platform_mass * (pow(eta[0] - w * m.com_y, 2) + pow(eta[1] + w * m.com_x, 2)) +
-           half * m.platform_inertia * w * w;
+    std::vector<ex> T{(half * m.platform_mass * (pow(eta[0] - w * m.com_y, 2) + pow(eta[1] + w * m.com_x, 2)) +
+                       half * m.platform_inertia * w * w)
+                          .expand()};
     size_t castor = 0, first_phi = 3 + k.castor_q.size() + k.steer_q.size();
     for (size_t i = 0; i < m.wheels.size(); ++i) {
         const Wheel &wh = m.wheels[i];
@@ -407,15 +410,36 @@ ex kinetic_energy_body(const Model &m, Mechanics &k, const std::vector<WheelAngl
         vx += eta[0] - w * py;
         vy += eta[1] + w * px;
         ex phidot = k.qdot[first_phi + i];
-        T += half * wh.mass * (vx * vx + vy * vy) + half * wh.spin_inertia * phidot * phidot +
-             half * wh.yaw_inertia * yaw * yaw;
+        T.push_back((half * wh.mass * (vx * vx + vy * vy) + half * wh.spin_inertia * phidot * phidot +
+                     half * wh.yaw_inertia * yaw * yaw)
+                        .expand());
     }
     // A steering mechanism turns about a vertical axis fixed in the platform.
     for (size_t j = 0; j < m.steering.size(); ++j) {
         ex yaw = w + k.qdot[k.steer_q[j]];
-        T += half * m.steering[j].inertia * yaw * yaw;
+        T.push_back((half * m.steering[j].inertia * yaw * yaw).expand());
     }
-    return T.expand();
+    return T;
+}
+
+// The coordinates a body's kinetic energy varies with: those it holds, and
+// those of the angles whose sine or cosine it holds. A radical (a square root
+// of angle functions) may hold any: then all of them.
+std::vector<size_t> varies_with(const ex &t, const Mechanics &k)
+{
+    std::vector<bool> in(k.nq(), false);
+    for (size_t i = 0; i < k.nq(); ++i) in[i] = t.has(k.q[i]);
+    for (const Angle &a : k.angles) {
+        if (a.is_radical()) {
+            if (t.has(a.s)) in.assign(k.nq(), true);
+            continue;
+        }
+        if (t.has(a.s) || t.has(a.c)) in[a.index] = true;
+    }
+    std::vector<size_t> out;
+    for (size_t i = 0; i < in.size(); ++i)
+        if (in[i]) out.push_back(i);
+    return out;
 }
 
 matrix reduced(const matrix &a, const std::vector<Angle> &angles)
@@ -552,19 +576,40 @@ Mechanics derive(const Model &m)
     // Kinetic energy in qdot, M its Hessian, V = d/dt(M qdot) - dT/dq at fixed qdot.
     exvector qd(k.qdot.begin(), k.qdot.end()), eta(3);
     for (size_t j = 0; j < 3; ++j) eta[j] = f.eta(qd, j);
-    ex T = kinetic_energy_body(m, k, ang, eta);
-    k.T = T;
+    std::vector<ex> bodies = kinetic_energy_bodies(m, k, ang, eta);
+    ex T = 0;
+    for (const ex &t : bodies) T += t;
+    k.T = T.expand();
+    // M and V summed over the bodies: each body's term holds few coordinates,
+    // so its derivatives cost what its own terms cost, and the whole grows
+    // linearly in the wheels. The sums are reduced once, entry by entry.
+    matrix M(nq, nq);
+    exvector V(nq, 0);
+    for (const ex &t : bodies) {
+        std::vector<size_t> rates, coords = varies_with(t, k);
+        for (size_t i = 0; i < nq; ++i)
+            if (t.has(k.qdot[i])) rates.push_back(i);
+        auto along_body = [&](const ex &e) {
+            ex d = 0;
+            for (size_t c : coords) d += partial(e, c, k.q, k.angles) * qd[c];
+            return d;
+        };
+        for (size_t i : rates) {
+            ex dT = t.diff(k.qdot[i]), p = 0;
+            for (size_t j : rates) {
+                ex mij = dT.diff(k.qdot[j]);
+                if (j >= i) M(i, j) += mij;
+                p += mij * k.qdot[j];
+            }
+            V[i] += along_body(p);
+        }
+        for (size_t c : coords) V[c] -= partial(t, c, k.q, k.angles);
+    }
     k.M = matrix(nq, nq);
-    for (size_t i = 0; i < nq; ++i) {
-        ex dT = T.diff(k.qdot[i]);  // once per row: differentiating all of T is the costly part
-        for (size_t j = i; j < nq; ++j) k.M(i, j) = k.M(j, i) = trig_reduce(dT.diff(k.qdot[j]), k.angles);
-    }
+    for (size_t i = 0; i < nq; ++i)
+        for (size_t j = i; j < nq; ++j) k.M(i, j) = k.M(j, i) = trig_reduce(M(i, j), k.angles);
     k.V = matrix(nq, 1);
-    for (size_t i = 0; i < nq; ++i) {
-        ex p = 0;
-        for (size_t j = 0; j < nq; ++j) p += k.M(i, j) * k.qdot[j];
-        k.V(i, 0) = trig_reduce(along(p, k.q, k.angles, qd) - partial(T, i, k.q, k.angles), k.angles);
-    }
+    for (size_t i = 0; i < nq; ++i) k.V(i, 0) = trig_reduce(V[i], k.angles);
     k.B = matrix(nq, k.ntau());
     for (size_t j = 0; j < k.ntau(); ++j) k.B(k.driven_q[j], j) = 1;
 
