@@ -66,6 +66,7 @@ ReportForm::ReportForm(const Mechanics &k, LatexPrinter &tex) : angles_(k.angles
                 symbol s(std::string(f) + "(" + na + op + nb + ")");
                 tex.names[s.get_name()] = std::string("{\\") + f + "(" + texa + " " + op + " " + texb + ")}";
                 sums_.push_back({s, expansion, from, s + rest, i, j});
+                back_[s] = expansion;
             };
             first_sum_[{i, j}] = sums_.size();
             add("cos", "+", a.c * b.c - a.s * b.s, a.c * b.c, a.s * b.s);
@@ -169,9 +170,7 @@ ex ReportForm::shape(const ex &entry, const lst &rates) const
     }
     // Proof that the shape is the entry: the sums expanded back, the
     // difference vanishes on the circles.
-    exmap back;
-    for (const Sum &s : sums_) back[s.sym] = s.expansion;
-    if (!trig_is_zero(e.subs(back, subs_options::no_pattern) - entry, angles_))
+    if (!trig_is_zero(e.subs(back_, subs_options::no_pattern) - entry, angles_))
         throw gen_error("report", "internal: a shaped report entry differs from the derived one");
     return e;
 }

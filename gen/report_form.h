@@ -31,6 +31,7 @@ private:
     const std::vector<Angle> &angles_;
     const LatexPrinter &tex_;
     std::vector<Sum> sums_;
+    GiNaC::exmap back_;  // each sum's symbol -> its expansion, for the proof
     // An angle's sine -> 2 index, its cosine -> 2 index + 1; the first of the
     // four sums of each pair of angles.
     std::map<GiNaC::ex, size_t, GiNaC::ex_is_less> trig_id_;
