@@ -179,8 +179,14 @@ matrix ReportForm::shape(const matrix &m, const std::vector<symbol> &rates) cons
 {
     lst r;
     for (const symbol &s : rates) r.append(s);
+    // Shaping is a function of the entry: equal entries (M and H are
+    // symmetric) are shaped, factored and proven once.
+    std::map<ex, ex, ex_is_less> done;
     matrix out(m.rows(), m.cols());
     for (unsigned i = 0; i < m.rows(); ++i)
-        for (unsigned j = 0; j < m.cols(); ++j) out(i, j) = shape(m(i, j), r);
+        for (unsigned j = 0; j < m.cols(); ++j) {
+            auto hit = done.find(m(i, j));
+            out(i, j) = hit != done.end() ? hit->second : done[m(i, j)] = shape(m(i, j), r);
+        }
     return out;
 }
