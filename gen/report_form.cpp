@@ -3,6 +3,8 @@
 
 #include "error.h"
 
+#include <set>
+
 using namespace GiNaC;
 
 namespace {
@@ -51,6 +53,10 @@ ex ReportForm::canonical_factors(const ex &f) const
 ReportForm::ReportForm(const Mechanics &k, LatexPrinter &tex) : angles_(k.angles), tex_(tex)
 {
     for (size_t i = 0; i < k.angles.size(); ++i) {
+        trig_id_[k.angles[i].s] = 2 * i;
+        if (!k.angles[i].is_radical()) trig_id_[k.angles[i].c] = 2 * i + 1;
+    }
+    for (size_t i = 0; i < k.angles.size(); ++i) {
         for (size_t j = i + 1; j < k.angles.size(); ++j) {
             const Angle &a = k.angles[i], &b = k.angles[j];
             if (a.is_radical() || b.is_radical()) continue;
@@ -59,8 +65,10 @@ ReportForm::ReportForm(const Mechanics &k, LatexPrinter &tex) : angles_(k.angles
             auto add = [&](const char *f, const char *op, const ex &expansion, const ex &from, const ex &rest) {
                 symbol s(std::string(f) + "(" + na + op + nb + ")");
                 tex.names[s.get_name()] = std::string("{\\") + f + "(" + texa + " " + op + " " + texb + ")}";
-                sums_.push_back({s, expansion, from, s + rest, a.s, b.s});
+                sums_.push_back({s, expansion, from, s + rest, i, j});
+                back_[s] = expansion;
             };
+            first_sum_[{i, j}] = sums_.size();
             add("cos", "+", a.c * b.c - a.s * b.s, a.c * b.c, a.s * b.s);
             add("cos", "-", a.c * b.c + a.s * b.s, a.c * b.c, -a.s * b.s);
             add("sin", "+", a.s * b.c + a.c * b.s, a.s * b.c, -a.c * b.s);
@@ -69,17 +77,62 @@ ReportForm::ReportForm(const Mechanics &k, LatexPrinter &tex) : angles_(k.angles
     }
 }
 
+// The sums from index `from` on that can rewrite e, in order: both angles'
+// sines occur in e, and some product in e holds the two factors the sum
+// replaces (c_a c_b, or s_a c_b); any other rewrite leaves e as it is. Only
+// the pairs of angles that e's products hold are visited, not all pairs.
+std::vector<size_t> ReportForm::candidates(const ex &e, size_t from) const
+{
+    std::vector<bool> sine(angles_.size(), false);
+    std::set<std::pair<size_t, size_t>> together;  // trig ids that share a product
+    std::vector<size_t> ids;
+    for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (is_a<symbol>(*it)) {
+            auto hit = trig_id_.find(*it);
+            if (hit != trig_id_.end() && hit->second % 2 == 0) sine[hit->second / 2] = true;
+        } else if (is_a<mul>(*it)) {
+            ids.clear();
+            for (const ex &f : *it) {
+                auto hit = trig_id_.find(is_a<power>(f) ? f.op(0) : f);
+                if (hit != trig_id_.end()) ids.push_back(hit->second);
+            }
+            for (size_t x : ids)
+                for (size_t y : ids)
+                    if (x / 2 < y / 2) together.insert({x, y});
+        }
+    }
+    std::set<size_t> out;
+    for (auto &[x, y] : together) {
+        size_t a = x / 2, b = y / 2;
+        if (!sine[a] || !sine[b] || y % 2 == 0) continue;  // every sum replaces the cosine of its second angle
+        auto first = first_sum_.find({a, b});
+        if (first == first_sum_.end()) continue;
+        size_t n = first->second + (x % 2 ? 0 : 2);  // c_a c_b: the two cosines of sums; s_a c_b: the two sines
+        if (n >= from) out.insert(n);
+        if (n + 1 >= from) out.insert(n + 1);
+    }
+    return std::vector<size_t>(out.begin(), out.end());
+}
+
 // Greedy: any rewrite that shortens the expanded entry is kept, until none does.
 ex ReportForm::contract(ex e) const
 {
+    size_t len = size(e);
     for (bool shrunk = true; shrunk;) {
         shrunk = false;
-        for (const Sum &s : sums_) {
-            if (!e.has(s.sa) || !e.has(s.sb)) continue;
+        std::vector<size_t> todo = candidates(e, 0);
+        for (size_t c = 0; c < todo.size(); ++c) {
+            const Sum &s = sums_[todo[c]];
             ex t = expand(e.subs(s.from == s.to, subs_options::algebraic));
-            if (size(t) < size(e)) {
+            size_t tlen = size(t);
+            if (tlen < len) {
                 e = t;
+                len = tlen;
                 shrunk = true;
+                // The rewrite may bring sines in or take them out.
+                std::vector<size_t> rest = candidates(e, todo[c] + 1);
+                todo.resize(c + 1);
+                todo.insert(todo.end(), rest.begin(), rest.end());
             }
         }
     }
@@ -117,9 +170,7 @@ ex ReportForm::shape(const ex &entry, const lst &rates) const
     }
     // Proof that the shape is the entry: the sums expanded back, the
     // difference vanishes on the circles.
-    exmap back;
-    for (const Sum &s : sums_) back[s.sym] = s.expansion;
-    if (!trig_is_zero(e.subs(back) - entry, angles_))
+    if (!trig_is_zero(e.subs(back_, subs_options::no_pattern) - entry, angles_))
         throw gen_error("report", "internal: a shaped report entry differs from the derived one");
     return e;
 }
@@ -128,8 +179,14 @@ matrix ReportForm::shape(const matrix &m, const std::vector<symbol> &rates) cons
 {
     lst r;
     for (const symbol &s : rates) r.append(s);
+    // Shaping is a function of the entry: equal entries (M and H are
+    // symmetric) are shaped, factored and proven once.
+    std::map<ex, ex, ex_is_less> done;
     matrix out(m.rows(), m.cols());
     for (unsigned i = 0; i < m.rows(); ++i)
-        for (unsigned j = 0; j < m.cols(); ++j) out(i, j) = shape(m(i, j), r);
+        for (unsigned j = 0; j < m.cols(); ++j) {
+            auto hit = done.find(m(i, j));
+            out(i, j) = hit != done.end() ? hit->second : done[m(i, j)] = shape(m(i, j), r);
+        }
     return out;
 }
