@@ -31,20 +31,14 @@ int ws_posture_unreached(const ws_model *m, const double p[], const double q[])
     const int n = m->nnu, nt = m->ntau;
     double E[WS_POSTURE_MAX_NU * MAX_TAU], EEt[WS_POSTURE_MAX_NU * WS_POSTURE_MAX_NU];
     double eval[WS_POSTURE_MAX_NU], evec[WS_POSTURE_MAX_NU * WS_POSTURE_MAX_NU];
-    int i, j, k, lo = 0, hi = 0, big = 0;
+    int i, lo = 0, hi = 0, big = 0;
     if (n > WS_POSTURE_MAX_NU || nt > MAX_TAU)
         return -2;
     m->input_map(q, p, E);
     for (i = 0; i < n * nt; i++)
         if (!isfinite(E[i]))
             return -2;
-    for (i = 0; i < n; i++)
-        for (j = 0; j < n; j++) {
-            double acc = 0.0;
-            for (k = 0; k < nt; k++)
-                acc += E[i * nt + k] * E[j * nt + k];
-            EEt[i * n + j] = acc;
-        }
+    ws_dynamics_gram(n, nt, E, EEt);
     {
         /* E E^T's eigenvalues are the squared singular values of E; its
          * eigenvector of the least one is E's left null direction. */

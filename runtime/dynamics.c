@@ -90,6 +90,18 @@ static int solve_square(int n, const double E[], const double y[], double tau[])
     return 0;
 }
 
+void ws_dynamics_gram(int n, int nt, const double E[], double G[])
+{
+    int i, j, k;
+    for (i = 0; i < n; i++)
+        for (j = 0; j < n; j++) {
+            double s = 0.0;
+            for (k = 0; k < nt; k++)
+                s += E[i * nt + k] * E[j * nt + k];
+            G[i * n + j] = s;
+        }
+}
+
 static inline int computed_torque(int nnu, int ntau, const double H[], const double h[], const double E[],
                                   const double a[], double tau[])
 {
@@ -105,13 +117,7 @@ static inline int computed_torque(int nnu, int ntau, const double H[], const dou
     }
     if (ntau == nnu)
         return solve_square(nnu, E, y, tau);
-    for (i = 0; i < nnu; i++)
-        for (j = 0; j < nnu; j++) {
-            double s = 0.0;
-            for (k = 0; k < ntau; k++)
-                s += E[i * ntau + k] * E[j * ntau + k];
-            G[i * nnu + j] = s;
-        }
+    ws_dynamics_gram(nnu, ntau, E, G);
     if (ws_definite_fails(G, nnu) >= 0)
         return GSL_ESING;
     ws_definite_solve(G, nnu, y);

@@ -28,6 +28,9 @@ int ws_dynamics_at(const ws_dynamics *d, const ws_model *m, const double p[]);
  * finite or not positive definite to working precision (definite.h). */
 int ws_dynamics_nudot(const ws_model *m, const ws_dynamics *d, const double tau[], double nudot[]);
 
+/* G = E E^T (n x n) for E of n x nt, row-major. */
+void ws_dynamics_gram(int n, int nt, const double E[], double G[]);
+
 /* The computed torque tau = E^+ (H a + h) for the acceleration a[nnu]:
  * E^-1 where E is square (LU with partial pivoting), and the least-norm
  * E^T (E E^T)^-1 where the robot is over-actuated (ntau > nnu). Returns 0,

@@ -183,15 +183,11 @@ void ws_replay_free(ws_replay *r)
     r->nrow = 0;
 }
 
-double ws_replay_next_row(void *ctx, double t)
+/* The row lo with t[lo] <= t < t[lo + 1], for t[0] <= t < t[nrow - 1]
+ * (and 0 for t before t[0]), by bisection. */
+static long row_before(const ws_replay *r, double t)
 {
-    const ws_replay *r = ctx;
     long lo = 0, hi = r->nrow - 1;
-    if (t >= r->t[hi])
-        return HUGE_VAL;
-    if (t < r->t[0])
-        return r->t[0];
-    /* t[lo] <= t < t[hi] */
     while (hi - lo > 1) {
         const long mid = lo + (hi - lo) / 2;
         if (r->t[mid] <= t)
@@ -199,13 +195,23 @@ double ws_replay_next_row(void *ctx, double t)
         else
             hi = mid;
     }
-    return r->t[hi];
+    return lo;
+}
+
+double ws_replay_next_row(void *ctx, double t)
+{
+    const ws_replay *r = ctx;
+    if (t >= r->t[r->nrow - 1])
+        return HUGE_VAL;
+    if (t < r->t[0])
+        return r->t[0];
+    return r->t[row_before(r, t) + 1];
 }
 
 int ws_replay_torque(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[])
 {
     const ws_replay *r = ctx;
-    long lo = 0, hi = r->nrow - 1;
+    long lo, hi = r->nrow - 1;
     int k;
     (void)x;
     (void)plant;
@@ -214,14 +220,8 @@ int ws_replay_torque(void *ctx, double t, const double x[], const ws_dynamics *p
             tau[k] = r->tau[hi * r->ntau + k];
         return 0;
     }
-    /* The row lo with t[lo] <= t < t[lo + 1] (t before 0 takes row 0). */
-    while (hi - lo > 1) {
-        const long mid = lo + (hi - lo) / 2;
-        if (r->t[mid] <= t)
-            lo = mid;
-        else
-            hi = mid;
-    }
+    lo = row_before(r, t);
+    hi = lo + 1;
     for (k = 0; k < r->ntau; k++) {
         const double a = r->tau[lo * r->ntau + k], b = r->tau[hi * r->ntau + k];
         const double u = (t - r->t[lo]) / (r->t[hi] - r->t[lo]);
