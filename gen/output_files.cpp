@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <set>
 #include <unistd.h>
 
 namespace {
@@ -37,6 +38,31 @@ void write_file(const std::string &path, const std::string &content)
         int err = errno;
         unlink(path.c_str());
         throw gen_error(path, std::string("cannot write: ") + std::strerror(err));
+    }
+}
+
+// The folder of path ("." for a bare name).
+std::string folder_of(const std::string &path)
+{
+    const size_t slash = path.rfind('/');
+    return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// A rename is durable once its folder is synced: each folder once, after
+// all the renames into it.
+void sync_folders(const std::vector<OutputFile> &files)
+{
+    std::set<std::string> folders;
+    for (auto &f : files) folders.insert(folder_of(f.path));
+    for (auto &d : folders) {
+        int fd = open(d.c_str(), O_RDONLY | O_DIRECTORY);
+        if (fd < 0 || fsync(fd) != 0) {
+            int err = errno;
+            if (fd >= 0) close(fd);
+            throw gen_error(d, std::string("the files are in place, but syncing the folder failed: ") +
+                                   std::strerror(err));
+        }
+        close(fd);
     }
 }
 
@@ -90,4 +116,5 @@ void write_all(const std::vector<OutputFile> &files, long fail_after)
     }
     for (size_t i = 0; i < files.size(); ++i)
         if (had_old[i]) unlink(backups[i].c_str());
+    sync_folders(files);
 }

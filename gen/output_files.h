@@ -1,6 +1,8 @@
 // output_files.h: the last stage. All files of a run are written, or none:
 // each goes to a temporary beside its target, then all are renamed into place;
-// a failure part-way restores every target that was already replaced.
+// a failure part-way restores every target that was already replaced. Each
+// file is synced before its rename, and each folder after them, so a run
+// that returns has its files on disk.
 #ifndef GEN_OUTPUT_FILES_H
 #define GEN_OUTPUT_FILES_H
 
