@@ -146,16 +146,13 @@ static int steered_command(const ws_control *c, const double x[], const ws_ref *
     return 0;
 }
 
-/* The most inputs the torque law handles: a fixed-size E on the stack. */
-#define WS_CONTROL_MAX_TAU WS_DYN_MAX_TAU
-
 /* The torque at (t, x); plant, when not NULL, is the plant's dynamics at x,
  * used when it was evaluated at this law's parameters. */
 static int control_torque(const ws_control *c, double t, const double x[], const ws_dynamics *plant,
                           double tau[])
 {
     const ws_model *m = c->model;
-    double H[4], h[2], E[2 * WS_CONTROL_MAX_TAU], nu_c[2], uc[2], ud[2], a[2];
+    double H[4], h[2], E[2 * WS_DYN_MAX_TAU], nu_c[2], uc[2], ud[2], a[2];
     const double *q = x, *nu = x + m->nq, *G;
     ws_ref ref;
     int i, status;
@@ -165,7 +162,7 @@ static int control_torque(const ws_control *c, double t, const double x[], const
             tau[i] = c->torque[i];
         return 0;
     }
-    if (m->ntau > WS_CONTROL_MAX_TAU)
+    if (m->ntau > WS_DYN_MAX_TAU)
         return GSL_EINVAL;
     G = c->plan->ax.G;
     ws_plan_eval(c->plan, t, &ref);
