@@ -6,6 +6,7 @@
 #   WS_MAIN_OBJ         main() alone, to link a wheelsim with other models
 #   WS_LINE_OBJS        the number printer and line writer alone (line_buf.h)
 #   WS_LIBS             the libraries every link of runtime objects needs
+#   WS_PROGRAM_LIBS     the same for a wheelsim program (WS_MAIN_OBJ linked in)
 #
 # The runtime is C99 but for one C++ file, the number printer
 # (shortest_double.cc, fmt header-only), which needs libstdc++.
@@ -22,6 +23,16 @@ WS_LINE_OBJS := $(BUILD)/runtime/line_buf.o $(BUILD)/runtime/shortest_double.o
 # median ratio), start-up alone (--list-models) takes 0.69 of the time, the
 # whole 6 s free-motion run at rtol = atol = 1e-10 0.84.
 WS_LIBS      = -Wl,-Bstatic $(filter-out -lm,$(GSL_LIBS)) -lstdc++ -Wl,-Bdynamic -lm
+# A wheelsim program goes further and is linked fully static, C library and
+# all, so that no dynamic loader runs at its start: a short run is mostly
+# start-up, and an empty static program starts in 0.79 of an empty dynamic
+# one's time here. The sanitizers need their shared runtime, so a sanitized
+# build keeps WS_LIBS.
+ifeq ($(SANITIZE),1)
+WS_PROGRAM_LIBS = $(WS_LIBS)
+else
+WS_PROGRAM_LIBS = -static $(filter-out -lm,$(GSL_LIBS)) -lstdc++ -lm
+endif
 
 $(BUILD)/runtime/%.o: runtime/%.c
 	@mkdir -p $(dir $@)
@@ -33,4 +44,4 @@ $(BUILD)/runtime/%.o: runtime/%.cc
 	$(CXX) -std=c++17 $(WARN) $(CXXFLAGS) $(SAN) -fno-exceptions -fno-rtti -Iruntime $(DEPFLAGS) -c $< -o $@
 
 $(BUILD)/wheelsim: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(MODEL_OBJS)
-	$(CC) $(LDFLAGS_SAN) $^ $(WS_LIBS) -o $@
+	$(CC) $(LDFLAGS_SAN) $^ $(WS_PROGRAM_LIBS) -o $@

@@ -463,6 +463,9 @@ int main(int argc, char **argv)
     double t0, wall;
     int status, code = EXIT_OK;
 
+    /* A line a write: unbuffered, the summary went out in pieces, a
+       system call each, which a short run notices. */
+    setvbuf(stderr, NULL, _IOLBF, BUFSIZ);
     if (ws_options_parse(argc, argv, &o, err, sizeof err)) {
         fprintf(stderr, "wheelsim: %s\n", err);
         return EXIT_INPUT;

@@ -40,12 +40,12 @@ $(SIMT)/unicycle_registry.o: $(SIMT)/unicycle_registry.c
 	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(SIMT)/wheelsim_unicycle: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(SIMT)/unicycle_model.o $(SIMT)/unicycle_registry.o
-	$(CC) $(LDFLAGS_SAN) $^ $(WS_LIBS) -o $@
+	$(CC) $(LDFLAGS_SAN) $^ $(WS_PROGRAM_LIBS) -o $@
 
 # Its objects all live elsewhere, so nothing else creates $(SIMT) first.
 $(SIMT)/wheelsim_all: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(TEST_MODEL_OBJS)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS_SAN) $^ $(WS_LIBS) -o $@
+	$(CC) $(LDFLAGS_SAN) $^ $(WS_PROGRAM_LIBS) -o $@
 
 TEST_BINS += $(BUILD)/wheelsim $(SIMT)/wheelsim_all $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/test_dense \
              $(SIMT)/test_footprint \
