@@ -221,6 +221,12 @@ int ws_control_torque_cb(void *ctx, double t, const double x[], const ws_dynamic
     return control_torque(ctx, t, x, plant, tau);
 }
 
+double ws_control_next_break(void *ctx, double t)
+{
+    const ws_control *c = ctx;
+    return c->kind != WS_CONTROL_NONE && c->plan && t < c->plan->tf ? c->plan->tf : HUGE_VAL;
+}
+
 int ws_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[])
 {
     const ws_control *c = ctx;

@@ -94,4 +94,9 @@ int ws_control_reference_state(const void *ctx, double t, double x_star[], doubl
  * The plant's dynamics, at this law's parameters, replace its own. */
 int ws_control_torque_cb(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[]);
 
+/* The simulator's break callback (sim.h): the plan's end while t is before
+ * it, where the reference's third derivative jumps; HUGE_VAL after it, or
+ * for constant torques (WS_CONTROL_NONE). ctx is a ws_control. */
+double ws_control_next_break(void *ctx, double t);
+
 #endif

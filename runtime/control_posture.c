@@ -156,6 +156,12 @@ int ws_posture_control_torque_cb(void *ctx, double t, const double x[], const ws
     return posture_torque(ctx, t, x, plant, tau);
 }
 
+double ws_posture_control_next_break(void *ctx, double t)
+{
+    const ws_posture_control *c = ctx;
+    return t < c->plan->tf ? c->plan->tf : HUGE_VAL;
+}
+
 int ws_posture_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[])
 {
     const ws_posture_control *c = ctx;

@@ -67,4 +67,8 @@ int ws_posture_control_reference_state(const void *ctx, double t, double x_star[
 /* ws_posture_control_torque as the simulator's torque callback. */
 int ws_posture_control_torque_cb(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[]);
 
+/* The simulator's break callback (sim.h): the plan's end while t is before
+ * it, HUGE_VAL after. ctx is a ws_posture_control. */
+double ws_posture_control_next_break(void *ctx, double t);
+
 #endif

@@ -523,8 +523,6 @@ static int config_ok(const ws_sim_config *c)
         return 0;
     if (ws_sim_stepper_implicit(c->stepper) && !m->rhs_jacobian)
         return 0;
-    if (!(isfinite(c->restart_time) && c->restart_time >= 0.0))
-        return 0;
     if (!(isfinite(c->rtol) && c->rtol > 0.0 && isfinite(c->atol) && c->atol > 0.0))
         return 0;
     if (!(isfinite(c->duration) && c->duration > 0.0 && isfinite(c->dt_out) && c->dt_out > 0.0))
@@ -675,7 +673,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     gsl_odeiv2_driver *d = NULL;
     double *y, *dydt, *tau;
     double t = 0.0, T, snap, spacing, k_ctl = 1.0;
-    int tf_pending, probe_pending, status, i;
+    int probe_pending, status, i;
     dense_out dense;
     sim s;
 
@@ -734,8 +732,8 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         goto done;
     }
 
-    /* Event times: outputs k dt_out, control samples k / rate, the plan's
-     * end, the torque law's breaks and the final time. Those closer than
+    /* Event times: outputs k dt_out, control samples k / rate, the torque
+     * law's breaks (a plan's end among them) and the final time. Those closer than
      * `snap` are one event: the products k dt carry rounding of a few ulp
      * of t, far below snap, and snap is far below any spacing the user
      * asked for. */
@@ -744,7 +742,6 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     if (s.held && 1.0 / cfg->control_rate < spacing)
         spacing = 1.0 / cfg->control_rate;
     snap = 1e-6 * spacing + 8.0 * DBL_EPSILON * T;
-    tf_pending = cfg->restart_time > 0.0 && cfg->restart_time < T - snap;
     probe_pending = cfg->probe != NULL;
 
     if (s.held) {
@@ -768,12 +765,11 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
 
     while (t < T) {
         const double t_ctl = s.held ? k_ctl / cfg->control_rate : T;
-        const double t_tf = tf_pending ? cfg->restart_time : T;
         const double t_probe = probe_pending ? cfg->probe_time : T;
         const double t_brk = cfg->next_break ? cfg->next_break(cfg->torque_ctx, t + snap) : T;
         double t_out = s.k_out * cfg->dt_out;
         double tn = T;
-        int at_out, at_ctl, at_tf, at_brk, at_end, at_probe;
+        int at_out, at_ctl, at_brk, at_end, at_probe;
 
         /* With dense output only the other events are landings; the rows
          * before one come from the interpolant, and one within snap of it
@@ -784,7 +780,6 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
          * there the rows are landings too. d->h is the stepper's proposal
          * (GSL does not shorten it for a step cut short at a landing). */
         if (t_ctl < tn) tn = t_ctl;
-        if (t_tf < tn) tn = t_tf;
         if (t_probe < tn) tn = t_probe;
         if (t_brk < tn) tn = t_brk;
         if (t_out < tn &&
@@ -795,7 +790,6 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         at_end = T - tn <= snap;
         at_out = at_end || fabs(t_out - tn) <= snap;
         at_ctl = s.held && t_ctl - tn <= snap;
-        at_tf = tf_pending && t_tf - tn <= snap;
         at_brk = cfg->next_break && t_brk - tn <= snap;
         at_probe = probe_pending && t_probe - tn <= snap;
         /* Land exactly on the final time, else on a break (a step across
@@ -827,7 +821,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         if (status)
             goto done_sim;
         t = tn;
-        if (at_ctl || at_tf || at_brk)
+        if (at_ctl || at_brk)
             gsl_odeiv2_driver_reset(d);
         if (at_ctl) {
             status = cfg->torque(cfg->torque_ctx, t, y, NULL, s.tau_held);
@@ -839,8 +833,6 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
             while (k_ctl / cfg->control_rate <= t + snap)
                 k_ctl += 1.0;
         }
-        if (at_tf)
-            tf_pending = 0;
         if (at_out) {
             status = emit_row(&s, t, y, dydt, tau);
             if (status)

@@ -16,9 +16,8 @@
  * instead. The run lands exactly on the final time and on the probe time.
  * With a control rate, the torque is computed at every multiple of 1/rate
  * and held (zero-order hold), and the driver restarts at each of those
- * instants; it restarts too at restart_time, where the torque law's
- * derivatives jump (a plan's end, where the reference's third derivative
- * does), and at the torque law's own breaks (next_break). */
+ * instants; it lands and restarts too at the torque law's own breaks
+ * (next_break), where its derivatives jump. */
 #ifndef WS_SIM_H
 #define WS_SIM_H
 
@@ -54,12 +53,10 @@ typedef struct ws_sim_config {
      * the reference columns are NaN. */
     void (*reference)(void *ctx, double t, double pose[3]);
     void *reference_ctx;
-    /* A time in (0, duration) where the torque law's derivatives jump (a
-     * plan's end), at which the stepper restarts; 0: none. */
-    double restart_time;
-    /* When not NULL, the first time after t at which the torque law or one
-     * of its derivatives jumps (a logged input's next row), HUGE_VAL for
-     * none; called with torque_ctx. The run lands and restarts there. */
+        /* When not NULL, the first time after t at which the torque law or one
+     * of its derivatives jumps (a plan's end, where the reference's third
+     * derivative does; a logged input's next row), HUGE_VAL for none;
+     * called with torque_ctx. The run lands and restarts there. */
     double (*next_break)(void *ctx, double t);
     const gsl_odeiv2_step_type *stepper;
     double rtol, atol;          /* > 0 */

@@ -716,8 +716,7 @@ int main(int argc, char **argv)
     cfg.torque_ctx = o.inputs ? (void *)&replay : posture ? (void *)&pctl : (void *)&ctl;
     cfg.reference = planp ? ws_plan_reference : posture ? ws_posture_plan_reference : NULL;
     cfg.reference_ctx = posture ? (void *)&pplan : (void *)&plan;
-    cfg.restart_time = planp ? plan.tf : posture ? pplan.tf : 0.0;
-    cfg.next_break = o.inputs ? ws_replay_next_row : NULL;
+    cfg.next_break = o.inputs ? ws_replay_next_row : posture ? ws_posture_control_next_break : ws_control_next_break;
     cfg.stepper = o.stepper;
     cfg.rtol = o.rtol;
     cfg.atol = o.atol;

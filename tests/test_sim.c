@@ -175,7 +175,7 @@ static void test_a_sampled_controller_holds_its_torque_between_samples(void **st
     assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &unicycle_model, p, &pl, &g, NULL), 0);
     cfg.reference = ws_plan_reference;
     cfg.reference_ctx = &pl;
-    cfg.restart_time = pl.tf;
+    cfg.next_break = ws_control_next_break;
     cfg.control_rate = 50.0;   /* samples every 0.02 s, rows every 0.01 s */
     assert_int_equal(ws_sim_run(&cfg, &st), 0);
     assert_int_equal(R.n, 101);

@@ -145,7 +145,6 @@ int main(int argc, char **argv)
     cfg.torque_ctx = &ctl;
     cfg.reference = NULL;
     cfg.reference_ctx = NULL;
-    cfg.restart_time = 0.0;
     cfg.stepper = ws_sim_stepper("rk8pd");
     cfg.rtol = tol;
     cfg.atol = tol;
