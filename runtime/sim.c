@@ -74,6 +74,7 @@ typedef struct sim {
     const ws_model *m;
     int nx;              /* nq + nnu; the ODE has nx + 1 components (work last) */
     int held;            /* zero-order hold: tau_held applies between samples */
+    int sampled;         /* samples at k / control_rate (else at the breaks) */
     int dyn;             /* the model's dynamics function gives the rhs */
     double *tau_held;    /* ntau */
     double *tau;         /* ntau, scratch of the right-hand side */
@@ -529,6 +530,8 @@ static int config_ok(const ws_sim_config *c)
         return 0;
     if (!(isfinite(c->control_rate) && c->control_rate >= 0.0))
         return 0;
+    if (c->hold_between_breaks && !c->next_break)
+        return 0;
     if (c->probe && !(c->probe_time >= 0.0 && c->probe_time <= c->duration))
         return 0;
     if (c->torque_limit)
@@ -605,7 +608,8 @@ static int sim_init(sim *s, const ws_sim_config *cfg, size_t n_extra, double **e
     s->cfg = cfg;
     s->m = m;
     s->nx = m->nq + m->nnu;
-    s->held = cfg->control_rate > 0.0;
+    s->sampled = cfg->control_rate > 0.0;
+    s->held = s->sampled || cfg->hold_between_breaks;
     s->dyn = m->dynamics && m->nnu <= WS_DYN_MAX_NU && m->ntau <= WS_DYN_MAX_TAU;
     s->what = "";
     nx = (size_t)s->nx;
@@ -739,7 +743,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
      * asked for. */
     T = cfg->duration;
     spacing = cfg->dt_out;
-    if (s.held && 1.0 / cfg->control_rate < spacing)
+    if (s.sampled && 1.0 / cfg->control_rate < spacing)
         spacing = 1.0 / cfg->control_rate;
     snap = 1e-6 * spacing + 8.0 * DBL_EPSILON * T;
     probe_pending = cfg->probe != NULL;
@@ -764,7 +768,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
     }
 
     while (t < T) {
-        const double t_ctl = s.held ? k_ctl / cfg->control_rate : T;
+        const double t_ctl = s.sampled ? k_ctl / cfg->control_rate : T;
         const double t_probe = probe_pending ? cfg->probe_time : T;
         const double t_brk = cfg->next_break ? cfg->next_break(cfg->torque_ctx, t + snap) : T;
         double t_out = s.k_out * cfg->dt_out;
@@ -789,7 +793,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
             t_out = fmax(t_out, floor(tn / cfg->dt_out + 0.5) * cfg->dt_out);
         at_end = T - tn <= snap;
         at_out = at_end || fabs(t_out - tn) <= snap;
-        at_ctl = s.held && t_ctl - tn <= snap;
+        at_ctl = s.sampled && t_ctl - tn <= snap;
         at_brk = cfg->next_break && t_brk - tn <= snap;
         at_probe = probe_pending && t_probe - tn <= snap;
         /* Land exactly on the final time, else on a break (a step across
@@ -823,14 +827,14 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st)
         t = tn;
         if (at_ctl || at_brk)
             gsl_odeiv2_driver_reset(d);
-        if (at_ctl) {
+        if (at_ctl || (at_brk && s.held)) {
             status = cfg->torque(cfg->torque_ctx, t, y, NULL, s.tau_held);
             if (status) {
                 s.what = control_failure(status);
                 status = GSL_EBADFUNC;
                 goto done_sim;
             }
-            while (k_ctl / cfg->control_rate <= t + snap)
+            while (at_ctl && k_ctl / cfg->control_rate <= t + snap)
                 k_ctl += 1.0;
         }
         if (at_out) {

@@ -58,6 +58,12 @@ typedef struct ws_sim_config {
      * derivative does; a logged input's next row), HUGE_VAL for none;
      * called with torque_ctx. The run lands and restarts there. */
     double (*next_break)(void *ctx, double t);
+    /* Non-zero: the torque law is constant between its breaks (a held log),
+     * so it is evaluated at t = 0 and at each break and held, as a sample
+     * is. A step that ends on a break then meets the value before it, not
+     * the one after, which its error estimate would take for a jump inside
+     * the step. Needs next_break. */
+    int hold_between_breaks;
     const gsl_odeiv2_step_type *stepper;
     double rtol, atol;          /* > 0 */
     double duration;            /* > 0 */
@@ -129,8 +135,8 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st);
  * (nq + nnu + 1 = ny entries): dfdy[ny x ny] row-major and dfdt[ny] of the
  * closed loop y' = f(t, y) that ws_sim_run integrates. The model part is
  * its rhs_jacobian; the torque law's derivatives are central differences
- * (see sim.c). With a control rate the torque is the held sample
- * tau_held[ntau] (ignored otherwise). Returns 0; GSL_EINVAL for a bad
+ * (see sim.c). With a control rate or hold_between_breaks the torque is
+ * the held sample tau_held[ntau] (ignored otherwise). Returns 0; GSL_EINVAL for a bad
  * configuration or a model without rhs_jacobian; GSL_ENOMEM; GSL_EBADFUNC
  * when the torque law fails or the result is not finite. */
 int ws_sim_jacobian(const ws_sim_config *cfg, double t, const double y[], const double tau_held[],

@@ -717,6 +717,7 @@ int main(int argc, char **argv)
     cfg.reference = planp ? ws_plan_reference : posture ? ws_posture_plan_reference : NULL;
     cfg.reference_ctx = posture ? (void *)&pplan : (void *)&plan;
     cfg.next_break = o.inputs ? ws_replay_next_row : posture ? ws_posture_control_next_break : ws_control_next_break;
+    cfg.hold_between_breaks = o.inputs && o.hold;
     cfg.stepper = o.stepper;
     cfg.rtol = o.rtol;
     cfg.atol = o.atol;

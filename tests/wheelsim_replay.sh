@@ -15,20 +15,27 @@ t1=$1 t2=$2
 
 ws 0 --control-rate 100
 cp "$tmp/out.csv" "$tmp/log.csv"
+closed=$(sed -n 's/^  rhs evaluations: *//p' "$tmp/err")
 ws 0 --inputs "$tmp/log.csv" --hold
+held=$(sed -n 's/^  rhs evaluations: *//p' "$tmp/err")
 # Rows at the same k * 0.01 s hold the logged row's torque exactly.
 c1=$(col "$tmp/out.csv" "$t1") c2=$(col "$tmp/out.csv" "$t2")
 paste -d, "$tmp/log.csv" "$tmp/out.csv" | awk -F, -v n="$(head -1 "$tmp/log.csv" | tr , '\n' | wc -l)" \
     -v a="$c1" -v b="$c2" 'NR > 1 && ($a != $(n + a) || $b != $(n + b)) { bad++ } END { exit bad > 0 }' ||
     fail "--hold replay: the torques differ from the log's"
-# The closed loop restarted its stepper at every sample; the replay steps
-# across the same jumps adaptively, so the states agree to the
-# integration tolerance (rtol 1e-10 over 4 s: 1e-9 m seen), not bitwise.
+# The closed loop landed and restarted at every sample, holding it; the
+# replay lands and restarts at every row, the same instants, and holds the
+# row's torque, which the CSV carries bit for bit. Both integrate the same
+# input over the same steps, so they count the same rhs evaluations and end
+# on the same state. (A replay that looked its torque up at each stage's
+# time would meet the next row's value at the last stage of every step,
+# take it for a jump inside the step, and shrink the steps around it.)
+[ "$held" = "$closed" ] || fail "--hold replay: $held rhs evaluations, the closed loop $closed"
 set -- $(tail -1 "$tmp/log.csv" | awk -F, -v x="$(col "$tmp/log.csv" x)" -v y="$(col "$tmp/log.csv" y)" \
     -v t="$(col "$tmp/log.csv" theta)" '{ print $x, $y, $t }')
 set -- $(pose_error "$tmp/out.csv" "$1" "$2" "$3")
-lt "$1" 1e-7 && lt "$2" 1e-7 || fail "--hold replay ends $1 m, $2 rad from the closed-loop run"
-ok "100 Hz closed loop replayed with --hold: same torques, end pose within $1 m, $2 rad"
+[ "$1" = 0.000e+00 ] && [ "$2" = 0.000e+00 ] || fail "--hold replay ends $1 m, $2 rad from the closed-loop run"
+ok "100 Hz closed loop replayed with --hold: same torques, same $held rhs evaluations, the same end pose"
 
 # Linear interpolation, columns in another order, an extra column ignored;
 # --duration defaults to the last time.
