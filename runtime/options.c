@@ -34,6 +34,8 @@ static const char usage[] =
     "                         the summary reports how long each input was saturated\n"
     "  --kx K --ky K --ktheta K   Kanayama gains (1/s, 1/m^2, 1/m; default 10, 64, 16)\n"
     "  --kv K1,K2             velocity-loop gains of the computed torque (1/s; default 50,50)\n"
+    "  --ksigma K             steering-loop gain of a steered model (1/s; default 12.5 for\n"
+    "                         class (1,1), 20 for the posture classes)\n"
     "  --param NAME=VALUE     set a model parameter, for plant and controller\n"
     "  --plant-param NAME=VALUE   set a parameter of the plant only (a model mismatch)\n"
     "                         (each sets one field: a parameter whose default was computed\n"
@@ -224,7 +226,7 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
         }
 #define IS(opt) (strcmp(name, opt) == 0)
         if (!(IS("--model") || IS("--controller") || IS("--torque") || IS("--kx") ||
-              IS("--ky") || IS("--ktheta") || IS("--kv") || IS("--param") ||
+              IS("--ky") || IS("--ktheta") || IS("--kv") || IS("--ksigma") || IS("--param") ||
               IS("--plant-param") || IS("--from") || IS("--to") || IS("--init") ||
               IS("--tf") || IS("--duration") || IS("--path-gain") || IS("--stepper") ||
               IS("--rtol") || IS("--atol") || IS("--dt-out") || IS("--control-rate") ||
@@ -266,6 +268,9 @@ int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, siz
             if (number_option(name, val, &o->gains.ky, 0, err, errlen)) return -1;
         } else if (IS("--ktheta")) {
             if (number_option(name, val, &o->gains.kth, 0, err, errlen)) return -1;
+        } else if (IS("--ksigma")) {
+            if (number_option(name, val, &o->gains.ksigma, 0, err, errlen)) return -1;
+            o->ksigma_set = 1;
         } else if (IS("--kv")) {
             if (vector_option(name, val, o->gains.kv, 2, err, errlen)) return -1;
             if (!(o->gains.kv[0] >= 0.0 && o->gains.kv[1] >= 0.0))

@@ -49,7 +49,9 @@ typedef struct ws_options {
     double linearize_t;                  /* its T (s), checked against the run by the caller */
     const char *linearize_arg;           /* as typed, for messages */
     const char *linearize_out;           /* --linearize-out FILE; NULL: none */
-    ws_gains gains;                      /* --kx --ky --ktheta --kv */
+    ws_gains gains;                      /* --kx --ky --ktheta --kv --ksigma */
+    int ksigma_set;                      /* --ksigma given: it replaces the posture
+                                            controller's default too */
     int nsettings;
     const char *setting[WS_MAX_SETTINGS];  /* "NAME=VALUE", in command-line order */
     int plant_only[WS_MAX_SETTINGS];       /* 1 for --plant-param */

@@ -359,6 +359,17 @@ static void miss_reason(const ws_options *o, const report *r, char *buf, size_t 
                  "from the controller's model (--plant-param) or the gains are too low");
 }
 
+/* A control rate too slow for the loop of gain k that `option` sets; returns
+ * the exit status, the message printed. */
+static int rate_refused(const ws_options *o, double k, const char *option)
+{
+    fprintf(stderr, "wheelsim: --control-rate %s: the sampled control cannot hold the gains at "
+            "that rate: with a zero-order hold a loop of gain k multiplies its error by 1 - k/rate "
+            "every sample and grows unless k/rate < 2, so %s %g /s needs more than %g Hz (raise "
+            "--control-rate or lower %s)\n", o->rate_arg, option, k, k / 2.0, option);
+    return EXIT_INPUT;
+}
+
 /* The posture plan and its controller for a class (3,0), (2,1) or (1,2)
  * model: plans from --from to --to, starts the run's steering (and castors,
  * trailing) along the plan's first motion unless --init gave the state, and
@@ -423,11 +434,12 @@ static int posture_setup(const ws_options *o, const ws_model *m, const double p_
         return EXIT_INPUT;
     }
     ws_posture_gains_default(&g, o->gains.kv[0]);
-    if (o->control_rate > 0.0 && !(g.kv < 2.0 * o->control_rate)) {
-        fprintf(stderr, "wheelsim: --control-rate %s: the sampled control cannot hold k_v = %g /s: "
-                "a zero-order hold needs k_v/rate < 2 (raise --control-rate or lower --kv)\n",
-                o->rate_arg, g.kv);
-        return EXIT_INPUT;
+    if (o->ksigma_set)
+        g.ksigma = o->gains.ksigma;
+    if (o->control_rate > 0.0) {
+        const int steer = m->nsteer > 0 && g.ksigma > g.kv;
+        if (!((steer ? g.ksigma : g.kv) < 2.0 * o->control_rate))
+            return rate_refused(o, steer ? g.ksigma : g.kv, steer ? "--ksigma" : "--kv");
     }
     if (ws_posture_control_init(c, o->controller, m, p_ctrl, pl, &g)) {
         fprintf(stderr, "wheelsim: --controller %s: cannot be set up for model %s\n",
@@ -576,16 +588,13 @@ int main(int argc, char **argv)
             goto done;
         }
         planp = NULL;   /* no reference: its columns are NaN */
-    } else if (o.controller != WS_CONTROL_NONE && o.control_rate > 0.0 &&
-               !ws_control_rate_ok(&o.gains, o.control_rate)) {
-        fprintf(stderr, "wheelsim: --control-rate %s: the sampled control cannot hold the gains "
-                "at that rate: with a zero-order hold the velocity loop's error is multiplied "
-                "by 1 - k_v/rate every sample and grows unless k_v/rate < 2, so k_v = %g /s "
-                "needs more than %g Hz (raise --control-rate or lower --kv)\n",
-                o.rate_arg, fmax(o.gains.kv[0], o.gains.kv[1]),
-                fmax(o.gains.kv[0], o.gains.kv[1]) / 2.0);
-        code = EXIT_INPUT;
-        goto done;
+    } else if (o.controller != WS_CONTROL_NONE && o.control_rate > 0.0) {
+        const char *opt;
+        const double k = ws_control_fastest_loop(&o.gains, m, &opt);
+        if (!(k < 2.0 * o.control_rate)) {
+            code = rate_refused(&o, k, opt);
+            goto done;
+        }
     }
     /* The flat plan's cubic needs a size; the posture plan turns in place. */
     if (planp && !posture && !(o.path_gain > 0.0)) {

@@ -64,6 +64,8 @@ no parameter 'm'|--plant-param m=1
 --ktheta nan|--ktheta nan
 --kv 5: 1 values, expected 2|--kv 5
 --kv 5,-1|--kv 5,-1
+--ksigma -1|--ksigma -1
+--ksigma inf|--ksigma inf
 --from 1,2: 2 values, expected 3|--from 1,2
 --to 1,2,3,4: 4 values, expected 3|--to 1,2,3,4
 --from 1,x,3|--from 1,x,3

@@ -38,6 +38,12 @@ for f in "$(dirname "$0")"/../models/*.toml; do
     set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 1.0)
     lt "$1" 1e-6 && lt "$2" 1e-6 || fail "$m feedforward, exact model: final error $1 m, $2 rad"
     ok "$m feedforward on the exact model: error $1 m, $2 rad"
+    # A steered model's steering loop is --ksigma's: a 100 Hz hold refuses 300 /s.
+    if grep -q "the rate of" "$tmp/describe"; then
+        ws 2 --model "$m" --ksigma 300 --control-rate 100
+        [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "so --ksigma 300 /s needs more than 150 Hz" "$tmp/err" ||
+            fail "$m --ksigma 300 --control-rate 100: $(cat "$tmp/err")"
+    fi
     plant=$(heavy "$m")
     if [ "$(echo $plant | wc -w)" -eq 4 ]; then
         # Without posture feedback the heavier plant ends where its velocity

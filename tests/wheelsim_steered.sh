@@ -34,6 +34,22 @@ for f in "$(dirname "$0")"/../models/*.toml; do
     [ "$s0" = 0 ] || fail "$m --init zeros: the run starts at $sigma = $s0"
     ok "$m --init: starts at $sigma = 0 and still reaches the goal within 1 cm, 0.02 rad"
 
+    # --ksigma is the steering loop's gain. From straight ahead a loop of
+    # 4 /s (a 0.25 s time constant) lets the steering error, and with it
+    # the path's, grow for longer than the default 12.5 /s (80 ms) does:
+    # the slow loop ends farther from the goal. (At 1 /s the error grows
+    # until the steering reaches a singular E and the run stops.)
+    ws 0 --model "$m" --init "$zeros" --goal-tol 1,1
+    fast=$(sed -n 's/^  error to goal: *position \([^ ]*\) m.*/\1/p' "$tmp/err")
+    ws 0 --model "$m" --init "$zeros" --goal-tol 1,1 --ksigma 4
+    slow=$(sed -n 's/^  error to goal: *position \([^ ]*\) m.*/\1/p' "$tmp/err")
+    lt "$fast" "$slow" || fail "$m --ksigma 4: ends $slow m off the goal, the default $fast m"
+    ok "$m --ksigma 4 ends $slow m off the goal, the default $fast m"
+    # A zero-order hold at 100 Hz holds the default loops but not a 300 /s steering loop.
+    ws 2 --model "$m" --ksigma 300 --control-rate 100
+    [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "so --ksigma 300 /s needs more than 150 Hz" "$tmp/err" ||
+        fail "$m --ksigma 300 --control-rate 100: $(cat "$tmp/err")"
+
     # Centimetres away and turned by 3 rad: tens of 1/m of curvature.
     ws 2 --model "$m" --to 0.1,0.1,3.0
     [ "$(wc -l <"$tmp/err")" -eq 1 ] &&
