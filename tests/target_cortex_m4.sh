@@ -46,6 +46,9 @@ fail() { echo "FAIL target_cortex_m4: $*"; exit 1; }
 check() {
     name=$1 up=$(echo "$1" | tr '[:lower:]' '[:upper:]') dir=$out/$1
     defs="-DMODEL=$name -DMODEL_UPPER=$up -DMODEL_HEADER=\"$name.h\"${2:+ -D$2}"
+    for f in normal_loads inverse_dynamics; do
+        grep -q "^void ${name}_$f(" "generated/$name.h" || defs="$defs -DNO_$(echo $f | tr '[:lower:]' '[:upper:]')"
+    done
     mkdir -p "$dir" || exit 1
     # shellcheck disable=SC2086
     gcc -std=c99 -Wall -Wextra -Werror -pedantic -O2 $defs -Igenerated tests/target/firmware_run.c \

@@ -7,7 +7,10 @@
  * digits. The model comes from -DMODEL=<name> -DMODEL_UPPER=<NAME>
  * -DMODEL_HEADER='"<name>.h"'; its defaults are the parameters. With
  * -DBAKED the same names are those of the baked variant (<name>_baked),
- * whose functions have the defaults folded in and no params argument. */
+ * whose functions have the defaults folded in and no params argument.
+ * -DNO_NORMAL_LOADS and -DNO_INVERSE_DYNAMICS leave out what a model does
+ * not have (normal loads need three or more contacts; inverse dynamics
+ * inputs that reach every velocity). */
 #include <stdio.h>
 
 #include MODEL_HEADER
@@ -66,7 +69,7 @@ int main(void)
     params pv;
     const params *p = &pv;
     REAL x[NX] = {0}, tau[NTAU], xdot[NX], nudot[NNU];
-    REAL lambda[NC], F[2 * NWHEEL], N[NWHEEL], tau_id[NTAU], dphi[NWHEEL], nu[NNU];
+    REAL lambda[NC], F[2 * NWHEEL], dphi[NWHEEL], nu[NNU];
     REAL measured[NSTEER + NWHEEL];   /* odometry's input: steering rates, then wheel rates */
     REAL Jx[NX * NX], Jtau[NX * NTAU];
     const REAL dt = (REAL)0.001;
@@ -86,15 +89,26 @@ int main(void)
     for (i = 0; i < NX; ++i) x[i] = (REAL)0.125 * (REAL)((i * 3) % 11) - (REAL)0.5;
     FN(rhs)(x, tau, P_ xdot);
     for (i = 0; i < NNU; ++i) nudot[i] = xdot[NQ + i];
+    (void)nudot;   /* read by normal_loads and inverse_dynamics, when the model has them */
     print("rhs", xdot, NX);
     FN(constraint_forces)(x, tau, P_ lambda);
     print("constraint_forces", lambda, NC);
     FN(contact_forces)(x, tau, P_ F);
     print("contact_forces", F, 2 * NWHEEL);
-    FN(normal_loads)(x, nudot, P_ N);
-    print("normal_loads", N, NWHEEL);
-    FN(inverse_dynamics)(x, nudot, P_ tau_id);
-    print("inverse_dynamics", tau_id, NTAU);
+#ifndef NO_NORMAL_LOADS
+    {
+        REAL N[NWHEEL];
+        FN(normal_loads)(x, nudot, P_ N);
+        print("normal_loads", N, NWHEEL);
+    }
+#endif
+#ifndef NO_INVERSE_DYNAMICS
+    {
+        REAL tau_id[NTAU];
+        FN(inverse_dynamics)(x, nudot, P_ tau_id);
+        print("inverse_dynamics", tau_id, NTAU);
+    }
+#endif
     FN(rhs_jacobian)(x, tau, P_ Jx, Jtau);
     print("rhs_jacobian_x", Jx, NX * NX);
     print("rhs_jacobian_tau", Jtau, NX * NTAU);
