@@ -25,6 +25,7 @@
 #include "plan.h"
 #include "plan_posture.h"
 #include "replay.h"
+#include "row_file.h"
 #include "sim.h"
 #include "slip.h"
 #include "wheel_model.h"
@@ -459,6 +460,7 @@ int main(int argc, char **argv)
     ws_sim_stats st;
     report r;
     ws_npy npy;
+    ws_row_file out_file = { NULL, NULL };
     const char *out_name = "stdout";
     double t0, wall;
     int status, code = EXIT_OK;
@@ -667,7 +669,7 @@ int main(int argc, char **argv)
         goto done;
     }
     out_name = o.out ? o.out : "stdout";
-    r.out = o.out ? fopen(o.out, "w") : stdout;
+    r.out = o.out ? ws_row_file_open(&out_file, o.out) : stdout;
     if (!r.out) {
         fprintf(stderr, "wheelsim: --out %s: cannot open: %s\n", o.out, strerror(errno));
         code = EXIT_INPUT;
@@ -805,7 +807,7 @@ done:
         if (code == EXIT_OK)
             code = EXIT_INPUT;
     }
-    if (r.out && r.out != stdout && fclose(r.out) == EOF && code == EXIT_OK) {
+    if (r.out && r.out != stdout && ws_row_file_close(&out_file) == EOF && code == EXIT_OK) {
         fprintf(stderr, "wheelsim: --out %s: cannot close: %s\n", out_name, strerror(errno));
         code = EXIT_INPUT;
     }
