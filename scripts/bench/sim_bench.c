@@ -1,6 +1,6 @@
 /* sim_bench.c: one wheelsim integration at constant torques, timed in-process.
  *
- *   sim_bench MODEL DURATION TOL TAU,TAU.. X0,X0.. [DT_OUT CSV]
+ *   sim_bench MODEL DURATION TOL TAU,TAU.. X0,X0.. [DT_OUT FILE [csv|npy]]
  *
  * Runs ws_sim_run, the loop wheelsim runs, with rk8pd at rtol = atol = TOL,
  * controller none, and one output row at the end, where the run lands: no
@@ -12,9 +12,12 @@
  * "rhs_evals N". The process's start-up, option parsing and CSV
  * output are what wheelsim adds on top; the run script times those too.
  *
- * With DT_OUT and CSV, a row every DT_OUT s is written to CSV by ws_csv_row,
- * as wheelsim writes its rows, and "rows N" and "row_write_s W" (the
- * ws_csv_row calls alone, within wall_s) follow. */
+ * With DT_OUT and FILE, a row every DT_OUT s is written to FILE by
+ * ws_csv_row (or, with npy, ws_npy_row), into a stream opened as wheelsim
+ * opens --out (row_file.h), and "rows N", "row_write_s W" (the row calls
+ * alone, within wall_s) and "final_flush_s F" follow: F, after the run, is
+ * the flush of what the rows left in the stream's buffer (with npy, all of
+ * ws_npy_finish), which a row's cost includes. */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,6 +26,8 @@
 
 #include "control.h"
 #include "csv.h"
+#include "npy.h"
+#include "row_file.h"
 #include "sim.h"
 #include "wheel_model.h"
 
@@ -39,7 +44,8 @@ static int by_value(const void *a, const void *b)
 typedef struct last_row {
     int n;
     double x[MAXN];
-    FILE *csv;                /* or NULL */
+    FILE *out;                /* the rows' file, or NULL */
+    const ws_npy *npy;        /* npy rows, or NULL: CSV */
     const ws_model *m;
     const double *p;
     unsigned long rows;
@@ -50,9 +56,9 @@ static int keep_row(void *ctx, const ws_sim_row *row)
 {
     last_row *l = ctx;
     memcpy(l->x, row->x, (size_t)l->n * sizeof(double));
-    if (l->csv) {
+    if (l->out) {
         const double t0 = now_s();
-        if (ws_csv_row(l->csv, l->m, l->p, row, NULL, 0))
+        if (l->npy ? ws_npy_row(l->out, l->npy, l->m, l->p, row, NULL) : ws_csv_row(l->out, l->m, l->p, row, NULL, 0))
             return -1;
         l->write_s += now_s() - t0;
         l->rows++;
@@ -92,10 +98,13 @@ int main(int argc, char **argv)
     ws_sim_config cfg;
     ws_sim_stats st;
     last_row last;
+    ws_row_file file = { NULL, NULL };
+    ws_npy npy;
+    double flush_s = 0.0;
     int i, status;
 
-    if (argc != 6 && argc != 8) {
-        fprintf(stderr, "usage: sim_bench MODEL DURATION TOL TAU,TAU.. X0,X0.. [DT_OUT CSV]\n");
+    if (argc < 6 || argc == 7 || argc > 9) {
+        fprintf(stderr, "usage: sim_bench MODEL DURATION TOL TAU,TAU.. X0,X0.. [DT_OUT FILE [csv|npy]]\n");
         return 2;
     }
     for (i = 0; ws_models[i]; i++)
@@ -128,15 +137,23 @@ int main(int argc, char **argv)
     last.n = m->nq + m->nnu;
     last.m = m;
     last.p = p;
-    if (argc == 8) {
+    if (argc >= 8) {
+        const int want_npy = argc == 9 && strcmp(argv[8], "npy") == 0;
         if (!(strtod(argv[6], NULL) > 0)) {
             fprintf(stderr, "sim_bench: DT_OUT must be a positive number\n");
             return 2;
         }
-        if (!(last.csv = fopen(argv[7], "w")) || ws_csv_header(last.csv, m, 0)) {
+        if (argc == 9 && !want_npy && strcmp(argv[8], "csv") != 0) {
+            fprintf(stderr, "sim_bench: %s: expected csv or npy\n", argv[8]);
+            return 2;
+        }
+        if (!(last.out = ws_row_file_open(&file, argv[7])) ||
+            (want_npy ? ws_npy_header(last.out, &npy, m, 0) : ws_csv_header(last.out, m, 0))) {
             fprintf(stderr, "sim_bench: %s: cannot write\n", argv[7]);
             return 2;
         }
+        if (want_npy)
+            last.npy = &npy;
     }
     memset(&cfg, 0, sizeof cfg);
     cfg.model = m;
@@ -150,7 +167,7 @@ int main(int argc, char **argv)
     cfg.rtol = tol;
     cfg.atol = tol;
     cfg.duration = duration;
-    cfg.dt_out = argc == 8 ? strtod(argv[6], NULL) : duration;
+    cfg.dt_out = argc >= 8 ? strtod(argv[6], NULL) : duration;
     cfg.control_rate = 0.0;
     cfg.max_steps = 0;
     cfg.x0 = x0;
@@ -161,11 +178,11 @@ int main(int argc, char **argv)
      * code costs (page faults on the code and data it touches, cold
      * caches): cold_wall_s. wall_s is the median of the WARM runs after it,
      * the loop's own cost, as Simbody's loop of 0.1 s and more amortises
-     * its first steps. With a CSV the one run writes it. */
+     * its first steps. With FILE the one run writes it. */
     {
         enum { WARM = 5 };
         double w[WARM + 1];
-        const int runs = last.csv ? 1 : WARM + 1;
+        const int runs = last.out ? 1 : WARM + 1;
         for (i = 0; i < runs; i++) {
             t0 = now_s();
             status = ws_sim_run(&cfg, &st);
@@ -175,6 +192,14 @@ int main(int argc, char **argv)
                 return 1;
             }
         }
+        if (last.out) {
+            t0 = now_s();
+            if (last.npy ? ws_npy_finish(last.out, last.npy) : fflush(last.out) == EOF) {
+                fprintf(stderr, "sim_bench: %s: cannot write\n", argv[7]);
+                return 1;
+            }
+            flush_s = now_s() - t0;
+        }
         cold = w[0];
         qsort(w + 1, (size_t)(runs - 1), sizeof w[0], by_value);
         wall = runs > 1 ? w[1 + (runs - 1) / 2] : w[0];
@@ -182,9 +207,9 @@ int main(int argc, char **argv)
     for (i = 0; i < last.n; i++)
         printf("%s%.17g", i ? " " : "", last.x[i]);
     printf("\nwall_s %.9f\ncold_wall_s %.9f\nrhs_evals %lu\n", wall, cold, st.rhs_evals);
-    if (last.csv) {
-        printf("rows %lu\nrow_write_s %.9f\n", last.rows, last.write_s);
-        if (fclose(last.csv)) {
+    if (last.out) {
+        printf("rows %lu\nrow_write_s %.9f\nfinal_flush_s %.9f\n", last.rows, last.write_s, flush_s);
+        if (ws_row_file_close(&file)) {
             fprintf(stderr, "sim_bench: %s: cannot write\n", argv[7]);
             return 1;
         }
