@@ -12,11 +12,6 @@
 // stored with fixed-width stores that may run past the text (within the
 // caller's WS_DOUBLE_BUF bytes), instead of loops over the digits. Nothing
 // stored is read back: a load spanning several recent stores waits for them.
-//
-// Dragonbox's full table of powers of ten (9.7 KB) instead of its default
-// compressed one, which rebuilds most entries with two 128-bit products on
-// every call.
-#define FMT_USE_FULL_CACHE_DRAGONBOX 1
 #define FMT_HEADER_ONLY
 #include <fmt/format.h>
 
