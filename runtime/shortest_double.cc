@@ -12,6 +12,12 @@
 // stored with fixed-width stores that may run past the text (within the
 // caller's WS_DOUBLE_BUF bytes), instead of loops over the digits. Nothing
 // stored is read back: a load spanning several recent stores waits for them.
+//
+// Dragonbox's full table of powers of ten (9.7 KB) instead of its default
+// compressed one, which rebuilds an entry with 128-bit products at every
+// call: the same in a tight loop, but between integration steps, where a
+// row is printed, the table costs less than the arithmetic.
+#define FMT_USE_FULL_CACHE_DRAGONBOX 1
 #define FMT_HEADER_ONLY
 #include <fmt/format.h>
 
