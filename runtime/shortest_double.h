@@ -13,11 +13,13 @@ extern "C" {
 #endif
 
 /* The longest output is 24 characters ("-2.2250738585072014e-308"); the
- * buffer's size leaves room for a terminating NUL the caller may add. */
+ * buffer's size leaves room for a terminating NUL the caller may add, and
+ * for the printer's stores past the text (26 bytes at most). */
 #define WS_DOUBLE_BUF 32
 
 /* Write v into buf[WS_DOUBLE_BUF], without a terminating NUL, and return
- * the number of characters written. */
+ * its length. The bytes after the text, up to WS_DOUBLE_BUF, may be
+ * overwritten too: the printer stores fixed widths. */
 int ws_format_double(double v, char *buf);
 
 #ifdef __cplusplus
