@@ -3,7 +3,9 @@
  *
  * stdio's default buffer is the file system's block size, 4 KiB here: a
  * write call every ten CSV rows of a three-wheel robot, and one write call
- * costs more than formatting a row. 64 KiB makes that one every 160 rows.
+ * costs more than formatting a row. 16 KiB makes that one every 40 rows;
+ * 64 KiB measured slower on a 601-row run, its first use costing page
+ * faults.
  * The caller's fflush (wheelsim's, at least every 0.1 s of wall time) still
  * decides how late a row may reach the file. */
 #ifndef WS_ROW_FILE_H
