@@ -17,7 +17,11 @@ struct EmittedC {
     std::vector<std::pair<std::string, OpCount>> ops;  // per function, as emitted
 };
 
-EmittedC emit_c(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs);
+// With only (wheelgen --only), fs holds the functions those names selected:
+// the header says so, and there is no glue (the runtime's descriptor needs
+// every function).
+EmittedC emit_c(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs,
+                const std::vector<std::string> *only = nullptr);
 
 // The baked variant generated/<name>_baked.h and .c (no glue): the functions
 // `baked` (see bake.h) under the prefix <name>_baked, without a params

@@ -3,13 +3,13 @@
 
 using namespace GiNaC;
 
-void firmware_functions(const Model &m, const Mechanics &k, const ApiInputs &in, std::vector<FunctionSpec> &fs,
-                        std::vector<OmittedFunction> &omitted)
+void firmware_functions(const Model &m, const Mechanics &k, const ApiInputs &in, const FunctionSelection &build,
+                        std::vector<FunctionSpec> &fs, std::vector<OmittedFunction> &omitted)
 {
-    ground_force_functions(m, k, in, fs, omitted);
-    inverse_dynamics_function(k, in, fs, omitted);
-    jacobian_functions(m, k, in, fs);
-    odometry_functions(k, in, fs, omitted);
+    ground_force_functions(m, k, in, build, fs, omitted);
+    if (build.has("inverse_dynamics")) inverse_dynamics_function(k, in, fs, omitted);
+    jacobian_functions(m, k, in, build, fs);
+    odometry_functions(k, in, build, fs, omitted);
 }
 
 matrix generalised_acceleration(const Mechanics &k, const exvector &nudot)

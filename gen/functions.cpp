@@ -3,6 +3,8 @@
 #include "firmware_api.h"
 #include "horner.h"
 
+#include <algorithm>
+#include <functional>
 #include <stdexcept>
 
 using namespace GiNaC;
@@ -86,92 +88,172 @@ ApiInputs api_inputs(const Mechanics &k)
     return in;
 }
 
-std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, std::vector<OmittedFunction> *omitted)
+const std::vector<std::string> &function_names()
+{
+    static const std::vector<std::string> names = {
+        "constraint_matrix", "null_space", "velocity_map", "mass_matrix", "bias_forces", "reduced_mass",
+        "reduced_bias", "input_map", "dynamics", "rhs", "kinetic_energy", "body_twist", "steering_angles",
+        "constraint_forces", "contact_forces", "normal_loads", "inverse_dynamics", "rhs_jacobian",
+        "rhs_param_jacobian", "wheel_speeds", "odometry"};
+    return names;
+}
+
+FunctionSelection needed_for(const std::set<std::string> &wanted)
+{
+    // What each function's derivation reads of another (find_function): the
+    // firmware functions start from the printed rhs, H and h; contact_forces
+    // calls constraint_forces.
+    static const std::vector<std::pair<std::string, std::vector<std::string>>> built_on = {
+        {"contact_forces", {"constraint_forces"}},
+        {"constraint_forces", {"rhs"}},
+        {"inverse_dynamics", {"reduced_mass", "reduced_bias"}},
+        {"rhs_jacobian", {"rhs"}},
+        {"rhs_param_jacobian", {"rhs"}}};
+    FunctionSelection s{false, wanted};
+    for (auto &[name, needs] : built_on)  // each entry's needs come later in the list or need nothing
+        if (s.names.count(name)) s.names.insert(needs.begin(), needs.end());
+    return s;
+}
+
+std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, std::vector<OmittedFunction> *omitted,
+                                          const std::set<std::string> *only)
 {
     ApiInputs in = api_inputs(k);
     const InputArray &q = in.q, &qdot = in.qdot, &nu = in.nu, &x = in.state, &tau = in.tau;
     const std::vector<symbol> &trig = in.trig, &rates = in.rates, &nus = in.nus;
     const References &ref = m.references;
+    const FunctionSelection build = only ? needed_for(*only) : FunctionSelection{};
+    auto any = [&](std::initializer_list<const char *> names) {
+        for (const char *n : names)
+            if (build.has(n)) return true;
+        return false;
+    };
 
     // The reduced equations as printed: H and h nested, then the solve and
     // the energy built on those nested forms.
-    matrix H = nested(k.H, trig), h = nested(k.h, nus);
-    exvector nudot = reduced_accelerations(H, h, k.E, k.tau);
+    matrix H, h;
+    if (any({"reduced_mass", "dynamics", "rhs", "kinetic_energy"})) H = nested(k.H, trig);
+    if (any({"reduced_bias", "dynamics", "rhs"})) h = nested(k.h, nus);
+    exvector nudot;
+    if (build.has("rhs")) nudot = reduced_accelerations(H, h, k.E, k.tau);
     ex energy = 0;
-    for (size_t i = 0; i < k.nnu(); ++i)
-        for (size_t j = 0; j < k.nnu(); ++j) energy += numeric(1, 2) * k.nu[i] * H(i, j) * k.nu[j];
+    if (build.has("kinetic_energy"))
+        for (size_t i = 0; i < k.nnu(); ++i)
+            for (size_t j = 0; j < k.nnu(); ++j) energy += numeric(1, 2) * k.nu[i] * H(i, j) * k.nu[j];
 
     std::vector<FunctionSpec> fs;
+    auto add = [&](const char *name, const std::function<FunctionSpec()> &make) {
+        if (build.has(name)) fs.push_back(make());
+    };
 
-    fs.push_back(matrix_function("constraint_matrix",
-                                 "Constraint matrix A(q) of A(q) qdot = 0" + cite(ref, ref.constraints) +
-                                     ": the rolling row of every wheel, then the no-slip row of every wheel that has one.",
-                                 {q}, "A", "A[NC*NQ], row-major", k.A, trig));
+    add("constraint_matrix", [&] {
+        return matrix_function("constraint_matrix",
+                               "Constraint matrix A(q) of A(q) qdot = 0" + cite(ref, ref.constraints) +
+                                   ": the rolling row of every wheel, then the no-slip row of every wheel that has one.",
+                               {q}, "A", "A[NC*NQ], row-major", k.A, trig);
+    });
 
-    fs.push_back(matrix_function("null_space",
-                                 "Null-space matrix S(q) with A S = 0 and qdot = S nu" + cite(ref, ref.null_space) + ".",
-                                 {q}, "S", "S[NQ*NNU], row-major", k.S, trig));
+    add("null_space", [&] {
+        return matrix_function("null_space",
+                               "Null-space matrix S(q) with A S = 0 and qdot = S nu" + cite(ref, ref.null_space) + ".",
+                               {q}, "S", "S[NQ*NNU], row-major", k.S, trig);
+    });
 
-    fs.push_back(matrix_function("velocity_map",
-                                 "Velocity rows N(q) with nu = N qdot and N S = I.",
-                                 {q}, "N", "N[NNU*NQ], row-major", k.N, trig));
+    add("velocity_map", [&] {
+        return matrix_function("velocity_map", "Velocity rows N(q) with nu = N qdot and N S = I.", {q}, "N",
+                               "N[NNU*NQ], row-major", k.N, trig);
+    });
 
-    fs.push_back(matrix_function("mass_matrix",
-                                 "Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda" +
-                                     cite(ref, ref.lagrange) + ".",
-                                 {q}, "M", "M[NQ*NQ], row-major, symmetric", k.M, trig));
+    add("mass_matrix", [&] {
+        return matrix_function("mass_matrix",
+                               "Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda" +
+                                   cite(ref, ref.lagrange) + ".",
+                               {q}, "M", "M[NQ*NQ], row-major, symmetric", k.M, trig);
+    });
 
-    fs.push_back(matrix_function("bias_forces",
-                                 "Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).",
-                                 {q, qdot}, "V", "V[NQ]", k.V, rates));
+    add("bias_forces", [&] {
+        return matrix_function("bias_forces",
+                               "Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).",
+                               {q, qdot}, "V", "V[NQ]", k.V, rates);
+    });
 
-    fs.push_back(matrix_function("reduced_mass",
-                                 "Reduced inertia H(q) = S^T M S of the state-space form" + cite(ref, ref.state_space) + ".",
-                                 {q}, "H", "H[NNU*NNU], row-major, symmetric", H, trig));
+    add("reduced_mass", [&] {
+        return matrix_function("reduced_mass",
+                               "Reduced inertia H(q) = S^T M S of the state-space form" + cite(ref, ref.state_space) + ".",
+                               {q}, "H", "H[NNU*NNU], row-major, symmetric", H, trig);
+    });
 
-    fs.push_back(matrix_function("reduced_bias",
-                                 "Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.",
-                                 {q, nu}, "h", "h[NNU]", h, nus));
+    add("reduced_bias", [&] {
+        return matrix_function("reduced_bias", "Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.",
+                               {q, nu}, "h", "h[NNU]", h, nus);
+    });
 
-    fs.push_back(matrix_function("input_map",
-                                 "Input matrix E = S^T B: the inputs' generalised force on nu.",
-                                 {q}, "E", "E[NNU*NTAU], row-major", k.E, trig));
+    add("input_map", [&] {
+        return matrix_function("input_map", "Input matrix E = S^T B: the inputs' generalised force on nu.", {q}, "E",
+                               "E[NNU*NTAU], row-major", k.E, trig);
+    });
+
+    matrix snu = k.S.mul(column(k.nu));
 
     // H, h, E and qdot in one function, so that a plant and a computed-torque
     // controller at the same parameters share one evaluation of the sines and
     // cosines (the CSE runs over the four outputs together).
-    FunctionSpec dyn = matrix_function("dynamics",
-                                       "H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: "
-                                       "what a plant and a computed-torque law at the same parameters both need.",
-                                       {x}, "H", "H[NNU*NNU], row-major, symmetric", H, {});
-    dyn.extra_outputs = {{"h", "h[NNU]"}, {"E", "E[NNU*NTAU], row-major"}, {"qdot", "qdot[NQ] = S nu"}};
-    for (size_t i = 0; i < k.nnu(); ++i) dyn.values.push_back({"h[" + std::to_string(i) + "]", h(i, 0)});
-    matrix E = nested(k.E, trig);
-    for (size_t i = 0; i < E.nops(); ++i) dyn.values.push_back({"E[" + std::to_string(i) + "]", E.op(i)});
-    matrix snu = k.S.mul(column(k.nu));
-    for (size_t i = 0; i < k.nq(); ++i) dyn.values.push_back({"qdot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
-    fs.push_back(dyn);
+    add("dynamics", [&] {
+        FunctionSpec dyn = matrix_function("dynamics",
+                                           "H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: "
+                                           "what a plant and a computed-torque law at the same parameters both need.",
+                                           {x}, "H", "H[NNU*NNU], row-major, symmetric", H, {});
+        dyn.extra_outputs = {{"h", "h[NNU]"}, {"E", "E[NNU*NTAU], row-major"}, {"qdot", "qdot[NQ] = S nu"}};
+        for (size_t i = 0; i < k.nnu(); ++i) dyn.values.push_back({"h[" + std::to_string(i) + "]", h(i, 0)});
+        matrix E = nested(k.E, trig);
+        for (size_t i = 0; i < E.nops(); ++i) dyn.values.push_back({"E[" + std::to_string(i) + "]", E.op(i)});
+        for (size_t i = 0; i < k.nq(); ++i) dyn.values.push_back({"qdot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
+        return dyn;
+    });
 
-    FunctionSpec f{"rhs", "State-space right-hand side" + cite(ref, ref.state_space) + ", written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}, {}, {}, {}};
-    for (size_t i = 0; i < k.nq(); ++i) f.values.push_back({"state_dot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
-    for (size_t i = 0; i < k.nnu(); ++i) f.values.push_back({"state_dot[" + std::to_string(k.nq() + i) + "]", nudot[i]});
-    fs.push_back(f);
+    add("rhs", [&] {
+        FunctionSpec f{"rhs", "State-space right-hand side" + cite(ref, ref.state_space) + ", written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}, {}, {}, {}};
+        for (size_t i = 0; i < k.nq(); ++i) f.values.push_back({"state_dot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
+        for (size_t i = 0; i < k.nnu(); ++i) f.values.push_back({"state_dot[" + std::to_string(k.nq() + i) + "]", nudot[i]});
+        return f;
+    });
 
-    f = {"kinetic_energy", "Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.", {x}, "", 0, 0, "", {}, {}, {}, {}};
-    f.values.push_back({"return", horner(energy, nus)});
-    fs.push_back(f);
+    add("kinetic_energy", [&] {
+        FunctionSpec f{"kinetic_energy", "Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.", {x}, "", 0, 0, "", {}, {}, {}, {}};
+        f.values.push_back({"return", horner(energy, nus)});
+        return f;
+    });
 
-    fs.push_back(matrix_function("body_twist",
-                                 "Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.",
-                                 {q, nu}, "twist", "twist[3] = [v_x, v_y, omega]", k.twist_map.mul(column(k.nu)), nus));
+    add("body_twist", [&] {
+        return matrix_function("body_twist",
+                               "Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.",
+                               {q, nu}, "twist", "twist[3] = [v_x, v_y, omega]", k.twist_map.mul(column(k.nu)), nus);
+    });
 
-    f = {"steering_angles", "Plane angle beta of every steerable wheel, from the steering coordinates.", {q}, "beta",
-         k.steering_angles.size(), 1, "beta[NSTEERABLE] = [" + join(k.steerable_names) + "]", {}, {}, {}, {}};
-    for (size_t i = 0; i < k.steering_angles.size(); ++i) f.values.push_back({"beta[" + std::to_string(i) + "]", k.steering_angles[i]});
-    fs.push_back(f);
+    add("steering_angles", [&] {
+        FunctionSpec f{"steering_angles", "Plane angle beta of every steerable wheel, from the steering coordinates.", {q}, "beta",
+                       k.steering_angles.size(), 1, "beta[NSTEERABLE] = [" + join(k.steerable_names) + "]", {}, {}, {}, {}};
+        for (size_t i = 0; i < k.steering_angles.size(); ++i) f.values.push_back({"beta[" + std::to_string(i) + "]", k.steering_angles[i]});
+        return f;
+    });
 
     // The firmware API, each derived in its own file from the quantities above.
     std::vector<OmittedFunction> none;
-    firmware_functions(m, k, in, fs, omitted ? *omitted : none);
-    return fs;
+    firmware_functions(m, k, in, build, fs, omitted ? *omitted : none);
+    const std::vector<std::string> &known = function_names();
+    for (auto &f : fs)
+        if (std::find(known.begin(), known.end(), f.name) == known.end())
+            throw std::logic_error("function " + f.name + " is missing from function_names()");
+    if (!only) return fs;
+
+    // Of what was built, the selected functions and those they call (a
+    // callee comes before its caller).
+    std::set<std::string> keep = *only;
+    for (auto f = fs.rbegin(); f != fs.rend(); ++f)
+        if (keep.count(f->name))
+            for (auto &c : f->calls) keep.insert(c.function);
+    std::vector<FunctionSpec> out;
+    for (auto &f : fs)
+        if (keep.count(f.name)) out.push_back(std::move(f));
+    return out;
 }

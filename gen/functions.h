@@ -9,6 +9,7 @@
 #include "model.h"
 
 #include <ginac/ginac.h>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -70,9 +71,27 @@ struct OmittedFunction {
     std::string name, reason;
 };
 
+// Every function a model may get, in the header's order; a model may omit
+// some (OmittedFunction says why).
+const std::vector<std::string> &function_names();
+
+// Which functions to derive: every one, or a set of names.
+struct FunctionSelection {
+    bool all = true;
+    std::set<std::string> names;
+    bool has(const std::string &name) const { return all || names.count(name) > 0; }
+};
+
+// The selection that building `wanted` takes: its names and, transitively,
+// the functions whose printed values or outputs each is built on.
+FunctionSelection needed_for(const std::set<std::string> &wanted);
+
 // The functions of model m, their outputs shaped for printing (Horner nesting
-// on the state symbols, see horner.h); k itself stays unshaped.
+// on the state symbols, see horner.h); k itself stays unshaped. With `only`,
+// just those are derived, and the result holds them and the functions they
+// call; omitted then names only the selected functions the model lacks.
 std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k,
-                                          std::vector<OmittedFunction> *omitted = nullptr);
+                                          std::vector<OmittedFunction> *omitted = nullptr,
+                                          const std::set<std::string> *only = nullptr);
 
 #endif

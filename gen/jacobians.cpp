@@ -24,28 +24,35 @@ std::vector<Assignment> entries(const matrix &J, size_t first, size_t cols, cons
 
 }  // namespace
 
-void jacobian_functions(const Model &m, const Mechanics &k, const ApiInputs &in, std::vector<FunctionSpec> &fs)
+void jacobian_functions(const Model &m, const Mechanics &k, const ApiInputs &in, const FunctionSelection &build,
+                        std::vector<FunctionSpec> &fs)
 {
+    bool state = build.has("rhs_jacobian"), params = build.has("rhs_param_jacobian");
+    if (!state && !params) return;
     const std::vector<Assignment> rhs = find_function(fs, "rhs").values;  // a copy: fs grows below
     size_t nq = k.nq(), nx = nq + k.nnu(), ntau = k.ntau(), np = m.params.size();
+    exvector f;
 
     // d/dx and d/dtau in one pass: one variable per state entry, then per input.
-    Locals xl;
-    exvector f = straight_line(rhs, xl);
-    matrix J = forward_derivatives(f, 0, nx + ntau, [&](const ex &e, size_t j) -> ex {
-        if (j < nq) return partial(e, j, k.q, k.angles);
-        if (j < nx) return e.diff(k.nu[j - nq]);
-        return e.diff(k.tau[j - nx]);
-    }, xl);
-    FunctionSpec both{"rhs_jacobian",
-                      "Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, "
-                      "for linearisation: delta state_dot = Jx delta state + Jtau delta tau.",
-                      {in.state, in.tau}, "Jx", nx, nx, "Jx[NX*NX], row-major", entries(J, 0, nx, "Jx"), {}, {}, {}};
-    std::vector<Assignment> jtau = entries(J, nx, ntau, "Jtau");
-    both.values.insert(both.values.end(), jtau.begin(), jtau.end());
-    both.extra_outputs.push_back({"Jtau", "Jtau[NX*NTAU], row-major"});
-    both.locals = xl.needed_by(both.values);
-    fs.push_back(both);
+    if (state) {
+        Locals xl;
+        f = straight_line(rhs, xl);
+        matrix J = forward_derivatives(f, 0, nx + ntau, [&](const ex &e, size_t j) -> ex {
+            if (j < nq) return partial(e, j, k.q, k.angles);
+            if (j < nx) return e.diff(k.nu[j - nq]);
+            return e.diff(k.tau[j - nx]);
+        }, xl);
+        FunctionSpec both{"rhs_jacobian",
+                          "Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, "
+                          "for linearisation: delta state_dot = Jx delta state + Jtau delta tau.",
+                          {in.state, in.tau}, "Jx", nx, nx, "Jx[NX*NX], row-major", entries(J, 0, nx, "Jx"), {}, {}, {}};
+        std::vector<Assignment> jtau = entries(J, nx, ntau, "Jtau");
+        both.values.insert(both.values.end(), jtau.begin(), jtau.end());
+        both.extra_outputs.push_back({"Jtau", "Jtau[NX*NTAU], row-major"});
+        both.locals = xl.needed_by(both.values);
+        fs.push_back(both);
+    }
+    if (!params) return;
 
     // A radical (a square root of a polynomial in the angles' sines and
     // cosines, whose coefficients may be parameters) is a symbol of its own:

@@ -1,6 +1,6 @@
 // wheelgen: robot model files -> equations of motion as standalone C.
 //
-//   wheelgen [-o DIR] [--bake] MODEL.toml...
+//   wheelgen [-o DIR] [--bake] [--only FUNCS] MODEL.toml...
 //
 // The pipeline, one file per stage: model_file (TOML -> Model), mechanics
 // (symbolic derivation), checks (symbolic proofs), functions (the API as
@@ -18,6 +18,7 @@
 #include "model_file.h"
 #include "output_files.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -27,12 +28,18 @@
 namespace {
 
 const char *usage =
-    "usage: wheelgen [-o DIR] [--bake] MODEL.toml...\n"
+    "usage: wheelgen [-o DIR] [--bake] [--only FUNCS] MODEL.toml...\n"
     "  Derives each model's constrained and reduced dynamics and writes DIR/<name>.h,\n"
     "  <name>.c, <name>_model.c and <name>.md (default DIR: generated). All files or none.\n"
     "  -o DIR            output folder (must exist)\n"
     "  --bake            also write <name>_baked.h and <name>_baked.c: the functions with the\n"
     "                    default parameter values folded in, without a params argument\n"
+    "  --only FUNCS      derive and write only these functions (comma-separated names without\n"
+    "                    the model prefix, e.g. rhs,reduced_mass,reduced_bias,input_map), the\n"
+    "                    ones they call and params_default: <name>.h and <name>.c, standalone\n"
+    "                    C99 as always, but no <name>_model.c and no <name>.md. With --bake,\n"
+    "                    the baked files hold the same functions. The names:\n"
+    "                    %FUNCTIONS%\n"
     "  --fail-after N    testing hook: fail as if writing output file N (0-based) failed\n";
 
 // Errors are one line, whatever a library put in its message.
@@ -48,7 +55,52 @@ struct Options {
     std::vector<std::string> models;
     long fail_after = -1;
     bool bake = false;
+    bool only = false;
+    std::vector<std::string> only_names;  // as given, in order, each once
 };
+
+std::string join(const std::vector<std::string> &v, const std::string &sep)
+{
+    std::string out;
+    for (size_t i = 0; i < v.size(); ++i) out += (i ? sep : "") + v[i];
+    return out;
+}
+
+// Names, ", "-separated, on lines of at most 88 columns after the help's
+// 20-column indent.
+std::string name_lines(const std::vector<std::string> &names)
+{
+    std::string out, line;
+    for (size_t i = 0; i < names.size(); ++i) {
+        std::string item = names[i] + (i + 1 < names.size() ? "," : "");
+        if (!line.empty() && line.size() + 1 + item.size() > 68) {
+            out += line + "\n" + std::string(20, ' ');
+            line.clear();
+        }
+        line += (line.empty() ? "" : " ") + item;
+    }
+    return out + line;
+}
+
+// --only's list: known names, none twice, none empty.
+std::vector<std::string> only_list(const std::string &list)
+{
+    const std::vector<std::string> &known = function_names();
+    std::vector<std::string> names;
+    size_t start = 0;
+    while (true) {
+        size_t comma = list.find(',', start);
+        std::string n = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (n.empty()) throw gen_error("wheelgen", "--only: empty function name in '" + list + "'");
+        if (std::find(known.begin(), known.end(), n) == known.end())
+            throw gen_error("wheelgen", "--only: unknown function '" + n + "' (the functions: " + join(known, ", ") + ")");
+        if (std::find(names.begin(), names.end(), n) != names.end())
+            throw gen_error("wheelgen", "--only: function '" + n + "' listed twice");
+        names.push_back(n);
+        if (comma == std::string::npos) return names;
+        start = comma + 1;
+    }
+}
 
 Options parse_options(int argc, char **argv)
 {
@@ -56,11 +108,18 @@ Options parse_options(int argc, char **argv)
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         if (a == "-h" || a == "--help") {
-            std::cout << usage;
+            std::string text = usage;
+            text.replace(text.find("%FUNCTIONS%"), 11, name_lines(function_names()));
+            std::cout << text;
             std::exit(0);
         } else if (a == "--bake") {
             if (o.bake) throw gen_error("wheelgen", "--bake given twice");
             o.bake = true;
+        } else if (a == "--only") {
+            if (o.only) throw gen_error("wheelgen", "--only given twice");
+            if (i + 1 >= argc) throw gen_error("wheelgen", "option --only needs a value");
+            o.only = true;
+            o.only_names = only_list(argv[++i]);
         } else if (a == "-o" || a == "--fail-after") {
             if (i + 1 >= argc) throw gen_error("wheelgen", "option " + a + " needs a value");
             std::string v = argv[++i];
@@ -101,6 +160,26 @@ std::string baked_summary(const Model &m, const EmittedC &regular, const Emitted
            std::to_string(regular_total) + ")\n";
 }
 
+// Throws if model m lacks a function --only asked for, with the reason its
+// report would give.
+void missing_functions(const Model &m, const std::vector<FunctionSpec> &fs, const std::vector<OmittedFunction> &omitted,
+                       const std::vector<std::string> &wanted)
+{
+    for (auto &n : wanted) {
+        bool have = false;
+        for (auto &f : fs) have = have || f.name == n;
+        if (have) continue;
+        // Its own reason, or that of a function it is built on.
+        std::string why = "the model does not get it";
+        std::set<std::string> base = needed_for({n}).names;
+        for (auto &o : omitted)
+            if (o.name == n) why = o.reason;
+            else if (base.count(o.name) && why.rfind("it is built on", 0) != 0)
+                why = "it is built on " + o.name + ", which the model lacks: " + o.reason;
+        throw gen_error(m.source, "--only: model '" + m.name + "' has no " + n + ": " + why);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -130,18 +209,25 @@ int main(int argc, char **argv)
                 throw gen_error(at_line(path, m.name_line), "name '" + m.name + "' differs from the file name '" + file +
                                                                 "': the file must be " + m.name + ".toml");
             std::vector<OmittedFunction> omitted;
-            std::vector<FunctionSpec> fs = model_functions(m, k, &omitted);
-            EmittedC c = emit_c(m, k, fs);
-            std::string md = report_markdown(m, k, c, omitted);
+            std::set<std::string> only(opt.only_names.begin(), opt.only_names.end());
+            std::vector<FunctionSpec> fs = model_functions(m, k, &omitted, opt.only ? &only : nullptr);
+            if (opt.only) missing_functions(m, fs, omitted, opt.only_names);
+            EmittedC c = emit_c(m, k, fs, opt.only ? &opt.only_names : nullptr);
+            std::string md = opt.only ? "" : report_markdown(m, k, c, omitted);
             double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             std::string base = opt.dir + "/" + m.name;
             files.push_back({base + ".h", c.header});
             files.push_back({base + ".c", c.source});
-            files.push_back({base + "_model.c", c.glue});
-            files.push_back({base + ".md", md});
+            if (!opt.only) {
+                files.push_back({base + "_model.c", c.glue});
+                files.push_back({base + ".md", md});
+            }
             summary += report_summary(m, k, c, seconds);
             if (opt.bake) {
                 Baked baked = bake(m, k, fs);
+                if (baked.fs.empty())
+                    throw gen_error("wheelgen", "--bake with --only " + join(opt.only_names, ",") +
+                                                    ": no function to bake (rhs_param_jacobian has no baked form)");
                 EmittedC b = emit_baked_c(m, baked.k, baked.fs, c.ops);
                 files.push_back({base + "_baked.h", b.header});
                 files.push_back({base + "_baked.c", b.source});

@@ -8,8 +8,8 @@
 
 using namespace GiNaC;
 
-void odometry_functions(const Mechanics &k, const ApiInputs &in, std::vector<FunctionSpec> &fs,
-                        std::vector<OmittedFunction> &omitted)
+void odometry_functions(const Mechanics &k, const ApiInputs &in, const FunctionSelection &build,
+                        std::vector<FunctionSpec> &fs, std::vector<OmittedFunction> &omitted)
 {
     // q = [pose, castor angles, steering coordinates, wheel angles], and
     // nu = [eta; zeta] with zeta the steering rates.
@@ -24,9 +24,11 @@ void odometry_functions(const Mechanics &k, const ApiInputs &in, std::vector<Fun
         wheel.push_back(k.qdot[first + w]);
     }
     measured.insert(measured.end(), wheel.begin(), wheel.end());
-    fs.push_back(matrix_function("wheel_speeds", "Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.",
-                                 {in.state}, "dphi", "dphi[NWHEEL] = [" + symbol_list(wheel) + "]",
-                                 rates, in.nus));
+    if (build.has("wheel_speeds"))
+        fs.push_back(matrix_function("wheel_speeds", "Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.",
+                                     {in.state}, "dphi", "dphi[NWHEEL] = [" + symbol_list(wheel) + "]",
+                                     rates, in.nus));
+    if (!build.has("odometry")) return;
 
     // zeta is measured (the steering encoders); eta is the least-squares fit
     // of the wheel rates less zeta's share, over the driven wheels when their
