@@ -180,12 +180,12 @@ std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, st
     add("reduced_mass", [&] {
         return matrix_function("reduced_mass",
                                "Reduced inertia H(q) = S^T M S of the state-space form" + cite(ref, ref.state_space) + ".",
-                               {q}, "H", "H[NNU*NNU], row-major, symmetric", H, trig);
+                               {q}, "H", "H[NNU*NNU], row-major, symmetric", H, {});  // nested above
     });
 
     add("reduced_bias", [&] {
         return matrix_function("reduced_bias", "Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.",
-                               {q, nu}, "h", "h[NNU]", h, nus);
+                               {q, nu}, "h", "h[NNU]", h, {});  // nested above
     });
 
     add("input_map", [&] {

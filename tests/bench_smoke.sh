@@ -17,11 +17,12 @@ if ! scripts/bench/run --smoke --no-build --out "$tmp/results.md" >"$tmp/table" 
     exit 1
 fi
 fail=0
-# Rows per benchmark: 1 derivation (processes, in-process, trigsimp),
+# Rows per benchmark: 1 derivation (processes, like for like with --only as
+# a process and in-process, in-process, trigsimp),
 # 2 rhs (ops and ns against two SymPy variants), 3 simulation (two runs,
 # processes, integration and its first run), 4 scaling (time, ops, ns),
 # 5 output (one).
-for want in "1 3" "2 4" "3 6" "4 3" "5 1"; do
+for want in "1 5" "2 4" "3 6" "4 3" "5 1"; do
     set -- $want
     got=$(grep -c "^| $1 |" "$tmp/table" || true)
     if [ "$got" -ne "$2" ]; then
@@ -42,9 +43,9 @@ fi
 grep -q "nproc [0-9]" "$tmp/table" || { echo "bench_smoke: the machine line lacks nproc"; fail=1; }
 # The results file holds the table printed.
 if ! grep -F -x -f "$tmp/table" "$tmp/results.md" >/dev/null || \
-   [ "$(grep -c '^| [1-5] |' "$tmp/results.md")" -ne 17 ]; then
+   [ "$(grep -c '^| [1-5] |' "$tmp/results.md")" -ne 19 ]; then
     echo "bench_smoke: $tmp/results.md does not hold the printed table"
     fail=1
 fi
-[ "$fail" -eq 0 ] && echo "bench_smoke: table complete (17 rows)"
+[ "$fail" -eq 0 ] && echo "bench_smoke: table complete (19 rows)"
 exit "$fail"

@@ -25,9 +25,9 @@ failed=0
 check() { if [ "$1" -eq 0 ]; then echo "ok: $2"; else echo "FAIL: $2"; failed=$((failed + 1)); fi; }
 
 # The function definitions of a generated .c (without the prefix), sorted.
-defined() { sed -n "s/^[a-z_]* $1_\([a-z_0-9]*\)(.*[^;]\$/\1/p" "$2" | sort; }
+defined() { sed -n "s/^[a-z0-9_]* $1_\([a-z_0-9]*\)(.*[^;]\$/\1/p" "$2" | sort; }
 # The declarations of a generated .h, sorted.
-declared() { sed -n "s/^[a-z_]* $1_\([a-z_0-9]*\)(.*);\$/\1/p" "$2" | sort; }
+declared() { sed -n "s/^[a-z0-9_]* $1_\([a-z_0-9]*\)(.*);\$/\1/p" "$2" | sort; }
 # The functions called in the bodies of the functions $3 (comma-separated) of
 # the full file $2, transitively, with the functions themselves.
 closure() {
@@ -36,7 +36,7 @@ import re, sys
 name, path, want = sys.argv[1], sys.argv[2], set(sys.argv[3].split(','))
 calls, cur = {}, None
 for line in open(path):
-    m = re.match(r'^[a-z_]+ %s_(\w+)\(.*[^;]$' % name, line.rstrip('\n'))
+    m = re.match(r'^[a-z0-9_]+ %s_(\w+)\(.*[^;]$' % name, line.rstrip('\n'))
     if m:
         cur = m.group(1); calls[cur] = set()
     elif cur:
