@@ -4,10 +4,11 @@
 #     (-std=c99 -Wall -Wextra -Werror -pedantic, double and float);
 #  2. they hold exactly the listed functions, the ones those call (read from
 #     the full file's bodies) and params_default;
-#  3. each function gives bitwise the results of the same function of the full
-#     files at 1000 random states, inputs and parameters at their defaults: the
-#     subset prints each function through the same CSE and printer, so any
-#     difference at all is a bug, not rounding;
+#  3. each function is, text for text, the full file's, and gives bitwise the
+#     results of the same function of the full files at 1000 random states and
+#     inputs, parameters at their defaults: the subset prints each function
+#     through the same CSE and printer, so any difference at all is a bug, not
+#     rounding;
 #  4. an unknown, empty or repeated name, --only twice, or a function the model
 #     lacks fails in one line naming it, exit status non-zero, nothing written;
 #  5. with --bake the baked files hold the same functions (rhs_param_jacobian
@@ -47,6 +48,25 @@ while todo:
         if c not in want:
             want.add(c); todo.append(c)
 print('\n'.join(sorted(want)))
+EOF
+}
+# Whether every function defined in $2 is, text for text, the one of the full file $3.
+same_bodies() {
+    python3 - "$1" "$2" "$3" <<'EOF'
+import re, sys
+def functions(path):
+    out, cur = {}, None
+    for line in open(path):
+        m = re.match(r'^[a-z0-9_]+ %s_(\w+)\(.*[^;]$' % sys.argv[1], line.rstrip('\n'))
+        if m:
+            cur = m.group(1); out[cur] = ''
+        if cur:
+            out[cur] += line
+        if line.startswith('}'):
+            cur = None
+    return out
+subset, full = functions(sys.argv[2]), functions(sys.argv[3])
+sys.exit(0 if subset and all(full.get(f) == body for f, body in subset.items()) else 1)
 EOF
 }
 # A harness for the functions declared in header $2: random inputs, each
@@ -136,6 +156,8 @@ for model in $models; do
         expected=$( (closure "$name" "$tmp/full/$name.c" "$subset"; echo params_default) | sort)
         [ "$(defined "$name" "$d/$name.c")" = "$expected" ] && [ "$(declared "$name" "$d/$name.h")" = "$expected" ]
         check $? "$name --only $subset holds exactly $(echo $expected | tr ' ' ,)"
+        same_bodies "$name" "$d/$name.c" "$tmp/full/$name.c"
+        check $? "$name --only $subset: each function's text is the full file's"
         harness "$name" "$d/$name.h" >"$d/h.c"
         run_harness "$d/h.c" "$d" "$d/only.out" "$name" && run_harness "$d/h.c" "$tmp/full" "$d/full.out" "$name" &&
             [ "$(wc -l <"$d/only.out")" -eq $((1000 * $(echo "$expected" | wc -l) - 1000)) ] && cmp -s "$d/only.out" "$d/full.out"
