@@ -45,6 +45,32 @@ typedef double ackermann_real;
 #define ACKERMANN_DELTA_M 1
 #define ACKERMANN_DELTA_S 1
 
+/* The functions of this file, for tools and tests: X(name, function, ops, call_ops) for each, with
+ * ops the operations of its own body and call_ops those with the functions it calls added (what
+ * one call costs), counted as in ackermann.md. */
+#define ACKERMANN_FUNCTIONS(X) \
+    X(constraint_matrix, ackermann_constraint_matrix, 110, 110) \
+    X(null_space, ackermann_null_space, 68, 68) \
+    X(velocity_map, ackermann_velocity_map, 2, 2) \
+    X(mass_matrix, ackermann_mass_matrix, 213, 213) \
+    X(bias_forces, ackermann_bias_forces, 257, 257) \
+    X(reduced_mass, ackermann_reduced_mass, 344, 344) \
+    X(reduced_bias, ackermann_reduced_bias, 550, 550) \
+    X(input_map, ackermann_input_map, 12, 12) \
+    X(dynamics, ackermann_dynamics, 792, 792) \
+    X(rhs, ackermann_rhs, 816, 816) \
+    X(kinetic_energy, ackermann_kinetic_energy, 362, 362) \
+    X(body_twist, ackermann_body_twist, 5, 5) \
+    X(steering_angles, ackermann_steering_angles, 17, 17) \
+    X(constraint_forces, ackermann_constraint_forces, 1818, 1818) \
+    X(contact_forces, ackermann_contact_forces, 9, 1827) \
+    X(normal_loads, ackermann_normal_loads, 140, 140) \
+    X(inverse_dynamics, ackermann_inverse_dynamics, 878, 878) \
+    X(rhs_jacobian, ackermann_rhs_jacobian, 1663, 1663) \
+    X(rhs_param_jacobian, ackermann_rhs_param_jacobian, 2321, 2321) \
+    X(wheel_speeds, ackermann_wheel_speeds, 71, 71) \
+    X(odometry, ackermann_odometry, 31, 31)
+
 /* Model parameters, in the model file's order (SI units). */
 typedef struct ackermann_params {
     ackermann_real m_c;  /* [kg] body mass */
@@ -75,21 +101,25 @@ void ackermann_params_default(ackermann_params *p);
  * every wheel that has one.
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   out: A[ACKERMANN_NC*ACKERMANN_NQ], row-major */
+/*   110 operations */
 void ackermann_constraint_matrix(const ackermann_real q[], const ackermann_params *p, ackermann_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   out: S[ACKERMANN_NQ*ACKERMANN_NNU], row-major */
+/*   68 operations */
 void ackermann_null_space(const ackermann_real q[], const ackermann_params *p, ackermann_real S[]);
 
 /* Velocity rows N(q) with nu = N qdot and N S = I.
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   out: N[ACKERMANN_NNU*ACKERMANN_NQ], row-major */
+/*   2 operations */
 void ackermann_velocity_map(const ackermann_real q[], const ackermann_params *p, ackermann_real N[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   out: M[ACKERMANN_NQ*ACKERMANN_NQ], row-major, symmetric */
+/*   213 operations */
 void ackermann_mass_matrix(const ackermann_real q[], const ackermann_params *p, ackermann_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
@@ -97,22 +127,26 @@ void ackermann_mass_matrix(const ackermann_real q[], const ackermann_params *p, 
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   in:  qdot[ACKERMANN_NQ] = [dx, dy, dtheta, ddelta, dphi_rear_right, dphi_rear_left, dphi_front_right, dphi_front_left]
  *   out: V[ACKERMANN_NQ] */
+/*   257 operations */
 void ackermann_bias_forces(const ackermann_real q[], const ackermann_real qdot[], const ackermann_params *p, ackermann_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   out: H[ACKERMANN_NNU*ACKERMANN_NNU], row-major, symmetric */
+/*   344 operations */
 void ackermann_reduced_mass(const ackermann_real q[], const ackermann_params *p, ackermann_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   in:  nu[ACKERMANN_NNU] = [v, ddelta]
  *   out: h[ACKERMANN_NNU] */
+/*   550 operations */
 void ackermann_reduced_bias(const ackermann_real q[], const ackermann_real nu[], const ackermann_params *p, ackermann_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   out: E[ACKERMANN_NNU*ACKERMANN_NTAU], row-major */
+/*   12 operations */
 void ackermann_input_map(const ackermann_real q[], const ackermann_params *p, ackermann_real E[]);
 
 /* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
@@ -122,28 +156,33 @@ void ackermann_input_map(const ackermann_real q[], const ackermann_params *p, ac
  *   out: h[ACKERMANN_NNU]
  *   out: E[ACKERMANN_NNU*ACKERMANN_NTAU], row-major
  *   out: qdot[ACKERMANN_NQ] = S nu */
+/*   792 operations */
 void ackermann_dynamics(const ackermann_real state[], const ackermann_params *p, ackermann_real H[], ackermann_real h[], ackermann_real E[], ackermann_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: state_dot[ACKERMANN_NX] = [qdot; nudot] */
+/*   816 operations */
 void ackermann_rhs(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   returns the energy in J */
+/*   362 operations */
 ackermann_real ackermann_kinetic_energy(const ackermann_real state[], const ackermann_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   in:  nu[ACKERMANN_NNU] = [v, ddelta]
  *   out: twist[3] = [v_x, v_y, omega] */
+/*   5 operations */
 void ackermann_body_twist(const ackermann_real q[], const ackermann_real nu[], const ackermann_params *p, ackermann_real twist[]);
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   out: beta[NSTEERABLE] = [front_right, front_left] */
+/*   17 operations */
 void ackermann_steering_angles(const ackermann_real q[], const ackermann_params *p, ackermann_real beta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
@@ -155,6 +194,7 @@ void ackermann_steering_angles(const ackermann_real q[], const ackermann_params 
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: lambda[ACKERMANN_NC], one per row of A */
+/*   1818 operations */
 void ackermann_constraint_forces(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -166,6 +206,7 @@ void ackermann_constraint_forces(const ackermann_real state[], const ackermann_r
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: F[2*ACKERMANN_NWHEEL] = [longitudinal, lateral] per wheel */
+/*   1827 operations, with the functions it calls */
 void ackermann_contact_forces(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -176,6 +217,7 @@ void ackermann_contact_forces(const ackermann_real state[], const ackermann_real
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  nudot[ACKERMANN_NNU] = [dv, dddelta]
  *   out: N[ACKERMANN_NWHEEL], one per wheel */
+/*   140 operations */
 void ackermann_normal_loads(const ackermann_real state[], const ackermann_real nudot[], const ackermann_params *p, ackermann_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); more inputs than
@@ -183,6 +225,7 @@ void ackermann_normal_loads(const ackermann_real state[], const ackermann_real n
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  nudot[ACKERMANN_NNU] = [dv, dddelta]
  *   out: tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta] */
+/*   878 operations */
 void ackermann_inverse_dynamics(const ackermann_real state[], const ackermann_real nudot[], const ackermann_params *p, ackermann_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -191,6 +234,7 @@ void ackermann_inverse_dynamics(const ackermann_real state[], const ackermann_re
  *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: Jx[ACKERMANN_NX*ACKERMANN_NX], row-major
  *   out: Jtau[ACKERMANN_NX*ACKERMANN_NTAU], row-major */
+/*   1663 operations */
 void ackermann_rhs_jacobian(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real Jx[], ackermann_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -199,11 +243,13 @@ void ackermann_rhs_jacobian(const ackermann_real state[], const ackermann_real t
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: Jp[ACKERMANN_NX*ACKERMANN_NPARAM], row-major */
+/*   2321 operations */
 void ackermann_rhs_param_jacobian(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   out: dphi[ACKERMANN_NWHEEL] = [dphi_rear_right, dphi_rear_left, dphi_front_right, dphi_front_left] */
+/*   71 operations */
 void ackermann_wheel_speeds(const ackermann_real state[], const ackermann_params *p, ackermann_real dphi[]);
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
@@ -213,6 +259,7 @@ void ackermann_wheel_speeds(const ackermann_real state[], const ackermann_params
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   in:  dphi_measured[ACKERMANN_NSTEER+ACKERMANN_NWHEEL] = [ddelta, dphi_rear_right, dphi_rear_left, dphi_front_right, dphi_front_left]: steering, then wheel rates
  *   out: nu[ACKERMANN_NNU] = [v, ddelta] */
+/*   31 operations */
 void ackermann_odometry(const ackermann_real q[], const ackermann_real dphi_measured[], const ackermann_params *p, ackermann_real nu[]);
 
 #ifdef __cplusplus

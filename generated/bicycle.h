@@ -45,6 +45,31 @@ typedef double bicycle_real;
 #define BICYCLE_DELTA_M 1
 #define BICYCLE_DELTA_S 1
 
+/* The functions of this file, for tools and tests: X(name, function, ops, call_ops) for each, with
+ * ops the operations of its own body and call_ops those with the functions it calls added (what
+ * one call costs), counted as in bicycle.md. */
+#define BICYCLE_FUNCTIONS(X) \
+    X(constraint_matrix, bicycle_constraint_matrix, 15, 15) \
+    X(null_space, bicycle_null_space, 11, 11) \
+    X(velocity_map, bicycle_velocity_map, 2, 2) \
+    X(mass_matrix, bicycle_mass_matrix, 21, 21) \
+    X(bias_forces, bicycle_bias_forces, 11, 11) \
+    X(reduced_mass, bicycle_reduced_mass, 39, 39) \
+    X(reduced_bias, bicycle_reduced_bias, 29, 29) \
+    X(input_map, bicycle_input_map, 2, 2) \
+    X(dynamics, bicycle_dynamics, 66, 66) \
+    X(rhs, bicycle_rhs, 83, 83) \
+    X(kinetic_energy, bicycle_kinetic_energy, 49, 49) \
+    X(body_twist, bicycle_body_twist, 5, 5) \
+    X(steering_angles, bicycle_steering_angles, 1, 1) \
+    X(constraint_forces, bicycle_constraint_forces, 246, 246) \
+    X(contact_forces, bicycle_contact_forces, 5, 251) \
+    X(inverse_dynamics, bicycle_inverse_dynamics, 67, 67) \
+    X(rhs_jacobian, bicycle_rhs_jacobian, 167, 167) \
+    X(rhs_param_jacobian, bicycle_rhs_param_jacobian, 295, 295) \
+    X(wheel_speeds, bicycle_wheel_speeds, 5, 5) \
+    X(odometry, bicycle_odometry, 12, 12)
+
 /* Model parameters, in the model file's order (SI units). */
 typedef struct bicycle_params {
     bicycle_real m_c;  /* [kg] frame and rider mass */
@@ -74,21 +99,25 @@ void bicycle_params_default(bicycle_params *p);
  * every wheel that has one.
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   out: A[BICYCLE_NC*BICYCLE_NQ], row-major */
+/*   15 operations */
 void bicycle_constraint_matrix(const bicycle_real q[], const bicycle_params *p, bicycle_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   out: S[BICYCLE_NQ*BICYCLE_NNU], row-major */
+/*   11 operations */
 void bicycle_null_space(const bicycle_real q[], const bicycle_params *p, bicycle_real S[]);
 
 /* Velocity rows N(q) with nu = N qdot and N S = I.
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   out: N[BICYCLE_NNU*BICYCLE_NQ], row-major */
+/*   2 operations */
 void bicycle_velocity_map(const bicycle_real q[], const bicycle_params *p, bicycle_real N[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   out: M[BICYCLE_NQ*BICYCLE_NQ], row-major, symmetric */
+/*   21 operations */
 void bicycle_mass_matrix(const bicycle_real q[], const bicycle_params *p, bicycle_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
@@ -96,22 +125,26 @@ void bicycle_mass_matrix(const bicycle_real q[], const bicycle_params *p, bicycl
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   in:  qdot[BICYCLE_NQ] = [dx, dy, dtheta, ddelta, dphi_rear, dphi_front]
  *   out: V[BICYCLE_NQ] */
+/*   11 operations */
 void bicycle_bias_forces(const bicycle_real q[], const bicycle_real qdot[], const bicycle_params *p, bicycle_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   out: H[BICYCLE_NNU*BICYCLE_NNU], row-major, symmetric */
+/*   39 operations */
 void bicycle_reduced_mass(const bicycle_real q[], const bicycle_params *p, bicycle_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   in:  nu[BICYCLE_NNU] = [v, ddelta]
  *   out: h[BICYCLE_NNU] */
+/*   29 operations */
 void bicycle_reduced_bias(const bicycle_real q[], const bicycle_real nu[], const bicycle_params *p, bicycle_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   out: E[BICYCLE_NNU*BICYCLE_NTAU], row-major */
+/*   2 operations */
 void bicycle_input_map(const bicycle_real q[], const bicycle_params *p, bicycle_real E[]);
 
 /* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
@@ -121,28 +154,33 @@ void bicycle_input_map(const bicycle_real q[], const bicycle_params *p, bicycle_
  *   out: h[BICYCLE_NNU]
  *   out: E[BICYCLE_NNU*BICYCLE_NTAU], row-major
  *   out: qdot[BICYCLE_NQ] = S nu */
+/*   66 operations */
 void bicycle_dynamics(const bicycle_real state[], const bicycle_params *p, bicycle_real H[], bicycle_real h[], bicycle_real E[], bicycle_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
  *   in:  tau[BICYCLE_NTAU] = [tau_rear, tau_delta]
  *   out: state_dot[BICYCLE_NX] = [qdot; nudot] */
+/*   83 operations */
 void bicycle_rhs(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
  *   returns the energy in J */
+/*   49 operations */
 bicycle_real bicycle_kinetic_energy(const bicycle_real state[], const bicycle_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   in:  nu[BICYCLE_NNU] = [v, ddelta]
  *   out: twist[3] = [v_x, v_y, omega] */
+/*   5 operations */
 void bicycle_body_twist(const bicycle_real q[], const bicycle_real nu[], const bicycle_params *p, bicycle_real twist[]);
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   out: beta[NSTEERABLE] = [front] */
+/*   1 operations */
 void bicycle_steering_angles(const bicycle_real q[], const bicycle_params *p, bicycle_real beta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
@@ -154,6 +192,7 @@ void bicycle_steering_angles(const bicycle_real q[], const bicycle_params *p, bi
  *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
  *   in:  tau[BICYCLE_NTAU] = [tau_rear, tau_delta]
  *   out: lambda[BICYCLE_NC], one per row of A */
+/*   246 operations */
 void bicycle_constraint_forces(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -165,6 +204,7 @@ void bicycle_constraint_forces(const bicycle_real state[], const bicycle_real ta
  *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
  *   in:  tau[BICYCLE_NTAU] = [tau_rear, tau_delta]
  *   out: F[2*BICYCLE_NWHEEL] = [longitudinal, lateral] per wheel */
+/*   251 operations, with the functions it calls */
 void bicycle_contact_forces(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real F[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
@@ -172,6 +212,7 @@ void bicycle_contact_forces(const bicycle_real state[], const bicycle_real tau[]
  *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
  *   in:  nudot[BICYCLE_NNU] = [dv, dddelta]
  *   out: tau[BICYCLE_NTAU] = [tau_rear, tau_delta] */
+/*   67 operations */
 void bicycle_inverse_dynamics(const bicycle_real state[], const bicycle_real nudot[], const bicycle_params *p, bicycle_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -180,6 +221,7 @@ void bicycle_inverse_dynamics(const bicycle_real state[], const bicycle_real nud
  *   in:  tau[BICYCLE_NTAU] = [tau_rear, tau_delta]
  *   out: Jx[BICYCLE_NX*BICYCLE_NX], row-major
  *   out: Jtau[BICYCLE_NX*BICYCLE_NTAU], row-major */
+/*   167 operations */
 void bicycle_rhs_jacobian(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real Jx[], bicycle_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -188,11 +230,13 @@ void bicycle_rhs_jacobian(const bicycle_real state[], const bicycle_real tau[], 
  *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
  *   in:  tau[BICYCLE_NTAU] = [tau_rear, tau_delta]
  *   out: Jp[BICYCLE_NX*BICYCLE_NPARAM], row-major */
+/*   295 operations */
 void bicycle_rhs_param_jacobian(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]
  *   out: dphi[BICYCLE_NWHEEL] = [dphi_rear, dphi_front] */
+/*   5 operations */
 void bicycle_wheel_speeds(const bicycle_real state[], const bicycle_params *p, bicycle_real dphi[]);
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
@@ -202,6 +246,7 @@ void bicycle_wheel_speeds(const bicycle_real state[], const bicycle_params *p, b
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
  *   in:  dphi_measured[BICYCLE_NSTEER+BICYCLE_NWHEEL] = [ddelta, dphi_rear, dphi_front]: steering, then wheel rates
  *   out: nu[BICYCLE_NNU] = [v, ddelta] */
+/*   12 operations */
 void bicycle_odometry(const bicycle_real q[], const bicycle_real dphi_measured[], const bicycle_params *p, bicycle_real nu[]);
 
 #ifdef __cplusplus

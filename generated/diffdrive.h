@@ -45,6 +45,32 @@ typedef double diffdrive_real;
 #define DIFFDRIVE_DELTA_M 2
 #define DIFFDRIVE_DELTA_S 0
 
+/* The functions of this file, for tools and tests: X(name, function, ops, call_ops) for each, with
+ * ops the operations of its own body and call_ops those with the functions it calls added (what
+ * one call costs), counted as in diffdrive.md. */
+#define DIFFDRIVE_FUNCTIONS(X) \
+    X(constraint_matrix, diffdrive_constraint_matrix, 35, 35) \
+    X(null_space, diffdrive_null_space, 29, 29) \
+    X(velocity_map, diffdrive_velocity_map, 2, 2) \
+    X(mass_matrix, diffdrive_mass_matrix, 76, 76) \
+    X(bias_forces, diffdrive_bias_forces, 80, 80) \
+    X(reduced_mass, diffdrive_reduced_mass, 56, 56) \
+    X(reduced_bias, diffdrive_reduced_bias, 106, 106) \
+    X(input_map, diffdrive_input_map, 3, 3) \
+    X(dynamics, diffdrive_dynamics, 183, 183) \
+    X(rhs, diffdrive_rhs, 199, 199) \
+    X(kinetic_energy, diffdrive_kinetic_energy, 63, 63) \
+    X(body_twist, diffdrive_body_twist, 0, 0) \
+    X(steering_angles, diffdrive_steering_angles, 0, 0) \
+    X(constraint_forces, diffdrive_constraint_forces, 1195, 1195) \
+    X(contact_forces, diffdrive_contact_forces, 9, 1204) \
+    X(normal_loads, diffdrive_normal_loads, 132, 132) \
+    X(inverse_dynamics, diffdrive_inverse_dynamics, 185, 185) \
+    X(rhs_jacobian, diffdrive_rhs_jacobian, 424, 424) \
+    X(rhs_param_jacobian, diffdrive_rhs_param_jacobian, 954, 954) \
+    X(wheel_speeds, diffdrive_wheel_speeds, 23, 23) \
+    X(odometry, diffdrive_odometry, 55, 55)
+
 /* Model parameters, in the model file's order (SI units). */
 typedef struct diffdrive_params {
     diffdrive_real m_c;  /* [kg] platform mass */
@@ -79,21 +105,25 @@ void diffdrive_params_default(diffdrive_params *p);
  * every wheel that has one.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: A[DIFFDRIVE_NC*DIFFDRIVE_NQ], row-major */
+/*   35 operations */
 void diffdrive_constraint_matrix(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: S[DIFFDRIVE_NQ*DIFFDRIVE_NNU], row-major */
+/*   29 operations */
 void diffdrive_null_space(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real S[]);
 
 /* Velocity rows N(q) with nu = N qdot and N S = I.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: N[DIFFDRIVE_NNU*DIFFDRIVE_NQ], row-major */
+/*   2 operations */
 void diffdrive_velocity_map(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real N[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: M[DIFFDRIVE_NQ*DIFFDRIVE_NQ], row-major, symmetric */
+/*   76 operations */
 void diffdrive_mass_matrix(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
@@ -101,22 +131,26 @@ void diffdrive_mass_matrix(const diffdrive_real q[], const diffdrive_params *p, 
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   in:  qdot[DIFFDRIVE_NQ] = [dx, dy, dtheta, dbeta_front, dbeta_back, dphi_right, dphi_left, dphi_front, dphi_back]
  *   out: V[DIFFDRIVE_NQ] */
+/*   80 operations */
 void diffdrive_bias_forces(const diffdrive_real q[], const diffdrive_real qdot[], const diffdrive_params *p, diffdrive_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: H[DIFFDRIVE_NNU*DIFFDRIVE_NNU], row-major, symmetric */
+/*   56 operations */
 void diffdrive_reduced_mass(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   in:  nu[DIFFDRIVE_NNU] = [v, omega]
  *   out: h[DIFFDRIVE_NNU] */
+/*   106 operations */
 void diffdrive_reduced_bias(const diffdrive_real q[], const diffdrive_real nu[], const diffdrive_params *p, diffdrive_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: E[DIFFDRIVE_NNU*DIFFDRIVE_NTAU], row-major */
+/*   3 operations */
 void diffdrive_input_map(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real E[]);
 
 /* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
@@ -126,29 +160,34 @@ void diffdrive_input_map(const diffdrive_real q[], const diffdrive_params *p, di
  *   out: h[DIFFDRIVE_NNU]
  *   out: E[DIFFDRIVE_NNU*DIFFDRIVE_NTAU], row-major
  *   out: qdot[DIFFDRIVE_NQ] = S nu */
+/*   183 operations */
 void diffdrive_dynamics(const diffdrive_real state[], const diffdrive_params *p, diffdrive_real H[], diffdrive_real h[], diffdrive_real E[], diffdrive_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: state_dot[DIFFDRIVE_NX] = [qdot; nudot] */
+/*   199 operations */
 void diffdrive_rhs(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   returns the energy in J */
+/*   63 operations */
 diffdrive_real diffdrive_kinetic_energy(const diffdrive_real state[], const diffdrive_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   in:  nu[DIFFDRIVE_NNU] = [v, omega]
  *   out: twist[3] = [v_x, v_y, omega] */
+/*   0 operations */
 void diffdrive_body_twist(const diffdrive_real q[], const diffdrive_real nu[], const diffdrive_params *p, diffdrive_real twist[]);
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   out: beta[NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
+/*   0 operations */
 void diffdrive_steering_angles(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real beta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
@@ -160,6 +199,7 @@ void diffdrive_steering_angles(const diffdrive_real q[], const diffdrive_params 
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: lambda[DIFFDRIVE_NC], one per row of A */
+/*   1195 operations */
 void diffdrive_constraint_forces(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -171,6 +211,7 @@ void diffdrive_constraint_forces(const diffdrive_real state[], const diffdrive_r
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: F[2*DIFFDRIVE_NWHEEL] = [longitudinal, lateral] per wheel */
+/*   1204 operations, with the functions it calls */
 void diffdrive_contact_forces(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -181,6 +222,7 @@ void diffdrive_contact_forces(const diffdrive_real state[], const diffdrive_real
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  nudot[DIFFDRIVE_NNU] = [dv, domega]
  *   out: N[DIFFDRIVE_NWHEEL], one per wheel */
+/*   132 operations */
 void diffdrive_normal_loads(const diffdrive_real state[], const diffdrive_real nudot[], const diffdrive_params *p, diffdrive_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
@@ -188,6 +230,7 @@ void diffdrive_normal_loads(const diffdrive_real state[], const diffdrive_real n
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  nudot[DIFFDRIVE_NNU] = [dv, domega]
  *   out: tau[DIFFDRIVE_NTAU] = [tau_right, tau_left] */
+/*   185 operations */
 void diffdrive_inverse_dynamics(const diffdrive_real state[], const diffdrive_real nudot[], const diffdrive_params *p, diffdrive_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -196,6 +239,7 @@ void diffdrive_inverse_dynamics(const diffdrive_real state[], const diffdrive_re
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: Jx[DIFFDRIVE_NX*DIFFDRIVE_NX], row-major
  *   out: Jtau[DIFFDRIVE_NX*DIFFDRIVE_NTAU], row-major */
+/*   424 operations */
 void diffdrive_rhs_jacobian(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real Jx[], diffdrive_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -204,11 +248,13 @@ void diffdrive_rhs_jacobian(const diffdrive_real state[], const diffdrive_real t
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: Jp[DIFFDRIVE_NX*DIFFDRIVE_NPARAM], row-major */
+/*   954 operations */
 void diffdrive_rhs_param_jacobian(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   out: dphi[DIFFDRIVE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_back] */
+/*   23 operations */
 void diffdrive_wheel_speeds(const diffdrive_real state[], const diffdrive_params *p, diffdrive_real dphi[]);
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
@@ -218,6 +264,7 @@ void diffdrive_wheel_speeds(const diffdrive_real state[], const diffdrive_params
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
  *   in:  dphi_measured[DIFFDRIVE_NSTEER+DIFFDRIVE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_back]: steering, then wheel rates
  *   out: nu[DIFFDRIVE_NNU] = [v, omega] */
+/*   55 operations */
 void diffdrive_odometry(const diffdrive_real q[], const diffdrive_real dphi_measured[], const diffdrive_params *p, diffdrive_real nu[]);
 
 #ifdef __cplusplus

@@ -46,6 +46,32 @@ typedef double hilare_real;
 #define HILARE_DELTA_M 2
 #define HILARE_DELTA_S 0
 
+/* The functions of this file, for tools and tests: X(name, function, ops, call_ops) for each, with
+ * ops the operations of its own body and call_ops those with the functions it calls added (what
+ * one call costs), counted as in hilare.md. */
+#define HILARE_FUNCTIONS(X) \
+    X(constraint_matrix, hilare_constraint_matrix, 18, 18) \
+    X(null_space, hilare_null_space, 20, 20) \
+    X(velocity_map, hilare_velocity_map, 3, 3) \
+    X(mass_matrix, hilare_mass_matrix, 38, 38) \
+    X(bias_forces, hilare_bias_forces, 44, 44) \
+    X(reduced_mass, hilare_reduced_mass, 34, 34) \
+    X(reduced_bias, hilare_reduced_bias, 71, 71) \
+    X(input_map, hilare_input_map, 5, 5) \
+    X(dynamics, hilare_dynamics, 118, 118) \
+    X(rhs, hilare_rhs, 137, 137) \
+    X(kinetic_energy, hilare_kinetic_energy, 41, 41) \
+    X(body_twist, hilare_body_twist, 0, 0) \
+    X(steering_angles, hilare_steering_angles, 0, 0) \
+    X(constraint_forces, hilare_constraint_forces, 598, 598) \
+    X(contact_forces, hilare_contact_forces, 7, 605) \
+    X(normal_loads, hilare_normal_loads, 36, 36) \
+    X(inverse_dynamics, hilare_inverse_dynamics, 132, 132) \
+    X(rhs_jacobian, hilare_rhs_jacobian, 278, 278) \
+    X(rhs_param_jacobian, hilare_rhs_param_jacobian, 612, 612) \
+    X(wheel_speeds, hilare_wheel_speeds, 14, 14) \
+    X(odometry, hilare_odometry, 57, 57)
+
 /* Model parameters, in the model file's order (SI units). */
 typedef struct hilare_params {
     hilare_real m_c;  /* [kg] mass of the mobile platform (paper, sec. 4) */
@@ -74,22 +100,26 @@ void hilare_params_default(hilare_params *p);
  * no-slip row of every wheel that has one.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: A[HILARE_NC*HILARE_NQ], row-major */
+/*   18 operations */
 void hilare_constraint_matrix(const hilare_real q[], const hilare_params *p, hilare_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu (paper eq. 12).
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: S[HILARE_NQ*HILARE_NNU], row-major */
+/*   20 operations */
 void hilare_null_space(const hilare_real q[], const hilare_params *p, hilare_real S[]);
 
 /* Velocity rows N(q) with nu = N qdot and N S = I.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: N[HILARE_NNU*HILARE_NQ], row-major */
+/*   3 operations */
 void hilare_velocity_map(const hilare_real q[], const hilare_params *p, hilare_real N[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda
  * (paper eq. 2).
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: M[HILARE_NQ*HILARE_NQ], row-major, symmetric */
+/*   38 operations */
 void hilare_mass_matrix(const hilare_real q[], const hilare_params *p, hilare_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
@@ -97,22 +127,26 @@ void hilare_mass_matrix(const hilare_real q[], const hilare_params *p, hilare_re
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  qdot[HILARE_NQ] = [dx, dy, dtheta, dbeta_castor, dphi_right, dphi_left, dphi_castor]
  *   out: V[HILARE_NQ] */
+/*   44 operations */
 void hilare_bias_forces(const hilare_real q[], const hilare_real qdot[], const hilare_params *p, hilare_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form (paper eq. 3).
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: H[HILARE_NNU*HILARE_NNU], row-major, symmetric */
+/*   34 operations */
 void hilare_reduced_mass(const hilare_real q[], const hilare_params *p, hilare_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  nu[HILARE_NNU] = [v, omega]
  *   out: h[HILARE_NNU] */
+/*   71 operations */
 void hilare_reduced_bias(const hilare_real q[], const hilare_real nu[], const hilare_params *p, hilare_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: E[HILARE_NNU*HILARE_NTAU], row-major */
+/*   5 operations */
 void hilare_input_map(const hilare_real q[], const hilare_params *p, hilare_real E[]);
 
 /* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
@@ -122,6 +156,7 @@ void hilare_input_map(const hilare_real q[], const hilare_params *p, hilare_real
  *   out: h[HILARE_NNU]
  *   out: E[HILARE_NNU*HILARE_NTAU], row-major
  *   out: qdot[HILARE_NQ] = S nu */
+/*   118 operations */
 void hilare_dynamics(const hilare_real state[], const hilare_params *p, hilare_real H[], hilare_real h[], hilare_real E[], hilare_real qdot[]);
 
 /* State-space right-hand side (paper eq. 3), written with S^T B: state_dot = [S nu; H^-1 (E tau -
@@ -129,23 +164,27 @@ void hilare_dynamics(const hilare_real state[], const hilare_params *p, hilare_r
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
  *   out: state_dot[HILARE_NX] = [qdot; nudot] */
+/*   137 operations */
 void hilare_rhs(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   returns the energy in J */
+/*   41 operations */
 hilare_real hilare_kinetic_energy(const hilare_real state[], const hilare_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  nu[HILARE_NNU] = [v, omega]
  *   out: twist[3] = [v_x, v_y, omega] */
+/*   0 operations */
 void hilare_body_twist(const hilare_real q[], const hilare_real nu[], const hilare_params *p, hilare_real twist[]);
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: beta[NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
+/*   0 operations */
 void hilare_steering_angles(const hilare_real q[], const hilare_params *p, hilare_real beta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
@@ -157,6 +196,7 @@ void hilare_steering_angles(const hilare_real q[], const hilare_params *p, hilar
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
  *   out: lambda[HILARE_NC], one per row of A */
+/*   598 operations */
 void hilare_constraint_forces(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -168,6 +208,7 @@ void hilare_constraint_forces(const hilare_real state[], const hilare_real tau[]
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
  *   out: F[2*HILARE_NWHEEL] = [longitudinal, lateral] per wheel */
+/*   605 operations, with the functions it calls */
 void hilare_contact_forces(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -178,6 +219,7 @@ void hilare_contact_forces(const hilare_real state[], const hilare_real tau[], c
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  nudot[HILARE_NNU] = [dv, domega]
  *   out: N[HILARE_NWHEEL], one per wheel */
+/*   36 operations */
 void hilare_normal_loads(const hilare_real state[], const hilare_real nudot[], const hilare_params *p, hilare_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
@@ -185,6 +227,7 @@ void hilare_normal_loads(const hilare_real state[], const hilare_real nudot[], c
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  nudot[HILARE_NNU] = [dv, domega]
  *   out: tau[HILARE_NTAU] = [tau_right, tau_left] */
+/*   132 operations */
 void hilare_inverse_dynamics(const hilare_real state[], const hilare_real nudot[], const hilare_params *p, hilare_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -193,6 +236,7 @@ void hilare_inverse_dynamics(const hilare_real state[], const hilare_real nudot[
  *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
  *   out: Jx[HILARE_NX*HILARE_NX], row-major
  *   out: Jtau[HILARE_NX*HILARE_NTAU], row-major */
+/*   278 operations */
 void hilare_rhs_jacobian(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real Jx[], hilare_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -201,11 +245,13 @@ void hilare_rhs_jacobian(const hilare_real state[], const hilare_real tau[], con
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[HILARE_NTAU] = [tau_right, tau_left]
  *   out: Jp[HILARE_NX*HILARE_NPARAM], row-major */
+/*   612 operations */
 void hilare_rhs_param_jacobian(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   out: dphi[HILARE_NWHEEL] = [dphi_right, dphi_left, dphi_castor] */
+/*   14 operations */
 void hilare_wheel_speeds(const hilare_real state[], const hilare_params *p, hilare_real dphi[]);
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
@@ -215,6 +261,7 @@ void hilare_wheel_speeds(const hilare_real state[], const hilare_params *p, hila
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  dphi_measured[HILARE_NSTEER+HILARE_NWHEEL] = [dphi_right, dphi_left, dphi_castor]: steering, then wheel rates
  *   out: nu[HILARE_NNU] = [v, omega] */
+/*   57 operations */
 void hilare_odometry(const hilare_real q[], const hilare_real dphi_measured[], const hilare_params *p, hilare_real nu[]);
 
 #ifdef __cplusplus

@@ -45,6 +45,32 @@ typedef double mecanum4_real;
 #define MECANUM4_DELTA_M 3
 #define MECANUM4_DELTA_S 0
 
+/* The functions of this file, for tools and tests: X(name, function, ops, call_ops) for each, with
+ * ops the operations of its own body and call_ops those with the functions it calls added (what
+ * one call costs), counted as in mecanum4.md. */
+#define MECANUM4_FUNCTIONS(X) \
+    X(constraint_matrix, mecanum4_constraint_matrix, 40, 40) \
+    X(null_space, mecanum4_null_space, 10, 10) \
+    X(velocity_map, mecanum4_velocity_map, 3, 3) \
+    X(mass_matrix, mecanum4_mass_matrix, 12, 12) \
+    X(bias_forces, mecanum4_bias_forces, 0, 0) \
+    X(reduced_mass, mecanum4_reduced_mass, 26, 26) \
+    X(reduced_bias, mecanum4_reduced_bias, 6, 6) \
+    X(input_map, mecanum4_input_map, 7, 7) \
+    X(dynamics, mecanum4_dynamics, 60, 60) \
+    X(rhs, mecanum4_rhs, 83, 83) \
+    X(kinetic_energy, mecanum4_kinetic_energy, 37, 37) \
+    X(body_twist, mecanum4_body_twist, 0, 0) \
+    X(steering_angles, mecanum4_steering_angles, 0, 0) \
+    X(constraint_forces, mecanum4_constraint_forces, 255, 255) \
+    X(contact_forces, mecanum4_contact_forces, 5, 260) \
+    X(normal_loads, mecanum4_normal_loads, 192, 192) \
+    X(inverse_dynamics, mecanum4_inverse_dynamics, 142, 142) \
+    X(rhs_jacobian, mecanum4_rhs_jacobian, 62, 62) \
+    X(rhs_param_jacobian, mecanum4_rhs_param_jacobian, 171, 171) \
+    X(wheel_speeds, mecanum4_wheel_speeds, 16, 16) \
+    X(odometry, mecanum4_odometry, 174, 174)
+
 /* Model parameters, in the model file's order (SI units). */
 typedef struct mecanum4_params {
     mecanum4_real m_c;  /* [kg] platform mass */
@@ -73,21 +99,25 @@ void mecanum4_params_default(mecanum4_params *p);
  * every wheel that has one.
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   out: A[MECANUM4_NC*MECANUM4_NQ], row-major */
+/*   40 operations */
 void mecanum4_constraint_matrix(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   out: S[MECANUM4_NQ*MECANUM4_NNU], row-major */
+/*   10 operations */
 void mecanum4_null_space(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real S[]);
 
 /* Velocity rows N(q) with nu = N qdot and N S = I.
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   out: N[MECANUM4_NNU*MECANUM4_NQ], row-major */
+/*   3 operations */
 void mecanum4_velocity_map(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real N[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   out: M[MECANUM4_NQ*MECANUM4_NQ], row-major, symmetric */
+/*   12 operations */
 void mecanum4_mass_matrix(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
@@ -95,22 +125,26 @@ void mecanum4_mass_matrix(const mecanum4_real q[], const mecanum4_params *p, mec
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   in:  qdot[MECANUM4_NQ] = [dx, dy, dtheta, dphi_front_left, dphi_front_right, dphi_rear_left, dphi_rear_right]
  *   out: V[MECANUM4_NQ] */
+/*   0 operations */
 void mecanum4_bias_forces(const mecanum4_real q[], const mecanum4_real qdot[], const mecanum4_params *p, mecanum4_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   out: H[MECANUM4_NNU*MECANUM4_NNU], row-major, symmetric */
+/*   26 operations */
 void mecanum4_reduced_mass(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   in:  nu[MECANUM4_NNU] = [v_x, v_y, omega]
  *   out: h[MECANUM4_NNU] */
+/*   6 operations */
 void mecanum4_reduced_bias(const mecanum4_real q[], const mecanum4_real nu[], const mecanum4_params *p, mecanum4_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   out: E[MECANUM4_NNU*MECANUM4_NTAU], row-major */
+/*   7 operations */
 void mecanum4_input_map(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real E[]);
 
 /* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
@@ -120,29 +154,34 @@ void mecanum4_input_map(const mecanum4_real q[], const mecanum4_params *p, mecan
  *   out: h[MECANUM4_NNU]
  *   out: E[MECANUM4_NNU*MECANUM4_NTAU], row-major
  *   out: qdot[MECANUM4_NQ] = S nu */
+/*   60 operations */
 void mecanum4_dynamics(const mecanum4_real state[], const mecanum4_params *p, mecanum4_real H[], mecanum4_real h[], mecanum4_real E[], mecanum4_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
  *   in:  tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right]
  *   out: state_dot[MECANUM4_NX] = [qdot; nudot] */
+/*   83 operations */
 void mecanum4_rhs(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
  *   returns the energy in J */
+/*   37 operations */
 mecanum4_real mecanum4_kinetic_energy(const mecanum4_real state[], const mecanum4_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   in:  nu[MECANUM4_NNU] = [v_x, v_y, omega]
  *   out: twist[3] = [v_x, v_y, omega] */
+/*   0 operations */
 void mecanum4_body_twist(const mecanum4_real q[], const mecanum4_real nu[], const mecanum4_params *p, mecanum4_real twist[]);
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   out: beta[NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
+/*   0 operations */
 void mecanum4_steering_angles(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real beta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
@@ -154,6 +193,7 @@ void mecanum4_steering_angles(const mecanum4_real q[], const mecanum4_params *p,
  *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
  *   in:  tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right]
  *   out: lambda[MECANUM4_NC], one per row of A */
+/*   255 operations */
 void mecanum4_constraint_forces(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -165,6 +205,7 @@ void mecanum4_constraint_forces(const mecanum4_real state[], const mecanum4_real
  *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
  *   in:  tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right]
  *   out: F[2*MECANUM4_NWHEEL] = [longitudinal, lateral] per wheel */
+/*   260 operations, with the functions it calls */
 void mecanum4_contact_forces(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -175,6 +216,7 @@ void mecanum4_contact_forces(const mecanum4_real state[], const mecanum4_real ta
  *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
  *   in:  nudot[MECANUM4_NNU] = [dv_x, dv_y, domega]
  *   out: N[MECANUM4_NWHEEL], one per wheel */
+/*   192 operations */
 void mecanum4_normal_loads(const mecanum4_real state[], const mecanum4_real nudot[], const mecanum4_params *p, mecanum4_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); more inputs than
@@ -182,6 +224,7 @@ void mecanum4_normal_loads(const mecanum4_real state[], const mecanum4_real nudo
  *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
  *   in:  nudot[MECANUM4_NNU] = [dv_x, dv_y, domega]
  *   out: tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right] */
+/*   142 operations */
 void mecanum4_inverse_dynamics(const mecanum4_real state[], const mecanum4_real nudot[], const mecanum4_params *p, mecanum4_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -190,6 +233,7 @@ void mecanum4_inverse_dynamics(const mecanum4_real state[], const mecanum4_real 
  *   in:  tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right]
  *   out: Jx[MECANUM4_NX*MECANUM4_NX], row-major
  *   out: Jtau[MECANUM4_NX*MECANUM4_NTAU], row-major */
+/*   62 operations */
 void mecanum4_rhs_jacobian(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real Jx[], mecanum4_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -198,11 +242,13 @@ void mecanum4_rhs_jacobian(const mecanum4_real state[], const mecanum4_real tau[
  *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
  *   in:  tau[MECANUM4_NTAU] = [tau_front_left, tau_front_right, tau_rear_left, tau_rear_right]
  *   out: Jp[MECANUM4_NX*MECANUM4_NPARAM], row-major */
+/*   171 operations */
 void mecanum4_rhs_param_jacobian(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]
  *   out: dphi[MECANUM4_NWHEEL] = [dphi_front_left, dphi_front_right, dphi_rear_left, dphi_rear_right] */
+/*   16 operations */
 void mecanum4_wheel_speeds(const mecanum4_real state[], const mecanum4_params *p, mecanum4_real dphi[]);
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
@@ -212,6 +258,7 @@ void mecanum4_wheel_speeds(const mecanum4_real state[], const mecanum4_params *p
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
  *   in:  dphi_measured[MECANUM4_NSTEER+MECANUM4_NWHEEL] = [dphi_front_left, dphi_front_right, dphi_rear_left, dphi_rear_right]: steering, then wheel rates
  *   out: nu[MECANUM4_NNU] = [v_x, v_y, omega] */
+/*   174 operations */
 void mecanum4_odometry(const mecanum4_real q[], const mecanum4_real dphi_measured[], const mecanum4_params *p, mecanum4_real nu[]);
 
 #ifdef __cplusplus

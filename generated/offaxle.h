@@ -45,6 +45,32 @@ typedef double offaxle_real;
 #define OFFAXLE_DELTA_M 2
 #define OFFAXLE_DELTA_S 0
 
+/* The functions of this file, for tools and tests: X(name, function, ops, call_ops) for each, with
+ * ops the operations of its own body and call_ops those with the functions it calls added (what
+ * one call costs), counted as in offaxle.md. */
+#define OFFAXLE_FUNCTIONS(X) \
+    X(constraint_matrix, offaxle_constraint_matrix, 68, 68) \
+    X(null_space, offaxle_null_space, 83, 83) \
+    X(velocity_map, offaxle_velocity_map, 2, 2) \
+    X(mass_matrix, offaxle_mass_matrix, 133, 133) \
+    X(bias_forces, offaxle_bias_forces, 137, 137) \
+    X(reduced_mass, offaxle_reduced_mass, 109, 109) \
+    X(reduced_bias, offaxle_reduced_bias, 536, 536) \
+    X(input_map, offaxle_input_map, 3, 3) \
+    X(dynamics, offaxle_dynamics, 696, 696) \
+    X(rhs, offaxle_rhs, 717, 717) \
+    X(kinetic_energy, offaxle_kinetic_energy, 118, 118) \
+    X(body_twist, offaxle_body_twist, 2, 2) \
+    X(steering_angles, offaxle_steering_angles, 0, 0) \
+    X(constraint_forces, offaxle_constraint_forces, 2809, 2809) \
+    X(contact_forces, offaxle_contact_forces, 11, 2820) \
+    X(normal_loads, offaxle_normal_loads, 214, 214) \
+    X(inverse_dynamics, offaxle_inverse_dynamics, 646, 646) \
+    X(rhs_jacobian, offaxle_rhs_jacobian, 1240, 1240) \
+    X(rhs_param_jacobian, offaxle_rhs_param_jacobian, 3230, 3230) \
+    X(wheel_speeds, offaxle_wheel_speeds, 53, 53) \
+    X(odometry, offaxle_odometry, 55, 55)
+
 /* Model parameters, in the model file's order (SI units). */
 typedef struct offaxle_params {
     offaxle_real m_c;  /* [kg] platform mass */
@@ -79,21 +105,25 @@ void offaxle_params_default(offaxle_params *p);
  * every wheel that has one.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: A[OFFAXLE_NC*OFFAXLE_NQ], row-major */
+/*   68 operations */
 void offaxle_constraint_matrix(const offaxle_real q[], const offaxle_params *p, offaxle_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: S[OFFAXLE_NQ*OFFAXLE_NNU], row-major */
+/*   83 operations */
 void offaxle_null_space(const offaxle_real q[], const offaxle_params *p, offaxle_real S[]);
 
 /* Velocity rows N(q) with nu = N qdot and N S = I.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: N[OFFAXLE_NNU*OFFAXLE_NQ], row-major */
+/*   2 operations */
 void offaxle_velocity_map(const offaxle_real q[], const offaxle_params *p, offaxle_real N[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: M[OFFAXLE_NQ*OFFAXLE_NQ], row-major, symmetric */
+/*   133 operations */
 void offaxle_mass_matrix(const offaxle_real q[], const offaxle_params *p, offaxle_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
@@ -101,22 +131,26 @@ void offaxle_mass_matrix(const offaxle_real q[], const offaxle_params *p, offaxl
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   in:  qdot[OFFAXLE_NQ] = [dx, dy, dtheta, dbeta_front, dbeta_rear_right, dbeta_rear_left, dphi_right, dphi_left, dphi_front, dphi_rear_right, dphi_rear_left]
  *   out: V[OFFAXLE_NQ] */
+/*   137 operations */
 void offaxle_bias_forces(const offaxle_real q[], const offaxle_real qdot[], const offaxle_params *p, offaxle_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: H[OFFAXLE_NNU*OFFAXLE_NNU], row-major, symmetric */
+/*   109 operations */
 void offaxle_reduced_mass(const offaxle_real q[], const offaxle_params *p, offaxle_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   in:  nu[OFFAXLE_NNU] = [v, omega]
  *   out: h[OFFAXLE_NNU] */
+/*   536 operations */
 void offaxle_reduced_bias(const offaxle_real q[], const offaxle_real nu[], const offaxle_params *p, offaxle_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: E[OFFAXLE_NNU*OFFAXLE_NTAU], row-major */
+/*   3 operations */
 void offaxle_input_map(const offaxle_real q[], const offaxle_params *p, offaxle_real E[]);
 
 /* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
@@ -126,29 +160,34 @@ void offaxle_input_map(const offaxle_real q[], const offaxle_params *p, offaxle_
  *   out: h[OFFAXLE_NNU]
  *   out: E[OFFAXLE_NNU*OFFAXLE_NTAU], row-major
  *   out: qdot[OFFAXLE_NQ] = S nu */
+/*   696 operations */
 void offaxle_dynamics(const offaxle_real state[], const offaxle_params *p, offaxle_real H[], offaxle_real h[], offaxle_real E[], offaxle_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: state_dot[OFFAXLE_NX] = [qdot; nudot] */
+/*   717 operations */
 void offaxle_rhs(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   returns the energy in J */
+/*   118 operations */
 offaxle_real offaxle_kinetic_energy(const offaxle_real state[], const offaxle_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   in:  nu[OFFAXLE_NNU] = [v, omega]
  *   out: twist[3] = [v_x, v_y, omega] */
+/*   2 operations */
 void offaxle_body_twist(const offaxle_real q[], const offaxle_real nu[], const offaxle_params *p, offaxle_real twist[]);
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   out: beta[NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
+/*   0 operations */
 void offaxle_steering_angles(const offaxle_real q[], const offaxle_params *p, offaxle_real beta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
@@ -160,6 +199,7 @@ void offaxle_steering_angles(const offaxle_real q[], const offaxle_params *p, of
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: lambda[OFFAXLE_NC], one per row of A */
+/*   2809 operations */
 void offaxle_constraint_forces(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -171,6 +211,7 @@ void offaxle_constraint_forces(const offaxle_real state[], const offaxle_real ta
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: F[2*OFFAXLE_NWHEEL] = [longitudinal, lateral] per wheel */
+/*   2820 operations, with the functions it calls */
 void offaxle_contact_forces(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -181,6 +222,7 @@ void offaxle_contact_forces(const offaxle_real state[], const offaxle_real tau[]
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  nudot[OFFAXLE_NNU] = [dv, domega]
  *   out: N[OFFAXLE_NWHEEL], one per wheel */
+/*   214 operations */
 void offaxle_normal_loads(const offaxle_real state[], const offaxle_real nudot[], const offaxle_params *p, offaxle_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
@@ -188,6 +230,7 @@ void offaxle_normal_loads(const offaxle_real state[], const offaxle_real nudot[]
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  nudot[OFFAXLE_NNU] = [dv, domega]
  *   out: tau[OFFAXLE_NTAU] = [tau_right, tau_left] */
+/*   646 operations */
 void offaxle_inverse_dynamics(const offaxle_real state[], const offaxle_real nudot[], const offaxle_params *p, offaxle_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -196,6 +239,7 @@ void offaxle_inverse_dynamics(const offaxle_real state[], const offaxle_real nud
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: Jx[OFFAXLE_NX*OFFAXLE_NX], row-major
  *   out: Jtau[OFFAXLE_NX*OFFAXLE_NTAU], row-major */
+/*   1240 operations */
 void offaxle_rhs_jacobian(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real Jx[], offaxle_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -204,11 +248,13 @@ void offaxle_rhs_jacobian(const offaxle_real state[], const offaxle_real tau[], 
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: Jp[OFFAXLE_NX*OFFAXLE_NPARAM], row-major */
+/*   3230 operations */
 void offaxle_rhs_param_jacobian(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   out: dphi[OFFAXLE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_rear_right, dphi_rear_left] */
+/*   53 operations */
 void offaxle_wheel_speeds(const offaxle_real state[], const offaxle_params *p, offaxle_real dphi[]);
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
@@ -218,6 +264,7 @@ void offaxle_wheel_speeds(const offaxle_real state[], const offaxle_params *p, o
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
  *   in:  dphi_measured[OFFAXLE_NSTEER+OFFAXLE_NWHEEL] = [dphi_right, dphi_left, dphi_front, dphi_rear_right, dphi_rear_left]: steering, then wheel rates
  *   out: nu[OFFAXLE_NNU] = [v, omega] */
+/*   55 operations */
 void offaxle_odometry(const offaxle_real q[], const offaxle_real dphi_measured[], const offaxle_params *p, offaxle_real nu[]);
 
 #ifdef __cplusplus

@@ -45,6 +45,32 @@ typedef double omni3_real;
 #define OMNI3_DELTA_M 3
 #define OMNI3_DELTA_S 0
 
+/* The functions of this file, for tools and tests: X(name, function, ops, call_ops) for each, with
+ * ops the operations of its own body and call_ops those with the functions it calls added (what
+ * one call costs), counted as in omni3.md. */
+#define OMNI3_FUNCTIONS(X) \
+    X(constraint_matrix, omni3_constraint_matrix, 20, 20) \
+    X(null_space, omni3_null_space, 16, 16) \
+    X(velocity_map, omni3_velocity_map, 3, 3) \
+    X(mass_matrix, omni3_mass_matrix, 8, 8) \
+    X(bias_forces, omni3_bias_forces, 0, 0) \
+    X(reduced_mass, omni3_reduced_mass, 15, 15) \
+    X(reduced_bias, omni3_reduced_bias, 6, 6) \
+    X(input_map, omni3_input_map, 13, 13) \
+    X(dynamics, omni3_dynamics, 56, 56) \
+    X(rhs, omni3_rhs, 71, 71) \
+    X(kinetic_energy, omni3_kinetic_energy, 27, 27) \
+    X(body_twist, omni3_body_twist, 0, 0) \
+    X(steering_angles, omni3_steering_angles, 0, 0) \
+    X(constraint_forces, omni3_constraint_forces, 164, 164) \
+    X(contact_forces, omni3_contact_forces, 4, 168) \
+    X(normal_loads, omni3_normal_loads, 5, 5) \
+    X(inverse_dynamics, omni3_inverse_dynamics, 111, 111) \
+    X(rhs_jacobian, omni3_rhs_jacobian, 62, 62) \
+    X(rhs_param_jacobian, omni3_rhs_param_jacobian, 143, 143) \
+    X(wheel_speeds, omni3_wheel_speeds, 18, 18) \
+    X(odometry, omni3_odometry, 136, 136)
+
 /* Model parameters, in the model file's order (SI units). */
 typedef struct omni3_params {
     omni3_real m_c;  /* [kg] platform mass */
@@ -72,21 +98,25 @@ void omni3_params_default(omni3_params *p);
  * every wheel that has one.
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   out: A[OMNI3_NC*OMNI3_NQ], row-major */
+/*   20 operations */
 void omni3_constraint_matrix(const omni3_real q[], const omni3_params *p, omni3_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   out: S[OMNI3_NQ*OMNI3_NNU], row-major */
+/*   16 operations */
 void omni3_null_space(const omni3_real q[], const omni3_params *p, omni3_real S[]);
 
 /* Velocity rows N(q) with nu = N qdot and N S = I.
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   out: N[OMNI3_NNU*OMNI3_NQ], row-major */
+/*   3 operations */
 void omni3_velocity_map(const omni3_real q[], const omni3_params *p, omni3_real N[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   out: M[OMNI3_NQ*OMNI3_NQ], row-major, symmetric */
+/*   8 operations */
 void omni3_mass_matrix(const omni3_real q[], const omni3_params *p, omni3_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
@@ -94,22 +124,26 @@ void omni3_mass_matrix(const omni3_real q[], const omni3_params *p, omni3_real M
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   in:  qdot[OMNI3_NQ] = [dx, dy, dtheta, dphi_w1, dphi_w2, dphi_w3]
  *   out: V[OMNI3_NQ] */
+/*   0 operations */
 void omni3_bias_forces(const omni3_real q[], const omni3_real qdot[], const omni3_params *p, omni3_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   out: H[OMNI3_NNU*OMNI3_NNU], row-major, symmetric */
+/*   15 operations */
 void omni3_reduced_mass(const omni3_real q[], const omni3_params *p, omni3_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   in:  nu[OMNI3_NNU] = [v_x, v_y, omega]
  *   out: h[OMNI3_NNU] */
+/*   6 operations */
 void omni3_reduced_bias(const omni3_real q[], const omni3_real nu[], const omni3_params *p, omni3_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   out: E[OMNI3_NNU*OMNI3_NTAU], row-major */
+/*   13 operations */
 void omni3_input_map(const omni3_real q[], const omni3_params *p, omni3_real E[]);
 
 /* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
@@ -119,29 +153,34 @@ void omni3_input_map(const omni3_real q[], const omni3_params *p, omni3_real E[]
  *   out: h[OMNI3_NNU]
  *   out: E[OMNI3_NNU*OMNI3_NTAU], row-major
  *   out: qdot[OMNI3_NQ] = S nu */
+/*   56 operations */
 void omni3_dynamics(const omni3_real state[], const omni3_params *p, omni3_real H[], omni3_real h[], omni3_real E[], omni3_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
  *   in:  tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3]
  *   out: state_dot[OMNI3_NX] = [qdot; nudot] */
+/*   71 operations */
 void omni3_rhs(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
  *   returns the energy in J */
+/*   27 operations */
 omni3_real omni3_kinetic_energy(const omni3_real state[], const omni3_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   in:  nu[OMNI3_NNU] = [v_x, v_y, omega]
  *   out: twist[3] = [v_x, v_y, omega] */
+/*   0 operations */
 void omni3_body_twist(const omni3_real q[], const omni3_real nu[], const omni3_params *p, omni3_real twist[]);
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   out: beta[NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
+/*   0 operations */
 void omni3_steering_angles(const omni3_real q[], const omni3_params *p, omni3_real beta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
@@ -153,6 +192,7 @@ void omni3_steering_angles(const omni3_real q[], const omni3_params *p, omni3_re
  *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
  *   in:  tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3]
  *   out: lambda[OMNI3_NC], one per row of A */
+/*   164 operations */
 void omni3_constraint_forces(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -164,6 +204,7 @@ void omni3_constraint_forces(const omni3_real state[], const omni3_real tau[], c
  *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
  *   in:  tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3]
  *   out: F[2*OMNI3_NWHEEL] = [longitudinal, lateral] per wheel */
+/*   168 operations, with the functions it calls */
 void omni3_contact_forces(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -174,6 +215,7 @@ void omni3_contact_forces(const omni3_real state[], const omni3_real tau[], cons
  *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
  *   in:  nudot[OMNI3_NNU] = [dv_x, dv_y, domega]
  *   out: N[OMNI3_NWHEEL], one per wheel */
+/*   5 operations */
 void omni3_normal_loads(const omni3_real state[], const omni3_real nudot[], const omni3_params *p, omni3_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
@@ -181,6 +223,7 @@ void omni3_normal_loads(const omni3_real state[], const omni3_real nudot[], cons
  *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
  *   in:  nudot[OMNI3_NNU] = [dv_x, dv_y, domega]
  *   out: tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3] */
+/*   111 operations */
 void omni3_inverse_dynamics(const omni3_real state[], const omni3_real nudot[], const omni3_params *p, omni3_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -189,6 +232,7 @@ void omni3_inverse_dynamics(const omni3_real state[], const omni3_real nudot[], 
  *   in:  tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3]
  *   out: Jx[OMNI3_NX*OMNI3_NX], row-major
  *   out: Jtau[OMNI3_NX*OMNI3_NTAU], row-major */
+/*   62 operations */
 void omni3_rhs_jacobian(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real Jx[], omni3_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -197,11 +241,13 @@ void omni3_rhs_jacobian(const omni3_real state[], const omni3_real tau[], const 
  *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
  *   in:  tau[OMNI3_NTAU] = [tau_w1, tau_w2, tau_w3]
  *   out: Jp[OMNI3_NX*OMNI3_NPARAM], row-major */
+/*   143 operations */
 void omni3_rhs_param_jacobian(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]
  *   out: dphi[OMNI3_NWHEEL] = [dphi_w1, dphi_w2, dphi_w3] */
+/*   18 operations */
 void omni3_wheel_speeds(const omni3_real state[], const omni3_params *p, omni3_real dphi[]);
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
@@ -211,6 +257,7 @@ void omni3_wheel_speeds(const omni3_real state[], const omni3_params *p, omni3_r
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
  *   in:  dphi_measured[OMNI3_NSTEER+OMNI3_NWHEEL] = [dphi_w1, dphi_w2, dphi_w3]: steering, then wheel rates
  *   out: nu[OMNI3_NNU] = [v_x, v_y, omega] */
+/*   136 operations */
 void omni3_odometry(const omni3_real q[], const omni3_real dphi_measured[], const omni3_params *p, omni3_real nu[]);
 
 #ifdef __cplusplus

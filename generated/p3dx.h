@@ -45,6 +45,32 @@ typedef double p3dx_real;
 #define P3DX_DELTA_M 2
 #define P3DX_DELTA_S 0
 
+/* The functions of this file, for tools and tests: X(name, function, ops, call_ops) for each, with
+ * ops the operations of its own body and call_ops those with the functions it calls added (what
+ * one call costs), counted as in p3dx.md. */
+#define P3DX_FUNCTIONS(X) \
+    X(constraint_matrix, p3dx_constraint_matrix, 23, 23) \
+    X(null_space, p3dx_null_space, 19, 19) \
+    X(velocity_map, p3dx_velocity_map, 2, 2) \
+    X(mass_matrix, p3dx_mass_matrix, 52, 52) \
+    X(bias_forces, p3dx_bias_forces, 47, 47) \
+    X(reduced_mass, p3dx_reduced_mass, 42, 42) \
+    X(reduced_bias, p3dx_reduced_bias, 76, 76) \
+    X(input_map, p3dx_input_map, 3, 3) \
+    X(dynamics, p3dx_dynamics, 130, 130) \
+    X(rhs, p3dx_rhs, 151, 151) \
+    X(kinetic_energy, p3dx_kinetic_energy, 49, 49) \
+    X(body_twist, p3dx_body_twist, 0, 0) \
+    X(steering_angles, p3dx_steering_angles, 0, 0) \
+    X(constraint_forces, p3dx_constraint_forces, 639, 639) \
+    X(contact_forces, p3dx_contact_forces, 7, 646) \
+    X(normal_loads, p3dx_normal_loads, 42, 42) \
+    X(inverse_dynamics, p3dx_inverse_dynamics, 143, 143) \
+    X(rhs_jacobian, p3dx_rhs_jacobian, 295, 295) \
+    X(rhs_param_jacobian, p3dx_rhs_param_jacobian, 727, 727) \
+    X(wheel_speeds, p3dx_wheel_speeds, 17, 17) \
+    X(odometry, p3dx_odometry, 55, 55)
+
 /* Model parameters, in the model file's order (SI units). */
 typedef struct p3dx_params {
     p3dx_real m_c;  /* [kg] platform mass, batteries included */
@@ -79,21 +105,25 @@ void p3dx_params_default(p3dx_params *p);
  * every wheel that has one.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: A[P3DX_NC*P3DX_NQ], row-major */
+/*   23 operations */
 void p3dx_constraint_matrix(const p3dx_real q[], const p3dx_params *p, p3dx_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: S[P3DX_NQ*P3DX_NNU], row-major */
+/*   19 operations */
 void p3dx_null_space(const p3dx_real q[], const p3dx_params *p, p3dx_real S[]);
 
 /* Velocity rows N(q) with nu = N qdot and N S = I.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: N[P3DX_NNU*P3DX_NQ], row-major */
+/*   2 operations */
 void p3dx_velocity_map(const p3dx_real q[], const p3dx_params *p, p3dx_real N[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: M[P3DX_NQ*P3DX_NQ], row-major, symmetric */
+/*   52 operations */
 void p3dx_mass_matrix(const p3dx_real q[], const p3dx_params *p, p3dx_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
@@ -101,22 +131,26 @@ void p3dx_mass_matrix(const p3dx_real q[], const p3dx_params *p, p3dx_real M[]);
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  qdot[P3DX_NQ] = [dx, dy, dtheta, dbeta_castor, dphi_right, dphi_left, dphi_castor]
  *   out: V[P3DX_NQ] */
+/*   47 operations */
 void p3dx_bias_forces(const p3dx_real q[], const p3dx_real qdot[], const p3dx_params *p, p3dx_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: H[P3DX_NNU*P3DX_NNU], row-major, symmetric */
+/*   42 operations */
 void p3dx_reduced_mass(const p3dx_real q[], const p3dx_params *p, p3dx_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  nu[P3DX_NNU] = [v, omega]
  *   out: h[P3DX_NNU] */
+/*   76 operations */
 void p3dx_reduced_bias(const p3dx_real q[], const p3dx_real nu[], const p3dx_params *p, p3dx_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: E[P3DX_NNU*P3DX_NTAU], row-major */
+/*   3 operations */
 void p3dx_input_map(const p3dx_real q[], const p3dx_params *p, p3dx_real E[]);
 
 /* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
@@ -126,29 +160,34 @@ void p3dx_input_map(const p3dx_real q[], const p3dx_params *p, p3dx_real E[]);
  *   out: h[P3DX_NNU]
  *   out: E[P3DX_NNU*P3DX_NTAU], row-major
  *   out: qdot[P3DX_NQ] = S nu */
+/*   130 operations */
 void p3dx_dynamics(const p3dx_real state[], const p3dx_params *p, p3dx_real H[], p3dx_real h[], p3dx_real E[], p3dx_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
  *   out: state_dot[P3DX_NX] = [qdot; nudot] */
+/*   151 operations */
 void p3dx_rhs(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   returns the energy in J */
+/*   49 operations */
 p3dx_real p3dx_kinetic_energy(const p3dx_real state[], const p3dx_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  nu[P3DX_NNU] = [v, omega]
  *   out: twist[3] = [v_x, v_y, omega] */
+/*   0 operations */
 void p3dx_body_twist(const p3dx_real q[], const p3dx_real nu[], const p3dx_params *p, p3dx_real twist[]);
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   out: beta[NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
+/*   0 operations */
 void p3dx_steering_angles(const p3dx_real q[], const p3dx_params *p, p3dx_real beta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
@@ -160,6 +199,7 @@ void p3dx_steering_angles(const p3dx_real q[], const p3dx_params *p, p3dx_real b
  *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
  *   out: lambda[P3DX_NC], one per row of A */
+/*   639 operations */
 void p3dx_constraint_forces(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -171,6 +211,7 @@ void p3dx_constraint_forces(const p3dx_real state[], const p3dx_real tau[], cons
  *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
  *   out: F[2*P3DX_NWHEEL] = [longitudinal, lateral] per wheel */
+/*   646 operations, with the functions it calls */
 void p3dx_contact_forces(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -181,6 +222,7 @@ void p3dx_contact_forces(const p3dx_real state[], const p3dx_real tau[], const p
  *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  nudot[P3DX_NNU] = [dv, domega]
  *   out: N[P3DX_NWHEEL], one per wheel */
+/*   42 operations */
 void p3dx_normal_loads(const p3dx_real state[], const p3dx_real nudot[], const p3dx_params *p, p3dx_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
@@ -188,6 +230,7 @@ void p3dx_normal_loads(const p3dx_real state[], const p3dx_real nudot[], const p
  *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  nudot[P3DX_NNU] = [dv, domega]
  *   out: tau[P3DX_NTAU] = [tau_right, tau_left] */
+/*   143 operations */
 void p3dx_inverse_dynamics(const p3dx_real state[], const p3dx_real nudot[], const p3dx_params *p, p3dx_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -196,6 +239,7 @@ void p3dx_inverse_dynamics(const p3dx_real state[], const p3dx_real nudot[], con
  *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
  *   out: Jx[P3DX_NX*P3DX_NX], row-major
  *   out: Jtau[P3DX_NX*P3DX_NTAU], row-major */
+/*   295 operations */
 void p3dx_rhs_jacobian(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real Jx[], p3dx_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -204,11 +248,13 @@ void p3dx_rhs_jacobian(const p3dx_real state[], const p3dx_real tau[], const p3d
  *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   in:  tau[P3DX_NTAU] = [tau_right, tau_left]
  *   out: Jp[P3DX_NX*P3DX_NPARAM], row-major */
+/*   727 operations */
 void p3dx_rhs_param_jacobian(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]
  *   out: dphi[P3DX_NWHEEL] = [dphi_right, dphi_left, dphi_castor] */
+/*   17 operations */
 void p3dx_wheel_speeds(const p3dx_real state[], const p3dx_params *p, p3dx_real dphi[]);
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
@@ -218,6 +264,7 @@ void p3dx_wheel_speeds(const p3dx_real state[], const p3dx_params *p, p3dx_real 
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
  *   in:  dphi_measured[P3DX_NSTEER+P3DX_NWHEEL] = [dphi_right, dphi_left, dphi_castor]: steering, then wheel rates
  *   out: nu[P3DX_NNU] = [v, omega] */
+/*   55 operations */
 void p3dx_odometry(const p3dx_real q[], const p3dx_real dphi_measured[], const p3dx_params *p, p3dx_real nu[]);
 
 #ifdef __cplusplus

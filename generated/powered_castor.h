@@ -45,6 +45,32 @@ typedef double powered_castor_real;
 #define POWERED_CASTOR_DELTA_M 3
 #define POWERED_CASTOR_DELTA_S 0
 
+/* The functions of this file, for tools and tests: X(name, function, ops, call_ops) for each, with
+ * ops the operations of its own body and call_ops those with the functions it calls added (what
+ * one call costs), counted as in powered_castor.md. */
+#define POWERED_CASTOR_FUNCTIONS(X) \
+    X(constraint_matrix, powered_castor_constraint_matrix, 57, 57) \
+    X(null_space, powered_castor_null_space, 82, 82) \
+    X(velocity_map, powered_castor_velocity_map, 3, 3) \
+    X(mass_matrix, powered_castor_mass_matrix, 106, 106) \
+    X(bias_forces, powered_castor_bias_forces, 129, 129) \
+    X(reduced_mass, powered_castor_reduced_mass, 115, 115) \
+    X(reduced_bias, powered_castor_reduced_bias, 575, 575) \
+    X(input_map, powered_castor_input_map, 45, 45) \
+    X(dynamics, powered_castor_dynamics, 769, 769) \
+    X(rhs, powered_castor_rhs, 815, 815) \
+    X(kinetic_energy, powered_castor_kinetic_energy, 119, 119) \
+    X(body_twist, powered_castor_body_twist, 0, 0) \
+    X(steering_angles, powered_castor_steering_angles, 0, 0) \
+    X(constraint_forces, powered_castor_constraint_forces, 1701, 1701) \
+    X(contact_forces, powered_castor_contact_forces, 7, 1708) \
+    X(normal_loads, powered_castor_normal_loads, 126, 126) \
+    X(inverse_dynamics, powered_castor_inverse_dynamics, 816, 816) \
+    X(rhs_jacobian, powered_castor_rhs_jacobian, 2158, 2158) \
+    X(rhs_param_jacobian, powered_castor_rhs_param_jacobian, 4171, 4171) \
+    X(wheel_speeds, powered_castor_wheel_speeds, 46, 46) \
+    X(odometry, powered_castor_odometry, 177, 177)
+
 /* Model parameters, in the model file's order (SI units). */
 typedef struct powered_castor_params {
     powered_castor_real m_c;  /* [kg] platform mass */
@@ -73,21 +99,25 @@ void powered_castor_params_default(powered_castor_params *p);
  * every wheel that has one.
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   out: A[POWERED_CASTOR_NC*POWERED_CASTOR_NQ], row-major */
+/*   57 operations */
 void powered_castor_constraint_matrix(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   out: S[POWERED_CASTOR_NQ*POWERED_CASTOR_NNU], row-major */
+/*   82 operations */
 void powered_castor_null_space(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real S[]);
 
 /* Velocity rows N(q) with nu = N qdot and N S = I.
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   out: N[POWERED_CASTOR_NNU*POWERED_CASTOR_NQ], row-major */
+/*   3 operations */
 void powered_castor_velocity_map(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real N[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   out: M[POWERED_CASTOR_NQ*POWERED_CASTOR_NQ], row-major, symmetric */
+/*   106 operations */
 void powered_castor_mass_matrix(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
@@ -95,22 +125,26 @@ void powered_castor_mass_matrix(const powered_castor_real q[], const powered_cas
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   in:  qdot[POWERED_CASTOR_NQ] = [dx, dy, dtheta, dbeta_c1, dbeta_c2, dbeta_c3, dphi_c1, dphi_c2, dphi_c3]
  *   out: V[POWERED_CASTOR_NQ] */
+/*   129 operations */
 void powered_castor_bias_forces(const powered_castor_real q[], const powered_castor_real qdot[], const powered_castor_params *p, powered_castor_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   out: H[POWERED_CASTOR_NNU*POWERED_CASTOR_NNU], row-major, symmetric */
+/*   115 operations */
 void powered_castor_reduced_mass(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   in:  nu[POWERED_CASTOR_NNU] = [v_x, v_y, omega]
  *   out: h[POWERED_CASTOR_NNU] */
+/*   575 operations */
 void powered_castor_reduced_bias(const powered_castor_real q[], const powered_castor_real nu[], const powered_castor_params *p, powered_castor_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   out: E[POWERED_CASTOR_NNU*POWERED_CASTOR_NTAU], row-major */
+/*   45 operations */
 void powered_castor_input_map(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real E[]);
 
 /* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
@@ -120,29 +154,34 @@ void powered_castor_input_map(const powered_castor_real q[], const powered_casto
  *   out: h[POWERED_CASTOR_NNU]
  *   out: E[POWERED_CASTOR_NNU*POWERED_CASTOR_NTAU], row-major
  *   out: qdot[POWERED_CASTOR_NQ] = S nu */
+/*   769 operations */
 void powered_castor_dynamics(const powered_castor_real state[], const powered_castor_params *p, powered_castor_real H[], powered_castor_real h[], powered_castor_real E[], powered_castor_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   in:  tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
  *   out: state_dot[POWERED_CASTOR_NX] = [qdot; nudot] */
+/*   815 operations */
 void powered_castor_rhs(const powered_castor_real state[], const powered_castor_real tau[], const powered_castor_params *p, powered_castor_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   returns the energy in J */
+/*   119 operations */
 powered_castor_real powered_castor_kinetic_energy(const powered_castor_real state[], const powered_castor_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   in:  nu[POWERED_CASTOR_NNU] = [v_x, v_y, omega]
  *   out: twist[3] = [v_x, v_y, omega] */
+/*   0 operations */
 void powered_castor_body_twist(const powered_castor_real q[], const powered_castor_real nu[], const powered_castor_params *p, powered_castor_real twist[]);
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   out: beta[NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
+/*   0 operations */
 void powered_castor_steering_angles(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real beta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
@@ -154,6 +193,7 @@ void powered_castor_steering_angles(const powered_castor_real q[], const powered
  *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   in:  tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
  *   out: lambda[POWERED_CASTOR_NC], one per row of A */
+/*   1701 operations */
 void powered_castor_constraint_forces(const powered_castor_real state[], const powered_castor_real tau[], const powered_castor_params *p, powered_castor_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -165,6 +205,7 @@ void powered_castor_constraint_forces(const powered_castor_real state[], const p
  *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   in:  tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
  *   out: F[2*POWERED_CASTOR_NWHEEL] = [longitudinal, lateral] per wheel */
+/*   1708 operations, with the functions it calls */
 void powered_castor_contact_forces(const powered_castor_real state[], const powered_castor_real tau[], const powered_castor_params *p, powered_castor_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -175,6 +216,7 @@ void powered_castor_contact_forces(const powered_castor_real state[], const powe
  *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   in:  nudot[POWERED_CASTOR_NNU] = [dv_x, dv_y, domega]
  *   out: N[POWERED_CASTOR_NWHEEL], one per wheel */
+/*   126 operations */
 void powered_castor_normal_loads(const powered_castor_real state[], const powered_castor_real nudot[], const powered_castor_params *p, powered_castor_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); more inputs than
@@ -182,6 +224,7 @@ void powered_castor_normal_loads(const powered_castor_real state[], const powere
  *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   in:  nudot[POWERED_CASTOR_NNU] = [dv_x, dv_y, domega]
  *   out: tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2] */
+/*   816 operations */
 void powered_castor_inverse_dynamics(const powered_castor_real state[], const powered_castor_real nudot[], const powered_castor_params *p, powered_castor_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -190,6 +233,7 @@ void powered_castor_inverse_dynamics(const powered_castor_real state[], const po
  *   in:  tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
  *   out: Jx[POWERED_CASTOR_NX*POWERED_CASTOR_NX], row-major
  *   out: Jtau[POWERED_CASTOR_NX*POWERED_CASTOR_NTAU], row-major */
+/*   2158 operations */
 void powered_castor_rhs_jacobian(const powered_castor_real state[], const powered_castor_real tau[], const powered_castor_params *p, powered_castor_real Jx[], powered_castor_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -198,11 +242,13 @@ void powered_castor_rhs_jacobian(const powered_castor_real state[], const powere
  *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   in:  tau[POWERED_CASTOR_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
  *   out: Jp[POWERED_CASTOR_NX*POWERED_CASTOR_NPARAM], row-major */
+/*   4171 operations */
 void powered_castor_rhs_param_jacobian(const powered_castor_real state[], const powered_castor_real tau[], const powered_castor_params *p, powered_castor_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   out: dphi[POWERED_CASTOR_NWHEEL] = [dphi_c1, dphi_c2, dphi_c3] */
+/*   46 operations */
 void powered_castor_wheel_speeds(const powered_castor_real state[], const powered_castor_params *p, powered_castor_real dphi[]);
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
@@ -213,6 +259,7 @@ void powered_castor_wheel_speeds(const powered_castor_real state[], const powere
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
  *   in:  dphi_measured[POWERED_CASTOR_NSTEER+POWERED_CASTOR_NWHEEL] = [dphi_c1, dphi_c2, dphi_c3]: steering, then wheel rates
  *   out: nu[POWERED_CASTOR_NNU] = [v_x, v_y, omega] */
+/*   177 operations */
 void powered_castor_odometry(const powered_castor_real q[], const powered_castor_real dphi_measured[], const powered_castor_params *p, powered_castor_real nu[]);
 
 #ifdef __cplusplus

@@ -45,6 +45,32 @@ typedef double swerve_real;
 #define SWERVE_DELTA_M 1
 #define SWERVE_DELTA_S 2
 
+/* The functions of this file, for tools and tests: X(name, function, ops, call_ops) for each, with
+ * ops the operations of its own body and call_ops those with the functions it calls added (what
+ * one call costs), counted as in swerve.md. */
+#define SWERVE_FUNCTIONS(X) \
+    X(constraint_matrix, swerve_constraint_matrix, 42, 42) \
+    X(null_space, swerve_null_space, 78, 78) \
+    X(velocity_map, swerve_velocity_map, 8, 8) \
+    X(mass_matrix, swerve_mass_matrix, 59, 59) \
+    X(bias_forces, swerve_bias_forces, 56, 56) \
+    X(reduced_mass, swerve_reduced_mass, 490, 490) \
+    X(reduced_bias, swerve_reduced_bias, 2312, 2312) \
+    X(input_map, swerve_input_map, 7, 7) \
+    X(dynamics, swerve_dynamics, 2434, 2434) \
+    X(rhs, swerve_rhs, 2470, 2470) \
+    X(kinetic_energy, swerve_kinetic_energy, 501, 501) \
+    X(body_twist, swerve_body_twist, 19, 19) \
+    X(steering_angles, swerve_steering_angles, 2, 2) \
+    X(constraint_forces, swerve_constraint_forces, 3220, 3220) \
+    X(contact_forces, swerve_contact_forces, 7, 3227) \
+    X(normal_loads, swerve_normal_loads, 51, 51) \
+    X(inverse_dynamics, swerve_inverse_dynamics, 2399, 2399) \
+    X(rhs_jacobian, swerve_rhs_jacobian, 3653, 3653) \
+    X(rhs_param_jacobian, swerve_rhs_param_jacobian, 10687, 10687) \
+    X(wheel_speeds, swerve_wheel_speeds, 36, 36) \
+    X(odometry, swerve_odometry, 26, 26)
+
 /* Model parameters, in the model file's order (SI units). */
 typedef struct swerve_params {
     swerve_real m_c;  /* [kg] platform mass */
@@ -80,21 +106,25 @@ void swerve_params_default(swerve_params *p);
  * every wheel that has one.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   out: A[SWERVE_NC*SWERVE_NQ], row-major */
+/*   42 operations */
 void swerve_constraint_matrix(const swerve_real q[], const swerve_params *p, swerve_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   out: S[SWERVE_NQ*SWERVE_NNU], row-major */
+/*   78 operations */
 void swerve_null_space(const swerve_real q[], const swerve_params *p, swerve_real S[]);
 
 /* Velocity rows N(q) with nu = N qdot and N S = I.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   out: N[SWERVE_NNU*SWERVE_NQ], row-major */
+/*   8 operations */
 void swerve_velocity_map(const swerve_real q[], const swerve_params *p, swerve_real N[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   out: M[SWERVE_NQ*SWERVE_NQ], row-major, symmetric */
+/*   59 operations */
 void swerve_mass_matrix(const swerve_real q[], const swerve_params *p, swerve_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
@@ -102,22 +132,26 @@ void swerve_mass_matrix(const swerve_real q[], const swerve_params *p, swerve_re
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   in:  qdot[SWERVE_NQ] = [dx, dy, dtheta, dbeta_castor, dsigma_f, dsigma_r, dphi_front, dphi_rear, dphi_castor]
  *   out: V[SWERVE_NQ] */
+/*   56 operations */
 void swerve_bias_forces(const swerve_real q[], const swerve_real qdot[], const swerve_params *p, swerve_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   out: H[SWERVE_NNU*SWERVE_NNU], row-major, symmetric */
+/*   490 operations */
 void swerve_reduced_mass(const swerve_real q[], const swerve_params *p, swerve_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   in:  nu[SWERVE_NNU] = [v, dsigma_f, dsigma_r]
  *   out: h[SWERVE_NNU] */
+/*   2312 operations */
 void swerve_reduced_bias(const swerve_real q[], const swerve_real nu[], const swerve_params *p, swerve_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   out: E[SWERVE_NNU*SWERVE_NTAU], row-major */
+/*   7 operations */
 void swerve_input_map(const swerve_real q[], const swerve_params *p, swerve_real E[]);
 
 /* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
@@ -127,28 +161,33 @@ void swerve_input_map(const swerve_real q[], const swerve_params *p, swerve_real
  *   out: h[SWERVE_NNU]
  *   out: E[SWERVE_NNU*SWERVE_NTAU], row-major
  *   out: qdot[SWERVE_NQ] = S nu */
+/*   2434 operations */
 void swerve_dynamics(const swerve_real state[], const swerve_params *p, swerve_real H[], swerve_real h[], swerve_real E[], swerve_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: state_dot[SWERVE_NX] = [qdot; nudot] */
+/*   2470 operations */
 void swerve_rhs(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   returns the energy in J */
+/*   501 operations */
 swerve_real swerve_kinetic_energy(const swerve_real state[], const swerve_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   in:  nu[SWERVE_NNU] = [v, dsigma_f, dsigma_r]
  *   out: twist[3] = [v_x, v_y, omega] */
+/*   19 operations */
 void swerve_body_twist(const swerve_real q[], const swerve_real nu[], const swerve_params *p, swerve_real twist[]);
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   out: beta[NSTEERABLE] = [front, rear] */
+/*   2 operations */
 void swerve_steering_angles(const swerve_real q[], const swerve_params *p, swerve_real beta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
@@ -160,6 +199,7 @@ void swerve_steering_angles(const swerve_real q[], const swerve_params *p, swerv
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: lambda[SWERVE_NC], one per row of A */
+/*   3220 operations */
 void swerve_constraint_forces(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -171,6 +211,7 @@ void swerve_constraint_forces(const swerve_real state[], const swerve_real tau[]
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: F[2*SWERVE_NWHEEL] = [longitudinal, lateral] per wheel */
+/*   3227 operations, with the functions it calls */
 void swerve_contact_forces(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -181,6 +222,7 @@ void swerve_contact_forces(const swerve_real state[], const swerve_real tau[], c
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  nudot[SWERVE_NNU] = [dv, ddsigma_f, ddsigma_r]
  *   out: N[SWERVE_NWHEEL], one per wheel */
+/*   51 operations */
 void swerve_normal_loads(const swerve_real state[], const swerve_real nudot[], const swerve_params *p, swerve_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); more inputs than
@@ -188,6 +230,7 @@ void swerve_normal_loads(const swerve_real state[], const swerve_real nudot[], c
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  nudot[SWERVE_NNU] = [dv, ddsigma_f, ddsigma_r]
  *   out: tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r] */
+/*   2399 operations */
 void swerve_inverse_dynamics(const swerve_real state[], const swerve_real nudot[], const swerve_params *p, swerve_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -196,6 +239,7 @@ void swerve_inverse_dynamics(const swerve_real state[], const swerve_real nudot[
  *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: Jx[SWERVE_NX*SWERVE_NX], row-major
  *   out: Jtau[SWERVE_NX*SWERVE_NTAU], row-major */
+/*   3653 operations */
 void swerve_rhs_jacobian(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real Jx[], swerve_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -204,11 +248,13 @@ void swerve_rhs_jacobian(const swerve_real state[], const swerve_real tau[], con
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: Jp[SWERVE_NX*SWERVE_NPARAM], row-major */
+/*   10687 operations */
 void swerve_rhs_param_jacobian(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   out: dphi[SWERVE_NWHEEL] = [dphi_front, dphi_rear, dphi_castor] */
+/*   36 operations */
 void swerve_wheel_speeds(const swerve_real state[], const swerve_params *p, swerve_real dphi[]);
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
@@ -218,6 +264,7 @@ void swerve_wheel_speeds(const swerve_real state[], const swerve_params *p, swer
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   in:  dphi_measured[SWERVE_NSTEER+SWERVE_NWHEEL] = [dsigma_f, dsigma_r, dphi_front, dphi_rear, dphi_castor]: steering, then wheel rates
  *   out: nu[SWERVE_NNU] = [v, dsigma_f, dsigma_r] */
+/*   26 operations */
 void swerve_odometry(const swerve_real q[], const swerve_real dphi_measured[], const swerve_params *p, swerve_real nu[]);
 
 #ifdef __cplusplus

@@ -45,6 +45,31 @@ typedef double tricycle_real;
 #define TRICYCLE_DELTA_M 2
 #define TRICYCLE_DELTA_S 1
 
+/* The functions of this file, for tools and tests: X(name, function, ops, call_ops) for each, with
+ * ops the operations of its own body and call_ops those with the functions it calls added (what
+ * one call costs), counted as in tricycle.md. */
+#define TRICYCLE_FUNCTIONS(X) \
+    X(constraint_matrix, tricycle_constraint_matrix, 44, 44) \
+    X(null_space, tricycle_null_space, 62, 62) \
+    X(velocity_map, tricycle_velocity_map, 2, 2) \
+    X(mass_matrix, tricycle_mass_matrix, 77, 77) \
+    X(bias_forces, tricycle_bias_forces, 85, 85) \
+    X(reduced_mass, tricycle_reduced_mass, 139, 139) \
+    X(reduced_bias, tricycle_reduced_bias, 509, 509) \
+    X(input_map, tricycle_input_map, 4, 4) \
+    X(dynamics, tricycle_dynamics, 655, 655) \
+    X(rhs, tricycle_rhs, 689, 689) \
+    X(kinetic_energy, tricycle_kinetic_energy, 155, 155) \
+    X(body_twist, tricycle_body_twist, 6, 6) \
+    X(steering_angles, tricycle_steering_angles, 1, 1) \
+    X(constraint_forces, tricycle_constraint_forces, 1402, 1402) \
+    X(contact_forces, tricycle_contact_forces, 7, 1409) \
+    X(normal_loads, tricycle_normal_loads, 77, 77) \
+    X(rhs_jacobian, tricycle_rhs_jacobian, 1570, 1570) \
+    X(rhs_param_jacobian, tricycle_rhs_param_jacobian, 3417, 3417) \
+    X(wheel_speeds, tricycle_wheel_speeds, 38, 38) \
+    X(odometry, tricycle_odometry, 91, 91)
+
 /* Model parameters, in the model file's order (SI units). */
 typedef struct tricycle_params {
     tricycle_real m_c;  /* [kg] frame mass */
@@ -80,21 +105,25 @@ void tricycle_params_default(tricycle_params *p);
  * every wheel that has one.
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: A[TRICYCLE_NC*TRICYCLE_NQ], row-major */
+/*   44 operations */
 void tricycle_constraint_matrix(const tricycle_real q[], const tricycle_params *p, tricycle_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: S[TRICYCLE_NQ*TRICYCLE_NNU], row-major */
+/*   62 operations */
 void tricycle_null_space(const tricycle_real q[], const tricycle_params *p, tricycle_real S[]);
 
 /* Velocity rows N(q) with nu = N qdot and N S = I.
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: N[TRICYCLE_NNU*TRICYCLE_NQ], row-major */
+/*   2 operations */
 void tricycle_velocity_map(const tricycle_real q[], const tricycle_params *p, tricycle_real N[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: M[TRICYCLE_NQ*TRICYCLE_NQ], row-major, symmetric */
+/*   77 operations */
 void tricycle_mass_matrix(const tricycle_real q[], const tricycle_params *p, tricycle_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
@@ -102,22 +131,26 @@ void tricycle_mass_matrix(const tricycle_real q[], const tricycle_params *p, tri
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   in:  qdot[TRICYCLE_NQ] = [dx, dy, dtheta, dbeta_left, dbeta_right, ddelta, dphi_front, dphi_left, dphi_right]
  *   out: V[TRICYCLE_NQ] */
+/*   85 operations */
 void tricycle_bias_forces(const tricycle_real q[], const tricycle_real qdot[], const tricycle_params *p, tricycle_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: H[TRICYCLE_NNU*TRICYCLE_NNU], row-major, symmetric */
+/*   139 operations */
 void tricycle_reduced_mass(const tricycle_real q[], const tricycle_params *p, tricycle_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   in:  nu[TRICYCLE_NNU] = [v_x, omega, ddelta]
  *   out: h[TRICYCLE_NNU] */
+/*   509 operations */
 void tricycle_reduced_bias(const tricycle_real q[], const tricycle_real nu[], const tricycle_params *p, tricycle_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: E[TRICYCLE_NNU*TRICYCLE_NTAU], row-major */
+/*   4 operations */
 void tricycle_input_map(const tricycle_real q[], const tricycle_params *p, tricycle_real E[]);
 
 /* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
@@ -127,28 +160,33 @@ void tricycle_input_map(const tricycle_real q[], const tricycle_params *p, tricy
  *   out: h[TRICYCLE_NNU]
  *   out: E[TRICYCLE_NNU*TRICYCLE_NTAU], row-major
  *   out: qdot[TRICYCLE_NQ] = S nu */
+/*   655 operations */
 void tricycle_dynamics(const tricycle_real state[], const tricycle_params *p, tricycle_real H[], tricycle_real h[], tricycle_real E[], tricycle_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]
  *   out: state_dot[TRICYCLE_NX] = [qdot; nudot] */
+/*   689 operations */
 void tricycle_rhs(const tricycle_real state[], const tricycle_real tau[], const tricycle_params *p, tricycle_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   returns the energy in J */
+/*   155 operations */
 tricycle_real tricycle_kinetic_energy(const tricycle_real state[], const tricycle_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   in:  nu[TRICYCLE_NNU] = [v_x, omega, ddelta]
  *   out: twist[3] = [v_x, v_y, omega] */
+/*   6 operations */
 void tricycle_body_twist(const tricycle_real q[], const tricycle_real nu[], const tricycle_params *p, tricycle_real twist[]);
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: beta[NSTEERABLE] = [front] */
+/*   1 operations */
 void tricycle_steering_angles(const tricycle_real q[], const tricycle_params *p, tricycle_real beta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
@@ -160,6 +198,7 @@ void tricycle_steering_angles(const tricycle_real q[], const tricycle_params *p,
  *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]
  *   out: lambda[TRICYCLE_NC], one per row of A */
+/*   1402 operations */
 void tricycle_constraint_forces(const tricycle_real state[], const tricycle_real tau[], const tricycle_params *p, tricycle_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -171,6 +210,7 @@ void tricycle_constraint_forces(const tricycle_real state[], const tricycle_real
  *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]
  *   out: F[2*TRICYCLE_NWHEEL] = [longitudinal, lateral] per wheel */
+/*   1409 operations, with the functions it calls */
 void tricycle_contact_forces(const tricycle_real state[], const tricycle_real tau[], const tricycle_params *p, tricycle_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -181,6 +221,7 @@ void tricycle_contact_forces(const tricycle_real state[], const tricycle_real ta
  *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  nudot[TRICYCLE_NNU] = [dv_x, domega, dddelta]
  *   out: N[TRICYCLE_NWHEEL], one per wheel */
+/*   77 operations */
 void tricycle_normal_loads(const tricycle_real state[], const tricycle_real nudot[], const tricycle_params *p, tricycle_real N[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -189,6 +230,7 @@ void tricycle_normal_loads(const tricycle_real state[], const tricycle_real nudo
  *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]
  *   out: Jx[TRICYCLE_NX*TRICYCLE_NX], row-major
  *   out: Jtau[TRICYCLE_NX*TRICYCLE_NTAU], row-major */
+/*   1570 operations */
 void tricycle_rhs_jacobian(const tricycle_real state[], const tricycle_real tau[], const tricycle_params *p, tricycle_real Jx[], tricycle_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -197,11 +239,13 @@ void tricycle_rhs_jacobian(const tricycle_real state[], const tricycle_real tau[
  *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]
  *   out: Jp[TRICYCLE_NX*TRICYCLE_NPARAM], row-major */
+/*   3417 operations */
 void tricycle_rhs_param_jacobian(const tricycle_real state[], const tricycle_real tau[], const tricycle_params *p, tricycle_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   out: dphi[TRICYCLE_NWHEEL] = [dphi_front, dphi_left, dphi_right] */
+/*   38 operations */
 void tricycle_wheel_speeds(const tricycle_real state[], const tricycle_params *p, tricycle_real dphi[]);
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
@@ -212,6 +256,7 @@ void tricycle_wheel_speeds(const tricycle_real state[], const tricycle_params *p
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   in:  dphi_measured[TRICYCLE_NSTEER+TRICYCLE_NWHEEL] = [ddelta, dphi_front, dphi_left, dphi_right]: steering, then wheel rates
  *   out: nu[TRICYCLE_NNU] = [v_x, omega, ddelta] */
+/*   91 operations */
 void tricycle_odometry(const tricycle_real q[], const tricycle_real dphi_measured[], const tricycle_params *p, tricycle_real nu[]);
 
 #ifdef __cplusplus

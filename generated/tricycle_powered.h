@@ -45,6 +45,32 @@ typedef double tricycle_powered_real;
 #define TRICYCLE_POWERED_DELTA_M 2
 #define TRICYCLE_POWERED_DELTA_S 1
 
+/* The functions of this file, for tools and tests: X(name, function, ops, call_ops) for each, with
+ * ops the operations of its own body and call_ops those with the functions it calls added (what
+ * one call costs), counted as in tricycle_powered.md. */
+#define TRICYCLE_POWERED_FUNCTIONS(X) \
+    X(constraint_matrix, tricycle_powered_constraint_matrix, 44, 44) \
+    X(null_space, tricycle_powered_null_space, 62, 62) \
+    X(velocity_map, tricycle_powered_velocity_map, 2, 2) \
+    X(mass_matrix, tricycle_powered_mass_matrix, 77, 77) \
+    X(bias_forces, tricycle_powered_bias_forces, 85, 85) \
+    X(reduced_mass, tricycle_powered_reduced_mass, 139, 139) \
+    X(reduced_bias, tricycle_powered_reduced_bias, 509, 509) \
+    X(input_map, tricycle_powered_input_map, 19, 19) \
+    X(dynamics, tricycle_powered_dynamics, 659, 659) \
+    X(rhs, tricycle_powered_rhs, 695, 695) \
+    X(kinetic_energy, tricycle_powered_kinetic_energy, 155, 155) \
+    X(body_twist, tricycle_powered_body_twist, 6, 6) \
+    X(steering_angles, tricycle_powered_steering_angles, 1, 1) \
+    X(constraint_forces, tricycle_powered_constraint_forces, 1417, 1417) \
+    X(contact_forces, tricycle_powered_contact_forces, 7, 1424) \
+    X(normal_loads, tricycle_powered_normal_loads, 77, 77) \
+    X(inverse_dynamics, tricycle_powered_inverse_dynamics, 641, 641) \
+    X(rhs_jacobian, tricycle_powered_rhs_jacobian, 1611, 1611) \
+    X(rhs_param_jacobian, tricycle_powered_rhs_param_jacobian, 3449, 3449) \
+    X(wheel_speeds, tricycle_powered_wheel_speeds, 38, 38) \
+    X(odometry, tricycle_powered_odometry, 91, 91)
+
 /* Model parameters, in the model file's order (SI units). */
 typedef struct tricycle_powered_params {
     tricycle_powered_real m_c;  /* [kg] frame mass */
@@ -80,21 +106,25 @@ void tricycle_powered_params_default(tricycle_powered_params *p);
  * every wheel that has one.
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: A[TRICYCLE_POWERED_NC*TRICYCLE_POWERED_NQ], row-major */
+/*   44 operations */
 void tricycle_powered_constraint_matrix(const tricycle_powered_real q[], const tricycle_powered_params *p, tricycle_powered_real A[]);
 
 /* Null-space matrix S(q) with A S = 0 and qdot = S nu.
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: S[TRICYCLE_POWERED_NQ*TRICYCLE_POWERED_NNU], row-major */
+/*   62 operations */
 void tricycle_powered_null_space(const tricycle_powered_real q[], const tricycle_powered_params *p, tricycle_powered_real S[]);
 
 /* Velocity rows N(q) with nu = N qdot and N S = I.
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: N[TRICYCLE_POWERED_NNU*TRICYCLE_POWERED_NQ], row-major */
+/*   2 operations */
 void tricycle_powered_velocity_map(const tricycle_powered_real q[], const tricycle_powered_params *p, tricycle_powered_real N[]);
 
 /* Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda.
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: M[TRICYCLE_POWERED_NQ*TRICYCLE_POWERED_NQ], row-major, symmetric */
+/*   77 operations */
 void tricycle_powered_mass_matrix(const tricycle_powered_real q[], const tricycle_powered_params *p, tricycle_powered_real M[]);
 
 /* Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form
@@ -102,22 +132,26 @@ void tricycle_powered_mass_matrix(const tricycle_powered_real q[], const tricycl
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   in:  qdot[TRICYCLE_POWERED_NQ] = [dx, dy, dtheta, dbeta_left, dbeta_right, ddelta, dphi_front, dphi_left, dphi_right]
  *   out: V[TRICYCLE_POWERED_NQ] */
+/*   85 operations */
 void tricycle_powered_bias_forces(const tricycle_powered_real q[], const tricycle_powered_real qdot[], const tricycle_powered_params *p, tricycle_powered_real V[]);
 
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: H[TRICYCLE_POWERED_NNU*TRICYCLE_POWERED_NNU], row-major, symmetric */
+/*   139 operations */
 void tricycle_powered_reduced_mass(const tricycle_powered_real q[], const tricycle_powered_params *p, tricycle_powered_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   in:  nu[TRICYCLE_POWERED_NNU] = [v_x, omega, ddelta]
  *   out: h[TRICYCLE_POWERED_NNU] */
+/*   509 operations */
 void tricycle_powered_reduced_bias(const tricycle_powered_real q[], const tricycle_powered_real nu[], const tricycle_powered_params *p, tricycle_powered_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: E[TRICYCLE_POWERED_NNU*TRICYCLE_POWERED_NTAU], row-major */
+/*   19 operations */
 void tricycle_powered_input_map(const tricycle_powered_real q[], const tricycle_powered_params *p, tricycle_powered_real E[]);
 
 /* H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a
@@ -127,28 +161,33 @@ void tricycle_powered_input_map(const tricycle_powered_real q[], const tricycle_
  *   out: h[TRICYCLE_POWERED_NNU]
  *   out: E[TRICYCLE_POWERED_NNU*TRICYCLE_POWERED_NTAU], row-major
  *   out: qdot[TRICYCLE_POWERED_NQ] = S nu */
+/*   659 operations */
 void tricycle_powered_dynamics(const tricycle_powered_real state[], const tricycle_powered_params *p, tricycle_powered_real H[], tricycle_powered_real h[], tricycle_powered_real E[], tricycle_powered_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: state_dot[TRICYCLE_POWERED_NX] = [qdot; nudot] */
+/*   695 operations */
 void tricycle_powered_rhs(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   returns the energy in J */
+/*   155 operations */
 tricycle_powered_real tricycle_powered_kinetic_energy(const tricycle_powered_real state[], const tricycle_powered_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   in:  nu[TRICYCLE_POWERED_NNU] = [v_x, omega, ddelta]
  *   out: twist[3] = [v_x, v_y, omega] */
+/*   6 operations */
 void tricycle_powered_body_twist(const tricycle_powered_real q[], const tricycle_powered_real nu[], const tricycle_powered_params *p, tricycle_powered_real twist[]);
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   out: beta[NSTEERABLE] = [front] */
+/*   1 operations */
 void tricycle_powered_steering_angles(const tricycle_powered_real q[], const tricycle_powered_params *p, tricycle_powered_real beta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
@@ -160,6 +199,7 @@ void tricycle_powered_steering_angles(const tricycle_powered_real q[], const tri
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: lambda[TRICYCLE_POWERED_NC], one per row of A */
+/*   1417 operations */
 void tricycle_powered_constraint_forces(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -171,6 +211,7 @@ void tricycle_powered_constraint_forces(const tricycle_powered_real state[], con
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: F[2*TRICYCLE_POWERED_NWHEEL] = [longitudinal, lateral] per wheel */
+/*   1424 operations, with the functions it calls */
 void tricycle_powered_contact_forces(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -181,6 +222,7 @@ void tricycle_powered_contact_forces(const tricycle_powered_real state[], const 
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  nudot[TRICYCLE_POWERED_NNU] = [dv_x, domega, dddelta]
  *   out: N[TRICYCLE_POWERED_NWHEEL], one per wheel */
+/*   77 operations */
 void tricycle_powered_normal_loads(const tricycle_powered_real state[], const tricycle_powered_real nudot[], const tricycle_powered_params *p, tricycle_powered_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
@@ -188,6 +230,7 @@ void tricycle_powered_normal_loads(const tricycle_powered_real state[], const tr
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  nudot[TRICYCLE_POWERED_NNU] = [dv_x, domega, dddelta]
  *   out: tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left] */
+/*   641 operations */
 void tricycle_powered_inverse_dynamics(const tricycle_powered_real state[], const tricycle_powered_real nudot[], const tricycle_powered_params *p, tricycle_powered_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -196,6 +239,7 @@ void tricycle_powered_inverse_dynamics(const tricycle_powered_real state[], cons
  *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: Jx[TRICYCLE_POWERED_NX*TRICYCLE_POWERED_NX], row-major
  *   out: Jtau[TRICYCLE_POWERED_NX*TRICYCLE_POWERED_NTAU], row-major */
+/*   1611 operations */
 void tricycle_powered_rhs_jacobian(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real Jx[], tricycle_powered_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -204,11 +248,13 @@ void tricycle_powered_rhs_jacobian(const tricycle_powered_real state[], const tr
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: Jp[TRICYCLE_POWERED_NX*TRICYCLE_POWERED_NPARAM], row-major */
+/*   3449 operations */
 void tricycle_powered_rhs_param_jacobian(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   out: dphi[TRICYCLE_POWERED_NWHEEL] = [dphi_front, dphi_left, dphi_right] */
+/*   38 operations */
 void tricycle_powered_wheel_speeds(const tricycle_powered_real state[], const tricycle_powered_params *p, tricycle_powered_real dphi[]);
 
 /* Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the
@@ -219,6 +265,7 @@ void tricycle_powered_wheel_speeds(const tricycle_powered_real state[], const tr
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
  *   in:  dphi_measured[TRICYCLE_POWERED_NSTEER+TRICYCLE_POWERED_NWHEEL] = [ddelta, dphi_front, dphi_left, dphi_right]: steering, then wheel rates
  *   out: nu[TRICYCLE_POWERED_NNU] = [v_x, omega, ddelta] */
+/*   91 operations */
 void tricycle_powered_odometry(const tricycle_powered_real q[], const tricycle_powered_real dphi_measured[], const tricycle_powered_params *p, tricycle_powered_real nu[]);
 
 #ifdef __cplusplus
