@@ -500,6 +500,8 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
                               "params_default", "castor_trail"})
         g << "    ." << field << " = " << field << ",\n";
     g << "    .nu_body = " << (constant_rows ? "nu_body" : "0") << ",\n";
+    g << "    .reduced_mass_constant = " << parameters_only(k.H, m) << ",\n    .input_map_constant = " << parameters_only(k.E, m)
+      << ",\n";
     g << "    .mobility_degree = " << k.delta_m << ",\n    .steer_degree = " << k.delta_s << ",\n    .ncheck = " << m.checks.size() << ",\n";
     for (auto &f : fs) g << "    ." << f.name << " = " << f.name << ",\n";
     for (const char *field : {"wheel_names", "wheel_type", "wheel_steer_q1", "wheel_steerable1", "wheel_geometry"})

@@ -184,7 +184,7 @@ static int control_torque(const ws_control *c, double t, const double x[], const
         a[i] = ud[i] + c->gains.kv[i] * (nu_c[i] - nu[i]);
     if (ws_dynamics_at(plant, m, c->p)) {
         /* The plant's H, h and E at x serve here too: E^+ (H a + h). */
-        status = ws_computed_torque(m->nnu, m->ntau, plant->H, plant->h, plant->E, a, tau);
+        status = ws_dynamics_torque(m, plant, a, tau);
     } else if (m->inverse_dynamics && m->ntau == m->nnu) {
         /* The generated tau = E^-1 (H a + h), exact where E is square. */
         m->inverse_dynamics(x, a, c->p, tau);

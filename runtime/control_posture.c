@@ -134,7 +134,7 @@ static int posture_torque(const ws_posture_control *c, double t, const double x[
      * solution where the robot is over-actuated; from the plant's H, h and
      * E when they are at these parameters, else the generated one. */
     if (ws_dynamics_at(plant, m, c->p)) {
-        status = ws_computed_torque(m->nnu, m->ntau, plant->H, plant->h, plant->E, a, tau);
+        status = ws_dynamics_torque(m, plant, a, tau);
         if (status)
             return status;
     } else {

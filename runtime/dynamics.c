@@ -12,38 +12,139 @@ int ws_dynamics_at(const ws_dynamics *d, const ws_model *m, const double p[])
     return d && (d->p == p || memcmp(d->p, p, sizeof(double) * (size_t)m->nparam) == 0);
 }
 
+/* E = P^T L U for square E (n x n), by LU with partial pivoting into A
+ * (L's strict lower triangle, U's upper one, its diagonal the pivots'
+ * reciprocals; rows swapped whole, row k with piv[k] at step k). A pivot
+ * below 1e-12 of E's largest entry leaves fewer than 4 digits in tau:
+ * numerically singular, as definite.c judges H. Returns 0 or GSL_ESING. */
+static int lu_factor(int n, const double E[], double A[], int piv[])
+{
+    double big = 0.0;
+    int i, j, k;
+    memcpy(A, E, sizeof(double) * (size_t)(n * n));
+    for (i = 0; i < n * n; i++)
+        if (fabs(A[i]) > big)
+            big = fabs(A[i]);
+    for (k = 0; k < n; k++) {
+        int p = k;
+        for (i = k + 1; i < n; i++)
+            if (fabs(A[i * n + k]) > fabs(A[p * n + k]))
+                p = i;
+        if (!(fabs(A[p * n + k]) > 1e-12 * big))
+            return GSL_ESING;
+        piv[k] = p;
+        if (p != k)
+            for (j = 0; j < n; j++) {
+                const double t = A[k * n + j];
+                A[k * n + j] = A[p * n + j];
+                A[p * n + j] = t;
+            }
+        A[k * n + k] = 1.0 / A[k * n + k];
+        for (i = k + 1; i < n; i++) {
+            const double f = A[i * n + k] * A[k * n + k];
+            A[i * n + k] = f;
+            for (j = k + 1; j < n; j++)
+                A[i * n + j] -= f * A[k * n + j];
+        }
+    }
+    return 0;
+}
+
+/* E tau = y with lu_factor's A and piv. */
+static void lu_solve(int n, const double A[], const int piv[], const double y[], double tau[])
+{
+    int j, k;
+    memcpy(tau, y, sizeof(double) * (size_t)n);
+    for (k = 0; k < n; k++)
+        if (piv[k] != k) {
+            const double t = tau[k];
+            tau[k] = tau[piv[k]];
+            tau[piv[k]] = t;
+        }
+    for (k = 1; k < n; k++)
+        for (j = 0; j < k; j++)
+            tau[k] -= A[k * n + j] * tau[j];
+    for (k = n - 1; k >= 0; k--) {
+        double s = tau[k];
+        for (j = k + 1; j < n; j++)
+            s -= A[k * n + j] * tau[j];
+        tau[k] = s * A[k * n + k];
+    }
+}
+
+void ws_dynamics_cache_init(ws_dynamics_cache *c, double p_store[])
+{
+    c->p = p_store;
+    c->made = 0;
+}
+
+/* d's cache with its factors made at d's parameters; NULL when d has none
+ * or m's H and E both depend on the state. */
+static const ws_dynamics_cache *cache_at(const ws_model *m, const ws_dynamics *d)
+{
+    ws_dynamics_cache *c = d->cache;
+    const size_t np = sizeof(double) * (size_t)m->nparam;
+    const int n = m->nnu, nt = m->ntau;
+    if (!c || !(m->reduced_mass_constant || m->input_map_constant) || n > WS_DYN_MAX_NU || nt > WS_DYN_MAX_TAU)
+        return NULL;
+    if (c->made && memcmp(c->p, d->p, np) == 0)
+        return c;
+    memcpy(c->p, d->p, np);
+    if (m->reduced_mass_constant) {
+        memcpy(c->H, d->H, sizeof(double) * (size_t)(n * n));
+        c->h_ok = ws_definite_fails(c->H, n) < 0;
+    }
+    if (m->input_map_constant) {
+        if (nt == n) {
+            c->e_ok = lu_factor(n, d->E, c->E, c->piv) == 0;
+        } else if (nt > n) {
+            ws_dynamics_gram(n, nt, d->E, c->E);
+            c->e_ok = ws_definite_fails(c->E, n) < 0;
+        } else {
+            c->e_ok = 0;
+        }
+    }
+    c->made = 1;
+    return c;
+}
+
 int ws_dynamics_nudot(const ws_model *m, const ws_dynamics *d, const double tau[], double nudot[])
 {
     const int n = m->nnu, nt = m->ntau;
+    const ws_dynamics_cache *c = cache_at(m, d);
     double L[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
+    const double *f = L;
     int i, k;
     if (n > WS_DYN_MAX_NU)
         return -1;
-    memcpy(L, d->H, sizeof(double) * (size_t)(n * n));
-    if (ws_definite_fails(L, n) >= 0)
-        return -1;
+    if (c && m->reduced_mass_constant) {
+        if (!c->h_ok)
+            return -1;
+        f = c->H;
+    } else {
+        memcpy(L, d->H, sizeof(double) * (size_t)(n * n));
+        if (ws_definite_fails(L, n) >= 0)
+            return -1;
+    }
     for (i = 0; i < n; i++) {
         double b = -d->h[i];
         for (k = 0; k < nt; k++)
             b += d->E[i * nt + k] * tau[k];
         nudot[i] = b;
     }
-    ws_definite_solve(L, n, nudot);
+    ws_definite_solve(f, n, nudot);
     return 0;
 }
 
-/* E tau = y for square E (n x n), by LU with partial pivoting on a copy
- * (whose diagonal keeps the pivots' reciprocals). A pivot below 1e-12 of
- * E's largest entry leaves fewer than 4 digits in tau: numerically
- * singular, as definite.c judges H. */
+/* E tau = y for square E (n x n): Cramer's rule for 2 x 2, the common case
+ * at a fraction of the cost, else LU. */
 static int solve_square(int n, const double E[], const double y[], double tau[])
 {
-    double A[WS_DYN_MAX_NU * WS_DYN_MAX_NU], big = 0.0;
-    int i, j, k;
+    double A[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
+    int piv[WS_DYN_MAX_NU], status;
     if (n == 2) {
-        /* Cramer's rule, the common case at a fraction of the cost. Its
-         * determinant is singular when lost in rounding: below 1e-12 of
-         * its terms' size. */
+        /* The determinant is singular when lost in rounding: below 1e-12
+         * of its terms' size, as lu_factor's pivots. */
         const double det = E[0] * E[3] - E[1] * E[2];
         const double size = fabs(E[0] * E[3]) + fabs(E[1] * E[2]);
         double inv;
@@ -54,40 +155,10 @@ static int solve_square(int n, const double E[], const double y[], double tau[])
         tau[1] = (E[0] * y[1] - E[2] * y[0]) * inv;
         return 0;
     }
-    memcpy(A, E, sizeof(double) * (size_t)(n * n));
-    memcpy(tau, y, sizeof(double) * (size_t)n);
-    for (i = 0; i < n * n; i++)
-        if (fabs(A[i]) > big)
-            big = fabs(A[i]);
-    for (k = 0; k < n; k++) {
-        int piv = k;
-        for (i = k + 1; i < n; i++)
-            if (fabs(A[i * n + k]) > fabs(A[piv * n + k]))
-                piv = i;
-        if (!(fabs(A[piv * n + k]) > 1e-12 * big))
-            return GSL_ESING;
-        if (piv != k) {
-            double t;
-            for (j = 0; j < n; j++) {
-                t = A[k * n + j]; A[k * n + j] = A[piv * n + j]; A[piv * n + j] = t;
-            }
-            t = tau[k]; tau[k] = tau[piv]; tau[piv] = t;
-        }
-        A[k * n + k] = 1.0 / A[k * n + k];
-        for (i = k + 1; i < n; i++) {
-            const double f = A[i * n + k] * A[k * n + k];
-            for (j = k + 1; j < n; j++)
-                A[i * n + j] -= f * A[k * n + j];
-            tau[i] -= f * tau[k];
-        }
-    }
-    for (k = n - 1; k >= 0; k--) {
-        double s = tau[k];
-        for (j = k + 1; j < n; j++)
-            s -= A[k * n + j] * tau[j];
-        tau[k] = s * A[k * n + k];
-    }
-    return 0;
+    status = lu_factor(n, E, A, piv);
+    if (!status)
+        lu_solve(n, A, piv, y, tau);
+    return status;
 }
 
 void ws_dynamics_gram(int n, int nt, const double E[], double G[])
@@ -102,31 +173,44 @@ void ws_dynamics_gram(int n, int nt, const double E[], double G[])
         }
 }
 
+/* y = H a + h. */
+static inline void torque_rhs(int n, const double H[], const double h[], const double a[], double y[])
+{
+    int i, j;
+    for (i = 0; i < n; i++) {
+        double s = h[i];
+        for (j = 0; j < n; j++)
+            s += H[i * n + j] * a[j];
+        y[i] = s;
+    }
+}
+
+/* tau = E^T z, the least-norm solution from E E^T z = y. */
+static inline void wide_torque(int n, int nt, const double E[], const double z[], double tau[])
+{
+    int i, k;
+    for (k = 0; k < nt; k++) {
+        double s = 0.0;
+        for (i = 0; i < n; i++)
+            s += E[i * nt + k] * z[i];
+        tau[k] = s;
+    }
+}
+
 static inline int computed_torque(int nnu, int ntau, const double H[], const double h[], const double E[],
                                   const double a[], double tau[])
 {
     double y[WS_DYN_MAX_NU], G[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
-    int i, j, k;
     if (nnu > WS_DYN_MAX_NU || ntau > WS_DYN_MAX_TAU || ntau < nnu)
         return GSL_EINVAL;
-    for (i = 0; i < nnu; i++) {
-        double s = h[i];
-        for (j = 0; j < nnu; j++)
-            s += H[i * nnu + j] * a[j];
-        y[i] = s;
-    }
+    torque_rhs(nnu, H, h, a, y);
     if (ntau == nnu)
         return solve_square(nnu, E, y, tau);
     ws_dynamics_gram(nnu, ntau, E, G);
     if (ws_definite_fails(G, nnu) >= 0)
         return GSL_ESING;
     ws_definite_solve(G, nnu, y);
-    for (k = 0; k < ntau; k++) {
-        double s = 0.0;
-        for (i = 0; i < nnu; i++)
-            s += E[i * ntau + k] * y[i];
-        tau[k] = s;
-    }
+    wide_torque(nnu, ntau, E, y, tau);
     return 0;
 }
 
@@ -138,5 +222,34 @@ int ws_computed_torque(int nnu, int ntau, const double H[], const double h[], co
     case 2: return computed_torque(2, ntau, H, h, E, a, tau);
     case 3: return computed_torque(3, ntau, H, h, E, a, tau);
     default: return computed_torque(nnu, ntau, H, h, E, a, tau);
+    }
+}
+
+/* The torque with E's cached factors: one solve with them, no factoring. */
+static inline int cached_torque(int n, int nt, const ws_dynamics_cache *c, const ws_dynamics *d, const double a[],
+                                double tau[])
+{
+    double y[WS_DYN_MAX_NU];
+    if (!c->e_ok)
+        return GSL_ESING;
+    torque_rhs(n, d->H, d->h, a, y);
+    if (nt == n) {
+        lu_solve(n, c->E, c->piv, y, tau);
+    } else {
+        ws_definite_solve(c->E, n, y);
+        wide_torque(n, nt, d->E, y, tau);
+    }
+    return 0;
+}
+
+int ws_dynamics_torque(const ws_model *m, const ws_dynamics *d, const double a[], double tau[])
+{
+    const ws_dynamics_cache *c = cache_at(m, d);
+    if (!c || !m->input_map_constant || m->ntau < m->nnu)
+        return ws_computed_torque(m->nnu, m->ntau, d->H, d->h, d->E, a, tau);
+    switch (m->nnu) {
+    case 2: return cached_torque(2, m->ntau, c, d, a, tau);
+    case 3: return cached_torque(3, m->ntau, c, d, a, tau);
+    default: return cached_torque(m->nnu, m->ntau, c, d, a, tau);
     }
 }

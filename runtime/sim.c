@@ -81,6 +81,9 @@ typedef struct sim {
     /* The plant's dynamics at the state being evaluated (models that have
      * a dynamics function): H, h, E and qdot, in mem. */
     double *dH, *dh, *dE, *dqdot;
+    /* The factors of its state-independent parts, made once per run (the
+     * plant's parameters stay); their parameters in mem. */
+    ws_dynamics_cache cache;
     int *saturated;      /* ntau: whether the last evaluation clipped each input */
     /* Scratch of the Jacobian: the model's Jx (nx x nx) and Jtau (nx x ntau),
      * the torque law's dtau/dx (ntau x nx) and dtau/dt (ntau), the torques
@@ -151,7 +154,7 @@ static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
     int i, status;
 
     if (s->dyn) {
-        const ws_dynamics plant = { p, s->dH, s->dh, s->dE, s->dqdot };
+        const ws_dynamics plant = { p, s->dH, s->dh, s->dE, s->dqdot, &s->cache };
         m->dynamics(y, p, s->dH, s->dh, s->dE, s->dqdot);
         status = applied_torque(s, t, y, &plant, tau, s->saturated);
         if (status)
@@ -614,9 +617,10 @@ static int sim_init(sim *s, const ws_sim_config *cfg, size_t n_extra, double **e
     nt = (size_t)m->ntau;
     /* tau, tau_held, tau_p, tau_m, dtau_dt (nt each); H (nnu^2); Jx (nx^2);
      * Jtau, dtau_dx (nx nt each); y_h (nx + 1); f0 (nx + 1); the plant's
-     * dH (nnu^2), dh (nnu), dE (nnu nt), dqdot (nq). */
+     * dH (nnu^2), dh (nnu), dE (nnu nt), dqdot (nq); the cache's parameters
+     * (nparam). */
     n = 5 * nt + (size_t)(m->nnu * m->nnu) + nx * nx + 2 * nx * nt + 2 * (nx + 1) +
-        (size_t)(m->nnu * m->nnu + m->nnu + m->nq) + (size_t)m->nnu * nt + n_extra;
+        (size_t)(m->nnu * m->nnu + m->nnu + m->nq) + (size_t)m->nnu * nt + (size_t)m->nparam + n_extra;
     s->mem = malloc(sizeof(double) * n);
     s->saturated = calloc(nt + 1, sizeof(int));
     if (!s->mem || !s->saturated)
@@ -637,6 +641,8 @@ static int sim_init(sim *s, const ws_sim_config *cfg, size_t n_extra, double **e
     s->dh = d;         d += m->nnu;
     s->dE = d;         d += (size_t)m->nnu * nt;
     s->dqdot = d;      d += m->nq;
+    ws_dynamics_cache_init(&s->cache, d);
+    d += m->nparam;
     *extra = d;
     return 0;
 }

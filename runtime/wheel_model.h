@@ -29,6 +29,10 @@ typedef struct ws_model {
     const double *nu_body;     /* delta_m x 3: row k of eta on the body twist (v_x, v_y, omega),
                                 * when these rows are constants; NULL when they vary with the
                                 * parameters or the steering (velocity_map gives them then) */
+    /* 1 when H (reduced_mass_constant) or E (input_map_constant) is built
+     * from the parameters alone, the same at every state; else 0. */
+    int reduced_mass_constant;
+    int input_map_constant;
     const int *driven_q;       /* ntau: index into q of the coordinate each input drives */
     const int *castor_q;       /* ncastor: index into q of each castor's steering angle */
     const int *steer_q;        /* nsteer: index into q of each steering coordinate */

@@ -4,7 +4,11 @@
  *   - the generated dynamics() gives the H, h and E that reduced_mass,
  *     reduced_bias and input_map give, and qdot = S nu;
  *   - ws_dynamics_nudot solves H nudot = E tau - h (the plant's rhs);
- *   - ws_computed_torque gives E^+ (H a + h), against an SVD solve.
+ *   - ws_computed_torque gives E^+ (H a + h), against an SVD solve;
+ *   - the descriptor's reduced_mass_constant and input_map_constant hold,
+ *     and the solves with a cache of their factors (ws_dynamics_cache) agree
+ *     with the same references while the parameters change in place under
+ *     the cache at every sample: a stale factorisation fails them.
  * Tolerances are stated with each check. */
 #include <float.h>
 #include <math.h>
@@ -78,32 +82,51 @@ static void test_dynamics_equals_the_separate_functions(void **state)
 /* ws_dynamics_nudot against model_check's reference solve of the same
  * system, within MC_ROUNDOFF of Skeel's componentwise error scale
  * (mc_reference_nudot): the bound of any backward-stable solve with H. */
-static void test_nudot_solves_the_reduced_equations(void **state)
+static void nudot_check(int cached)
 {
-    (void)state;
+    int remade = 0;
     for (int k = 0; ws_models[k]; k++) {
         const ws_model *m = ws_models[k];
         if (!m->dynamics) continue;
         const int nq = m->nq, nnu = m->nnu, nt = m->ntau;
         mc_sample *s = mc_sample_new(m);
         assert_non_null(s);
+        double cache_p[m->nparam + 1];
+        ws_dynamics_cache cache;
+        ws_dynamics_cache_init(&cache, cache_p);
         mc_check c;
-        mc_check_begin(&c, m->name, "ws_dynamics_nudot", MC_ROUNDOFF);
+        mc_check_begin(&c, m->name, cached ? "ws_dynamics_nudot, cached" : "ws_dynamics_nudot", MC_ROUNDOFF);
         mc_rng rng;
         mc_rng_seed(&rng, SEED);
         for (int i = 0; i < MC_SAMPLES; i++) {
             double H[nnu * nnu], h[nnu], E[nnu * nt + 1], qd[nq], nudot[nnu], want[nnu], scale[nnu];
-            mc_sample_draw(s, &rng);
+            mc_sample_draw(s, &rng);   /* new parameters in the same s->p */
             m->dynamics(s->x, s->p, H, h, E, qd);
-            const ws_dynamics d = {s->p, H, h, E, qd};
+            const ws_dynamics d = {s->p, H, h, E, qd, cached ? &cache : NULL};
             assert_int_equal(ws_dynamics_nudot(m, &d, s->tau, nudot), 0);
             assert_int_equal(mc_reference_nudot(s, want, scale), 0);
             c.sample = i;
             for (int j = 0; j < nnu; j++) mc_expect(&c, j, 0, nudot[j], want[j], scale[j]);
+            if (i > 0 && m->reduced_mass_constant) remade++;
         }
         mc_check_report(&c);
         mc_sample_free(s);
     }
+    /* Not vacuous: some model's H is constant, its factors remade often. */
+    if (cached) assert_true(remade > 0);
+}
+
+static void test_nudot_solves_the_reduced_equations(void **state)
+{
+    (void)state;
+    nudot_check(0);
+}
+
+/* The same with one cache per model while its parameters change under it. */
+static void test_cached_nudot_follows_the_parameters(void **state)
+{
+    (void)state;
+    nudot_check(1);
 }
 
 /* The least-norm solution of E tau = y (E is nnu x ntau, ntau >= nnu, full
@@ -138,18 +161,20 @@ static void svd_least_norm(int n, int nt, const double *E, const double *y, doub
  * own rounding, |H||a| + |h|, carried through E^+ at the same cond(E)^2.
  * Models whose inputs do not reach every velocity (ntau < nnu, or E of
  * lower rank) have no computed torque: the function refuses them. */
-static void test_computed_torque_is_the_least_norm_solution(void **state)
+static void torque_check(int cached)
 {
-    int total = 0;
-    (void)state;
+    int total = 0, remade = 0;
     for (int k = 0; ws_models[k]; k++) {
         const ws_model *m = ws_models[k];
         if (!m->dynamics) continue;
         const int nq = m->nq, nnu = m->nnu, nt = m->ntau;
         mc_sample *s = mc_sample_new(m);
         assert_non_null(s);
+        double cache_p[m->nparam + 1];
+        ws_dynamics_cache cache;
+        ws_dynamics_cache_init(&cache, cache_p);
         mc_check c;
-        mc_check_begin(&c, m->name, "ws_computed_torque", MC_ROUNDOFF);
+        mc_check_begin(&c, m->name, cached ? "ws_dynamics_torque, cached" : "ws_computed_torque", MC_ROUNDOFF);
         mc_rng rng;
         mc_rng_seed(&rng, SEED);
         int solved = 0;
@@ -158,7 +183,8 @@ static void test_computed_torque_is_the_least_norm_solution(void **state)
             mc_sample_draw(s, &rng);
             for (int j = 0; j < nnu; j++) a[j] = mc_uniform(&rng, -1, 1);
             m->dynamics(s->x, s->p, H, h, E, qd);
-            int status = ws_computed_torque(nnu, nt, H, h, E, a, tau);
+            const ws_dynamics d = {s->p, H, h, E, qd, &cache};
+            int status = cached ? ws_dynamics_torque(m, &d, a, tau) : ws_computed_torque(nnu, nt, H, h, E, a, tau);
             if (nt < nnu) {
                 assert_int_equal(status, GSL_EINVAL);
                 continue;
@@ -181,13 +207,65 @@ static void test_computed_torque_is_the_least_norm_solution(void **state)
             c.sample = i;
             for (int j = 0; j < nt; j++) mc_expect_sized(&c, j, 0, tau[j], want[j], size * cond * cond, size);
             solved++;
+            if (i > 0 && m->input_map_constant) remade++;
         }
         mc_check_report(&c);
         total += solved;
         mc_sample_free(s);
     }
-    /* Not vacuous: most models' E is square or wide and well conditioned. */
+    /* Not vacuous: most models' E is square or wide and well conditioned,
+     * and some model's E is constant, its factors remade often. */
     assert_true(total > 5 * MC_SAMPLES);
+    if (cached) assert_true(remade > 0);
+}
+
+static void test_computed_torque_is_the_least_norm_solution(void **state)
+{
+    (void)state;
+    torque_check(0);
+}
+
+/* The same through ws_dynamics_torque with one cache per model while its
+ * parameters change under it. */
+static void test_cached_torque_follows_the_parameters(void **state)
+{
+    (void)state;
+    torque_check(1);
+}
+
+/* A model whose descriptor calls H or E constant gives the same entries at
+ * every state for the same parameters: the very operations on the same
+ * parameter values, so equal to the bit. */
+static void test_constant_parts_do_not_depend_on_the_state(void **state)
+{
+    int constant = 0;
+    (void)state;
+    for (int k = 0; ws_models[k]; k++) {
+        const ws_model *m = ws_models[k];
+        if (!m->dynamics || !(m->reduced_mass_constant || m->input_map_constant)) continue;
+        const int nq = m->nq, nx = m->nq + m->nnu, nnu = m->nnu, nt = m->ntau;
+        mc_sample *s = mc_sample_new(m);
+        assert_non_null(s);
+        mc_rng rng;
+        mc_rng_seed(&rng, SEED);
+        double p[m->nparam + 1], H0[nnu * nnu], h[nnu], E0[nnu * nt + 1], qd[nq], H[nnu * nnu], E[nnu * nt + 1];
+        mc_sample_draw(s, &rng);
+        for (int j = 0; j < m->nparam; j++) p[j] = s->p[j];
+        m->dynamics(s->x, p, H0, h, E0, qd);
+        for (int i = 1; i < MC_SAMPLES; i++) {
+            mc_sample_draw(s, &rng);   /* a new state; p stays */
+            double x[nx];
+            for (int j = 0; j < nx; j++) x[j] = s->x[j];
+            m->dynamics(x, p, H, h, E, qd);
+            if (m->reduced_mass_constant)
+                for (int j = 0; j < nnu * nnu; j++) assert_true(H[j] == H0[j]);
+            if (m->input_map_constant)
+                for (int j = 0; j < nnu * nt; j++) assert_true(E[j] == E0[j]);
+        }
+        constant++;
+        mc_sample_free(s);
+    }
+    assert_true(constant > 0);
 }
 
 int main(void)
@@ -196,6 +274,9 @@ int main(void)
         cmocka_unit_test(test_dynamics_equals_the_separate_functions),
         cmocka_unit_test(test_nudot_solves_the_reduced_equations),
         cmocka_unit_test(test_computed_torque_is_the_least_norm_solution),
+        cmocka_unit_test(test_cached_nudot_follows_the_parameters),
+        cmocka_unit_test(test_cached_torque_follows_the_parameters),
+        cmocka_unit_test(test_constant_parts_do_not_depend_on_the_state),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
