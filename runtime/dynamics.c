@@ -2,14 +2,31 @@
 #include "dynamics.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
 
 #include "definite.h"
 
+/* Whether a[n] and b[n] are the same bits (so a NaN parameter matches
+ * itself and -0 does not match 0), inline: memcmp's call costs more than
+ * the comparison at these sizes, and it runs at every evaluation. */
+static int same_bits(int n, const double a[], const double b[])
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        uint64_t x, y;
+        memcpy(&x, &a[i], sizeof x);
+        memcpy(&y, &b[i], sizeof y);
+        if (x != y)
+            return 0;
+    }
+    return 1;
+}
+
 int ws_dynamics_at(const ws_dynamics *d, const ws_model *m, const double p[])
 {
-    return d && (d->p == p || memcmp(d->p, p, sizeof(double) * (size_t)m->nparam) == 0);
+    return d && (d->p == p || same_bits(m->nparam, d->p, p));
 }
 
 /* E = P^T L U for square E (n x n), by LU with partial pivoting into A
@@ -72,67 +89,167 @@ static void lu_solve(int n, const double A[], const int piv[], const double y[],
     }
 }
 
+/* y = H a + h. */
+static inline void torque_rhs(int n, const double H[], const double h[], const double a[], double y[])
+{
+    int i, j;
+    for (i = 0; i < n; i++) {
+        double s = h[i];
+        for (j = 0; j < n; j++)
+            s += H[i * n + j] * a[j];
+        y[i] = s;
+    }
+}
+
+/* tau = E^T z, the least-norm solution from E E^T z = y. */
+static inline void wide_torque(int n, int nt, const double E[], const double z[], double tau[])
+{
+    int i, k;
+    for (k = 0; k < nt; k++) {
+        double s = 0.0;
+        for (i = 0; i < n; i++)
+            s += E[i * nt + k] * z[i];
+        tau[k] = s;
+    }
+}
+
+/* P = E^+ (nt x n, row-major) for E of n x nt, column by column: E^-1 e_i
+ * by LU where E is square, E^T (E E^T)^-1 e_i by L D L^T where it is wide.
+ * Returns 0, or GSL_ESING as the solves below judge E. */
+static int pseudo_inverse(int n, int nt, const double E[], double P[])
+{
+    double F[WS_DYN_MAX_NU * WS_DYN_MAX_NU], e[WS_DYN_MAX_NU], z[WS_DYN_MAX_NU], col[WS_DYN_MAX_TAU];
+    int piv[WS_DYN_MAX_NU], i, j, k;
+    if (nt < n)
+        return GSL_EINVAL;
+    if (nt == n) {
+        if (lu_factor(n, E, F, piv))
+            return GSL_ESING;
+    } else {
+        ws_dynamics_gram(n, nt, E, F);
+        if (ws_definite_fails(F, n) >= 0)
+            return GSL_ESING;
+    }
+    for (i = 0; i < n; i++) {
+        for (j = 0; j < n; j++)
+            e[j] = j == i;
+        if (nt == n) {
+            lu_solve(n, F, piv, e, z);
+            for (k = 0; k < n; k++)
+                P[k * n + i] = z[k];
+        } else {
+            ws_definite_solve(F, n, e);
+            wide_torque(n, nt, E, e, col);
+            for (k = 0; k < nt; k++)
+                P[k * n + i] = col[k];
+        }
+    }
+    return 0;
+}
+
 void ws_dynamics_cache_init(ws_dynamics_cache *c, double p_store[])
 {
     c->p = p_store;
     c->made = 0;
 }
 
-/* d's cache with its factors made at d's parameters; NULL when d has none
- * or m's H and E both depend on the state. */
-static const ws_dynamics_cache *cache_at(const ws_model *m, const ws_dynamics *d)
+/* H^-1 (n x n) of a positive definite H, column by column from its
+ * L D L^T. Returns 0, or -1 where definite.h finds H not to be. */
+static int spd_inverse(int n, const double H[], double H_inv[])
 {
-    ws_dynamics_cache *c = d->cache;
-    const size_t np = sizeof(double) * (size_t)m->nparam;
+    double F[WS_DYN_MAX_NU * WS_DYN_MAX_NU], e[WS_DYN_MAX_NU];
+    int i, j;
+    memcpy(F, H, sizeof(double) * (size_t)(n * n));
+    if (ws_definite_fails(F, n) >= 0)
+        return -1;
+    for (i = 0; i < n; i++) {
+        for (j = 0; j < n; j++)
+            e[j] = j == i;
+        ws_definite_solve(F, n, e);
+        for (j = 0; j < n; j++)
+            H_inv[j * n + i] = e[j];
+    }
+    return 0;
+}
+
+ws_dynamics_cache *ws_dynamics_cache_at(ws_dynamics_cache *c, const ws_model *m, const double p[], const double H[],
+                                        const double E[])
+{
     const int n = m->nnu, nt = m->ntau;
+    int i, j, k;
     if (!c || !(m->reduced_mass_constant || m->input_map_constant) || n > WS_DYN_MAX_NU || nt > WS_DYN_MAX_TAU)
         return NULL;
-    if (c->made && memcmp(c->p, d->p, np) == 0)
+    if (c->made && same_bits(m->nparam, c->p, p))
         return c;
-    memcpy(c->p, d->p, np);
-    if (m->reduced_mass_constant) {
-        memcpy(c->H, d->H, sizeof(double) * (size_t)(n * n));
-        c->h_ok = ws_definite_fails(c->H, n) < 0;
-    }
-    if (m->input_map_constant) {
-        if (nt == n) {
-            c->e_ok = lu_factor(n, d->E, c->E, c->piv) == 0;
-        } else if (nt > n) {
-            ws_dynamics_gram(n, nt, d->E, c->E);
-            c->e_ok = ws_definite_fails(c->E, n) < 0;
-        } else {
-            c->e_ok = 0;
-        }
-    }
+    memcpy(c->p, p, sizeof(double) * (size_t)m->nparam);
+    if (m->reduced_mass_constant)
+        c->h_ok = spd_inverse(n, H, c->H_inv) == 0;
+    if (m->input_map_constant)
+        c->e_ok = pseudo_inverse(n, nt, E, c->E_plus) == 0;
+    if (m->reduced_mass_constant && m->input_map_constant && c->h_ok)
+        for (i = 0; i < n; i++)
+            for (k = 0; k < nt; k++) {
+                double s = 0.0;
+                for (j = 0; j < n; j++)
+                    s += c->H_inv[i * n + j] * E[j * nt + k];
+                c->H_inv_E[i * nt + k] = s;
+            }
     c->made = 1;
     return c;
+}
+
+/* nudot = H^-1 (E tau - h) with the cached H^-1, and H^-1 E where E is
+ * constant too. */
+static inline void cached_nudot(int n, int nt, const ws_dynamics_cache *c, const ws_model *m, const ws_dynamics *d,
+                                const double tau[], double nudot[])
+{
+    double b[WS_DYN_MAX_NU];
+    int i, j, k;
+    for (i = 0; i < n; i++) {
+        b[i] = -d->h[i];
+        if (!m->input_map_constant)
+            for (k = 0; k < nt; k++)
+                b[i] += d->E[i * nt + k] * tau[k];
+    }
+    for (i = 0; i < n; i++) {
+        double s = 0.0;
+        if (m->input_map_constant)
+            for (k = 0; k < nt; k++)
+                s += c->H_inv_E[i * nt + k] * tau[k];
+        for (j = 0; j < n; j++)
+            s += c->H_inv[i * n + j] * b[j];
+        nudot[i] = s;
+    }
 }
 
 int ws_dynamics_nudot(const ws_model *m, const ws_dynamics *d, const double tau[], double nudot[])
 {
     const int n = m->nnu, nt = m->ntau;
-    const ws_dynamics_cache *c = cache_at(m, d);
+    const ws_dynamics_cache *c = d->cache;
     double L[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
-    const double *f = L;
     int i, k;
     if (n > WS_DYN_MAX_NU)
         return -1;
     if (c && m->reduced_mass_constant) {
         if (!c->h_ok)
             return -1;
-        f = c->H;
-    } else {
-        memcpy(L, d->H, sizeof(double) * (size_t)(n * n));
-        if (ws_definite_fails(L, n) >= 0)
-            return -1;
+        switch (n) {
+        case 2: cached_nudot(2, nt, c, m, d, tau, nudot); break;
+        case 3: cached_nudot(3, nt, c, m, d, tau, nudot); break;
+        default: cached_nudot(n, nt, c, m, d, tau, nudot); break;
+        }
+        return 0;
     }
+    memcpy(L, d->H, sizeof(double) * (size_t)(n * n));
+    if (ws_definite_fails(L, n) >= 0)
+        return -1;
     for (i = 0; i < n; i++) {
         double b = -d->h[i];
         for (k = 0; k < nt; k++)
             b += d->E[i * nt + k] * tau[k];
         nudot[i] = b;
     }
-    ws_definite_solve(f, n, nudot);
+    ws_definite_solve(L, n, nudot);
     return 0;
 }
 
@@ -173,30 +290,6 @@ void ws_dynamics_gram(int n, int nt, const double E[], double G[])
         }
 }
 
-/* y = H a + h. */
-static inline void torque_rhs(int n, const double H[], const double h[], const double a[], double y[])
-{
-    int i, j;
-    for (i = 0; i < n; i++) {
-        double s = h[i];
-        for (j = 0; j < n; j++)
-            s += H[i * n + j] * a[j];
-        y[i] = s;
-    }
-}
-
-/* tau = E^T z, the least-norm solution from E E^T z = y. */
-static inline void wide_torque(int n, int nt, const double E[], const double z[], double tau[])
-{
-    int i, k;
-    for (k = 0; k < nt; k++) {
-        double s = 0.0;
-        for (i = 0; i < n; i++)
-            s += E[i * nt + k] * z[i];
-        tau[k] = s;
-    }
-}
-
 static inline int computed_torque(int nnu, int ntau, const double H[], const double h[], const double E[],
                                   const double a[], double tau[])
 {
@@ -225,26 +318,27 @@ int ws_computed_torque(int nnu, int ntau, const double H[], const double h[], co
     }
 }
 
-/* The torque with E's cached factors: one solve with them, no factoring. */
+/* The torque with the cached E^+: one product, no solve. */
 static inline int cached_torque(int n, int nt, const ws_dynamics_cache *c, const ws_dynamics *d, const double a[],
                                 double tau[])
 {
     double y[WS_DYN_MAX_NU];
+    int i, k;
     if (!c->e_ok)
         return GSL_ESING;
     torque_rhs(n, d->H, d->h, a, y);
-    if (nt == n) {
-        lu_solve(n, c->E, c->piv, y, tau);
-    } else {
-        ws_definite_solve(c->E, n, y);
-        wide_torque(n, nt, d->E, y, tau);
+    for (k = 0; k < nt; k++) {
+        double s = 0.0;
+        for (i = 0; i < n; i++)
+            s += c->E_plus[k * n + i] * y[i];
+        tau[k] = s;
     }
     return 0;
 }
 
 int ws_dynamics_torque(const ws_model *m, const ws_dynamics *d, const double a[], double tau[])
 {
-    const ws_dynamics_cache *c = cache_at(m, d);
+    const ws_dynamics_cache *c = d->cache;
     if (!c || !m->input_map_constant || m->ntau < m->nnu)
         return ws_computed_torque(m->nnu, m->ntau, d->H, d->h, d->E, a, tau);
     switch (m->nnu) {

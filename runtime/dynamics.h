@@ -10,34 +10,44 @@
 #define WS_DYN_MAX_NU 8
 #define WS_DYN_MAX_TAU 16
 
-/* The factors of H and E that the model's descriptor says do not depend on
- * the state (reduced_mass_constant, input_map_constant), made at most once
- * per parameter vector instead of at every evaluation: H's L D L^T, and E's
- * LU where it is square or E E^T's L D L^T where it is wide. p holds the
- * parameters they were made at; a solve at other parameters makes them
- * anew, so none is ever used at parameters it was not made at. */
+/* What the solves need of H and E where the model's descriptor says they do
+ * not depend on the state (reduced_mass_constant, input_map_constant), made
+ * at most once per parameter vector instead of at every evaluation: H^-1
+ * (by L D L^T, which also checks that H is positive definite), H^-1 E where
+ * both are constant, and E^+ (E^-1 by LU where E is square, E^T (E E^T)^-1
+ * by L D L^T where it is wide). A solve is then a product: no chain of
+ * substitutions at every evaluation. p holds the parameters they were made
+ * at; ws_dynamics_cache_at makes them anew for other parameters, so none is
+ * used at parameters it was not made at. */
 typedef struct ws_dynamics_cache {
     double *p;         /* nparam, the owner's storage (not the parameters' own) */
-    int made;          /* p and the factors below are set */
+    int made;          /* p and the parts below are set */
     int h_ok, e_ok;    /* H positive definite, E of full row rank */
-    double H[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
-    double E[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
-    int piv[WS_DYN_MAX_NU];
+    double H_inv[WS_DYN_MAX_NU * WS_DYN_MAX_NU];     /* nnu x nnu */
+    double H_inv_E[WS_DYN_MAX_NU * WS_DYN_MAX_TAU];  /* nnu x ntau, row-major */
+    double E_plus[WS_DYN_MAX_TAU * WS_DYN_MAX_NU];   /* ntau x nnu, row-major */
 } ws_dynamics_cache;
 
 /* An empty cache whose parameters live in p_store[nparam]. */
 void ws_dynamics_cache_init(ws_dynamics_cache *c, double p_store[]);
 
+/* c with its parts made for m at the parameters p[nparam], from H and E as
+ * the dynamics function gave them there (at any state): remade when p
+ * differs from the parameters they were made at, else kept. Returns c, or
+ * NULL where m's H and E both depend on the state (nothing to keep). */
+ws_dynamics_cache *ws_dynamics_cache_at(ws_dynamics_cache *c, const ws_model *m, const double p[], const double H[],
+                                        const double E[]);
+
 /* H nudot + h = E tau and qdot = S nu at one state and the parameters p it
- * was evaluated at (the model's dynamics function fills the arrays); cache,
- * when not NULL, keeps the factors of the state-independent parts. */
+ * was evaluated at (the model's dynamics function fills the arrays); cache
+ * is NULL, or what ws_dynamics_cache_at returned for these p, H and E. */
 typedef struct ws_dynamics {
     const double *p;   /* nparam */
     const double *H;   /* nnu x nnu, row-major */
     const double *h;   /* nnu */
     const double *E;   /* nnu x ntau, row-major */
     const double *qdot; /* nq */
-    ws_dynamics_cache *cache;
+    const ws_dynamics_cache *cache;
 } ws_dynamics;
 
 /* Whether d, when not NULL, was evaluated at the parameters p[nparam] of m:
@@ -59,8 +69,9 @@ void ws_dynamics_gram(int n, int nt, const double E[], double G[]);
 int ws_computed_torque(int nnu, int ntau, const double H[], const double h[], const double E[],
                        const double a[], double tau[]);
 
-/* ws_computed_torque on d's H, h and E, with the cached factors of E where
- * E does not depend on the state. */
+/* ws_computed_torque on d's H, h and E, with d's cached E^+ where E does
+ * not depend on the state. ws_dynamics_nudot likewise uses d's cached H^-1
+ * where H does not. */
 int ws_dynamics_torque(const ws_model *m, const ws_dynamics *d, const double a[], double tau[]);
 
 #endif

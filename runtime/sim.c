@@ -79,8 +79,8 @@ typedef struct sim {
     double *tau;         /* ntau, scratch of the right-hand side */
     double *H;           /* nnu x nnu, scratch */
     /* The plant's dynamics at the state being evaluated (models that have
-     * a dynamics function): H, h, E and qdot, in mem. */
-    double *dH, *dh, *dE, *dqdot;
+     * a dynamics function): H, h and E, in mem; qdot goes to dydt itself. */
+    double *dH, *dh, *dE;
     /* The factors of its state-independent parts, made once per run (the
      * plant's parameters stay); their parameters in mem. */
     ws_dynamics_cache cache;
@@ -154,8 +154,11 @@ static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
     int i, status;
 
     if (s->dyn) {
-        const ws_dynamics plant = { p, s->dH, s->dh, s->dE, s->dqdot, &s->cache };
-        m->dynamics(y, p, s->dH, s->dh, s->dE, s->dqdot);
+        /* qdot straight into dydt: a copy from scratch (wide stores) made
+         * the reads of single entries that follow wait for it. */
+        ws_dynamics plant = { p, s->dH, s->dh, s->dE, dydt, NULL };
+        m->dynamics(y, p, s->dH, s->dh, s->dE, dydt);
+        plant.cache = ws_dynamics_cache_at(&s->cache, m, p, s->dH, s->dE);
         status = applied_torque(s, t, y, &plant, tau, s->saturated);
         if (status)
             return status;
@@ -163,7 +166,6 @@ static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
             s->what = h_singular;
             return GSL_EBADFUNC;
         }
-        memcpy(dydt, s->dqdot, sizeof(double) * (size_t)m->nq);
     } else {
         status = applied_torque(s, t, y, NULL, tau, s->saturated);
         if (status)
@@ -617,10 +619,9 @@ static int sim_init(sim *s, const ws_sim_config *cfg, size_t n_extra, double **e
     nt = (size_t)m->ntau;
     /* tau, tau_held, tau_p, tau_m, dtau_dt (nt each); H (nnu^2); Jx (nx^2);
      * Jtau, dtau_dx (nx nt each); y_h (nx + 1); f0 (nx + 1); the plant's
-     * dH (nnu^2), dh (nnu), dE (nnu nt), dqdot (nq); the cache's parameters
-     * (nparam). */
+     * dH (nnu^2), dh (nnu), dE (nnu nt); the cache's parameters (nparam). */
     n = 5 * nt + (size_t)(m->nnu * m->nnu) + nx * nx + 2 * nx * nt + 2 * (nx + 1) +
-        (size_t)(m->nnu * m->nnu + m->nnu + m->nq) + (size_t)m->nnu * nt + (size_t)m->nparam + n_extra;
+        (size_t)(m->nnu * m->nnu + m->nnu) + (size_t)m->nnu * nt + (size_t)m->nparam + n_extra;
     s->mem = malloc(sizeof(double) * n);
     s->saturated = calloc(nt + 1, sizeof(int));
     if (!s->mem || !s->saturated)
@@ -640,7 +641,6 @@ static int sim_init(sim *s, const ws_sim_config *cfg, size_t n_extra, double **e
     s->dH = d;         d += m->nnu * m->nnu;
     s->dh = d;         d += m->nnu;
     s->dE = d;         d += (size_t)m->nnu * nt;
-    s->dqdot = d;      d += m->nq;
     ws_dynamics_cache_init(&s->cache, d);
     d += m->nparam;
     *extra = d;

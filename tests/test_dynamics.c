@@ -102,7 +102,7 @@ static void nudot_check(int cached)
             double H[nnu * nnu], h[nnu], E[nnu * nt + 1], qd[nq], nudot[nnu], want[nnu], scale[nnu];
             mc_sample_draw(s, &rng);   /* new parameters in the same s->p */
             m->dynamics(s->x, s->p, H, h, E, qd);
-            const ws_dynamics d = {s->p, H, h, E, qd, cached ? &cache : NULL};
+            const ws_dynamics d = {s->p, H, h, E, qd, cached ? ws_dynamics_cache_at(&cache, m, s->p, H, E) : NULL};
             assert_int_equal(ws_dynamics_nudot(m, &d, s->tau, nudot), 0);
             assert_int_equal(mc_reference_nudot(s, want, scale), 0);
             c.sample = i;
@@ -183,7 +183,7 @@ static void torque_check(int cached)
             mc_sample_draw(s, &rng);
             for (int j = 0; j < nnu; j++) a[j] = mc_uniform(&rng, -1, 1);
             m->dynamics(s->x, s->p, H, h, E, qd);
-            const ws_dynamics d = {s->p, H, h, E, qd, &cache};
+            const ws_dynamics d = {s->p, H, h, E, qd, ws_dynamics_cache_at(&cache, m, s->p, H, E)};
             int status = cached ? ws_dynamics_torque(m, &d, a, tau) : ws_computed_torque(nnu, nt, H, h, E, a, tau);
             if (nt < nnu) {
                 assert_int_equal(status, GSL_EINVAL);
