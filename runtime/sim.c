@@ -154,8 +154,7 @@ static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
     int i, status;
 
     if (s->dyn) {
-        /* qdot straight into dydt: a copy from scratch (wide stores) made
-         * the reads of single entries that follow wait for it. */
+        /* qdot = S nu is dydt's first nq entries: written there, not copied. */
         ws_dynamics plant = { p, s->dH, s->dh, s->dE, dydt, NULL };
         m->dynamics(y, p, s->dH, s->dh, s->dE, dydt);
         plant.cache = ws_dynamics_cache_at(&s->cache, m, p, s->dH, s->dE);
