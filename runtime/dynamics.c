@@ -8,20 +8,11 @@
 
 #include "definite.h"
 
-/* Whether a[n] and b[n] are the same bits (so a NaN parameter matches
- * itself and -0 does not match 0), inline: memcmp's call costs more than
- * the comparison at these sizes, and it runs at every evaluation. */
+/* Whether a[n] and b[n] are the same bits: a NaN parameter matches itself
+ * and -0 does not match 0. */
 static int same_bits(int n, const double a[], const double b[])
 {
-    int i;
-    for (i = 0; i < n; i++) {
-        uint64_t x, y;
-        memcpy(&x, &a[i], sizeof x);
-        memcpy(&y, &b[i], sizeof y);
-        if (x != y)
-            return 0;
-    }
-    return 1;
+    return memcmp(a, b, sizeof(double) * (size_t)n) == 0;
 }
 
 int ws_dynamics_at(const ws_dynamics *d, const ws_model *m, const double p[])
@@ -198,22 +189,35 @@ ws_dynamics_cache *ws_dynamics_cache_at(ws_dynamics_cache *c, const ws_model *m,
     return c;
 }
 
+/* The shapes (nnu, ntau) of real robots as constants, and whether E is
+ * constant, so that the compiler unrolls the products below: at these sizes
+ * the general loops' bookkeeping outweighs their arithmetic. */
+#define SHAPE(n, nt) ((n) * (WS_DYN_MAX_TAU + 1) + (nt))
+#define DISPATCH(CALL, n, nt, e_const)                                              \
+    switch (SHAPE(n, nt)) {                                                         \
+    case SHAPE(2, 2): if (e_const) CALL(2, 2, 1); else CALL(2, 2, 0); break;         \
+    case SHAPE(2, 3): if (e_const) CALL(2, 3, 1); else CALL(2, 3, 0); break;         \
+    case SHAPE(3, 3): if (e_const) CALL(3, 3, 1); else CALL(3, 3, 0); break;         \
+    case SHAPE(3, 4): if (e_const) CALL(3, 4, 1); else CALL(3, 4, 0); break;         \
+    default: CALL(n, nt, e_const); break;                                           \
+    }
+
 /* nudot = H^-1 (E tau - h) with the cached H^-1, and H^-1 E where E is
- * constant too. */
-static inline void cached_nudot(int n, int nt, const ws_dynamics_cache *c, const ws_model *m, const ws_dynamics *d,
+ * constant too (e_const). */
+static inline void cached_nudot(int n, int nt, int e_const, const ws_dynamics_cache *c, const ws_dynamics *d,
                                 const double tau[], double nudot[])
 {
     double b[WS_DYN_MAX_NU];
     int i, j, k;
     for (i = 0; i < n; i++) {
         b[i] = -d->h[i];
-        if (!m->input_map_constant)
+        if (!e_const)
             for (k = 0; k < nt; k++)
                 b[i] += d->E[i * nt + k] * tau[k];
     }
     for (i = 0; i < n; i++) {
         double s = 0.0;
-        if (m->input_map_constant)
+        if (e_const)
             for (k = 0; k < nt; k++)
                 s += c->H_inv_E[i * nt + k] * tau[k];
         for (j = 0; j < n; j++)
@@ -233,11 +237,9 @@ int ws_dynamics_nudot(const ws_model *m, const ws_dynamics *d, const double tau[
     if (c && m->reduced_mass_constant) {
         if (!c->h_ok)
             return -1;
-        switch (n) {
-        case 2: cached_nudot(2, nt, c, m, d, tau, nudot); break;
-        case 3: cached_nudot(3, nt, c, m, d, tau, nudot); break;
-        default: cached_nudot(n, nt, c, m, d, tau, nudot); break;
-        }
+#define NUDOT(n_, nt_, e_) cached_nudot(n_, nt_, e_, c, d, tau, nudot)
+        DISPATCH(NUDOT, n, nt, m->input_map_constant)
+#undef NUDOT
         return 0;
     }
     memcpy(L, d->H, sizeof(double) * (size_t)(n * n));
@@ -319,13 +321,11 @@ int ws_computed_torque(int nnu, int ntau, const double H[], const double h[], co
 }
 
 /* The torque with the cached E^+: one product, no solve. */
-static inline int cached_torque(int n, int nt, const ws_dynamics_cache *c, const ws_dynamics *d, const double a[],
-                                double tau[])
+static inline void cached_torque(int n, int nt, const ws_dynamics_cache *c, const ws_dynamics *d, const double a[],
+                                 double tau[])
 {
     double y[WS_DYN_MAX_NU];
     int i, k;
-    if (!c->e_ok)
-        return GSL_ESING;
     torque_rhs(n, d->H, d->h, a, y);
     for (k = 0; k < nt; k++) {
         double s = 0.0;
@@ -333,7 +333,6 @@ static inline int cached_torque(int n, int nt, const ws_dynamics_cache *c, const
             s += c->E_plus[k * n + i] * y[i];
         tau[k] = s;
     }
-    return 0;
 }
 
 int ws_dynamics_torque(const ws_model *m, const ws_dynamics *d, const double a[], double tau[])
@@ -341,9 +340,10 @@ int ws_dynamics_torque(const ws_model *m, const ws_dynamics *d, const double a[]
     const ws_dynamics_cache *c = d->cache;
     if (!c || !m->input_map_constant || m->ntau < m->nnu)
         return ws_computed_torque(m->nnu, m->ntau, d->H, d->h, d->E, a, tau);
-    switch (m->nnu) {
-    case 2: return cached_torque(2, m->ntau, c, d, a, tau);
-    case 3: return cached_torque(3, m->ntau, c, d, a, tau);
-    default: return cached_torque(m->nnu, m->ntau, c, d, a, tau);
-    }
+    if (!c->e_ok)
+        return GSL_ESING;
+#define TORQUE(n_, nt_, e_) cached_torque(n_, nt_, c, d, a, tau)
+    DISPATCH(TORQUE, m->nnu, m->ntau, 1)
+#undef TORQUE
+    return 0;
 }
