@@ -20,64 +20,62 @@ int ws_dynamics_at(const ws_dynamics *d, const ws_model *m, const double p[])
     return d && (d->p == p || same_bits(m->nparam, d->p, p));
 }
 
-/* E = P^T L U for square E (n x n), by LU with partial pivoting into A
- * (L's strict lower triangle, U's upper one, its diagonal the pivots'
- * reciprocals; rows swapped whole, row k with piv[k] at step k). A pivot
- * below 1e-12 of E's largest entry leaves fewer than 4 digits in tau:
- * numerically singular, as definite.c judges H. Returns 0 or GSL_ESING. */
-static int lu_factor(int n, const double E[], double A[], int piv[])
+/* E tau = y for square E (n x n), by LU with partial pivoting on a copy
+ * (whose diagonal keeps the pivots' reciprocals). A pivot below 1e-12 of
+ * E's largest entry leaves fewer than 4 digits in tau: numerically
+ * singular, as definite.c judges H. */
+static inline int solve_square(int n, const double E[], const double y[], double tau[])
 {
-    double big = 0.0;
+    double A[WS_DYN_MAX_NU * WS_DYN_MAX_NU], big = 0.0;
     int i, j, k;
+    if (n == 2) {
+        /* Cramer's rule, the common case at a fraction of the cost. Its
+         * determinant is singular when lost in rounding: below 1e-12 of
+         * its terms' size. */
+        const double det = E[0] * E[3] - E[1] * E[2];
+        const double size = fabs(E[0] * E[3]) + fabs(E[1] * E[2]);
+        double inv;
+        if (!(fabs(det) > 1e-12 * size))
+            return GSL_ESING;
+        inv = 1.0 / det;
+        tau[0] = (E[3] * y[0] - E[1] * y[1]) * inv;
+        tau[1] = (E[0] * y[1] - E[2] * y[0]) * inv;
+        return 0;
+    }
     memcpy(A, E, sizeof(double) * (size_t)(n * n));
+    memcpy(tau, y, sizeof(double) * (size_t)n);
     for (i = 0; i < n * n; i++)
         if (fabs(A[i]) > big)
             big = fabs(A[i]);
     for (k = 0; k < n; k++) {
-        int p = k;
+        int piv = k;
         for (i = k + 1; i < n; i++)
-            if (fabs(A[i * n + k]) > fabs(A[p * n + k]))
-                p = i;
-        if (!(fabs(A[p * n + k]) > 1e-12 * big))
+            if (fabs(A[i * n + k]) > fabs(A[piv * n + k]))
+                piv = i;
+        if (!(fabs(A[piv * n + k]) > 1e-12 * big))
             return GSL_ESING;
-        piv[k] = p;
-        if (p != k)
+        if (piv != k) {
+            double t;
             for (j = 0; j < n; j++) {
-                const double t = A[k * n + j];
-                A[k * n + j] = A[p * n + j];
-                A[p * n + j] = t;
+                t = A[k * n + j]; A[k * n + j] = A[piv * n + j]; A[piv * n + j] = t;
             }
+            t = tau[k]; tau[k] = tau[piv]; tau[piv] = t;
+        }
         A[k * n + k] = 1.0 / A[k * n + k];
         for (i = k + 1; i < n; i++) {
             const double f = A[i * n + k] * A[k * n + k];
-            A[i * n + k] = f;
             for (j = k + 1; j < n; j++)
                 A[i * n + j] -= f * A[k * n + j];
+            tau[i] -= f * tau[k];
         }
     }
-    return 0;
-}
-
-/* E tau = y with lu_factor's A and piv. */
-static void lu_solve(int n, const double A[], const int piv[], const double y[], double tau[])
-{
-    int j, k;
-    memcpy(tau, y, sizeof(double) * (size_t)n);
-    for (k = 0; k < n; k++)
-        if (piv[k] != k) {
-            const double t = tau[k];
-            tau[k] = tau[piv[k]];
-            tau[piv[k]] = t;
-        }
-    for (k = 1; k < n; k++)
-        for (j = 0; j < k; j++)
-            tau[k] -= A[k * n + j] * tau[j];
     for (k = n - 1; k >= 0; k--) {
         double s = tau[k];
         for (j = k + 1; j < n; j++)
             s -= A[k * n + j] * tau[j];
         tau[k] = s * A[k * n + k];
     }
+    return 0;
 }
 
 /* y = H a + h. */
@@ -104,36 +102,64 @@ static inline void wide_torque(int n, int nt, const double E[], const double z[]
     }
 }
 
-/* P = E^+ (nt x n, row-major) for E of n x nt, column by column: E^-1 e_i
- * by LU where E is square, E^T (E E^T)^-1 e_i by L D L^T where it is wide.
- * Returns 0, or GSL_ESING as the solves below judge E. */
+void ws_dynamics_gram(int n, int nt, const double E[], double G[])
+{
+    int i, j, k;
+    for (i = 0; i < n; i++)
+        for (j = 0; j < n; j++) {
+            double s = 0.0;
+            for (k = 0; k < nt; k++)
+                s += E[i * nt + k] * E[j * nt + k];
+            G[i * n + j] = s;
+        }
+}
+
+static inline int computed_torque(int nnu, int ntau, const double H[], const double h[], const double E[],
+                                  const double a[], double tau[])
+{
+    double y[WS_DYN_MAX_NU], G[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
+    if (nnu > WS_DYN_MAX_NU || ntau > WS_DYN_MAX_TAU || ntau < nnu)
+        return GSL_EINVAL;
+    torque_rhs(nnu, H, h, a, y);
+    if (ntau == nnu)
+        return solve_square(nnu, E, y, tau);
+    ws_dynamics_gram(nnu, ntau, E, G);
+    if (ws_definite_fails(G, nnu) >= 0)
+        return GSL_ESING;
+    ws_definite_solve(G, nnu, y);
+    wide_torque(nnu, ntau, E, y, tau);
+    return 0;
+}
+
+/* As in definite.c, the common sizes as constants so that the loops unroll. */
+int ws_computed_torque(int nnu, int ntau, const double H[], const double h[], const double E[],
+                       const double a[], double tau[])
+{
+    switch (nnu) {
+    case 2: return computed_torque(2, ntau, H, h, E, a, tau);
+    case 3: return computed_torque(3, ntau, H, h, E, a, tau);
+    default: return computed_torque(nnu, ntau, H, h, E, a, tau);
+    }
+}
+
+/* P = E^+ (nt x n, row-major) for E of n x nt, column by column: column i
+ * is the computed torque for H = I, h = 0 and a = e_i, by the very solve
+ * of every evaluation (made once per parameter vector). Returns 0, or its
+ * status. */
 static int pseudo_inverse(int n, int nt, const double E[], double P[])
 {
-    double F[WS_DYN_MAX_NU * WS_DYN_MAX_NU], e[WS_DYN_MAX_NU], z[WS_DYN_MAX_NU], col[WS_DYN_MAX_TAU];
-    int piv[WS_DYN_MAX_NU], i, j, k;
-    if (nt < n)
-        return GSL_EINVAL;
-    if (nt == n) {
-        if (lu_factor(n, E, F, piv))
-            return GSL_ESING;
-    } else {
-        ws_dynamics_gram(n, nt, E, F);
-        if (ws_definite_fails(F, n) >= 0)
-            return GSL_ESING;
-    }
+    double I[WS_DYN_MAX_NU * WS_DYN_MAX_NU], zero[WS_DYN_MAX_NU], col[WS_DYN_MAX_TAU];
+    int i, k, status;
+    for (i = 0; i < n * n; i++)
+        I[i] = i % (n + 1) == 0;
+    for (i = 0; i < n; i++)
+        zero[i] = 0.0;
     for (i = 0; i < n; i++) {
-        for (j = 0; j < n; j++)
-            e[j] = j == i;
-        if (nt == n) {
-            lu_solve(n, F, piv, e, z);
-            for (k = 0; k < n; k++)
-                P[k * n + i] = z[k];
-        } else {
-            ws_definite_solve(F, n, e);
-            wide_torque(n, nt, E, e, col);
-            for (k = 0; k < nt; k++)
-                P[k * n + i] = col[k];
-        }
+        status = ws_computed_torque(n, nt, I, zero, E, I + i * n, col);
+        if (status)
+            return status;
+        for (k = 0; k < nt; k++)
+            P[k * n + i] = col[k];
     }
     return 0;
 }
@@ -163,21 +189,41 @@ static int spd_inverse(int n, const double H[], double H_inv[])
     return 0;
 }
 
+/* Which parts a cache keeps for m. A 2 x 2 E is solved by Cramer's rule
+ * for less than the check of the parameters costs: it is kept only beside
+ * a constant H. */
+static int keeps_h(const ws_model *m)
+{
+    return m->reduced_mass_constant;
+}
+
+static int keeps_e(const ws_model *m)
+{
+    return m->input_map_constant && (m->reduced_mass_constant || m->nnu > 2 || m->ntau > 2);
+}
+
+int ws_dynamics_cacheable(const ws_model *m)
+{
+    return (keeps_h(m) || keeps_e(m)) && m->nnu <= WS_DYN_MAX_NU && m->ntau <= WS_DYN_MAX_TAU;
+}
+
 ws_dynamics_cache *ws_dynamics_cache_at(ws_dynamics_cache *c, const ws_model *m, const double p[], const double H[],
                                         const double E[])
 {
-    const int n = m->nnu, nt = m->ntau;
+    const int n = m->nnu, nt = m->ntau, h_const = keeps_h(m), e_const = keeps_e(m);
     int i, j, k;
-    if (!c || !(m->reduced_mass_constant || m->input_map_constant) || n > WS_DYN_MAX_NU || nt > WS_DYN_MAX_TAU)
+    if (!c || !ws_dynamics_cacheable(m))
         return NULL;
     if (c->made && same_bits(m->nparam, c->p, p))
         return c;
     memcpy(c->p, p, sizeof(double) * (size_t)m->nparam);
-    if (m->reduced_mass_constant)
+    c->h_const = h_const;
+    c->e_const = e_const;
+    if (h_const)
         c->h_ok = spd_inverse(n, H, c->H_inv) == 0;
-    if (m->input_map_constant)
+    if (e_const)
         c->e_ok = pseudo_inverse(n, nt, E, c->E_plus) == 0;
-    if (m->reduced_mass_constant && m->input_map_constant && c->h_ok)
+    if (h_const && e_const && c->h_ok)
         for (i = 0; i < n; i++)
             for (k = 0; k < nt; k++) {
                 double s = 0.0;
@@ -234,11 +280,11 @@ int ws_dynamics_nudot(const ws_model *m, const ws_dynamics *d, const double tau[
     int i, k;
     if (n > WS_DYN_MAX_NU)
         return -1;
-    if (c && m->reduced_mass_constant) {
+    if (c && c->h_const) {
         if (!c->h_ok)
             return -1;
 #define NUDOT(n_, nt_, e_) cached_nudot(n_, nt_, e_, c, d, tau, nudot)
-        DISPATCH(NUDOT, n, nt, m->input_map_constant)
+        DISPATCH(NUDOT, n, nt, c->e_const)
 #undef NUDOT
         return 0;
     }
@@ -255,70 +301,6 @@ int ws_dynamics_nudot(const ws_model *m, const ws_dynamics *d, const double tau[
     return 0;
 }
 
-/* E tau = y for square E (n x n): Cramer's rule for 2 x 2, the common case
- * at a fraction of the cost, else LU. */
-static int solve_square(int n, const double E[], const double y[], double tau[])
-{
-    double A[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
-    int piv[WS_DYN_MAX_NU], status;
-    if (n == 2) {
-        /* The determinant is singular when lost in rounding: below 1e-12
-         * of its terms' size, as lu_factor's pivots. */
-        const double det = E[0] * E[3] - E[1] * E[2];
-        const double size = fabs(E[0] * E[3]) + fabs(E[1] * E[2]);
-        double inv;
-        if (!(fabs(det) > 1e-12 * size))
-            return GSL_ESING;
-        inv = 1.0 / det;
-        tau[0] = (E[3] * y[0] - E[1] * y[1]) * inv;
-        tau[1] = (E[0] * y[1] - E[2] * y[0]) * inv;
-        return 0;
-    }
-    status = lu_factor(n, E, A, piv);
-    if (!status)
-        lu_solve(n, A, piv, y, tau);
-    return status;
-}
-
-void ws_dynamics_gram(int n, int nt, const double E[], double G[])
-{
-    int i, j, k;
-    for (i = 0; i < n; i++)
-        for (j = 0; j < n; j++) {
-            double s = 0.0;
-            for (k = 0; k < nt; k++)
-                s += E[i * nt + k] * E[j * nt + k];
-            G[i * n + j] = s;
-        }
-}
-
-static inline int computed_torque(int nnu, int ntau, const double H[], const double h[], const double E[],
-                                  const double a[], double tau[])
-{
-    double y[WS_DYN_MAX_NU], G[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
-    if (nnu > WS_DYN_MAX_NU || ntau > WS_DYN_MAX_TAU || ntau < nnu)
-        return GSL_EINVAL;
-    torque_rhs(nnu, H, h, a, y);
-    if (ntau == nnu)
-        return solve_square(nnu, E, y, tau);
-    ws_dynamics_gram(nnu, ntau, E, G);
-    if (ws_definite_fails(G, nnu) >= 0)
-        return GSL_ESING;
-    ws_definite_solve(G, nnu, y);
-    wide_torque(nnu, ntau, E, y, tau);
-    return 0;
-}
-
-/* As in definite.c, the common sizes as constants so that the loops unroll. */
-int ws_computed_torque(int nnu, int ntau, const double H[], const double h[], const double E[],
-                       const double a[], double tau[])
-{
-    switch (nnu) {
-    case 2: return computed_torque(2, ntau, H, h, E, a, tau);
-    case 3: return computed_torque(3, ntau, H, h, E, a, tau);
-    default: return computed_torque(nnu, ntau, H, h, E, a, tau);
-    }
-}
 
 /* The torque with the cached E^+: one product, no solve. */
 static inline void cached_torque(int n, int nt, const ws_dynamics_cache *c, const ws_dynamics *d, const double a[],
@@ -338,7 +320,7 @@ static inline void cached_torque(int n, int nt, const ws_dynamics_cache *c, cons
 int ws_dynamics_torque(const ws_model *m, const ws_dynamics *d, const double a[], double tau[])
 {
     const ws_dynamics_cache *c = d->cache;
-    if (!c || !m->input_map_constant || m->ntau < m->nnu)
+    if (!c || !c->e_const || m->ntau < m->nnu)
         return ws_computed_torque(m->nnu, m->ntau, d->H, d->h, d->E, a, tau);
     if (!c->e_ok)
         return GSL_ESING;

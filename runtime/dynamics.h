@@ -22,6 +22,7 @@
 typedef struct ws_dynamics_cache {
     double *p;         /* nparam, the owner's storage (not the parameters' own) */
     int made;          /* p and the parts below are set */
+    int h_const, e_const; /* which of the parts below it holds */
     int h_ok, e_ok;    /* H positive definite, E of full row rank */
     double H_inv[WS_DYN_MAX_NU * WS_DYN_MAX_NU];     /* nnu x nnu */
     double H_inv_E[WS_DYN_MAX_NU * WS_DYN_MAX_TAU];  /* nnu x ntau, row-major */
@@ -30,6 +31,10 @@ typedef struct ws_dynamics_cache {
 
 /* An empty cache whose parameters live in p_store[nparam]. */
 void ws_dynamics_cache_init(ws_dynamics_cache *c, double p_store[]);
+
+/* Whether a cache keeps anything for m (else ws_dynamics_cache_at returns
+ * NULL, and a caller may skip it). */
+int ws_dynamics_cacheable(const ws_model *m);
 
 /* c with its parts made for m at the parameters p[nparam], from H and E as
  * the dynamics function gave them there (at any state): remade when p

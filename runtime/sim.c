@@ -84,6 +84,7 @@ typedef struct sim {
     /* The factors of its state-independent parts, made once per run (the
      * plant's parameters stay); their parameters in mem. */
     ws_dynamics_cache cache;
+    int cacheable;       /* whether it keeps anything for the model */
     int *saturated;      /* ntau: whether the last evaluation clipped each input */
     /* Scratch of the Jacobian: the model's Jx (nx x nx) and Jtau (nx x ntau),
      * the torque law's dtau/dx (ntau x nx) and dtau/dt (ntau), the torques
@@ -157,7 +158,8 @@ static int eval(sim *s, double t, const double y[], double dydt[], double tau[])
         /* qdot = S nu is dydt's first nq entries: written there, not copied. */
         ws_dynamics plant = { p, s->dH, s->dh, s->dE, dydt, NULL };
         m->dynamics(y, p, s->dH, s->dh, s->dE, dydt);
-        plant.cache = ws_dynamics_cache_at(&s->cache, m, p, s->dH, s->dE);
+        if (s->cacheable)
+            plant.cache = ws_dynamics_cache_at(&s->cache, m, p, s->dH, s->dE);
         status = applied_torque(s, t, y, &plant, tau, s->saturated);
         if (status)
             return status;
@@ -641,6 +643,7 @@ static int sim_init(sim *s, const ws_sim_config *cfg, size_t n_extra, double **e
     s->dh = d;         d += m->nnu;
     s->dE = d;         d += (size_t)m->nnu * nt;
     ws_dynamics_cache_init(&s->cache, d);
+    s->cacheable = ws_dynamics_cacheable(m);
     d += m->nparam;
     *extra = d;
     return 0;

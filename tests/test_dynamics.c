@@ -107,7 +107,7 @@ static void nudot_check(int cached)
             assert_int_equal(mc_reference_nudot(s, want, scale), 0);
             c.sample = i;
             for (int j = 0; j < nnu; j++) mc_expect(&c, j, 0, nudot[j], want[j], scale[j]);
-            if (i > 0 && m->reduced_mass_constant) remade++;
+            if (i > 0 && d.cache && d.cache->h_const) remade++;
         }
         mc_check_report(&c);
         mc_sample_free(s);
@@ -207,7 +207,7 @@ static void torque_check(int cached)
             c.sample = i;
             for (int j = 0; j < nt; j++) mc_expect_sized(&c, j, 0, tau[j], want[j], size * cond * cond, size);
             solved++;
-            if (i > 0 && m->input_map_constant) remade++;
+            if (i > 0 && d.cache && d.cache->e_const) remade++;
         }
         mc_check_report(&c);
         total += solved;
