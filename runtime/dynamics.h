@@ -14,11 +14,15 @@
  * not depend on the state (reduced_mass_constant, input_map_constant), made
  * at most once per parameter vector instead of at every evaluation: H^-1
  * (by L D L^T, which also checks that H is positive definite), H^-1 E where
- * both are constant, and E^+ (E^-1 by LU where E is square, E^T (E E^T)^-1
- * by L D L^T where it is wide). A solve is then a product: no chain of
- * substitutions at every evaluation. p holds the parameters they were made
- * at; ws_dynamics_cache_at makes them anew for other parameters, so none is
- * used at parameters it was not made at. */
+ * both are constant, and E^+ (by ws_computed_torque's own solve) where E is
+ * constant and not 2 x 2 beside a varying H (Cramer's rule at every
+ * evaluation costs less than the cache's parameter check). A solve is then
+ * a product: no chain of substitutions at every evaluation. Forming H^-1
+ * can cost up to cond(H) of the L D L^T solve's accuracy: exact for the
+ * diagonal H of the models that have a constant one, and within
+ * test_dynamics' componentwise bound on every model. p holds the
+ * parameters they were made at; ws_dynamics_cache_at makes them anew for
+ * other parameters, so none is used at parameters it was not made at. */
 typedef struct ws_dynamics_cache {
     double *p;         /* nparam, the owner's storage (not the parameters' own) */
     int made;          /* p and the parts below are set */
