@@ -707,7 +707,10 @@ int main(int argc, char **argv)
     }
 
     cfg.model = m;
-    cfg.p_plant = p_plant;
+    /* Without a mismatch, the controller's very array: the torque law then
+     * sees by the pointer alone, at every evaluation, that it may use the
+     * plant's dynamics (ws_dynamics_at). */
+    cfg.p_plant = memcmp(p_plant, p_ctrl, sizeof(double) * (size_t)m->nparam) ? p_plant : p_ctrl;
     r.p_plant = p_plant;
     cfg.torque = o.inputs ? ws_replay_torque : posture ? ws_posture_control_torque_cb : ws_control_torque_cb;
     cfg.torque_ctx = o.inputs ? (void *)&replay : posture ? (void *)&pctl : (void *)&ctl;
