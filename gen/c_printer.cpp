@@ -95,17 +95,17 @@ struct Writer {
     }
 
     // Named powers base^(sign k), largest k first, that make up base^(sign n);
-    // n is left with what they do not cover. Keys match expr_ir's Pow keys.
+    // n is left with what they do not cover.
     std::vector<std::string> defined_powers(const Node *base, long &n, int sign, const Node *self)
     {
         std::vector<std::string> parts;
         if (!pr.defined) return parts;
         for (long k = n; k >= 1 && n > 0; --k) {
             if (sign > 0 && k == 1) break;  // x itself needs no name
-            std::string key = "^(" + base->key + "," + std::to_string(sign * k) + ")";
-            if (self && key == self->key) continue;  // not in its own definition
-            auto it = pr.defined->find(key);
-            if (it == pr.defined->end()) continue;
+            long e = sign * k;
+            if (self && self->kind == Node::Pow && self->kids[0] == base && self->num == e) continue;  // not in its own definition
+            auto it = pr.defined->by_power.find({base->id, e});
+            if (it == pr.defined->by_power.end()) continue;
             while (n >= k) {
                 parts.push_back(it->second);
                 n -= k;

@@ -17,12 +17,21 @@ struct OpCount {
     size_t total() const { return add + mul + div + call; }
 };
 
+// Temporaries already defined that are integer powers, by (base, exponent):
+// a power x^n is built from a defined x^k (x^3 = tmp*x with tmp = x*x;
+// 1/d^3 = tmp4*tmp0, no division).
+struct DefinedPowers {
+    std::map<std::pair<size_t, long>, std::string> by_power;  // (base id, exponent) -> name
+    void add(const Node *n, const std::string &name)
+    {
+        if (n->kind == Node::Pow && n->num.is_integer()) by_power[{n->kids[0]->id, n->num.to_long()}] = name;
+    }
+};
+
 struct CPrinter {
     std::string prefix;  // upper-case model name: literals are PREFIX_LIT(x), calls PREFIX_SIN(x)
     const std::map<const Node *, std::string> *names = nullptr;  // temporaries, printed by name
-    // Temporaries already defined, by node key: a power x^n is built from a
-    // defined x^k (x^3 = tmp*x with tmp = x*x; 1/d^3 = tmp4*tmp0, no division).
-    const std::map<std::string, std::string> *defined = nullptr;
+    const DefinedPowers *defined = nullptr;
 
     std::string print(const Value &v, OpCount &ops) const;
     // The definition of a temporary: n itself, its operands by name where named.

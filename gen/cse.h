@@ -26,7 +26,7 @@ struct Block {
 };
 
 // Deterministic: temporaries are numbered in the order of first use, walking
-// outputs in order and operands in key order.
+// outputs in order and operands in their canonical order.
 void eliminate_common(const std::vector<Assignment> &outputs, Block &block);
 
 #endif

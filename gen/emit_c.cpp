@@ -146,7 +146,7 @@ Body function_body(const Model &m, const Mechanics &k, const std::vector<Functio
     all.insert(all.end(), f.values.begin(), f.values.end());
     Block block;
     eliminate_common(all, block);
-    std::map<std::string, std::string> defined;
+    DefinedPowers defined;
     CPrinter named{pr.prefix, &block.names, &defined};
     std::set<std::string> used;
     for (auto &v : all) collect_symbols(v.value, used);
@@ -211,7 +211,7 @@ Body function_body(const Model &m, const Mechanics &k, const std::vector<Functio
         for (; next < end; ++next) {
             const auto &t = block.temps[next];
             os << "    const " << real << " " << t.first << " = " << named.define(t.second, b.ops) << ";\n";
-            defined[t.second->key] = t.first;
+            defined.add(t.second, t.first);
         }
     };
     if (f.locals.empty()) temps_until(block.temps.size());

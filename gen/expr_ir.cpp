@@ -1,72 +1,123 @@
 // expr_ir.cpp: GiNaC expression -> canonical nodes.
 #include "expr_ir.h"
 
-#include <sstream>
+#include <algorithm>
+#include <functional>
 #include <stdexcept>
 
 using namespace GiNaC;
 
 namespace {
 
-std::string text(const numeric &n)
-{
-    std::ostringstream os;
-    os << n;
-    return os.str();
-}
-
-// Products are flattened into base^exponent entries, merged by key.
-struct Factors {
-    std::map<std::string, std::pair<const Node *, numeric>> by_key;
-    void add(const Node *base, const numeric &e)
+// Operands of a sum or product: equal nodes merged (coefficients or
+// exponents added) and the rest in node_less order.
+struct Merged {
+    std::vector<std::pair<const Node *, numeric>> items;
+    void add(const Node *n, const numeric &x) { items.emplace_back(n, x); }
+    void merge()
     {
-        auto it = by_key.find(base->key);
-        if (it == by_key.end())
-            by_key.emplace(base->key, std::make_pair(base, e));
-        else
-            it->second.second += e;
+        std::sort(items.begin(), items.end(), [](auto &x, auto &y) { return node_less(x.first, y.first); });
+        size_t out = 0;
+        for (size_t i = 0; i < items.size(); ++i) {
+            if (out && items[out - 1].first == items[i].first) items[out - 1].second += items[i].second;
+            else items[out++] = items[i];
+        }
+        items.resize(out);
     }
 };
 
-// The key determines the node: kind, then its data, then its operands' keys.
-std::string make_key(const Node &n)
+// Numbers as the nodes hold them: an exact 3 and a floating 3.0 are
+// different data (they print differently in the report).
+bool same_number(const numeric &a, const numeric &b) { return a.is_rational() == b.is_rational() && a.is_equal(b); }
+
+int compare_numbers(const numeric &a, const numeric &b)
 {
-    std::string key;
-    switch (n.kind) {
-    case Node::Num:
-        return "n:" + text(n.num);
-    case Node::Sym:
-        return "s:" + n.name;
-    case Node::Add:
-        key = "+(";
-        for (size_t i = 0; i < n.kids.size(); ++i) key += text(n.coeffs[i]) + "*" + n.kids[i]->key + ",";
-        return key + ")";
-    case Node::Mul:
-        key = "*(";
-        for (const Node *k : n.kids) key += k->key + ",";
-        return key + ")";
-    case Node::Pow:
-        return "^(" + n.kids[0]->key + "," + text(n.num) + ")";
-    case Node::Call:
-        key = "f:" + n.name + "(";
-        for (const Node *k : n.kids) key += k->key + ",";
-        return key + ")";
-    }
-    return key;
+    if (int c = a.compare(b)) return c;
+    return a.is_rational() == b.is_rational() ? 0 : a.is_rational() ? -1 : 1;
 }
+
+// Products, then sums, powers, calls, numbers, symbols: the order in which
+// the former string keys sorted, so that files changed little.
+int rank(Node::Kind k)
+{
+    switch (k) {
+    case Node::Mul: return 0;
+    case Node::Add: return 1;
+    case Node::Pow: return 2;
+    case Node::Call: return 3;
+    case Node::Num: return 4;
+    case Node::Sym: return 5;
+    }
+    return 6;
+}
+
+int sign(int c) { return (c > 0) - (c < 0); }
+
+void mix(size_t &h, size_t v) { h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2); }
 
 }  // namespace
 
+// Equal content is one node, so at the first operands that differ the
+// recursion meets two distinct nodes and stops there with an answer: the
+// cost follows one path down, not the size of the trees.
+int node_compare(const Node *a, const Node *b)
+{
+    if (a == b) return 0;
+    if (a->kind != b->kind) return rank(a->kind) < rank(b->kind) ? -1 : 1;
+    switch (a->kind) {
+    case Node::Num:
+        return compare_numbers(a->num, b->num);
+    case Node::Sym:
+        return sign(a->name.compare(b->name));
+    case Node::Pow:
+        if (int c = node_compare(a->kids[0], b->kids[0])) return c;
+        return compare_numbers(a->num, b->num);
+    case Node::Call:
+        if (int c = sign(a->name.compare(b->name))) return c;
+        break;
+    case Node::Add:
+        for (size_t i = 0; i < a->kids.size() && i < b->kids.size(); ++i) {
+            if (int c = compare_numbers(a->coeffs[i], b->coeffs[i])) return c;
+            if (int c = node_compare(a->kids[i], b->kids[i])) return c;
+        }
+        return a->kids.size() < b->kids.size() ? -1 : a->kids.size() > b->kids.size() ? 1 : 0;
+    case Node::Mul:
+        break;
+    }
+    for (size_t i = 0; i < a->kids.size() && i < b->kids.size(); ++i)
+        if (int c = node_compare(a->kids[i], b->kids[i])) return c;
+    return a->kids.size() < b->kids.size() ? -1 : a->kids.size() > b->kids.size() ? 1 : 0;
+}
+
+size_t Arena::Hash::operator()(const Node *n) const
+{
+    size_t h = static_cast<size_t>(n->kind);
+    if (n->kind == Node::Num || n->kind == Node::Pow) mix(h, n->num.gethash());
+    if (n->kind == Node::Sym || n->kind == Node::Call) mix(h, std::hash<std::string>()(n->name));
+    for (const numeric &c : n->coeffs) mix(h, c.gethash());
+    for (const Node *k : n->kids) mix(h, k->id);
+    return h;
+}
+
+bool Arena::Same::operator()(const Node *a, const Node *b) const
+{
+    if (a->kind != b->kind || a->kids != b->kids || a->name != b->name || !same_number(a->num, b->num) ||
+        a->coeffs.size() != b->coeffs.size())
+        return false;
+    for (size_t i = 0; i < a->coeffs.size(); ++i)
+        if (!same_number(a->coeffs[i], b->coeffs[i])) return false;
+    return true;
+}
+
 const Node *Arena::intern(Node n)
 {
-    if (n.kind == Node::Mul)
-        std::sort(n.kids.begin(), n.kids.end(), [](const Node *a, const Node *b) { return a->key < b->key; });
-    n.key = make_key(n);
-    auto it = nodes_.find(n.key);
-    if (it != nodes_.end()) return it->second.get();
-    auto p = std::make_unique<Node>(std::move(n));
-    const Node *raw = p.get();
-    nodes_.emplace(raw->key, std::move(p));
+    if (n.kind == Node::Mul) std::sort(n.kids.begin(), n.kids.end(), node_less);
+    auto it = table_.find(&n);
+    if (it != table_.end()) return *it;
+    n.id = nodes_.size();
+    nodes_.push_back(std::make_unique<Node>(std::move(n)));
+    const Node *raw = nodes_.back().get();
+    table_.insert(raw);
     return raw;
 }
 
@@ -90,22 +141,16 @@ const Node *Arena::as_node(const Value &v)
 Value Arena::sum(const ex &e)
 {
     numeric constant = 0;
-    std::map<std::string, std::pair<const Node *, numeric>> terms;
+    Merged terms;
     for (size_t i = 0; i < e.nops(); ++i) {
         Value t = convert(e.op(i));
-        if (!t.node) {
-            constant += t.coeff;
-            continue;
-        }
-        auto it = terms.find(t.node->key);
-        if (it == terms.end())
-            terms.emplace(t.node->key, std::make_pair(t.node, t.coeff));
-        else
-            it->second.second += t.coeff;
+        if (!t.node) constant += t.coeff;
+        else terms.add(t.node, t.coeff);
     }
+    terms.merge();
     std::vector<std::pair<const Node *, numeric>> kept;
-    for (auto &kv : terms)
-        if (!kv.second.second.is_zero()) kept.push_back(kv.second);
+    for (auto &t : terms.items)
+        if (!t.second.is_zero()) kept.push_back(t);
     if (!constant.is_zero()) kept.push_back({number(1), constant});
     if (kept.empty()) return {0, nullptr};
     if (kept.size() == 1) {
@@ -124,7 +169,7 @@ Value Arena::sum(const ex &e)
 Value Arena::product(const exvector &ops)
 {
     numeric coeff = 1;
-    Factors f;
+    Merged f;  // base -> exponent
     // Flatten x^n where x converts to c * node: c^n joins the coefficient and
     // node^n the factors; a product node inside multiplies its exponents out.
     std::function<void(const Value &, const numeric &)> take = [&](const Value &v, const numeric &n) {
@@ -156,8 +201,9 @@ Value Arena::product(const exvector &ops)
             take(convert(op), 1);
         }
     }
+    f.merge();
     std::vector<const Node *> kids;
-    for (auto &[key, be] : f.by_key) {
+    for (auto &be : f.items) {
         if (be.second.is_zero()) continue;
         if (be.second == 1) {
             kids.push_back(be.first);

@@ -11,11 +11,12 @@ namespace {
 // A monomial as number * product of base^exponent.
 struct Monomial {
     numeric coeff = 1;
-    std::map<std::string, std::pair<ex, numeric>> powers;  // canonical key -> (base, exponent)
+    std::map<size_t, std::pair<ex, numeric>> powers;  // canonical node id -> (base, exponent)
 };
 
-// Keys come from the canonical form, so the choices below do not depend on
-// GiNaC's run-dependent operand order.
+// Bases are told apart by their canonical node, which GiNaC's run-dependent
+// operand order does not change. The order of powers is GiNaC's to impose
+// (their product is canonical), so ids may be visited in any order.
 Monomial split(const ex &term, Arena &arena)
 {
     Monomial m;
@@ -24,9 +25,9 @@ Monomial split(const ex &term, Arena &arena)
         if (is_a<numeric>(f)) {
             m.coeff *= ex_to<numeric>(f);
         } else if (is_a<power>(f) && is_a<numeric>(f.op(1))) {
-            m.powers[arena.as_node(arena.convert(f.op(0)))->key] = {f.op(0), ex_to<numeric>(f.op(1))};
+            m.powers[arena.as_node(arena.convert(f.op(0)))->id] = {f.op(0), ex_to<numeric>(f.op(1))};
         } else {
-            m.powers[arena.as_node(arena.convert(f))->key] = {f, 1};
+            m.powers[arena.as_node(arena.convert(f))->id] = {f, 1};
         }
     }
     return m;
@@ -44,11 +45,11 @@ ex common_factors(const ex &e)
     std::vector<Monomial> ms;
     for (auto &t : terms) ms.push_back(split(t, arena));
     ex common = 1;
-    for (auto &[key, bp] : ms[0].powers) {
+    for (auto &[id, bp] : ms[0].powers) {
         numeric lo = bp.second;
         bool shared = true;
         for (auto &m : ms) {
-            auto it = m.powers.find(key);
+            auto it = m.powers.find(id);
             if (it == m.powers.end() || it->second.second.is_negative() != lo.is_negative() ||
                 !it->second.second.is_integer()) {
                 shared = false;

@@ -67,18 +67,18 @@ typedef double ackermann_baked_real;
     X(mass_matrix, ackermann_baked_mass_matrix, 39, 213) \
     X(bias_forces, ackermann_baked_bias_forces, 58, 257) \
     X(reduced_mass, ackermann_baked_reduced_mass, 90, 344) \
-    X(reduced_bias, ackermann_baked_reduced_bias, 168, 550) \
+    X(reduced_bias, ackermann_baked_reduced_bias, 163, 552) \
     X(input_map, ackermann_baked_input_map, 8, 12) \
     X(dynamics, ackermann_baked_dynamics, 246, 792) \
-    X(rhs, ackermann_baked_rhs, 267, 816) \
+    X(rhs, ackermann_baked_rhs, 263, 817) \
     X(kinetic_energy, ackermann_baked_kinetic_energy, 98, 362) \
     X(body_twist, ackermann_baked_body_twist, 5, 5) \
     X(steering_angles, ackermann_baked_steering_angles, 13, 17) \
-    X(constraint_forces, ackermann_baked_constraint_forces, 1289, 1818) \
+    X(constraint_forces, ackermann_baked_constraint_forces, 1288, 1816) \
     X(contact_forces, ackermann_baked_contact_forces, 9, 9) \
     X(normal_loads, ackermann_baked_normal_loads, 0, 140) \
     X(inverse_dynamics, ackermann_baked_inverse_dynamics, 429, 878) \
-    X(rhs_jacobian, ackermann_baked_rhs_jacobian, 1074, 1663) \
+    X(rhs_jacobian, ackermann_baked_rhs_jacobian, 1078, 1664) \
     X(wheel_speeds, ackermann_baked_wheel_speeds, 47, 71) \
     X(odometry, ackermann_baked_odometry, 27, 31)
 
@@ -133,7 +133,7 @@ void ackermann_baked_reduced_mass(const ackermann_baked_real q[], ackermann_bake
  *   in:  q[ACKERMANN_BAKED_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   in:  nu[ACKERMANN_BAKED_NNU] = [v, ddelta]
  *   out: h[ACKERMANN_BAKED_NNU] */
-/*   168 operations; ackermann_reduced_bias: 550 */
+/*   163 operations; ackermann_reduced_bias: 552 */
 void ackermann_baked_reduced_bias(const ackermann_baked_real q[], const ackermann_baked_real nu[], ackermann_baked_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
@@ -156,7 +156,7 @@ void ackermann_baked_dynamics(const ackermann_baked_real state[], ackermann_bake
  *   in:  state[ACKERMANN_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_BAKED_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: state_dot[ACKERMANN_BAKED_NX] = [qdot; nudot] */
-/*   267 operations; ackermann_rhs: 816 */
+/*   263 operations; ackermann_rhs: 817 */
 void ackermann_baked_rhs(const ackermann_baked_real state[], const ackermann_baked_real tau[], ackermann_baked_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
@@ -187,7 +187,7 @@ void ackermann_baked_steering_angles(const ackermann_baked_real q[], ackermann_b
  *   in:  state[ACKERMANN_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_BAKED_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: lambda[ACKERMANN_BAKED_NC], one per row of A */
-/*   1289 operations; ackermann_constraint_forces: 1818 */
+/*   1288 operations; ackermann_constraint_forces: 1816 */
 void ackermann_baked_constraint_forces(const ackermann_baked_real state[], const ackermann_baked_real tau[], ackermann_baked_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -199,7 +199,7 @@ void ackermann_baked_constraint_forces(const ackermann_baked_real state[], const
  *   in:  state[ACKERMANN_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_BAKED_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: F[2*ACKERMANN_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1298 operations; ackermann_contact_forces: 1827 (both with the functions they call) */
+/*   1297 operations; ackermann_contact_forces: 1825 (both with the functions they call) */
 void ackermann_baked_contact_forces(const ackermann_baked_real state[], const ackermann_baked_real tau[], ackermann_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -227,7 +227,7 @@ void ackermann_baked_inverse_dynamics(const ackermann_baked_real state[], const 
  *   in:  tau[ACKERMANN_BAKED_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: Jx[ACKERMANN_BAKED_NX*ACKERMANN_BAKED_NX], row-major
  *   out: Jtau[ACKERMANN_BAKED_NX*ACKERMANN_BAKED_NTAU], row-major */
-/*   1074 operations; ackermann_rhs_jacobian: 1663 */
+/*   1078 operations; ackermann_rhs_jacobian: 1664 */
 void ackermann_baked_rhs_jacobian(const ackermann_baked_real state[], const ackermann_baked_real tau[], ackermann_baked_real Jx[], ackermann_baked_real Jtau[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.

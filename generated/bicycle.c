@@ -454,8 +454,8 @@ void bicycle_constraint_forces(const bicycle_real state[], const bicycle_real ta
     const bicycle_real tmp17 = tmp16*c_theta + loc23*s_theta;
     const bicycle_real tmp18 = m_c + BICYCLE_LIT(2.0)*m_w;
     const bicycle_real tmp19 = tmp12*tmp15;
-    const bicycle_real tmp20 = tmp19*tmp1*m_w;
-    const bicycle_real tmp21 = tmp19*tmp10*tmp5;
+    const bicycle_real tmp20 = tmp19*tmp10*tmp5;
+    const bicycle_real tmp21 = tmp19*tmp1*m_w;
     const bicycle_real tmp22 = tmp11*tmp14 + tmp17*tmp18 - tmp20*s_theta - tmp21*s_theta;
     const bicycle_real tmp23 = tmp9*s_theta + tmp10*s_theta;
     const bicycle_real tmp24 = tmp16*s_theta - c_theta*loc23;
@@ -466,7 +466,7 @@ void bicycle_constraint_forces(const bicycle_real state[], const bicycle_real ta
     const bicycle_real loc27 = -(tmp14*(tmp26*m_w + tmp4 + BICYCLE_LIT(2.0)*I_d + I_z + J_s) + tmp17*tmp11 + tmp24*tmp23 + tmp6*loc24);
     const bicycle_real tmp27 = tmp2*loc23;
     const bicycle_real loc29 = (tmp27*I_w + tau_rear);
-    const bicycle_real loc30 = (tmp27*tmp0 + tmp3*tmp7*tmp2*s_delta)*I_w;
+    const bicycle_real loc30 = (tmp3*tmp7*tmp2*s_delta + tmp27*tmp0)*I_w;
     const bicycle_real tmp28 = r*r;
     const bicycle_real loc31 = (tmp28 + BICYCLE_LIT(1.0));
     const bicycle_real loc32 = (loc29*r + loc25);
@@ -610,7 +610,7 @@ void bicycle_rhs_jacobian(const bicycle_real state[], const bicycle_real tau[], 
     const bicycle_real loc23 = tmp3*s_delta;
     const bicycle_real loc24 = (c_delta*loc0 + loc23*s_delta);
     const bicycle_real tmp8 = tmp1*loc5;
-    const bicycle_real loc25 = (tmp8*tmp3 + BICYCLE_LIT(3.0)*tmp8*tmp6*tmp3*tmp3);
+    const bicycle_real loc25 = (BICYCLE_LIT(3.0)*tmp8*tmp6*tmp3*tmp3 + tmp8*tmp3);
     const bicycle_real loc26 = tmp2*ddelta;
     const bicycle_real loc27 = tmp2*v;
     const bicycle_real loc28 = loc15*loc24;

@@ -74,15 +74,15 @@ typedef double diffdrive_baked_real;
     X(reduced_bias, diffdrive_baked_reduced_bias, 81, 106) \
     X(input_map, diffdrive_baked_input_map, 1, 3) \
     X(dynamics, diffdrive_baked_dynamics, 131, 183) \
-    X(rhs, diffdrive_baked_rhs, 148, 199) \
+    X(rhs, diffdrive_baked_rhs, 148, 198) \
     X(kinetic_energy, diffdrive_baked_kinetic_energy, 29, 63) \
     X(body_twist, diffdrive_baked_body_twist, 0, 0) \
     X(steering_angles, diffdrive_baked_steering_angles, 0, 0) \
-    X(constraint_forces, diffdrive_baked_constraint_forces, 1173, 1195) \
+    X(constraint_forces, diffdrive_baked_constraint_forces, 1174, 1194) \
     X(contact_forces, diffdrive_baked_contact_forces, 9, 9) \
-    X(normal_loads, diffdrive_baked_normal_loads, 125, 132) \
+    X(normal_loads, diffdrive_baked_normal_loads, 124, 132) \
     X(inverse_dynamics, diffdrive_baked_inverse_dynamics, 111, 185) \
-    X(rhs_jacobian, diffdrive_baked_rhs_jacobian, 380, 424) \
+    X(rhs_jacobian, diffdrive_baked_rhs_jacobian, 379, 422) \
     X(wheel_speeds, diffdrive_baked_wheel_speeds, 23, 23) \
     X(odometry, diffdrive_baked_odometry, 27, 55)
 
@@ -160,7 +160,7 @@ void diffdrive_baked_dynamics(const diffdrive_baked_real state[], diffdrive_bake
  *   in:  state[DIFFDRIVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_BAKED_NTAU] = [tau_right, tau_left]
  *   out: state_dot[DIFFDRIVE_BAKED_NX] = [qdot; nudot] */
-/*   148 operations; diffdrive_rhs: 199 */
+/*   148 operations; diffdrive_rhs: 198 */
 void diffdrive_baked_rhs(const diffdrive_baked_real state[], const diffdrive_baked_real tau[], diffdrive_baked_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
@@ -192,7 +192,7 @@ void diffdrive_baked_steering_angles(const diffdrive_baked_real q[], diffdrive_b
  *   in:  state[DIFFDRIVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_BAKED_NTAU] = [tau_right, tau_left]
  *   out: lambda[DIFFDRIVE_BAKED_NC], one per row of A */
-/*   1173 operations; diffdrive_constraint_forces: 1195 */
+/*   1174 operations; diffdrive_constraint_forces: 1194 */
 void diffdrive_baked_constraint_forces(const diffdrive_baked_real state[], const diffdrive_baked_real tau[], diffdrive_baked_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -204,7 +204,7 @@ void diffdrive_baked_constraint_forces(const diffdrive_baked_real state[], const
  *   in:  state[DIFFDRIVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_BAKED_NTAU] = [tau_right, tau_left]
  *   out: F[2*DIFFDRIVE_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1182 operations; diffdrive_contact_forces: 1204 (both with the functions they call) */
+/*   1183 operations; diffdrive_contact_forces: 1203 (both with the functions they call) */
 void diffdrive_baked_contact_forces(const diffdrive_baked_real state[], const diffdrive_baked_real tau[], diffdrive_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -215,7 +215,7 @@ void diffdrive_baked_contact_forces(const diffdrive_baked_real state[], const di
  *   in:  state[DIFFDRIVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  nudot[DIFFDRIVE_BAKED_NNU] = [dv, domega]
  *   out: N[DIFFDRIVE_BAKED_NWHEEL], one per wheel */
-/*   125 operations; diffdrive_normal_loads: 132 */
+/*   124 operations; diffdrive_normal_loads: 132 */
 void diffdrive_baked_normal_loads(const diffdrive_baked_real state[], const diffdrive_baked_real nudot[], diffdrive_baked_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
@@ -232,7 +232,7 @@ void diffdrive_baked_inverse_dynamics(const diffdrive_baked_real state[], const 
  *   in:  tau[DIFFDRIVE_BAKED_NTAU] = [tau_right, tau_left]
  *   out: Jx[DIFFDRIVE_BAKED_NX*DIFFDRIVE_BAKED_NX], row-major
  *   out: Jtau[DIFFDRIVE_BAKED_NX*DIFFDRIVE_BAKED_NTAU], row-major */
-/*   380 operations; diffdrive_rhs_jacobian: 424 */
+/*   379 operations; diffdrive_rhs_jacobian: 422 */
 void diffdrive_baked_rhs_jacobian(const diffdrive_baked_real state[], const diffdrive_baked_real tau[], diffdrive_baked_real Jx[], diffdrive_baked_real Jtau[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.

@@ -73,16 +73,16 @@ typedef double offaxle_baked_real;
     X(reduced_mass, offaxle_baked_reduced_mass, 40, 109) \
     X(reduced_bias, offaxle_baked_reduced_bias, 196, 536) \
     X(input_map, offaxle_baked_input_map, 1, 3) \
-    X(dynamics, offaxle_baked_dynamics, 306, 696) \
-    X(rhs, offaxle_baked_rhs, 321, 717) \
+    X(dynamics, offaxle_baked_dynamics, 307, 696) \
+    X(rhs, offaxle_baked_rhs, 322, 717) \
     X(kinetic_energy, offaxle_baked_kinetic_energy, 47, 118) \
     X(body_twist, offaxle_baked_body_twist, 2, 2) \
     X(steering_angles, offaxle_baked_steering_angles, 0, 0) \
-    X(constraint_forces, offaxle_baked_constraint_forces, 2397, 2809) \
+    X(constraint_forces, offaxle_baked_constraint_forces, 2396, 2808) \
     X(contact_forces, offaxle_baked_contact_forces, 11, 11) \
-    X(normal_loads, offaxle_baked_normal_loads, 193, 214) \
+    X(normal_loads, offaxle_baked_normal_loads, 196, 214) \
     X(inverse_dynamics, offaxle_baked_inverse_dynamics, 253, 646) \
-    X(rhs_jacobian, offaxle_baked_rhs_jacobian, 830, 1240) \
+    X(rhs_jacobian, offaxle_baked_rhs_jacobian, 830, 1239) \
     X(wheel_speeds, offaxle_baked_wheel_speeds, 43, 53) \
     X(odometry, offaxle_baked_odometry, 27, 55)
 
@@ -153,14 +153,14 @@ void offaxle_baked_input_map(const offaxle_baked_real q[], offaxle_baked_real E[
  *   out: h[OFFAXLE_BAKED_NNU]
  *   out: E[OFFAXLE_BAKED_NNU*OFFAXLE_BAKED_NTAU], row-major
  *   out: qdot[OFFAXLE_BAKED_NQ] = S nu */
-/*   306 operations; offaxle_dynamics: 696 */
+/*   307 operations; offaxle_dynamics: 696 */
 void offaxle_baked_dynamics(const offaxle_baked_real state[], offaxle_baked_real H[], offaxle_baked_real h[], offaxle_baked_real E[], offaxle_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[OFFAXLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_BAKED_NTAU] = [tau_right, tau_left]
  *   out: state_dot[OFFAXLE_BAKED_NX] = [qdot; nudot] */
-/*   321 operations; offaxle_rhs: 717 */
+/*   322 operations; offaxle_rhs: 717 */
 void offaxle_baked_rhs(const offaxle_baked_real state[], const offaxle_baked_real tau[], offaxle_baked_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
@@ -192,7 +192,7 @@ void offaxle_baked_steering_angles(const offaxle_baked_real q[], offaxle_baked_r
  *   in:  state[OFFAXLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_BAKED_NTAU] = [tau_right, tau_left]
  *   out: lambda[OFFAXLE_BAKED_NC], one per row of A */
-/*   2397 operations; offaxle_constraint_forces: 2809 */
+/*   2396 operations; offaxle_constraint_forces: 2808 */
 void offaxle_baked_constraint_forces(const offaxle_baked_real state[], const offaxle_baked_real tau[], offaxle_baked_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -204,7 +204,7 @@ void offaxle_baked_constraint_forces(const offaxle_baked_real state[], const off
  *   in:  state[OFFAXLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_BAKED_NTAU] = [tau_right, tau_left]
  *   out: F[2*OFFAXLE_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   2408 operations; offaxle_contact_forces: 2820 (both with the functions they call) */
+/*   2407 operations; offaxle_contact_forces: 2819 (both with the functions they call) */
 void offaxle_baked_contact_forces(const offaxle_baked_real state[], const offaxle_baked_real tau[], offaxle_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -215,7 +215,7 @@ void offaxle_baked_contact_forces(const offaxle_baked_real state[], const offaxl
  *   in:  state[OFFAXLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  nudot[OFFAXLE_BAKED_NNU] = [dv, domega]
  *   out: N[OFFAXLE_BAKED_NWHEEL], one per wheel */
-/*   193 operations; offaxle_normal_loads: 214 */
+/*   196 operations; offaxle_normal_loads: 214 */
 void offaxle_baked_normal_loads(const offaxle_baked_real state[], const offaxle_baked_real nudot[], offaxle_baked_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
@@ -232,7 +232,7 @@ void offaxle_baked_inverse_dynamics(const offaxle_baked_real state[], const offa
  *   in:  tau[OFFAXLE_BAKED_NTAU] = [tau_right, tau_left]
  *   out: Jx[OFFAXLE_BAKED_NX*OFFAXLE_BAKED_NX], row-major
  *   out: Jtau[OFFAXLE_BAKED_NX*OFFAXLE_BAKED_NTAU], row-major */
-/*   830 operations; offaxle_rhs_jacobian: 1240 */
+/*   830 operations; offaxle_rhs_jacobian: 1239 */
 void offaxle_baked_rhs_jacobian(const offaxle_baked_real state[], const offaxle_baked_real tau[], offaxle_baked_real Jx[], offaxle_baked_real Jtau[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.

@@ -67,16 +67,16 @@ typedef double powered_castor_baked_real;
     X(reduced_mass, powered_castor_baked_reduced_mass, 72, 115) \
     X(reduced_bias, powered_castor_baked_reduced_bias, 413, 575) \
     X(input_map, powered_castor_baked_input_map, 28, 45) \
-    X(dynamics, powered_castor_baked_dynamics, 566, 769) \
-    X(rhs, powered_castor_baked_rhs, 620, 815) \
+    X(dynamics, powered_castor_baked_dynamics, 568, 769) \
+    X(rhs, powered_castor_baked_rhs, 622, 815) \
     X(kinetic_energy, powered_castor_baked_kinetic_energy, 85, 119) \
     X(body_twist, powered_castor_baked_body_twist, 0, 0) \
     X(steering_angles, powered_castor_baked_steering_angles, 0, 0) \
-    X(constraint_forces, powered_castor_baked_constraint_forces, 1553, 1701) \
+    X(constraint_forces, powered_castor_baked_constraint_forces, 1555, 1701) \
     X(contact_forces, powered_castor_baked_contact_forces, 7, 7) \
     X(normal_loads, powered_castor_baked_normal_loads, 134, 126) \
     X(inverse_dynamics, powered_castor_baked_inverse_dynamics, 636, 816) \
-    X(rhs_jacobian, powered_castor_baked_rhs_jacobian, 1985, 2158) \
+    X(rhs_jacobian, powered_castor_baked_rhs_jacobian, 1984, 2158) \
     X(wheel_speeds, powered_castor_baked_wheel_speeds, 43, 46) \
     X(odometry, powered_castor_baked_odometry, 164, 177)
 
@@ -147,14 +147,14 @@ void powered_castor_baked_input_map(const powered_castor_baked_real q[], powered
  *   out: h[POWERED_CASTOR_BAKED_NNU]
  *   out: E[POWERED_CASTOR_BAKED_NNU*POWERED_CASTOR_BAKED_NTAU], row-major
  *   out: qdot[POWERED_CASTOR_BAKED_NQ] = S nu */
-/*   566 operations; powered_castor_dynamics: 769 */
+/*   568 operations; powered_castor_dynamics: 769 */
 void powered_castor_baked_dynamics(const powered_castor_baked_real state[], powered_castor_baked_real H[], powered_castor_baked_real h[], powered_castor_baked_real E[], powered_castor_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
  *   in:  state[POWERED_CASTOR_BAKED_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   in:  tau[POWERED_CASTOR_BAKED_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
  *   out: state_dot[POWERED_CASTOR_BAKED_NX] = [qdot; nudot] */
-/*   620 operations; powered_castor_rhs: 815 */
+/*   622 operations; powered_castor_rhs: 815 */
 void powered_castor_baked_rhs(const powered_castor_baked_real state[], const powered_castor_baked_real tau[], powered_castor_baked_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
@@ -186,7 +186,7 @@ void powered_castor_baked_steering_angles(const powered_castor_baked_real q[], p
  *   in:  state[POWERED_CASTOR_BAKED_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   in:  tau[POWERED_CASTOR_BAKED_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
  *   out: lambda[POWERED_CASTOR_BAKED_NC], one per row of A */
-/*   1553 operations; powered_castor_constraint_forces: 1701 */
+/*   1555 operations; powered_castor_constraint_forces: 1701 */
 void powered_castor_baked_constraint_forces(const powered_castor_baked_real state[], const powered_castor_baked_real tau[], powered_castor_baked_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -198,7 +198,7 @@ void powered_castor_baked_constraint_forces(const powered_castor_baked_real stat
  *   in:  state[POWERED_CASTOR_BAKED_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]
  *   in:  tau[POWERED_CASTOR_BAKED_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
  *   out: F[2*POWERED_CASTOR_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1560 operations; powered_castor_contact_forces: 1708 (both with the functions they call) */
+/*   1562 operations; powered_castor_contact_forces: 1708 (both with the functions they call) */
 void powered_castor_baked_contact_forces(const powered_castor_baked_real state[], const powered_castor_baked_real tau[], powered_castor_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -226,7 +226,7 @@ void powered_castor_baked_inverse_dynamics(const powered_castor_baked_real state
  *   in:  tau[POWERED_CASTOR_BAKED_NTAU] = [tau_c1, tau_c2, tau_steer_c1, tau_steer_c2]
  *   out: Jx[POWERED_CASTOR_BAKED_NX*POWERED_CASTOR_BAKED_NX], row-major
  *   out: Jtau[POWERED_CASTOR_BAKED_NX*POWERED_CASTOR_BAKED_NTAU], row-major */
-/*   1985 operations; powered_castor_rhs_jacobian: 2158 */
+/*   1984 operations; powered_castor_rhs_jacobian: 2158 */
 void powered_castor_baked_rhs_jacobian(const powered_castor_baked_real state[], const powered_castor_baked_real tau[], powered_castor_baked_real Jx[], powered_castor_baked_real Jtau[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.

@@ -71,19 +71,19 @@ typedef double swerve_baked_real;
     X(velocity_map, swerve_baked_velocity_map, 8, 8) \
     X(mass_matrix, swerve_baked_mass_matrix, 34, 59) \
     X(bias_forces, swerve_baked_bias_forces, 51, 56) \
-    X(reduced_mass, swerve_baked_reduced_mass, 61, 490) \
-    X(reduced_bias, swerve_baked_reduced_bias, 260, 2312) \
+    X(reduced_mass, swerve_baked_reduced_mass, 61, 491) \
+    X(reduced_bias, swerve_baked_reduced_bias, 260, 2313) \
     X(input_map, swerve_baked_input_map, 6, 7) \
-    X(dynamics, swerve_baked_dynamics, 356, 2434) \
+    X(dynamics, swerve_baked_dynamics, 356, 2435) \
     X(rhs, swerve_baked_rhs, 405, 2470) \
-    X(kinetic_energy, swerve_baked_kinetic_energy, 72, 501) \
+    X(kinetic_energy, swerve_baked_kinetic_energy, 72, 502) \
     X(body_twist, swerve_baked_body_twist, 17, 19) \
     X(steering_angles, swerve_baked_steering_angles, 2, 2) \
-    X(constraint_forces, swerve_baked_constraint_forces, 1106, 3220) \
+    X(constraint_forces, swerve_baked_constraint_forces, 1111, 3228) \
     X(contact_forces, swerve_baked_contact_forces, 7, 7) \
     X(normal_loads, swerve_baked_normal_loads, 37, 51) \
-    X(inverse_dynamics, swerve_baked_inverse_dynamics, 393, 2399) \
-    X(rhs_jacobian, swerve_baked_rhs_jacobian, 1522, 3653) \
+    X(inverse_dynamics, swerve_baked_inverse_dynamics, 400, 2397) \
+    X(rhs_jacobian, swerve_baked_rhs_jacobian, 1533, 3664) \
     X(wheel_speeds, swerve_baked_wheel_speeds, 29, 36) \
     X(odometry, swerve_baked_odometry, 25, 26)
 
@@ -131,14 +131,14 @@ void swerve_baked_bias_forces(const swerve_baked_real q[], const swerve_baked_re
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[SWERVE_BAKED_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   out: H[SWERVE_BAKED_NNU*SWERVE_BAKED_NNU], row-major, symmetric */
-/*   61 operations; swerve_reduced_mass: 490 */
+/*   61 operations; swerve_reduced_mass: 491 */
 void swerve_baked_reduced_mass(const swerve_baked_real q[], swerve_baked_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[SWERVE_BAKED_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   in:  nu[SWERVE_BAKED_NNU] = [v, dsigma_f, dsigma_r]
  *   out: h[SWERVE_BAKED_NNU] */
-/*   260 operations; swerve_reduced_bias: 2312 */
+/*   260 operations; swerve_reduced_bias: 2313 */
 void swerve_baked_reduced_bias(const swerve_baked_real q[], const swerve_baked_real nu[], swerve_baked_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
@@ -154,7 +154,7 @@ void swerve_baked_input_map(const swerve_baked_real q[], swerve_baked_real E[]);
  *   out: h[SWERVE_BAKED_NNU]
  *   out: E[SWERVE_BAKED_NNU*SWERVE_BAKED_NTAU], row-major
  *   out: qdot[SWERVE_BAKED_NQ] = S nu */
-/*   356 operations; swerve_dynamics: 2434 */
+/*   356 operations; swerve_dynamics: 2435 */
 void swerve_baked_dynamics(const swerve_baked_real state[], swerve_baked_real H[], swerve_baked_real h[], swerve_baked_real E[], swerve_baked_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
@@ -167,7 +167,7 @@ void swerve_baked_rhs(const swerve_baked_real state[], const swerve_baked_real t
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[SWERVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   returns the energy in J */
-/*   72 operations; swerve_kinetic_energy: 501 */
+/*   72 operations; swerve_kinetic_energy: 502 */
 swerve_baked_real swerve_baked_kinetic_energy(const swerve_baked_real state[]);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
@@ -192,7 +192,7 @@ void swerve_baked_steering_angles(const swerve_baked_real q[], swerve_baked_real
  *   in:  state[SWERVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  tau[SWERVE_BAKED_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: lambda[SWERVE_BAKED_NC], one per row of A */
-/*   1106 operations; swerve_constraint_forces: 3220 */
+/*   1111 operations; swerve_constraint_forces: 3228 */
 void swerve_baked_constraint_forces(const swerve_baked_real state[], const swerve_baked_real tau[], swerve_baked_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -204,7 +204,7 @@ void swerve_baked_constraint_forces(const swerve_baked_real state[], const swerv
  *   in:  state[SWERVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  tau[SWERVE_BAKED_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: F[2*SWERVE_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1113 operations; swerve_contact_forces: 3227 (both with the functions they call) */
+/*   1118 operations; swerve_contact_forces: 3235 (both with the functions they call) */
 void swerve_baked_contact_forces(const swerve_baked_real state[], const swerve_baked_real tau[], swerve_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -223,7 +223,7 @@ void swerve_baked_normal_loads(const swerve_baked_real state[], const swerve_bak
  *   in:  state[SWERVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  nudot[SWERVE_BAKED_NNU] = [dv, ddsigma_f, ddsigma_r]
  *   out: tau[SWERVE_BAKED_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r] */
-/*   393 operations; swerve_inverse_dynamics: 2399 */
+/*   400 operations; swerve_inverse_dynamics: 2397 */
 void swerve_baked_inverse_dynamics(const swerve_baked_real state[], const swerve_baked_real nudot[], swerve_baked_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -232,7 +232,7 @@ void swerve_baked_inverse_dynamics(const swerve_baked_real state[], const swerve
  *   in:  tau[SWERVE_BAKED_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: Jx[SWERVE_BAKED_NX*SWERVE_BAKED_NX], row-major
  *   out: Jtau[SWERVE_BAKED_NX*SWERVE_BAKED_NTAU], row-major */
-/*   1522 operations; swerve_rhs_jacobian: 3653 */
+/*   1533 operations; swerve_rhs_jacobian: 3664 */
 void swerve_baked_rhs_jacobian(const swerve_baked_real state[], const swerve_baked_real tau[], swerve_baked_real Jx[], swerve_baked_real Jtau[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.

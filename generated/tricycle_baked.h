@@ -79,10 +79,10 @@ typedef double tricycle_baked_real;
     X(kinetic_energy, tricycle_baked_kinetic_energy, 66, 155) \
     X(body_twist, tricycle_baked_body_twist, 6, 6) \
     X(steering_angles, tricycle_baked_steering_angles, 1, 1) \
-    X(constraint_forces, tricycle_baked_constraint_forces, 1150, 1402) \
+    X(constraint_forces, tricycle_baked_constraint_forces, 1150, 1404) \
     X(contact_forces, tricycle_baked_contact_forces, 7, 7) \
-    X(normal_loads, tricycle_baked_normal_loads, 72, 77) \
-    X(rhs_jacobian, tricycle_baked_rhs_jacobian, 1303, 1570) \
+    X(normal_loads, tricycle_baked_normal_loads, 73, 77) \
+    X(rhs_jacobian, tricycle_baked_rhs_jacobian, 1302, 1570) \
     X(wheel_speeds, tricycle_baked_wheel_speeds, 35, 38) \
     X(odometry, tricycle_baked_odometry, 88, 91)
 
@@ -191,7 +191,7 @@ void tricycle_baked_steering_angles(const tricycle_baked_real q[], tricycle_bake
  *   in:  state[TRICYCLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_BAKED_NTAU] = [tau_front, tau_delta]
  *   out: lambda[TRICYCLE_BAKED_NC], one per row of A */
-/*   1150 operations; tricycle_constraint_forces: 1402 */
+/*   1150 operations; tricycle_constraint_forces: 1404 */
 void tricycle_baked_constraint_forces(const tricycle_baked_real state[], const tricycle_baked_real tau[], tricycle_baked_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -203,7 +203,7 @@ void tricycle_baked_constraint_forces(const tricycle_baked_real state[], const t
  *   in:  state[TRICYCLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_BAKED_NTAU] = [tau_front, tau_delta]
  *   out: F[2*TRICYCLE_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1157 operations; tricycle_contact_forces: 1409 (both with the functions they call) */
+/*   1157 operations; tricycle_contact_forces: 1411 (both with the functions they call) */
 void tricycle_baked_contact_forces(const tricycle_baked_real state[], const tricycle_baked_real tau[], tricycle_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -214,7 +214,7 @@ void tricycle_baked_contact_forces(const tricycle_baked_real state[], const tric
  *   in:  state[TRICYCLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  nudot[TRICYCLE_BAKED_NNU] = [dv_x, domega, dddelta]
  *   out: N[TRICYCLE_BAKED_NWHEEL], one per wheel */
-/*   72 operations; tricycle_normal_loads: 77 */
+/*   73 operations; tricycle_normal_loads: 77 */
 void tricycle_baked_normal_loads(const tricycle_baked_real state[], const tricycle_baked_real nudot[], tricycle_baked_real N[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -223,7 +223,7 @@ void tricycle_baked_normal_loads(const tricycle_baked_real state[], const tricyc
  *   in:  tau[TRICYCLE_BAKED_NTAU] = [tau_front, tau_delta]
  *   out: Jx[TRICYCLE_BAKED_NX*TRICYCLE_BAKED_NX], row-major
  *   out: Jtau[TRICYCLE_BAKED_NX*TRICYCLE_BAKED_NTAU], row-major */
-/*   1303 operations; tricycle_rhs_jacobian: 1570 */
+/*   1302 operations; tricycle_rhs_jacobian: 1570 */
 void tricycle_baked_rhs_jacobian(const tricycle_baked_real state[], const tricycle_baked_real tau[], tricycle_baked_real Jx[], tricycle_baked_real Jtau[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.

@@ -79,11 +79,11 @@ typedef double tricycle_powered_baked_real;
     X(kinetic_energy, tricycle_powered_baked_kinetic_energy, 66, 155) \
     X(body_twist, tricycle_powered_baked_body_twist, 6, 6) \
     X(steering_angles, tricycle_powered_baked_steering_angles, 1, 1) \
-    X(constraint_forces, tricycle_powered_baked_constraint_forces, 1160, 1417) \
+    X(constraint_forces, tricycle_powered_baked_constraint_forces, 1160, 1419) \
     X(contact_forces, tricycle_powered_baked_contact_forces, 7, 7) \
-    X(normal_loads, tricycle_powered_baked_normal_loads, 72, 77) \
+    X(normal_loads, tricycle_powered_baked_normal_loads, 73, 77) \
     X(inverse_dynamics, tricycle_powered_baked_inverse_dynamics, 416, 641) \
-    X(rhs_jacobian, tricycle_powered_baked_rhs_jacobian, 1342, 1611) \
+    X(rhs_jacobian, tricycle_powered_baked_rhs_jacobian, 1341, 1611) \
     X(wheel_speeds, tricycle_powered_baked_wheel_speeds, 35, 38) \
     X(odometry, tricycle_powered_baked_odometry, 88, 91)
 
@@ -192,7 +192,7 @@ void tricycle_powered_baked_steering_angles(const tricycle_powered_baked_real q[
  *   in:  state[TRICYCLE_POWERED_BAKED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_POWERED_BAKED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: lambda[TRICYCLE_POWERED_BAKED_NC], one per row of A */
-/*   1160 operations; tricycle_powered_constraint_forces: 1417 */
+/*   1160 operations; tricycle_powered_constraint_forces: 1419 */
 void tricycle_powered_baked_constraint_forces(const tricycle_powered_baked_real state[], const tricycle_powered_baked_real tau[], tricycle_powered_baked_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -204,7 +204,7 @@ void tricycle_powered_baked_constraint_forces(const tricycle_powered_baked_real 
  *   in:  state[TRICYCLE_POWERED_BAKED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_POWERED_BAKED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: F[2*TRICYCLE_POWERED_BAKED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1167 operations; tricycle_powered_contact_forces: 1424 (both with the functions they call) */
+/*   1167 operations; tricycle_powered_contact_forces: 1426 (both with the functions they call) */
 void tricycle_powered_baked_contact_forces(const tricycle_powered_baked_real state[], const tricycle_powered_baked_real tau[], tricycle_powered_baked_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -215,7 +215,7 @@ void tricycle_powered_baked_contact_forces(const tricycle_powered_baked_real sta
  *   in:  state[TRICYCLE_POWERED_BAKED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  nudot[TRICYCLE_POWERED_BAKED_NNU] = [dv_x, domega, dddelta]
  *   out: N[TRICYCLE_POWERED_BAKED_NWHEEL], one per wheel */
-/*   72 operations; tricycle_powered_normal_loads: 77 */
+/*   73 operations; tricycle_powered_normal_loads: 77 */
 void tricycle_powered_baked_normal_loads(const tricycle_powered_baked_real state[], const tricycle_powered_baked_real nudot[], tricycle_powered_baked_real N[]);
 
 /* Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); E is square: the exact
@@ -232,7 +232,7 @@ void tricycle_powered_baked_inverse_dynamics(const tricycle_powered_baked_real s
  *   in:  tau[TRICYCLE_POWERED_BAKED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: Jx[TRICYCLE_POWERED_BAKED_NX*TRICYCLE_POWERED_BAKED_NX], row-major
  *   out: Jtau[TRICYCLE_POWERED_BAKED_NX*TRICYCLE_POWERED_BAKED_NTAU], row-major */
-/*   1342 operations; tricycle_powered_rhs_jacobian: 1611 */
+/*   1341 operations; tricycle_powered_rhs_jacobian: 1611 */
 void tricycle_powered_baked_rhs_jacobian(const tricycle_powered_baked_real state[], const tricycle_powered_baked_real tau[], tricycle_powered_baked_real Jx[], tricycle_powered_baked_real Jtau[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
