@@ -115,8 +115,8 @@ const Node *Arena::intern(Node n)
     auto it = table_.find(&n);
     if (it != table_.end()) return *it;
     n.id = nodes_.size();
-    nodes_.push_back(std::make_unique<Node>(std::move(n)));
-    const Node *raw = nodes_.back().get();
+    nodes_.push_back(std::move(n));
+    const Node *raw = &nodes_.back();
     table_.insert(raw);
     return raw;
 }
@@ -125,7 +125,7 @@ const Node *Arena::number(const numeric &v)
 {
     Node n(Node::Num);
     n.num = v;
-    return intern(n);
+    return intern(std::move(n));
 }
 
 const Node *Arena::as_node(const Value &v)
@@ -135,7 +135,7 @@ const Node *Arena::as_node(const Value &v)
     Node n(Node::Add);
     n.kids = {v.node};
     n.coeffs = {v.coeff};
-    return intern(n);
+    return intern(std::move(n));
 }
 
 Value Arena::sum(const ex &e)
@@ -163,7 +163,7 @@ Value Arena::sum(const ex &e)
         n.kids.push_back(node);
         n.coeffs.push_back(c * sign);
     }
-    return {sign, intern(n)};
+    return {sign, intern(std::move(n))};
 }
 
 Value Arena::product(const exvector &ops)
@@ -212,13 +212,13 @@ Value Arena::product(const exvector &ops)
         Node p(Node::Pow);
         p.num = be.second;
         p.kids = {be.first};
-        kids.push_back(intern(p));
+        kids.push_back(intern(std::move(p)));
     }
     if (kids.empty()) return {coeff, nullptr};
     if (kids.size() == 1) return {coeff, kids[0]};
     Node n(Node::Mul);
     n.kids = kids;
-    return {coeff, intern(n)};
+    return {coeff, intern(std::move(n))};
 }
 
 Value Arena::convert(const ex &e)
@@ -234,7 +234,7 @@ Value Arena::convert(const ex &e)
     } else if (is_a<symbol>(e)) {
         Node n(Node::Sym);
         n.name = ex_to<symbol>(e).get_name();
-        v = {1, intern(n)};
+        v = {1, intern(std::move(n))};
     } else if (is_a<add>(e)) {
         v = sum(e);
     } else if (is_a<mul>(e)) {
@@ -246,7 +246,7 @@ Value Arena::convert(const ex &e)
         Node n(Node::Call);
         n.name = ex_to<function>(e).get_name();
         for (size_t i = 0; i < e.nops(); ++i) n.kids.push_back(as_node(convert(e.op(i))));
-        v = {1, intern(n)};
+        v = {1, intern(std::move(n))};
     } else {
         throw std::runtime_error("cannot print this kind of expression");
     }
@@ -257,10 +257,13 @@ Value Arena::convert(const ex &e)
 const Node *Arena::with_kids(const Node *n, std::vector<const Node *> kids)
 {
     if (kids == n->kids) return n;
-    Node m = *n;
+    Node m(n->kind);
+    m.num = n->num;
+    m.name = n->name;
+    m.coeffs = n->coeffs;
     m.kids = std::move(kids);
     if (m.kind == Node::Mul && m.kids.size() == 1) return m.kids[0];
-    return intern(m);
+    return intern(std::move(m));
 }
 
 const Node *Arena::product_of(std::vector<const Node *> factors)
@@ -268,5 +271,5 @@ const Node *Arena::product_of(std::vector<const Node *> factors)
     if (factors.size() == 1) return factors[0];
     Node m(Node::Mul);
     m.kids = std::move(factors);
-    return intern(m);
+    return intern(std::move(m));
 }

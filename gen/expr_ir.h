@@ -17,8 +17,8 @@
 #define GEN_EXPR_IR_H
 
 #include <ginac/ginac.h>
+#include <deque>
 #include <map>
-#include <memory>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -64,7 +64,7 @@ private:
     struct Same {
         bool operator()(const Node *a, const Node *b) const;
     };
-    std::vector<std::unique_ptr<Node>> nodes_;  // by id
+    std::deque<Node> nodes_;  // by id; a deque, so that nodes stay where they are
     std::unordered_set<const Node *, Hash, Same> table_;
     // Hashed: GiNaC caches each expression's hash, while ex_is_less walks
     // operands whenever two hashes tie.
