@@ -55,19 +55,19 @@ typedef double ackermann_real;
     X(mass_matrix, ackermann_mass_matrix, 213, 213) \
     X(bias_forces, ackermann_bias_forces, 257, 257) \
     X(reduced_mass, ackermann_reduced_mass, 344, 344) \
-    X(reduced_bias, ackermann_reduced_bias, 550, 550) \
+    X(reduced_bias, ackermann_reduced_bias, 552, 552) \
     X(input_map, ackermann_input_map, 12, 12) \
     X(dynamics, ackermann_dynamics, 792, 792) \
-    X(rhs, ackermann_rhs, 816, 816) \
+    X(rhs, ackermann_rhs, 817, 817) \
     X(kinetic_energy, ackermann_kinetic_energy, 362, 362) \
     X(body_twist, ackermann_body_twist, 5, 5) \
     X(steering_angles, ackermann_steering_angles, 17, 17) \
-    X(constraint_forces, ackermann_constraint_forces, 1818, 1818) \
-    X(contact_forces, ackermann_contact_forces, 9, 1827) \
+    X(constraint_forces, ackermann_constraint_forces, 1816, 1816) \
+    X(contact_forces, ackermann_contact_forces, 9, 1825) \
     X(normal_loads, ackermann_normal_loads, 140, 140) \
     X(inverse_dynamics, ackermann_inverse_dynamics, 878, 878) \
-    X(rhs_jacobian, ackermann_rhs_jacobian, 1663, 1663) \
-    X(rhs_param_jacobian, ackermann_rhs_param_jacobian, 2321, 2321) \
+    X(rhs_jacobian, ackermann_rhs_jacobian, 1664, 1664) \
+    X(rhs_param_jacobian, ackermann_rhs_param_jacobian, 2311, 2311) \
     X(wheel_speeds, ackermann_wheel_speeds, 71, 71) \
     X(odometry, ackermann_odometry, 31, 31)
 
@@ -140,7 +140,7 @@ void ackermann_reduced_mass(const ackermann_real q[], const ackermann_params *p,
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
  *   in:  nu[ACKERMANN_NNU] = [v, ddelta]
  *   out: h[ACKERMANN_NNU] */
-/*   550 operations */
+/*   552 operations */
 void ackermann_reduced_bias(const ackermann_real q[], const ackermann_real nu[], const ackermann_params *p, ackermann_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
@@ -163,7 +163,7 @@ void ackermann_dynamics(const ackermann_real state[], const ackermann_params *p,
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: state_dot[ACKERMANN_NX] = [qdot; nudot] */
-/*   816 operations */
+/*   817 operations */
 void ackermann_rhs(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
@@ -194,7 +194,7 @@ void ackermann_steering_angles(const ackermann_real q[], const ackermann_params 
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: lambda[ACKERMANN_NC], one per row of A */
-/*   1818 operations */
+/*   1816 operations */
 void ackermann_constraint_forces(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -206,7 +206,7 @@ void ackermann_constraint_forces(const ackermann_real state[], const ackermann_r
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: F[2*ACKERMANN_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1827 operations, with the functions it calls */
+/*   1825 operations, with the functions it calls */
 void ackermann_contact_forces(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -234,7 +234,7 @@ void ackermann_inverse_dynamics(const ackermann_real state[], const ackermann_re
  *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: Jx[ACKERMANN_NX*ACKERMANN_NX], row-major
  *   out: Jtau[ACKERMANN_NX*ACKERMANN_NTAU], row-major */
-/*   1663 operations */
+/*   1664 operations */
 void ackermann_rhs_jacobian(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real Jx[], ackermann_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -243,7 +243,7 @@ void ackermann_rhs_jacobian(const ackermann_real state[], const ackermann_real t
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]
  *   in:  tau[ACKERMANN_NTAU] = [tau_rear_right, tau_rear_left, tau_delta]
  *   out: Jp[ACKERMANN_NX*ACKERMANN_NPARAM], row-major */
-/*   2321 operations */
+/*   2311 operations */
 void ackermann_rhs_param_jacobian(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.

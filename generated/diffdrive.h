@@ -58,16 +58,16 @@ typedef double diffdrive_real;
     X(reduced_bias, diffdrive_reduced_bias, 106, 106) \
     X(input_map, diffdrive_input_map, 3, 3) \
     X(dynamics, diffdrive_dynamics, 183, 183) \
-    X(rhs, diffdrive_rhs, 199, 199) \
+    X(rhs, diffdrive_rhs, 198, 198) \
     X(kinetic_energy, diffdrive_kinetic_energy, 63, 63) \
     X(body_twist, diffdrive_body_twist, 0, 0) \
     X(steering_angles, diffdrive_steering_angles, 0, 0) \
-    X(constraint_forces, diffdrive_constraint_forces, 1195, 1195) \
-    X(contact_forces, diffdrive_contact_forces, 9, 1204) \
+    X(constraint_forces, diffdrive_constraint_forces, 1194, 1194) \
+    X(contact_forces, diffdrive_contact_forces, 9, 1203) \
     X(normal_loads, diffdrive_normal_loads, 132, 132) \
     X(inverse_dynamics, diffdrive_inverse_dynamics, 185, 185) \
-    X(rhs_jacobian, diffdrive_rhs_jacobian, 424, 424) \
-    X(rhs_param_jacobian, diffdrive_rhs_param_jacobian, 954, 954) \
+    X(rhs_jacobian, diffdrive_rhs_jacobian, 422, 422) \
+    X(rhs_param_jacobian, diffdrive_rhs_param_jacobian, 953, 953) \
     X(wheel_speeds, diffdrive_wheel_speeds, 23, 23) \
     X(odometry, diffdrive_odometry, 55, 55)
 
@@ -167,7 +167,7 @@ void diffdrive_dynamics(const diffdrive_real state[], const diffdrive_params *p,
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: state_dot[DIFFDRIVE_NX] = [qdot; nudot] */
-/*   199 operations */
+/*   198 operations */
 void diffdrive_rhs(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real state_dot[]);
 
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
@@ -199,7 +199,7 @@ void diffdrive_steering_angles(const diffdrive_real q[], const diffdrive_params 
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: lambda[DIFFDRIVE_NC], one per row of A */
-/*   1195 operations */
+/*   1194 operations */
 void diffdrive_constraint_forces(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -211,7 +211,7 @@ void diffdrive_constraint_forces(const diffdrive_real state[], const diffdrive_r
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: F[2*DIFFDRIVE_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1204 operations, with the functions it calls */
+/*   1203 operations, with the functions it calls */
 void diffdrive_contact_forces(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -239,7 +239,7 @@ void diffdrive_inverse_dynamics(const diffdrive_real state[], const diffdrive_re
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: Jx[DIFFDRIVE_NX*DIFFDRIVE_NX], row-major
  *   out: Jtau[DIFFDRIVE_NX*DIFFDRIVE_NTAU], row-major */
-/*   424 operations */
+/*   422 operations */
 void diffdrive_rhs_jacobian(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real Jx[], diffdrive_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -248,7 +248,7 @@ void diffdrive_rhs_jacobian(const diffdrive_real state[], const diffdrive_real t
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]
  *   in:  tau[DIFFDRIVE_NTAU] = [tau_right, tau_left]
  *   out: Jp[DIFFDRIVE_NX*DIFFDRIVE_NPARAM], row-major */
-/*   954 operations */
+/*   953 operations */
 void diffdrive_rhs_param_jacobian(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.

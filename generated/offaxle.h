@@ -62,12 +62,12 @@ typedef double offaxle_real;
     X(kinetic_energy, offaxle_kinetic_energy, 118, 118) \
     X(body_twist, offaxle_body_twist, 2, 2) \
     X(steering_angles, offaxle_steering_angles, 0, 0) \
-    X(constraint_forces, offaxle_constraint_forces, 2809, 2809) \
-    X(contact_forces, offaxle_contact_forces, 11, 2820) \
+    X(constraint_forces, offaxle_constraint_forces, 2808, 2808) \
+    X(contact_forces, offaxle_contact_forces, 11, 2819) \
     X(normal_loads, offaxle_normal_loads, 214, 214) \
     X(inverse_dynamics, offaxle_inverse_dynamics, 646, 646) \
-    X(rhs_jacobian, offaxle_rhs_jacobian, 1240, 1240) \
-    X(rhs_param_jacobian, offaxle_rhs_param_jacobian, 3230, 3230) \
+    X(rhs_jacobian, offaxle_rhs_jacobian, 1239, 1239) \
+    X(rhs_param_jacobian, offaxle_rhs_param_jacobian, 3229, 3229) \
     X(wheel_speeds, offaxle_wheel_speeds, 53, 53) \
     X(odometry, offaxle_odometry, 55, 55)
 
@@ -199,7 +199,7 @@ void offaxle_steering_angles(const offaxle_real q[], const offaxle_params *p, of
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: lambda[OFFAXLE_NC], one per row of A */
-/*   2809 operations */
+/*   2808 operations */
 void offaxle_constraint_forces(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -211,7 +211,7 @@ void offaxle_constraint_forces(const offaxle_real state[], const offaxle_real ta
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: F[2*OFFAXLE_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   2820 operations, with the functions it calls */
+/*   2819 operations, with the functions it calls */
 void offaxle_contact_forces(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -239,7 +239,7 @@ void offaxle_inverse_dynamics(const offaxle_real state[], const offaxle_real nud
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: Jx[OFFAXLE_NX*OFFAXLE_NX], row-major
  *   out: Jtau[OFFAXLE_NX*OFFAXLE_NTAU], row-major */
-/*   1240 operations */
+/*   1239 operations */
 void offaxle_rhs_jacobian(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real Jx[], offaxle_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -248,7 +248,7 @@ void offaxle_rhs_jacobian(const offaxle_real state[], const offaxle_real tau[], 
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]
  *   in:  tau[OFFAXLE_NTAU] = [tau_right, tau_left]
  *   out: Jp[OFFAXLE_NX*OFFAXLE_NPARAM], row-major */
-/*   3230 operations */
+/*   3229 operations */
 void offaxle_rhs_param_jacobian(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.

@@ -54,20 +54,20 @@ typedef double swerve_real;
     X(velocity_map, swerve_velocity_map, 8, 8) \
     X(mass_matrix, swerve_mass_matrix, 59, 59) \
     X(bias_forces, swerve_bias_forces, 56, 56) \
-    X(reduced_mass, swerve_reduced_mass, 490, 490) \
-    X(reduced_bias, swerve_reduced_bias, 2312, 2312) \
+    X(reduced_mass, swerve_reduced_mass, 491, 491) \
+    X(reduced_bias, swerve_reduced_bias, 2313, 2313) \
     X(input_map, swerve_input_map, 7, 7) \
-    X(dynamics, swerve_dynamics, 2434, 2434) \
+    X(dynamics, swerve_dynamics, 2435, 2435) \
     X(rhs, swerve_rhs, 2470, 2470) \
-    X(kinetic_energy, swerve_kinetic_energy, 501, 501) \
+    X(kinetic_energy, swerve_kinetic_energy, 502, 502) \
     X(body_twist, swerve_body_twist, 19, 19) \
     X(steering_angles, swerve_steering_angles, 2, 2) \
-    X(constraint_forces, swerve_constraint_forces, 3220, 3220) \
-    X(contact_forces, swerve_contact_forces, 7, 3227) \
+    X(constraint_forces, swerve_constraint_forces, 3228, 3228) \
+    X(contact_forces, swerve_contact_forces, 7, 3235) \
     X(normal_loads, swerve_normal_loads, 51, 51) \
-    X(inverse_dynamics, swerve_inverse_dynamics, 2399, 2399) \
-    X(rhs_jacobian, swerve_rhs_jacobian, 3653, 3653) \
-    X(rhs_param_jacobian, swerve_rhs_param_jacobian, 10687, 10687) \
+    X(inverse_dynamics, swerve_inverse_dynamics, 2397, 2397) \
+    X(rhs_jacobian, swerve_rhs_jacobian, 3664, 3664) \
+    X(rhs_param_jacobian, swerve_rhs_param_jacobian, 10767, 10767) \
     X(wheel_speeds, swerve_wheel_speeds, 36, 36) \
     X(odometry, swerve_odometry, 26, 26)
 
@@ -138,14 +138,14 @@ void swerve_bias_forces(const swerve_real q[], const swerve_real qdot[], const s
 /* Reduced inertia H(q) = S^T M S of the state-space form.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   out: H[SWERVE_NNU*SWERVE_NNU], row-major, symmetric */
-/*   490 operations */
+/*   491 operations */
 void swerve_reduced_mass(const swerve_real q[], const swerve_params *p, swerve_real H[]);
 
 /* Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
  *   in:  nu[SWERVE_NNU] = [v, dsigma_f, dsigma_r]
  *   out: h[SWERVE_NNU] */
-/*   2312 operations */
+/*   2313 operations */
 void swerve_reduced_bias(const swerve_real q[], const swerve_real nu[], const swerve_params *p, swerve_real h[]);
 
 /* Input matrix E = S^T B: the inputs' generalised force on nu.
@@ -161,7 +161,7 @@ void swerve_input_map(const swerve_real q[], const swerve_params *p, swerve_real
  *   out: h[SWERVE_NNU]
  *   out: E[SWERVE_NNU*SWERVE_NTAU], row-major
  *   out: qdot[SWERVE_NQ] = S nu */
-/*   2434 operations */
+/*   2435 operations */
 void swerve_dynamics(const swerve_real state[], const swerve_params *p, swerve_real H[], swerve_real h[], swerve_real E[], swerve_real qdot[]);
 
 /* State-space right-hand side, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].
@@ -174,7 +174,7 @@ void swerve_rhs(const swerve_real state[], const swerve_real tau[], const swerve
 /* Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   returns the energy in J */
-/*   501 operations */
+/*   502 operations */
 swerve_real swerve_kinetic_energy(const swerve_real state[], const swerve_params *p);
 
 /* Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.
@@ -199,7 +199,7 @@ void swerve_steering_angles(const swerve_real q[], const swerve_params *p, swerv
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: lambda[SWERVE_NC], one per row of A */
-/*   3220 operations */
+/*   3228 operations */
 void swerve_constraint_forces(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -211,7 +211,7 @@ void swerve_constraint_forces(const swerve_real state[], const swerve_real tau[]
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: F[2*SWERVE_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   3227 operations, with the functions it calls */
+/*   3235 operations, with the functions it calls */
 void swerve_contact_forces(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
@@ -230,7 +230,7 @@ void swerve_normal_loads(const swerve_real state[], const swerve_real nudot[], c
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  nudot[SWERVE_NNU] = [dv, ddsigma_f, ddsigma_r]
  *   out: tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r] */
-/*   2399 operations */
+/*   2397 operations */
 void swerve_inverse_dynamics(const swerve_real state[], const swerve_real nudot[], const swerve_params *p, swerve_real tau[]);
 
 /* Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for
@@ -239,7 +239,7 @@ void swerve_inverse_dynamics(const swerve_real state[], const swerve_real nudot[
  *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: Jx[SWERVE_NX*SWERVE_NX], row-major
  *   out: Jtau[SWERVE_NX*SWERVE_NTAU], row-major */
-/*   3653 operations */
+/*   3664 operations */
 void swerve_rhs_jacobian(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real Jx[], swerve_real Jtau[]);
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
@@ -248,7 +248,7 @@ void swerve_rhs_jacobian(const swerve_real state[], const swerve_real tau[], con
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]
  *   in:  tau[SWERVE_NTAU] = [tau_front, tau_rear, tau_sigma_f, tau_sigma_r]
  *   out: Jp[SWERVE_NX*SWERVE_NPARAM], row-major */
-/*   10687 operations */
+/*   10767 operations */
 void swerve_rhs_param_jacobian(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real Jp[]);
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.

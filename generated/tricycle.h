@@ -62,8 +62,8 @@ typedef double tricycle_real;
     X(kinetic_energy, tricycle_kinetic_energy, 155, 155) \
     X(body_twist, tricycle_body_twist, 6, 6) \
     X(steering_angles, tricycle_steering_angles, 1, 1) \
-    X(constraint_forces, tricycle_constraint_forces, 1402, 1402) \
-    X(contact_forces, tricycle_contact_forces, 7, 1409) \
+    X(constraint_forces, tricycle_constraint_forces, 1404, 1404) \
+    X(contact_forces, tricycle_contact_forces, 7, 1411) \
     X(normal_loads, tricycle_normal_loads, 77, 77) \
     X(rhs_jacobian, tricycle_rhs_jacobian, 1570, 1570) \
     X(rhs_param_jacobian, tricycle_rhs_param_jacobian, 3417, 3417) \
@@ -198,7 +198,7 @@ void tricycle_steering_angles(const tricycle_real q[], const tricycle_params *p,
  *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]
  *   out: lambda[TRICYCLE_NC], one per row of A */
-/*   1402 operations */
+/*   1404 operations */
 void tricycle_constraint_forces(const tricycle_real state[], const tricycle_real tau[], const tricycle_params *p, tricycle_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -210,7 +210,7 @@ void tricycle_constraint_forces(const tricycle_real state[], const tricycle_real
  *   in:  state[TRICYCLE_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_NTAU] = [tau_front, tau_delta]
  *   out: F[2*TRICYCLE_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1409 operations, with the functions it calls */
+/*   1411 operations, with the functions it calls */
 void tricycle_contact_forces(const tricycle_real state[], const tricycle_real tau[], const tricycle_params *p, tricycle_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity

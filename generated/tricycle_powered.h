@@ -62,8 +62,8 @@ typedef double tricycle_powered_real;
     X(kinetic_energy, tricycle_powered_kinetic_energy, 155, 155) \
     X(body_twist, tricycle_powered_body_twist, 6, 6) \
     X(steering_angles, tricycle_powered_steering_angles, 1, 1) \
-    X(constraint_forces, tricycle_powered_constraint_forces, 1417, 1417) \
-    X(contact_forces, tricycle_powered_contact_forces, 7, 1424) \
+    X(constraint_forces, tricycle_powered_constraint_forces, 1419, 1419) \
+    X(contact_forces, tricycle_powered_contact_forces, 7, 1426) \
     X(normal_loads, tricycle_powered_normal_loads, 77, 77) \
     X(inverse_dynamics, tricycle_powered_inverse_dynamics, 641, 641) \
     X(rhs_jacobian, tricycle_powered_rhs_jacobian, 1611, 1611) \
@@ -199,7 +199,7 @@ void tricycle_powered_steering_angles(const tricycle_powered_real q[], const tri
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: lambda[TRICYCLE_POWERED_NC], one per row of A */
-/*   1417 operations */
+/*   1419 operations */
 void tricycle_powered_constraint_forces(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real lambda[]);
 
 /* Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own
@@ -211,7 +211,7 @@ void tricycle_powered_constraint_forces(const tricycle_powered_real state[], con
  *   in:  state[TRICYCLE_POWERED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]
  *   in:  tau[TRICYCLE_POWERED_NTAU] = [tau_front, tau_delta, tau_steer_left]
  *   out: F[2*TRICYCLE_POWERED_NWHEEL] = [longitudinal, lateral] per wheel */
-/*   1424 operations, with the functions it calls */
+/*   1426 operations, with the functions it calls */
 void tricycle_powered_contact_forces(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real F[]);
 
 /* Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity
