@@ -355,23 +355,24 @@ static void check_columns(mc_check *c, const ws_model *m, const double x0[], con
         }
         /* The rounding of rhs itself, per entry: where an entry is a
          * difference of larger terms it exceeds an ulp of fmax_ by their
-         * ratio. Measured as the scatter of rhs about its tangent over a few
+         * ratio. d1 meets it at the two points it differences, v0 -+ h:
+         * measured there as the scatter of rhs about its tangent over a few
          * ulps of v_j, where the tangent moves it by far less. */
-        double noise[nx], v1[nx], base[nx];
+        double noise[nx], v1[nx];
         memset(noise, 0, sizeof noise);
-        m->rhs(x0, tau0, p0, base);
-        for (int k = 1; k <= 3; k++) {
-            memcpy(x, x0, sizeof x);
-            memcpy(tau, tau0, sizeof tau);
-            memcpy(p, p0, sizeof p);
-            v[j] = v0[j] + k * 4 * DBL_EPSILON * (v0[j] != 0 ? fabs(v0[j]) : 1);
-            double dv = v[j] - v0[j];
-            m->rhs(x, tau, p, v1);
-            for (int i = 0; i < nx; i++) {
-                double tangent = (f[2][i] - f[1][i]) / (step[2] - step[1]) * dv;
-                noise[i] = fmax(noise[i], fabs(v1[i] - base[i] - tangent));
+        for (int at = 1; at <= 2; at++)
+            for (int k = 1; k <= 3; k++) {
+                memcpy(x, x0, sizeof x);
+                memcpy(tau, tau0, sizeof tau);
+                memcpy(p, p0, sizeof p);
+                v[j] = step[at] + k * 4 * DBL_EPSILON * (step[at] != 0 ? fabs(step[at]) : 1);
+                double dv = v[j] - step[at];
+                m->rhs(x, tau, p, v1);
+                for (int i = 0; i < nx; i++) {
+                    double tangent = (f[2][i] - f[1][i]) / (step[2] - step[1]) * dv;
+                    noise[i] = fmax(noise[i], fabs(v1[i] - f[at][i] - tangent));
+                }
             }
-        }
         for (int i = 0; i < nx; i++) {
             double d1 = (f[2][i] - f[1][i]) / (step[2] - step[1]);
             double d2 = (f[3][i] - f[0][i]) / (step[3] - step[0]);
