@@ -20,9 +20,10 @@ fail=0
 # Rows per benchmark: 1 derivation (processes, like for like with --only as
 # a process and in-process, in-process, trigsimp),
 # 2 rhs (ops and ns against two SymPy variants), 3 simulation (two runs,
-# processes, integration and its first run), 4 scaling (time, ops, ns),
+# processes, integration and its first run), 4 scaling (time, rhs alone,
+# rhs ops, constraint_forces ops, ns),
 # 5 output (CSV and npy).
-for want in "1 5" "2 4" "3 6" "4 3" "5 2"; do
+for want in "1 5" "2 4" "3 6" "4 5" "5 2"; do
     set -- $want
     got=$(grep -c "^| $1 |" "$tmp/table" || true)
     if [ "$got" -ne "$2" ]; then
@@ -43,9 +44,9 @@ fi
 grep -q "nproc [0-9]" "$tmp/table" || { echo "bench_smoke: the machine line lacks nproc"; fail=1; }
 # The results file holds the table printed.
 if ! grep -F -x -f "$tmp/table" "$tmp/results.md" >/dev/null || \
-   [ "$(grep -c '^| [1-5] |' "$tmp/results.md")" -ne 20 ]; then
+   [ "$(grep -c '^| [1-5] |' "$tmp/results.md")" -ne 22 ]; then
     echo "bench_smoke: $tmp/results.md does not hold the printed table"
     fail=1
 fi
-[ "$fail" -eq 0 ] && echo "bench_smoke: table complete (20 rows)"
+[ "$fail" -eq 0 ] && echo "bench_smoke: table complete (22 rows)"
 exit "$fail"
