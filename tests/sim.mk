@@ -47,7 +47,14 @@ $(SIMT)/wheelsim_all: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(TEST_MODEL_OBJS)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS_SAN) $^ $(WS_PROGRAM_LIBS) -o $@
 
-TEST_BINS += $(BUILD)/wheelsim $(SIMT)/wheelsim_all $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/test_dense \
+# wheelsim's own objects with the C library shared, for valgrind's memcheck:
+# in a static binary it cannot replace the allocator, sees no allocation and
+# flags the C library's own exit code.
+$(SIMT)/wheelsim_memcheck: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(MODEL_OBJS)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS_SAN) $^ $(WS_LIBS) -o $@
+
+TEST_BINS += $(BUILD)/wheelsim $(SIMT)/wheelsim_all $(SIMT)/wheelsim_memcheck $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/test_dense \
              $(SIMT)/test_footprint \
              $(SIMT)/wheelsim_unicycle
 TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/test_dense $(SIMT)/test_footprint \

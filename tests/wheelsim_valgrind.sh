@@ -1,9 +1,13 @@
 #!/bin/sh
 # Valgrind memcheck of the paper run, with its footprint: 0 errors and 0 bytes
-# definitely lost. Skipped for a sanitizer build (make test SANITIZE=1),
-# whose AddressSanitizer already checks memory and cannot run under valgrind.
+# definitely lost. It runs wheelsim's objects linked with the shared C
+# library (wheelsim_memcheck): memcheck cannot replace a static binary's
+# allocator. Skipped for a sanitizer build (make test SANITIZE=1), whose
+# AddressSanitizer already checks memory and cannot run under valgrind.
 set -eu
 . "$(dirname "$0")/wheelsim_lib.sh"
+WS=$BUILD/tests/sim/wheelsim_memcheck
+[ -x "$WS" ] || fail "$WS not built"
 
 if nm "$WS" 2>/dev/null | grep -q __asan_init; then
     echo "$me: skipped: $WS is built with AddressSanitizer"
