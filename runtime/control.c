@@ -29,16 +29,7 @@ void ws_gains_default(ws_gains *g)
     g->ksigma = 12.5;
 }
 
-double ws_control_fastest_loop(const ws_gains *g, const ws_model *m, const char **option)
-{
-    double k = fmax(g->kv[0], g->kv[1]);
-    *option = "--kv";
-    if (m->nsteer > 0 && g->ksigma > k) {
-        k = g->ksigma;
-        *option = "--ksigma";
-    }
-    return k;
-}
+
 
 static int gain_ok(double k)
 {

@@ -54,13 +54,6 @@ typedef struct ws_control {
 /* The default gains, chosen in control.c (see the comment there). */
 void ws_gains_default(ws_gains *g);
 
-/* The fastest first-order loop of the gains for model m: the computed
- * torque's velocity loops k_v and, for a steered model, the steering loop
- * k_sigma (the pose loop, at most v sqrt(k_y) ~ 8 rad/s, is far slower).
- * A zero-order hold at `rate` Hz multiplies such a loop's error by
- * 1 - k / rate every sample, which decays only for k / rate < 2. *option
- * gets the option that sets it. */
-double ws_control_fastest_loop(const ws_gains *g, const ws_model *m, const char **option);
 
 /* Fill *c. track and feedforward need a plan and a model the planner
  * supports; none needs torque[ntau]. The pointers are kept, not copied.

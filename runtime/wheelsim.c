@@ -360,10 +360,19 @@ static void miss_reason(const ws_options *o, const report *r, char *buf, size_t 
                  "from the controller's model (--plant-param) or the gains are too low");
 }
 
-/* A control rate too slow for the loop of gain k that `option` sets; returns
- * the exit status, the message printed. */
-static int rate_refused(const ws_options *o, double k, const char *option)
+/* Whether --control-rate holds the controller's fastest first-order loop:
+ * the computed torque's velocity loop kv or, for a steered model, the
+ * steering loop ksigma (the pose loop, at most v sqrt(k_y) ~ 8 rad/s, is
+ * far slower). A zero-order hold multiplies such a loop's error by
+ * 1 - k / rate every sample, which decays only for k / rate < 2. Returns
+ * EXIT_OK, or the exit status with the message printed. */
+static int rate_check(const ws_options *o, const ws_model *m, double kv, double ksigma)
 {
+    const int steer = m->nsteer > 0 && ksigma > kv;
+    const double k = steer ? ksigma : kv;
+    const char *option = steer ? "--ksigma" : "--kv";
+    if (o->control_rate == 0.0 || k < 2.0 * o->control_rate)
+        return EXIT_OK;
     fprintf(stderr, "wheelsim: --control-rate %s: the sampled control cannot hold the gains at "
             "that rate: with a zero-order hold a loop of gain k multiplies its error by 1 - k/rate "
             "every sample and grows unless k/rate < 2, so %s %g /s needs more than %g Hz (raise "
@@ -437,11 +446,9 @@ static int posture_setup(const ws_options *o, const ws_model *m, const double p_
     ws_posture_gains_default(&g, o->gains.kv[0]);
     if (o->ksigma_set)
         g.ksigma = o->gains.ksigma;
-    if (o->control_rate > 0.0) {
-        const int steer = m->nsteer > 0 && g.ksigma > g.kv;
-        if (!((steer ? g.ksigma : g.kv) < 2.0 * o->control_rate))
-            return rate_refused(o, steer ? g.ksigma : g.kv, steer ? "--ksigma" : "--kv");
-    }
+    status = rate_check(o, m, g.kv, g.ksigma);
+    if (status != EXIT_OK)
+        return status;
     if (ws_posture_control_init(c, o->controller, m, p_ctrl, pl, &g)) {
         fprintf(stderr, "wheelsim: --controller %s: cannot be set up for model %s\n",
                 o->controller_name, m->name);
@@ -590,13 +597,9 @@ int main(int argc, char **argv)
             goto done;
         }
         planp = NULL;   /* no reference: its columns are NaN */
-    } else if (o.controller != WS_CONTROL_NONE && o.control_rate > 0.0) {
-        const char *opt;
-        const double k = ws_control_fastest_loop(&o.gains, m, &opt);
-        if (!(k < 2.0 * o.control_rate)) {
-            code = rate_refused(&o, k, opt);
-            goto done;
-        }
+    } else if (o.controller != WS_CONTROL_NONE &&
+               (code = rate_check(&o, m, fmax(o.gains.kv[0], o.gains.kv[1]), o.gains.ksigma)) != EXIT_OK) {
+        goto done;
     }
     /* The flat plan's cubic needs a size; the posture plan turns in place. */
     if (planp && !posture && !(o.path_gain > 0.0)) {
