@@ -37,9 +37,9 @@ BUILD    := build/sanitize
 # Every sanitized program, in recipes and in tests, reads these.
 export LSAN_OPTIONS  := suppressions=$(CURDIR)/tests/lsan.supp print_suppressions=0
 export UBSAN_OPTIONS := print_stacktrace=1 halt_on_error=1
-# The 50-digit precision test runs ten times slower under the sanitizers (over
-# 20 minutes); there it checks memory and UB on every path, which a few points
-# exercise.
+# The 50-digit precision test runs ten times slower under the sanitizers
+# (about 8 minutes for every point); there it checks memory and UB on every
+# path, which a few points exercise.
 export WS_PRECISION_POINTS := 20
 endif
 ALL_CFLAGS   = -std=c99 $(WARN) -pedantic $(CFLAGS) $(SAN) -Iruntime -Igenerated

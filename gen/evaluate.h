@@ -23,7 +23,23 @@ struct EvalResult {
     double H_terms = 0, h_terms = 0;
 };
 
-// Throws std::runtime_error if a size does not match the model.
-EvalResult evaluate_reference(const Model &m, const Mechanics &k, const EvalPoint &x, int digits);
+// The expressions to evaluate, prepared once per model: rhs's entries and
+// the expanded terms of H and h, whose expansion costs more than any one
+// evaluation.
+class Reference {
+public:
+    Reference(const Model &m, const Mechanics &k);
+    // Both throw std::runtime_error if a size does not match the model.
+    EvalResult evaluate(const EvalPoint &x, int digits) const;
+    std::vector<GiNaC::numeric> rhs(const EvalPoint &x, int digits) const;
+
+private:
+    const Model &m_;
+    const Mechanics &k_;
+    GiNaC::exvector rhs_;
+    std::vector<GiNaC::exvector> H_terms_, h_terms_;  // one list of terms per entry
+
+    GiNaC::exmap inputs(const EvalPoint &x) const;
+};
 
 #endif

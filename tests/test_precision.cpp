@@ -22,6 +22,7 @@ extern "C" {  // cmocka 1.1's header declares C linkage only for MSVC
 #include <cstdlib>
 #include <glob.h>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -81,7 +82,7 @@ double worst_error(const std::vector<double> &got, const std::vector<numeric> &r
 // with the step 1e-20: the truncation error is about 1e-40 of rhs's third
 // derivative and the rounding 1e-50 / 1e-20 = 1e-30, both far below double
 // precision. Row-major NX x (NX + NTAU): the state columns, then the inputs.
-std::vector<numeric> reference_jacobian(const Model &m, const Mechanics &k, const EvalPoint &x)
+std::vector<numeric> reference_jacobian(const Mechanics &k, const Reference &ref, const EvalPoint &x)
 {
     const numeric step = numeric(1) / numeric("100000000000000000000");
     size_t nq = k.nq(), nx = nq + k.nnu(), ncol = nx + k.ntau();
@@ -92,21 +93,42 @@ std::vector<numeric> reference_jacobian(const Model &m, const Mechanics &k, cons
         numeric &h = j < nq ? hi.q[j] : j < nx ? hi.nu[j - nq] : hi.tau[j - nx];
         l -= step;
         h += step;
-        EvalResult a = evaluate_reference(m, k, lo, 50), b = evaluate_reference(m, k, hi, 50);
-        for (size_t i = 0; i < nx; ++i) J[i * ncol + j] = (b.rhs[i] - a.rhs[i]) / (2 * step);
+        std::vector<numeric> a = ref.rhs(lo, 50), b = ref.rhs(hi, 50);
+        for (size_t i = 0; i < nx; ++i) J[i * ncol + j] = (b[i] - a[i]) / (2 * step);
     }
     return J;
+}
+
+// Every model derived once, for both precisions' tests.
+struct Derived {
+    Model m;
+    Mechanics k;
+    std::unique_ptr<Reference> ref;
+};
+
+const std::vector<std::unique_ptr<Derived>> &derived_models()
+{
+    static std::vector<std::unique_ptr<Derived>> all;
+    if (!all.empty()) return all;
+    glob_t g;
+    assert_int_equal(glob("models/*.toml", 0, nullptr, &g), 0);
+    for (size_t n = 0; n < g.gl_pathc; ++n) {
+        auto d = std::make_unique<Derived>();
+        d->m = load_model(g.gl_pathv[n]);
+        d->k = derive(d->m);
+        d->ref = std::make_unique<Reference>(d->m, d->k);
+        all.push_back(std::move(d));
+    }
+    globfree(&g);
+    return all;
 }
 
 void check_precision(const char *precision, double bound)
 {
     const char *build = std::getenv("BUILD") ? std::getenv("BUILD") : "build";
-    glob_t g;
-    assert_int_equal(glob("models/*.toml", 0, nullptr, &g), 0);
-    for (size_t n = 0; n < g.gl_pathc; ++n) {
-        std::string path = g.gl_pathv[n];
-        Model m = load_model(path);
-        Mechanics k = derive(m);
+    for (const auto &d : derived_models()) {
+        const Model &m = d->m;
+        const Mechanics &k = d->k;
         std::vector<Probe> probes = run_probe(std::string(build) + "/tests/probe_" + m.name + "_" + precision);
         assert_true(probes.size() >= 100);
         // WS_PRECISION_POINTS caps the points, and the Jacobian's at 2 (the
@@ -122,7 +144,7 @@ void check_precision(const char *precision, double bound)
             for (double v : pr.fields["nu"]) x.nu.push_back(exact(v));
             for (double v : pr.fields["tau"]) x.tau.push_back(exact(v));
             for (double v : pr.fields["p"]) x.params.push_back(exact(v));
-            EvalResult r = evaluate_reference(m, k, x, 50);
+            EvalResult r = d->ref->evaluate(x, 50);
             assert_int_equal(pr.fields["rhs"].size(), r.rhs.size());
             worst[0] = std::max(worst[0], worst_error(pr.fields["rhs"], r.rhs));
             worst[1] = std::max(worst[1], worst_error(pr.fields["H"], r.H, r.H_terms));
@@ -136,7 +158,7 @@ void check_precision(const char *precision, double bound)
                     for (size_t j = 0; j < nx; ++j) got.push_back(pr.fields["Jx"][i * nx + j]);
                     for (size_t j = 0; j < nt; ++j) got.push_back(pr.fields["Jtau"][i * nt + j]);
                 }
-                worst_jacobian = std::max(worst_jacobian, worst_error(got, reference_jacobian(m, k, x)));
+                worst_jacobian = std::max(worst_jacobian, worst_error(got, reference_jacobian(k, *d->ref, x)));
             }
         }
         std::printf("%s %s: worst relative error over %zu points: rhs %.2e, H %.2e, h %.2e (bound %.0e); "
@@ -148,7 +170,6 @@ void check_precision(const char *precision, double bound)
         for (double w : worst)
             if (!(w <= bound)) fail_msg("%s %s: error %.3e exceeds %.0e", m.name.c_str(), precision, w, bound);
     }
-    globfree(&g);
 }
 
 void test_double_build_matches_50_digit_reference(void **) { check_precision("double", double_bound); }
