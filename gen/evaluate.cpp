@@ -49,7 +49,7 @@ exmap Reference::inputs(const EvalPoint &x) const
 {
     const Mechanics &k = k_;
     if (x.q.size() != k.nq() || x.nu.size() != k.nnu() || x.tau.size() != k.ntau() || x.params.size() != m_.params.size())
-        throw std::runtime_error("evaluate_reference: input sizes do not match the model");
+        throw std::runtime_error("reference: input sizes do not match the model");
     // Each input as a float of the working precision, exact for a double's
     // value: exact rationals would be multiplied out, with a gcd per step.
     exmap at;

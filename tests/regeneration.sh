@@ -1,8 +1,8 @@
 #!/bin/sh
 # Generated files are byte-stable and written all-or-nothing:
-#  1. generating twice gives identical files, equal to the committed generated/;
-#  2. so does generating from another working directory under LC_ALL=de_DE.UTF-8
-#     (a decimal comma must not creep into printed numbers);
+#  1. generating gives files equal to the committed generated/;
+#  2. so does generating again from another working directory under
+#     LC_ALL=de_DE.UTF-8 (a decimal comma must not creep into printed numbers);
 #  3. make check-generated passes on generated/ and fails on a stale copy;
 #  4. a write that fails after the first file leaves the folder as it was;
 #  5. --bake adds <name>_baked.h/.c for every model (generated/ holds them),
@@ -18,18 +18,18 @@ failed=0
 check() { if [ "$1" -eq 0 ]; then echo "ok: $2"; else echo "FAIL: $2"; failed=$((failed + 1)); fi; }
 
 models=$(ls models/*.toml)
-mkdir "$tmp/a" "$tmp/b" "$tmp/c"
-"$gen" --bake -o "$tmp/a" $models >/dev/null && "$gen" --bake -o "$tmp/b" $models >/dev/null
-diff -r "$tmp/a" "$tmp/b" >/dev/null
-check $? "generating twice gives identical files"
+mkdir "$tmp/a" "$tmp/b"
+"$gen" --bake -o "$tmp/a" $models >/dev/null
 diff -r generated "$tmp/a" >/dev/null
 check $? "regeneration reproduces the committed generated/ byte for byte"
 
+# The second run differs in everything that must not matter at once: another
+# working directory, relative model paths and a locale with a decimal comma.
 if locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'; then
     cp -r models "$tmp/elsewhere-models"
-    (cd "$tmp" && LC_ALL=de_DE.UTF-8 "$gen" --bake -o "$tmp/c" elsewhere-models/*.toml >/dev/null)
-    diff -r "$tmp/a" "$tmp/c" >/dev/null
-    check $? "another working directory and LC_ALL=de_DE.UTF-8 give identical files"
+    (cd "$tmp" && LC_ALL=de_DE.UTF-8 "$gen" --bake -o "$tmp/b" elsewhere-models/*.toml >/dev/null)
+    diff -r "$tmp/a" "$tmp/b" >/dev/null
+    check $? "generating again, from another working directory under LC_ALL=de_DE.UTF-8, gives identical files"
 else
     echo "FAIL: locale de_DE.UTF-8 is missing (scripts/deps generates it)"; failed=$((failed + 1))
 fi
