@@ -19,11 +19,20 @@ MODEL_NAMES := $(basename $(notdir $(MODELS)))
 
 # Package flags are recursive (=) so they are read when a recipe runs, that is
 # after scripts/deps has had its chance to install the packages.
-GINAC_CFLAGS = $(shell pkg-config --cflags ginac tomlplusplus)
+# toml++ is compiled in, header-only: Debian ships no static libtomlplusplus.
+GINAC_CFLAGS = $(shell pkg-config --cflags ginac) -DTOML_HEADER_ONLY=1
 # GiNaC and CLN are linked statically (Debian's -dev packages ship the .a):
 # wheelgen is a short-lived process, and resolving libginac's C++ symbols at
 # every start cost 5 to 12 ms of a 30 ms run here.
-GINAC_LIBS   = -Wl,-Bstatic -lginac -lcln -Wl,-Bdynamic -lgmp $(shell pkg-config --libs tomlplusplus)
+GINAC_LIBS   = -Wl,-Bstatic -lginac -lcln -Wl,-Bdynamic -lgmp
+# wheelgen itself goes further and is fully static, so that no dynamic loader
+# runs at its start: relocating libstdc++'s symbols was a third of a 7 ms
+# `wheelgen --help`. The sanitizers need their shared runtime.
+ifeq ($(SANITIZE),1)
+WHEELGEN_LIBS = $(GINAC_LIBS)
+else
+WHEELGEN_LIBS = -static -lginac -lcln -lgmp
+endif
 GSL_CFLAGS   = $(shell pkg-config --cflags gsl)
 GSL_LIBS     = $(shell pkg-config --libs gsl)
 CMOCKA_LIBS  = $(shell pkg-config --libs cmocka)

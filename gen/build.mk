@@ -22,7 +22,7 @@ $(BUILD)/gen/%.o: gen/%.cpp
 	$(CXX) $(ALL_CXXFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(BUILD)/wheelgen: $(BUILD)/gen/main.o $(GEN_LIB_OBJS)
-	$(CXX) $(LDFLAGS_SAN) $^ $(GINAC_LIBS) -o $@
+	$(CXX) $(LDFLAGS_SAN) $^ $(WHEELGEN_LIBS) -o $@
 
 # The four files wheelgen writes per model, for a directory and model names,
 # and the two more of --bake, which generated/ holds for every model.
