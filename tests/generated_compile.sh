@@ -51,7 +51,7 @@ check_model() { # dir name
     cm_dir=$1 name=$2
     upper=$(echo "$name" | tr '[:lower:]' '[:upper:]')
     cm_c=$cm_dir/$name.c cm_h=$cm_dir/$name.h
-    checked=$((checked + 1))
+    cm_key=$tmp/$(echo "$cm_dir" | tr / _)-$name  # unique across directories and jobs
 
     # Includes: the header, then <math.h>, nothing else.
     incs=$(grep -h '^[[:space:]]*#[[:space:]]*include' "$cm_c" "$cm_h" | sed 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*//' | sort -u)
@@ -71,14 +71,14 @@ check_model() { # dir name
             flags=$std
             [ "$real" = float ] && flags="$flags -D${upper}_REAL_FLOAT -Wdouble-promotion"
             label="$name $cc $real"
-            o=$tmp/$name-$cc-$real.o
+            o=$cm_key-$cc-$real.o
             # shellcheck disable=SC2086
-            if ! printf '#include "%s.h"\n' "$name" | $cc $flags -I"$cm_dir" -x c -c - -o "$tmp/hdr.o" 2>"$tmp/err"; then
-                bad "$label: $cm_h does not compile on its own: $(head -n 3 "$tmp/err")"; continue
+            if ! printf '#include "%s.h"\n' "$name" | $cc $flags -I"$cm_dir" -x c -c - -o "$o.hdr" 2>"$o.err"; then
+                bad "$label: $cm_h does not compile on its own: $(head -n 3 "$o.err")"; continue
             fi
             # shellcheck disable=SC2086
-            if ! $cc $flags -I"$cm_dir" -c "$cm_c" -o "$o" 2>"$tmp/err"; then
-                bad "$label: does not compile: $(head -n 5 "$tmp/err")"; continue
+            if ! $cc $flags -I"$cm_dir" -c "$cm_c" -o "$o" 2>"$o.err"; then
+                bad "$label: does not compile: $(head -n 5 "$o.err")"; continue
             fi
             ok "$label: compiles ($flags)"
             check_no_data "$label" "$o" nm
@@ -91,10 +91,10 @@ check_model() { # dir name
             flags="$arm $std"
             [ "$real" = float ] && flags="$flags -D${upper}_REAL_FLOAT -Wdouble-promotion"
             label="$name cortex-m4 $real"
-            o=$tmp/$name-arm-$real.o
+            o=$cm_key-arm-$real.o
             # shellcheck disable=SC2086
-            if ! arm-none-eabi-gcc $flags -I"$cm_dir" -c "$cm_c" -o "$o" 2>"$tmp/err"; then
-                bad "$label: does not compile: $(head -n 5 "$tmp/err")"; continue
+            if ! arm-none-eabi-gcc $flags -I"$cm_dir" -c "$cm_c" -o "$o" 2>"$o.err"; then
+                bad "$label: does not compile: $(head -n 5 "$o.err")"; continue
             fi
             ok "$label: compiles ($flags)"
             check_no_data "$label" "$o" arm-none-eabi-nm
@@ -110,14 +110,28 @@ for tool in gcc clang nm; do
 done
 
 # A model's code is <name>.c beside its <name>.h; <name>_model.c is runtime glue.
+# Two models are checked at a time, each into its own log (the machine has two
+# cores and each compile is single-threaded); the logs are printed in order.
+jobs=0
 for dir in generated "$BUILD/test-generated"; do
     [ -d "$dir" ] || continue
     for h in "$dir"/*.h; do
         [ -e "$h" ] || continue
         name=$(basename "$h" .h)
-        if [ -f "$dir/$name.c" ]; then check_model "$dir" "$name"; else bad "$h: no $name.c beside it"; fi
+        checked=$((checked + 1))
+        log=$tmp/log.$(printf '%04d' "$checked")
+        if [ -f "$dir/$name.c" ]; then
+            check_model "$dir" "$name" >"$log" 2>&1 &
+            jobs=$((jobs + 1))
+            [ "$jobs" -lt 2 ] || { wait; jobs=0; }
+        else
+            echo "FAIL $h: no $name.c beside it" >"$log"
+        fi
     done
 done
+wait
+cat "$tmp"/log.* 2>/dev/null
+failed=$(cat "$tmp"/log.* 2>/dev/null | grep -c '^FAIL')
 
 [ "$checked" -gt 0 ] || { echo "generated_compile.sh: no generated model found in generated/"; exit 1; }
 echo "generated_compile.sh: $checked models, $failed failures"
