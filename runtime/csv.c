@@ -1,10 +1,15 @@
 /* csv.c: header and rows of the simulation's CSV output (see csv.h). */
+#define _POSIX_C_SOURCE 200809L   /* fileno, write */
 #include "csv.h"
+
+#include <errno.h>
+#include <unistd.h>
 
 #include <gsl/gsl_errno.h>
 
 #include "line_buf.h"
 #include "residual.h"
+#include "shortest_double.h"
 #include "slip.h"
 
 /* fflush reports the errors that buffered writes deferred (a full disk). */
@@ -137,14 +142,64 @@ int ws_csv_linear_row(FILE *out, const ws_model *m, double t, const double x[], 
     return ws_line_end(&l, flush) ? GSL_EFAILED : 0;
 }
 
-int ws_csv_row(FILE *out, const ws_model *m, const double p[], const ws_sim_row *row, const double *mu,
+void ws_csv_rows_start(ws_csv_rows *w, FILE *out)
+{
+    w->out = out;
+    w->n = 0;
+    w->err = 0;
+}
+
+/* What the rows hold, to the descriptor, after whatever the stream holds
+ * (the header, or other output on stdout): the order stays that of the
+ * calls. */
+static void spill(ws_csv_rows *w)
+{
+    const char *s = w->b;
+    size_t left = w->n;
+    w->n = 0;
+    if (left == 0 || w->err)
+        return;
+    if (fflush(w->out) == EOF) {
+        w->err = 1;
+        return;
+    }
+    while (left > 0) {
+        const ssize_t k = write(fileno(w->out), s, left);
+        if (k < 0 && errno == EINTR)
+            continue;
+        if (k <= 0) {
+            if (k == 0)
+                errno = EIO;
+            w->err = 1;
+            return;
+        }
+        s += k;
+        left -= (size_t)k;
+    }
+}
+
+int ws_csv_row(ws_csv_rows *w, const ws_model *m, const double p[], const ws_sim_row *row, const double *mu,
                int flush)
 {
     double v[ws_csv_ncolumns(m, mu != NULL)];
     const int n = ws_csv_values(m, p, row, mu, v);
-    ws_line l;
-    ws_line_start(&l, out);
-    for (int i = 0; i < n; i++)
-        ws_line_num(&l, v[i]);
-    return ws_line_end(&l, flush) ? GSL_EFAILED : 0;
+    for (int i = 0; i < n; i++) {
+        /* A number, its comma or newline, and the printer's stores past it. */
+        if (WS_CSV_ROWS_BUF - w->n < WS_DOUBLE_BUF + 1)
+            spill(w);
+        w->n += (size_t)ws_format_double(v[i], w->b + w->n);
+        w->b[w->n++] = i + 1 < n ? ',' : '\n';
+    }
+    if (flush)
+        return ws_csv_finish(w);
+    return w->err ? GSL_EFAILED : 0;
+}
+
+int ws_csv_finish(ws_csv_rows *w)
+{
+    spill(w);
+    /* fflush reports the errors that buffered writes deferred (a full disk). */
+    if (!w->err && (fflush(w->out) == EOF || ferror(w->out)))
+        w->err = 1;
+    return w->err ? GSL_EFAILED : 0;
 }

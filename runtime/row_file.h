@@ -7,7 +7,9 @@
  * 64 KiB measured slower on a 601-row run, its first use costing page
  * faults.
  * The caller's fflush (wheelsim's, at least every 0.1 s of wall time) still
- * decides how late a row may reach the file. */
+ * decides how late a row may reach the file. npy records go through this
+ * buffer; CSV rows are collected in one of the same size of their own
+ * (ws_csv_rows, csv.h), which skips stdio's call and copy per row. */
 #ifndef WS_ROW_FILE_H
 #define WS_ROW_FILE_H
 

@@ -45,6 +45,7 @@ typedef struct report {
     const ws_model *m;
     FILE *out;
     ws_npy *npy;           /* --format npy, once its header is written; else NULL (CSV) */
+    ws_csv_rows *csv;      /* the CSV's rows, once its header is written; else NULL */
     FILE *fp_out;          /* --footprint, or NULL */
     ws_footprint fp;
     int write_errno;       /* non-zero once a write failed */
@@ -142,7 +143,7 @@ static int on_row(void *ctx, const ws_sim_row *row)
         r->flushed = t_wall;
     track_peaks(r, row);   /* fills r->mu for the row */
     if (r->npy ? ws_npy_row(r->out, r->npy, r->m, r->p_plant, row, r->slip ? r->mu : NULL)
-               : ws_csv_row(r->out, r->m, r->p_plant, row, r->slip ? r->mu : NULL, flush)) {
+               : ws_csv_row(r->csv, r->m, r->p_plant, row, r->slip ? r->mu : NULL, flush)) {
         r->write_errno = errno ? errno : EIO;
         r->write_what = "--out";
         return -1;
@@ -479,6 +480,7 @@ int main(int argc, char **argv)
     ws_sim_stats st;
     report r;
     ws_npy npy;
+    static ws_csv_rows csv;   /* 16 KiB: not on the stack */
     ws_row_file out_file = { NULL, NULL };
     const char *out_name = "stdout";
     double t0, wall;
@@ -697,8 +699,12 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
-    if (o.npy)
+    if (o.npy) {
         r.npy = &npy;
+    } else {
+        ws_csv_rows_start(&csv, r.out);
+        r.csv = &csv;
+    }
     if (o.footprint && (!(r.fp_out = fopen(o.footprint, "w")) || ws_footprint_header(r.fp_out, &r.fp))) {
         fprintf(stderr, "wheelsim: --footprint %s: cannot write: %s\n", o.footprint,
                 strerror(errno ? errno : EIO));
@@ -817,8 +823,14 @@ int main(int argc, char **argv)
     }
 
 done:
-    /* Also after a failed run: the shape then counts the rows kept. A row
-     * that could not be written has had its message already. */
+    /* Also after a failed run: the rows kept, and for npy the shape that
+     * counts them. A row that could not be written has had its message
+     * already. */
+    if (r.csv && ws_csv_finish(r.csv) && !(r.write_errno && strcmp(r.write_what, "--out") == 0)) {
+        fprintf(stderr, "wheelsim: --out %s: cannot write: %s\n", out_name, strerror(errno ? errno : EIO));
+        if (code == EXIT_OK)
+            code = EXIT_INPUT;
+    }
     if (r.npy && ws_npy_finish(r.out, r.npy) && !(r.write_errno && strcmp(r.write_what, "--out") == 0)) {
         fprintf(stderr, "wheelsim: --out %s: cannot write the row count into the header: %s\n", out_name,
                 strerror(errno ? errno : EIO));

@@ -16,8 +16,8 @@
  * ws_csv_row (or, with npy, ws_npy_row), into a stream opened as wheelsim
  * opens --out (row_file.h), and "rows N", "row_write_s W" (the row calls
  * alone, within wall_s) and "final_flush_s F" follow: F, after the run, is
- * the flush of what the rows left in the stream's buffer (with npy, all of
- * ws_npy_finish), which a row's cost includes. */
+ * the writing of what the rows left in their buffer (ws_csv_finish; with
+ * npy, all of ws_npy_finish), which a row's cost includes. */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>
@@ -46,6 +46,7 @@ typedef struct last_row {
     double x[MAXN];
     FILE *out;                /* the rows' file, or NULL */
     const ws_npy *npy;        /* npy rows, or NULL: CSV */
+    ws_csv_rows *csv;         /* CSV rows */
     const ws_model *m;
     const double *p;
     unsigned long rows;
@@ -58,7 +59,7 @@ static int keep_row(void *ctx, const ws_sim_row *row)
     memcpy(l->x, row->x, (size_t)l->n * sizeof(double));
     if (l->out) {
         const double t0 = now_s();
-        if (l->npy ? ws_npy_row(l->out, l->npy, l->m, l->p, row, NULL) : ws_csv_row(l->out, l->m, l->p, row, NULL, 0))
+        if (l->npy ? ws_npy_row(l->out, l->npy, l->m, l->p, row, NULL) : ws_csv_row(l->csv, l->m, l->p, row, NULL, 0))
             return -1;
         l->write_s += now_s() - t0;
         l->rows++;
@@ -100,6 +101,7 @@ int main(int argc, char **argv)
     last_row last;
     ws_row_file file = { NULL, NULL };
     ws_npy npy;
+    static ws_csv_rows csv;
     double flush_s = 0.0;
     int i, status;
 
@@ -154,6 +156,8 @@ int main(int argc, char **argv)
         }
         if (want_npy)
             last.npy = &npy;
+        ws_csv_rows_start(&csv, last.out);
+        last.csv = &csv;
     }
     memset(&cfg, 0, sizeof cfg);
     cfg.model = m;
@@ -193,7 +197,7 @@ int main(int argc, char **argv)
         }
         if (last.out) {
             t0 = now_s();
-            if (last.npy ? ws_npy_finish(last.out, last.npy) : fflush(last.out) == EOF) {
+            if (last.npy ? ws_npy_finish(last.out, last.npy) : ws_csv_finish(last.csv)) {
                 fprintf(stderr, "sim_bench: %s: cannot write\n", argv[7]);
                 return 1;
             }
