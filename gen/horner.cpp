@@ -2,6 +2,7 @@
 #include "horner.h"
 #include "expr_ir.h"
 
+#include <algorithm>
 #include <map>
 
 using namespace GiNaC;
@@ -81,26 +82,38 @@ ex common_factors(const ex &e)
     return common * rest;
 }
 
+// A term with the positions in vars of the variables it holds, ascending.
+struct Term {
+    ex e;
+    std::vector<size_t> vars;
+};
+
 // The terms of an expanded polynomial are grouped by their degree in each
 // variable in turn: one pass over the terms per level, instead of a coeff()
-// walk of the whole expression per degree.
-ex nest(const exvector &terms, const std::vector<symbol> &vars, size_t i)
+// walk of the whole expression per degree. A level whose variable no term
+// holds would group them all at degree 0 and change nothing: the terms go
+// straight to the next variable one of them holds, so a term costs a look per
+// variable of its own, not one per variable of vars (as many as the angles).
+ex nest(const std::vector<Term> &terms, const std::vector<symbol> &vars, size_t i)
 {
-    if (i == vars.size() || terms.empty()) {
+    auto leaf = [&] {
         ex sum = 0;
-        for (const ex &t : terms) sum += t;
+        for (const Term &t : terms) sum += t.e;
         return common_factors(sum);
+    };
+    size_t next = vars.size();
+    for (const Term &t : terms) {
+        auto it = std::lower_bound(t.vars.begin(), t.vars.end(), i);
+        if (it != t.vars.end()) next = std::min(next, *it);
     }
+    if (next == vars.size() || terms.empty()) return leaf();
+    i = next;
     const symbol &x = vars[i];
-    std::map<int, exvector> by_degree;
-    for (const ex &t : terms) {
-        int k = t.degree(x);
-        if (k < 0 || t.ldegree(x) != k) {  // not a monomial in x: leave the rest as it is
-            ex sum = 0;
-            for (const ex &u : terms) sum += u;
-            return common_factors(sum);
-        }
-        by_degree[k].push_back(k == 0 ? t : t.coeff(x, k));
+    std::map<int, std::vector<Term>> by_degree;
+    for (const Term &t : terms) {
+        int k = t.e.degree(x);
+        if (k < 0 || t.e.ldegree(x) != k) return leaf();  // not a monomial in x: leave the rest as it is
+        by_degree[k].push_back({k == 0 ? t.e : t.e.coeff(x, k), t.vars});
     }
     int lo = by_degree.begin()->first, hi = by_degree.rbegin()->first;
     ex result = 0;
@@ -109,6 +122,16 @@ ex nest(const exvector &terms, const std::vector<symbol> &vars, size_t i)
         result = result * x + (it == by_degree.end() ? ex(0) : nest(it->second, vars, i + 1));
     }
     return lo > 0 ? result * pow(x, lo) : result;
+}
+
+void symbols_of(const ex &e, const std::map<ex, size_t, ex_is_less> &index, std::vector<size_t> &out)
+{
+    if (is_a<symbol>(e)) {
+        auto it = index.find(e);
+        if (it != index.end()) out.push_back(it->second);
+        return;
+    }
+    for (const ex &o : e) symbols_of(o, index, out);
 }
 
 }  // namespace
@@ -121,5 +144,15 @@ ex horner(const ex &e, const std::vector<symbol> &vars)
         terms.assign(x.begin(), x.end());
     else if (!x.is_zero())
         terms.push_back(x);
-    return nest(terms, vars, 0);
+    std::map<ex, size_t, ex_is_less> index;
+    for (size_t i = 0; i < vars.size(); ++i) index.emplace(vars[i], i);  // a repeated variable: its first place
+    std::vector<Term> held;
+    for (const ex &t : terms) {
+        Term h{t, {}};
+        symbols_of(t, index, h.vars);
+        std::sort(h.vars.begin(), h.vars.end());
+        h.vars.erase(std::unique(h.vars.begin(), h.vars.end()), h.vars.end());
+        held.push_back(h);
+    }
+    return nest(held, vars, 0);
 }

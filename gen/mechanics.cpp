@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 using namespace GiNaC;
 
@@ -422,19 +423,30 @@ std::vector<ex> kinetic_energy_bodies(const Model &m, Mechanics &k, const std::v
     return T;
 }
 
-// The coordinates a body's kinetic energy varies with: those it holds, and
-// those of the angles whose sine or cosine it holds. A radical (a square root
-// of angle functions) may hold any: then all of them.
-std::vector<size_t> varies_with(const ex &t, const Mechanics &k)
+using Symbols = std::set<ex, ex_is_less>;
+
+// The symbols e holds, in one walk of it: a has() per coordinate would walk
+// each body's term once per coordinate of the robot.
+void collect(const ex &e, Symbols &out)
+{
+    if (is_a<symbol>(e)) out.insert(e);
+    for (const ex &o : e) collect(o, out);
+}
+
+// The coordinates a body's kinetic energy varies with, from the symbols its
+// term holds: those coordinates, and those of the angles whose sine or cosine
+// it holds. A radical (a square root of angle functions) may hold any: then
+// all of them.
+std::vector<size_t> varies_with(const Symbols &held, const Mechanics &k)
 {
     std::vector<bool> in(k.nq(), false);
-    for (size_t i = 0; i < k.nq(); ++i) in[i] = t.has(k.q[i]);
+    for (size_t i = 0; i < k.nq(); ++i) in[i] = held.count(k.q[i]);
     for (const Angle &a : k.angles) {
         if (a.is_radical()) {
-            if (t.has(a.s)) in.assign(k.nq(), true);
+            if (held.count(a.s)) in.assign(k.nq(), true);
             continue;
         }
-        if (t.has(a.s) || t.has(a.c)) in[a.index] = true;
+        if (held.count(a.s) || held.count(a.c)) in[a.index] = true;
     }
     std::vector<size_t> out;
     for (size_t i = 0; i < in.size(); ++i)
@@ -586,9 +598,11 @@ Mechanics derive(const Model &m)
     matrix M(nq, nq);
     exvector V(nq, 0);
     for (const ex &t : bodies) {
-        std::vector<size_t> rates, coords = varies_with(t, k);
+        Symbols held;
+        collect(t, held);
+        std::vector<size_t> rates, coords = varies_with(held, k);
         for (size_t i = 0; i < nq; ++i)
-            if (t.has(k.qdot[i])) rates.push_back(i);
+            if (held.count(k.qdot[i])) rates.push_back(i);
         auto along_body = [&](const ex &e) {
             ex d = 0;
             for (size_t c : coords) d += partial(e, c, k.q, k.angles) * qd[c];

@@ -1,6 +1,8 @@
 // trig.cpp: reduction modulo s^2 + c^2 = 1, and derivatives through (s, c).
 #include "trig.h"
 
+#include <map>
+
 using namespace GiNaC;
 
 namespace {
@@ -46,34 +48,77 @@ ex reduce_polynomial(const ex &p, const std::vector<Angle> &angles)
     return reduce_plain(hidden, angles).subs(atoms.back);
 }
 
+// The reduction is linear, so it runs term by term: a term holds few angles,
+// and each costs a look at its own factors, never a coeff() walk of the whole
+// sum per angle (which made the reduced H and h of a robot with n wheels cost
+// n^2). The passes run in the order radicals first (their squares bring in the
+// angles' sines), then the angles, each in the order of `angles`: a term that
+// one pass rewrites goes on through the later passes only.
+struct Passes {
+    std::vector<const Angle *> order;
+    std::map<ex, size_t, ex_is_less> of_sine;  // sine or radical symbol -> its pass
+
+    explicit Passes(const std::vector<Angle> &angles)
+    {
+        for (int radicals = 1; radicals >= 0; --radicals)
+            for (const Angle &a : angles)
+                if (a.is_radical() == bool(radicals)) {
+                    of_sine.emplace(a.s, order.size());
+                    order.push_back(&a);
+                }
+    }
+
+    // The first pass from `from` on that finds a sine squared or higher in the
+    // monomial t, and that power; none: order.size().
+    size_t next(const ex &t, size_t from, int &degree) const
+    {
+        size_t best = order.size();
+        auto look = [&](const ex &f) {
+            if (!is_a<power>(f) || !is_a<numeric>(f.op(1)) || !ex_to<numeric>(f.op(1)).is_pos_integer()) return;
+            auto it = of_sine.find(f.op(0));
+            if (it == of_sine.end() || it->second < from || it->second >= best) return;
+            int k = ex_to<numeric>(f.op(1)).to_int();
+            if (k < 2) return;
+            best = it->second;
+            degree = k;
+        };
+        if (is_a<mul>(t))
+            for (const ex &f : t) look(f);
+        else
+            look(t);
+        return best;
+    }
+
+    // t reduced by the passes from `from` on, its terms appended to out.
+    void reduce(const ex &t, size_t from, exvector &out) const
+    {
+        int k = 0;
+        size_t i = next(t, from, k);
+        if (i == order.size()) {
+            out.push_back(t);
+            return;
+        }
+        const Angle &a = *order[i];
+        ex square = a.is_radical() ? a.square : 1 - a.c * a.c;
+        ex e = (t.coeff(a.s, k) * pow(a.s, k % 2) * pow(square, k / 2)).expand();
+        if (is_a<add>(e))
+            for (const ex &u : e) reduce(u, i + 1, out);
+        else
+            reduce(e, i + 1, out);
+    }
+};
+
 ex reduce_plain(const ex &p, const std::vector<Angle> &angles)
 {
     ex e = p.expand();
-    // Radicals first: their squares bring in the angles' sines.
-    for (const Angle &a : angles) {
-        if (!a.is_radical() || !e.has(a.s)) continue;
-        int deg = e.degree(a.s);
-        if (deg < 2) continue;
-        ex out = 0;
-        for (int k = 0; k <= deg; ++k) {
-            ex coeff = e.coeff(a.s, k);
-            if (!coeff.is_zero()) out += coeff * pow(a.s, k % 2) * pow(a.square, k / 2);
-        }
-        e = out.expand();
-    }
-    for (const Angle &a : angles) {
-        if (a.is_radical() || !e.has(a.s)) continue;
-        int deg = e.degree(a.s);
-        if (deg < 2) continue;
-        ex out = 0;
-        for (int k = 0; k <= deg; ++k) {
-            ex coeff = e.coeff(a.s, k);
-            if (coeff.is_zero()) continue;
-            out += coeff * pow(a.s, k % 2) * pow(1 - a.c * a.c, k / 2);
-        }
-        e = out.expand();
-    }
-    return e;
+    if (is_a<numeric>(e)) return e;
+    Passes passes(angles);
+    exvector terms;
+    if (is_a<add>(e))
+        for (const ex &t : e) passes.reduce(t, 0, terms);
+    else
+        passes.reduce(e, 0, terms);
+    return ex(add(terms)).expand();
 }
 
 // True if every denominator in the expanded e is a monomial (1/r, 1/d^2):
