@@ -82,44 +82,73 @@ ex common_factors(const ex &e)
     return common * rest;
 }
 
-// A term with the positions in vars of the variables it holds, ascending.
+// A term with the positions in vars of the variables it holds, ascending
+// (shared by the coefficients split off it, which hold fewer: a position
+// already nested on is never looked up again).
 struct Term {
     ex e;
-    std::vector<size_t> vars;
+    const std::vector<size_t> *vars;
+    // The first variable at or after position i that the term holds; none: n.
+    size_t first(size_t i, size_t n) const
+    {
+        auto it = std::lower_bound(vars->begin(), vars->end(), i);
+        return it == vars->end() ? n : *it;
+    }
 };
 
-// The terms of an expanded polynomial are grouped by their degree in each
-// variable in turn: one pass over the terms per level, instead of a coeff()
-// walk of the whole expression per degree. A level whose variable no term
-// holds would group them all at degree 0 and change nothing: the terms go
-// straight to the next variable one of them holds, so a term costs a look per
-// variable of its own, not one per variable of vars (as many as the angles).
-ex nest(const std::vector<Term> &terms, const std::vector<symbol> &vars, size_t i)
+using Terms = std::vector<Term>;
+
+void sort_by_first(Terms &t, size_t i, size_t n)
 {
+    std::stable_sort(t.begin(), t.end(), [&](const Term &a, const Term &b) { return a.first(i, n) < b.first(i, n); });
+}
+
+// The terms of an expanded polynomial are grouped by their degree in each
+// variable in turn, terms [b, e) sorted by their first variable at or after
+// vars[i]. A level whose variable a term lacks would put it at degree 0
+// unchanged: so a level looks only at the terms that hold its variable (the
+// front of the range), the rest go on to the next level as they are, and a
+// level no term holds is skipped. A term costs a look per variable it holds,
+// not one per variable of vars (as many as the angles).
+ex nest(const Term *b, const Term *e, const std::vector<symbol> &vars, size_t i)
+{
+    size_t n = vars.size();
     auto leaf = [&] {
         ex sum = 0;
-        for (const Term &t : terms) sum += t.e;
+        for (const Term *t = b; t != e; ++t) sum += t->e;
         return common_factors(sum);
     };
-    size_t next = vars.size();
-    for (const Term &t : terms) {
-        auto it = std::lower_bound(t.vars.begin(), t.vars.end(), i);
-        if (it != t.vars.end()) next = std::min(next, *it);
-    }
-    if (next == vars.size() || terms.empty()) return leaf();
-    i = next;
+    if (b == e || (i = b->first(i, n)) == n) return leaf();
     const symbol &x = vars[i];
-    std::map<int, std::vector<Term>> by_degree;
-    for (const Term &t : terms) {
-        int k = t.e.degree(x);
-        if (k < 0 || t.e.ldegree(x) != k) return leaf();  // not a monomial in x: leave the rest as it is
-        by_degree[k].push_back({k == 0 ? t.e : t.e.coeff(x, k), t.vars});
+    const Term *rest = b;
+    while (rest != e && rest->first(i, n) == i) ++rest;
+    std::map<int, Terms> by_degree;
+    for (const Term *t = b; t != rest; ++t) {
+        int k = t->e.degree(x);
+        if (k < 0 || t->e.ldegree(x) != k) return leaf();  // not a monomial in x: leave the rest as it is
+        by_degree[k].push_back({k == 0 ? t->e : t->e.coeff(x, k), t->vars});
     }
-    int lo = by_degree.begin()->first, hi = by_degree.rbegin()->first;
+    for (auto &[k, terms] : by_degree) sort_by_first(terms, i + 1, n);
+    // Degree 0: the rest, already in order, and any term holding x only inside
+    // an atom (degree 0), merged in.
+    Terms zero;
+    auto z = by_degree.find(0);
+    if (z != by_degree.end()) {
+        zero = z->second;
+        zero.insert(zero.end(), rest, e);
+        sort_by_first(zero, i + 1, n);
+    }
+    int lo = rest != e ? 0 : by_degree.begin()->first, hi = by_degree.rbegin()->first;
     ex result = 0;
     for (int k = hi; k >= lo; --k) {
-        auto it = by_degree.find(k);
-        result = result * x + (it == by_degree.end() ? ex(0) : nest(it->second, vars, i + 1));
+        ex c;
+        if (k == 0)
+            c = z != by_degree.end() ? nest(zero.data(), zero.data() + zero.size(), vars, i + 1) : nest(rest, e, vars, i + 1);
+        else {
+            auto it = by_degree.find(k);
+            c = it == by_degree.end() ? ex(0) : nest(it->second.data(), it->second.data() + it->second.size(), vars, i + 1);
+        }
+        result = result * x + c;
     }
     return lo > 0 ? result * pow(x, lo) : result;
 }
@@ -146,13 +175,14 @@ ex horner(const ex &e, const std::vector<symbol> &vars)
         terms.push_back(x);
     std::map<ex, size_t, ex_is_less> index;
     for (size_t i = 0; i < vars.size(); ++i) index.emplace(vars[i], i);  // a repeated variable: its first place
-    std::vector<Term> held;
-    for (const ex &t : terms) {
-        Term h{t, {}};
-        symbols_of(t, index, h.vars);
-        std::sort(h.vars.begin(), h.vars.end());
-        h.vars.erase(std::unique(h.vars.begin(), h.vars.end()), h.vars.end());
-        held.push_back(h);
+    std::vector<std::vector<size_t>> held(terms.size());
+    Terms all;
+    for (size_t j = 0; j < terms.size(); ++j) {
+        symbols_of(terms[j], index, held[j]);
+        std::sort(held[j].begin(), held[j].end());
+        held[j].erase(std::unique(held[j].begin(), held[j].end()), held[j].end());
+        all.push_back({terms[j], &held[j]});
     }
-    return nest(held, vars, 0);
+    sort_by_first(all, 0, vars.size());
+    return nest(all.data(), all.data() + all.size(), vars, 0);
 }

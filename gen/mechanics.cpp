@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 using namespace GiNaC;
 
@@ -423,37 +422,6 @@ std::vector<ex> kinetic_energy_bodies(const Model &m, Mechanics &k, const std::v
     return T;
 }
 
-using Symbols = std::set<ex, ex_is_less>;
-
-// The symbols e holds, in one walk of it: a has() per coordinate would walk
-// each body's term once per coordinate of the robot.
-void collect(const ex &e, Symbols &out)
-{
-    if (is_a<symbol>(e)) out.insert(e);
-    for (const ex &o : e) collect(o, out);
-}
-
-// The coordinates a body's kinetic energy varies with, from the symbols its
-// term holds: those coordinates, and those of the angles whose sine or cosine
-// it holds. A radical (a square root of angle functions) may hold any: then
-// all of them.
-std::vector<size_t> varies_with(const Symbols &held, const Mechanics &k)
-{
-    std::vector<bool> in(k.nq(), false);
-    for (size_t i = 0; i < k.nq(); ++i) in[i] = held.count(k.q[i]);
-    for (const Angle &a : k.angles) {
-        if (a.is_radical()) {
-            if (held.count(a.s)) in.assign(k.nq(), true);
-            continue;
-        }
-        if (held.count(a.s) || held.count(a.c)) in[a.index] = true;
-    }
-    std::vector<size_t> out;
-    for (size_t i = 0; i < in.size(); ++i)
-        if (in[i]) out.push_back(i);
-    return out;
-}
-
 matrix reduced(const matrix &a, const std::vector<Angle> &angles)
 {
     matrix out(a.rows(), a.cols());
@@ -598,9 +566,8 @@ Mechanics derive(const Model &m)
     matrix M(nq, nq);
     exvector V(nq, 0);
     for (const ex &t : bodies) {
-        Symbols held;
-        collect(t, held);
-        std::vector<size_t> rates, coords = varies_with(held, k);
+        Symbols held = symbols_in(t);
+        std::vector<size_t> rates, coords = varies_with(held, k.q, k.angles);
         for (size_t i = 0; i < nq; ++i)
             if (held.count(k.qdot[i])) rates.push_back(i);
         auto along_body = [&](const ex &e) {

@@ -188,10 +188,46 @@ ex partial(const ex &e, size_t k, const std::vector<symbol> &q, const std::vecto
     return d;
 }
 
+namespace {
+
+void collect(const ex &e, Symbols &out)
+{
+    if (is_a<symbol>(e)) out.insert(e);
+    for (const ex &o : e) collect(o, out);
+}
+
+}  // namespace
+
+Symbols symbols_in(const ex &e)
+{
+    Symbols out;
+    collect(e, out);
+    return out;
+}
+
+std::vector<size_t> varies_with(const Symbols &held, const std::vector<symbol> &q, const std::vector<Angle> &angles)
+{
+    std::vector<bool> in(q.size(), false);
+    for (size_t i = 0; i < q.size(); ++i) in[i] = held.count(q[i]);
+    for (const Angle &a : angles) {
+        if (a.is_radical()) {
+            if (held.count(a.s)) in.assign(q.size(), true);
+            continue;
+        }
+        if (held.count(a.s) || held.count(a.c)) in[a.index] = true;
+    }
+    std::vector<size_t> out;
+    for (size_t i = 0; i < in.size(); ++i)
+        if (in[i]) out.push_back(i);
+    return out;
+}
+
+// Only the coordinates e varies with: a partial() per coordinate of the robot
+// would cost n^2 over S dot's entries.
 ex along(const ex &e, const std::vector<symbol> &q, const std::vector<Angle> &angles, const exvector &qdot)
 {
     ex d = 0;
-    for (size_t k = 0; k < q.size(); ++k)
+    for (size_t k : varies_with(symbols_in(e), q, angles))
         if (!qdot[k].is_zero()) d += partial(e, k, q, angles) * qdot[k];
     return d;
 }

@@ -5,6 +5,7 @@
 #define GEN_TRIG_H
 
 #include <ginac/ginac.h>
+#include <set>
 #include <vector>
 
 // An angle coordinate with its sine and cosine symbols; or a radical: a
@@ -30,6 +31,17 @@ GiNaC::ex trig_expand(const GiNaC::ex &e, const std::vector<Angle> &angles);
 
 // True if e vanishes identically on the circles s^2 + c^2 = 1.
 bool trig_is_zero(const GiNaC::ex &e, const std::vector<Angle> &angles);
+
+// The symbols e holds, found in one walk of it (a has() per symbol walks e
+// once for each).
+using Symbols = std::set<GiNaC::ex, GiNaC::ex_is_less>;
+Symbols symbols_in(const GiNaC::ex &e);
+
+// The coordinates, ascending, that an expression holding `held` varies with:
+// those it holds, and those of the angles whose sine or cosine it holds. A
+// radical (a square root of angle functions) may hold any: then all of them.
+std::vector<size_t> varies_with(const Symbols &held, const std::vector<GiNaC::symbol> &q,
+                                const std::vector<Angle> &angles);
 
 // The partial derivative with respect to coordinate q_k, angles by the chain
 // rule: d/dtheta = c d/ds - s d/dc.
