@@ -37,7 +37,7 @@ void check_inertia(const Model &m, const Mechanics &k)
             if (a.is_radical()) at[a.s] = std::sqrt(evaluate_number(a.square.subs(at), m.source + ": H"));
         std::vector<double> H(n * n);
         for (size_t i = 0; i < n; ++i)
-            for (size_t j = 0; j < n; ++j) H[i * n + j] = evaluate_number(k.H(i, j).subs(at), m.source + ": H");
+            for (size_t j = 0; j < n; ++j) H[i * n + j] = evaluate_number(k.H(i, j).subs(at, subs_options::no_pattern), m.source + ": H");
         // Cholesky: pivot j is the inertia velocity j adds beyond the ones
         // before it. Below 1e-12 of the largest diagonal entry, a solve with
         // H keeps fewer than 4 of double's 16 digits: no inertia at all.

@@ -608,7 +608,7 @@ Mechanics derive(const Model &m)
     for (size_t i = 0; i < nq; ++i)
         for (size_t j = 0; j < nnu; ++j) Sdot(i, j) = along(k.S(i, j), k.q, k.angles, qd_nu);
     matrix nuvec = column(k.nu);
-    matrix Vnu = ex_to<matrix>(k.V.subs(on_nu));
+    matrix Vnu = ex_to<matrix>(k.V.subs(on_nu, subs_options::no_pattern));  // symbols only: a lookup, not a match per entry of on_nu
     k.h = reduced(St.mul(k.M.mul(Sdot.mul(nuvec)).add(Vnu)), k.angles);
     k.E = reduced(St.mul(k.B), k.angles);
     k.nudot = reduced_accelerations(k.H, k.h, k.E, k.tau);

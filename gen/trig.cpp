@@ -53,16 +53,31 @@ ex reduce_polynomial(const ex &p, const std::vector<Angle> &angles)
 // sum per angle (which made the reduced H and h of a robot with n wheels cost
 // n^2). The passes run in the order radicals first (their squares bring in the
 // angles' sines), then the angles, each in the order of `angles`: a term that
-// one pass rewrites goes on through the later passes only.
+// one pass rewrites goes on through the later passes only. Only the angles
+// whose sines the expression holds, or the squares of the radicals it holds,
+// get a pass: the others would change nothing, and a pass for each of the
+// robot's angles would make each of M's entries cost n.
 struct Passes {
     std::vector<const Angle *> order;
     std::map<ex, size_t, ex_is_less> of_sine;  // sine or radical symbol -> its pass
 
-    explicit Passes(const std::vector<Angle> &angles)
+    Passes(const ex &e, const std::vector<Angle> &angles)
     {
+        Symbols held = symbols_in(e);
+        std::vector<bool> taken(angles.size(), false);
+        for (bool grew = true; grew;) {  // a radical's square may hold another radical
+            grew = false;
+            for (size_t i = 0; i < angles.size(); ++i) {
+                const Angle &a = angles[i];
+                if (!a.is_radical() || taken[i] || !held.count(a.s)) continue;
+                taken[i] = grew = true;
+                Symbols more = symbols_in(a.square);
+                held.insert(more.begin(), more.end());
+            }
+        }
         for (int radicals = 1; radicals >= 0; --radicals)
             for (const Angle &a : angles)
-                if (a.is_radical() == bool(radicals)) {
+                if (a.is_radical() == bool(radicals) && held.count(a.s)) {
                     of_sine.emplace(a.s, order.size());
                     order.push_back(&a);
                 }
@@ -112,7 +127,7 @@ ex reduce_plain(const ex &p, const std::vector<Angle> &angles)
 {
     ex e = p.expand();
     if (is_a<numeric>(e)) return e;
-    Passes passes(angles);
+    Passes passes(e, angles);
     exvector terms;
     if (is_a<add>(e))
         for (const ex &t : e) passes.reduce(t, 0, terms);
