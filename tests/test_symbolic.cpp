@@ -4,6 +4,7 @@
 // the closed forms at the trailing castor (H, E) and of Fierro & Lewis (1997).
 #include "angle_trig.h"
 #include "checks.h"
+#include "horner.h"
 #include "mechanics.h"
 #include "model_file.h"
 #include "trig.h"
@@ -17,6 +18,7 @@ extern "C" {  // cmocka 1.1's header declares C linkage only for MSVC
 }
 #include <glob.h>
 
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <string>
@@ -281,6 +283,43 @@ void test_trig_reduce_is_canonical(void **)
     assert_false(trig_is_zero(s, a));
 }
 
+
+// The value of e at `at` (r given by its square), to compare two forms of one
+// expression numerically, apart from the reduction under test.
+double value_at(const ex &e, const exmap &at) { return ex_to<numeric>(evalf(e.subs(at))).to_double(); }
+
+// The reduction runs term by term and passes over each term's own angles: a
+// radical's square brings in a sine, which the later pass on that angle
+// reduces, and an angle the expression lacks changes nothing.
+void test_trig_reduce_through_radical_squares(void **)
+{
+    symbol s1("s1"), c1("c1"), s2("s2"), c2("c2"), s3("s3"), c3("c3"), r("r"), L("L");
+    std::vector<Angle> a{{0, s1, c1}, {1, s2, c2}, {2, s3, c3}};
+    a.push_back({Angle::radical, r, symbol(), L * L + s1});  // r = sqrt(L^2 + s1)
+    ex e = pow(r, 4) * s2 * s2 + pow(s1, 3) * c2 + pow(r, 3) / L + pow(s2, 4) * c1 - 2 * s1 * s1 * r * r;
+    ex red = trig_reduce(e, a);
+    for (const symbol &x : {s1, s2, r}) assert_true(red.degree(x) <= 1);
+    assert_false(red.has(s3) || red.has(c3));
+    exmap at{{L, numeric(3, 2)}, {s1, sin(numeric(3, 10))}, {c1, cos(numeric(3, 10))},
+             {s2, sin(numeric(-11, 10))}, {c2, cos(numeric(-11, 10))}};
+    at[r] = sqrt(evalf((L * L + s1).subs(at)));
+    // Terms of order 10 at evalf's default 17 digits: 1e-12 is rounding, not form.
+    assert_true(std::fabs(value_at(e, at) - value_at(red, at)) < 1e-12 * std::fabs(value_at(e, at)));
+}
+
+// Horner nesting skips the variables no term holds and passes the terms that
+// lack a level's variable down unchanged, merged with those that hold it only
+// inside a function (degree 0): the nested form is the polynomial it nests.
+void test_horner_keeps_the_polynomial(void **)
+{
+    symbol x("x"), y("y"), z("z"), w("w"), p("p");
+    ex e = 3 * x * x * y * p + x * z / p + 2 * z * z + cos(y) * z * z + 5 * p + y * pow(z, 3) * x + 7 * x * x;
+    ex h = horner(e, {x, w, y, z});
+    assert_true((h - e).expand().is_zero());
+    assert_false(h.has(w));
+    assert_false(h.is_equal(e.expand()));  // nested, not the expanded sum handed back
+}
+
 }  // namespace
 
 int main(void)
@@ -299,6 +338,8 @@ int main(void)
         cmocka_unit_test(test_mecanum_inverse_kinematics_and_H),
         cmocka_unit_test(test_atan2_has_exact_sine_and_cosine),
         cmocka_unit_test(test_trig_reduce_is_canonical),
+        cmocka_unit_test(test_trig_reduce_through_radical_squares),
+        cmocka_unit_test(test_horner_keeps_the_polynomial),
     };
     return cmocka_run_group_tests_name("symbolic", tests, nullptr, nullptr);
 }
