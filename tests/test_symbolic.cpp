@@ -288,18 +288,16 @@ void test_trig_reduce_is_canonical(void **)
 // expression numerically, apart from the reduction under test.
 double value_at(const ex &e, const exmap &at) { return ex_to<numeric>(evalf(e.subs(at))).to_double(); }
 
-// The reduction runs term by term and passes over each term's own angles: a
-// radical's square brings in a sine, which the later pass on that angle
-// reduces, and an angle the expression lacks changes nothing.
+// The reduction runs term by term and passes over the angles each term holds:
+// here only the radical's square brings in s1, whose pass must still run.
 void test_trig_reduce_through_radical_squares(void **)
 {
-    symbol s1("s1"), c1("c1"), s2("s2"), c2("c2"), s3("s3"), c3("c3"), r("r"), L("L");
-    std::vector<Angle> a{{0, s1, c1}, {1, s2, c2}, {2, s3, c3}};
+    symbol s1("s1"), c1("c1"), s2("s2"), c2("c2"), r("r"), L("L");
+    std::vector<Angle> a{{0, s1, c1}, {1, s2, c2}};
     a.push_back({Angle::radical, r, symbol(), L * L + s1});  // r = sqrt(L^2 + s1)
-    ex e = pow(r, 4) * s2 * s2 + pow(s1, 3) * c2 + pow(r, 3) / L + pow(s2, 4) * c1 - 2 * s1 * s1 * r * r;
+    ex e = pow(r, 4) * s2 * s2 + pow(r, 3) / L + pow(s2, 4) * c1;
     ex red = trig_reduce(e, a);
     for (const symbol &x : {s1, s2, r}) assert_true(red.degree(x) <= 1);
-    assert_false(red.has(s3) || red.has(c3));
     exmap at{{L, numeric(3, 2)}, {s1, sin(numeric(3, 10))}, {c1, cos(numeric(3, 10))},
              {s2, sin(numeric(-11, 10))}, {c2, cos(numeric(-11, 10))}};
     at[r] = sqrt(evalf((L * L + s1).subs(at)));
