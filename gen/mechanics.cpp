@@ -422,26 +422,6 @@ std::vector<ex> kinetic_energy_bodies(const Model &m, Mechanics &k, const std::v
     return T;
 }
 
-// The coordinates a body's kinetic energy varies with: those it holds, and
-// those of the angles whose sine or cosine it holds. A radical (a square root
-// of angle functions) may hold any: then all of them.
-std::vector<size_t> varies_with(const ex &t, const Mechanics &k)
-{
-    std::vector<bool> in(k.nq(), false);
-    for (size_t i = 0; i < k.nq(); ++i) in[i] = t.has(k.q[i]);
-    for (const Angle &a : k.angles) {
-        if (a.is_radical()) {
-            if (t.has(a.s)) in.assign(k.nq(), true);
-            continue;
-        }
-        if (t.has(a.s) || t.has(a.c)) in[a.index] = true;
-    }
-    std::vector<size_t> out;
-    for (size_t i = 0; i < in.size(); ++i)
-        if (in[i]) out.push_back(i);
-    return out;
-}
-
 matrix reduced(const matrix &a, const std::vector<Angle> &angles)
 {
     matrix out(a.rows(), a.cols());
@@ -586,9 +566,10 @@ Mechanics derive(const Model &m)
     matrix M(nq, nq);
     exvector V(nq, 0);
     for (const ex &t : bodies) {
-        std::vector<size_t> rates, coords = varies_with(t, k);
+        Symbols held = symbols_in(t);
+        std::vector<size_t> rates, coords = varies_with(held, k.q, k.angles);
         for (size_t i = 0; i < nq; ++i)
-            if (t.has(k.qdot[i])) rates.push_back(i);
+            if (held.count(k.qdot[i])) rates.push_back(i);
         auto along_body = [&](const ex &e) {
             ex d = 0;
             for (size_t c : coords) d += partial(e, c, k.q, k.angles) * qd[c];
@@ -627,7 +608,7 @@ Mechanics derive(const Model &m)
     for (size_t i = 0; i < nq; ++i)
         for (size_t j = 0; j < nnu; ++j) Sdot(i, j) = along(k.S(i, j), k.q, k.angles, qd_nu);
     matrix nuvec = column(k.nu);
-    matrix Vnu = ex_to<matrix>(k.V.subs(on_nu));
+    matrix Vnu = ex_to<matrix>(k.V.subs(on_nu, subs_options::no_pattern));  // symbols only: a lookup, not a match per entry of on_nu
     k.h = reduced(St.mul(k.M.mul(Sdot.mul(nuvec)).add(Vnu)), k.angles);
     k.E = reduced(St.mul(k.B), k.angles);
     k.nudot = reduced_accelerations(k.H, k.h, k.E, k.tau);
