@@ -153,8 +153,12 @@ void normal_loads_function(const Model &m, const Mechanics &k, const ApiInputs &
         acc[i] = along(vel, k.q, k.angles, qd);
         for (size_t j = 0; j < k.nnu(); ++j) acc[i] += vel.diff(k.nu[j]) * in.nudot.symbols[j];
     }
-    ex ax = trig_reduce(th.c * acc[0] + th.s * acc[1], k.angles);
-    ex ay = trig_reduce(-th.s * acc[0] + th.c * acc[1], k.angles);
+    // Expanded first: trig_reduce expands to test for a Laurent polynomial,
+    // but a sum over 1/mass is not one, and then normal() runs on what it was
+    // handed; on the nested products of along() that costs about 3 times the
+    // expanded sum's, for the same result.
+    ex ax = trig_reduce((th.c * acc[0] + th.s * acc[1]).expand(), k.angles);
+    ex ay = trig_reduce((-th.s * acc[0] + th.c * acc[1]).expand(), k.angles);
     ex weight = mass * m.gravity, h = m.com_height;
     exvector b = {weight, weight * gx - h * mass * ax, weight * gy - h * mass * ay};
     Rows G(3, exvector(nw));
