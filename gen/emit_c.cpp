@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 using namespace GiNaC;
 
@@ -98,11 +99,27 @@ std::string wrapped(const std::string &text, const std::string &lead)
     return out + line;
 }
 
-void collect_symbols(const ex &e, std::set<std::string> &used)
-{
-    if (is_a<symbol>(e)) used.insert(ex_to<symbol>(e).get_name());
-    for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), used);
-}
+// The names of the symbols some expressions hold. The values of a function
+// share subexpressions (GiNaC shares nodes): each node is walked once, and a
+// name is inserted once per symbol node, not per occurrence. The visited
+// nodes are held, so that no address is reused by a temporary op().
+class SymbolNames {
+public:
+    explicit SymbolNames(std::set<std::string> &used) : used_(used) {}
+    void operator()(const ex &e)
+    {
+        if (!seen_.emplace(&ex_to<basic>(e), e).second) return;
+        if (is_a<symbol>(e)) {
+            used_.insert(ex_to<symbol>(e).get_name());
+            return;
+        }
+        for (size_t i = 0; i < e.nops(); ++i) (*this)(e.op(i));
+    }
+
+private:
+    std::set<std::string> &used_;
+    std::unordered_map<const basic *, ex> seen_;
+};
 
 // A variant of the files: the regular one takes the parameters as an
 // argument; a baked one has them folded in and takes none.
@@ -149,10 +166,11 @@ Body function_body(const Model &m, const Mechanics &k, const std::vector<Functio
     DefinedPowers defined;
     CPrinter named{pr.prefix, &block.names, &defined};
     std::set<std::string> used;
-    for (auto &v : all) collect_symbols(v.value, used);
+    SymbolNames collect(used);
+    for (auto &v : all) collect(v.value);
     // A radical needs what its square reads; a sine or cosine needs its angle loaded.
     for (auto &a : k.angles)
-        if (a.is_radical() && used.count(a.s.get_name())) collect_symbols(a.square, used);
+        if (a.is_radical() && used.count(a.s.get_name())) collect(a.square);
     for (auto &a : k.angles)
         if (!a.is_radical() && (used.count(a.s.get_name()) || used.count(a.c.get_name()))) used.insert(k.q_names[a.index]);
 
@@ -327,7 +345,8 @@ void wheel_geometry(std::ostringstream &g, const Model &m, const CPrinter &pr)
             geo.push_back(w.type == WheelType::Swedish ? w.gamma : ex(0));
         }
         std::set<std::string> gused;
-        for (auto &e : geo) collect_symbols(e, gused);
+        SymbolNames collect(gused);
+        for (auto &e : geo) collect(e);
         bool gany = false;
         for (size_t i = 0; i < m.params.size(); ++i)
             if (gused.count(m.params[i].name)) {
@@ -363,7 +382,8 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
 
     g << "static void castor_trail(const double v[], const double twist[], double beta[])\n{\n";
     std::set<std::string> used;
-    for (auto &e : k.castor_trail) collect_symbols(e, used);
+    SymbolNames collect_trail(used);
+    for (auto &e : k.castor_trail) collect_trail(e);
     bool any = false;
     for (size_t i = 0; i < m.params.size(); ++i)
         if (used.count(m.params[i].name)) {
@@ -381,7 +401,8 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     // The checked model quantities at a parameter vector, in m.checks' order.
     g << "static void check_values(const double v[], double out[])\n{\n";
     std::set<std::string> cused;
-    for (auto &c : m.checks) collect_symbols(c.value, cused);
+    SymbolNames collect_checks(cused);
+    for (auto &c : m.checks) collect_checks(c.value);
     bool cany = false;
     for (size_t i = 0; i < m.params.size(); ++i)
         if (cused.count(m.params[i].name)) {

@@ -576,9 +576,9 @@ Mechanics derive(const Model &m)
             return d;
         };
         for (size_t i : rates) {
-            ex dT = t.diff(k.qdot[i]), p = 0;
+            ex dT = derivative(t, k.qdot[i]), p = 0;
             for (size_t j : rates) {
-                ex mij = dT.diff(k.qdot[j]);
+                ex mij = derivative(dT, k.qdot[j]);
                 if (j >= i) M(i, j) += mij;
                 p += mij * k.qdot[j];
             }

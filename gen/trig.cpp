@@ -186,19 +186,45 @@ bool trig_is_zero(const ex &e, const std::vector<Angle> &angles)
     return reduce_polynomial(n, angles).is_zero();
 }
 
+// GiNaC differentiates every term of a sum and, in a product, every factor,
+// building one product per factor even where its derivative is zero: on an
+// expanded kinetic energy most terms lack x, and a term holds x in one factor.
+ex derivative(const ex &e, const symbol &x)
+{
+    if (is_a<add>(e)) {
+        exvector terms;
+        for (const ex &t : e)
+            if (t.has(x)) terms.push_back(derivative(t, x));
+        return add(terms);
+    }
+    if (is_a<mul>(e)) {
+        size_t holder = e.nops();
+        for (size_t i = 0; i < e.nops(); ++i)
+            if (e.op(i).has(x)) {
+                if (holder != e.nops()) return e.diff(x);  // x in two factors: the product rule
+                holder = i;
+            }
+        if (holder == e.nops()) return 0;
+        exvector factors;
+        for (size_t i = 0; i < e.nops(); ++i) factors.push_back(i == holder ? derivative(e.op(i), x) : e.op(i));
+        return mul(factors);
+    }
+    return e.diff(x);
+}
+
 // Derivatives are the costly part of a derivation: skip the symbols e lacks.
 ex partial(const ex &e, size_t k, const std::vector<symbol> &q, const std::vector<Angle> &angles)
 {
-    ex d = e.has(q[k]) ? e.diff(q[k]) : ex(0);
+    ex d = e.has(q[k]) ? derivative(e, q[k]) : ex(0);
     for (const Angle &a : angles) {
         if (a.is_radical()) {
             // d sqrt(p) = dp / (2 sqrt(p))
-            if (e.has(a.s)) d += e.diff(a.s) * partial(a.square, k, q, angles) / (2 * a.s);
+            if (e.has(a.s)) d += derivative(e, a.s) * partial(a.square, k, q, angles) / (2 * a.s);
             continue;
         }
         if (a.index != k) continue;
-        if (e.has(a.s)) d += a.c * e.diff(a.s);
-        if (e.has(a.c)) d -= a.s * e.diff(a.c);
+        if (e.has(a.s)) d += a.c * derivative(e, a.s);
+        if (e.has(a.c)) d -= a.s * derivative(e, a.c);
     }
     return d;
 }

@@ -43,6 +43,10 @@ Symbols symbols_in(const GiNaC::ex &e);
 std::vector<size_t> varies_with(const Symbols &held, const std::vector<GiNaC::symbol> &q,
                                 const std::vector<Angle> &angles);
 
+// d e / d x, the value of e.diff(x), differentiating only the terms and
+// factors that hold x.
+GiNaC::ex derivative(const GiNaC::ex &e, const GiNaC::symbol &x);
+
 // The partial derivative with respect to coordinate q_k, angles by the chain
 // rule: d/dtheta = c d/ds - s d/dc.
 GiNaC::ex partial(const GiNaC::ex &e, size_t k, const std::vector<GiNaC::symbol> &q,
