@@ -113,6 +113,10 @@ public:
             used_.insert(ex_to<symbol>(e).get_name());
             return;
         }
+        if (is_a<expairseq>(e)) {  // op() would build each recombined term; the symbols are in the rests
+            for (const expair &p : pairs_of(ex_to<expairseq>(e))) (*this)(p.rest);
+            return;
+        }
         for (size_t i = 0; i < e.nops(); ++i) (*this)(e.op(i));
     }
 

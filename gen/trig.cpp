@@ -193,20 +193,20 @@ ex derivative(const ex &e, const symbol &x)
 {
     if (is_a<add>(e)) {
         exvector terms;
-        for (const ex &t : e)
-            if (t.has(x)) terms.push_back(derivative(t, x));
+        for (const expair &p : pairs_of(ex_to<expairseq>(e)))
+            if (p.rest.has(x)) terms.push_back(derivative(p.rest, x) * p.coeff);
         return add(terms);
     }
     if (is_a<mul>(e)) {
-        size_t holder = e.nops();
-        for (size_t i = 0; i < e.nops(); ++i)
-            if (e.op(i).has(x)) {
-                if (holder != e.nops()) return e.diff(x);  // x in two factors: the product rule
+        exvector factors(e.begin(), e.end());
+        size_t holder = factors.size();
+        for (size_t i = 0; i < factors.size(); ++i)
+            if (factors[i].has(x)) {
+                if (holder != factors.size()) return e.diff(x);  // x in two factors: the product rule
                 holder = i;
             }
-        if (holder == e.nops()) return 0;
-        exvector factors;
-        for (size_t i = 0; i < e.nops(); ++i) factors.push_back(i == holder ? derivative(e.op(i), x) : e.op(i));
+        if (holder == factors.size()) return 0;
+        factors[holder] = derivative(factors[holder], x);
         return mul(factors);
     }
     return e.diff(x);

@@ -43,6 +43,14 @@ Symbols symbols_in(const GiNaC::ex &e);
 std::vector<size_t> varies_with(const Symbols &held, const std::vector<GiNaC::symbol> &q,
                                 const std::vector<Angle> &angles);
 
+// A sum's or product's pairs (rest, numeric coefficient or exponent), which
+// GiNaC keeps protected: op() would build each recombined term anew.
+class PairsOf : GiNaC::expairseq {
+public:
+    static const GiNaC::epvector &of(const GiNaC::expairseq &s) { return s.*(&PairsOf::seq); }
+};
+inline const GiNaC::epvector &pairs_of(const GiNaC::expairseq &s) { return PairsOf::of(s); }
+
 // d e / d x, the value of e.diff(x), differentiating only the terms and
 // factors that hold x.
 GiNaC::ex derivative(const GiNaC::ex &e, const GiNaC::symbol &x);
