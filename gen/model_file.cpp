@@ -3,6 +3,12 @@
 #include "error.h"
 #include "expression.h"
 
+// toml++ 3.3 asserts that a key starts with a key character, which a
+// malformed table header such as "[ =" breaks: the parser's own code after
+// the assertion reports that input as a parse error with its line, so the
+// assertions are off (under NDEBUG toml++ would make them optimiser
+// assumptions instead). This is the only file that includes toml++.
+#define TOML_ASSERT(expr) static_assert(true)
 #include <toml++/toml.h>
 
 #include <algorithm>
