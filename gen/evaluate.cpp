@@ -67,13 +67,17 @@ exmap Reference::inputs(const EvalPoint &x) const
     return at;
 }
 
-std::vector<numeric> Reference::rhs(const EvalPoint &x, int digits) const
+std::vector<numeric> Reference::rhs_at(const exmap &at) const
 {
-    Precision p(digits);
-    exmap at = inputs(x);
     std::vector<numeric> r;
     for (const ex &e : rhs_) r.push_back(value(e, at));
     return r;
+}
+
+std::vector<numeric> Reference::rhs(const EvalPoint &x, int digits) const
+{
+    Precision p(digits);
+    return rhs_at(inputs(x));
 }
 
 EvalResult Reference::evaluate(const EvalPoint &x, int digits) const
@@ -81,7 +85,7 @@ EvalResult Reference::evaluate(const EvalPoint &x, int digits) const
     Precision p(digits);
     exmap at = inputs(x);
     EvalResult r;
-    for (const ex &e : rhs_) r.rhs.push_back(value(e, at));
+    r.rhs = rhs_at(at);
     // An entry's value is the sum of its terms' values.
     auto entry = [&](const exvector &terms, std::vector<numeric> &out, double &sum_bound) {
         numeric v = 0, sum = 0;

@@ -40,6 +40,7 @@ private:
     std::vector<GiNaC::exvector> H_terms_, h_terms_;  // one list of terms per entry
 
     GiNaC::exmap inputs(const EvalPoint &x) const;
+    std::vector<GiNaC::numeric> rhs_at(const GiNaC::exmap &at) const;
 };
 
 #endif
