@@ -51,8 +51,12 @@ export UBSAN_OPTIONS := print_stacktrace=1 halt_on_error=1
 # path, which a few points exercise.
 export WS_PRECISION_POINTS := 20
 endif
-ALL_CFLAGS   = -std=c99 $(WARN) -pedantic $(CFLAGS) $(SAN) -Iruntime -Igenerated
-ALL_CXXFLAGS = -std=c++17 $(WARN) $(CXXFLAGS) $(SAN) -Igen $(GINAC_CFLAGS)
+# Each room of gen/ and runtime/ is on the include path: a header is named
+# by its basename, and tests/layering.sh checks which rooms may include which.
+WS_INCLUDES  = $(addprefix -I,$(WS_DIRS))
+GEN_INCLUDES = $(addprefix -I,$(GEN_DIRS))
+ALL_CFLAGS   = -std=c99 $(WARN) -pedantic $(CFLAGS) $(SAN) $(WS_INCLUDES) -Igenerated
+ALL_CXXFLAGS = -std=c++17 $(WARN) $(CXXFLAGS) $(SAN) $(GEN_INCLUDES) $(GINAC_CFLAGS)
 LDFLAGS_SAN  = $(SAN)
 # Every compiled object records the headers it read (-MMD) and survives a
 # header's removal (-MP); the .d files are read back below.
@@ -94,4 +98,8 @@ bench:
 clean:
 	rm -rf build $(OUT)
 
--include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
+# A .d file whose source is gone (moved or removed) is skipped: its object's
+# rule names the source anew, and make would otherwise stop at the old path.
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null | xargs -r awk 'FNR == 1 { \
+    sub(/^[^:]*: */, ""); split($$0, src, " "); \
+    if ((getline line < src[1]) >= 0) print FILENAME; close(src[1]); nextfile }')

@@ -14,10 +14,15 @@
 # but `make`. Only the models present are compiled and registered, so a
 # removed model never breaks the link; `make generate` also deletes its files.
 
-GEN_SRCS     := $(wildcard gen/*.cpp)
-GEN_LIB_OBJS := $(patsubst gen/%.cpp,$(BUILD)/gen/%.o,$(filter-out gen/main.cpp,$(GEN_SRCS)))
+# The generator's rooms, in pipeline order (README, Layout). Objects are
+# named by their source's basename, so basenames are unique across rooms.
+GEN_ROOMS    := model derive api print emit
+GEN_DIRS     := gen $(addprefix gen/,$(GEN_ROOMS))
+GEN_SRCS     := $(wildcard $(addsuffix /*.cpp,$(GEN_DIRS)))
+GEN_LIB_OBJS := $(addprefix $(BUILD)/gen/,$(notdir $(patsubst %.cpp,%.o,$(filter-out gen/main.cpp,$(GEN_SRCS)))))
+vpath %.cpp $(GEN_DIRS)
 
-$(BUILD)/gen/%.o: gen/%.cpp
+$(BUILD)/gen/%.o: %.cpp
 	@mkdir -p $(dir $@)
 	$(CXX) $(ALL_CXXFLAGS) $(DEPFLAGS) -c $< -o $@
 
@@ -62,7 +67,7 @@ check-generated: $(BUILD)/wheelgen
 	fi
 
 # --- generated model code, compiled for the host runtime -------------------
-GEN_C_FLAGS = -std=c99 $(WARN) -pedantic $(CFLAGS) $(SAN) -Iruntime
+GEN_C_FLAGS = -std=c99 $(WARN) -pedantic $(CFLAGS) $(SAN) -Iruntime/model
 
 MODEL_OBJS := $(foreach m,$(MODEL_NAMES),$(BUILD)/generated/$(m).o $(BUILD)/generated/$(m)_model.o) \
               $(BUILD)/generated/model_registry.o

@@ -11,10 +11,15 @@
 # The runtime is C99 but for one C++ file, the number printer
 # (shortest_double.cc, fmt header-only), which needs libstdc++.
 
-WS_SRCS     := $(filter-out runtime/wheelsim.c,$(wildcard runtime/*.c))
-WS_CXX_SRCS := $(wildcard runtime/*.cc)
-WS_LIB_OBJS := $(patsubst runtime/%.c,$(BUILD)/runtime/%.o,$(WS_SRCS)) \
-               $(patsubst runtime/%.cc,$(BUILD)/runtime/%.o,$(WS_CXX_SRCS))
+# The runtime's rooms (README, Layout). Objects are named by their source's
+# basename, so basenames are unique across rooms.
+WS_ROOMS    := model sim plan control io cli
+WS_DIRS     := $(addprefix runtime/,$(WS_ROOMS))
+WS_SRCS     := $(filter-out runtime/cli/wheelsim.c,$(wildcard $(addsuffix /*.c,$(WS_DIRS))))
+WS_CXX_SRCS := $(wildcard $(addsuffix /*.cc,$(WS_DIRS)))
+WS_LIB_OBJS := $(addprefix $(BUILD)/runtime/,$(notdir $(patsubst %.c,%.o,$(WS_SRCS)) $(patsubst %.cc,%.o,$(WS_CXX_SRCS))))
+vpath %.c  $(WS_DIRS)
+vpath %.cc $(WS_DIRS)
 WS_MAIN_OBJ := $(BUILD)/runtime/wheelsim.o
 WS_LINE_OBJS := $(BUILD)/runtime/line_buf.o $(BUILD)/runtime/shortest_double.o
 # GSL and libstdc++ are linked statically (Debian's -dev packages ship the
@@ -34,14 +39,14 @@ else
 WS_PROGRAM_LIBS = -static $(filter-out -lm,$(GSL_LIBS)) -lstdc++ -lm
 endif
 
-$(BUILD)/runtime/%.o: runtime/%.c
+$(BUILD)/runtime/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -c $< -o $@
 
 # No exceptions or RTTI: the printer throws nothing a C caller could catch.
-$(BUILD)/runtime/%.o: runtime/%.cc
+$(BUILD)/runtime/%.o: %.cc
 	@mkdir -p $(dir $@)
-	$(CXX) -std=c++17 $(WARN) $(CXXFLAGS) $(SAN) -fno-exceptions -fno-rtti -Iruntime $(DEPFLAGS) -c $< -o $@
+	$(CXX) -std=c++17 $(WARN) $(CXXFLAGS) $(SAN) -fno-exceptions -fno-rtti $(WS_INCLUDES) $(DEPFLAGS) -c $< -o $@
 
 $(BUILD)/wheelsim: $(WS_MAIN_OBJ) $(WS_LIB_OBJS) $(MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(WS_PROGRAM_LIBS) -o $@

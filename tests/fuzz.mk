@@ -10,9 +10,9 @@ FUZZ_SECONDS ?= 60
 FUZZ_DIR     := build/fuzz
 FUZZ_SRCS    := $(filter-out gen/main.cpp,$(GEN_SRCS))
 
-$(FUZZ_DIR)/fuzz_model: tests/fuzz_model.cpp $(FUZZ_SRCS) $(wildcard gen/*.h)
+$(FUZZ_DIR)/fuzz_model: tests/fuzz_model.cpp $(FUZZ_SRCS) $(wildcard $(addsuffix /*.h,$(GEN_DIRS)))
 	@mkdir -p $(dir $@)
-	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -Igen \
+	clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined $(GEN_INCLUDES) \
 	    $(GINAC_CFLAGS) tests/fuzz_model.cpp $(FUZZ_SRCS) -o $@ $(GINAC_LIBS)
 
 fuzz-run: $(FUZZ_DIR)/fuzz_model

@@ -111,7 +111,7 @@ $(SIMT)/test_dynamics.o: tests/test_dynamics.c
 TEST_BINS += $(SIMT)/test_dynamics
 TESTS     += $(SIMT)/test_dynamics
 
-# The number printer and the line writer (runtime/shortest_double.h, line_buf.h).
+# The number printer and the line writer (runtime/io/shortest_double.h, line_buf.h).
 $(SIMT)/test_number_output: $(SIMT)/test_number_output.o $(WS_LINE_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 

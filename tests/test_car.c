@@ -1,5 +1,5 @@
 /* test_car.c: the planner and the controller of Campion class (1,1)
- * (runtime/plan.c, runtime/control.c) on every model of that class in the
+ * (runtime/plan/plan.c, runtime/control/control.c) on every model of that class in the
  * registry (models/ and tests/models/), at its default parameters. The
  * reference is checked against the model's own kinematics (body_twist) and
  * against differences of itself in time; the torque law against the

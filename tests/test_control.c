@@ -1,4 +1,4 @@
-/* test_control.c: the torque laws (runtime/control.c) on the closed-form
+/* test_control.c: the torque laws (runtime/control/control.c) on the closed-form
  * unicycle test model (H = diag(m, J), h = 0, E = [[1, 1], [1, -1]]), on
  * variants of it that must be refused, and on generated models whose mass
  * centre is off the axle (tests/models/offset_drive*.toml: H has

@@ -1,4 +1,4 @@
-/* test_dense.c: the Hermite interpolant over step ends (runtime/dense.c):
+/* test_dense.c: the Hermite interpolant over step ends (runtime/sim/dense.c):
  * which intervals it fits when, exactness on polynomials of its degree, its
  * error's order in h, and that its error estimate bounds the true error. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* test_footprint.c: the footprint (runtime/footprint.c) of the unicycle
+/* test_footprint.c: the footprint (runtime/io/footprint.c) of the unicycle
  * test model, with a castor and an off-centre mass added: the outline, the
  * wheel bars in the world frame, a castor turned by its angle, and the mass
  * centre from the mass matrix, against values worked out by hand from the

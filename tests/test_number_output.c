@@ -1,7 +1,7 @@
 /* test_number_output.c: the runtime's number output. ws_format_double
- * (runtime/shortest_double.h) must read back bit for bit through strtod,
+ * (runtime/io/shortest_double.h) must read back bit for bit through strtod,
  * on random bit patterns at every exponent and on the special values, and
- * never be longer than %.17g; ws_line (runtime/line_buf.h) must write the
+ * never be longer than %.17g; ws_line (runtime/io/line_buf.h) must write the
  * fields of lines longer than its buffer in order and report a write
  * error. */
 #include <locale.h>

@@ -1,4 +1,4 @@
-/* test_plan.c: the flat-output planner (runtime/plan.c) against its own
+/* test_plan.c: the flat-output planner (runtime/plan/plan.c) against its own
  * definition: boundary conditions, finite differences of the analytic
  * derivatives, heading continuity, and the cases it must refuse. */
 #include <math.h>

@@ -1,5 +1,5 @@
 /* test_posture.c: the posture planner and the input-rank test
- * (runtime/plan_posture.c, control_posture.c) on every model of the
+ * (runtime/plan/plan_posture.c, control_posture.c) on every model of the
  * registry (models/ and tests/models/) at its default parameters. The plan
  * is checked against its own definition and the model's body_twist, the
  * steering against the steering solver's rows, the rates against

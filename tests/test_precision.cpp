@@ -1,5 +1,5 @@
 // test_precision: the generated C against the derivation evaluated in CLN at
-// 50 digits (gen/evaluate.h), for every model in models/, double and float.
+// 50 digits (gen/derive/evaluate.h), for every model in models/, double and float.
 // A printer or CSE mistake that two double computations would share shows
 // here. Each probe ($BUILD/tests/probe_<model>_<precision>) prints its exact
 // inputs and outputs as hex floats.

@@ -1,4 +1,4 @@
-/* test_sim.c: the integration loop (runtime/sim.c) on the closed-form
+/* test_sim.c: the integration loop (runtime/sim/sim.c) on the closed-form
  * unicycle test model: output timing, the zero-order hold, the energy
  * balance, and every way a run can stop early. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* test_steer.c: the steering solver (runtime/steer.c) on every model of the
+/* test_steer.c: the steering solver (runtime/plan/steer.c) on every model of the
  * registry with steering coordinates (models/ and tests/models/), at their
  * default parameters: the rows it solves, the rates by the implicit-function
  * theorem against differences along a motion, the singularities it reports,

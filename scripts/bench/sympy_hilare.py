@@ -13,7 +13,7 @@ order. Nothing here reads the project's model file or generated code, so the
 benchmark's numeric comparison checks two independent derivations.
 
 Speeds are body-frame components, so theta never enters the dynamics (as
-gen/mechanics.cpp does for GiNaC); without that, trigsimp
+gen/derive/mechanics.cpp does for GiNaC); without that, trigsimp
 cannot bring the solved constraints back to the paper's S.
 
 --check asserts the derivation against the closed forms (H at

@@ -21,7 +21,7 @@
  * Castor. A massless fork on a Pin about the vertical at (0, -L) with angle
  * beta3. Fork x points from the wheel centre to the steering axis, so the wheel
  * centre sits at fork (-d, 0), i.e. at axis - d (cos beta3, sin beta3) in the
- * body frame, as wheelgen places it (gen/mechanics.cpp). Massless is fine: the fork always carries the
+ * body frame, as wheelgen places it (gen/derive/mechanics.cpp). Massless is fine: the fork always carries the
  * castor wheel (mass m_w, yaw inertia I_d), so the articulated inertia about
  * the steering axis, I_d + m_w d^2, is positive.
  *

@@ -5,7 +5,6 @@
 // variables, as the symbols s_theta, c_theta.
 #include "mechanics.h"
 #include "error.h"
-#include "horner.h"
 #include "linear.h"
 
 #include <algorithm>

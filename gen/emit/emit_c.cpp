@@ -332,7 +332,7 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
 }
 
 // Wheel geometry for the runtime's planners and drawings, per wheel in
-// model-file order (layout in runtime/wheel_model.h): axis x, axis y,
+// model-file order (layout in runtime/model/wheel_model.h): axis x, axis y,
 // alpha + beta (fixed) or alpha (castor), offset, radius. Kept symbolic,
 // so that --param moves the wheels too.
 void wheel_geometry(std::ostringstream &g, const Model &m, const CPrinter &pr)
@@ -372,7 +372,7 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     std::ostringstream g;
     g << provenance(m);
     g << "/* " << n << "_model.c: connects the generated " << n << " equations to the wheelsim runtime\n"
-      << " * (runtime/wheel_model.h): names, sizes, defaults and adapters from the runtime's\n"
+      << " * (runtime/model/wheel_model.h): names, sizes, defaults and adapters from the runtime's\n"
       << " * flat parameter vector to " << n << "_params. */\n";
     g << "#include <math.h>\n\n#include \"" << n << ".h\"\n#include \"wheel_model.h\"\n\n";
     g << "#ifdef " << P << "_REAL_FLOAT\n#error \"the runtime glue needs the double build of " << n << "\"\n#endif\n\n";
