@@ -45,6 +45,19 @@ static double p[3];
 static const double torque[2] = { 0.3, 0.1 };
 static const double rest[7] = { 0, 0, 0, 0, 0, 0, 0 };
 
+static ws_torque_law law;   /* the latest config's, freed by the next */
+
+/* c's torque law, with plan (or none), as cfg's torque. */
+static void use_law(ws_sim_config *cfg, const ws_control *c, const ws_plan *plan)
+{
+    ws_gains g;
+    ws_gains_default(&g);
+    ws_torque_law_free(&law);
+    assert_int_equal(ws_control_law(&law, c, plan, p, &g), 0);
+    cfg->torque = law.torque;
+    cfg->torque_ctx = law.ctx;
+}
+
 static void constant_torque_config(ws_sim_config *cfg, ws_control *c)
 {
     unicycle_model.params_default(p);
@@ -52,8 +65,7 @@ static void constant_torque_config(ws_sim_config *cfg, ws_control *c)
     memset(cfg, 0, sizeof *cfg);
     cfg->model = &unicycle_model;
     cfg->p_plant = p;
-    cfg->torque = ws_control_torque_cb;
-    cfg->torque_ctx = c;
+    use_law(cfg, c, NULL);
     cfg->stepper = ws_sim_stepper("rk8pd");
     cfg->rtol = 1e-12;
     cfg->atol = 1e-14;
@@ -173,9 +185,8 @@ static void test_a_sampled_controller_holds_its_torque_between_samples(void **st
     assert_int_equal(ws_plan_init(&pl, &unicycle_model, p, from, to, 1.0, 1.0), 0);
     ws_gains_default(&g);
     assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &unicycle_model, p, &pl, &g, NULL), 0);
-    cfg.reference = ws_plan_reference;
-    cfg.reference_ctx = &pl;
-    cfg.next_break = ws_control_next_break;
+    use_law(&cfg, &c, &pl);
+    cfg.next_break = law.next_break;
     cfg.control_rate = 50.0;   /* samples every 0.02 s, rows every 0.01 s */
     assert_int_equal(ws_sim_run(&cfg, &st), 0);
     assert_int_equal(R.n, 101);

@@ -61,10 +61,10 @@ typedef struct report {
     double mu_req, mu_t;   /* max over steps and wheels of |F|/N, and when */
     int mu_wheel;
     double *mu;            /* nwheel: |F|/N at the latest row or step */
-    /* The linearizations, about the plan's reference (NULL: about the run):
-     * at the latest output row for --linearize-out, at --linearize's time. */
-    ws_reference_state_fn reference;
-    const void *reference_ctx;
+    /* The law's reference columns; the linearizations, about its reference
+     * state (about the run without one), at the latest output row for
+     * --linearize-out and at --linearize's time. */
+    const ws_torque_law *law;
     FILE *lin_out;         /* --linearize-out, or NULL */
     int lin_errno;         /* non-zero once a write to it failed */
     int lin_status;        /* non-zero once ws_linearize failed */
@@ -109,8 +109,8 @@ static void on_step(void *ctx, const ws_sim_row *row)
 static int linearize_at(report *r, const ws_sim_row *row, linear *l)
 {
     r->lin_t = l->t = row->t;
-    r->lin_status = ws_linearize(r->m, r->p_plant, r->reference, r->reference_ctx, row->t, row->x,
-                                 row->tau, l->x, l->tau, l->A, l->B);
+    r->lin_status = ws_linearize(r->m, r->p_plant, r->law->reference_state, r->law->ctx, row->t,
+                                 row->x, row->tau, l->x, l->tau, l->A, l->B);
     return r->lin_status;
 }
 
@@ -139,11 +139,13 @@ static int on_row(void *ctx, const ws_sim_row *row)
     report *r = ctx;
     const double t_wall = now();
     const int flush = t_wall - r->flushed >= FLUSH_S;
+    double pose[3];
+    const double *ref = ws_torque_law_pose(r->law, row->t, pose);
     if (flush)
         r->flushed = t_wall;
     track_peaks(r, row);   /* fills r->mu for the row */
-    if (r->npy ? ws_npy_row(r->out, r->npy, r->m, r->p_plant, row, r->slip ? r->mu : NULL)
-               : ws_csv_row(r->csv, r->m, r->p_plant, row, r->slip ? r->mu : NULL, flush)) {
+    if (r->npy ? ws_npy_row(r->out, r->npy, r->m, r->p_plant, row, ref, r->slip ? r->mu : NULL)
+               : ws_csv_row(r->csv, r->m, r->p_plant, row, ref, r->slip ? r->mu : NULL, flush)) {
         r->write_errno = errno ? errno : EIO;
         r->write_what = "--out";
         return -1;
@@ -202,7 +204,7 @@ static void print_linearization(FILE *f, const report *r, const linear *l)
         if ((int)strlen(STATE(i)) > w)
             w = (int)strlen(STATE(i));
     fprintf(f, "linearization of %s at t = %.15g s, %s; plant parameters\n", m->name, l->t,
-            ws_linearize_about(r->reference != NULL));
+            ws_linearize_about(r->law->reference_state != NULL));
     fprintf(f, "x* =");
     for (i = 0; i < nx; i++)
         fprintf(f, " %s %.10e%s", STATE(i), l->x[i], i + 1 < nx ? "," : "\n");
@@ -471,10 +473,9 @@ int main(int argc, char **argv)
     ws_control ctl;
     ws_posture_plan pplan;
     ws_posture_control pctl;
-    ws_control lin_ff;            /* the feedforward about which to linearize, */
-    ws_posture_control lin_pff;   /* at the plant's parameters */
     int posture = 0;       /* a posture plan and its controller drive the run */
     ws_replay replay = { 0, 0, 0, NULL, NULL };
+    ws_torque_law law = { 0 };
     double duration;
     ws_sim_config cfg;
     ws_sim_stats st;
@@ -653,6 +654,15 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
+    status = o.inputs ? ws_replay_law(&law, &replay)
+           : posture ? ws_posture_control_law(&law, &pctl, &pplan, p_plant)
+           : ws_control_law(&law, &ctl, planp, p_plant, &o.gains);
+    if (status) {
+        fprintf(stderr, "wheelsim: out of memory\n");
+        code = EXIT_INTEGRATION;
+        goto done;
+    }
+    r.law = &law;
 
     /* Before --out is opened, so that a refused run truncates nothing. */
     if (o.mu > 0 && !(m->contact_forces && m->normal_loads)) {
@@ -720,27 +730,16 @@ int main(int argc, char **argv)
             goto done;
         }
     }
-    if (planp && !ws_control_init(&lin_ff, WS_CONTROL_FEEDFORWARD, m, p_plant, planp, &o.gains, NULL)) {
-        r.reference = ws_control_reference_state;
-        r.reference_ctx = &lin_ff;
-    } else if (posture && !ws_posture_control_init(&lin_pff, WS_CONTROL_FEEDFORWARD, m, p_plant, &pplan,
-                                                   &pctl.gains)) {
-        r.reference = ws_posture_control_reference_state;
-        r.reference_ctx = &lin_pff;
-    }
-
     cfg.model = m;
     /* Without a mismatch, the controller's very array: the torque law then
      * sees by the pointer alone, at every evaluation, that it may use the
      * plant's dynamics (ws_dynamics_at). */
     cfg.p_plant = memcmp(p_plant, p_ctrl, sizeof(double) * (size_t)m->nparam) ? p_plant : p_ctrl;
     r.p_plant = p_plant;
-    cfg.torque = o.inputs ? ws_replay_torque : posture ? ws_posture_control_torque_cb : ws_control_torque_cb;
-    cfg.torque_ctx = o.inputs ? (void *)&replay : posture ? (void *)&pctl : (void *)&ctl;
-    cfg.reference = planp ? ws_plan_reference : posture ? ws_posture_plan_reference : NULL;
-    cfg.reference_ctx = posture ? (void *)&pplan : (void *)&plan;
-    cfg.next_break = o.inputs ? ws_replay_next_row : posture ? ws_posture_control_next_break : ws_control_next_break;
-    cfg.hold_between_breaks = o.inputs && o.hold;
+    cfg.torque = law.torque;
+    cfg.torque_ctx = law.ctx;
+    cfg.next_break = law.next_break;
+    cfg.hold_between_breaks = law.hold_between_breaks;
     cfg.stepper = o.stepper;
     cfg.rtol = o.rtol;
     cfg.atol = o.atol;
@@ -850,6 +849,7 @@ done:
         fprintf(stderr, "wheelsim: --linearize-out %s: cannot close: %s\n", o.linearize_out, strerror(errno));
         code = EXIT_INPUT;
     }
+    ws_torque_law_free(&law);
     ws_replay_free(&replay);
     free(mem);
     return code;

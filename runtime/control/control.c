@@ -2,6 +2,7 @@
 #include "control.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <gsl/gsl_errno.h>
 
 /* Default gains.
@@ -213,20 +214,28 @@ int ws_control_torque(const ws_control *c, double t, const double x[], double ta
     return control_torque(c, t, x, NULL, tau);
 }
 
-int ws_control_torque_cb(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[])
+/* The law's context: the controller, its plan, and the feedforward at the
+ * plant's parameters for the reference state. */
+typedef struct flat_law {
+    ws_control c, ff;
+    ws_plan plan;
+} flat_law;
+
+static int law_torque(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[])
 {
-    return control_torque(ctx, t, x, plant, tau);
+    const flat_law *l = ctx;
+    return control_torque(&l->c, t, x, plant, tau);
 }
 
-double ws_control_next_break(void *ctx, double t)
+static double law_next_break(void *ctx, double t)
 {
-    const ws_control *c = ctx;
+    const ws_control *c = &((const flat_law *)ctx)->c;
     return c->kind != WS_CONTROL_NONE && c->plan && t < c->plan->tf ? c->plan->tf : HUGE_VAL;
 }
 
-int ws_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[])
+static int law_reference_state(const void *ctx, double t, double x_star[], double tau_star[])
 {
-    const ws_control *c = ctx;
+    const ws_control *c = &((const flat_law *)ctx)->ff;
     ws_ref ref;
     double nudot[2];   /* the flat plans' nu: (v, omega) for (2,0), [v; zeta] for (1,1) */
     ws_plan_eval(c->plan, t, &ref);
@@ -236,4 +245,33 @@ int ws_control_reference_state(const void *ctx, double t, double x_star[], doubl
     ws_plan_model_steer(c->plan, c->model, &ref, x_star);
     ws_plan_model_nu(c->plan, &ref, x_star + c->model->nq, nudot);
     return ws_control_torque(c, t, x_star, tau_star);
+}
+
+static void law_pose(void *ctx, double t, double pose[3])
+{
+    ws_plan_reference(&((flat_law *)ctx)->plan, t, pose);
+}
+
+int ws_control_law(ws_torque_law *law, const ws_control *c, const ws_plan *plan,
+                   const double p_plant[], const ws_gains *g)
+{
+    static const ws_torque_law none = { 0 };
+    flat_law *l = malloc(sizeof *l);
+    *law = none;
+    if (!l)
+        return GSL_ENOMEM;
+    l->c = *c;
+    l->c.plan = NULL;
+    if (plan) {
+        l->plan = *plan;
+        l->c.plan = &l->plan;
+        law->reference_pose = law_pose;
+        if (ws_control_init(&l->ff, WS_CONTROL_FEEDFORWARD, c->model, p_plant, &l->plan, g, NULL) == 0)
+            law->reference_state = law_reference_state;
+    }
+    law->ctx = l;
+    law->torque = law_torque;
+    law->next_break = law_next_break;
+    law->free = free;
+    return 0;
 }

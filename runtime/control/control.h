@@ -26,6 +26,7 @@
 
 #include "dynamics.h"
 #include "plan.h"
+#include "torque_law.h"
 #include "wheel_model.h"
 
 typedef enum ws_control_kind {
@@ -54,7 +55,6 @@ typedef struct ws_control {
 /* The default gains, chosen in control.c (see the comment there). */
 void ws_gains_default(ws_gains *g);
 
-
 /* Fill *c. track and feedforward need a plan and a model the planner
  * supports; none needs torque[ntau]. The pointers are kept, not copied.
  * Returns 0, or GSL_EINVAL (a missing pointer, an unsupported model, or a
@@ -80,18 +80,15 @@ void ws_control_kinematic(const ws_control *c, const double x[],
  * H, h or E, or the torque, is not finite. tau is unspecified on failure. */
 int ws_control_torque(const ws_control *c, double t, const double x[], double tau[]);
 
-/* The reference state and feedforward torque at t (linearize.h's
- * ws_reference_state_fn): the planned posture, steering and nu into x_star,
- * and the torque that holds them; ctx is a feedforward ws_control. */
-int ws_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[]);
-
-/* ws_control_torque as the simulator's torque callback; ctx is a ws_control.
- * The plant's dynamics, at this law's parameters, replace its own. */
-int ws_control_torque_cb(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[]);
-
-/* The simulator's break callback (sim.h): the plan's end while t is before
- * it, where the reference's third derivative jumps; HUGE_VAL after it, or
- * for constant torques (WS_CONTROL_NONE). ctx is a ws_control. */
-double ws_control_next_break(void *ctx, double t);
+/* The torque law of c (torque_law.h). Its context holds copies of *c and
+ * of *plan (NULL: none), c's plan then the copy. The law breaks at the
+ * plan's end, where the reference's third derivative jumps, unless c gives
+ * constant torques. With a plan, the output's reference is the plan's
+ * posture, and the reference state (posture, steering, nu and the torque
+ * that holds them) is the feedforward's at the plant's parameters p_plant
+ * with gains g, when that can be set up. The plant's dynamics, at the law's
+ * parameters, replace its own. Returns 0 or GSL_ENOMEM. */
+int ws_control_law(ws_torque_law *law, const ws_control *c, const ws_plan *plan,
+                   const double p_plant[], const ws_gains *g);
 
 #endif

@@ -2,6 +2,7 @@
 #include "control_posture.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_matrix.h>
@@ -151,20 +152,28 @@ int ws_posture_control_torque(const ws_posture_control *c, double t, const doubl
     return posture_torque(c, t, x, NULL, tau);
 }
 
-int ws_posture_control_torque_cb(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[])
+/* The law's context: the controller, its plan, and the feedforward at the
+ * plant's parameters for the reference state. */
+typedef struct posture_law {
+    ws_posture_control c, ff;
+    ws_posture_plan plan;
+} posture_law;
+
+static int law_torque(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[])
 {
-    return posture_torque(ctx, t, x, plant, tau);
+    const posture_law *l = ctx;
+    return posture_torque(&l->c, t, x, plant, tau);
 }
 
-double ws_posture_control_next_break(void *ctx, double t)
+static double law_next_break(void *ctx, double t)
 {
-    const ws_posture_control *c = ctx;
-    return t < c->plan->tf ? c->plan->tf : HUGE_VAL;
+    const posture_law *l = ctx;
+    return t < l->plan.tf ? l->plan.tf : HUGE_VAL;
 }
 
-int ws_posture_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[])
+static int law_reference_state(const void *ctx, double t, double x_star[], double tau_star[])
 {
-    const ws_posture_control *c = ctx;
+    const ws_posture_control *c = &((const posture_law *)ctx)->ff;
     const ws_model *m = c->model;
     ws_posture_ref ref;
     int i, status = ws_posture_plan_eval(c->plan, t, &ref);
@@ -177,4 +186,31 @@ int ws_posture_control_reference_state(const void *ctx, double t, double x_star[
     for (i = 0; i < m->nnu; i++)
         x_star[m->nq + i] = ref.nu[i];
     return ws_posture_control_torque(c, t, x_star, tau_star);
+}
+
+static void law_pose(void *ctx, double t, double pose[3])
+{
+    ws_posture_plan_reference(&((posture_law *)ctx)->plan, t, pose);
+}
+
+int ws_posture_control_law(ws_torque_law *law, const ws_posture_control *c,
+                           const ws_posture_plan *plan, const double p_plant[])
+{
+    static const ws_torque_law none = { 0 };
+    posture_law *l = malloc(sizeof *l);
+    *law = none;
+    if (!l)
+        return GSL_ENOMEM;
+    l->plan = *plan;
+    l->c = *c;
+    l->c.plan = &l->plan;
+    if (ws_posture_control_init(&l->ff, WS_CONTROL_FEEDFORWARD, c->model, p_plant, &l->plan,
+                                &c->gains) == 0)
+        law->reference_state = law_reference_state;
+    law->ctx = l;
+    law->torque = law_torque;
+    law->next_break = law_next_break;
+    law->reference_pose = law_pose;
+    law->free = free;
+    return 0;
 }

@@ -21,6 +21,7 @@
 
 #include "control.h"
 #include "plan_posture.h"
+#include "torque_law.h"
 #include "wheel_model.h"
 
 typedef struct ws_posture_gains {
@@ -59,16 +60,13 @@ int ws_posture_control_init(ws_posture_control *c, ws_control_kind kind, const w
  * GSL_EBADFUNC when a result is not finite. */
 int ws_posture_control_torque(const ws_posture_control *c, double t, const double x[], double tau[]);
 
-/* The reference state and feedforward torque at t (linearize.h's
- * ws_reference_state_fn): the planned posture, steering and nu into x_star,
- * and the torque that holds them; ctx is a feedforward ws_posture_control. */
-int ws_posture_control_reference_state(const void *ctx, double t, double x_star[], double tau_star[]);
-
-/* ws_posture_control_torque as the simulator's torque callback. */
-int ws_posture_control_torque_cb(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[]);
-
-/* The simulator's break callback (sim.h): the plan's end while t is before
- * it, HUGE_VAL after. ctx is a ws_posture_control. */
-double ws_posture_control_next_break(void *ctx, double t);
+/* The torque law of c (torque_law.h). Its context holds copies of *c and
+ * of *plan, c's plan then the copy. The law breaks at the plan's end; the
+ * output's reference is the plan's posture, and the reference state
+ * (posture, steering, nu and the torque that holds them) is the
+ * feedforward's at the plant's parameters p_plant, when that can be set up.
+ * Returns 0 or GSL_ENOMEM. */
+int ws_posture_control_law(ws_torque_law *law, const ws_posture_control *c,
+                           const ws_posture_plan *plan, const double p_plant[]);
 
 #endif

@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <gsl/gsl_errno.h>
 
 /* Split line (modified in place) at commas into at most max fields. Returns
  * the field count, or max + 1 when there are more. */
@@ -198,7 +199,7 @@ static long row_before(const ws_replay *r, double t)
     return lo;
 }
 
-double ws_replay_next_row(void *ctx, double t)
+static double next_row(void *ctx, double t)
 {
     const ws_replay *r = ctx;
     if (t >= r->t[r->nrow - 1])
@@ -208,7 +209,7 @@ double ws_replay_next_row(void *ctx, double t)
     return r->t[row_before(r, t) + 1];
 }
 
-int ws_replay_torque(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[])
+static int replay_torque(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[])
 {
     const ws_replay *r = ctx;
     long lo, hi = r->nrow - 1;
@@ -227,5 +228,29 @@ int ws_replay_torque(void *ctx, double t, const double x[], const ws_dynamics *p
         const double u = (t - r->t[lo]) / (r->t[hi] - r->t[lo]);
         tau[k] = r->hold ? a : a + (t < r->t[lo] ? 0.0 : u) * (b - a);
     }
+    return 0;
+}
+
+static void replay_free(void *ctx)
+{
+    ws_replay_free(ctx);
+    free(ctx);
+}
+
+int ws_replay_law(ws_torque_law *law, ws_replay *r)
+{
+    static const ws_torque_law none = { 0 };
+    static const ws_replay empty = { 0, 0, 0, NULL, NULL };
+    ws_replay *own = malloc(sizeof *own);
+    *law = none;
+    if (!own)
+        return GSL_ENOMEM;
+    *own = *r;
+    *r = empty;
+    law->ctx = own;
+    law->torque = replay_torque;
+    law->next_break = next_row;
+    law->hold_between_breaks = own->hold;
+    law->free = replay_free;
     return 0;
 }

@@ -14,6 +14,7 @@
 #include <stdio.h>
 
 #include "dynamics.h"
+#include "torque_law.h"
 #include "wheel_model.h"
 
 typedef struct ws_replay {
@@ -34,12 +35,11 @@ double ws_replay_end(const ws_replay *r);
 
 void ws_replay_free(ws_replay *r);
 
-/* The simulator's torque callback; ctx is a ws_replay. Always returns 0. */
-int ws_replay_torque(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[]);
-
-/* The simulator's break callback (sim.h): the first row's time after t,
- * where the torque jumps (held) or its slope does (linear); HUGE_VAL past
- * the last row. ctx is a ws_replay. */
-double ws_replay_next_row(void *ctx, double t);
+/* The torque law that replays *r (torque_law.h), taking over its arrays:
+ * *r then holds nothing to free. The law breaks at every row's time, where
+ * the torque jumps (held) or its slope does (linear), and is constant
+ * between them under the hold; it has no reference. Returns 0, or
+ * GSL_ENOMEM with *r unchanged. */
+int ws_replay_law(ws_torque_law *law, ws_replay *r);
 
 #endif

@@ -3,6 +3,7 @@
 #include "csv.h"
 
 #include <errno.h>
+#include <math.h>
 #include <unistd.h>
 
 #include <gsl/gsl_errno.h>
@@ -60,7 +61,8 @@ int ws_csv_ncolumns(const ws_model *m, int with_mu)
     return n;
 }
 
-int ws_csv_values(const ws_model *m, const double p[], const ws_sim_row *row, const double *mu, double v[])
+int ws_csv_values(const ws_model *m, const double p[], const ws_sim_row *row, const double *ref,
+                  const double *mu, double v[])
 {
     int i, n = 0;
     v[n++] = row->t;
@@ -72,7 +74,7 @@ int ws_csv_values(const ws_model *m, const double p[], const ws_sim_row *row, co
     for (i = 0; i < m->ntau; i++)
         v[n++] = row->tau[i];
     for (i = 0; i < 3; i++)
-        v[n++] = row->ref[i];
+        v[n++] = ref ? ref[i] : NAN;
     v[n++] = row->energy;
     v[n++] = ws_constraint_residual(m, p, row->x, row->qdot);
     if (mu)
@@ -178,11 +180,11 @@ static void spill(ws_csv_rows *w)
     }
 }
 
-int ws_csv_row(ws_csv_rows *w, const ws_model *m, const double p[], const ws_sim_row *row, const double *mu,
-               int flush)
+int ws_csv_row(ws_csv_rows *w, const ws_model *m, const double p[], const ws_sim_row *row,
+               const double *ref, const double *mu, int flush)
 {
     double v[ws_csv_ncolumns(m, mu != NULL)];
-    const int n = ws_csv_values(m, p, row, mu, v);
+    const int n = ws_csv_values(m, p, row, ref, mu, v);
     for (int i = 0; i < n; i++) {
         /* A number, its comma or newline, and the printer's stores past it. */
         if (WS_CSV_ROWS_BUF - w->n < WS_DOUBLE_BUF + 1)

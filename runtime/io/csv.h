@@ -27,9 +27,10 @@ typedef void ws_column_fn(void *ctx, const char *prefix, const char *name);
 void ws_csv_columns(const ws_model *m, int with_mu, ws_column_fn *column, void *ctx);
 int ws_csv_ncolumns(const ws_model *m, int with_mu);
 
-/* One row's values, in column order, into v[ws_csv_ncolumns]; mu as for
- * ws_csv_row. Returns their count. */
-int ws_csv_values(const ws_model *m, const double p[], const ws_sim_row *row, const double *mu, double v[]);
+/* One row's values, in column order, into v[ws_csv_ncolumns]; ref and mu
+ * as for ws_csv_row. Returns their count. */
+int ws_csv_values(const ws_model *m, const double p[], const ws_sim_row *row, const double *ref,
+                  const double *mu, double v[]);
 
 /* Write the header line. Returns 0, or GSL_EFAILED when the stream reports
  * a write error (errno says which). */
@@ -49,11 +50,12 @@ typedef struct ws_csv_rows {
 void ws_csv_rows_start(ws_csv_rows *w, FILE *out);
 
 /* Add one row, and write out what is held and fflush the stream if flush;
- * p[nparam] are the plant's parameters, mu[nwheel] is given when the
- * header has its columns (else NULL). Returns 0, or GSL_EFAILED once a
+ * p[nparam] are the plant's parameters, ref[3] the reference posture at the
+ * row's time (NULL: none, the columns are NaN), mu[nwheel] is given when
+ * the header has its columns (else NULL). Returns 0, or GSL_EFAILED once a
  * write has failed (errno says why). */
-int ws_csv_row(ws_csv_rows *w, const ws_model *m, const double p[], const ws_sim_row *row, const double *mu,
-               int flush);
+int ws_csv_row(ws_csv_rows *w, const ws_model *m, const double p[], const ws_sim_row *row,
+               const double *ref, const double *mu, int flush);
 
 /* Write out what is held and fflush the stream: at the end of a run, also
  * a failed one. Returns 0, or GSL_EFAILED if any write failed. */

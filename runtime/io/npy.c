@@ -91,12 +91,12 @@ int ws_npy_header(FILE *out, ws_npy *w, const ws_model *m, int with_mu)
 }
 
 int ws_npy_row(FILE *out, const ws_npy *w, const ws_model *m, const double p[], const ws_sim_row *row,
-               const double *mu)
+               const double *ref, const double *mu)
 {
     const int n = ws_csv_ncolumns(m, mu != NULL);
     double v[n];
     unsigned char rec[8 * n];
-    ws_csv_values(m, p, row, mu, v);
+    ws_csv_values(m, p, row, ref, mu, v);
     /* '<f8' whatever the host's byte order. */
     for (int i = 0; i < n; i++) {
         uint64_t u;

@@ -31,7 +31,7 @@ int ws_npy_header(FILE *out, ws_npy *w, const ws_model *m, int with_mu);
 /* Append one record; arguments as for ws_csv_row. Returns 0, or GSL_EFAILED
  * on a write error. */
 int ws_npy_row(FILE *out, const ws_npy *w, const ws_model *m, const double p[], const ws_sim_row *row,
-               const double *mu);
+               const double *ref, const double *mu);
 
 /* Flush the stream and rewrite the shape with the number of whole records
  * in the file (after a write error, those that reached it). Returns 0, or

@@ -316,9 +316,9 @@ static int jacobian(double t, const double y[], double *dfdy, double dfdt[], voi
 
 /* ---- output rows ------------------------------------------------------ */
 
-/* The row at (t, y), its reference columns when with_ref. */
+/* The row at (t, y). */
 static int sample(sim *s, double t, const double y[], double *dydt, double *tau,
-                  int with_ref, ws_sim_row *out)
+                  ws_sim_row *out)
 {
     const ws_sim_config *cfg = s->cfg;
     ws_sim_row row;
@@ -329,11 +329,6 @@ static int sample(sim *s, double t, const double y[], double *dydt, double *tau,
     row.x = y;
     row.qdot = dydt;
     row.tau = tau;
-    if (cfg->reference && with_ref) {
-        cfg->reference(cfg->reference_ctx, t, row.ref);
-    } else {
-        row.ref[0] = row.ref[1] = row.ref[2] = NAN;
-    }
     row.energy = s->m->kinetic_energy(y, cfg->p_plant);
     row.work = y[s->nx];
     *out = row;
@@ -343,7 +338,7 @@ static int sample(sim *s, double t, const double y[], double *dydt, double *tau,
 static int emit_probe(sim *s, double t, const double y[], double *dydt, double *tau)
 {
     ws_sim_row row;
-    int status = sample(s, t, y, dydt, tau, 1, &row);
+    int status = sample(s, t, y, dydt, tau, &row);
     if (!status)
         s->cfg->probe(s->cfg->row_ctx, &row);
     return status;
@@ -354,7 +349,7 @@ static const char row_failed[] = "writing an output row failed";
 static int emit_row(sim *s, double t, const double y[], double *dydt, double *tau)
 {
     ws_sim_row row;
-    int status = sample(s, t, y, dydt, tau, 1, &row);
+    int status = sample(s, t, y, dydt, tau, &row);
     if (status)
         return status;
     status = s->cfg->row(s->cfg->row_ctx, &row);
@@ -372,7 +367,7 @@ static int after_step(sim *s, double t0, double t, const double y[], double *dyd
     int i, status;
     if (!cfg->step && !cfg->saturated_time)
         return 0;
-    status = sample(s, t, y, dydt, tau, 0, &row);
+    status = sample(s, t, y, dydt, tau, &row);
     if (status)
         return status;
     if (cfg->saturated_time)

@@ -1,8 +1,7 @@
 /* sim.h: integrate a model under a torque law with GSL's odeiv2 driver.
  *
- * The integrator knows nothing of planners or controllers: the torque and
- * the reference columns come from callbacks (control.h and plan.h provide
- * them for their objects; wheelsim's --inputs replay provides another).
+ * The integrator knows nothing of planners or controllers: the torque comes
+ * from a callback (each torque law of torque_law.h provides one).
  *
  * The ODE state is [q; nu; W]: the model's state x = [q; nu] and the input
  * work W(t) = integral of tau . phi_dot_driven, integrated alongside so that
@@ -33,7 +32,6 @@ typedef struct ws_sim_row {
     const double *x;     /* nq + nnu: [q; nu] */
     const double *qdot;  /* nq: S nu */
     const double *tau;   /* ntau: the torque applied from t on */
-    double ref[3];       /* x_ref, y_ref, theta_ref; NaN without a plan */
     double energy;       /* kinetic energy T(t) */
     double work;         /* W(t) */
 } ws_sim_row;
@@ -49,10 +47,6 @@ typedef struct ws_sim_config {
      * value that is not finite. */
     int (*torque)(void *ctx, double t, const double x[], const ws_dynamics *plant, double tau[]);
     void *torque_ctx;
-    /* The reference posture (x, y, theta) at t for the output rows; NULL:
-     * the reference columns are NaN. */
-    void (*reference)(void *ctx, double t, double pose[3]);
-    void *reference_ctx;
         /* When not NULL, the first time after t at which the torque law or one
      * of its derivatives jumps (a plan's end, where the reference's third
      * derivative does; a logged input's next row), HUGE_VAL for none;
@@ -84,7 +78,7 @@ typedef struct ws_sim_config {
      * the run, and ws_sim_run returns that value. */
     int (*row)(void *ctx, const ws_sim_row *row);
     /* Called, when not NULL, after every accepted integration step with the
-     * state it reached (ref NaN, energy and work included): for figures that
+     * state it reached (energy and work included): for figures that
      * must not miss what happens between output rows, such as peaks. */
     void (*step)(void *ctx, const ws_sim_row *row);
     /* When not NULL, called once with the row at probe_time, in

@@ -59,7 +59,7 @@ static int keep_row(void *ctx, const ws_sim_row *row)
     memcpy(l->x, row->x, (size_t)l->n * sizeof(double));
     if (l->out) {
         const double t0 = now_s();
-        if (l->npy ? ws_npy_row(l->out, l->npy, l->m, l->p, row, NULL) : ws_csv_row(l->csv, l->m, l->p, row, NULL, 0))
+        if (l->npy ? ws_npy_row(l->out, l->npy, l->m, l->p, row, NULL, NULL) : ws_csv_row(l->csv, l->m, l->p, row, NULL, NULL, 0))
             return -1;
         l->write_s += now_s() - t0;
         l->rows++;
@@ -96,6 +96,7 @@ int main(int argc, char **argv)
     double p[MAXN], tau[MAXN], x0[MAXN], duration, tol, t0, wall, cold;
     ws_gains gains;
     ws_control ctl;
+    ws_torque_law law;
     ws_sim_config cfg;
     ws_sim_stats st;
     last_row last;
@@ -131,7 +132,8 @@ int main(int argc, char **argv)
 
     m->params_default(p);
     ws_gains_default(&gains);
-    if (ws_control_init(&ctl, WS_CONTROL_NONE, m, p, NULL, &gains, tau)) {
+    if (ws_control_init(&ctl, WS_CONTROL_NONE, m, p, NULL, &gains, tau) ||
+        ws_control_law(&law, &ctl, NULL, p, &gains)) {
         fprintf(stderr, "sim_bench: cannot set up constant torques for %s\n", m->name);
         return 1;
     }
@@ -162,10 +164,8 @@ int main(int argc, char **argv)
     memset(&cfg, 0, sizeof cfg);
     cfg.model = m;
     cfg.p_plant = p;
-    cfg.torque = ws_control_torque_cb;
-    cfg.torque_ctx = &ctl;
-    cfg.reference = NULL;
-    cfg.reference_ctx = NULL;
+    cfg.torque = law.torque;
+    cfg.torque_ctx = law.ctx;
     cfg.stepper = ws_sim_stepper("rk8pd");
     cfg.rtol = tol;
     cfg.atol = tol;
@@ -217,5 +217,6 @@ int main(int argc, char **argv)
             return 1;
         }
     }
+    ws_torque_law_free(&law);
     return 0;
 }
