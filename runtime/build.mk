@@ -2,8 +2,9 @@
 #
 # Provides to the other fragments:
 #   $(BUILD)/wheelsim   the simulator, linked with every model in models/
-#   WS_LIB_OBJS         the runtime's objects without main(), for unit tests
-#   WS_MAIN_OBJ         main() alone, to link a wheelsim with other models
+#   WS_LIB_OBJS         the runtime's objects without the CLI, for unit tests
+#   WS_MAIN_OBJ         the CLI's objects, main() among them, to link a wheelsim
+#                       with other models (they name the model registry)
 #   WS_LINE_OBJS        the number printer and line writer alone (line_buf.h)
 #   WS_LIBS             the libraries every link of runtime objects needs
 #   WS_PROGRAM_LIBS     the same for a wheelsim program (WS_MAIN_OBJ linked in)
@@ -15,12 +16,13 @@
 # basename, so basenames are unique across rooms.
 WS_ROOMS    := model sim plan control io cli
 WS_DIRS     := $(addprefix runtime/,$(WS_ROOMS))
-WS_SRCS     := $(filter-out runtime/cli/wheelsim.c,$(wildcard $(addsuffix /*.c,$(WS_DIRS))))
+WS_CLI_SRCS := $(wildcard runtime/cli/*.c)
+WS_SRCS     := $(filter-out $(WS_CLI_SRCS),$(wildcard $(addsuffix /*.c,$(WS_DIRS))))
 WS_CXX_SRCS := $(wildcard $(addsuffix /*.cc,$(WS_DIRS)))
 WS_LIB_OBJS := $(addprefix $(BUILD)/runtime/,$(notdir $(patsubst %.c,%.o,$(WS_SRCS)) $(patsubst %.cc,%.o,$(WS_CXX_SRCS))))
 vpath %.c  $(WS_DIRS)
 vpath %.cc $(WS_DIRS)
-WS_MAIN_OBJ := $(BUILD)/runtime/wheelsim.o
+WS_MAIN_OBJ := $(addprefix $(BUILD)/runtime/,$(notdir $(WS_CLI_SRCS:.c=.o)))
 WS_LINE_OBJS := $(BUILD)/runtime/line_buf.o $(BUILD)/runtime/shortest_double.o
 # GSL and libstdc++ are linked statically (Debian's -dev packages ship the
 # .a): resolving their symbols at every start was a good part of a short
