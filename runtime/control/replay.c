@@ -81,6 +81,49 @@ static int grow(ws_replay *r, long *cap)
 /* Upper bound on columns: more is not a log anyone wrote by hand or tool. */
 #define MAX_COLUMNS 4096
 
+/* The header, line 1: where t and each input are among its ncol columns. */
+static int read_header(const ws_model *m, char *line, char **field, int *ncol, int *col,
+                       char *err, size_t errlen)
+{
+    *ncol = split(line, field, MAX_COLUMNS);
+    if (*ncol > MAX_COLUMNS)
+        return ws_message(err, errlen, "line 1: more than %d columns", MAX_COLUMNS);
+    return find_columns(m, field, *ncol, col, err, errlen);
+}
+
+/* A row after the header, appended to *r (cap rows allocated). */
+static int read_row(ws_replay *r, const ws_model *m, char *line, long lineno, char **field,
+                    int ncol, const int *col, long *cap, char *err, size_t errlen)
+{
+    int n, k;
+    if (line[0] == '\0')
+        return ws_message(err, errlen, "line %ld: empty line", lineno);
+    n = split(line, field, ncol);
+    if (n != ncol)
+        return ws_message(err, errlen, "line %ld: %s%d fields, the header has %d", lineno,
+                          n > ncol ? "more than " : "", n > ncol ? ncol : n, ncol);
+    if (r->nrow == *cap && grow(r, cap))
+        return ws_message(err, errlen, "line %ld: out of memory", lineno);
+    for (k = 0; k <= m->ntau; k++) {
+        double v;
+        if (!finite_number(field[col[k]], &v))
+            return ws_message(err, errlen, "line %ld: column '%s': '%.40s' is not a finite number",
+                              lineno, k ? m->tau_names[k - 1] : "t", field[col[k]]);
+        if (k == 0)
+            r->t[r->nrow] = v;
+        else
+            r->tau[r->nrow * r->ntau + k - 1] = v;
+    }
+    if (r->nrow == 0 && r->t[0] != 0.0)
+        return ws_message(err, errlen, "line %ld: the first time is %.17g; the history must start "
+                          "at t = 0", lineno, r->t[0]);
+    if (r->nrow > 0 && !(r->t[r->nrow] > r->t[r->nrow - 1]))
+        return ws_message(err, errlen, "line %ld: t = %.17g does not increase (previous row %.17g)",
+                          lineno, r->t[r->nrow], r->t[r->nrow - 1]);
+    r->nrow++;
+    return 0;
+}
+
 int ws_replay_load(ws_replay *r, const ws_model *m, FILE *f, int hold, char *err, size_t errlen)
 {
     char *line = NULL, **field = NULL;
@@ -98,56 +141,11 @@ int ws_replay_load(ws_replay *r, const ws_model *m, FILE *f, int hold, char *err
         goto out;
     }
     while (getline(&line, &len, f) != -1) {
-        int n, k;
         lineno++;
         chomp(line);
-        if (lineno == 1) {
-            ncol = split(line, field, MAX_COLUMNS);
-            if (ncol > MAX_COLUMNS) {
-                ws_message(err, errlen, "line 1: more than %d columns", MAX_COLUMNS);
-                goto out;
-            }
-            if (find_columns(m, field, ncol, col, err, errlen))
-                goto out;
-            continue;
-        }
-        if (line[0] == '\0') {
-            ws_message(err, errlen, "line %ld: empty line", lineno);
+        if (lineno == 1 ? read_header(m, line, field, &ncol, col, err, errlen)
+                        : read_row(r, m, line, lineno, field, ncol, col, &cap, err, errlen))
             goto out;
-        }
-        n = split(line, field, ncol);
-        if (n != ncol) {
-            ws_message(err, errlen, "line %ld: %s%d fields, the header has %d", lineno,
-                 n > ncol ? "more than " : "", n > ncol ? ncol : n, ncol);
-            goto out;
-        }
-        if (r->nrow == cap && grow(r, &cap)) {
-            ws_message(err, errlen, "line %ld: out of memory", lineno);
-            goto out;
-        }
-        for (k = 0; k <= m->ntau; k++) {
-            double v;
-            if (!finite_number(field[col[k]], &v)) {
-                ws_message(err, errlen, "line %ld: column '%s': '%.40s' is not a finite number", lineno,
-                     k ? m->tau_names[k - 1] : "t", field[col[k]]);
-                goto out;
-            }
-            if (k == 0)
-                r->t[r->nrow] = v;
-            else
-                r->tau[r->nrow * r->ntau + k - 1] = v;
-        }
-        if (r->nrow == 0 && r->t[0] != 0.0) {
-            ws_message(err, errlen, "line %ld: the first time is %.17g; the history must start at t = 0",
-                 lineno, r->t[0]);
-            goto out;
-        }
-        if (r->nrow > 0 && !(r->t[r->nrow] > r->t[r->nrow - 1])) {
-            ws_message(err, errlen, "line %ld: t = %.17g does not increase (previous row %.17g)", lineno,
-                 r->t[r->nrow], r->t[r->nrow - 1]);
-            goto out;
-        }
-        r->nrow++;
     }
     if (ferror(f)) {
         ws_message(err, errlen, "read error: %s", strerror(errno ? errno : EIO));
