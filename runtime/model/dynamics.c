@@ -7,6 +7,8 @@
 #include <gsl/gsl_errno.h>
 
 #include "definite.h"
+#include "model_limits.h"
+#include "small_la.h"
 
 /* Whether a[n] and b[n] are the same bits: a NaN parameter matches itself
  * and -0 does not match 0. */
@@ -20,62 +22,15 @@ int ws_dynamics_at(const ws_dynamics *d, const ws_model *m, const double p[])
     return d && (d->p == p || same_bits(m->nparam, d->p, p));
 }
 
-/* E tau = y for square E (n x n), by LU with partial pivoting on a copy
- * (whose diagonal keeps the pivots' reciprocals). A pivot below 1e-12 of
- * E's largest entry leaves fewer than 4 digits in tau: numerically
- * singular, as definite.c judges H. */
+/* E tau = y for square E (n x n), on a copy of E: a pivot below the
+ * model's pivot tolerance leaves fewer than 4 digits in tau, numerically
+ * singular, as H is judged. */
 static inline int solve_square(int n, const double E[], const double y[], double tau[])
 {
-    double A[WS_DYN_MAX_NU * WS_DYN_MAX_NU], big = 0.0;
-    int i, j, k;
-    if (n == 2) {
-        /* Cramer's rule, the common case at a fraction of the cost. Its
-         * determinant is singular when lost in rounding: below 1e-12 of
-         * its terms' size. */
-        const double det = E[0] * E[3] - E[1] * E[2];
-        const double size = fabs(E[0] * E[3]) + fabs(E[1] * E[2]);
-        double inv;
-        if (!(fabs(det) > 1e-12 * size))
-            return GSL_ESING;
-        inv = 1.0 / det;
-        tau[0] = (E[3] * y[0] - E[1] * y[1]) * inv;
-        tau[1] = (E[0] * y[1] - E[2] * y[0]) * inv;
-        return 0;
-    }
+    double A[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
     memcpy(A, E, sizeof(double) * (size_t)(n * n));
     memcpy(tau, y, sizeof(double) * (size_t)n);
-    for (i = 0; i < n * n; i++)
-        if (fabs(A[i]) > big)
-            big = fabs(A[i]);
-    for (k = 0; k < n; k++) {
-        int piv = k;
-        for (i = k + 1; i < n; i++)
-            if (fabs(A[i * n + k]) > fabs(A[piv * n + k]))
-                piv = i;
-        if (!(fabs(A[piv * n + k]) > 1e-12 * big))
-            return GSL_ESING;
-        if (piv != k) {
-            double t;
-            for (j = 0; j < n; j++) {
-                t = A[k * n + j]; A[k * n + j] = A[piv * n + j]; A[piv * n + j] = t;
-            }
-            t = tau[k]; tau[k] = tau[piv]; tau[piv] = t;
-        }
-        A[k * n + k] = 1.0 / A[k * n + k];
-        for (i = k + 1; i < n; i++) {
-            const double f = A[i * n + k] * A[k * n + k];
-            for (j = k + 1; j < n; j++)
-                A[i * n + j] -= f * A[k * n + j];
-            tau[i] -= f * tau[k];
-        }
-    }
-    for (k = n - 1; k >= 0; k--) {
-        double s = tau[k];
-        for (j = k + 1; j < n; j++)
-            s -= A[k * n + j] * tau[j];
-        tau[k] = s * A[k * n + k];
-    }
-    return 0;
+    return ws_la_lu_solve(A, n, tau, WS_MODEL_PIVOT_TOL);
 }
 
 /* y = H a + h. */
@@ -126,12 +81,12 @@ static inline int computed_torque(int nnu, int ntau, const double H[], const dou
     ws_dynamics_gram(nnu, ntau, E, G);
     if (ws_definite_fails(G, nnu) >= 0)
         return GSL_ESING;
-    ws_definite_solve(G, nnu, y);
+    ws_la_ldl_solve(G, nnu, y);
     wide_torque(nnu, ntau, E, y, tau);
     return 0;
 }
 
-/* As in definite.c, the common sizes as constants so that the loops unroll. */
+/* As in small_la.c, the common sizes as constants so that the loops unroll. */
 int ws_computed_torque(int nnu, int ntau, const double H[], const double h[], const double E[],
                        const double a[], double tau[])
 {
@@ -182,7 +137,7 @@ static int spd_inverse(int n, const double H[], double H_inv[])
     for (i = 0; i < n; i++) {
         for (j = 0; j < n; j++)
             e[j] = j == i;
-        ws_definite_solve(F, n, e);
+        ws_la_ldl_solve(F, n, e);
         for (j = 0; j < n; j++)
             H_inv[j * n + i] = e[j];
     }
@@ -297,7 +252,7 @@ int ws_dynamics_nudot(const ws_model *m, const ws_dynamics *d, const double tau[
             b += d->E[i * nt + k] * tau[k];
         nudot[i] = b;
     }
-    ws_definite_solve(L, n, nudot);
+    ws_la_ldl_solve(L, n, nudot);
     return 0;
 }
 
