@@ -6,6 +6,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "plan.h"
+#include "small_la.h"
 #include "steer.h"
 
 /* The s-derivatives of sigma(s) and eta(s) (the velocities per unit ds/dt)
@@ -70,8 +71,8 @@ int ws_posture_eta(const ws_model *m, const double p[], const double q[], const 
 {
     const int dm = m->nnu - m->nsteer;
     double T[3 * WS_POSTURE_MAX_NU], nu[WS_POSTURE_MAX_NU], N[WS_POSTURE_MAX_NU * WS_POSTURE_MAX_NU];
-    double b[WS_POSTURE_MAX_NU], col[3], size = 0.0, res = 0.0, tw = 0.0;
-    int i, j, k;
+    double col[3], res = 0.0, tw = 0.0;
+    int i, j;
     /* T, 3 x delta_m: the twist of each unit eta (zeta moves no platform). */
     for (j = 0; j < m->nnu; j++)
         nu[j] = 0.0;
@@ -83,55 +84,14 @@ int ws_posture_eta(const ws_model *m, const double p[], const double q[], const 
             if (!isfinite(col[i]))
                 return GSL_ESING;
             T[i * dm + j] = col[i];
-            size += col[i] * col[i];
         }
     }
-    /* The normal equations T^T T eta = T^T twist, by Gaussian elimination
-     * with partial pivoting (delta_m <= 3): well conditioned wherever the
-     * rows are regular, which the residual check below confirms. */
-    for (j = 0; j < dm; j++) {
-        b[j] = 0.0;
-        for (i = 0; i < 3; i++)
-            b[j] += T[i * dm + j] * twist[i];
-        for (k = 0; k < dm; k++) {
-            N[j * dm + k] = 0.0;
-            for (i = 0; i < 3; i++)
-                N[j * dm + k] += T[i * dm + j] * T[i * dm + k];
-        }
-    }
-    for (j = 0; j < dm; j++) {
-        int piv = j;
-        for (k = j + 1; k < dm; k++)
-            if (fabs(N[k * dm + j]) > fabs(N[piv * dm + j]))
-                piv = k;
-        /* A pivot lost below 1e-10 of T's size: rows singular at this steering. */
-        if (!(fabs(N[piv * dm + j]) > 1e-10 * size))
-            return GSL_ESING;
-        if (piv != j) {
-            for (k = 0; k < dm; k++) {
-                const double t = N[j * dm + k];
-                N[j * dm + k] = N[piv * dm + k];
-                N[piv * dm + k] = t;
-            }
-            {
-                const double t = b[j];
-                b[j] = b[piv];
-                b[piv] = t;
-            }
-        }
-        for (i = j + 1; i < dm; i++) {
-            const double f = N[i * dm + j] / N[j * dm + j];
-            for (k = j; k < dm; k++)
-                N[i * dm + k] -= f * N[j * dm + k];
-            b[i] -= f * b[j];
-        }
-    }
-    for (j = dm - 1; j >= 0; j--) {
-        double acc = b[j];
-        for (k = j + 1; k < dm; k++)
-            acc -= N[j * dm + k] * eta[k];
-        eta[j] = acc / N[j * dm + j];
-    }
+    /* The least-squares eta of T eta = twist (delta_m <= 3): well
+     * conditioned wherever the rows are regular, which the residual check
+     * below confirms. A pivot of T^T T lost below 1e-10 of its largest
+     * diagonal entry: rows singular at this steering. */
+    if (ws_la_normal_solve(T, 3, dm, twist, 0.0, 1e-10, N, eta))
+        return GSL_ESING;
     /* The twist must be one the rows express: residual within rounding
      * (1e-9 of the twist; an admissible twist leaves ~1e-15). */
     for (i = 0; i < 3; i++) {

@@ -4,6 +4,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "small_la.h"
+
 #define WS_PI 3.14159265358979323846
 
 /* A wheel centre moving slower than this fraction of the twist's size
@@ -174,66 +176,18 @@ static void rows(const ws_steer *s, const double sigma[], const double tw[3], do
     }
 }
 
-/* Solve the n x n symmetric positive definite A d = b by Cholesky, A
- * overwritten. Returns WS_STEER_RANK when a pivot falls below RANK_TOL of
- * A's largest diagonal entry. */
-static int cholesky_solve(double A[], int n, const double b[], double d[])
-{
-    double big = 0.0;
-    int i, j, k;
-    for (i = 0; i < n; i++)
-        if (A[i * n + i] > big)
-            big = A[i * n + i];
-    if (!(big > 0.0))
-        return WS_STEER_RANK;
-    for (j = 0; j < n; j++) {
-        double piv = A[j * n + j];
-        for (k = 0; k < j; k++)
-            piv -= A[j * n + k] * A[j * n + k];
-        if (!(piv > RANK_TOL * big))
-            return WS_STEER_RANK;
-        A[j * n + j] = sqrt(piv);
-        for (i = j + 1; i < n; i++) {
-            double v = A[i * n + j];
-            for (k = 0; k < j; k++)
-                v -= A[i * n + k] * A[j * n + k];
-            A[i * n + j] = v / A[j * n + j];
-        }
-    }
-    for (i = 0; i < n; i++) {          /* L y = b */
-        double v = b[i];
-        for (k = 0; k < i; k++)
-            v -= A[i * n + k] * d[k];
-        d[i] = v / A[i * n + i];
-    }
-    for (i = n - 1; i >= 0; i--) {     /* L^T d = y */
-        double v = d[i];
-        for (k = i + 1; k < n; k++)
-            v -= A[k * n + i] * d[k];
-        d[i] = v / A[i * n + i];
-    }
-    return WS_STEER_OK;
-}
-
-/* The least-squares solution of J d = -r (J nrow x nsteer): the normal
- * equations J^T J d = -J^T r, with mu added to the diagonal. */
+/* The least-squares solution of J d = -r (J nrow x nsteer), with mu |d|^2
+ * added: WS_STEER_RANK where the normal matrix has a pivot below RANK_TOL
+ * of its largest diagonal entry. */
 static int least_squares(const ws_steer *s, const double J[], const double r[], double mu, double d[])
 {
-    double A[WS_STEER_MAX * WS_STEER_MAX], b[WS_STEER_MAX];
-    const int n = s->nsteer;
-    int i, j, k;
-    for (i = 0; i < n; i++) {
-        b[i] = 0.0;
-        for (k = 0; k < s->nrow; k++)
-            b[i] -= J[k * n + i] * r[k];
-        for (j = 0; j < n; j++) {
-            double v = 0.0;
-            for (k = 0; k < s->nrow; k++)
-                v += J[k * n + i] * J[k * n + j];
-            A[i * n + j] = v + (i == j ? mu : 0.0);
-        }
-    }
-    return cholesky_solve(A, n, b, d);
+    double A[WS_STEER_MAX * WS_STEER_MAX];
+    int i;
+    if (ws_la_normal_solve(J, s->nrow, s->nsteer, r, mu, RANK_TOL, A, d))
+        return WS_STEER_RANK;
+    for (i = 0; i < s->nsteer; i++)
+        d[i] = -d[i];
+    return WS_STEER_OK;
 }
 
 static double sum_sq(const double *r, int n)
