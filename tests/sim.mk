@@ -15,13 +15,12 @@ $(SIMT)/%.o: tests/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -c $< -o $@
 
-$(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o $(BUILD)/runtime/small_la.o
+$(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_control: $(SIMT)/test_control.o $(SIMT)/unicycle_model.o \
                       $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o $(BUILD)/runtime/control.o \
-                      $(BUILD)/runtime/dynamics.o $(BUILD)/runtime/definite.o $(BUILD)/runtime/small_la.o \
-                      $(TEST_MODEL_OBJS)
+                      $(BUILD)/runtime/dynamics.o $(BUILD)/runtime/definite.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_footprint: $(SIMT)/test_footprint.o $(SIMT)/unicycle_model.o $(BUILD)/runtime/footprint.o $(WS_LINE_OBJS)
@@ -81,8 +80,7 @@ TEST_BINS += $(SIMT)/test_sim_jacobian
 TESTS     += $(SIMT)/test_sim_jacobian
 
 # The steering solver on every steered model (models/ and tests/models/).
-$(SIMT)/test_steer: $(SIMT)/test_steer.o $(BUILD)/tests/model_check.o $(BUILD)/runtime/steer.o \
-                   $(BUILD)/runtime/small_la.o $(TEST_MODEL_OBJS)
+$(SIMT)/test_steer: $(SIMT)/test_steer.o $(BUILD)/tests/model_check.o $(BUILD)/runtime/steer.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_steer.o: tests/test_steer.c
@@ -95,7 +93,7 @@ TESTS     += $(SIMT)/test_steer
 # The (1,1) planner and controller on every car-like model of the registry.
 $(SIMT)/test_car: $(SIMT)/test_car.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o \
                   $(BUILD)/runtime/control.o $(BUILD)/runtime/dynamics.o $(BUILD)/runtime/definite.o \
-                  $(BUILD)/runtime/small_la.o $(TEST_MODEL_OBJS)
+                  $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 TEST_BINS += $(SIMT)/test_car
@@ -103,7 +101,7 @@ TESTS     += $(SIMT)/test_car
 
 # The shared evaluation of H, h and E and the solves on it, every model.
 $(SIMT)/test_dynamics: $(SIMT)/test_dynamics.o $(BUILD)/tests/model_check.o $(BUILD)/runtime/dynamics.o \
-                       $(BUILD)/runtime/definite.o $(BUILD)/runtime/small_la.o $(TEST_MODEL_OBJS)
+                       $(BUILD)/runtime/definite.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_dynamics.o: tests/test_dynamics.c

@@ -22,15 +22,13 @@ int ws_dynamics_at(const ws_dynamics *d, const ws_model *m, const double p[])
     return d && (d->p == p || same_bits(m->nparam, d->p, p));
 }
 
-/* E tau = y for square E (n x n), on a copy of E: a pivot below the
- * model's pivot tolerance leaves fewer than 4 digits in tau, numerically
- * singular, as H is judged. */
+/* E tau = y for square E (n x n): a pivot below the model's pivot
+ * tolerance leaves fewer than 4 digits in tau, numerically singular, as H
+ * is judged. */
 static inline int solve_square(int n, const double E[], const double y[], double tau[])
 {
-    double A[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
-    memcpy(A, E, sizeof(double) * (size_t)(n * n));
-    memcpy(tau, y, sizeof(double) * (size_t)n);
-    return ws_la_lu_solve(A, n, tau, WS_MODEL_PIVOT_TOL);
+    double work[WS_DYN_MAX_NU * WS_DYN_MAX_NU];
+    return ws_la_square_solve(n, E, y, tau, WS_MODEL_PIVOT_TOL, work);
 }
 
 /* y = H a + h. */
