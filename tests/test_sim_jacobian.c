@@ -55,7 +55,7 @@ static void affine_terms(const law *l, double t, const double x[], double T[])
     }
 }
 
-/* The closed loop, written out here independently of sim.c. */
+/* The closed loop, written out here independently of runtime/sim/. */
 static void closed_loop(const ws_model *m, const double p[], const law *l, double t, const double y[],
                         double f[])
 {
@@ -99,7 +99,7 @@ static int no_row(void *ctx, const ws_sim_row *row)
  *     quotient taken over the step actually made;
  *   - the rounding of the simulator's differences of the affine law: each tau_k
  *     is a sum of nx + 2 terms, off by (nx + 2) eps T_k, so its quotient over
- *     2 h_s (h_s = cbrt(eps) max(|v|, 1), see sim.c) by (nx + 2) eps T_k / h_s,
+ *     2 h_s (h_s = cbrt(eps) max(|v|, 1), see law_jacobian.c) by (nx + 2) eps T_k / h_s,
  *     which the Jacobian carries through |Jtau| (and |dphi| into the W row);
  *   - the rounding of the products Jx + Jtau dtau/dx: 1e-12 of their terms.
  * A wrong entry is off by its own relative error, far above this bound. */

@@ -10,7 +10,7 @@
 # at most its number of steps times that where the flow does not amplify
 # errors over the run (closed loop it contracts them; these open-loop runs
 # last a few seconds at speeds below 2 m/s), and the interpolant adds at
-# most one tolerance more (its estimate caps the steps; see runtime/sim/sim.c).
+# most one tolerance more (its estimate caps the steps; see runtime/sim/dense_output.c).
 # So two runs of n1 and n2 steps differ by at most (n1 + n2 + 1) times
 # atol + rtol * scale in each column, scale its largest magnitude over the
 # run (a column that passes through zero keeps its absolute scale). The

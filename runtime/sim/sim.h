@@ -12,7 +12,7 @@
  * step size is the tolerances' choice: the stepper steps past output times
  * and a row's state comes from a Hermite interpolant over the accepted
  * steps (dense.h), whose estimated error is held to the same tolerances
- * (see sim.c); with exact_output the run lands on every output time
+ * (see dense_output.c); with exact_output the run lands on every output time
  * instead. The run lands exactly on the final time and on the probe time.
  * With a control rate, the torque is computed at every multiple of 1/rate
  * and held (zero-order hold), and the driver restarts at each of those
@@ -114,7 +114,8 @@ const gsl_odeiv2_step_type *ws_sim_stepper(const char *name);
  * ws_sim_run refuses (GSL_EINVAL) a model without one. */
 int ws_sim_stepper_implicit(const gsl_odeiv2_step_type *type);
 
-/* The names ws_sim_stepper knows, as a phrase for messages ("a, b or c"). */
+/* The names ws_sim_stepper knows, as a phrase for messages ("a, b or c"),
+ * from the same table (written on the first call: not thread-safe then). */
 const char *ws_sim_stepper_list(void);
 
 /* Run the simulation from t = 0 to cfg->duration. Returns 0, or:
@@ -135,7 +136,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st);
  * (nq + nnu + 1 = ny entries): dfdy[ny x ny] row-major and dfdt[ny] of the
  * closed loop y' = f(t, y) that ws_sim_run integrates. The model part is
  * its rhs_jacobian; the torque law's derivatives are central differences
- * (see sim.c). With a control rate or hold_between_breaks the torque is
+ * (see law_jacobian.c). With a control rate or hold_between_breaks the torque is
  * the held sample tau_held[ntau] (ignored otherwise). Returns 0; GSL_EINVAL for a bad
  * configuration or a model without rhs_jacobian; GSL_ENOMEM; GSL_EBADFUNC
  * when the torque law fails or the result is not finite. */
