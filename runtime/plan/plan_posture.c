@@ -132,6 +132,50 @@ static int at_s(const ws_posture_plan *pl, double s, double sigma[], double eta[
     return ws_posture_eta(m, pl->p, q, w, eta);
 }
 
+/* The steering at grid point j, where the platform moves along w, solved
+ * from sigma (the previous point's; overwritten) into the grid. A wheel
+ * centre that (nearly) stops while the platform moves, a failed solve or a
+ * jump is a singularity of the plan: GSL_ESING, with why. */
+static int grid_steering(ws_posture_plan *pl, int j, const double w[3], double scale, double sigma[],
+                         const char **why)
+{
+    const ws_model *m = pl->m;
+    const ws_steer *st = &pl->steer;
+    const double platform = hypot(hypot(w[0], w[1]), w[2] * scale);
+    double prev[WS_POSTURE_MAX_NU];
+    int k, status;
+    for (k = 0; k < m->nsteer; k++)
+        prev[k] = sigma[k];
+    for (k = 0; k < m->nsteerable; k++) {
+        /* 1e-3 of the platform's motion: the steering rate, ~1/|u|,
+         * would be a thousand times the plan's turning rate. */
+        if (hypot(w[0] - w[2] * st->y[k], w[1] + w[2] * st->x[k]) <= 1e-3 * platform) {
+            pl->singular_wheel = st->wheel[k];
+            if (why)
+                *why = "the instantaneous centre of rotation crosses a steerable wheel's "
+                       "centre, where its steering is undefined";
+            return GSL_ESING;
+        }
+    }
+    status = ws_steer_solve(st, w, WS_STEER_NEAREST, sigma, &pl->singular_wheel);
+    if (status) {
+        if (why)
+            *why = ws_steer_status_text(status);
+        return GSL_ESING;
+    }
+    for (k = 0; k < m->nsteer; k++)
+        if (j > 0 && fabs(sigma[k] - prev[k]) > 0.25) {
+            pl->singular_wheel = -1;
+            if (why)
+                *why = "the steering turns by more than 0.25 rad within 1/512 of the "
+                       "plan: the path passes (nearly) through a steering singularity";
+            return GSL_ESING;
+        }
+    for (k = 0; k < m->nsteer; k++)
+        pl->sigma_grid[j * WS_POSTURE_MAX_NU + k] = sigma[k];
+    return 0;
+}
+
 int ws_posture_plan_init(ws_posture_plan *pl, const ws_model *m, const double p[],
                          const double from[3], const double to[3], double tf,
                          const double sigma0[], const char **why, double *where)
@@ -168,7 +212,7 @@ int ws_posture_plan_init(ws_posture_plan *pl, const ws_model *m, const double p[
      * rows cannot express is a singularity of the plan. */
     for (j = 0; j <= WS_POSTURE_NGRID; j++) {
         const double s = (double)j / WS_POSTURE_NGRID;
-        double w[3], q[WS_POSTURE_MAX_Q], eta[WS_POSTURE_MAX_NU], prev[WS_POSTURE_MAX_NU];
+        double w[3], q[WS_POSTURE_MAX_Q], eta[WS_POSTURE_MAX_NU];
         direction(pl, s, w);
         if (where)
             *where = j == 0 ? 0.0 : time_of(s, tf);   /* the grid point being checked */
@@ -176,38 +220,8 @@ int ws_posture_plan_init(ws_posture_plan *pl, const ws_model *m, const double p[
             /* No motion at all (from = to): the steering stays where it is. */
             for (k = 0; k < m->nsteer; k++)
                 pl->sigma_grid[j * WS_POSTURE_MAX_NU + k] = sigma[k];
-        } else if (m->nsteer > 0) {
-            const double platform = hypot(hypot(w[0], w[1]), w[2] * scale);
-            int status;
-            for (k = 0; k < m->nsteer; k++)
-                prev[k] = sigma[k];
-            for (k = 0; k < m->nsteerable; k++) {
-                /* 1e-3 of the platform's motion: the steering rate, ~1/|u|,
-                 * would be a thousand times the plan's turning rate. */
-                if (hypot(w[0] - w[2] * st->y[k], w[1] + w[2] * st->x[k]) <= 1e-3 * platform) {
-                    pl->singular_wheel = st->wheel[k];
-                    if (why)
-                        *why = "the instantaneous centre of rotation crosses a steerable wheel's "
-                               "centre, where its steering is undefined";
-                    return GSL_ESING;
-                }
-            }
-            status = ws_steer_solve(st, w, WS_STEER_NEAREST, sigma, &pl->singular_wheel);
-            if (status) {
-                if (why)
-                    *why = ws_steer_status_text(status);
-                return GSL_ESING;
-            }
-            for (k = 0; k < m->nsteer; k++)
-                if (j > 0 && fabs(sigma[k] - prev[k]) > 0.25) {
-                    pl->singular_wheel = -1;
-                    if (why)
-                        *why = "the steering turns by more than 0.25 rad within 1/512 of the "
-                               "plan: the path passes (nearly) through a steering singularity";
-                    return GSL_ESING;
-                }
-            for (k = 0; k < m->nsteer; k++)
-                pl->sigma_grid[j * WS_POSTURE_MAX_NU + k] = sigma[k];
+        } else if (m->nsteer > 0 && grid_steering(pl, j, w, scale, sigma, why)) {
+            return GSL_ESING;
         }
         if (hypot(hypot(w[0], w[1]), w[2]) == 0.0)
             continue;   /* no motion at all: nothing to express */
