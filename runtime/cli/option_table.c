@@ -140,8 +140,11 @@ static int duration(const ws_option_given *g)
 static int stepper(const ws_option_given *g)
 {
     const gsl_odeiv2_step_type *type = ws_sim_stepper(g->val);
-    if (!type)
-        return ws_message(g->err, g->errlen, "--stepper %s: expected %s", g->val, ws_sim_stepper_list());
+    if (!type) {
+        char names[160];
+        ws_sim_stepper_list(names, sizeof names);
+        return ws_message(g->err, g->errlen, "--stepper %s: expected %s", g->val, names);
+    }
     *(const gsl_odeiv2_step_type **)g->at = type;
     g->o->stepper_name = g->val;
     return 0;
@@ -250,8 +253,7 @@ const ws_option ws_option_table[] = {
     { "--path-gain", NULL, "K", positive, AT(run.path_gain),
       "gain of the cubic path (m; default the start-goal distance)" },
     { "--stepper", NULL, "NAME", stepper, AT(stepper),
-      "rk8pd (default), rkf45, rkck, rk4, msadams, or the implicit\n"
-      "msbdf, rk4imp and bsimp (with the model's rhs_jacobian)" },
+      WS_STEPPER_HELP },
     { "--rtol", NULL, "R", rtol, AT(rtol), NULL },
     { "--atol", NULL, "A", positive, AT(atol), "integration tolerances (default 1e-10, 1e-12)" },
     { "--mu", NULL, "MU", positive, AT(mu),

@@ -33,6 +33,10 @@ typedef struct ws_option {
     const char *help;
 } ws_option;
 
+/* The help text that stands for the list of steppers, written from their
+ * table (sim.h) when --help is. */
+#define WS_STEPPER_HELP "%STEPPERS%"
+
 extern const ws_option ws_option_table[];
 extern const size_t ws_option_count;
 

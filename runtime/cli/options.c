@@ -36,8 +36,30 @@ static void append(char *buf, size_t n, size_t *len, const char *s, size_t k)
     *len += k;
 }
 
+/* --stepper's help from the steppers' table: the explicit ones, the default
+ * first, then the implicit ones, which need the model's rhs_jacobian. */
+static const char *stepper_help(char *buf, size_t n)
+{
+    const char *name;
+    size_t i, len = 0, nimplicit = 0, seen = 0;
+    int implicit;
+    for (i = 0; ws_sim_stepper_name(i, &implicit); i++)
+        nimplicit += implicit != 0;
+    for (i = 0; (name = ws_sim_stepper_name(i, &implicit)) != NULL; i++) {
+        const char *sep = i == 0 ? "" : !implicit ? ", " : seen == 0 ? ", or the implicit\n"
+                          : seen + 1 < nimplicit ? ", " : " and ";
+        len += (size_t)snprintf(buf + (len < n ? len : n), len < n ? n - len : 0, "%s%s%s", sep, name,
+                                i == 0 ? " (default)" : "");
+        seen += implicit != 0;
+    }
+    if (nimplicit > 0)
+        snprintf(buf + (len < n ? len : n), len < n ? n - len : 0, " (with the model's rhs_jacobian)");
+    return buf;
+}
+
 size_t ws_options_usage(char *buf, size_t n)
 {
+    char steppers[256];
     char synopsis[96] = "", lead[128];
     size_t len = 0, k;
     if (n > 0)
@@ -45,7 +67,8 @@ size_t ws_options_usage(char *buf, size_t n)
     append(buf, n, &len, usage_head, strlen(usage_head));
     for (k = 0; k < ws_option_count; k++) {
         const ws_option *o = &ws_option_table[k];
-        const char *line = o->help;
+        const char *line = o->help && !strcmp(o->help, WS_STEPPER_HELP)
+                               ? stepper_help(steppers, sizeof steppers) : o->help;
         const size_t used = strlen(synopsis);
         snprintf(synopsis + used, sizeof synopsis - used, "%s%s%s%s%s%s", used ? " " : "",
                  o->alias ? o->alias : "", o->alias ? ", " : "", o->name, o->value ? " " : "",

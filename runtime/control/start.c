@@ -7,11 +7,8 @@
 
 #include "definite.h"
 #include "message.h"
+#include "model_limits.h"
 #include "plan.h"
-
-/* The largest magnitude wheelgen accepts for a model quantity: beyond it no
- * physical quantity in SI units, and the equations' conditioning is lost. */
-#define ABSURD 1e12
 
 /* Every bound wheelgen checked at the defaults, at p. Returns 0, or -1 with
  * the failing quantity in err, after the prefix `what`. */
@@ -21,9 +18,9 @@ static int within_bounds(const ws_model *m, const double p[], const char *what,
     double *v;
     int k;
     for (k = 0; k < m->nparam; k++)
-        if (!(fabs(p[k]) <= ABSURD))
+        if (!(fabs(p[k]) <= WS_MODEL_ABSURD))
             return ws_message(err, errlen, "%s: parameter %s = %g is absurd (beyond %g)", what,
-                        m->param_names[k], p[k], ABSURD);
+                        m->param_names[k], p[k], WS_MODEL_ABSURD);
     v = malloc(sizeof(double) * (size_t)(m->ncheck > 0 ? m->ncheck : 1));
     if (!v)
         return ws_message(err, errlen, "out of memory");
@@ -31,7 +28,7 @@ static int within_bounds(const ws_model *m, const double p[], const char *what,
     for (k = 0; k < m->ncheck; k++) {
         const int b = m->check_bound[k];
         const char *need = NULL;
-        if (!(fabs(v[k]) <= ABSURD))
+        if (!(fabs(v[k]) <= WS_MODEL_ABSURD))
             need = "must be finite and at most 1e12 in size";
         else if (b == 1 && !(v[k] > 0.0))
             need = "must be positive";

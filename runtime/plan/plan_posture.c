@@ -6,6 +6,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "plan.h"
+#include "small_la.h"
 #include "steer.h"
 
 /* The s-derivatives of sigma(s) and eta(s) (the velocities per unit ds/dt)
@@ -70,8 +71,8 @@ int ws_posture_eta(const ws_model *m, const double p[], const double q[], const 
 {
     const int dm = m->nnu - m->nsteer;
     double T[3 * WS_POSTURE_MAX_NU], nu[WS_POSTURE_MAX_NU], N[WS_POSTURE_MAX_NU * WS_POSTURE_MAX_NU];
-    double b[WS_POSTURE_MAX_NU], col[3], size = 0.0, res = 0.0, tw = 0.0;
-    int i, j, k;
+    double col[3], res = 0.0, tw = 0.0;
+    int i, j;
     /* T, 3 x delta_m: the twist of each unit eta (zeta moves no platform). */
     for (j = 0; j < m->nnu; j++)
         nu[j] = 0.0;
@@ -83,55 +84,14 @@ int ws_posture_eta(const ws_model *m, const double p[], const double q[], const 
             if (!isfinite(col[i]))
                 return GSL_ESING;
             T[i * dm + j] = col[i];
-            size += col[i] * col[i];
         }
     }
-    /* The normal equations T^T T eta = T^T twist, by Gaussian elimination
-     * with partial pivoting (delta_m <= 3): well conditioned wherever the
-     * rows are regular, which the residual check below confirms. */
-    for (j = 0; j < dm; j++) {
-        b[j] = 0.0;
-        for (i = 0; i < 3; i++)
-            b[j] += T[i * dm + j] * twist[i];
-        for (k = 0; k < dm; k++) {
-            N[j * dm + k] = 0.0;
-            for (i = 0; i < 3; i++)
-                N[j * dm + k] += T[i * dm + j] * T[i * dm + k];
-        }
-    }
-    for (j = 0; j < dm; j++) {
-        int piv = j;
-        for (k = j + 1; k < dm; k++)
-            if (fabs(N[k * dm + j]) > fabs(N[piv * dm + j]))
-                piv = k;
-        /* A pivot lost below 1e-10 of T's size: rows singular at this steering. */
-        if (!(fabs(N[piv * dm + j]) > 1e-10 * size))
-            return GSL_ESING;
-        if (piv != j) {
-            for (k = 0; k < dm; k++) {
-                const double t = N[j * dm + k];
-                N[j * dm + k] = N[piv * dm + k];
-                N[piv * dm + k] = t;
-            }
-            {
-                const double t = b[j];
-                b[j] = b[piv];
-                b[piv] = t;
-            }
-        }
-        for (i = j + 1; i < dm; i++) {
-            const double f = N[i * dm + j] / N[j * dm + j];
-            for (k = j; k < dm; k++)
-                N[i * dm + k] -= f * N[j * dm + k];
-            b[i] -= f * b[j];
-        }
-    }
-    for (j = dm - 1; j >= 0; j--) {
-        double acc = b[j];
-        for (k = j + 1; k < dm; k++)
-            acc -= N[j * dm + k] * eta[k];
-        eta[j] = acc / N[j * dm + j];
-    }
+    /* The least-squares eta of T eta = twist (delta_m <= 3): well
+     * conditioned wherever the rows are regular, which the residual check
+     * below confirms. A pivot of T^T T lost below 1e-10 of its largest
+     * diagonal entry: rows singular at this steering. */
+    if (ws_la_normal_solve(T, 3, dm, twist, 0.0, 1e-10, N, eta))
+        return GSL_ESING;
     /* The twist must be one the rows express: residual within rounding
      * (1e-9 of the twist; an admissible twist leaves ~1e-15). */
     for (i = 0; i < 3; i++) {
@@ -172,6 +132,50 @@ static int at_s(const ws_posture_plan *pl, double s, double sigma[], double eta[
     return ws_posture_eta(m, pl->p, q, w, eta);
 }
 
+/* The steering at grid point j, where the platform moves along w, solved
+ * from sigma (the previous point's; overwritten) into the grid. A wheel
+ * centre that (nearly) stops while the platform moves, a failed solve or a
+ * jump is a singularity of the plan: GSL_ESING, with why. */
+static int grid_steering(ws_posture_plan *pl, int j, const double w[3], double scale, double sigma[],
+                         const char **why)
+{
+    const ws_model *m = pl->m;
+    const ws_steer *st = &pl->steer;
+    const double platform = hypot(hypot(w[0], w[1]), w[2] * scale);
+    double prev[WS_POSTURE_MAX_NU];
+    int k, status;
+    for (k = 0; k < m->nsteer; k++)
+        prev[k] = sigma[k];
+    for (k = 0; k < m->nsteerable; k++) {
+        /* 1e-3 of the platform's motion: the steering rate, ~1/|u|,
+         * would be a thousand times the plan's turning rate. */
+        if (hypot(w[0] - w[2] * st->y[k], w[1] + w[2] * st->x[k]) <= 1e-3 * platform) {
+            pl->singular_wheel = st->wheel[k];
+            if (why)
+                *why = "the instantaneous centre of rotation crosses a steerable wheel's "
+                       "centre, where its steering is undefined";
+            return GSL_ESING;
+        }
+    }
+    status = ws_steer_solve(st, w, WS_STEER_NEAREST, sigma, &pl->singular_wheel);
+    if (status) {
+        if (why)
+            *why = ws_steer_status_text(status);
+        return GSL_ESING;
+    }
+    for (k = 0; k < m->nsteer; k++)
+        if (j > 0 && fabs(sigma[k] - prev[k]) > 0.25) {
+            pl->singular_wheel = -1;
+            if (why)
+                *why = "the steering turns by more than 0.25 rad within 1/512 of the "
+                       "plan: the path passes (nearly) through a steering singularity";
+            return GSL_ESING;
+        }
+    for (k = 0; k < m->nsteer; k++)
+        pl->sigma_grid[j * WS_POSTURE_MAX_NU + k] = sigma[k];
+    return 0;
+}
+
 int ws_posture_plan_init(ws_posture_plan *pl, const ws_model *m, const double p[],
                          const double from[3], const double to[3], double tf,
                          const double sigma0[], const char **why, double *where)
@@ -208,7 +212,7 @@ int ws_posture_plan_init(ws_posture_plan *pl, const ws_model *m, const double p[
      * rows cannot express is a singularity of the plan. */
     for (j = 0; j <= WS_POSTURE_NGRID; j++) {
         const double s = (double)j / WS_POSTURE_NGRID;
-        double w[3], q[WS_POSTURE_MAX_Q], eta[WS_POSTURE_MAX_NU], prev[WS_POSTURE_MAX_NU];
+        double w[3], q[WS_POSTURE_MAX_Q], eta[WS_POSTURE_MAX_NU];
         direction(pl, s, w);
         if (where)
             *where = j == 0 ? 0.0 : time_of(s, tf);   /* the grid point being checked */
@@ -216,38 +220,8 @@ int ws_posture_plan_init(ws_posture_plan *pl, const ws_model *m, const double p[
             /* No motion at all (from = to): the steering stays where it is. */
             for (k = 0; k < m->nsteer; k++)
                 pl->sigma_grid[j * WS_POSTURE_MAX_NU + k] = sigma[k];
-        } else if (m->nsteer > 0) {
-            const double platform = hypot(hypot(w[0], w[1]), w[2] * scale);
-            int status;
-            for (k = 0; k < m->nsteer; k++)
-                prev[k] = sigma[k];
-            for (k = 0; k < m->nsteerable; k++) {
-                /* 1e-3 of the platform's motion: the steering rate, ~1/|u|,
-                 * would be a thousand times the plan's turning rate. */
-                if (hypot(w[0] - w[2] * st->y[k], w[1] + w[2] * st->x[k]) <= 1e-3 * platform) {
-                    pl->singular_wheel = st->wheel[k];
-                    if (why)
-                        *why = "the instantaneous centre of rotation crosses a steerable wheel's "
-                               "centre, where its steering is undefined";
-                    return GSL_ESING;
-                }
-            }
-            status = ws_steer_solve(st, w, WS_STEER_NEAREST, sigma, &pl->singular_wheel);
-            if (status) {
-                if (why)
-                    *why = ws_steer_status_text(status);
-                return GSL_ESING;
-            }
-            for (k = 0; k < m->nsteer; k++)
-                if (j > 0 && fabs(sigma[k] - prev[k]) > 0.25) {
-                    pl->singular_wheel = -1;
-                    if (why)
-                        *why = "the steering turns by more than 0.25 rad within 1/512 of the "
-                               "plan: the path passes (nearly) through a steering singularity";
-                    return GSL_ESING;
-                }
-            for (k = 0; k < m->nsteer; k++)
-                pl->sigma_grid[j * WS_POSTURE_MAX_NU + k] = sigma[k];
+        } else if (m->nsteer > 0 && grid_steering(pl, j, w, scale, sigma, why)) {
+            return GSL_ESING;
         }
         if (hypot(hypot(w[0], w[1]), w[2]) == 0.0)
             continue;   /* no motion at all: nothing to express */

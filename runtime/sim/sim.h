@@ -11,7 +11,7 @@
  * step size is the tolerances' choice: the stepper steps past output times
  * and a row's state comes from a Hermite interpolant over the accepted
  * steps (dense.h), whose estimated error is held to the same tolerances
- * (see sim.c); with exact_output the run lands on every output time
+ * (see dense_output.c); with exact_output the run lands on every output time
  * instead. The run lands exactly on the final time and on the probe time.
  * With a control rate, the torque is computed at every multiple of 1/rate
  * and held (zero-order hold), and the driver restarts at each of those
@@ -108,8 +108,13 @@ const gsl_odeiv2_step_type *ws_sim_stepper(const char *name);
  * ws_sim_run refuses (GSL_EINVAL) a model without one. */
 int ws_sim_stepper_implicit(const gsl_odeiv2_step_type *type);
 
-/* The names ws_sim_stepper knows, as a phrase for messages ("a, b or c"). */
-const char *ws_sim_stepper_list(void);
+/* The i-th stepper ws_sim_stepper knows (0: the default), with whether it
+ * is implicit when implicit is not NULL; NULL past the last. */
+const char *ws_sim_stepper_name(size_t i, int *implicit);
+
+/* Their names as a phrase for messages ("a, b or c") into buf[n], cut to
+ * fit as snprintf does; returns the phrase's whole length. */
+size_t ws_sim_stepper_list(char *buf, size_t n);
 
 /* Run the simulation from t = 0 to cfg->duration. Returns 0, or:
  *   GSL_EINVAL    a bad configuration (non-positive time, tolerance, ...)
@@ -129,7 +134,7 @@ int ws_sim_run(const ws_sim_config *cfg, ws_sim_stats *st);
  * (nq + nnu + 1 = ny entries): dfdy[ny x ny] row-major and dfdt[ny] of the
  * closed loop y' = f(t, y) that ws_sim_run integrates. The model part is
  * its rhs_jacobian; the torque law's derivatives are central differences
- * (see sim.c). With a control rate or hold_between_breaks the torque is
+ * (see law_jacobian.c). With a control rate or hold_between_breaks the torque is
  * the held sample tau_held[ntau] (ignored otherwise). Returns 0; GSL_EINVAL for a bad
  * configuration or a model without rhs_jacobian; GSL_ENOMEM; GSL_EBADFUNC
  * when the torque law fails or the result is not finite. */
