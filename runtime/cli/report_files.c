@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "carve.h"
+
 /* Whether path can be opened for writing, checked before --out truncates
  * anything; a file created by the check is removed again. errno says why not. */
 static int writable(const char *path)
@@ -28,26 +30,15 @@ static int writable(const char *path)
  * tau (ntau), A (nx^2), B (nx ntau). */
 static int arrays(ws_report *r, const ws_model *m)
 {
-    const int nx = m->nq + m->nnu;
+    const size_t nx = (size_t)(m->nq + m->nnu), nt = (size_t)m->ntau;
     ws_linear *l[2] = { &r->row_lin, &r->probe_lin };
-    double *d;
-    int k;
-    r->mem = calloc((size_t)(3 * m->ntau + m->nwheel + 2 * (nx + 1) * (nx + m->ntau)), sizeof(double));
-    if (!r->mem)
-        return -1;
-    r->peak_speed = r->mem;
-    r->peak_tau = r->peak_speed + m->ntau;
-    r->saturated = r->peak_tau + m->ntau;
-    r->mu = r->saturated + m->ntau;
-    d = r->mu + m->nwheel;
-    for (k = 0; k < 2; k++) {
-        l[k]->x = d;
-        l[k]->tau = d + nx;
-        l[k]->A = l[k]->tau + m->ntau;
-        l[k]->B = l[k]->A + nx * nx;
-        d = l[k]->B + nx * m->ntau;
-    }
-    return 0;
+    const ws_part parts[] = {
+        { &r->peak_speed, nt }, { &r->peak_tau, nt }, { &r->saturated, nt }, { &r->mu, (size_t)m->nwheel },
+        { &l[0]->x, nx }, { &l[0]->tau, nt }, { &l[0]->A, nx * nx }, { &l[0]->B, nx * nt },
+        { &l[1]->x, nx }, { &l[1]->tau, nt }, { &l[1]->A, nx * nx }, { &l[1]->B, nx * nt },
+    };
+    r->mem = ws_carve(parts, sizeof parts / sizeof parts[0]);
+    return r->mem ? 0 : -1;
 }
 
 /* What must hold before --out is opened, so that a refused run truncates

@@ -12,6 +12,7 @@
 #include "describe.h"
 #include "options.h"
 #include "report.h"
+#include "carve.h"
 #include "select.h"
 #include "sim.h"
 #include "summary.h"
@@ -24,17 +25,11 @@ typedef struct arrays {
 
 static int arrays_alloc(arrays *a, const ws_model *m)
 {
-    const int nx = m->nq + m->nnu;
-    a->mem = calloc((size_t)(2 * m->nparam + 2 * m->ntau + 2 * nx), sizeof(double));
-    if (!a->mem)
-        return -1;
-    a->p_ctrl = a->mem;
-    a->p_plant = a->p_ctrl + m->nparam;
-    a->torque = a->p_plant + m->nparam;
-    a->limit = a->torque + m->ntau;
-    a->init = a->limit + m->ntau;
-    a->x0 = a->init + nx;
-    return 0;
+    const size_t nx = (size_t)(m->nq + m->nnu), np = (size_t)m->nparam, nt = (size_t)m->ntau;
+    const ws_part parts[] = { { &a->p_ctrl, np }, { &a->p_plant, np }, { &a->torque, nt },
+                              { &a->limit, nt },  { &a->init, nx },    { &a->x0, nx } };
+    a->mem = ws_carve(parts, sizeof parts / sizeof parts[0]);
+    return a->mem ? 0 : -1;
 }
 
 /* The simulator's configuration for the selected law and the options. */
