@@ -66,6 +66,27 @@ const char *pair(int k)
     return fmt::detail::digits2(static_cast<size_t>(k));
 }
 
+// Exponent notation as printf writes it: d[.ddd]e(+|-)XX[X], from the first
+// digit c0 and the other n - 1 in r; the mantissa ends by 18 characters past
+// p, the exponent by 23. Returns the end.
+char *exponent_form(char *p, char c0, u128 r, int n, int x)
+{
+    p[0] = c0;
+    p[1] = '.';
+    store16(p + 2, r);
+    p += n > 1 ? n + 1 : 1;
+    *p++ = 'e';
+    *p++ = x < 0 ? '-' : '+';
+    const int ax = x < 0 ? -x : x;
+    if (ax >= 100) {
+        *p++ = static_cast<char>('0' + ax / 100);
+        std::memcpy(p, pair(ax % 100), 2);
+    } else {
+        std::memcpy(p, pair(ax), 2);
+    }
+    return p + 2;
+}
+
 }  // namespace
 
 extern "C" int ws_format_double(double v, char *buf)
@@ -132,20 +153,5 @@ extern "C" int ws_format_double(double v, char *buf)
         return static_cast<int>(p + n + 1 - buf);
     }
 
-    // Exponent notation as printf writes it: d[.ddd]e(+|-)XX[X]; the
-    // mantissa ends by 18, the exponent by 23.
-    p[0] = c0;
-    p[1] = '.';
-    store16(p + 2, r);
-    p += n > 1 ? n + 1 : 1;
-    *p++ = 'e';
-    *p++ = x < 0 ? '-' : '+';
-    const int ax = x < 0 ? -x : x;
-    if (ax >= 100) {
-        *p++ = static_cast<char>('0' + ax / 100);
-        std::memcpy(p, pair(ax % 100), 2);
-    } else {
-        std::memcpy(p, pair(ax), 2);
-    }
-    return static_cast<int>(p + 2 - buf);
+    return static_cast<int>(exponent_form(p, c0, r, n, x) - buf);
 }
