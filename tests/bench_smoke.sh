@@ -6,10 +6,18 @@
 # The run itself fails, and so this test, when the SymPy derivation misses a
 # closed form at the trailing castor or disagrees with the generated H, h, E or rhs.
 set -eu
-BUILD=${BUILD:-build}
-export BUILD
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# scripts/bench/run works in $BUILD/bench: here a build folder of its own,
+# holding links to the binaries it runs (tests/bench.mk's BENCH_BINS), so
+# that nothing is written into the suite's build folder.
+top=$(pwd)
+for b in wheelgen tests/sim/wheelsim_all peer/simbody_hilare bench/sim_bench; do
+    mkdir -p "$tmp/build/$(dirname "$b")"
+    ln -s "$top/${BUILD:-build}/$b" "$tmp/build/$b"
+done
+BUILD=$tmp/build
+export BUILD
 
 if ! scripts/bench/run --smoke --no-build --out "$tmp/results.md" >"$tmp/table" 2>"$tmp/log"; then
     cat "$tmp/log"

@@ -5,9 +5,8 @@
 # is installed; the float builds do no double arithmetic (-Wdouble-promotion).
 set -u
 cd "$(dirname "$0")/.." || exit 1
-BUILD=${BUILD:-build}
-out=$BUILD/firmware-example
-mkdir -p "$out" || exit 1
+out=$(mktemp -d) || exit 1
+trap 'rm -rf "$out"' EXIT INT TERM
 
 awk '/<!-- firmware-example -->/ { armed = 1; next }
      armed && /^```c$/ { inside = 1; next }

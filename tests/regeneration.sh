@@ -3,7 +3,8 @@
 #  1. generating gives files equal to the committed generated/;
 #  2. so does generating again from another working directory under
 #     LC_ALL=de_DE.UTF-8 (a decimal comma must not creep into printed numbers);
-#  3. make check-generated passes on generated/ and fails on a stale copy;
+#  3. make check-generated passes on generated/ and fails on a stale copy
+#     (on one model: 1 compares them all);
 #  4. a write that fails after the first file leaves the folder as it was;
 #  5. --bake adds <name>_baked.h/.c for every model (generated/ holds them),
 #     and refuses in one line what makes no sense: --bake twice, or a model
@@ -34,17 +35,29 @@ else
     echo "FAIL: locale de_DE.UTF-8 is missing (scripts/deps generates it)"; failed=$((failed + 1))
 fi
 
-make -s check-generated BUILD="$BUILD" GENERATED_DIR=generated >/dev/null 2>&1
-check $? "make check-generated passes on generated/"
+# make check-generated itself, on one model: the one whose generated .c is
+# smallest, quickest to derive (MODELS on make's command line); the first
+# check above has compared every model's files already. It runs with a build
+# folder of its own, holding only a link to this build's wheelgen (-o: never
+# remade here), so that it writes nothing into $BUILD while other tests read it.
+one=$(basename "$(ls -S $(ls generated/*.c | grep -v -e '_model\.c$' -e '_baked\.c$') | tail -n 1)" .c)
+mkdir "$tmp/build" "$tmp/one"
+ln -s "$gen" "$tmp/build/wheelgen"
+cp generated/"$one".* generated/"$one"_baked.* generated/"$one"_model.c "$tmp/one/"
+check_generated() {
+    make -s --no-print-directory -o "$tmp/build/wheelgen" check-generated BUILD="$tmp/build" \
+        MODELS="models/$one.toml" GENERATED_DIR="$1" >/dev/null 2>&1
+}
+check_generated "$tmp/one"
+check $? "make check-generated passes on generated/ ($one)"
 # A stale copy: one generated line changed, whatever the model's values.
-cp -r generated "$tmp/stale"
-first=$(ls generated/*.c | head -n 1)
-sed '$s/$/ \/* stale *\//' "$first" >"$tmp/stale/$(basename "$first")"
-! cmp -s "$first" "$tmp/stale/$(basename "$first")"
+cp -r "$tmp/one" "$tmp/stale"
+sed '$s/$/ \/* stale *\//' "generated/$one.c" >"$tmp/stale/$one.c"
+! cmp -s "generated/$one.c" "$tmp/stale/$one.c"
 check $? "the stale copy differs (test set-up)"
-make -s check-generated BUILD="$BUILD" GENERATED_DIR="$tmp/stale" >/dev/null 2>&1
+check_generated "$tmp/stale"
 [ $? -ne 0 ]
-check $? "make check-generated fails on a stale generated/"
+check $? "make check-generated fails on a stale generated/ ($one)"
 
 mkdir "$tmp/atomic" "$tmp/atomic-before"
 echo "old header" >"$tmp/atomic/hilare.h"

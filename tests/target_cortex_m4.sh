@@ -49,8 +49,8 @@ for tool in arm-none-eabi-gcc qemu-system-arm; do
     fi
 done
 
-out=$BUILD/target
-mkdir -p "$out" || exit 1
+out=$(mktemp -d) || exit 1
+trap 'rm -rf "$out"' EXIT INT TERM
 arm="-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16"
 
 fail() { echo "FAIL target_cortex_m4: $*"; exit 1; }
