@@ -28,8 +28,10 @@ cd "$tree" || exit 1
 mk() { make -s --no-print-directory BUILD="$BUILD" $san "$@" >"$tmp/make.out" 2>&1; }
 ws="$BUILD/wheelsim"
 
-# The new model: any model file renamed, its name changed to match.
-src=$(ls models/*.toml | head -n 1)
+# The new model: any model file renamed, its name changed to match; the one
+# whose generated .c is smallest, the quickest to derive and compile.
+src=models/$(basename "$(ls -S $(ls generated/*.c | grep -v -e '_model\.c$' -e '_baked\.c$') | tail -n 1)" .c).toml
+[ -f "$src" ] || { echo "FAIL: test set-up: no $src"; exit 1; }
 # rename FILE NAME: FILE with its model name (the first `name`) set to NAME.
 rename() { sed "0,/^name = \".*\"/s//name = \"$2\"/" "$1"; }
 rename "$src" newbot >models/newbot.toml
