@@ -10,9 +10,16 @@
 #  - the float build does no double arithmetic: -Wdouble-promotion is clean,
 #    it calls no double libm function, and on Cortex-M4 no __aeabi_d* helper.
 # Checks generated/ and, when built, $BUILD/test-generated (tests/models/).
+# The text checks (includes, pow, allocation) cover every model. The builds
+# and what is checked on their objects (the compilers x double/float x
+# Cortex-M4 matrix) cover in `make test` the subset of tests/model_set.sh,
+# in each folder: one model per Campion class, the smallest, and the
+# largest, each with its baked variant; every model with WS_FULL=1 (`make
+# check`).
 set -u
 cd "$(dirname "$0")/.." || exit 1
 BUILD=${BUILD:-build}
+. tests/model_set.sh
 
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT INT TERM
@@ -47,7 +54,7 @@ check_float_calls() { # label object nm
     if [ -n "$fc_found" ]; then bad "$1: double-precision calls:$fc_found"; else ok "$1: single precision only (calls: ${fc_calls:-none})"; fi
 }
 
-check_model() { # dir name
+check_model() { # dir name build (1: also the builds, 0: the text checks only)
     cm_dir=$1 name=$2
     upper=$(echo "$name" | tr '[:lower:]' '[:upper:]')
     cm_c=$cm_dir/$name.c cm_h=$cm_dir/$name.h
@@ -65,6 +72,7 @@ check_model() { # dir name
     if [ -n "$hits" ]; then bad "$name: pow() call: $hits"; else ok "$name: no pow()"; fi
     hits=$(grep -n -E '(^|[^A-Za-z0-9_])(malloc|calloc|realloc|free|alloca)[[:space:]]*\(' "$cm_c" "$cm_h")
     if [ -n "$hits" ]; then bad "$name: allocation: $hits"; else ok "$name: no allocation"; fi
+    [ "$3" -eq 1 ] || { echo "skip $name builds: not in make test's subset (make check builds it)"; return; }
 
     for cc in gcc clang; do
         for real in double float; do
@@ -113,15 +121,19 @@ done
 # Two models are checked at a time, each into its own log (the machine has two
 # cores and each compile is single-threaded); the logs are printed in order.
 jobs=0
+built=0
 for dir in generated "$BUILD/test-generated"; do
     [ -d "$dir" ] || continue
+    picked=$(model_set "$dir") || exit 1
     for h in "$dir"/*.h; do
         [ -e "$h" ] || continue
         name=$(basename "$h" .h)
         checked=$((checked + 1))
         log=$tmp/log.$(printf '%04d' "$checked")
+        # A baked variant is built with its model.
+        if echo "$picked" | grep -qx "${name%_baked}"; then compile=1; built=$((built + 1)); else compile=0; fi
         if [ -f "$dir/$name.c" ]; then
-            check_model "$dir" "$name" >"$log" 2>&1 &
+            check_model "$dir" "$name" "$compile" >"$log" 2>&1 &
             jobs=$((jobs + 1))
             [ "$jobs" -lt 2 ] || { wait; jobs=0; }
         else
@@ -134,5 +146,5 @@ cat "$tmp"/log.* 2>/dev/null
 failed=$(cat "$tmp"/log.* 2>/dev/null | grep -c '^FAIL')
 
 [ "$checked" -gt 0 ] || { echo "generated_compile.sh: no generated model found in generated/"; exit 1; }
-echo "generated_compile.sh: $checked models, $failed failures"
+echo "generated_compile.sh: $checked models ($built of them built), $failed failures"
 [ "$failed" -eq 0 ]

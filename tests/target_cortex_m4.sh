@@ -35,12 +35,16 @@
 # A baked function evaluates the regular one's expressions with the
 # parameters folded into constants, the defaults rounded once to float as
 # the regular build's parameters are: it gets the regular one's n.
-# TARGET_MODEL=NAME checks that model alone. The skip happens only when
-# QEMU or the cross compiler is missing (scripts/deps installs both).
+# `make test` checks the subset of tests/model_set.sh (one model of models/
+# per Campion class, the smallest, and the largest), `make check`
+# (WS_FULL=1) every model; TARGET_MODEL=NAME checks that model alone. The
+# skip happens only when QEMU or the cross compiler is missing (scripts/deps
+# installs both).
 set -u
 cd "$(dirname "$0")/.." || exit 1
 BUILD=${BUILD:-build}
-models=${TARGET_MODEL:-$(for f in models/*.toml; do basename "$f" .toml; done)}
+. tests/model_set.sh
+models=${TARGET_MODEL:-$(model_set generated $(for f in models/*.toml; do basename "$f" .toml; done))} || exit 1
 
 for tool in arm-none-eabi-gcc qemu-system-arm; do
     if ! command -v "$tool" >/dev/null 2>&1; then

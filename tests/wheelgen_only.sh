@@ -1,5 +1,7 @@
 #!/bin/sh
-# wheelgen --only FUNCS, for every model in models/:
+# wheelgen --only FUNCS, for the models of models/ that tests/model_set.sh
+# picks (`make test`: one per Campion class, the smallest, and the largest;
+# `make check`, WS_FULL=1: every model):
 #  1. it writes <name>.h and <name>.c only, and they compile standalone
 #     (-std=c99 -Wall -Wextra -Werror -pedantic, double and float);
 #  2. they hold exactly the listed functions, the ones those call (read from
@@ -14,10 +16,12 @@
 #  5. with --bake the baked files hold the same functions (rhs_param_jacobian
 #     has no baked form) and equal the full baked ones bitwise.
 # Subsets: the bench's rhs,reduced_mass,reduced_bias,input_map, and for the
-# i-th model every function whose place in the list is i mod 7, so that over
-# the models each function is asked for without those it is built on.
+# i-th of k models every function whose place in the list is i mod min(k, 7),
+# so that over the models each function is asked for without those it is
+# built on.
 set -u
 BUILD=${BUILD:-build}
+. "$(dirname "$0")/model_set.sh"
 gen="$BUILD/wheelgen"
 CC=${CC:-cc}
 tmp=$(mktemp -d)
@@ -117,10 +121,13 @@ run_harness() {
     $CC -std=c99 -O1 -I"$2" "$1" "$2/$4.c" -lm -o "$1.bin" 2>"$tmp/cc.err" && "$1.bin" >"$3"
 }
 
-models=$(ls models/*.toml)
+picked=$(model_set generated $(for f in models/*.toml; do basename "$f" .toml; done)) || exit 1
+models=$(for m in $picked; do echo "models/$m.toml"; done)
+k=$(echo $models | wc -w)
+period=$((k < 7 ? k : 7))
 mkdir "$tmp/full"
 "$gen" -o "$tmp/full" $models >/dev/null
-check $? "the full files of every model"
+check $? "the full files of the $k models checked: $(echo $picked)"
 
 # The list of names, from the error of an unknown one (which also must fail cleanly).
 mkdir "$tmp/bad"
@@ -140,7 +147,7 @@ for model in $models; do
     upper=$(echo "$name" | tr a-z A-Z)
     have=$(declared "$name" "$tmp/full/$name.h")
     pick=$(j=0; for n in $names; do
-        [ $((j % 7)) -eq $((i % 7)) ] && echo "$have" | grep -qx "$n" && echo "$n"; j=$((j + 1)); done | paste -sd, -)
+        [ $((j % period)) -eq $((i % period)) ] && echo "$have" | grep -qx "$n" && echo "$n"; j=$((j + 1)); done | paste -sd, -)
     for subset in rhs,reduced_mass,reduced_bias,input_map $pick; do
         d="$tmp/only-$name-$(echo "$subset" | tr , -)"
         mkdir "$d"
