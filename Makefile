@@ -2,8 +2,10 @@
 #
 #   make run               install deps, build, simulate the paper's run, plot into out/
 #   make run MODEL=NAME    the same for models/NAME.toml (any model the planner supports)
-#   make test              install deps, build, run every test
-#   make test SANITIZE=1   the same under AddressSanitizer + UBSan
+#   make test              install deps, build, run every test (the per-model
+#                          matrices on a representative subset: tests/model_set.sh)
+#   make check             make test, then those matrices on every model and point
+#   make test SANITIZE=1   make test under AddressSanitizer + UBSan
 #   make generate          regenerate generated/ from models/
 #   make check-generated   fail if generated/ differs from what wheelgen emits now
 #   make bench             benchmarks against SymPy and Simbody (never part of test)
@@ -58,7 +60,7 @@ LDFLAGS_SAN  = $(SAN)
 # header's removal (-MP); the .d files are read back below.
 DEPFLAGS     = -MMD -MP
 
-.PHONY: all deps run test test-suite bench fuzz fuzz-run generate check-generated clean FORCE
+.PHONY: all deps run test test-bins test-suite test-full check bench fuzz fuzz-run generate check-generated clean FORCE
 all: $(BUILD)/wheelgen $(BUILD)/wheelsim
 
 # scripts/deps installs only what the target needs: run (build and simulate),
@@ -78,9 +80,17 @@ run: deps
 	scripts/plot --animate $(if $(wildcard models/$(MODEL).captions),--captions models/$(MODEL).captions) \
 	    $(OUT)/$(MODEL).csv $(OUT)/$(MODEL).footprint.csv $(OUT)
 
+# The test binaries are built first, on every core (TEST_JOBS, default
+# nproc), then the suite runs as many tests at a time.
+TEST_JOBS ?= $(shell nproc 2>/dev/null || echo 1)
 test:
 	@scripts/deps test
+	@$(MAKE) --no-print-directory -j$(TEST_JOBS) test-bins
 	@$(MAKE) --no-print-directory test-suite
+
+check:
+	@$(MAKE) --no-print-directory test
+	@$(MAKE) --no-print-directory test-full
 
 fuzz:
 	@scripts/deps test

@@ -30,12 +30,14 @@ TESTS     += $(BUILD)/tests/test_firmware_api
 
 # The float build on an emulated Cortex-M4 against the host double build.
 TESTS     += tests/target_cortex_m4.sh
+FULL_TESTS += tests/target_cortex_m4.sh
 # The README's example firmware step compiles.
 TESTS     += tests/firmware_example.sh
 
 # The compile script also checks the test models' code, so it needs them.
 TEST_BINS += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange $(TEST_MODEL_SRCS)
 TESTS     += $(BUILD)/tests/test_generated $(BUILD)/tests/test_lagrange tests/generated_compile.sh
+FULL_TESTS += tests/generated_compile.sh
 
 # A C++17 consumer of a generated header, linked against the C object.
 $(BUILD)/tests/cxx_hilare.o: generated/hilare.c generated/hilare.h
