@@ -13,13 +13,14 @@ FULL_TESTS :=
 include $(sort $(filter-out tests/build.mk,$(wildcard tests/*.mk)))
 
 # The slowest tests start first, so that none of them starts late and runs
-# on alone while the other cores idle. A fixed order (from the times
-# tests/run prints), not one recorded at run time: CI starts from a clean
-# tree, where no recorded times would exist.
-SLOW_TESTS := tests/generated_compile.sh tests/target_cortex_m4.sh tests/bench_smoke.sh \
-              tests/wheelgen_only.sh tests/build_follows_models.sh tests/wheelsim_plot.sh \
-              tests/regeneration.sh $(BUILD)/tests/test_precision tests/wheelsim_footprint.sh \
-              tests/wheelsim_posture.sh tests/wheelsim_models.sh tests/peer_simbody.sh tests/bad_models.sh
+# on alone while the other cores idle: a fixed order, by the CPU times
+# tests/run prints (make test, 2 cores), not one recorded at run time, since
+# CI starts from a clean tree where no recorded times would exist.
+SLOW_TESTS := tests/generated_compile.sh tests/target_cortex_m4.sh tests/wheelgen_only.sh \
+              tests/build_follows_models.sh tests/bench_smoke.sh tests/wheelsim_plot.sh \
+              tests/regeneration.sh $(BUILD)/tests/test_precision tests/wheelsim_models.sh \
+              tests/wheelsim_posture.sh tests/wheelsim_footprint.sh tests/peer_simbody.sh \
+              tests/wheelsim_columns.sh tests/wheelsim_dense.sh tests/bad_models.sh
 ordered = $(filter $(1),$(SLOW_TESTS)) $(filter-out $(SLOW_TESTS),$(1))
 
 # make test's precision test checks the first 20 points of each model (as
