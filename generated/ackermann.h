@@ -181,7 +181,7 @@ void ackermann_body_twist(const ackermann_real q[], const ackermann_real nu[], c
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
- *   out: beta[NSTEERABLE] = [front_right, front_left] */
+ *   out: beta[ACKERMANN_NSTEERABLE] = [front_right, front_left] */
 /*   17 operations */
 void ackermann_steering_angles(const ackermann_real q[], const ackermann_params *p, ackermann_real beta[]);
 

@@ -174,7 +174,7 @@ void ackermann_baked_body_twist(const ackermann_baked_real q[], const ackermann_
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[ACKERMANN_BAKED_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
- *   out: beta[NSTEERABLE] = [front_right, front_left] */
+ *   out: beta[ACKERMANN_BAKED_NSTEERABLE] = [front_right, front_left] */
 /*   13 operations; ackermann_steering_angles: 17 */
 void ackermann_baked_steering_angles(const ackermann_baked_real q[], ackermann_baked_real beta[]);
 

@@ -179,7 +179,7 @@ void bicycle_body_twist(const bicycle_real q[], const bicycle_real nu[], const b
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
- *   out: beta[NSTEERABLE] = [front] */
+ *   out: beta[BICYCLE_NSTEERABLE] = [front] */
 /*   1 operations */
 void bicycle_steering_angles(const bicycle_real q[], const bicycle_params *p, bicycle_real beta[]);
 

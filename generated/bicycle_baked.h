@@ -172,7 +172,7 @@ void bicycle_baked_body_twist(const bicycle_baked_real q[], const bicycle_baked_
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[BICYCLE_BAKED_NQ] = [x, y, theta, delta, phi_rear, phi_front]
- *   out: beta[NSTEERABLE] = [front] */
+ *   out: beta[BICYCLE_BAKED_NSTEERABLE] = [front] */
 /*   1 operations; bicycle_steering_angles: 1 */
 void bicycle_baked_steering_angles(const bicycle_baked_real q[], bicycle_baked_real beta[]);
 

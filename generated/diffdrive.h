@@ -185,7 +185,7 @@ void diffdrive_body_twist(const diffdrive_real q[], const diffdrive_real nu[], c
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[DIFFDRIVE_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void diffdrive_steering_angles(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real beta[]);

@@ -178,7 +178,7 @@ void diffdrive_baked_body_twist(const diffdrive_baked_real q[], const diffdrive_
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[DIFFDRIVE_BAKED_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[DIFFDRIVE_BAKED_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; diffdrive_steering_angles: 0 */
 void diffdrive_baked_steering_angles(const diffdrive_baked_real q[], diffdrive_baked_real beta[]);

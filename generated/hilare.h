@@ -182,7 +182,7 @@ void hilare_body_twist(const hilare_real q[], const hilare_real nu[], const hila
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[HILARE_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void hilare_steering_angles(const hilare_real q[], const hilare_params *p, hilare_real beta[]);

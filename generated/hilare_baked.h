@@ -175,7 +175,7 @@ void hilare_baked_body_twist(const hilare_baked_real q[], const hilare_baked_rea
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[HILARE_BAKED_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[HILARE_BAKED_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; hilare_steering_angles: 0 */
 void hilare_baked_steering_angles(const hilare_baked_real q[], hilare_baked_real beta[]);

@@ -179,7 +179,7 @@ void mecanum4_body_twist(const mecanum4_real q[], const mecanum4_real nu[], cons
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[MECANUM4_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void mecanum4_steering_angles(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real beta[]);

@@ -172,7 +172,7 @@ void mecanum4_baked_body_twist(const mecanum4_baked_real q[], const mecanum4_bak
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[MECANUM4_BAKED_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[MECANUM4_BAKED_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; mecanum4_steering_angles: 0 */
 void mecanum4_baked_steering_angles(const mecanum4_baked_real q[], mecanum4_baked_real beta[]);

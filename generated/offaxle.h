@@ -185,7 +185,7 @@ void offaxle_body_twist(const offaxle_real q[], const offaxle_real nu[], const o
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[OFFAXLE_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void offaxle_steering_angles(const offaxle_real q[], const offaxle_params *p, offaxle_real beta[]);

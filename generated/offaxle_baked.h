@@ -178,7 +178,7 @@ void offaxle_baked_body_twist(const offaxle_baked_real q[], const offaxle_baked_
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[OFFAXLE_BAKED_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[OFFAXLE_BAKED_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; offaxle_steering_angles: 0 */
 void offaxle_baked_steering_angles(const offaxle_baked_real q[], offaxle_baked_real beta[]);

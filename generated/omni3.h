@@ -178,7 +178,7 @@ void omni3_body_twist(const omni3_real q[], const omni3_real nu[], const omni3_p
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[OMNI3_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void omni3_steering_angles(const omni3_real q[], const omni3_params *p, omni3_real beta[]);

@@ -171,7 +171,7 @@ void omni3_baked_body_twist(const omni3_baked_real q[], const omni3_baked_real n
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[OMNI3_BAKED_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[OMNI3_BAKED_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; omni3_steering_angles: 0 */
 void omni3_baked_steering_angles(const omni3_baked_real q[], omni3_baked_real beta[]);

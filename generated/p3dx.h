@@ -185,7 +185,7 @@ void p3dx_body_twist(const p3dx_real q[], const p3dx_real nu[], const p3dx_param
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[P3DX_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void p3dx_steering_angles(const p3dx_real q[], const p3dx_params *p, p3dx_real beta[]);

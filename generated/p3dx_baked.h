@@ -178,7 +178,7 @@ void p3dx_baked_body_twist(const p3dx_baked_real q[], const p3dx_baked_real nu[]
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[P3DX_BAKED_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[P3DX_BAKED_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; p3dx_steering_angles: 0 */
 void p3dx_baked_steering_angles(const p3dx_baked_real q[], p3dx_baked_real beta[]);

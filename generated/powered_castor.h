@@ -179,7 +179,7 @@ void powered_castor_body_twist(const powered_castor_real q[], const powered_cast
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[POWERED_CASTOR_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void powered_castor_steering_angles(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real beta[]);

@@ -172,7 +172,7 @@ void powered_castor_baked_body_twist(const powered_castor_baked_real q[], const 
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[POWERED_CASTOR_BAKED_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
- *   out: beta[NSTEERABLE] = [] */
+ *   out: beta[POWERED_CASTOR_BAKED_NSTEERABLE] = [] */
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; powered_castor_steering_angles: 0 */
 void powered_castor_baked_steering_angles(const powered_castor_baked_real q[], powered_castor_baked_real beta[]);

@@ -186,7 +186,7 @@ void swerve_body_twist(const swerve_real q[], const swerve_real nu[], const swer
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
- *   out: beta[NSTEERABLE] = [front, rear] */
+ *   out: beta[SWERVE_NSTEERABLE] = [front, rear] */
 /*   2 operations */
 void swerve_steering_angles(const swerve_real q[], const swerve_params *p, swerve_real beta[]);
 

@@ -179,7 +179,7 @@ void swerve_baked_body_twist(const swerve_baked_real q[], const swerve_baked_rea
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[SWERVE_BAKED_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
- *   out: beta[NSTEERABLE] = [front, rear] */
+ *   out: beta[SWERVE_BAKED_NSTEERABLE] = [front, rear] */
 /*   2 operations; swerve_steering_angles: 2 */
 void swerve_baked_steering_angles(const swerve_baked_real q[], swerve_baked_real beta[]);
 

@@ -185,7 +185,7 @@ void tricycle_body_twist(const tricycle_real q[], const tricycle_real nu[], cons
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[TRICYCLE_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
- *   out: beta[NSTEERABLE] = [front] */
+ *   out: beta[TRICYCLE_NSTEERABLE] = [front] */
 /*   1 operations */
 void tricycle_steering_angles(const tricycle_real q[], const tricycle_params *p, tricycle_real beta[]);
 

@@ -178,7 +178,7 @@ void tricycle_baked_body_twist(const tricycle_baked_real q[], const tricycle_bak
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[TRICYCLE_BAKED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
- *   out: beta[NSTEERABLE] = [front] */
+ *   out: beta[TRICYCLE_BAKED_NSTEERABLE] = [front] */
 /*   1 operations; tricycle_steering_angles: 1 */
 void tricycle_baked_steering_angles(const tricycle_baked_real q[], tricycle_baked_real beta[]);
 

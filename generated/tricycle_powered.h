@@ -186,7 +186,7 @@ void tricycle_powered_body_twist(const tricycle_powered_real q[], const tricycle
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
- *   out: beta[NSTEERABLE] = [front] */
+ *   out: beta[TRICYCLE_POWERED_NSTEERABLE] = [front] */
 /*   1 operations */
 void tricycle_powered_steering_angles(const tricycle_powered_real q[], const tricycle_powered_params *p, tricycle_powered_real beta[]);
 

@@ -179,7 +179,7 @@ void tricycle_powered_baked_body_twist(const tricycle_powered_baked_real q[], co
 
 /* Plane angle beta of every steerable wheel, from the steering coordinates.
  *   in:  q[TRICYCLE_POWERED_BAKED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
- *   out: beta[NSTEERABLE] = [front] */
+ *   out: beta[TRICYCLE_POWERED_BAKED_NSTEERABLE] = [front] */
 /*   1 operations; tricycle_powered_steering_angles: 1 */
 void tricycle_powered_baked_steering_angles(const tricycle_powered_baked_real q[], tricycle_powered_baked_real beta[]);
 

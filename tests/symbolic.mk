@@ -10,6 +10,7 @@ $(BUILD)/tests/test_symbolic: $(BUILD)/tests/test_symbolic.o $(GEN_LIB_OBJS)
 TEST_BINS += $(BUILD)/tests/test_symbolic $(BUILD)/wheelgen
 TESTS     += $(BUILD)/tests/test_symbolic
 TESTS     += tests/bad_models.sh tests/regeneration.sh tests/build_follows_models.sh tests/wheelgen_only.sh
+TESTS     += tests/reserved_names.sh
 
 # 50-digit reference: a probe per model and precision, and the C++
 # test that evaluates the derivation in CLN and compares.

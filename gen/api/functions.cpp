@@ -2,6 +2,7 @@
 #include "functions.h"
 #include "firmware_api.h"
 #include "horner.h"
+#include "names.h"
 
 #include <algorithm>
 #include <functional>
@@ -81,7 +82,7 @@ ApiInputs api_inputs(const Mechanics &k)
 {
     std::vector<symbol> qd(k.qdot.begin(), k.qdot.end()), state(k.q.begin(), k.q.end()), nudot;
     state.insert(state.end(), k.nu.begin(), k.nu.end());
-    for (auto &n : k.nu) nudot.push_back(symbol("d" + n.get_name()));
+    for (auto &n : k.nu) nudot.push_back(symbol(rate_name(n.get_name())));
     ApiInputs in{{"q", k.q, "q[NQ] = [" + symbol_list(k.q) + "]"},
                  {"qdot", qd, "qdot[NQ] = [" + symbol_list(qd) + "]"},
                  {"nu", k.nu, "nu[NNU] = [" + symbol_list(k.nu) + "]"},

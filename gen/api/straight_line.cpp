@@ -1,6 +1,7 @@
 // straight_line.cpp: CSE temporaries as locals, forward-mode derivatives on
 // them, and an LDL^T solve written as locals.
 #include "straight_line.h"
+#include "names.h"
 
 #include <set>
 #include <stdexcept>
@@ -10,7 +11,7 @@ using namespace GiNaC;
 ex Locals::define(const ex &e)
 {
     if (is_a<numeric>(e) || is_a<symbol>(e)) return e;
-    symbol s("loc" + std::to_string(defs_.size()));
+    symbol s(temporary_name(Temporary::Local, defs_.size()));
     index_[s.get_name()] = defs_.size();
     defs_.push_back({s.get_name(), e});
     syms_.push_back(s);

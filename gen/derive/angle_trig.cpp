@@ -1,6 +1,7 @@
 // angle_trig.cpp: exact trigonometry of steering angle expressions.
 #include "angle_trig.h"
 #include "error.h"
+#include "names.h"
 
 #include <algorithm>
 #include <sstream>
@@ -50,7 +51,7 @@ ex radical(const ex &p, std::vector<Angle> &angles, const std::string &where)
     ex prim = (r / scale).expand();
     for (auto &a : angles)
         if (a.is_radical() && (a.square - prim).expand().is_zero()) return sqrt(scale) * a.s;
-    Angle a{Angle::radical, symbol("sqrt" + std::to_string(angles.size())), symbol(), prim};
+    Angle a{Angle::radical, symbol(temporary_name(Temporary::Radical, angles.size())), symbol(), prim};
     angles.push_back(a);
     return sqrt(scale) * a.s;
 }

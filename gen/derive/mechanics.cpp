@@ -6,6 +6,7 @@
 #include "mechanics.h"
 #include "error.h"
 #include "linear.h"
+#include "names.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,47 +68,46 @@ void set_coordinates(const Model &m, Mechanics &k)
 {
     auto add = [&](const symbol &q) {
         k.q.push_back(q);
-        k.qdot.push_back(symbol("d" + q.get_name()));
+        k.qdot.push_back(symbol(rate_name(q.get_name())));
         k.q_names.push_back(q.get_name());
         return k.q.size() - 1;
     };
-    add(symbol("x"));
-    add(symbol("y"));
-    add(symbol("theta"));
-    k.angles.push_back({2, symbol("s_theta"), symbol("c_theta")});
+    for (const char *name : pose_names) add(symbol(name));
+    k.angles.push_back({2, symbol(sine_name(pose_names[2])), symbol(cosine_name(pose_names[2]))});
     for (auto &w : m.wheels)
         if (w.type == WheelType::Castor) {
-            size_t i = add(symbol("beta_" + w.name));
+            std::string beta = castor_angle_name(w.name);
+            size_t i = add(symbol(beta));
             k.castor_q.push_back(i);
-            k.angles.push_back({i, symbol("s_beta_" + w.name), symbol("c_beta_" + w.name)});
+            k.angles.push_back({i, symbol(sine_name(beta)), symbol(cosine_name(beta))});
         }
     for (auto &s : m.steering) {
         size_t i = add(s.sym);
         k.steer_q.push_back(i);
-        Angle a{i, symbol("s_" + s.name), symbol("c_" + s.name)};
+        Angle a{i, symbol(sine_name(s.name)), symbol(cosine_name(s.name))};
         k.angles.push_back(a);
         k.steer.push_back({s.sym, a});
     }
     size_t first_phi = k.q.size();
-    for (auto &w : m.wheels) add(symbol("phi_" + w.name));
+    for (auto &w : m.wheels) add(symbol(wheel_angle_name(w.name)));
     // tau = [wheel torques; steering torques; castor steering torques]
     for (size_t i = 0; i < m.wheels.size(); ++i)
         if (m.wheels[i].driven) {
             k.driven_q.push_back(first_phi + i);
-            k.tau.push_back(symbol("tau_" + m.wheels[i].name));
+            k.tau.push_back(symbol(torque_name(m.wheels[i].name)));
             k.tau_meaning.push_back("torque on wheel '" + m.wheels[i].name + "' about its axle");
         }
     for (size_t i = 0; i < m.steering.size(); ++i)
         if (m.steering[i].driven) {
             k.driven_q.push_back(k.steer_q[i]);
-            k.tau.push_back(symbol("tau_" + m.steering[i].name));
+            k.tau.push_back(symbol(torque_name(m.steering[i].name)));
             k.tau_meaning.push_back("steering torque on '" + m.steering[i].name + "'");
         }
     for (size_t i = 0, c = 0; i < m.wheels.size(); ++i) {
         if (m.wheels[i].type != WheelType::Castor) continue;
         if (m.wheels[i].steer_driven) {
             k.driven_q.push_back(k.castor_q[c]);
-            k.tau.push_back(symbol("tau_steer_" + m.wheels[i].name));
+            k.tau.push_back(symbol(castor_torque_name(m.wheels[i].name)));
             k.tau_meaning.push_back("steering torque on castor '" + m.wheels[i].name + "'");
         }
         ++c;

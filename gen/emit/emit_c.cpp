@@ -4,6 +4,7 @@
 #include "emit_c.h"
 #include "error.h"
 #include "expression.h"
+#include "names.h"
 
 #include <algorithm>
 #include <cctype>
@@ -67,7 +68,7 @@ std::string join(const std::vector<std::string> &v, const std::string &sep)
 // (an error here) in the sanitizer build.
 std::string prefixed_sizes(const std::string &layout, const std::string &P)
 {
-    static const std::set<std::string> sizes = {"NQ", "NNU", "NTAU", "NC", "NX", "NPARAM", "NWHEEL", "NSTEER"};
+    static const std::set<std::string> sizes(size_names().begin(), size_names().end());
     auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
     std::string out;
     for (size_t i = 0; i < layout.size();) {
@@ -263,12 +264,11 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
       << "#ifdef " << P << "_REAL_FLOAT\n"
       << "typedef float " << n << "_real;\n"
       << "#define " << P << "_LIT(x) x##f\n";
-    const char *fns[] = {"sin", "cos", "tan", "atan", "atan2", "exp", "log", "sqrt"};
-    for (const char *f : fns) h << "#define " << P << "_" << upper(f) << " " << f << "f\n";
+    for (const MathFunction &f : math_functions()) h << "#define " << P << "_" << upper(f.name) << " " << f.c_float << "\n";
     h << "#else\n"
       << "typedef double " << n << "_real;\n"
       << "#define " << P << "_LIT(x) x\n";
-    for (const char *f : fns) h << "#define " << P << "_" << upper(f) << " " << f << "\n";
+    for (const MathFunction &f : math_functions()) h << "#define " << P << "_" << upper(f.name) << " " << f.c_double << "\n";
     h << "#endif\n\n";
 
     std::vector<std::string> qn = k.q_names, nun, taun;

@@ -1,6 +1,7 @@
 // expression.cpp: model-file expressions -> exact GiNaC expressions.
 #include "expression.h"
 #include "error.h"
+#include "names.h"
 
 #include <cctype>
 #include <cmath>
@@ -106,20 +107,11 @@ void check_shape(const std::string &text, const std::string &where)
     }
 }
 
-// Functions the C printer can write; anything else GiNaC knows is refused here.
-bool supported_function(const std::string &name)
-{
-    static const char *const names[] = {"sin", "cos", "tan", "atan", "atan2", "exp", "log", "sqrt"};
-    for (const char *n : names)
-        if (name == n) return true;
-    return false;
-}
-
 void check_functions(const ex &e, const std::string &text, const std::string &where)
 {
     if (is_a<function>(e)) {
         std::string name = ex_to<function>(e).get_name();
-        if (!supported_function(name))
+        if (!find_math_function(name))  // anything else GiNaC knows is refused here
             throw gen_error(where, "function '" + name + "' is not supported in '" + text + "'");
     }
     if (is_a<constant>(e) && !e.is_equal(Pi)) {

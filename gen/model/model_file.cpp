@@ -2,6 +2,7 @@
 #include "model_file.h"
 #include "error.h"
 #include "expression.h"
+#include "names.h"
 
 // toml++ 3.3 asserts that a key starts with a key character, which a
 // malformed table header such as "[ =" breaks: the parser's own code after
@@ -76,14 +77,6 @@ struct Reader {
     }
 };
 
-bool is_c_identifier(const std::string &s)
-{
-    if (s.empty() || s.size() > 48) return false;
-    if (!(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-    for (char c : s)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-    return s[0] != '_';
-}
 
 // Tables in file order: toml++ keeps keys sorted, the params struct must not.
 std::vector<std::pair<std::string, const toml::node *>> in_file_order(const toml::table &t)
@@ -102,7 +95,7 @@ void read_parameters(Reader &rd, const toml::table &t, Model &m)
     auto items = in_file_order(t);
     for (auto &[name, node] : items) {
         std::string where = rd.where(*node);
-        check_c_name(name, where);
+        check_name(name, NameKind::Parameter, m.name, where);
         Parameter p;
         p.name = name;
         p.line = line_of(*node);
@@ -245,7 +238,7 @@ void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
     Wheel w;
     w.line = line;
     w.name = rd.text(rd.need(t, "name", "wheel", line), "wheel name");
-    check_c_name(w.name, at_line(rd.file, line));
+    check_name(w.name, NameKind::Other, m.name, at_line(rd.file, line));
     std::string owner = "wheel '" + w.name + "'";
     std::string type = rd.text(rd.need(t, "type", owner, line), owner + " type");
     if (type == "fixed")
@@ -301,7 +294,7 @@ void read_steering(const Reader &rd, const toml::table &t, long line, Model &m)
     Steering s;
     s.line = line;
     s.name = rd.text(rd.need(t, "name", "steering coordinate", line), "steering name");
-    check_c_name(s.name, at_line(rd.file, line));
+    check_name(s.name, NameKind::Other, m.name, at_line(rd.file, line));
     std::string owner = "steering coordinate '" + s.name + "'";
     s.sym = symbol(s.name);
     s.inertia = t.get("inertia") ? checked(rd, m, t, "inertia", owner, line, Sign::NonNegative) : ex(0);
@@ -317,7 +310,7 @@ void read_velocity(const Reader &rd, const toml::table &t, long line, Model &m)
     Velocity v;
     v.line = line;
     v.name = rd.text(rd.need(t, "name", "velocity", line), "velocity name");
-    check_c_name(v.name, at_line(rd.file, line));
+    check_name(v.name, NameKind::Other, m.name, at_line(rd.file, line));
     std::string owner = "velocity '" + v.name + "'";
     const toml::node &body = rd.need(t, "body", owner, line);
     const toml::array *a = body.as_array();
@@ -361,66 +354,44 @@ void each_table(const Reader &rd, const toml::table &top, const char *key, F &&r
 void check_names(const std::string &file, const Model &m)
 {
     std::map<std::string, std::string> seen;  // name -> what declared it, with its line
-    auto claim = [&](const std::string &name, const std::string &what, long line) {
+    auto claim = [&](const std::string &name, const std::string &what, long line, NameKind kind = NameKind::Other) {
         std::string here = line > 0 ? what + " at line " + std::to_string(line) : what;
         auto it = seen.find(name);
         if (it != seen.end())
             throw gen_error(at_line(file, line), "duplicate name '" + name + "': " + what + " clashes with " + it->second);
-        check_c_name(name, at_line(file, line));
+        check_name(name, kind, m.name, at_line(file, line));
         seen[name] = here;
     };
-    for (const char *c : {"x", "y", "theta"}) {
+    for (const char *c : pose_names) {
         claim(c, "the pose coordinate", 0);
-        claim(std::string("d") + c, "the pose rate", 0);
+        claim(rate_name(c), "the pose rate", 0);
     }
-    claim("s_theta", "the sine of theta", 0);
-    claim("c_theta", "the cosine of theta", 0);
+    claim(sine_name(pose_names[2]), "the sine of theta", 0);
+    claim(cosine_name(pose_names[2]), "the cosine of theta", 0);
     for (auto &w : m.wheels) {
         std::string what = "wheel '" + w.name + "'";
-        if (w.type == WheelType::Castor)
-            for (const char *prefix : {"beta_", "dbeta_", "s_beta_", "c_beta_"}) claim(prefix + w.name, what, w.line);
-        for (const char *prefix : {"phi_", "dphi_"}) claim(prefix + w.name, what, w.line);
-        if (w.driven) claim("tau_" + w.name, what, w.line);
-        if (w.steer_driven) claim("tau_steer_" + w.name, what, w.line);
+        if (w.type == WheelType::Castor) {
+            std::string beta = castor_angle_name(w.name);
+            for (const std::string &n : {beta, rate_name(beta), sine_name(beta), cosine_name(beta)}) claim(n, what, w.line);
+        }
+        std::string phi = wheel_angle_name(w.name);
+        for (const std::string &n : {phi, rate_name(phi)}) claim(n, what, w.line);
+        if (w.driven) claim(torque_name(w.name), what, w.line);
+        if (w.steer_driven) claim(castor_torque_name(w.name), what, w.line);
     }
     for (auto &s : m.steering) {
         std::string what = "steering coordinate '" + s.name + "'";
-        for (const char *prefix : {"", "d", "s_", "c_"}) claim(prefix + s.name, what, s.line);
-        if (s.driven) claim("tau_" + s.name, what, s.line);
+        for (const std::string &n : {s.name, rate_name(s.name), sine_name(s.name), cosine_name(s.name)}) claim(n, what, s.line);
+        if (s.driven) claim(torque_name(s.name), what, s.line);
     }
     for (auto &v : m.velocities) {
         claim(v.name, "velocity '" + v.name + "'", v.line);
-        claim("d" + v.name, "the rate of velocity '" + v.name + "'", v.line);
+        claim(rate_name(v.name), "the rate of velocity '" + v.name + "'", v.line);
     }
-    for (auto &p : m.params) claim(p.name, "parameter '" + p.name + "'", p.line);
+    for (auto &p : m.params) claim(p.name, "parameter '" + p.name + "'", p.line, NameKind::Parameter);
 }
 
 }  // namespace
-
-void check_c_name(const std::string &name, const std::string &where)
-{
-    static const std::set<std::string> reserved = {
-        // C keywords
-        "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else", "enum",
-        "extern", "float", "for", "goto", "if", "inline", "int", "long", "register", "restrict", "return",
-        "short", "signed", "sizeof", "static", "struct", "switch", "typedef", "union", "unsigned", "void",
-        "volatile", "while", "_Bool", "_Complex", "_Imaginary",
-        // math functions the printer may call, and the expression constant
-        "sin", "cos", "tan", "atan", "atan2", "exp", "log", "sqrt", "sinf", "cosf", "tanf", "atanf",
-        "atan2f", "expf", "logf", "sqrtf", "pi",
-        // names the expression parser (GiNaC's) reads as constants
-        "I", "Euler", "Catalan",
-        // argument names of the generated functions
-        "q", "qdot", "nu", "state", "state_dot", "tau", "p", "A", "S", "M", "V", "H", "h", "E", "beta",
-        "nudot", "lambda", "F", "N", "Jx", "Jtau", "Jp", "dphi", "dphi_measured"};
-    if (!is_c_identifier(name)) throw gen_error(where, "'" + name + "' is not a valid name (letters, digits, _; a letter first)");
-    if (reserved.count(name)) throw gen_error(where, "'" + name + "' is a reserved name");
-    for (const char *prefix : {"tmp", "sqrt", "loc"}) {
-        size_t n = std::string(prefix).size();
-        if (name.size() > n && name.compare(0, n, prefix) == 0 && name.find_first_not_of("0123456789", n) == std::string::npos)
-            throw gen_error(where, "'" + name + "' is reserved for generated temporaries");
-    }
-}
 
 exmap Model::defaults() const
 {
@@ -453,7 +424,7 @@ Model load_model(const std::string &path)
     if (!name) throw gen_error(path, "the model has no 'name'");
     m.name = rd.text(*name, "name");
     m.name_line = line_of(*name);
-    check_c_name(m.name, rd.where(*name));
+    check_name(m.name, NameKind::Other, "", rd.where(*name));
     for (char c : m.name)
         if (std::isupper(static_cast<unsigned char>(c)))
             throw gen_error(rd.where(*name), "model name '" + m.name + "' must be lower case (it is the C prefix)");

@@ -8,8 +8,4 @@
 // Throws gen_error("FILE:LINE: message") on any fault in the file.
 Model load_model(const std::string &path);
 
-// Throws gen_error unless `name` can be a C identifier that the generated code
-// does not already use for something else.
-void check_c_name(const std::string &name, const std::string &where);
-
 #endif

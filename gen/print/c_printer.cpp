@@ -1,6 +1,7 @@
 // c_printer.cpp: precedence-aware printing with operation counting. Throws
 // std::runtime_error for what C cannot express.
 #include "c_printer.h"
+#include "names.h"
 
 #include <cmath>
 #include <algorithm>
@@ -214,10 +215,8 @@ struct Writer {
 
     std::string call(const Node *n, int &prec)
     {
-        std::string macro;
-        for (const char *f : {"sin", "cos", "tan", "atan", "atan2", "exp", "log"})
-            if (n->name == f) macro = n->name;
-        if (macro.empty()) throw std::runtime_error("function " + n->name + " cannot be printed as C");
+        if (!find_math_function(n->name)) throw std::runtime_error("function " + n->name + " cannot be printed as C");
+        std::string macro = n->name;
         for (auto &ch : macro) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
         std::string args;
         for (size_t i = 0; i < n->kids.size(); ++i) {

@@ -1,5 +1,6 @@
 // cse.cpp: reference counting on the node DAG, then temporaries in post-order.
 #include "cse.h"
+#include "names.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -35,7 +36,7 @@ void emit(const Node *n, const Counter &c, Block &block, std::vector<char> &done
     done[n->id] = 1;
     for (const Node *k : n->kids) emit(k, c, block, done);
     if ((c.uses[n->id] > 1 && worth_a_temporary(n)) || c.forced[n->id]) {
-        std::string name = "tmp" + std::to_string(block.temps.size());
+        std::string name = temporary_name(Temporary::Cse, block.temps.size());
         block.temps.emplace_back(name, n);
         block.names[n] = name;
     }

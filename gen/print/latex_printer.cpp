@@ -1,6 +1,7 @@
 // latex_printer.cpp: precedence-aware LaTeX of canonical nodes.
 #include "latex_printer.h"
 #include "expr_ir.h"
+#include "names.h"
 
 #include <sstream>
 #include <vector>
@@ -62,8 +63,8 @@ struct Tex {
         case Node::Call: {
             std::string args;
             for (size_t i = 0; i < n->kids.size(); ++i) args += (i ? ", " : "") + wrap(n->kids[i], SUM);
-            bool known = n->name == "sin" || n->name == "cos" || n->name == "tan" || n->name == "exp" || n->name == "log";
-            return (known ? "\\" + n->name : "\\operatorname{" + n->name + "}") + "\\left(" + args + "\\right)";
+            const MathFunction *f = find_math_function(n->name);
+            return (f ? std::string(f->latex) : "\\operatorname{" + n->name + "}") + "\\left(" + args + "\\right)";
         }
         }
         return "?";
@@ -72,7 +73,7 @@ struct Tex {
     std::string power(const Node *base, const numeric &e)
     {
         if (e == 1) return wrap(base, PRODUCT);
-        if (e == numeric(1, 2)) return "\\sqrt{" + wrap(base, SUM) + "}";
+        if (e == numeric(1, 2)) return find_math_function("sqrt")->latex + ("{" + wrap(base, SUM) + "}");
         std::ostringstream x;
         x << e;
         return wrap(base, ATOM) + "^{" + x.str() + "}";
