@@ -14,6 +14,7 @@
 #include "error.h"
 #include "functions.h"
 #include "inertia.h"
+#include "join.h"
 #include "mechanics.h"
 #include "model_file.h"
 #include "output_files.h"
@@ -58,13 +59,6 @@ struct Options {
     bool only = false;
     std::vector<std::string> only_names;  // as given, in order, each once
 };
-
-std::string join(const std::vector<std::string> &v, const std::string &sep)
-{
-    std::string out;
-    for (size_t i = 0; i < v.size(); ++i) out += (i ? sep : "") + v[i];
-    return out;
-}
 
 // Names, ", "-separated, on lines of at most 88 columns after the help's
 // 20-column indent.

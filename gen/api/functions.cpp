@@ -2,6 +2,7 @@
 #include "functions.h"
 #include "firmware_api.h"
 #include "horner.h"
+#include "join.h"
 #include "names.h"
 
 #include <algorithm>
@@ -12,13 +13,6 @@ using namespace GiNaC;
 
 namespace {
 
-std::string join(const std::vector<std::string> &names, size_t from = 0)
-{
-    std::string out;
-    for (size_t i = from; i < names.size(); ++i) out += (i > from ? ", " : "") + names[i];
-    return out;
-}
-
 std::vector<std::string> names_of(const std::vector<symbol> &s)
 {
     std::vector<std::string> n;
@@ -28,7 +22,7 @@ std::vector<std::string> names_of(const std::vector<symbol> &s)
 
 }  // namespace
 
-std::string symbol_list(const std::vector<symbol> &s) { return join(names_of(s)); }
+std::string symbol_list(const std::vector<symbol> &s) { return join(names_of(s), ", "); }
 
 bool parameters_only(const matrix &a, const Model &m)
 {
@@ -243,7 +237,7 @@ std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, st
 
     add("steering_angles", [&] {
         FunctionSpec f{"steering_angles", "Plane angle beta of every steerable wheel, from the steering coordinates.", {q}, "beta",
-                       k.steering_angles.size(), 1, "beta[NSTEERABLE] = [" + join(k.steerable_names) + "]", {}, {}, {}, {}};
+                       k.steering_angles.size(), 1, "beta[NSTEERABLE] = [" + join(k.steerable_names, ", ") + "]", {}, {}, {}, {}};
         for (size_t i = 0; i < k.steering_angles.size(); ++i) f.values.push_back({"beta[" + std::to_string(i) + "]", k.steering_angles[i]});
         return f;
     });

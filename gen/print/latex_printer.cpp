@@ -1,6 +1,7 @@
 // latex_printer.cpp: precedence-aware LaTeX of canonical nodes.
 #include "latex_printer.h"
 #include "expr_ir.h"
+#include "join.h"
 #include "names.h"
 
 #include <sstream>
@@ -100,12 +101,7 @@ struct Tex {
         cd << c.denom();
         if (c.numer() != 1 || up.empty()) up.insert(up.begin(), cn.str());
         if (c.denom() != 1) down.insert(down.begin(), cd.str());
-        auto join = [](const std::vector<std::string> &v) {
-            std::string s;
-            for (size_t i = 0; i < v.size(); ++i) s += (i ? " " : "") + v[i];
-            return s;
-        };
-        std::string out = down.empty() ? join(up) : "\\frac{" + join(up) + "}{" + join(down) + "}";
+        std::string out = down.empty() ? join(up, " ") : "\\frac{" + join(up, " ") + "}{" + join(down, " ") + "}";
         prec = neg ? SUM : PRODUCT;
         return neg ? "-" + out : out;
     }
