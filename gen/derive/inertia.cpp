@@ -2,6 +2,7 @@
 #include "inertia.h"
 #include "error.h"
 #include "expression.h"
+#include "model_bounds.h"
 
 #include <cmath>
 #include <vector>
@@ -39,14 +40,13 @@ void check_inertia(const Model &m, const Mechanics &k)
         for (size_t i = 0; i < n; ++i)
             for (size_t j = 0; j < n; ++j) H[i * n + j] = evaluate_number(k.H(i, j).subs(at, subs_options::no_pattern), m.source + ": H");
         // Cholesky: pivot j is the inertia velocity j adds beyond the ones
-        // before it. Below 1e-12 of the largest diagonal entry, a solve with
-        // H keeps fewer than 4 of double's 16 digits: no inertia at all.
+        // before it; below definiteness_threshold, no inertia at all.
         double diag_max = 0;
         for (size_t j = 0; j < n; ++j) diag_max = std::fmax(diag_max, H[j * n + j]);
         for (size_t j = 0; j < n; ++j) {
             double d = H[j * n + j];
             for (size_t q = 0; q < j; ++q) d -= H[j * n + q] * H[j * n + q];
-            if (!(d > 1e-12 * diag_max)) {
+            if (!(d > definiteness_threshold * diag_max)) {
                 size_t neta = k.velocities.size();
                 long line = j < m.velocities.size() ? m.velocities[j].line
                             : j >= neta                 ? m.steering[j - neta].line

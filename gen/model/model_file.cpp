@@ -2,6 +2,7 @@
 #include "model_file.h"
 #include "error.h"
 #include "expression.h"
+#include "model_bounds.h"
 #include "names.h"
 
 // toml++ 3.3 asserts that a key starts with a key character, which a
@@ -25,9 +26,6 @@ using namespace GiNaC;
 namespace {
 
 const long max_file_bytes = 1 << 20;
-// Magnitudes beyond this are no physical quantity in SI units, and would wreck
-// the conditioning of the generated equations.
-const double absurd = 1e12;
 
 long line_of(const toml::node &n) { return static_cast<long>(n.source().begin.line); }
 
@@ -77,6 +75,12 @@ struct Reader {
     }
 };
 
+// Refuses a model quantity of absurd magnitude (see model_bounds.h).
+void check_magnitude(double v, const std::string &where, const std::string &what)
+{
+    if (std::fabs(v) > magnitude_limit)
+        throw gen_error(where, what + " = " + shortest_decimal(v) + " is absurd (beyond " + shortest_decimal(magnitude_limit) + ")");
+}
 
 // Tables in file order: toml++ keeps keys sorted, the params struct must not.
 std::vector<std::pair<std::string, const toml::node *>> in_file_order(const toml::table &t)
@@ -141,8 +145,7 @@ void read_parameters(Reader &rd, const toml::table &t, Model &m)
         path.pop_back();
         std::string where = at_line(rd.file, p.line);
         p.value = evaluate_number(p.definition.subs(values), where + ": parameter '" + p.name + "'");
-        if (std::fabs(p.value) > absurd)
-            throw gen_error(where, "parameter '" + p.name + "' = " + shortest_decimal(p.value) + " is absurd (beyond 1e12)");
+        check_magnitude(p.value, where, "parameter '" + p.name + "'");
         state[k] = 2;
     };
     for (size_t k = 0; k < m.params.size(); ++k) visit(k);
@@ -153,7 +156,7 @@ enum class Sign { Positive, NonNegative, Any };
 void check_value(const Reader &rd, Model &m, const ex &e, const toml::node &n, const std::string &what, Sign sign)
 {
     double v = evaluate_number(e.subs(m.defaults()), rd.where(n) + ": " + what);
-    if (std::fabs(v) > absurd) throw gen_error(rd.where(n), what + " = " + shortest_decimal(v) + " is absurd (beyond 1e12)");
+    check_magnitude(v, rd.where(n), what);
     if (sign == Sign::Positive && !(v > 0)) throw gen_error(rd.where(n), what + " must be positive (is " + shortest_decimal(v) + ")");
     if (sign == Sign::NonNegative && v < 0) throw gen_error(rd.where(n), what + " must not be negative (is " + shortest_decimal(v) + ")");
     std::string text = n.is_string() ? std::string(*n.value<std::string_view>()) : shortest_decimal(v);
@@ -210,7 +213,7 @@ ex steering_expression(const Reader &rd, const Model &m, const toml::node &n, co
     r.params = with_steering(rd, m);
     ex e = r.expression(n, what);
     double v = evaluate_number(e.subs(defaults_centred(m)), rd.where(n) + ": " + what);
-    if (std::fabs(v) > absurd) throw gen_error(rd.where(n), what + " = " + shortest_decimal(v) + " is absurd (beyond 1e12)");
+    check_magnitude(v, rd.where(n), what);
     return e;
 }
 
