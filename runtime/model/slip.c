@@ -2,7 +2,6 @@
 #include "slip.h"
 
 #include <math.h>
-#include <string.h>
 
 int ws_slip_friction(const ws_model *m, const double p[], const double x[], const double tau[],
                      double mu[])
@@ -22,6 +21,5 @@ int ws_slip_friction(const ws_model *m, const double p[], const double x[], cons
 
 const char *ws_wheel_name(const ws_model *m, int w)
 {
-    const char *q = m->q_names[m->nq - m->nwheel + w];
-    return strncmp(q, "phi_", 4) == 0 ? q + 4 : q;
+    return m->wheel_names[w];
 }

@@ -13,7 +13,7 @@
 int ws_slip_friction(const ws_model *m, const double p[], const double x[], const double tau[],
                      double mu[]);
 
-/* The name of wheel w: its angle's name in q without the "phi_" prefix. */
+/* The name of wheel w, as the model file gives it. */
 const char *ws_wheel_name(const ws_model *m, int w);
 
 #endif
