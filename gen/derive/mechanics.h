@@ -58,8 +58,6 @@ struct Mechanics {
     GiNaC::matrix h;  // nnu x 1, S^T (M Sdot nu + V), in q and nu
     GiNaC::matrix E;  // nnu x ntau, S^T B
     GiNaC::exvector nudot;   // H^-1 (E tau - h)
-    GiNaC::ex energy;        // 1/2 nu^T H nu
-    GiNaC::ex T;             // kinetic energy in q and qdot
     // Steering angle of each castor trailing behind its axis, in the
     // parameters and the body twist below; the symbols print as the glue's
     // argument entries.
