@@ -13,6 +13,9 @@ using namespace GiNaC;
 
 namespace {
 
+// "array[i]", the target of an output element.
+std::string element(const std::string &array, size_t i) { return array + "[" + std::to_string(i) + "]"; }
+
 std::vector<std::string> names_of(const std::vector<symbol> &s)
 {
     std::vector<std::string> n;
@@ -48,7 +51,7 @@ FunctionSpec matrix_function(const std::string &name, const std::string &doc, st
     FunctionSpec f{name, doc, std::move(inputs), output, m.rows(), m.cols(), layout, {}, {}, {}, {}};
     for (unsigned i = 0; i < m.rows(); ++i)
         for (unsigned j = 0; j < m.cols(); ++j)
-            f.values.push_back({output + "[" + std::to_string(i * m.cols() + j) + "]", nest.empty() ? m(i, j) : horner(m(i, j), nest)});
+            f.values.push_back({element(output, i * m.cols() + j), nest.empty() ? m(i, j) : horner(m(i, j), nest)});
     return f;
 }
 
@@ -77,12 +80,12 @@ ApiInputs api_inputs(const Mechanics &k)
     std::vector<symbol> qd(k.qdot.begin(), k.qdot.end()), state(k.q.begin(), k.q.end()), nudot;
     state.insert(state.end(), k.nu.begin(), k.nu.end());
     for (auto &n : k.nu) nudot.push_back(symbol(rate_name(n.get_name())));
-    ApiInputs in{{"q", k.q, "q[NQ] = [" + symbol_list(k.q) + "]"},
-                 {"qdot", qd, "qdot[NQ] = [" + symbol_list(qd) + "]"},
-                 {"nu", k.nu, "nu[NNU] = [" + symbol_list(k.nu) + "]"},
-                 {"state", state, "state[NX] = [q; nu] = [" + symbol_list(state) + "]"},
-                 {"tau", k.tau, "tau[NTAU] = [" + symbol_list(k.tau) + "]"},
-                 {"nudot", nudot, "nudot[NNU] = [" + symbol_list(nudot) + "]"},
+    ApiInputs in{{arg::q, k.q, "q[NQ] = [" + symbol_list(k.q) + "]"},
+                 {arg::qdot, qd, "qdot[NQ] = [" + symbol_list(qd) + "]"},
+                 {arg::nu, k.nu, "nu[NNU] = [" + symbol_list(k.nu) + "]"},
+                 {arg::state, state, "state[NX] = [q; nu] = [" + symbol_list(state) + "]"},
+                 {arg::tau, k.tau, "tau[NTAU] = [" + symbol_list(k.tau) + "]"},
+                 {arg::nudot, nudot, "nudot[NNU] = [" + symbol_list(nudot) + "]"},
                  {}, qd, k.nu};
     for (auto &a : k.angles) {
         in.trig.push_back(a.s);
@@ -155,17 +158,17 @@ std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, st
         return matrix_function("constraint_matrix",
                                "Constraint matrix A(q) of A(q) qdot = 0" + cite(ref, ref.constraints) +
                                    ": the rolling row of every wheel, then the no-slip row of every wheel that has one.",
-                               {q}, "A", "A[NC*NQ], row-major", k.A, trig);
+                               {q}, arg::A, "A[NC*NQ], row-major", k.A, trig);
     });
 
     add("null_space", [&] {
         return matrix_function("null_space",
                                "Null-space matrix S(q) with A S = 0 and qdot = S nu" + cite(ref, ref.null_space) + ".",
-                               {q}, "S", "S[NQ*NNU], row-major", k.S, trig);
+                               {q}, arg::S, "S[NQ*NNU], row-major", k.S, trig);
     });
 
     add("velocity_map", [&] {
-        return matrix_function("velocity_map", "Velocity rows N(q) with nu = N qdot and N S = I.", {q}, "N",
+        return matrix_function("velocity_map", "Velocity rows N(q) with nu = N qdot and N S = I.", {q}, arg::N,
                                "N[NNU*NQ], row-major", k.N, trig);
     });
 
@@ -173,28 +176,28 @@ std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, st
         return matrix_function("mass_matrix",
                                "Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda" +
                                    cite(ref, ref.lagrange) + ".",
-                               {q}, "M", "M[NQ*NQ], row-major, symmetric", k.M, trig);
+                               {q}, arg::M, "M[NQ*NQ], row-major, symmetric", k.M, trig);
     });
 
     add("bias_forces", [&] {
         return matrix_function("bias_forces",
                                "Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).",
-                               {q, qdot}, "V", "V[NQ]", k.V, rates);
+                               {q, qdot}, arg::V, "V[NQ]", k.V, rates);
     });
 
     add("reduced_mass", [&] {
         return matrix_function("reduced_mass",
                                "Reduced inertia H(q) = S^T M S of the state-space form" + cite(ref, ref.state_space) + ".",
-                               {q}, "H", "H[NNU*NNU], row-major, symmetric", H, {});  // nested above
+                               {q}, arg::H, "H[NNU*NNU], row-major, symmetric", H, {});  // nested above
     });
 
     add("reduced_bias", [&] {
         return matrix_function("reduced_bias", "Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.",
-                               {q, nu}, "h", "h[NNU]", h, {});  // nested above
+                               {q, nu}, arg::h, "h[NNU]", h, {});  // nested above
     });
 
     add("input_map", [&] {
-        return matrix_function("input_map", "Input matrix E = S^T B: the inputs' generalised force on nu.", {q}, "E",
+        return matrix_function("input_map", "Input matrix E = S^T B: the inputs' generalised force on nu.", {q}, arg::E,
                                "E[NNU*NTAU], row-major", k.E, trig);
     });
 
@@ -207,19 +210,19 @@ std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, st
         FunctionSpec dyn = matrix_function("dynamics",
                                            "H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: "
                                            "what a plant and a computed-torque law at the same parameters both need.",
-                                           {x}, "H", "H[NNU*NNU], row-major, symmetric", H, {});
-        dyn.extra_outputs = {{"h", "h[NNU]"}, {"E", "E[NNU*NTAU], row-major"}, {"qdot", "qdot[NQ] = S nu"}};
-        for (size_t i = 0; i < k.nnu(); ++i) dyn.values.push_back({"h[" + std::to_string(i) + "]", h(i, 0)});
+                                           {x}, arg::H, "H[NNU*NNU], row-major, symmetric", H, {});
+        dyn.extra_outputs = {{arg::h, "h[NNU]"}, {arg::E, "E[NNU*NTAU], row-major"}, {arg::qdot, "qdot[NQ] = S nu"}};
+        for (size_t i = 0; i < k.nnu(); ++i) dyn.values.push_back({element(arg::h, i), h(i, 0)});
         matrix E = nested(k.E, trig);
-        for (size_t i = 0; i < E.nops(); ++i) dyn.values.push_back({"E[" + std::to_string(i) + "]", E.op(i)});
-        for (size_t i = 0; i < k.nq(); ++i) dyn.values.push_back({"qdot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
+        for (size_t i = 0; i < E.nops(); ++i) dyn.values.push_back({element(arg::E, i), E.op(i)});
+        for (size_t i = 0; i < k.nq(); ++i) dyn.values.push_back({element(arg::qdot, i), horner(snu(i, 0), nus)});
         return dyn;
     });
 
     add("rhs", [&] {
-        FunctionSpec f{"rhs", "State-space right-hand side" + cite(ref, ref.state_space) + ", written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}, {}, {}, {}};
-        for (size_t i = 0; i < k.nq(); ++i) f.values.push_back({"state_dot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
-        for (size_t i = 0; i < k.nnu(); ++i) f.values.push_back({"state_dot[" + std::to_string(k.nq() + i) + "]", nudot[i]});
+        FunctionSpec f{"rhs", "State-space right-hand side" + cite(ref, ref.state_space) + ", written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, arg::state_dot, k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}, {}, {}, {}};
+        for (size_t i = 0; i < k.nq(); ++i) f.values.push_back({element(arg::state_dot, i), horner(snu(i, 0), nus)});
+        for (size_t i = 0; i < k.nnu(); ++i) f.values.push_back({element(arg::state_dot, k.nq() + i), nudot[i]});
         return f;
     });
 
@@ -232,13 +235,13 @@ std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, st
     add("body_twist", [&] {
         return matrix_function("body_twist",
                                "Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.",
-                               {q, nu}, "twist", "twist[3] = [v_x, v_y, omega]", k.twist_map.mul(column(k.nu)), nus);
+                               {q, nu}, arg::twist, "twist[3] = [v_x, v_y, omega]", k.twist_map.mul(column(k.nu)), nus);
     });
 
     add("steering_angles", [&] {
-        FunctionSpec f{"steering_angles", "Plane angle beta of every steerable wheel, from the steering coordinates.", {q}, "beta",
+        FunctionSpec f{"steering_angles", "Plane angle beta of every steerable wheel, from the steering coordinates.", {q}, arg::beta,
                        k.steering_angles.size(), 1, "beta[NSTEERABLE] = [" + join(k.steerable_names, ", ") + "]", {}, {}, {}, {}};
-        for (size_t i = 0; i < k.steering_angles.size(); ++i) f.values.push_back({"beta[" + std::to_string(i) + "]", k.steering_angles[i]});
+        for (size_t i = 0; i < k.steering_angles.size(); ++i) f.values.push_back({element(arg::beta, i), k.steering_angles[i]});
         return f;
     });
 

@@ -6,6 +6,7 @@
 // rotation by theta, so A^T lambda = r is A_b^T lambda = blockdiag(R, I) r,
 // whose coefficients hold no theta.
 #include "firmware_api.h"
+#include "names.h"
 #include "linear.h"
 #include "straight_line.h"
 
@@ -220,7 +221,7 @@ void normal_loads_function(const Model &m, const Mechanics &k, const ApiInputs &
             "the height [platform] com_height (default 0). A rigid platform without roll or pitch; three contacts "
             "are statically determinate, more share the load as equal vertical springs would (the minimum-norm "
             "loads). The loads may come out negative: a wheel would lift.",
-            {in.state, in.nudot}, "N", "N[NWHEEL], one per wheel", N, {}));
+            {in.state, in.nudot}, arg::N, "N[NWHEEL], one per wheel", N, {}));
     } else {
         omitted.push_back({"normal_loads", "the contacts do not support the platform: fewer than three, or all on one line"});
     }
@@ -249,7 +250,7 @@ void ground_force_functions(const Model &m, const Mechanics &k, const ApiInputs 
             "minimum-norm lambda, which shares a load that only dependent rows carry equally between them (two fixed "
             "wheels on one axle split their lateral load); only the sum over such rows is physical. Computed by an "
             "LDL^T solve of the normal equations of A's independent rows, which lose rank only where those rows do.",
-            {in.state, in.tau}, "lambda", "lambda[NC], one per row of A", lam, {});
+            {in.state, in.tau}, arg::lambda, "lambda[NC], one per row of A", lam, {});
         cf.locals = L.needed_by(cf.values);
         fs.push_back(cf);
     }
@@ -273,7 +274,7 @@ void ground_force_functions(const Model &m, const Mechanics &k, const ApiInputs 
             "A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma), cos(alpha+beta+gamma)): F[2w] is "
             "along that direction, the only one its free rollers transmit, and F[2w+1] is 0. The same minimum-norm choice as "
             "constraint_forces, which it calls.",
-            {in.state, in.tau}, "F", "F[2*NWHEEL] = [longitudinal, lateral] per wheel", F, {});
+            {in.state, in.tau}, arg::F, "F[2*NWHEEL] = [longitudinal, lateral] per wheel", F, {});
         ff.calls.push_back(call);
         fs.push_back(ff);
     } else if (k.nc() == 0 && build.has("constraint_forces")) {

@@ -4,6 +4,7 @@
 // more independent inputs than velocities; absent where some direction of nu
 // has no input (under-actuated), since no tau reaches an arbitrary nudot.
 #include "firmware_api.h"
+#include "names.h"
 #include "linear.h"
 #include "straight_line.h"
 
@@ -54,7 +55,7 @@ void inverse_dynamics_function(const Mechanics &k, const ApiInputs &in, std::vec
     FunctionSpec id = matrix_function("inverse_dynamics",
                                       "Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); " + how +
                                           ", computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.",
-                                      {in.state, in.nudot}, "tau", "tau[NTAU] = [" + symbol_list(k.tau) + "]", tau, {});
+                                      {in.state, in.nudot}, arg::tau, "tau[NTAU] = [" + symbol_list(k.tau) + "]", tau, {});
     id.locals = L.needed_by(id.values);
     fs.push_back(id);
 }

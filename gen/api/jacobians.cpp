@@ -5,6 +5,7 @@
 // the expanded rhs would square its size on steered robots. Angles
 // differentiate through their sine and cosine symbols (trig.h: partial).
 #include "firmware_api.h"
+#include "names.h"
 #include "straight_line.h"
 
 #include <functional>
@@ -45,10 +46,10 @@ void jacobian_functions(const Model &m, const Mechanics &k, const ApiInputs &in,
         FunctionSpec both{"rhs_jacobian",
                           "Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, "
                           "for linearisation: delta state_dot = Jx delta state + Jtau delta tau.",
-                          {in.state, in.tau}, "Jx", nx, nx, "Jx[NX*NX], row-major", entries(J, 0, nx, "Jx"), {}, {}, {}};
-        std::vector<Assignment> jtau = entries(J, nx, ntau, "Jtau");
+                          {in.state, in.tau}, arg::Jx, nx, nx, "Jx[NX*NX], row-major", entries(J, 0, nx, arg::Jx), {}, {}, {}};
+        std::vector<Assignment> jtau = entries(J, nx, ntau, arg::Jtau);
         both.values.insert(both.values.end(), jtau.begin(), jtau.end());
-        both.extra_outputs.push_back({"Jtau", "Jtau[NX*NTAU], row-major"});
+        both.extra_outputs.push_back({arg::Jtau, "Jtau[NX*NTAU], row-major"});
         both.locals = xl.needed_by(both.values);
         fs.push_back(both);
     }
@@ -70,7 +71,7 @@ void jacobian_functions(const Model &m, const Mechanics &k, const ApiInputs &in,
                       "Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field "
                       "of the params struct in its order, each field varied alone (a default that is an "
                       "expression of other parameters is not followed).",
-                      {in.state, in.tau}, "Jp", nx, np, "Jp[NX*NPARAM], row-major", entries(Jp, 0, np, "Jp"), {}, {}, {}};
+                      {in.state, in.tau}, arg::Jp, nx, np, "Jp[NX*NPARAM], row-major", entries(Jp, 0, np, arg::Jp), {}, {}, {}};
     sens.locals = pl.needed_by(sens.values);
     fs.push_back(sens);
 }

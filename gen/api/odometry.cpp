@@ -1,6 +1,7 @@
 // odometry.cpp: wheel rates from the state, and the reverse, the
 // dead-reckoning step: the least-squares nu from measured wheel rates.
 #include "firmware_api.h"
+#include "names.h"
 #include "linear.h"
 #include "straight_line.h"
 
@@ -26,7 +27,7 @@ void odometry_functions(const Mechanics &k, const ApiInputs &in, const FunctionS
     measured.insert(measured.end(), wheel.begin(), wheel.end());
     if (build.has("wheel_speeds"))
         fs.push_back(matrix_function("wheel_speeds", "Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.",
-                                     {in.state}, "dphi", "dphi[NWHEEL] = [" + symbol_list(wheel) + "]",
+                                     {in.state}, arg::dphi, "dphi[NWHEEL] = [" + symbol_list(wheel) + "]",
                                      rates, in.nus));
     if (!build.has("odometry")) return;
 
@@ -108,9 +109,9 @@ void odometry_functions(const Mechanics &k, const ApiInputs &in, const FunctionS
         "velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the wheel rates of " + which +
             ", S_e and S_z the eta and zeta columns of their rows of S at q. Rates of the other wheels are read but "
             "not used. Exact on the constraint manifold.",
-        {in.q, InputArray{"dphi_measured", measured,
+        {in.q, InputArray{arg::dphi_measured, measured,
                           "dphi_measured[NSTEER+NWHEEL] = [" + symbol_list(measured) + "]: steering, then wheel rates"}},
-        "nu", "nu[NNU] = [" + symbol_list(k.nu) + "]", nu, {});
+        arg::nu, "nu[NNU] = [" + symbol_list(k.nu) + "]", nu, {});
     odo.locals = L.needed_by(odo.values);
     fs.push_back(odo);
 }

@@ -7,6 +7,7 @@
 
 #include "angle_trig.h"
 #include "model.h"
+#include "names.h"
 #include "trig.h"
 
 #include <ginac/ginac.h>
@@ -62,7 +63,8 @@ struct Mechanics {
     // parameters and the body twist below; the symbols print as the glue's
     // argument entries.
     GiNaC::exvector castor_trail;
-    GiNaC::symbol twist[3] = {GiNaC::symbol("twist[0]"), GiNaC::symbol("twist[1]"), GiNaC::symbol("twist[2]")};
+    GiNaC::symbol twist[3] = {GiNaC::symbol(arg::twist + std::string("[0]")), GiNaC::symbol(arg::twist + std::string("[1]")),
+                              GiNaC::symbol(arg::twist + std::string("[2]"))};
 
     size_t rank = 0, mobility = 0;
     std::vector<size_t> dependent_rows;   // 0-based rows that lie in the span of the others

@@ -134,7 +134,7 @@ std::string signature(const Model &m, const FunctionSpec &f, const Variant &v)
     std::string real = m.name + "_real";
     std::vector<std::string> args;
     for (auto &in : f.inputs) args.push_back("const " + real + " " + in.name + "[]");
-    if (v.params) args.push_back("const " + m.name + "_params *p");
+    if (v.params) args.push_back("const " + m.name + "_params *" + arg::params);
     if (!f.output.empty()) args.push_back(real + " " + f.output + "[]");
     for (auto &o : f.extra_outputs) args.push_back(real + " " + o.name + "[]");
     return (f.output.empty() ? real : std::string("void")) + " " + m.name + "_" + f.name + "(" + join(args, ", ") + ")";
@@ -187,17 +187,17 @@ Body function_body(const Model &m, const Mechanics &k, const std::vector<Functio
     bool any_param = false;
     for (auto &p : m.params)
         if (used.count(p.name)) {
-            os << "    const " << real << " " << p.name << " = p->" << p.name << ";\n";
+            os << "    const " << real << " " << p.name << " = " << arg::params << "->" << p.name << ";\n";
             any_param = true;
         }
-    if (variant.params && !any_param && f.calls.empty()) os << "    (void)p;\n";
+    if (variant.params && !any_param && f.calls.empty()) os << "    (void)" << arg::params << ";\n";
     if (!f.output.empty() && f.values.empty()) os << "    (void)" << f.output << ";\n";
     Body b;
     for (auto &c : f.calls) {
         const FunctionSpec &callee = find_function(fs, c.function);
         std::vector<std::string> args;
         for (auto &in : callee.inputs) args.push_back(in.name);
-        if (variant.params) args.push_back("p");
+        if (variant.params) args.push_back(arg::params);
         args.push_back(callee.output);
         os << "    " << real << " " << callee.output << "[" << prefixed_sizes(c.size, pr.prefix) << "];\n";
         os << "    " << m.name << "_" << callee.name << "(" << join(args, ", ") << ");\n";
@@ -306,7 +306,7 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     h << "\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
     if (v.params) {
         h << "/* Fill p with the model file's default parameter values. */\n";
-        h << "void " << n << "_params_default(" << n << "_params *p);\n\n";
+        h << "void " << n << "_params_default(" << n << "_params *" << arg::params << ");\n\n";
     }
     for (auto &f : fs) {
         h << "/* " << wrapped(f.doc, " * ") << "\n";
@@ -331,7 +331,7 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
 // so that --param moves the wheels too.
 void wheel_geometry(std::ostringstream &g, const Model &m, const CPrinter &pr)
 {
-    g << "static void wheel_geometry(const double v[], double out[])\n{\n";
+    g << "static void wheel_geometry(const double " << arg::glue_params << "[], double " << arg::glue_out << "[])\n{\n";
     {
         std::vector<ex> geo;
         for (auto &w : m.wheels) {
@@ -348,13 +348,13 @@ void wheel_geometry(std::ostringstream &g, const Model &m, const CPrinter &pr)
         bool gany = false;
         for (size_t i = 0; i < m.params.size(); ++i)
             if (gused.count(m.params[i].name)) {
-                g << "    const double " << m.params[i].name << " = v[" << i << "];\n";
+                g << "    const double " << m.params[i].name << " = " << arg::glue_params << "[" << i << "];\n";
                 gany = true;
             }
-        if (!gany) g << "    (void)v;\n";
+        if (!gany) g << "    (void)" << arg::glue_params << ";\n";
         for (size_t i = 0; i < geo.size(); ++i) {
             OpCount unused;
-            g << "    out[" << i << "] = " << pr.print(geo[i], unused) << ";\n";
+            g << "    " << arg::glue_out << "[" << i << "] = " << pr.print(geo[i], unused) << ";\n";
         }
     }
     g << "}\n\n";
@@ -371,47 +371,51 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     g << "#include <math.h>\n\n#include \"" << n << ".h\"\n#include \"wheel_model.h\"\n\n";
     g << "#ifdef " << P << "_REAL_FLOAT\n#error \"the runtime glue needs the double build of " << n << "\"\n#endif\n\n";
 
-    g << "static void unpack(const double v[], " << n << "_params *p)\n{\n";
-    for (size_t i = 0; i < m.params.size(); ++i) g << "    p->" << m.params[i].name << " = v[" << i << "];\n";
+    g << "static void unpack(const double " << arg::glue_params << "[], " << n << "_params *" << arg::params << ")\n{\n";
+    for (size_t i = 0; i < m.params.size(); ++i)
+        g << "    " << arg::params << "->" << m.params[i].name << " = " << arg::glue_params << "[" << i << "];\n";
     g << "}\n\n";
-    g << "static void params_default(double v[])\n{\n    " << n << "_params p;\n    " << n << "_params_default(&p);\n";
-    for (size_t i = 0; i < m.params.size(); ++i) g << "    v[" << i << "] = p." << m.params[i].name << ";\n";
+    g << "static void params_default(double " << arg::glue_params << "[])\n{\n    " << n << "_params " << arg::params << ";\n    " << n
+      << "_params_default(&" << arg::params << ");\n";
+    for (size_t i = 0; i < m.params.size(); ++i)
+        g << "    " << arg::glue_params << "[" << i << "] = " << arg::params << "." << m.params[i].name << ";\n";
     g << "}\n\n";
 
-    g << "static void castor_trail(const double v[], const double twist[], double beta[])\n{\n";
+    g << "static void castor_trail(const double " << arg::glue_params << "[], const double " << arg::twist << "[], double " << arg::beta
+      << "[])\n{\n";
     std::set<std::string> used;
     SymbolNames collect_trail(used);
     for (auto &e : k.castor_trail) collect_trail(e);
     bool any = false;
     for (size_t i = 0; i < m.params.size(); ++i)
         if (used.count(m.params[i].name)) {
-            g << "    const double " << m.params[i].name << " = v[" << i << "];\n";
+            g << "    const double " << m.params[i].name << " = " << arg::glue_params << "[" << i << "];\n";
             any = true;
         }
-    if (!any) g << "    (void)v;\n";
-    if (k.castor_trail.empty()) g << "    (void)twist;\n    (void)beta;\n";
+    if (!any) g << "    (void)" << arg::glue_params << ";\n";
+    if (k.castor_trail.empty()) g << "    (void)" << arg::twist << ";\n    (void)" << arg::beta << ";\n";
     for (size_t i = 0; i < k.castor_trail.size(); ++i) {
         OpCount unused;
-        g << "    beta[" << i << "] = " << pr.print(k.castor_trail[i], unused) << ";\n";
+        g << "    " << arg::beta << "[" << i << "] = " << pr.print(k.castor_trail[i], unused) << ";\n";
     }
     g << "}\n\n";
 
     // The checked model quantities at a parameter vector, in m.checks' order.
-    g << "static void check_values(const double v[], double out[])\n{\n";
+    g << "static void check_values(const double " << arg::glue_params << "[], double " << arg::glue_out << "[])\n{\n";
     std::set<std::string> cused;
     SymbolNames collect_checks(cused);
     for (auto &c : m.checks) collect_checks(c.value);
     bool cany = false;
     for (size_t i = 0; i < m.params.size(); ++i)
         if (cused.count(m.params[i].name)) {
-            g << "    const double " << m.params[i].name << " = v[" << i << "];\n";
+            g << "    const double " << m.params[i].name << " = " << arg::glue_params << "[" << i << "];\n";
             cany = true;
         }
-    if (!cany) g << "    (void)v;\n";
-    if (m.checks.empty()) g << "    (void)out;\n";
+    if (!cany) g << "    (void)" << arg::glue_params << ";\n";
+    if (m.checks.empty()) g << "    (void)" << arg::glue_out << ";\n";
     for (size_t i = 0; i < m.checks.size(); ++i) {
         OpCount unused;
-        g << "    out[" << i << "] = " << pr.print(m.checks[i].value, unused) << ";\n";
+        g << "    " << arg::glue_out << "[" << i << "] = " << pr.print(m.checks[i].value, unused) << ";\n";
     }
     g << "}\n\n";
 
@@ -425,8 +429,8 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
             args.push_back("const double " + in.name + "[]");
             call.push_back(in.name);
         }
-        args.push_back("const double v[]");
-        call.push_back("&p");
+        args.push_back(std::string("const double ") + arg::glue_params + "[]");
+        call.push_back(std::string("&") + arg::params);
         if (!f.output.empty()) {
             args.push_back("double " + f.output + "[]");
             call.push_back(f.output);
@@ -437,7 +441,8 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
         }
         bool returns = f.output.empty();
         g << "static " << (returns ? "double " : "void ") << f.name << "(" << join(args, ", ") << ")\n{\n"
-          << "    " << n << "_params p;\n    unpack(v, &p);\n    " << (returns ? "return " : "") << n << "_" << f.name << "("
+          << "    " << n << "_params " << arg::params << ";\n    unpack(" << arg::glue_params << ", &" << arg::params << ");\n    "
+          << (returns ? "return " : "") << n << "_" << f.name << "("
           << join(call, ", ") << ");\n}\n\n";
     }
 
@@ -548,9 +553,9 @@ std::string source(const Model &m, const Mechanics &k, const std::vector<Functio
     s << "/* " << m.name << ".c: see " << m.name << ".h for what each function computes and its array layouts. */\n";
     s << "#include <math.h>\n\n#include \"" << m.name << ".h\"\n";
     if (v.params) {
-        s << "\nvoid " << m.name << "_params_default(" << m.name << "_params *p)\n{\n";
+        s << "\nvoid " << m.name << "_params_default(" << m.name << "_params *" << arg::params << ")\n{\n";
         for (auto &p : m.params) {
-            s << "    p->" << p.name << " = " << pr.literal(p.value) << ";";
+            s << "    " << arg::params << "->" << p.name << " = " << pr.literal(p.value) << ";";
             if (!is_a<numeric>(p.definition)) s << "  /* " << p.text << " */";
             s << "\n";
         }
