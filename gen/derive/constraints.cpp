@@ -84,8 +84,6 @@ std::vector<ConstraintRow> constraint_rows(const Model &m)
     return rows;
 }
 
-// Campion's degree of mobility: 3 - rank C1*, C1* the no-slip rows of the
-// fixed and steerable wheels; and the refusals that need only those rows.
 void mobility_class(const Model &m, const Constraints &c, Mechanics &k)
 {
     Rows c1 = twist_columns(c.rows, c.c1);
