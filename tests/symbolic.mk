@@ -13,6 +13,7 @@ TESTS     += tests/bad_models.sh tests/regeneration.sh tests/build_follows_model
 FULL_TESTS += tests/wheelgen_only.sh
 # The files of a run replace their targets as one set, even when killed.
 TESTS     += tests/atomic_writes.sh
+TESTS     += tests/reserved_names.sh
 
 # 50-digit reference: a probe per model and precision, and the C++
 # test that evaluates the derivation in CLN and compares.

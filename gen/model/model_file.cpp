@@ -2,6 +2,9 @@
 #include "model_file.h"
 #include "error.h"
 #include "expression.h"
+#include "model_bounds.h"
+#include "name_clashes.h"
+#include "names.h"
 
 // toml++ 3.3 asserts that a key starts with a key character, which a
 // malformed table header such as "[ =" breaks: the parser's own code after
@@ -13,10 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
-#include <set>
 #include <sys/stat.h>
 
 using namespace GiNaC;
@@ -24,9 +25,6 @@ using namespace GiNaC;
 namespace {
 
 const long max_file_bytes = 1 << 20;
-// Magnitudes beyond this are no physical quantity in SI units, and would wreck
-// the conditioning of the generated equations.
-const double absurd = 1e12;
 
 long line_of(const toml::node &n) { return static_cast<long>(n.source().begin.line); }
 
@@ -76,13 +74,11 @@ struct Reader {
     }
 };
 
-bool is_c_identifier(const std::string &s)
+// Refuses a model quantity of absurd magnitude (see model_bounds.h).
+void check_magnitude(double v, const std::string &where, const std::string &what)
 {
-    if (s.empty() || s.size() > 48) return false;
-    if (!(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-    for (char c : s)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-    return s[0] != '_';
+    if (std::fabs(v) > magnitude_limit)
+        throw gen_error(where, what + " = " + shortest_decimal(v) + " is absurd (beyond " + shortest_decimal(magnitude_limit) + ")");
 }
 
 // Tables in file order: toml++ keeps keys sorted, the params struct must not.
@@ -102,7 +98,7 @@ void read_parameters(Reader &rd, const toml::table &t, Model &m)
     auto items = in_file_order(t);
     for (auto &[name, node] : items) {
         std::string where = rd.where(*node);
-        check_c_name(name, where);
+        check_name(name, NameKind::Parameter, m.name, where);
         Parameter p;
         p.name = name;
         p.line = line_of(*node);
@@ -148,8 +144,7 @@ void read_parameters(Reader &rd, const toml::table &t, Model &m)
         path.pop_back();
         std::string where = at_line(rd.file, p.line);
         p.value = evaluate_number(p.definition.subs(values), where + ": parameter '" + p.name + "'");
-        if (std::fabs(p.value) > absurd)
-            throw gen_error(where, "parameter '" + p.name + "' = " + shortest_decimal(p.value) + " is absurd (beyond 1e12)");
+        check_magnitude(p.value, where, "parameter '" + p.name + "'");
         state[k] = 2;
     };
     for (size_t k = 0; k < m.params.size(); ++k) visit(k);
@@ -160,7 +155,7 @@ enum class Sign { Positive, NonNegative, Any };
 void check_value(const Reader &rd, Model &m, const ex &e, const toml::node &n, const std::string &what, Sign sign)
 {
     double v = evaluate_number(e.subs(m.defaults()), rd.where(n) + ": " + what);
-    if (std::fabs(v) > absurd) throw gen_error(rd.where(n), what + " = " + shortest_decimal(v) + " is absurd (beyond 1e12)");
+    check_magnitude(v, rd.where(n), what);
     if (sign == Sign::Positive && !(v > 0)) throw gen_error(rd.where(n), what + " must be positive (is " + shortest_decimal(v) + ")");
     if (sign == Sign::NonNegative && v < 0) throw gen_error(rd.where(n), what + " must not be negative (is " + shortest_decimal(v) + ")");
     std::string text = n.is_string() ? std::string(*n.value<std::string_view>()) : shortest_decimal(v);
@@ -217,7 +212,7 @@ ex steering_expression(const Reader &rd, const Model &m, const toml::node &n, co
     r.params = with_steering(rd, m);
     ex e = r.expression(n, what);
     double v = evaluate_number(e.subs(defaults_centred(m)), rd.where(n) + ": " + what);
-    if (std::fabs(v) > absurd) throw gen_error(rd.where(n), what + " = " + shortest_decimal(v) + " is absurd (beyond 1e12)");
+    check_magnitude(v, rd.where(n), what);
     return e;
 }
 
@@ -245,7 +240,7 @@ void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
     Wheel w;
     w.line = line;
     w.name = rd.text(rd.need(t, "name", "wheel", line), "wheel name");
-    check_c_name(w.name, at_line(rd.file, line));
+    check_name(w.name, NameKind::Other, m.name, at_line(rd.file, line));
     std::string owner = "wheel '" + w.name + "'";
     std::string type = rd.text(rd.need(t, "type", owner, line), owner + " type");
     if (type == "fixed")
@@ -301,7 +296,7 @@ void read_steering(const Reader &rd, const toml::table &t, long line, Model &m)
     Steering s;
     s.line = line;
     s.name = rd.text(rd.need(t, "name", "steering coordinate", line), "steering name");
-    check_c_name(s.name, at_line(rd.file, line));
+    check_name(s.name, NameKind::Other, m.name, at_line(rd.file, line));
     std::string owner = "steering coordinate '" + s.name + "'";
     s.sym = symbol(s.name);
     s.inertia = t.get("inertia") ? checked(rd, m, t, "inertia", owner, line, Sign::NonNegative) : ex(0);
@@ -317,7 +312,7 @@ void read_velocity(const Reader &rd, const toml::table &t, long line, Model &m)
     Velocity v;
     v.line = line;
     v.name = rd.text(rd.need(t, "name", "velocity", line), "velocity name");
-    check_c_name(v.name, at_line(rd.file, line));
+    check_name(v.name, NameKind::Other, m.name, at_line(rd.file, line));
     std::string owner = "velocity '" + v.name + "'";
     const toml::node &body = rd.need(t, "body", owner, line);
     const toml::array *a = body.as_array();
@@ -356,71 +351,7 @@ void each_table(const Reader &rd, const toml::table &top, const char *key, F &&r
     for (const toml::node &e : *a) read(*e.as_table(), line_of(e));
 }
 
-// Every name the generated code will declare, from every source, must differ:
-// parameters, coordinates and their rates, sines and cosines, inputs, velocities.
-void check_names(const std::string &file, const Model &m)
-{
-    std::map<std::string, std::string> seen;  // name -> what declared it, with its line
-    auto claim = [&](const std::string &name, const std::string &what, long line) {
-        std::string here = line > 0 ? what + " at line " + std::to_string(line) : what;
-        auto it = seen.find(name);
-        if (it != seen.end())
-            throw gen_error(at_line(file, line), "duplicate name '" + name + "': " + what + " clashes with " + it->second);
-        check_c_name(name, at_line(file, line));
-        seen[name] = here;
-    };
-    for (const char *c : {"x", "y", "theta"}) {
-        claim(c, "the pose coordinate", 0);
-        claim(std::string("d") + c, "the pose rate", 0);
-    }
-    claim("s_theta", "the sine of theta", 0);
-    claim("c_theta", "the cosine of theta", 0);
-    for (auto &w : m.wheels) {
-        std::string what = "wheel '" + w.name + "'";
-        if (w.type == WheelType::Castor)
-            for (const char *prefix : {"beta_", "dbeta_", "s_beta_", "c_beta_"}) claim(prefix + w.name, what, w.line);
-        for (const char *prefix : {"phi_", "dphi_"}) claim(prefix + w.name, what, w.line);
-        if (w.driven) claim("tau_" + w.name, what, w.line);
-        if (w.steer_driven) claim("tau_steer_" + w.name, what, w.line);
-    }
-    for (auto &s : m.steering) {
-        std::string what = "steering coordinate '" + s.name + "'";
-        for (const char *prefix : {"", "d", "s_", "c_"}) claim(prefix + s.name, what, s.line);
-        if (s.driven) claim("tau_" + s.name, what, s.line);
-    }
-    for (auto &v : m.velocities) {
-        claim(v.name, "velocity '" + v.name + "'", v.line);
-        claim("d" + v.name, "the rate of velocity '" + v.name + "'", v.line);
-    }
-    for (auto &p : m.params) claim(p.name, "parameter '" + p.name + "'", p.line);
-}
-
 }  // namespace
-
-void check_c_name(const std::string &name, const std::string &where)
-{
-    static const std::set<std::string> reserved = {
-        // C keywords
-        "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else", "enum",
-        "extern", "float", "for", "goto", "if", "inline", "int", "long", "register", "restrict", "return",
-        "short", "signed", "sizeof", "static", "struct", "switch", "typedef", "union", "unsigned", "void",
-        "volatile", "while", "_Bool", "_Complex", "_Imaginary",
-        // math functions the printer may call, and the expression constant
-        "sin", "cos", "tan", "atan", "atan2", "exp", "log", "sqrt", "sinf", "cosf", "tanf", "atanf",
-        "atan2f", "expf", "logf", "sqrtf", "pi",
-        // names the expression parser (GiNaC's) reads as constants
-        "I", "Euler", "Catalan",
-        // argument names of the generated functions
-        "q", "qdot", "nu", "state", "state_dot", "tau", "p", "A", "S", "M", "V", "H", "h", "E", "beta",
-        "nudot", "lambda", "F", "N", "Jx", "Jtau", "Jp", "dphi", "dphi_measured"};
-    if (!is_c_identifier(name)) throw gen_error(where, "'" + name + "' is not a valid name (letters, digits, _; a letter first)");
-    if (reserved.count(name)) throw gen_error(where, "'" + name + "' is a reserved name");
-    for (const char *prefix : {"tmp", "sqrt", "loc"}) {
-        size_t n = std::string(prefix).size();
-        if (name.size() > n && name.compare(0, n, prefix) == 0 && name.find_first_not_of("0123456789", n) == std::string::npos)
-            throw gen_error(where, "'" + name + "' is reserved for generated temporaries");
-    }
-}
 
 exmap Model::defaults() const
 {
@@ -453,7 +384,7 @@ Model load_model(const std::string &path)
     if (!name) throw gen_error(path, "the model has no 'name'");
     m.name = rd.text(*name, "name");
     m.name_line = line_of(*name);
-    check_c_name(m.name, rd.where(*name));
+    check_name(m.name, NameKind::Other, "", rd.where(*name));
     for (char c : m.name)
         if (std::isupper(static_cast<unsigned char>(c)))
             throw gen_error(rd.where(*name), "model name '" + m.name + "' must be lower case (it is the C prefix)");
@@ -477,6 +408,6 @@ Model load_model(const std::string &path)
     bool input = std::any_of(m.wheels.begin(), m.wheels.end(), [](const Wheel &w) { return w.driven || w.steer_driven; }) ||
                  std::any_of(m.steering.begin(), m.steering.end(), [](const Steering &s) { return s.driven; });
     if (!input) throw gen_error(path, "nothing is driven: the robot has no input");
-    check_names(path, m);
+    check_distinct_names(path, m);
     return m;
 }
