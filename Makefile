@@ -56,7 +56,9 @@ endif
 # Each room of gen/ and runtime/ is on the include path: a header is named
 # by its basename, and tests/layering.sh checks which rooms may include which.
 WS_INCLUDES  = $(addprefix -I,$(WS_DIRS))
-GEN_INCLUDES = $(addprefix -I,$(GEN_DIRS))
+# The generator also reads the runtime's model limits (model_limits.h, plain
+# C), so that both sides hold one statement of them.
+GEN_INCLUDES = $(addprefix -I,$(GEN_DIRS)) -Iruntime/model
 ALL_CFLAGS   = -std=c99 $(WARN) -pedantic $(CFLAGS) $(SAN) $(WS_INCLUDES) -Igenerated
 ALL_CXXFLAGS = -std=c++17 $(WARN) $(CXXFLAGS) $(SAN) $(GEN_INCLUDES) $(GINAC_CFLAGS)
 LDFLAGS_SAN  = $(SAN)

@@ -1,15 +1,16 @@
-// model_bounds.h: the bounds wheelgen holds a model to, which the runtime holds a
-// run's parameters to as well.
+// model_bounds.h: the bounds wheelgen holds a model to. They are the
+// runtime's own limits (runtime/model/model_limits.h, plain C), which it
+// holds a run's parameters to: one statement of each for both sides.
 #ifndef GEN_MODEL_BOUNDS_H
 #define GEN_MODEL_BOUNDS_H
 
-// Magnitudes beyond this are no physical quantity in SI units, and would wreck
-// the conditioning of the generated equations.
-constexpr double magnitude_limit = 1e12;
+#include "model_limits.h"
 
-// A reduced mass matrix is definite while each Cholesky pivot exceeds this
-// fraction of its largest diagonal entry: below it, a solve with H keeps
-// fewer than 4 of double's 16 digits.
-constexpr double definiteness_threshold = 1e-12;
+// Magnitudes beyond this are no physical quantity in SI units.
+constexpr double magnitude_limit = WS_MODEL_ABSURD;
+
+// A reduced mass matrix is definite while each pivot of its L D L^T exceeds
+// this fraction of its largest diagonal entry.
+constexpr double definiteness_threshold = WS_MODEL_PIVOT_TOL;
 
 #endif
