@@ -142,6 +142,15 @@ Options parse_options(int argc, char **argv)
     return o;
 }
 
+// The functions without a baked form, for a message: "f has", "f and g have".
+std::string unbaked()
+{
+    std::vector<std::string> names;
+    for (auto &e : function_registry())
+        if (e.no_bake) names.push_back(e.name);
+    return join(names, " and ") + (names.size() == 1 ? " has" : " have");
+}
+
 // The baked variant's counts beside the regular ones, over the functions it carries.
 std::string baked_summary(const Model &m, const EmittedC &regular, const EmittedC &baked)
 {
@@ -227,7 +236,7 @@ int main(int argc, char **argv)
                 Baked baked = bake(m, k, fs);
                 if (baked.fs.empty())
                     throw gen_error("wheelgen", "--bake with --only " + join(opt.only_names, ",") +
-                                                    ": no function to bake (rhs_param_jacobian has no baked form)");
+                                                    ": no function to bake (" + unbaked() + " no baked form)");
                 EmittedC b = emit_baked_c(m, baked.k, baked.fs, c.ops);
                 files.push_back({base + "_baked.h", b.header});
                 files.push_back({base + "_baked.c", b.source});

@@ -120,7 +120,7 @@ Baked bake(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &
             else a.square = fold(a.square, at);
         }
         for (const FunctionSpec &f : fs) {
-            if (f.name == "rhs_param_jacobian") continue;
+            if (function_entry(f.name).no_bake) continue;
             FunctionSpec b = f;
             std::map<std::string, ex> syms;
             for (auto &l : f.locals) collect(l.value, syms);

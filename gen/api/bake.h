@@ -14,8 +14,8 @@ struct Baked {
     // k with the radicals' squares folded too (the printer reads them); a
     // radical whose square folds to a number is itself folded away.
     Mechanics k;
-    // The functions a baked file carries: all of fs but rhs_param_jacobian,
-    // a derivative by the very parameters that baking removes. Locals that
+    // The functions a baked file carries: all of fs but those the registry
+    // gives no baked form (a derivative by the very parameters baking removes). Locals that
     // fold to numbers are propagated into the locals and outputs after them.
     std::vector<FunctionSpec> fs;
 };

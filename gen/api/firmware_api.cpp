@@ -1,16 +1,7 @@
-// firmware_api.cpp: the firmware API in the header's order.
+// firmware_api.cpp: what the firmware API's derivations share.
 #include "firmware_api.h"
 
 using namespace GiNaC;
-
-void firmware_functions(const Model &m, const Mechanics &k, const ApiInputs &in, const FunctionSelection &build,
-                        std::vector<FunctionSpec> &fs, std::vector<OmittedFunction> &omitted)
-{
-    ground_force_functions(m, k, in, build, fs, omitted);
-    if (build.has("inverse_dynamics")) inverse_dynamics_function(k, in, fs, omitted);
-    jacobian_functions(m, k, in, build, fs);
-    odometry_functions(k, in, build, fs, omitted);
-}
 
 matrix generalised_acceleration(const Mechanics &k, const exvector &nudot)
 {

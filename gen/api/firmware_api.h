@@ -13,24 +13,19 @@
 #include <string>
 #include <vector>
 
-// In the order of the header: constraint_forces, contact_forces,
+// The makers of the firmware API (the registry in functions.cpp names each
+// one's doc and what it is built on): constraint_forces, contact_forces,
 // normal_loads (ground_forces.cpp); inverse_dynamics (inverse_dynamics.cpp);
 // rhs_jacobian, rhs_param_jacobian (jacobians.cpp); wheel_speeds, odometry
 // (odometry.cpp).
-// Only the functions `build` has are derived; those they are built on
-// (functions.cpp: needed_for) are in fs already.
-void firmware_functions(const Model &m, const Mechanics &k, const ApiInputs &in, const FunctionSelection &build,
-                        std::vector<FunctionSpec> &fs, std::vector<OmittedFunction> &omitted);
-
-// Each group appends its functions that `build` has to fs, or a reason to omitted.
-void ground_force_functions(const Model &m, const Mechanics &k, const ApiInputs &in, const FunctionSelection &build,
-                            std::vector<FunctionSpec> &fs, std::vector<OmittedFunction> &omitted);
-void inverse_dynamics_function(const Mechanics &k, const ApiInputs &in, std::vector<FunctionSpec> &fs,
-                               std::vector<OmittedFunction> &omitted);
-void jacobian_functions(const Model &m, const Mechanics &k, const ApiInputs &in, const FunctionSelection &build,
-                        std::vector<FunctionSpec> &fs);
-void odometry_functions(const Mechanics &k, const ApiInputs &in, const FunctionSelection &build,
-                        std::vector<FunctionSpec> &fs, std::vector<OmittedFunction> &omitted);
+Made make_constraint_forces(Derivation &d);
+Made make_contact_forces(Derivation &d);
+Made make_normal_loads(Derivation &d);
+Made make_inverse_dynamics(Derivation &d);
+Made make_rhs_jacobian(Derivation &d);
+Made make_rhs_param_jacobian(Derivation &d);
+Made make_wheel_speeds(Derivation &d);
+Made make_odometry(Derivation &d);
 
 // Shared by the groups: qdd = Sdot nu + S nudot on the constraint manifold
 // (qdot = S nu), for the given nudot.

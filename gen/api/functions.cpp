@@ -1,33 +1,121 @@
-// functions.cpp: the generated API, one entry per function of generated/<name>.h.
+// functions.cpp: the registry of the generated API, one entry per function of
+// generated/<name>.h in its order, and the derivation of a model's functions
+// from it.
 #include "functions.h"
 #include "firmware_api.h"
 #include "horner.h"
+#include "mechanics_functions.h"
 
-#include <algorithm>
-#include <functional>
 #include <stdexcept>
 
 using namespace GiNaC;
 
 namespace {
 
-std::string join(const std::vector<std::string> &names, size_t from = 0)
+// needed_for and model_functions take each function after its bases.
+bool in_order(const std::vector<FunctionEntry> &r)
 {
-    std::string out;
-    for (size_t i = from; i < names.size(); ++i) out += (i > from ? ", " : "") + names[i];
-    return out;
-}
-
-std::vector<std::string> names_of(const std::vector<symbol> &s)
-{
-    std::vector<std::string> n;
-    for (auto &x : s) n.push_back(x.get_name());
-    return n;
+    for (size_t i = 0; i < r.size(); ++i)
+        for (const char *b : r[i].built_on) {
+            size_t j = 0;
+            while (j < i && std::string(r[j].name) != b) ++j;
+            if (j == i) return false;
+        }
+    return true;
 }
 
 }  // namespace
 
-std::string symbol_list(const std::vector<symbol> &s) { return join(names_of(s)); }
+const std::vector<FunctionEntry> &function_registry()
+{
+    static const std::vector<FunctionEntry> registry = {
+        {"constraint_matrix", {}, make_constraint_matrix,
+         "Constraint matrix A(q) of A(q) qdot = 0{}: the rolling row of every wheel, then the no-slip row of every "
+         "wheel that has one."},
+        {"null_space", {}, make_null_space, "Null-space matrix S(q) with A S = 0 and qdot = S nu{}."},
+        {"velocity_map", {}, make_velocity_map, "Velocity rows N(q) with nu = N qdot and N S = I."},
+        {"mass_matrix", {}, make_mass_matrix,
+         "Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda{}."},
+        {"bias_forces", {}, make_bias_forces,
+         "Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity)."},
+        {"reduced_mass", {}, make_reduced_mass, "Reduced inertia H(q) = S^T M S of the state-space form{}."},
+        {"reduced_bias", {}, make_reduced_bias, "Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau."},
+        {"input_map", {}, make_input_map, "Input matrix E = S^T B: the inputs' generalised force on nu."},
+        {"dynamics", {}, make_dynamics,
+         "H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: what a plant and a "
+         "computed-torque law at the same parameters both need."},
+        {"rhs", {}, make_rhs,
+         "State-space right-hand side{}, written with S^T B: state_dot = [S nu; H^-1 (E tau - h)]."},
+        {"kinetic_energy", {}, make_kinetic_energy,
+         "Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold."},
+        {"body_twist", {}, make_body_twist,
+         "Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu."},
+        {"steering_angles", {}, make_steering_angles,
+         "Plane angle beta of every steerable wheel, from the steering coordinates."},
+        {"constraint_forces", {"rhs"}, make_constraint_forces,
+         "Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu + S nudot "
+         "and nudot from rhs at this state and input. Where A has dependent rows lambda is not unique: this is the "
+         "minimum-norm lambda, which shares a load that only dependent rows carry equally between them (two fixed "
+         "wheels on one axle split their lateral load); only the sum over such rows is physical. Computed by an "
+         "LDL^T solve of the normal equations of A's independent rows, which lose rank only where those rows do."},
+        {"contact_forces", {"constraint_forces"}, make_contact_forces,
+         "Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own frame: "
+         "F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame, F[2w+1] across "
+         "it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling and no-slip rows. "
+         "A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma), cos(alpha+beta+gamma)): F[2w] is "
+         "along that direction, the only one its free rollers transmit, and F[2w+1] is 0. The same minimum-norm "
+         "choice as constraint_forces, which it calls."},
+        {"normal_loads", {}, make_normal_loads,
+         "Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity from "
+         "[platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's acceleration at "
+         "the height [platform] com_height (default 0). A rigid platform without roll or pitch; three contacts "
+         "are statically determinate, more share the load as equal vertical springs would (the minimum-norm "
+         "loads). The loads may come out negative: a wheel would lift."},
+        {"inverse_dynamics", {"reduced_mass", "reduced_bias"}, make_inverse_dynamics,
+         "Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); {}, computed as "
+         "E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve."},
+        {"rhs_jacobian", {"rhs"}, make_rhs_jacobian,
+         "Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for "
+         "linearisation: delta state_dot = Jx delta state + Jtau delta tau."},
+        {"rhs_param_jacobian", {"rhs"}, make_rhs_param_jacobian,
+         "Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of the "
+         "params struct in its order, each field varied alone (a default that is an expression of other parameters "
+         "is not followed).",
+         "whose parameters are what it differentiates by"},
+        {"wheel_speeds", {}, make_wheel_speeds,
+         "Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles."},
+        {"odometry", {}, make_odometry,
+         "Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the platform "
+         "velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the wheel rates of {}, "
+         "S_e and S_z the eta and zeta columns of their rows of S at q. Rates of the other wheels are read but not "
+         "used. Exact on the constraint manifold."},
+    };
+    static const bool ordered = in_order(registry);
+    if (!ordered) throw std::logic_error("the function registry lists a function before one it is built on");
+    return registry;
+}
+
+
+const FunctionEntry &function_entry(const std::string &name)
+{
+    for (auto &e : function_registry())
+        if (name == e.name) return e;
+    throw std::logic_error("no registered function " + name);
+}
+
+std::vector<std::string> function_names()
+{
+    std::vector<std::string> names;
+    for (auto &e : function_registry()) names.push_back(e.name);
+    return names;
+}
+
+std::string symbol_list(const std::vector<symbol> &s)
+{
+    std::string out;
+    for (size_t i = 0; i < s.size(); ++i) out += (i ? ", " : "") + s[i].get_name();
+    return out;
+}
 
 bool parameters_only(const matrix &a, const Model &m)
 {
@@ -46,36 +134,20 @@ const FunctionSpec &find_function(const std::vector<FunctionSpec> &fs, const std
     throw std::logic_error("no generated function " + name);
 }
 
-FunctionSpec matrix_function(const std::string &name, const std::string &doc, std::vector<InputArray> inputs,
-                             const std::string &output, const std::string &layout, const matrix &m,
-                             const std::vector<symbol> &nest)
+FunctionSpec matrix_function(std::vector<InputArray> inputs, const std::string &output, const std::string &layout,
+                             const matrix &m, const std::vector<symbol> &nest)
 {
-    FunctionSpec f{name, doc, std::move(inputs), output, m.rows(), m.cols(), layout, {}, {}, {}, {}};
+    FunctionSpec f;
+    f.inputs = std::move(inputs);
+    f.output = output;
+    f.rows = m.rows();
+    f.cols = m.cols();
+    f.layout = layout;
     for (unsigned i = 0; i < m.rows(); ++i)
         for (unsigned j = 0; j < m.cols(); ++j)
             f.values.push_back({output + "[" + std::to_string(i * m.cols() + j) + "]", nest.empty() ? m(i, j) : horner(m(i, j), nest)});
     return f;
 }
-
-namespace {
-
-matrix nested(const matrix &a, const std::vector<symbol> &vars)
-{
-    matrix out(a.rows(), a.cols());
-    for (unsigned i = 0; i < a.rows(); ++i)
-        for (unsigned j = 0; j < a.cols(); ++j) out(i, j) = horner(a(i, j), vars);
-    return out;
-}
-
-// " (paper eq. 11)" when the model file says where an equation is printed;
-// the header names the paper once.
-std::string cite(const References &r, const std::string &eq)
-{
-    if (r.source.empty() || eq.empty()) return "";
-    return " (paper " + eq + ")";
-}
-
-}  // namespace
 
 ApiInputs api_inputs(const Mechanics &k)
 {
@@ -98,172 +170,66 @@ ApiInputs api_inputs(const Mechanics &k)
     return in;
 }
 
-const std::vector<std::string> &function_names()
-{
-    static const std::vector<std::string> names = {
-        "constraint_matrix", "null_space", "velocity_map", "mass_matrix", "bias_forces", "reduced_mass",
-        "reduced_bias", "input_map", "dynamics", "rhs", "kinetic_energy", "body_twist", "steering_angles",
-        "constraint_forces", "contact_forces", "normal_loads", "inverse_dynamics", "rhs_jacobian",
-        "rhs_param_jacobian", "wheel_speeds", "odometry"};
-    return names;
-}
-
 FunctionSelection needed_for(const std::set<std::string> &wanted)
 {
-    // What each function's derivation reads of another (find_function): the
-    // firmware functions start from the printed rhs, H and h; contact_forces
-    // calls constraint_forces.
-    static const std::vector<std::pair<std::string, std::vector<std::string>>> built_on = {
-        {"contact_forces", {"constraint_forces"}},
-        {"constraint_forces", {"rhs"}},
-        {"inverse_dynamics", {"reduced_mass", "reduced_bias"}},
-        {"rhs_jacobian", {"rhs"}},
-        {"rhs_param_jacobian", {"rhs"}}};
+    // Every function is built on earlier ones: from the last back, each
+    // selected function selects its bases.
     FunctionSelection s{false, wanted};
-    for (auto &[name, needs] : built_on)  // each entry's needs come later in the list or need nothing
-        if (s.names.count(name)) s.names.insert(needs.begin(), needs.end());
+    const std::vector<FunctionEntry> &r = function_registry();
+    for (auto e = r.rbegin(); e != r.rend(); ++e)
+        if (s.names.count(e->name)) s.names.insert(e->built_on.begin(), e->built_on.end());
     return s;
 }
+
+namespace {
+
+bool derived(const std::vector<FunctionSpec> &fs, const std::string &name)
+{
+    for (auto &f : fs)
+        if (f.name == name) return true;
+    return false;
+}
+
+// The entry's doc with its slot filled.
+std::string doc_of(const FunctionEntry &e, const std::string &slot)
+{
+    std::string doc = e.doc;
+    size_t at = doc.find("{}");
+    if (at != std::string::npos) doc.replace(at, 2, slot);
+    return doc;
+}
+
+}  // namespace
 
 std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, std::vector<OmittedFunction> *omitted,
                                           const std::set<std::string> *only)
 {
-    ApiInputs in = api_inputs(k);
-    const InputArray &q = in.q, &qdot = in.qdot, &nu = in.nu, &x = in.state, &tau = in.tau;
-    const std::vector<symbol> &trig = in.trig, &rates = in.rates, &nus = in.nus;
-    const References &ref = m.references;
     const FunctionSelection build = only ? needed_for(*only) : FunctionSelection{};
-    auto any = [&](std::initializer_list<const char *> names) {
-        for (const char *n : names)
-            if (build.has(n)) return true;
-        return false;
-    };
-
-    // The reduced equations as printed: H and h nested, then the solve and
-    // the energy built on those nested forms.
-    matrix H, h;
-    if (any({"reduced_mass", "dynamics", "rhs", "kinetic_energy"})) H = nested(k.H, trig);
-    if (any({"reduced_bias", "dynamics", "rhs"})) h = nested(k.h, nus);
-    exvector nudot;
-    if (build.has("rhs")) nudot = reduced_accelerations(H, h, k.E, k.tau);
-    ex energy = 0;
-    if (build.has("kinetic_energy"))
-        for (size_t i = 0; i < k.nnu(); ++i)
-            for (size_t j = 0; j < k.nnu(); ++j) energy += numeric(1, 2) * k.nu[i] * H(i, j) * k.nu[j];
-
-    std::vector<FunctionSpec> fs;
-    auto add = [&](const char *name, const std::function<FunctionSpec()> &make) {
-        if (build.has(name)) fs.push_back(make());
-    };
-
-    add("constraint_matrix", [&] {
-        return matrix_function("constraint_matrix",
-                               "Constraint matrix A(q) of A(q) qdot = 0" + cite(ref, ref.constraints) +
-                                   ": the rolling row of every wheel, then the no-slip row of every wheel that has one.",
-                               {q}, "A", "A[NC*NQ], row-major", k.A, trig);
-    });
-
-    add("null_space", [&] {
-        return matrix_function("null_space",
-                               "Null-space matrix S(q) with A S = 0 and qdot = S nu" + cite(ref, ref.null_space) + ".",
-                               {q}, "S", "S[NQ*NNU], row-major", k.S, trig);
-    });
-
-    add("velocity_map", [&] {
-        return matrix_function("velocity_map", "Velocity rows N(q) with nu = N qdot and N S = I.", {q}, "N",
-                               "N[NNU*NQ], row-major", k.N, trig);
-    });
-
-    add("mass_matrix", [&] {
-        return matrix_function("mass_matrix",
-                               "Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda" +
-                                   cite(ref, ref.lagrange) + ".",
-                               {q}, "M", "M[NQ*NQ], row-major, symmetric", k.M, trig);
-    });
-
-    add("bias_forces", [&] {
-        return matrix_function("bias_forces",
-                               "Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity).",
-                               {q, qdot}, "V", "V[NQ]", k.V, rates);
-    });
-
-    add("reduced_mass", [&] {
-        return matrix_function("reduced_mass",
-                               "Reduced inertia H(q) = S^T M S of the state-space form" + cite(ref, ref.state_space) + ".",
-                               {q}, "H", "H[NNU*NNU], row-major, symmetric", H, {});  // nested above
-    });
-
-    add("reduced_bias", [&] {
-        return matrix_function("reduced_bias", "Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau.",
-                               {q, nu}, "h", "h[NNU]", h, {});  // nested above
-    });
-
-    add("input_map", [&] {
-        return matrix_function("input_map", "Input matrix E = S^T B: the inputs' generalised force on nu.", {q}, "E",
-                               "E[NNU*NTAU], row-major", k.E, trig);
-    });
-
-    matrix snu = k.S.mul(column(k.nu));
-
-    // H, h, E and qdot in one function, so that a plant and a computed-torque
-    // controller at the same parameters share one evaluation of the sines and
-    // cosines (the CSE runs over the four outputs together).
-    add("dynamics", [&] {
-        FunctionSpec dyn = matrix_function("dynamics",
-                                           "H, h and E of H nudot + h = E tau and qdot = S nu, from one evaluation of the state: "
-                                           "what a plant and a computed-torque law at the same parameters both need.",
-                                           {x}, "H", "H[NNU*NNU], row-major, symmetric", H, {});
-        dyn.extra_outputs = {{"h", "h[NNU]"}, {"E", "E[NNU*NTAU], row-major"}, {"qdot", "qdot[NQ] = S nu"}};
-        for (size_t i = 0; i < k.nnu(); ++i) dyn.values.push_back({"h[" + std::to_string(i) + "]", h(i, 0)});
-        matrix E = nested(k.E, trig);
-        for (size_t i = 0; i < E.nops(); ++i) dyn.values.push_back({"E[" + std::to_string(i) + "]", E.op(i)});
-        for (size_t i = 0; i < k.nq(); ++i) dyn.values.push_back({"qdot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
-        return dyn;
-    });
-
-    add("rhs", [&] {
-        FunctionSpec f{"rhs", "State-space right-hand side" + cite(ref, ref.state_space) + ", written with S^T B: state_dot = [S nu; H^-1 (E tau - h)].", {x, tau}, "state_dot", k.nq() + k.nnu(), 1, "state_dot[NX] = [qdot; nudot]", {}, {}, {}, {}};
-        for (size_t i = 0; i < k.nq(); ++i) f.values.push_back({"state_dot[" + std::to_string(i) + "]", horner(snu(i, 0), nus)});
-        for (size_t i = 0; i < k.nnu(); ++i) f.values.push_back({"state_dot[" + std::to_string(k.nq() + i) + "]", nudot[i]});
-        return f;
-    });
-
-    add("kinetic_energy", [&] {
-        FunctionSpec f{"kinetic_energy", "Kinetic energy T = 1/2 nu^T H nu = 1/2 qdot^T M qdot on the constraint manifold.", {x}, "", 0, 0, "", {}, {}, {}, {}};
-        f.values.push_back({"return", horner(energy, nus)});
-        return f;
-    });
-
-    add("body_twist", [&] {
-        return matrix_function("body_twist",
-                               "Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu.",
-                               {q, nu}, "twist", "twist[3] = [v_x, v_y, omega]", k.twist_map.mul(column(k.nu)), nus);
-    });
-
-    add("steering_angles", [&] {
-        FunctionSpec f{"steering_angles", "Plane angle beta of every steerable wheel, from the steering coordinates.", {q}, "beta",
-                       k.steering_angles.size(), 1, "beta[NSTEERABLE] = [" + join(k.steerable_names) + "]", {}, {}, {}, {}};
-        for (size_t i = 0; i < k.steering_angles.size(); ++i) f.values.push_back({"beta[" + std::to_string(i) + "]", k.steering_angles[i]});
-        return f;
-    });
-
-    // The firmware API, each derived in its own file from the quantities above.
-    std::vector<OmittedFunction> none;
-    firmware_functions(m, k, in, build, fs, omitted ? *omitted : none);
-    const std::vector<std::string> &known = function_names();
-    for (auto &f : fs)
-        if (std::find(known.begin(), known.end(), f.name) == known.end())
-            throw std::logic_error("function " + f.name + " is missing from function_names()");
-    if (!only) return fs;
+    Derivation d(m, k);
+    for (const FunctionEntry &e : function_registry()) {
+        if (!build.has(e.name)) continue;
+        bool based = true;  // else a base the model lacks has given the reason
+        for (const char *b : e.built_on) based = based && derived(d.fs, b);
+        if (!based) continue;
+        Made made = e.make(d);
+        if (!made.f) {
+            if (omitted) omitted->push_back({e.name, made.reason});
+            continue;
+        }
+        made.f->name = e.name;
+        made.f->doc = doc_of(e, made.slot);
+        d.fs.push_back(std::move(*made.f));
+    }
+    if (!only) return d.fs;
 
     // Of what was built, the selected functions and those they call (a
     // callee comes before its caller).
     std::set<std::string> keep = *only;
-    for (auto f = fs.rbegin(); f != fs.rend(); ++f)
+    for (auto f = d.fs.rbegin(); f != d.fs.rend(); ++f)
         if (keep.count(f->name))
             for (auto &c : f->calls) keep.insert(c.function);
     std::vector<FunctionSpec> out;
-    for (auto &f : fs)
+    for (auto &f : d.fs)
         if (keep.count(f.name)) out.push_back(std::move(f));
     return out;
 }

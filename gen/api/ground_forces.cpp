@@ -122,12 +122,16 @@ void contact_point(const Model &m, const Mechanics &k, size_t w, ex &px, ex &py)
     py = py.expand();
 }
 
+}  // namespace
+
 // Normal loads: sum N = m g and, about the ground point below the mass
 // centre G at height h, sum N_i (p_i - p_G) = -h m a_G (D'Alembert; the
 // horizontal ground forces act at height 0; no roll or pitch motion).
-void normal_loads_function(const Model &m, const Mechanics &k, const ApiInputs &in, std::vector<FunctionSpec> &fs,
-                           std::vector<OmittedFunction> &omitted)
+Made make_normal_loads(Derivation &d)
 {
+    const Model &m = d.m;
+    const Mechanics &k = d.k;
+    const ApiInputs &in = d.in;
     size_t nw = m.wheels.size();
     ex mass = m.platform_mass, gx = m.platform_mass * m.com_x, gy = m.platform_mass * m.com_y;
     std::vector<ex> px(nw), py(nw);
@@ -213,72 +217,43 @@ void normal_loads_function(const Model &m, const Mechanics &k, const ApiInputs &
             for (size_t i = 0; i < 3; ++i) n += G[i][w] * y[i];
             N(w, 0) = n;
         }
-        fs.push_back(matrix_function(
-            "normal_loads",
-            "Vertical load of the ground on each wheel, in N: the static weight of the whole robot (gravity from "
-            "[platform] gravity, default 9.80665 m/s^2) plus the load transfer of its mass centre's acceleration at "
-            "the height [platform] com_height (default 0). A rigid platform without roll or pitch; three contacts "
-            "are statically determinate, more share the load as equal vertical springs would (the minimum-norm "
-            "loads). The loads may come out negative: a wheel would lift.",
-            {in.state, in.nudot}, "N", "N[NWHEEL], one per wheel", N, {}));
-    } else {
-        omitted.push_back({"normal_loads", "the contacts do not support the platform: fewer than three, or all on one line"});
+        return made(matrix_function({in.state, in.nudot}, "N", "N[NWHEEL], one per wheel", N, {}));
     }
+    return lacked("the contacts do not support the platform: fewer than three, or all on one line");
 }
 
-}  // namespace
-
-void ground_force_functions(const Model &m, const Mechanics &k, const ApiInputs &in, const FunctionSelection &build,
-                            std::vector<FunctionSpec> &fs, std::vector<OmittedFunction> &omitted)
+Made make_constraint_forces(Derivation &d)
 {
-    size_t nw = m.wheels.size();
-    if (k.nc() > 0 && build.has("constraint_forces")) {
-        // nudot as rhs computes it, read by name from rhs's locals.
-        Locals L;
-        exvector f = straight_line(find_function(fs, "rhs").values, L), nudot;
-        for (size_t i = 0; i < k.nnu(); ++i) nudot.push_back(L.define(f[k.nq() + i]));
-        exvector r = body_residual(k, nudot);
-        for (auto &e : r) e = L.define(e);
-        exvector lambda = minimum_norm_lambda(k, r, L);
-        matrix lam(k.nc(), 1);
-        for (size_t i = 0; i < k.nc(); ++i) lam(i, 0) = lambda[i];
-        FunctionSpec cf = matrix_function(
-            "constraint_forces",
-            "Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu + S nudot "
-            "and nudot from rhs at this state and input. Where A has dependent rows lambda is not unique: this is the "
-            "minimum-norm lambda, which shares a load that only dependent rows carry equally between them (two fixed "
-            "wheels on one axle split their lateral load); only the sum over such rows is physical. Computed by an "
-            "LDL^T solve of the normal equations of A's independent rows, which lose rank only where those rows do.",
-            {in.state, in.tau}, "lambda", "lambda[NC], one per row of A", lam, {});
-        cf.locals = L.needed_by(cf.values);
-        fs.push_back(cf);
-    }
-    if (k.nc() > 0 && build.has("contact_forces")) {
-        const FunctionSpec &cf = find_function(fs, "constraint_forces");
-
-        // The force of the ground on wheel w: -lambda of each of its rows, since
-        // a row is the contact point's velocity along a unit direction. The
-        // multipliers come from a call of constraint_forces, not a second copy
-        // of its solve.
-        FunctionSpec::Call call{cf.name, "NC", {}};
-        for (size_t i = 0; i < k.nc(); ++i) call.elements.push_back(symbol(cf.output + "[" + std::to_string(i) + "]"));
-        matrix F(nw, 2);
-        for (size_t i = 0; i < k.nc(); ++i)
-            F(k.rows[i].wheel, k.rows[i].kind == ConstraintRow::Rolling ? 0 : 1) = -call.elements[i];
-        FunctionSpec ff = matrix_function(
-            "contact_forces",
-            "Horizontal force of the ground on each wheel at its contact point, in N, in the wheel's own frame: "
-            "F[2w] along the rolling direction (-sin(alpha+beta), cos(alpha+beta)) of the body frame, F[2w+1] across "
-            "it, along (cos(alpha+beta), sin(alpha+beta)); F = -lambda of the wheel's rolling and no-slip rows. "
-            "A Swedish wheel has only its rolling row, along (-sin(alpha+beta+gamma), cos(alpha+beta+gamma)): F[2w] is "
-            "along that direction, the only one its free rollers transmit, and F[2w+1] is 0. The same minimum-norm choice as "
-            "constraint_forces, which it calls.",
-            {in.state, in.tau}, "F", "F[2*NWHEEL] = [longitudinal, lateral] per wheel", F, {});
-        ff.calls.push_back(call);
-        fs.push_back(ff);
-    } else if (k.nc() == 0 && build.has("constraint_forces")) {
-        omitted.push_back({"constraint_forces", "the model has no constraint rows"});
-    }
-    if (build.has("normal_loads")) normal_loads_function(m, k, in, fs, omitted);
+    const Mechanics &k = d.k;
+    if (k.nc() == 0) return lacked("the model has no constraint rows");
+    // nudot as rhs computes it, read by name from rhs's locals.
+    Locals L;
+    exvector f = straight_line(find_function(d.fs, "rhs").values, L), nudot;
+    for (size_t i = 0; i < k.nnu(); ++i) nudot.push_back(L.define(f[k.nq() + i]));
+    exvector r = body_residual(k, nudot);
+    for (auto &e : r) e = L.define(e);
+    exvector lambda = minimum_norm_lambda(k, r, L);
+    matrix lam(k.nc(), 1);
+    for (size_t i = 0; i < k.nc(); ++i) lam(i, 0) = lambda[i];
+    FunctionSpec cf = matrix_function({d.in.state, d.in.tau}, "lambda", "lambda[NC], one per row of A", lam, {});
+    cf.locals = L.needed_by(cf.values);
+    return made(cf);
 }
 
+Made make_contact_forces(Derivation &d)
+{
+    const Mechanics &k = d.k;
+    const FunctionSpec &cf = find_function(d.fs, "constraint_forces");
+    // The force of the ground on wheel w: -lambda of each of its rows, since
+    // a row is the contact point's velocity along a unit direction. The
+    // multipliers come from a call of constraint_forces, not a second copy
+    // of its solve.
+    FunctionSpec::Call call{cf.name, "NC", {}};
+    for (size_t i = 0; i < k.nc(); ++i) call.elements.push_back(symbol(cf.output + "[" + std::to_string(i) + "]"));
+    matrix F(d.m.wheels.size(), 2);
+    for (size_t i = 0; i < k.nc(); ++i)
+        F(k.rows[i].wheel, k.rows[i].kind == ConstraintRow::Rolling ? 0 : 1) = -call.elements[i];
+    FunctionSpec ff = matrix_function({d.in.state, d.in.tau}, "F", "F[2*NWHEEL] = [longitudinal, lateral] per wheel", F, {});
+    ff.calls.push_back(call);
+    return made(ff);
+}

@@ -9,24 +9,24 @@
 
 using namespace GiNaC;
 
-void inverse_dynamics_function(const Mechanics &k, const ApiInputs &in, std::vector<FunctionSpec> &fs,
-                               std::vector<OmittedFunction> &omitted)
+Made make_inverse_dynamics(Derivation &d)
 {
+    const Mechanics &k = d.k;
+    const ApiInputs &in = d.in;
     size_t n = k.nnu(), m = k.ntau();
     Rows E(n, exvector(m));
     for (size_t i = 0; i < n; ++i)
         for (size_t j = 0; j < m; ++j) E[i][j] = k.E(i, j);
     size_t rank = row_structure(E, k.angles).kept.size();
     if (rank < n) {
-        omitted.push_back({"inverse_dynamics", "under-actuated: E = S^T B has rank " + std::to_string(rank) + " < " +
-                                                   std::to_string(n) + " velocities, so not every nudot has a torque"});
-        return;
+        return lacked("under-actuated: E = S^T B has rank " + std::to_string(rank) + " < " + std::to_string(n) +
+                      " velocities, so not every nudot has a torque");
     }
     // H and h as reduced_mass and reduced_bias print them, by name; then the
     // LDL^T solve of E E^T y = H nudot + h on locals, since a symbolic
     // inverse multiplies out the steering angles.
     Locals L;
-    std::vector<Assignment> Hh = find_function(fs, "reduced_mass").values, h = find_function(fs, "reduced_bias").values;
+    std::vector<Assignment> Hh = find_function(d.fs, "reduced_mass").values, h = find_function(d.fs, "reduced_bias").values;
     Hh.insert(Hh.end(), h.begin(), h.end());
     exvector v = straight_line(Hh, L);
     for (size_t i = 0; i < n; ++i)
@@ -51,10 +51,7 @@ void inverse_dynamics_function(const Mechanics &k, const ApiInputs &in, std::vec
     }
     std::string how = m == n ? "E is square: the exact tau = E^-1 (H nudot + h)"
                              : "more inputs than velocities: the minimum-norm tau";
-    FunctionSpec id = matrix_function("inverse_dynamics",
-                                      "Torques for a desired motion: tau from H nudot + h = E tau (paper eq. 3); " + how +
-                                          ", computed as E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve.",
-                                      {in.state, in.nudot}, "tau", "tau[NTAU] = [" + symbol_list(k.tau) + "]", tau, {});
+    FunctionSpec id = matrix_function({in.state, in.nudot}, "tau", "tau[NTAU] = [" + symbol_list(k.tau) + "]", tau, {});
     id.locals = L.needed_by(id.values);
-    fs.push_back(id);
+    return made(id, how);
 }

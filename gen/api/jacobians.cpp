@@ -24,53 +24,55 @@ std::vector<Assignment> entries(const matrix &J, size_t first, size_t cols, cons
 
 }  // namespace
 
-void jacobian_functions(const Model &m, const Mechanics &k, const ApiInputs &in, const FunctionSelection &build,
-                        std::vector<FunctionSpec> &fs)
+// d/dx and d/dtau in one pass: one variable per state entry, then per input.
+Made make_rhs_jacobian(Derivation &d)
 {
-    bool state = build.has("rhs_jacobian"), params = build.has("rhs_param_jacobian");
-    if (!state && !params) return;
-    const std::vector<Assignment> rhs = find_function(fs, "rhs").values;  // a copy: fs grows below
-    size_t nq = k.nq(), nx = nq + k.nnu(), ntau = k.ntau(), np = m.params.size();
-    exvector f;
+    const Mechanics &k = d.k;
+    size_t nq = k.nq(), nx = nq + k.nnu(), ntau = k.ntau();
+    Locals xl;
+    exvector f = straight_line(find_function(d.fs, "rhs").values, xl);
+    matrix J = forward_derivatives(f, 0, nx + ntau, [&](const ex &e, size_t j) -> ex {
+        if (j < nq) return partial(e, j, k.q, k.angles);
+        if (j < nx) return e.diff(k.nu[j - nq]);
+        return e.diff(k.tau[j - nx]);
+    }, xl);
+    FunctionSpec both;
+    both.inputs = {d.in.state, d.in.tau};
+    both.output = "Jx";
+    both.rows = both.cols = nx;
+    both.layout = "Jx[NX*NX], row-major";
+    both.values = entries(J, 0, nx, "Jx");
+    std::vector<Assignment> jtau = entries(J, nx, ntau, "Jtau");
+    both.values.insert(both.values.end(), jtau.begin(), jtau.end());
+    both.extra_outputs.push_back({"Jtau", "Jtau[NX*NTAU], row-major"});
+    both.locals = xl.needed_by(both.values);
+    return made(both);
+}
 
-    // d/dx and d/dtau in one pass: one variable per state entry, then per input.
-    if (state) {
-        Locals xl;
-        f = straight_line(rhs, xl);
-        matrix J = forward_derivatives(f, 0, nx + ntau, [&](const ex &e, size_t j) -> ex {
-            if (j < nq) return partial(e, j, k.q, k.angles);
-            if (j < nx) return e.diff(k.nu[j - nq]);
-            return e.diff(k.tau[j - nx]);
-        }, xl);
-        FunctionSpec both{"rhs_jacobian",
-                          "Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, "
-                          "for linearisation: delta state_dot = Jx delta state + Jtau delta tau.",
-                          {in.state, in.tau}, "Jx", nx, nx, "Jx[NX*NX], row-major", entries(J, 0, nx, "Jx"), {}, {}, {}};
-        std::vector<Assignment> jtau = entries(J, nx, ntau, "Jtau");
-        both.values.insert(both.values.end(), jtau.begin(), jtau.end());
-        both.extra_outputs.push_back({"Jtau", "Jtau[NX*NTAU], row-major"});
-        both.locals = xl.needed_by(both.values);
-        fs.push_back(both);
-    }
-    if (!params) return;
-
+Made make_rhs_param_jacobian(Derivation &d)
+{
+    const Mechanics &k = d.k;
+    const Model &m = d.m;
+    size_t nx = k.nq() + k.nnu(), np = m.params.size();
     // A radical (a square root of a polynomial in the angles' sines and
     // cosines, whose coefficients may be parameters) is a symbol of its own:
     // d sqrt(u) / dp = (du / dp) / (2 sqrt(u)).
     std::function<ex(const ex &, const symbol &)> by_param = [&](const ex &e, const symbol &p) {
-        ex d = e.diff(p);
+        ex dp = e.diff(p);
         for (const Angle &a : k.angles)
-            if (a.is_radical() && e.has(a.s)) d += e.diff(a.s) * by_param(a.square, p) / (2 * a.s);
-        return d;
+            if (a.is_radical() && e.has(a.s)) dp += e.diff(a.s) * by_param(a.square, p) / (2 * a.s);
+        return dp;
     };
     Locals pl;
-    f = straight_line(rhs, pl);
+    exvector f = straight_line(find_function(d.fs, "rhs").values, pl);
     matrix Jp = forward_derivatives(f, 0, np, [&](const ex &e, size_t j) { return by_param(e, m.params[j].sym); }, pl);
-    FunctionSpec sens{"rhs_param_jacobian",
-                      "Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field "
-                      "of the params struct in its order, each field varied alone (a default that is an "
-                      "expression of other parameters is not followed).",
-                      {in.state, in.tau}, "Jp", nx, np, "Jp[NX*NPARAM], row-major", entries(Jp, 0, np, "Jp"), {}, {}, {}};
+    FunctionSpec sens;
+    sens.inputs = {d.in.state, d.in.tau};
+    sens.output = "Jp";
+    sens.rows = nx;
+    sens.cols = np;
+    sens.layout = "Jp[NX*NPARAM], row-major";
+    sens.values = entries(Jp, 0, np, "Jp");
     sens.locals = pl.needed_by(sens.values);
-    fs.push_back(sens);
+    return made(sens);
 }

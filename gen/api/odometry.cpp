@@ -8,27 +8,43 @@
 
 using namespace GiNaC;
 
-void odometry_functions(const Mechanics &k, const ApiInputs &in, const FunctionSelection &build,
-                        std::vector<FunctionSpec> &fs, std::vector<OmittedFunction> &omitted)
+namespace {
+
+// q = [pose, castor angles, steering coordinates, wheel angles]: the index
+// in q of the first wheel angle.
+size_t first_wheel(const Mechanics &k) { return 3 + k.castor_q.size() + k.steer_q.size(); }
+
+// The wheel angles' rates, qdot of each.
+std::vector<symbol> wheel_rates(const Mechanics &k)
 {
-    // q = [pose, castor angles, steering coordinates, wheel angles], and
-    // nu = [eta; zeta] with zeta the steering rates.
-    size_t ns = k.steer_q.size(), first = 3 + k.castor_q.size() + ns, nw = k.nq() - first, n = k.nnu(), neta = n - ns;
+    return std::vector<symbol>(k.qdot.begin() + static_cast<long>(first_wheel(k)), k.qdot.end());
+}
+
+}  // namespace
+
+Made make_wheel_speeds(Derivation &d)
+{
+    const Mechanics &k = d.k;
+    size_t first = first_wheel(k), nw = k.nq() - first;
     matrix rates(nw, 1);
-    std::vector<symbol> wheel, measured;
-    for (size_t i : k.steer_q) measured.push_back(k.qdot[i]);
     for (size_t w = 0; w < nw; ++w) {
         ex v = 0;
-        for (size_t j = 0; j < n; ++j) v += k.S(first + w, j) * k.nu[j];
+        for (size_t j = 0; j < k.nnu(); ++j) v += k.S(first + w, j) * k.nu[j];
         rates(w, 0) = v;
-        wheel.push_back(k.qdot[first + w]);
     }
+    return made(matrix_function({d.in.state}, "dphi", "dphi[NWHEEL] = [" + symbol_list(wheel_rates(k)) + "]", rates,
+                                d.in.nus));
+}
+
+Made make_odometry(Derivation &d)
+{
+    // nu = [eta; zeta] with zeta the steering rates.
+    const Mechanics &k = d.k;
+    const ApiInputs &in = d.in;
+    size_t ns = k.steer_q.size(), first = first_wheel(k), nw = k.nq() - first, n = k.nnu(), neta = n - ns;
+    std::vector<symbol> wheel = wheel_rates(k), measured;
+    for (size_t i : k.steer_q) measured.push_back(k.qdot[i]);
     measured.insert(measured.end(), wheel.begin(), wheel.end());
-    if (build.has("wheel_speeds"))
-        fs.push_back(matrix_function("wheel_speeds", "Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.",
-                                     {in.state}, "dphi", "dphi[NWHEEL] = [" + symbol_list(wheel) + "]",
-                                     rates, in.nus));
-    if (!build.has("odometry")) return;
 
     // zeta is measured (the steering encoders); eta is the least-squares fit
     // of the wheel rates less zeta's share, over the driven wheels when their
@@ -54,8 +70,7 @@ void odometry_functions(const Mechanics &k, const ApiInputs &in, const FunctionS
     bool driven = rank_of(used) == neta;
     if (!driven) used = rows_of(false);
     if (rank_of(used) < neta) {
-        omitted.push_back({"odometry", "the wheel rates do not determine the platform velocities"});
-        return;
+        return lacked("the wheel rates do not determine the platform velocities");
     }
     // The normal equations, solved by LDL^T on locals: a symbolic inverse
     // would multiply out the steering angles.
@@ -103,14 +118,9 @@ void odometry_functions(const Mechanics &k, const ApiInputs &in, const FunctionS
     for (size_t z = 0; z < ns; ++z) nu(neta + z, 0) = measured[z];
     std::string which = driven ? "the driven wheels" : "all wheels (the driven ones alone do not determine them)";
     FunctionSpec odo = matrix_function(
-        "odometry",
-        "Dead reckoning: nu from measured rates. The steering rates zeta are taken as measured; the platform "
-        "velocities eta are the least-squares fit (S_e^T S_e)^-1 S_e^T (dphi - S_z zeta) to the wheel rates of " + which +
-            ", S_e and S_z the eta and zeta columns of their rows of S at q. Rates of the other wheels are read but "
-            "not used. Exact on the constraint manifold.",
         {in.q, InputArray{"dphi_measured", measured,
                           "dphi_measured[NSTEER+NWHEEL] = [" + symbol_list(measured) + "]: steering, then wheel rates"}},
         "nu", "nu[NNU] = [" + symbol_list(k.nu) + "]", nu, {});
     odo.locals = L.needed_by(odo.values);
-    fs.push_back(odo);
+    return made(odo, which);
 }
