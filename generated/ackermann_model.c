@@ -283,10 +283,10 @@ static const char *const check_text[] = {"m_c", "I_c", "b", "0", "J_s", "-pi/2",
 static const double nu_body[] = {1, 0, 0};
 static const int driven_q[] = {4, 5, 3};
 static const int castor_q[] = {0};
-static const int check_bound[] = {1, 2, 0, 0, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 2, 2, 2, 0, 2, 1, 2, 2, 2};
+static const int check_bound[] = {WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE};
 static const int steer_q[] = {3};
 static const char *const wheel_names[] = {"rear_right", "rear_left", "front_right", "front_left"};
-static const int wheel_type[] = {0, 0, 2, 2};
+static const int wheel_type[] = {WS_WHEEL_FIXED, WS_WHEEL_FIXED, WS_WHEEL_STEERABLE, WS_WHEEL_STEERABLE};
 static const int wheel_steer_q1[] = {0, 0, 0, 0};
 static const int wheel_steerable1[] = {0, 0, 1, 2};
 

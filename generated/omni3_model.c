@@ -264,10 +264,10 @@ static const char *const check_text[] = {"m_c", "I_c", "0", "0", "0", "L", "0", 
 static const double nu_body[] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 static const int driven_q[] = {3, 4, 5};
 static const int castor_q[] = {0};
-static const int check_bound[] = {1, 2, 0, 0, 0, 2, 0, 0, 1, 2, 2, 2, 0, 2, 0, 0, 1, 2, 2, 2, 0, 2, 0, 0, 1, 2, 2, 2};
+static const int check_bound[] = {WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_FINITE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_FINITE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_FINITE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_FINITE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE};
 static const int steer_q[] = {0};
 static const char *const wheel_names[] = {"w1", "w2", "w3"};
-static const int wheel_type[] = {3, 3, 3};
+static const int wheel_type[] = {WS_WHEEL_SWEDISH, WS_WHEEL_SWEDISH, WS_WHEEL_SWEDISH};
 static const int wheel_steer_q1[] = {0, 0, 0};
 static const int wheel_steerable1[] = {0, 0, 0};
 

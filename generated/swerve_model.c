@@ -288,10 +288,10 @@ static const char *const check_what[] = {"platform mass", "platform inertia", "p
 static const char *const check_text[] = {"m_c", "I_c", "0", "0", "J_m", "J_m", "0", "Lf", "r", "m_w", "I_w", "I_d", "pi", "Lr", "r", "m_w", "I_w", "I_d", "pi/2", "W/2", "d", "r_k", "m_k", "I_k", "J_k"};
 static const int driven_q[] = {6, 7, 4, 5};
 static const int castor_q[] = {3};
-static const int check_bound[] = {1, 2, 0, 0, 2, 2, 0, 2, 1, 2, 2, 2, 0, 2, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
+static const int check_bound[] = {WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_POSITIVE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE};
 static const int steer_q[] = {4, 5};
 static const char *const wheel_names[] = {"front", "rear", "castor"};
-static const int wheel_type[] = {2, 2, 1};
+static const int wheel_type[] = {WS_WHEEL_STEERABLE, WS_WHEEL_STEERABLE, WS_WHEEL_CASTOR};
 static const int wheel_steer_q1[] = {0, 0, 4};
 static const int wheel_steerable1[] = {1, 2, 0};
 

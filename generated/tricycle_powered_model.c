@@ -289,10 +289,10 @@ static const char *const check_text[] = {"m_c", "I_c", "b", "0", "J_s", "0", "Lw
 static const double nu_body[] = {1, 0, 0, 0, 0, 1};
 static const int driven_q[] = {6, 5, 3};
 static const int castor_q[] = {3, 4};
-static const int check_bound[] = {1, 2, 0, 0, 2, 0, 2, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
+static const int check_bound[] = {WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_POSITIVE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_POSITIVE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE};
 static const int steer_q[] = {5};
 static const char *const wheel_names[] = {"front", "left", "right"};
-static const int wheel_type[] = {2, 1, 1};
+static const int wheel_type[] = {WS_WHEEL_STEERABLE, WS_WHEEL_CASTOR, WS_WHEEL_CASTOR};
 static const int wheel_steer_q1[] = {0, 4, 5};
 static const int wheel_steerable1[] = {1, 0, 0};
 

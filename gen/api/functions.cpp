@@ -117,16 +117,6 @@ std::string symbol_list(const std::vector<symbol> &s)
     return out;
 }
 
-bool parameters_only(const matrix &a, const Model &m)
-{
-    exset params;
-    for (auto &p : m.params) params.insert(p.sym);
-    for (size_t i = 0; i < a.nops(); ++i)
-        for (const_preorder_iterator e = a.op(i).preorder_begin(); e != a.op(i).preorder_end(); ++e)
-            if (is_a<symbol>(*e) && !params.count(*e)) return false;
-    return true;
-}
-
 const FunctionSpec &find_function(const std::vector<FunctionSpec> &fs, const std::string &name)
 {
     for (auto &f : fs)

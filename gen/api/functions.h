@@ -66,11 +66,6 @@ FunctionSpec matrix_function(std::vector<InputArray> inputs, const std::string &
 // The function of fs called name (the firmware API builds on rhs).
 const FunctionSpec &find_function(const std::vector<FunctionSpec> &fs, const std::string &name);
 
-// Whether every entry of a is built from m's parameters alone, so that it is
-// the same at every state: the runtime may then factor it once per parameter
-// vector (the descriptor's reduced_mass_constant, input_map_constant).
-bool parameters_only(const GiNaC::matrix &a, const Model &m);
-
 // ", "-separated names of the symbols, for layouts.
 std::string symbol_list(const std::vector<GiNaC::symbol> &s);
 

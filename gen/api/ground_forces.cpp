@@ -122,16 +122,15 @@ void contact_point(const Model &m, const Mechanics &k, size_t w, ex &px, ex &py)
     py = py.expand();
 }
 
-}  // namespace
+// The vertical balance's data: each contact's position and the right-hand
+// side b = [m g, m g x_G - h m a_Gx, m g y_G - h m a_Gy] in the body frame.
+struct LoadBalance {
+    std::vector<ex> px, py;
+    exvector b;
+};
 
-// Normal loads: sum N = m g and, about the ground point below the mass
-// centre G at height h, sum N_i (p_i - p_G) = -h m a_G (D'Alembert; the
-// horizontal ground forces act at height 0; no roll or pitch motion).
-Made make_normal_loads(Derivation &d)
+LoadBalance load_balance(const Model &m, const Mechanics &k, const ApiInputs &in)
 {
-    const Model &m = d.m;
-    const Mechanics &k = d.k;
-    const ApiInputs &in = d.in;
     size_t nw = m.wheels.size();
     ex mass = m.platform_mass, gx = m.platform_mass * m.com_x, gy = m.platform_mass * m.com_y;
     std::vector<ex> px(nw), py(nw);
@@ -164,7 +163,22 @@ Made make_normal_loads(Derivation &d)
     ex ax = trig_reduce((th.c * acc[0] + th.s * acc[1]).expand(), k.angles);
     ex ay = trig_reduce((-th.s * acc[0] + th.c * acc[1]).expand(), k.angles);
     ex weight = mass * m.gravity, h = m.com_height;
-    exvector b = {weight, weight * gx - h * mass * ax, weight * gy - h * mass * ay};
+    return {px, py, {weight, weight * gx - h * mass * ax, weight * gy - h * mass * ay}};
+}
+
+}  // namespace
+
+// Normal loads: sum N = m g and, about the ground point below the mass
+// centre G at height h, sum N_i (p_i - p_G) = -h m a_G (D'Alembert; the
+// horizontal ground forces act at height 0; no roll or pitch motion).
+Made make_normal_loads(Derivation &d)
+{
+    const Model &m = d.m;
+    const Mechanics &k = d.k;
+    size_t nw = m.wheels.size();
+    LoadBalance lb = load_balance(m, k, d.in);
+    const std::vector<ex> &px = lb.px, &py = lb.py;
+    const exvector &b = lb.b;
     Rows G(3, exvector(nw));
     for (size_t w = 0; w < nw; ++w) {
         G[0][w] = 1;
@@ -217,7 +231,7 @@ Made make_normal_loads(Derivation &d)
             for (size_t i = 0; i < 3; ++i) n += G[i][w] * y[i];
             N(w, 0) = n;
         }
-        return made(matrix_function({in.state, in.nudot}, "N", "N[NWHEEL], one per wheel", N, {}));
+        return made(matrix_function({d.in.state, d.in.nudot}, "N", "N[NWHEEL], one per wheel", N, {}));
     }
     return lacked("the contacts do not support the platform: fewer than three, or all on one line");
 }

@@ -42,7 +42,7 @@ typedef struct ws_model {
 
     /* The bounds wheelgen checked at the defaults, for any parameter vector:
      * check_values(p, out) fills out[ncheck] with the checked quantities;
-     * check_bound[k] is 1 (must be > 0), 2 (must be >= 0) or 0 (finite
+     * check_bound[k] is one of WS_BOUND_* (must be > 0, >= 0, or finite
      * only); check_what[k] names the quantity ("wheel 'right' radius") and
      * check_text[k] is its expression as written in the model file. */
     int ncheck;
@@ -106,7 +106,11 @@ typedef struct ws_model {
     void (*wheel_geometry)(const double p[], double out[]);
 } ws_model;
 
+/* The glue names these constants (wheelgen's glue spec): the values are the
+ * runtime's own, and a name either side lacks fails to compile. */
 enum { WS_WHEEL_FIXED = 0, WS_WHEEL_CASTOR = 1, WS_WHEEL_STEERABLE = 2, WS_WHEEL_SWEDISH = 3 };
+/* check_bound: the value must be finite and also > 0, >= 0, or nothing more. */
+enum { WS_BOUND_FINITE = 0, WS_BOUND_POSITIVE = 1, WS_BOUND_NONNEGATIVE = 2 };
 enum { WS_WHEEL_X, WS_WHEEL_Y, WS_WHEEL_ANGLE, WS_WHEEL_OFFSET, WS_WHEEL_RADIUS, WS_WHEEL_ROLLER, WS_WHEEL_NGEO };
 
 /* Every model linked into wheelsim, NULL-terminated (build/model_registry.c). */
