@@ -943,6 +943,28 @@ void ackermann_steering_angles(const ackermann_real q[], const ackermann_params 
     beta[1] = (ACKERMANN_ATAN2(tmp1, tmp2 - ACKERMANN_LIT(0.5)*tmp3) - tmp4 + ACKERMANN_LIT(1.5707963267948966));
 }
 
+void ackermann_steering_jacobian(const ackermann_real q[], const ackermann_params *p, ackermann_real dbeta[])
+{
+    const ackermann_real delta = q[3];
+    const ackermann_real Lw = p->Lw;
+    const ackermann_real W = p->W;
+    const ackermann_real tmp0 = ACKERMANN_SIN(delta);
+    const ackermann_real tmp1 = tmp0*Lw;
+    const ackermann_real tmp2 = ACKERMANN_COS(delta);
+    const ackermann_real tmp3 = tmp2*W;
+    const ackermann_real tmp4 = tmp0*tmp0*Lw*Lw;
+    const ackermann_real tmp5 = tmp2*Lw;
+    const ackermann_real tmp6 = tmp0*W;
+    const ackermann_real tmp7 = ACKERMANN_LIT(2.0)*tmp5 + tmp6;
+    const ackermann_real tmp8 = ACKERMANN_LIT(4.0)*tmp4 + tmp7*tmp7;
+    const ackermann_real tmp9 = ACKERMANN_LIT(1.0)/tmp8;
+    const ackermann_real tmp10 = ACKERMANN_LIT(2.0)*tmp5 - tmp6;
+    const ackermann_real tmp11 = ACKERMANN_LIT(4.0)*tmp4 + tmp10*tmp10;
+    const ackermann_real tmp12 = ACKERMANN_LIT(1.0)/tmp11;
+    dbeta[0] = -(ACKERMANN_LIT(2.0)*tmp1*(tmp3 - ACKERMANN_LIT(2.0)*tmp1)*tmp9 - ACKERMANN_LIT(2.0)*tmp5*tmp7*tmp9);
+    dbeta[1] = (ACKERMANN_LIT(2.0)*tmp1*(tmp3 + ACKERMANN_LIT(2.0)*tmp1)*tmp12 + ACKERMANN_LIT(2.0)*tmp5*tmp10*tmp12);
+}
+
 void ackermann_constraint_forces(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real lambda[])
 {
     const ackermann_real theta = state[2];

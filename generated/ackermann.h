@@ -62,6 +62,7 @@ typedef double ackermann_real;
     X(kinetic_energy, ackermann_kinetic_energy, 362, 362) \
     X(body_twist, ackermann_body_twist, 5, 5) \
     X(steering_angles, ackermann_steering_angles, 17, 17) \
+    X(steering_jacobian, ackermann_steering_jacobian, 40, 40) \
     X(constraint_forces, ackermann_constraint_forces, 1816, 1816) \
     X(contact_forces, ackermann_contact_forces, 9, 1825) \
     X(normal_loads, ackermann_normal_loads, 140, 140) \
@@ -184,6 +185,13 @@ void ackermann_body_twist(const ackermann_real q[], const ackermann_real nu[], c
  *   out: beta[NSTEERABLE] = [front_right, front_left] */
 /*   17 operations */
 void ackermann_steering_angles(const ackermann_real q[], const ackermann_params *p, ackermann_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[ACKERMANN_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
+ *   out: dbeta[NSTEERABLE*ACKERMANN_NSTEER], row-major: d beta_k / d sigma_j at k*ACKERMANN_NSTEER + j */
+/*   40 operations */
+void ackermann_steering_jacobian(const ackermann_real q[], const ackermann_params *p, ackermann_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

@@ -498,6 +498,22 @@ void ackermann_baked_steering_angles(const ackermann_baked_real q[], ackermann_b
     beta[1] = (ACKERMANN_BAKED_ATAN2(tmp1, ACKERMANN_BAKED_LIT(2.6)*tmp2 - ACKERMANN_BAKED_LIT(0.75)*tmp0) + ACKERMANN_BAKED_LIT(1.2899586021736937));
 }
 
+void ackermann_baked_steering_jacobian(const ackermann_baked_real q[], ackermann_baked_real dbeta[])
+{
+    const ackermann_baked_real delta = q[3];
+    const ackermann_baked_real tmp0 = ACKERMANN_BAKED_COS(delta);
+    const ackermann_baked_real tmp1 = ACKERMANN_BAKED_SIN(delta);
+    const ackermann_baked_real tmp2 = ACKERMANN_BAKED_LIT(5.2)*tmp0 + ACKERMANN_BAKED_LIT(1.5)*tmp1;
+    const ackermann_baked_real tmp3 = tmp1*tmp1;
+    const ackermann_baked_real tmp4 = tmp2*tmp2 + ACKERMANN_BAKED_LIT(27.040000000000003)*tmp3;
+    const ackermann_baked_real tmp5 = ACKERMANN_BAKED_LIT(1.0)/tmp4;
+    const ackermann_baked_real tmp6 = ACKERMANN_BAKED_LIT(5.2)*tmp0 - ACKERMANN_BAKED_LIT(1.5)*tmp1;
+    const ackermann_baked_real tmp7 = tmp6*tmp6 + ACKERMANN_BAKED_LIT(27.040000000000003)*tmp3;
+    const ackermann_baked_real tmp8 = ACKERMANN_BAKED_LIT(1.0)/tmp7;
+    dbeta[0] = -(ACKERMANN_BAKED_LIT(5.2)*(ACKERMANN_BAKED_LIT(1.5)*tmp0 - ACKERMANN_BAKED_LIT(5.2)*tmp1)*tmp5*tmp1 - ACKERMANN_BAKED_LIT(5.2)*tmp2*tmp5*tmp0);
+    dbeta[1] = (ACKERMANN_BAKED_LIT(5.2)*(ACKERMANN_BAKED_LIT(1.5)*tmp0 + ACKERMANN_BAKED_LIT(5.2)*tmp1)*tmp8*tmp1 + ACKERMANN_BAKED_LIT(5.2)*tmp6*tmp8*tmp0);
+}
+
 void ackermann_baked_constraint_forces(const ackermann_baked_real state[], const ackermann_baked_real tau[], ackermann_baked_real lambda[])
 {
     const ackermann_baked_real theta = state[2];

@@ -74,6 +74,7 @@ typedef double ackermann_baked_real;
     X(kinetic_energy, ackermann_baked_kinetic_energy, 98, 362) \
     X(body_twist, ackermann_baked_body_twist, 5, 5) \
     X(steering_angles, ackermann_baked_steering_angles, 13, 17) \
+    X(steering_jacobian, ackermann_baked_steering_jacobian, 38, 40) \
     X(constraint_forces, ackermann_baked_constraint_forces, 1288, 1816) \
     X(contact_forces, ackermann_baked_contact_forces, 9, 9) \
     X(normal_loads, ackermann_baked_normal_loads, 0, 140) \
@@ -177,6 +178,13 @@ void ackermann_baked_body_twist(const ackermann_baked_real q[], const ackermann_
  *   out: beta[NSTEERABLE] = [front_right, front_left] */
 /*   13 operations; ackermann_steering_angles: 17 */
 void ackermann_baked_steering_angles(const ackermann_baked_real q[], ackermann_baked_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[ACKERMANN_BAKED_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
+ *   out: dbeta[NSTEERABLE*ACKERMANN_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*ACKERMANN_BAKED_NSTEER + j */
+/*   38 operations; ackermann_steering_jacobian: 40 */
+void ackermann_baked_steering_jacobian(const ackermann_baked_real q[], ackermann_baked_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

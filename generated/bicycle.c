@@ -389,6 +389,13 @@ void bicycle_steering_angles(const bicycle_real q[], const bicycle_params *p, bi
     beta[0] = (delta - BICYCLE_LIT(1.5707963267948966));
 }
 
+void bicycle_steering_jacobian(const bicycle_real q[], const bicycle_params *p, bicycle_real dbeta[])
+{
+    (void)q;
+    (void)p;
+    dbeta[0] = BICYCLE_LIT(1.0);
+}
+
 void bicycle_constraint_forces(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real lambda[])
 {
     const bicycle_real theta = state[2];

@@ -62,6 +62,7 @@ typedef double bicycle_real;
     X(kinetic_energy, bicycle_kinetic_energy, 49, 49) \
     X(body_twist, bicycle_body_twist, 5, 5) \
     X(steering_angles, bicycle_steering_angles, 1, 1) \
+    X(steering_jacobian, bicycle_steering_jacobian, 0, 0) \
     X(constraint_forces, bicycle_constraint_forces, 246, 246) \
     X(contact_forces, bicycle_contact_forces, 5, 251) \
     X(inverse_dynamics, bicycle_inverse_dynamics, 67, 67) \
@@ -182,6 +183,13 @@ void bicycle_body_twist(const bicycle_real q[], const bicycle_real nu[], const b
  *   out: beta[NSTEERABLE] = [front] */
 /*   1 operations */
 void bicycle_steering_angles(const bicycle_real q[], const bicycle_params *p, bicycle_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]
+ *   out: dbeta[NSTEERABLE*BICYCLE_NSTEER], row-major: d beta_k / d sigma_j at k*BICYCLE_NSTEER + j */
+/*   0 operations */
+void bicycle_steering_jacobian(const bicycle_real q[], const bicycle_params *p, bicycle_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

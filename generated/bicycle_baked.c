@@ -263,6 +263,12 @@ void bicycle_baked_steering_angles(const bicycle_baked_real q[], bicycle_baked_r
     beta[0] = (delta - BICYCLE_BAKED_LIT(1.5707963267948966));
 }
 
+void bicycle_baked_steering_jacobian(const bicycle_baked_real q[], bicycle_baked_real dbeta[])
+{
+    (void)q;
+    dbeta[0] = BICYCLE_BAKED_LIT(1.0);
+}
+
 void bicycle_baked_constraint_forces(const bicycle_baked_real state[], const bicycle_baked_real tau[], bicycle_baked_real lambda[])
 {
     const bicycle_baked_real theta = state[2];

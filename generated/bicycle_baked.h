@@ -73,6 +73,7 @@ typedef double bicycle_baked_real;
     X(kinetic_energy, bicycle_baked_kinetic_energy, 15, 49) \
     X(body_twist, bicycle_baked_body_twist, 5, 5) \
     X(steering_angles, bicycle_baked_steering_angles, 1, 1) \
+    X(steering_jacobian, bicycle_baked_steering_jacobian, 0, 0) \
     X(constraint_forces, bicycle_baked_constraint_forces, 194, 246) \
     X(contact_forces, bicycle_baked_contact_forces, 5, 5) \
     X(inverse_dynamics, bicycle_baked_inverse_dynamics, 30, 67) \
@@ -175,6 +176,13 @@ void bicycle_baked_body_twist(const bicycle_baked_real q[], const bicycle_baked_
  *   out: beta[NSTEERABLE] = [front] */
 /*   1 operations; bicycle_steering_angles: 1 */
 void bicycle_baked_steering_angles(const bicycle_baked_real q[], bicycle_baked_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[BICYCLE_BAKED_NQ] = [x, y, theta, delta, phi_rear, phi_front]
+ *   out: dbeta[NSTEERABLE*BICYCLE_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*BICYCLE_BAKED_NSTEER + j */
+/*   0 operations; bicycle_steering_jacobian: 0 */
+void bicycle_baked_steering_jacobian(const bicycle_baked_real q[], bicycle_baked_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

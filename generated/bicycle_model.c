@@ -187,6 +187,13 @@ static void steering_angles(const double q[], const double v[], double beta[])
     bicycle_steering_angles(q, &p, beta);
 }
 
+static void steering_jacobian(const double q[], const double v[], double dbeta[])
+{
+    bicycle_params p;
+    unpack(v, &p);
+    bicycle_steering_jacobian(q, &p, dbeta);
+}
+
 static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
 {
     bicycle_params p;
@@ -300,6 +307,7 @@ const ws_model bicycle_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .steering_jacobian = steering_jacobian,
     .constraint_forces = constraint_forces,
     .contact_forces = contact_forces,
     .inverse_dynamics = inverse_dynamics,

@@ -695,6 +695,13 @@ void diffdrive_steering_angles(const diffdrive_real q[], const diffdrive_params 
     (void)beta;
 }
 
+void diffdrive_steering_jacobian(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real dbeta[])
+{
+    (void)q;
+    (void)p;
+    (void)dbeta;
+}
+
 void diffdrive_constraint_forces(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real lambda[])
 {
     const diffdrive_real theta = state[2];

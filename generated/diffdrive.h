@@ -62,6 +62,7 @@ typedef double diffdrive_real;
     X(kinetic_energy, diffdrive_kinetic_energy, 63, 63) \
     X(body_twist, diffdrive_body_twist, 0, 0) \
     X(steering_angles, diffdrive_steering_angles, 0, 0) \
+    X(steering_jacobian, diffdrive_steering_jacobian, 0, 0) \
     X(constraint_forces, diffdrive_constraint_forces, 1194, 1194) \
     X(contact_forces, diffdrive_contact_forces, 9, 1203) \
     X(normal_loads, diffdrive_normal_loads, 132, 132) \
@@ -189,6 +190,14 @@ void diffdrive_body_twist(const diffdrive_real q[], const diffdrive_real nu[], c
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void diffdrive_steering_angles(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   out: dbeta[NSTEERABLE*DIFFDRIVE_NSTEER], row-major: d beta_k / d sigma_j at k*DIFFDRIVE_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations */
+void diffdrive_steering_jacobian(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

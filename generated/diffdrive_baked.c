@@ -444,6 +444,12 @@ void diffdrive_baked_steering_angles(const diffdrive_baked_real q[], diffdrive_b
     (void)beta;
 }
 
+void diffdrive_baked_steering_jacobian(const diffdrive_baked_real q[], diffdrive_baked_real dbeta[])
+{
+    (void)q;
+    (void)dbeta;
+}
+
 void diffdrive_baked_constraint_forces(const diffdrive_baked_real state[], const diffdrive_baked_real tau[], diffdrive_baked_real lambda[])
 {
     const diffdrive_baked_real theta = state[2];

@@ -78,6 +78,7 @@ typedef double diffdrive_baked_real;
     X(kinetic_energy, diffdrive_baked_kinetic_energy, 29, 63) \
     X(body_twist, diffdrive_baked_body_twist, 0, 0) \
     X(steering_angles, diffdrive_baked_steering_angles, 0, 0) \
+    X(steering_jacobian, diffdrive_baked_steering_jacobian, 0, 0) \
     X(constraint_forces, diffdrive_baked_constraint_forces, 1174, 1194) \
     X(contact_forces, diffdrive_baked_contact_forces, 9, 9) \
     X(normal_loads, diffdrive_baked_normal_loads, 124, 132) \
@@ -182,6 +183,14 @@ void diffdrive_baked_body_twist(const diffdrive_baked_real q[], const diffdrive_
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; diffdrive_steering_angles: 0 */
 void diffdrive_baked_steering_angles(const diffdrive_baked_real q[], diffdrive_baked_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[DIFFDRIVE_BAKED_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   out: dbeta[NSTEERABLE*DIFFDRIVE_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*DIFFDRIVE_BAKED_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations; diffdrive_steering_jacobian: 0 */
+void diffdrive_baked_steering_jacobian(const diffdrive_baked_real q[], diffdrive_baked_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

@@ -232,6 +232,13 @@ static void steering_angles(const double q[], const double v[], double beta[])
     diffdrive_steering_angles(q, &p, beta);
 }
 
+static void steering_jacobian(const double q[], const double v[], double dbeta[])
+{
+    diffdrive_params p;
+    unpack(v, &p);
+    diffdrive_steering_jacobian(q, &p, dbeta);
+}
+
 static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
 {
     diffdrive_params p;
@@ -352,6 +359,7 @@ const ws_model diffdrive_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .steering_jacobian = steering_jacobian,
     .constraint_forces = constraint_forces,
     .contact_forces = contact_forces,
     .normal_loads = normal_loads,

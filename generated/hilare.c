@@ -468,6 +468,13 @@ void hilare_steering_angles(const hilare_real q[], const hilare_params *p, hilar
     (void)beta;
 }
 
+void hilare_steering_jacobian(const hilare_real q[], const hilare_params *p, hilare_real dbeta[])
+{
+    (void)q;
+    (void)p;
+    (void)dbeta;
+}
+
 void hilare_constraint_forces(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real lambda[])
 {
     const hilare_real theta = state[2];

@@ -63,6 +63,7 @@ typedef double hilare_real;
     X(kinetic_energy, hilare_kinetic_energy, 41, 41) \
     X(body_twist, hilare_body_twist, 0, 0) \
     X(steering_angles, hilare_steering_angles, 0, 0) \
+    X(steering_jacobian, hilare_steering_jacobian, 0, 0) \
     X(constraint_forces, hilare_constraint_forces, 598, 598) \
     X(contact_forces, hilare_contact_forces, 7, 605) \
     X(normal_loads, hilare_normal_loads, 36, 36) \
@@ -186,6 +187,14 @@ void hilare_body_twist(const hilare_real q[], const hilare_real nu[], const hila
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void hilare_steering_angles(const hilare_real q[], const hilare_params *p, hilare_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: dbeta[NSTEERABLE*HILARE_NSTEER], row-major: d beta_k / d sigma_j at k*HILARE_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations */
+void hilare_steering_jacobian(const hilare_real q[], const hilare_params *p, hilare_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

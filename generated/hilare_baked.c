@@ -327,6 +327,12 @@ void hilare_baked_steering_angles(const hilare_baked_real q[], hilare_baked_real
     (void)beta;
 }
 
+void hilare_baked_steering_jacobian(const hilare_baked_real q[], hilare_baked_real dbeta[])
+{
+    (void)q;
+    (void)dbeta;
+}
+
 void hilare_baked_constraint_forces(const hilare_baked_real state[], const hilare_baked_real tau[], hilare_baked_real lambda[])
 {
     const hilare_baked_real theta = state[2];

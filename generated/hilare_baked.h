@@ -73,6 +73,7 @@ typedef double hilare_baked_real;
     X(kinetic_energy, hilare_baked_kinetic_energy, 18, 41) \
     X(body_twist, hilare_baked_body_twist, 0, 0) \
     X(steering_angles, hilare_baked_steering_angles, 0, 0) \
+    X(steering_jacobian, hilare_baked_steering_jacobian, 0, 0) \
     X(constraint_forces, hilare_baked_constraint_forces, 563, 598) \
     X(contact_forces, hilare_baked_contact_forces, 7, 7) \
     X(normal_loads, hilare_baked_normal_loads, 33, 36) \
@@ -179,6 +180,14 @@ void hilare_baked_body_twist(const hilare_baked_real q[], const hilare_baked_rea
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; hilare_steering_angles: 0 */
 void hilare_baked_steering_angles(const hilare_baked_real q[], hilare_baked_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[HILARE_BAKED_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: dbeta[NSTEERABLE*HILARE_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*HILARE_BAKED_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations; hilare_steering_jacobian: 0 */
+void hilare_baked_steering_jacobian(const hilare_baked_real q[], hilare_baked_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

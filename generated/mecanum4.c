@@ -410,6 +410,13 @@ void mecanum4_steering_angles(const mecanum4_real q[], const mecanum4_params *p,
     (void)beta;
 }
 
+void mecanum4_steering_jacobian(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real dbeta[])
+{
+    (void)q;
+    (void)p;
+    (void)dbeta;
+}
+
 void mecanum4_constraint_forces(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real lambda[])
 {
     const mecanum4_real theta = state[2];

@@ -62,6 +62,7 @@ typedef double mecanum4_real;
     X(kinetic_energy, mecanum4_kinetic_energy, 37, 37) \
     X(body_twist, mecanum4_body_twist, 0, 0) \
     X(steering_angles, mecanum4_steering_angles, 0, 0) \
+    X(steering_jacobian, mecanum4_steering_jacobian, 0, 0) \
     X(constraint_forces, mecanum4_constraint_forces, 255, 255) \
     X(contact_forces, mecanum4_contact_forces, 5, 260) \
     X(normal_loads, mecanum4_normal_loads, 192, 192) \
@@ -183,6 +184,14 @@ void mecanum4_body_twist(const mecanum4_real q[], const mecanum4_real nu[], cons
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void mecanum4_steering_angles(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
+ *   out: dbeta[NSTEERABLE*MECANUM4_NSTEER], row-major: d beta_k / d sigma_j at k*MECANUM4_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations */
+void mecanum4_steering_jacobian(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

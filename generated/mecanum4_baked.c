@@ -297,6 +297,12 @@ void mecanum4_baked_steering_angles(const mecanum4_baked_real q[], mecanum4_bake
     (void)beta;
 }
 
+void mecanum4_baked_steering_jacobian(const mecanum4_baked_real q[], mecanum4_baked_real dbeta[])
+{
+    (void)q;
+    (void)dbeta;
+}
+
 void mecanum4_baked_constraint_forces(const mecanum4_baked_real state[], const mecanum4_baked_real tau[], mecanum4_baked_real lambda[])
 {
     const mecanum4_baked_real theta = state[2];

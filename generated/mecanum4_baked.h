@@ -72,6 +72,7 @@ typedef double mecanum4_baked_real;
     X(kinetic_energy, mecanum4_baked_kinetic_energy, 8, 37) \
     X(body_twist, mecanum4_baked_body_twist, 0, 0) \
     X(steering_angles, mecanum4_baked_steering_angles, 0, 0) \
+    X(steering_jacobian, mecanum4_baked_steering_jacobian, 0, 0) \
     X(constraint_forces, mecanum4_baked_constraint_forces, 155, 255) \
     X(contact_forces, mecanum4_baked_contact_forces, 5, 5) \
     X(normal_loads, mecanum4_baked_normal_loads, 0, 192) \
@@ -176,6 +177,14 @@ void mecanum4_baked_body_twist(const mecanum4_baked_real q[], const mecanum4_bak
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; mecanum4_steering_angles: 0 */
 void mecanum4_baked_steering_angles(const mecanum4_baked_real q[], mecanum4_baked_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[MECANUM4_BAKED_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]
+ *   out: dbeta[NSTEERABLE*MECANUM4_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*MECANUM4_BAKED_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations; mecanum4_steering_jacobian: 0 */
+void mecanum4_baked_steering_jacobian(const mecanum4_baked_real q[], mecanum4_baked_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

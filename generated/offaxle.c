@@ -1066,6 +1066,13 @@ void offaxle_steering_angles(const offaxle_real q[], const offaxle_params *p, of
     (void)beta;
 }
 
+void offaxle_steering_jacobian(const offaxle_real q[], const offaxle_params *p, offaxle_real dbeta[])
+{
+    (void)q;
+    (void)p;
+    (void)dbeta;
+}
+
 void offaxle_constraint_forces(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real lambda[])
 {
     const offaxle_real theta = state[2];

@@ -62,6 +62,7 @@ typedef double offaxle_real;
     X(kinetic_energy, offaxle_kinetic_energy, 118, 118) \
     X(body_twist, offaxle_body_twist, 2, 2) \
     X(steering_angles, offaxle_steering_angles, 0, 0) \
+    X(steering_jacobian, offaxle_steering_jacobian, 0, 0) \
     X(constraint_forces, offaxle_constraint_forces, 2808, 2808) \
     X(contact_forces, offaxle_contact_forces, 11, 2819) \
     X(normal_loads, offaxle_normal_loads, 214, 214) \
@@ -189,6 +190,14 @@ void offaxle_body_twist(const offaxle_real q[], const offaxle_real nu[], const o
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void offaxle_steering_angles(const offaxle_real q[], const offaxle_params *p, offaxle_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[OFFAXLE_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
+ *   out: dbeta[NSTEERABLE*OFFAXLE_NSTEER], row-major: d beta_k / d sigma_j at k*OFFAXLE_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations */
+void offaxle_steering_jacobian(const offaxle_real q[], const offaxle_params *p, offaxle_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

@@ -600,6 +600,12 @@ void offaxle_baked_steering_angles(const offaxle_baked_real q[], offaxle_baked_r
     (void)beta;
 }
 
+void offaxle_baked_steering_jacobian(const offaxle_baked_real q[], offaxle_baked_real dbeta[])
+{
+    (void)q;
+    (void)dbeta;
+}
+
 void offaxle_baked_constraint_forces(const offaxle_baked_real state[], const offaxle_baked_real tau[], offaxle_baked_real lambda[])
 {
     const offaxle_baked_real theta = state[2];

@@ -78,6 +78,7 @@ typedef double offaxle_baked_real;
     X(kinetic_energy, offaxle_baked_kinetic_energy, 47, 118) \
     X(body_twist, offaxle_baked_body_twist, 2, 2) \
     X(steering_angles, offaxle_baked_steering_angles, 0, 0) \
+    X(steering_jacobian, offaxle_baked_steering_jacobian, 0, 0) \
     X(constraint_forces, offaxle_baked_constraint_forces, 2396, 2808) \
     X(contact_forces, offaxle_baked_contact_forces, 11, 11) \
     X(normal_loads, offaxle_baked_normal_loads, 196, 214) \
@@ -182,6 +183,14 @@ void offaxle_baked_body_twist(const offaxle_baked_real q[], const offaxle_baked_
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; offaxle_steering_angles: 0 */
 void offaxle_baked_steering_angles(const offaxle_baked_real q[], offaxle_baked_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[OFFAXLE_BAKED_NQ] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left]
+ *   out: dbeta[NSTEERABLE*OFFAXLE_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*OFFAXLE_BAKED_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations; offaxle_steering_jacobian: 0 */
+void offaxle_baked_steering_jacobian(const offaxle_baked_real q[], offaxle_baked_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

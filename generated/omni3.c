@@ -352,6 +352,13 @@ void omni3_steering_angles(const omni3_real q[], const omni3_params *p, omni3_re
     (void)beta;
 }
 
+void omni3_steering_jacobian(const omni3_real q[], const omni3_params *p, omni3_real dbeta[])
+{
+    (void)q;
+    (void)p;
+    (void)dbeta;
+}
+
 void omni3_constraint_forces(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real lambda[])
 {
     const omni3_real theta = state[2];

@@ -62,6 +62,7 @@ typedef double omni3_real;
     X(kinetic_energy, omni3_kinetic_energy, 27, 27) \
     X(body_twist, omni3_body_twist, 0, 0) \
     X(steering_angles, omni3_steering_angles, 0, 0) \
+    X(steering_jacobian, omni3_steering_jacobian, 0, 0) \
     X(constraint_forces, omni3_constraint_forces, 164, 164) \
     X(contact_forces, omni3_contact_forces, 4, 168) \
     X(normal_loads, omni3_normal_loads, 5, 5) \
@@ -182,6 +183,14 @@ void omni3_body_twist(const omni3_real q[], const omni3_real nu[], const omni3_p
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void omni3_steering_angles(const omni3_real q[], const omni3_params *p, omni3_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
+ *   out: dbeta[NSTEERABLE*OMNI3_NSTEER], row-major: d beta_k / d sigma_j at k*OMNI3_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations */
+void omni3_steering_jacobian(const omni3_real q[], const omni3_params *p, omni3_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

@@ -256,6 +256,12 @@ void omni3_baked_steering_angles(const omni3_baked_real q[], omni3_baked_real be
     (void)beta;
 }
 
+void omni3_baked_steering_jacobian(const omni3_baked_real q[], omni3_baked_real dbeta[])
+{
+    (void)q;
+    (void)dbeta;
+}
+
 void omni3_baked_constraint_forces(const omni3_baked_real state[], const omni3_baked_real tau[], omni3_baked_real lambda[])
 {
     const omni3_baked_real theta = state[2];

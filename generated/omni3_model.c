@@ -197,6 +197,13 @@ static void steering_angles(const double q[], const double v[], double beta[])
     omni3_steering_angles(q, &p, beta);
 }
 
+static void steering_jacobian(const double q[], const double v[], double dbeta[])
+{
+    omni3_params p;
+    unpack(v, &p);
+    omni3_steering_jacobian(q, &p, dbeta);
+}
+
 static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
 {
     omni3_params p;
@@ -317,6 +324,7 @@ const ws_model omni3_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .steering_jacobian = steering_jacobian,
     .constraint_forces = constraint_forces,
     .contact_forces = contact_forces,
     .normal_loads = normal_loads,

@@ -524,6 +524,13 @@ void p3dx_steering_angles(const p3dx_real q[], const p3dx_params *p, p3dx_real b
     (void)beta;
 }
 
+void p3dx_steering_jacobian(const p3dx_real q[], const p3dx_params *p, p3dx_real dbeta[])
+{
+    (void)q;
+    (void)p;
+    (void)dbeta;
+}
+
 void p3dx_constraint_forces(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real lambda[])
 {
     const p3dx_real theta = state[2];

@@ -62,6 +62,7 @@ typedef double p3dx_real;
     X(kinetic_energy, p3dx_kinetic_energy, 49, 49) \
     X(body_twist, p3dx_body_twist, 0, 0) \
     X(steering_angles, p3dx_steering_angles, 0, 0) \
+    X(steering_jacobian, p3dx_steering_jacobian, 0, 0) \
     X(constraint_forces, p3dx_constraint_forces, 639, 639) \
     X(contact_forces, p3dx_contact_forces, 7, 646) \
     X(normal_loads, p3dx_normal_loads, 42, 42) \
@@ -189,6 +190,14 @@ void p3dx_body_twist(const p3dx_real q[], const p3dx_real nu[], const p3dx_param
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void p3dx_steering_angles(const p3dx_real q[], const p3dx_params *p, p3dx_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[P3DX_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: dbeta[NSTEERABLE*P3DX_NSTEER], row-major: d beta_k / d sigma_j at k*P3DX_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations */
+void p3dx_steering_jacobian(const p3dx_real q[], const p3dx_params *p, p3dx_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

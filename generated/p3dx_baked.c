@@ -327,6 +327,12 @@ void p3dx_baked_steering_angles(const p3dx_baked_real q[], p3dx_baked_real beta[
     (void)beta;
 }
 
+void p3dx_baked_steering_jacobian(const p3dx_baked_real q[], p3dx_baked_real dbeta[])
+{
+    (void)q;
+    (void)dbeta;
+}
+
 void p3dx_baked_constraint_forces(const p3dx_baked_real state[], const p3dx_baked_real tau[], p3dx_baked_real lambda[])
 {
     const p3dx_baked_real theta = state[2];

@@ -78,6 +78,7 @@ typedef double p3dx_baked_real;
     X(kinetic_energy, p3dx_baked_kinetic_energy, 18, 49) \
     X(body_twist, p3dx_baked_body_twist, 0, 0) \
     X(steering_angles, p3dx_baked_steering_angles, 0, 0) \
+    X(steering_jacobian, p3dx_baked_steering_jacobian, 0, 0) \
     X(constraint_forces, p3dx_baked_constraint_forces, 570, 639) \
     X(contact_forces, p3dx_baked_contact_forces, 7, 7) \
     X(normal_loads, p3dx_baked_normal_loads, 33, 42) \
@@ -182,6 +183,14 @@ void p3dx_baked_body_twist(const p3dx_baked_real q[], const p3dx_baked_real nu[]
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; p3dx_steering_angles: 0 */
 void p3dx_baked_steering_angles(const p3dx_baked_real q[], p3dx_baked_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[P3DX_BAKED_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]
+ *   out: dbeta[NSTEERABLE*P3DX_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*P3DX_BAKED_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations; p3dx_steering_jacobian: 0 */
+void p3dx_baked_steering_jacobian(const p3dx_baked_real q[], p3dx_baked_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

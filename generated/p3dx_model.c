@@ -218,6 +218,13 @@ static void steering_angles(const double q[], const double v[], double beta[])
     p3dx_steering_angles(q, &p, beta);
 }
 
+static void steering_jacobian(const double q[], const double v[], double dbeta[])
+{
+    p3dx_params p;
+    unpack(v, &p);
+    p3dx_steering_jacobian(q, &p, dbeta);
+}
+
 static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
 {
     p3dx_params p;
@@ -338,6 +345,7 @@ const ws_model p3dx_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .steering_jacobian = steering_jacobian,
     .constraint_forces = constraint_forces,
     .contact_forces = contact_forces,
     .normal_loads = normal_loads,

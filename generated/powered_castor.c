@@ -1007,6 +1007,13 @@ void powered_castor_steering_angles(const powered_castor_real q[], const powered
     (void)beta;
 }
 
+void powered_castor_steering_jacobian(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real dbeta[])
+{
+    (void)q;
+    (void)p;
+    (void)dbeta;
+}
+
 void powered_castor_constraint_forces(const powered_castor_real state[], const powered_castor_real tau[], const powered_castor_params *p, powered_castor_real lambda[])
 {
     const powered_castor_real theta = state[2];

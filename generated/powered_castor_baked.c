@@ -641,6 +641,12 @@ void powered_castor_baked_steering_angles(const powered_castor_baked_real q[], p
     (void)beta;
 }
 
+void powered_castor_baked_steering_jacobian(const powered_castor_baked_real q[], powered_castor_baked_real dbeta[])
+{
+    (void)q;
+    (void)dbeta;
+}
+
 void powered_castor_baked_constraint_forces(const powered_castor_baked_real state[], const powered_castor_baked_real tau[], powered_castor_baked_real lambda[])
 {
     const powered_castor_baked_real theta = state[2];

@@ -72,6 +72,7 @@ typedef double powered_castor_baked_real;
     X(kinetic_energy, powered_castor_baked_kinetic_energy, 85, 119) \
     X(body_twist, powered_castor_baked_body_twist, 0, 0) \
     X(steering_angles, powered_castor_baked_steering_angles, 0, 0) \
+    X(steering_jacobian, powered_castor_baked_steering_jacobian, 0, 0) \
     X(constraint_forces, powered_castor_baked_constraint_forces, 1555, 1701) \
     X(contact_forces, powered_castor_baked_contact_forces, 7, 7) \
     X(normal_loads, powered_castor_baked_normal_loads, 134, 126) \
@@ -176,6 +177,14 @@ void powered_castor_baked_body_twist(const powered_castor_baked_real q[], const 
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; powered_castor_steering_angles: 0 */
 void powered_castor_baked_steering_angles(const powered_castor_baked_real q[], powered_castor_baked_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[POWERED_CASTOR_BAKED_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]
+ *   out: dbeta[NSTEERABLE*POWERED_CASTOR_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*POWERED_CASTOR_BAKED_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations; powered_castor_steering_jacobian: 0 */
+void powered_castor_baked_steering_jacobian(const powered_castor_baked_real q[], powered_castor_baked_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

@@ -200,6 +200,13 @@ static void steering_angles(const double q[], const double v[], double beta[])
     powered_castor_steering_angles(q, &p, beta);
 }
 
+static void steering_jacobian(const double q[], const double v[], double dbeta[])
+{
+    powered_castor_params p;
+    unpack(v, &p);
+    powered_castor_steering_jacobian(q, &p, dbeta);
+}
+
 static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
 {
     powered_castor_params p;
@@ -320,6 +327,7 @@ const ws_model powered_castor_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .steering_jacobian = steering_jacobian,
     .constraint_forces = constraint_forces,
     .contact_forces = contact_forces,
     .normal_loads = normal_loads,

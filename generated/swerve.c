@@ -1594,6 +1594,16 @@ void swerve_steering_angles(const swerve_real q[], const swerve_params *p, swerv
     beta[1] = (sigma_r - SWERVE_LIT(4.71238898038469));
 }
 
+void swerve_steering_jacobian(const swerve_real q[], const swerve_params *p, swerve_real dbeta[])
+{
+    (void)q;
+    (void)p;
+    dbeta[0] = SWERVE_LIT(1.0);
+    dbeta[1] = SWERVE_LIT(0.0);
+    dbeta[2] = SWERVE_LIT(0.0);
+    dbeta[3] = SWERVE_LIT(1.0);
+}
+
 void swerve_constraint_forces(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real lambda[])
 {
     const swerve_real theta = state[2];

@@ -62,6 +62,7 @@ typedef double swerve_real;
     X(kinetic_energy, swerve_kinetic_energy, 502, 502) \
     X(body_twist, swerve_body_twist, 19, 19) \
     X(steering_angles, swerve_steering_angles, 2, 2) \
+    X(steering_jacobian, swerve_steering_jacobian, 0, 0) \
     X(constraint_forces, swerve_constraint_forces, 3228, 3228) \
     X(contact_forces, swerve_contact_forces, 7, 3235) \
     X(normal_loads, swerve_normal_loads, 51, 51) \
@@ -189,6 +190,13 @@ void swerve_body_twist(const swerve_real q[], const swerve_real nu[], const swer
  *   out: beta[NSTEERABLE] = [front, rear] */
 /*   2 operations */
 void swerve_steering_angles(const swerve_real q[], const swerve_params *p, swerve_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[SWERVE_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
+ *   out: dbeta[NSTEERABLE*SWERVE_NSTEER], row-major: d beta_k / d sigma_j at k*SWERVE_NSTEER + j */
+/*   0 operations */
+void swerve_steering_jacobian(const swerve_real q[], const swerve_params *p, swerve_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

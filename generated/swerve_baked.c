@@ -565,6 +565,15 @@ void swerve_baked_steering_angles(const swerve_baked_real q[], swerve_baked_real
     beta[1] = (sigma_r - SWERVE_BAKED_LIT(4.71238898038469));
 }
 
+void swerve_baked_steering_jacobian(const swerve_baked_real q[], swerve_baked_real dbeta[])
+{
+    (void)q;
+    dbeta[0] = SWERVE_BAKED_LIT(1.0);
+    dbeta[1] = SWERVE_BAKED_LIT(0.0);
+    dbeta[2] = SWERVE_BAKED_LIT(0.0);
+    dbeta[3] = SWERVE_BAKED_LIT(1.0);
+}
+
 void swerve_baked_constraint_forces(const swerve_baked_real state[], const swerve_baked_real tau[], swerve_baked_real lambda[])
 {
     const swerve_baked_real theta = state[2];

@@ -79,6 +79,7 @@ typedef double swerve_baked_real;
     X(kinetic_energy, swerve_baked_kinetic_energy, 72, 502) \
     X(body_twist, swerve_baked_body_twist, 17, 19) \
     X(steering_angles, swerve_baked_steering_angles, 2, 2) \
+    X(steering_jacobian, swerve_baked_steering_jacobian, 0, 0) \
     X(constraint_forces, swerve_baked_constraint_forces, 1111, 3228) \
     X(contact_forces, swerve_baked_contact_forces, 7, 7) \
     X(normal_loads, swerve_baked_normal_loads, 37, 51) \
@@ -182,6 +183,13 @@ void swerve_baked_body_twist(const swerve_baked_real q[], const swerve_baked_rea
  *   out: beta[NSTEERABLE] = [front, rear] */
 /*   2 operations; swerve_steering_angles: 2 */
 void swerve_baked_steering_angles(const swerve_baked_real q[], swerve_baked_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[SWERVE_BAKED_NQ] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor]
+ *   out: dbeta[NSTEERABLE*SWERVE_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*SWERVE_BAKED_NSTEER + j */
+/*   0 operations; swerve_steering_jacobian: 0 */
+void swerve_baked_steering_jacobian(const swerve_baked_real q[], swerve_baked_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

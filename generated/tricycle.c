@@ -970,6 +970,13 @@ void tricycle_steering_angles(const tricycle_real q[], const tricycle_params *p,
     beta[0] = (delta - TRICYCLE_LIT(1.5707963267948966));
 }
 
+void tricycle_steering_jacobian(const tricycle_real q[], const tricycle_params *p, tricycle_real dbeta[])
+{
+    (void)q;
+    (void)p;
+    dbeta[0] = TRICYCLE_LIT(1.0);
+}
+
 void tricycle_constraint_forces(const tricycle_real state[], const tricycle_real tau[], const tricycle_params *p, tricycle_real lambda[])
 {
     const tricycle_real theta = state[2];

@@ -553,6 +553,12 @@ void tricycle_baked_steering_angles(const tricycle_baked_real q[], tricycle_bake
     beta[0] = (delta - TRICYCLE_BAKED_LIT(1.5707963267948966));
 }
 
+void tricycle_baked_steering_jacobian(const tricycle_baked_real q[], tricycle_baked_real dbeta[])
+{
+    (void)q;
+    dbeta[0] = TRICYCLE_BAKED_LIT(1.0);
+}
+
 void tricycle_baked_constraint_forces(const tricycle_baked_real state[], const tricycle_baked_real tau[], tricycle_baked_real lambda[])
 {
     const tricycle_baked_real theta = state[2];

@@ -993,6 +993,13 @@ void tricycle_powered_steering_angles(const tricycle_powered_real q[], const tri
     beta[0] = (delta - TRICYCLE_POWERED_LIT(1.5707963267948966));
 }
 
+void tricycle_powered_steering_jacobian(const tricycle_powered_real q[], const tricycle_powered_params *p, tricycle_powered_real dbeta[])
+{
+    (void)q;
+    (void)p;
+    dbeta[0] = TRICYCLE_POWERED_LIT(1.0);
+}
+
 void tricycle_powered_constraint_forces(const tricycle_powered_real state[], const tricycle_powered_real tau[], const tricycle_powered_params *p, tricycle_powered_real lambda[])
 {
     const tricycle_powered_real theta = state[2];

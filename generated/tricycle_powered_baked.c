@@ -568,6 +568,12 @@ void tricycle_powered_baked_steering_angles(const tricycle_powered_baked_real q[
     beta[0] = (delta - TRICYCLE_POWERED_BAKED_LIT(1.5707963267948966));
 }
 
+void tricycle_powered_baked_steering_jacobian(const tricycle_powered_baked_real q[], tricycle_powered_baked_real dbeta[])
+{
+    (void)q;
+    dbeta[0] = TRICYCLE_POWERED_BAKED_LIT(1.0);
+}
+
 void tricycle_powered_baked_constraint_forces(const tricycle_powered_baked_real state[], const tricycle_powered_baked_real tau[], tricycle_powered_baked_real lambda[])
 {
     const tricycle_powered_baked_real theta = state[2];

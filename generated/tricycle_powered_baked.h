@@ -79,6 +79,7 @@ typedef double tricycle_powered_baked_real;
     X(kinetic_energy, tricycle_powered_baked_kinetic_energy, 66, 155) \
     X(body_twist, tricycle_powered_baked_body_twist, 6, 6) \
     X(steering_angles, tricycle_powered_baked_steering_angles, 1, 1) \
+    X(steering_jacobian, tricycle_powered_baked_steering_jacobian, 0, 0) \
     X(constraint_forces, tricycle_powered_baked_constraint_forces, 1160, 1419) \
     X(contact_forces, tricycle_powered_baked_contact_forces, 7, 7) \
     X(normal_loads, tricycle_powered_baked_normal_loads, 73, 77) \
@@ -182,6 +183,13 @@ void tricycle_powered_baked_body_twist(const tricycle_powered_baked_real q[], co
  *   out: beta[NSTEERABLE] = [front] */
 /*   1 operations; tricycle_powered_steering_angles: 1 */
 void tricycle_powered_baked_steering_angles(const tricycle_powered_baked_real q[], tricycle_powered_baked_real beta[]);
+
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[TRICYCLE_POWERED_BAKED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]
+ *   out: dbeta[NSTEERABLE*TRICYCLE_POWERED_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*TRICYCLE_POWERED_BAKED_NSTEER + j */
+/*   0 operations; tricycle_powered_steering_jacobian: 0 */
+void tricycle_powered_baked_steering_jacobian(const tricycle_powered_baked_real q[], tricycle_powered_baked_real dbeta[]);
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not

@@ -222,6 +222,13 @@ static void steering_angles(const double q[], const double v[], double beta[])
     tricycle_powered_steering_angles(q, &p, beta);
 }
 
+static void steering_jacobian(const double q[], const double v[], double dbeta[])
+{
+    tricycle_powered_params p;
+    unpack(v, &p);
+    tricycle_powered_steering_jacobian(q, &p, dbeta);
+}
+
 static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
 {
     tricycle_powered_params p;
@@ -342,6 +349,7 @@ const ws_model tricycle_powered_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .steering_jacobian = steering_jacobian,
     .constraint_forces = constraint_forces,
     .contact_forces = contact_forces,
     .normal_loads = normal_loads,

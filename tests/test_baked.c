@@ -53,6 +53,7 @@ typedef struct baked_api {
     double (*kinetic_energy)(const double x[]);
     void (*body_twist)(const double q[], const double nu[], double twist[]);
     void (*steering_angles)(const double q[], double beta[]);
+    void (*steering_jacobian)(const double q[], double dbeta[]);
     void (*constraint_forces)(const double x[], const double tau[], double lambda[]);
     void (*contact_forces)(const double x[], const double tau[], double F[]);
     void (*normal_loads)(const double x[], const double nudot[], double N[]);
@@ -67,8 +68,8 @@ typedef struct baked_api {
  * constraint_forces) adds the callee's. */
 typedef struct baked_ops {
     int constraint_matrix, null_space, velocity_map, mass_matrix, bias_forces, reduced_mass, reduced_bias,
-        input_map, rhs, dynamics, kinetic_energy, body_twist, steering_angles, constraint_forces, contact_forces,
-        normal_loads, inverse_dynamics, rhs_jacobian, wheel_speeds, odometry;
+        input_map, rhs, dynamics, kinetic_energy, body_twist, steering_angles, steering_jacobian, constraint_forces,
+        contact_forces, normal_loads, inverse_dynamics, rhs_jacobian, wheel_speeds, odometry;
 } baked_ops;
 
 typedef struct baked_model {
@@ -111,8 +112,8 @@ static double condition(int r, int c, const double *a)
  * which bounds the size of its terms at every sample, also where an entry
  * cancels (h, for one, vanishes wherever nu does). */
 typedef struct check_set {
-    mc_check c[20];
-    double size[20];
+    mc_check c[21];
+    double size[21];
     int n;
 } check_set;
 
@@ -222,6 +223,8 @@ static void test_baked_equals_regular_at_the_defaults(void **state)
                 SAME(kinetic_energy, 1, 1, 0, r[0] = m->kinetic_energy(x, p), g[0] = f->kinetic_energy(x))
                 SAME(body_twist, 3, 1, 0, m->body_twist(q, nu, p, r), f->body_twist(q, nu, g))
                 SAME(steering_angles, m->nsteerable, 1, 0, m->steering_angles(q, p, r), f->steering_angles(q, g))
+                SAME(steering_jacobian, m->nsteerable * m->nsteer, 1, 0, m->steering_jacobian(q, p, r),
+                     f->steering_jacobian(q, g))
                 SAME(constraint_forces, nc, amp.forces, 0, m->constraint_forces(x, tau, p, r), f->constraint_forces(x, tau, g))
                 SAME(contact_forces, 2 * nw, amp.forces, b->ops.constraint_forces, m->contact_forces(x, tau, p, r), f->contact_forces(x, tau, g))
                 SAME(normal_loads, nw, 1, 0, m->normal_loads(x, nudot, p, r), f->normal_loads(x, nudot, g))

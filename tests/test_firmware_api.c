@@ -6,6 +6,7 @@
  *   - the normal loads carry the weight, whatever the motion;
  *   - inverse_dynamics inverts rhs;
  *   - rhs_jacobian and rhs_param_jacobian match central differences;
+ *   - steering_jacobian matches central differences of steering_angles;
  *   - odometry inverts wheel_speeds on the constraint manifold.
  * The multipliers against the KKT solve are in test_lagrange.c. */
 #include <float.h>
@@ -415,6 +416,47 @@ static void test_jacobians_match_central_differences(void **state)
     }
 }
 
+/* Column j of steering_jacobian against mc_rate's central difference of
+ * steering_angles along the unit rate of sigma_j, within mc_rate's error
+ * bound plus the generated entry's own rounding, on every model with
+ * steerable wheels. */
+static void test_steering_jacobian_matches_central_differences(void **state)
+{
+    (void)state;
+    const ws_model *m;
+    int steered = 0;
+    FOR_EACH_MODEL(m)
+    {
+        int nr = m->nsteerable, ns = m->nsteer;
+        if (nr == 0) continue;
+        steered++;
+        assert_non_null(m->steering_jacobian);
+        double D[nr * ns], d[nr], err[nr], rate[m->nq];
+        mc_check c;
+        mc_rng rng;
+        mc_sample *s = mc_sample_new(m);
+        assert_non_null(s);
+        mc_rng_seed(&rng, SEED + 6);
+        mc_check_begin(&c, m->name, "dbeta/dsigma vs central differences", 1.0);
+        for (int i = 0; i < MC_SAMPLES; i++) {
+            c.sample = i;
+            mc_sample_draw(s, &rng);
+            m->steering_jacobian(s->q, s->p, D);
+            for (int j = 0; j < ns; j++) {
+                memset(rate, 0, sizeof rate);
+                rate[m->steer_q[j]] = 1;
+                mc_rate(m, m->steering_angles, nr, 1, s->q, rate, s->p, d, err);
+                for (int k = 0; k < nr; k++)
+                    mc_expect_sized(&c, k, j, D[k * ns + j], d[k], err[k] + MC_ROUNDOFF * fabs(D[k * ns + j]),
+                                    fabs(d[k]) > 0 ? fabs(d[k]) : 1);
+            }
+        }
+        mc_check_report(&c);
+        mc_sample_free(s);
+    }
+    assert_true(steered > 0);
+}
+
 /* The 2-norm condition number of the wheel rows of S on the platform
  * velocities eta (its first nnu - nsteer columns): of the driven wheels'
  * rows when they determine eta, as odometry chooses, else of all wheels'. */
@@ -492,6 +534,7 @@ int main(void)
         cmocka_unit_test(test_normal_loads_carry_the_weight),
         cmocka_unit_test(test_inverse_dynamics_inverts_rhs),
         cmocka_unit_test(test_jacobians_match_central_differences),
+        cmocka_unit_test(test_steering_jacobian_matches_central_differences),
         cmocka_unit_test(test_odometry_inverts_wheel_speeds),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

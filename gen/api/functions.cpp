@@ -52,6 +52,9 @@ const std::vector<FunctionEntry> &function_registry()
          "Body-frame twist (v_x, v_y, omega) = R(theta) [xdot, ydot] and theta dot, from nu."},
         {"steering_angles", {}, make_steering_angles,
          "Plane angle beta of every steerable wheel, from the steering coordinates."},
+        {"steering_jacobian", {}, make_steering_jacobian,
+         "Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column per "
+         "steering coordinate, from the model's own beta(sigma)."},
         {"constraint_forces", {"rhs"}, make_constraint_forces,
          "Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu + S nudot "
          "and nudot from rhs at this state and input. Where A has dependent rows lambda is not unique: this is the "

@@ -156,3 +156,21 @@ Made make_steering_angles(Derivation &d)
     for (size_t i = 0; i < k.steering_angles.size(); ++i) f.values.push_back({element("beta", i), k.steering_angles[i]});
     return made(f);
 }
+
+// d beta_k / d sigma_j of the model's own beta(sigma), through each steering
+// coordinate's sine and cosine (trig.h: partial). Built by hand, not as a
+// matrix: a model without steering has a 0 x 0 Jacobian.
+Made make_steering_jacobian(Derivation &d)
+{
+    const Mechanics &k = d.k;
+    FunctionSpec f;
+    f.inputs = {d.in.q};
+    f.output = "dbeta";
+    f.rows = k.steering_angles.size();
+    f.cols = k.steer_q.size();
+    f.layout = "dbeta[NSTEERABLE*NSTEER], row-major: d beta_k / d sigma_j at k*NSTEER + j";
+    for (size_t i = 0; i < f.rows; ++i)
+        for (size_t j = 0; j < f.cols; ++j)
+            f.values.push_back({element("dbeta", i * f.cols + j), partial(k.steering_angles[i], k.steer_q[j], k.q, k.angles)});
+    return made(f);
+}

@@ -1,6 +1,6 @@
 // mechanics_functions.h: the makers of the functions printed from Mechanics
 // itself: A, S, N, M, V, H, h, E, their solve, the energy, the body twist and
-// the steering angles (the registry in functions.cpp
+// the steering angles with their Jacobian (the registry in functions.cpp
 // names each one's doc and what it is built on).
 #ifndef GEN_MECHANICS_FUNCTIONS_H
 #define GEN_MECHANICS_FUNCTIONS_H
@@ -20,5 +20,6 @@ Made make_rhs(Derivation &d);
 Made make_kinetic_energy(Derivation &d);
 Made make_body_twist(Derivation &d);
 Made make_steering_angles(Derivation &d);
+Made make_steering_jacobian(Derivation &d);
 
 #endif

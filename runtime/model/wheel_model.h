@@ -83,6 +83,8 @@ typedef struct ws_model {
     void (*velocity_map)(const double q[], const double p[], double N[]);       /* nnu x nq */
     void (*body_twist)(const double q[], const double nu[], const double p[], double twist[]); /* 3 */
     void (*steering_angles)(const double q[], const double p[], double beta[]); /* nsteerable */
+    /* d beta / d sigma of steering_angles, nsteerable x nsteer, row-major. */
+    void (*steering_jacobian)(const double q[], const double p[], double dbeta[]);
 
     /* Wheel geometry, in model-file order, for planners and drawings.
      * wheel_type[k] is one of WS_WHEEL_*; wheel_steer_q1[k] is 1 + the index

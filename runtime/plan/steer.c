@@ -19,11 +19,6 @@
  * the branch nearest the start. */
 #define MAX_STEP 0.5
 #define MAX_ITER 100
-/* Step of the five-point difference of dbeta/dsigma (rad): its truncation
- * error h^4 beta^(5) / 30 ~ 3e-14 and its rounding ~1e-16 / h = 1e-13 are
- * both far below the rows' tolerance, and, unlike a smaller step's, the
- * rounding is too small to make the rates jitter for an integrator. */
-#define DIFF_STEP 1e-3
 /* A coordinate that turns the rows less than this (in the normal matrix,
  * relative to its largest diagonal) is not determined by them. */
 #define RANK_TOL 1e-12
@@ -47,7 +42,7 @@ int ws_steer_init(ws_steer *s, const ws_model *m, const double p[])
     double geo[WS_WHEEL_NGEO * 32];
     int i, k;
     memset(s, 0, sizeof *s);
-    if (!m || !p || m->nsteer <= 0 || m->nsteerable <= 0 || !m->steering_angles ||
+    if (!m || !p || m->nsteer <= 0 || m->nsteerable <= 0 || !m->steering_angles || !m->steering_jacobian ||
         !m->wheel_geometry || !m->wheel_steerable1 || !m->steer_q || m->nsteer > WS_STEER_MAX ||
         m->nsteerable > WS_STEER_MAX || m->nq > WS_STEER_MAX_Q || m->nwheel > 32)
         return WS_STEER_BAD_INPUT;
@@ -82,37 +77,29 @@ int ws_steer_init(ws_steer *s, const ws_model *m, const double p[])
     return WS_STEER_OK;
 }
 
-/* beta[nrow] at sigma: steering_angles reads only the steering coordinates. */
-static void angles(const ws_steer *s, const double sigma[], double beta[])
+/* q with the steering coordinates at sigma: steering_angles and
+ * steering_jacobian read only those. */
+static void steered_q(const ws_steer *s, const double sigma[], double q[])
 {
-    double q[WS_STEER_MAX_Q] = { 0 };
     int j;
     for (j = 0; j < s->nsteer; j++)
         q[s->m->steer_q[j]] = sigma[j];
+}
+
+/* beta[nrow] at sigma. */
+static void angles(const ws_steer *s, const double sigma[], double beta[])
+{
+    double q[WS_STEER_MAX_Q] = { 0 };
+    steered_q(s, sigma, q);
     s->m->steering_angles(q, s->p, beta);
 }
 
-/* dbeta_k/dsigma_j, row-major nrow x nsteer. An angle written with atan2 may
- * jump by 2 pi between the two points: take the difference modulo 2 pi. */
+/* dbeta_k/dsigma_j, row-major nrow x nsteer: the generator's exact derivative. */
 static void angle_jacobian(const ws_steer *s, const double sigma[], double D[])
 {
-    double sp[WS_STEER_MAX], b1[WS_STEER_MAX], bm1[WS_STEER_MAX], b2[WS_STEER_MAX], bm2[WS_STEER_MAX];
-    int j, k;
-    memcpy(sp, sigma, sizeof(double) * (size_t)s->nsteer);
-    for (j = 0; j < s->nsteer; j++) {
-        sp[j] = sigma[j] + DIFF_STEP;
-        angles(s, sp, b1);
-        sp[j] = sigma[j] - DIFF_STEP;
-        angles(s, sp, bm1);
-        sp[j] = sigma[j] + 2.0 * DIFF_STEP;
-        angles(s, sp, b2);
-        sp[j] = sigma[j] - 2.0 * DIFF_STEP;
-        angles(s, sp, bm2);
-        sp[j] = sigma[j];
-        for (k = 0; k < s->nrow; k++)
-            D[k * s->nsteer + j] = (8.0 * remainder(b1[k] - bm1[k], 2.0 * WS_PI) -
-                                    remainder(b2[k] - bm2[k], 2.0 * WS_PI)) / (12.0 * DIFF_STEP);
-    }
+    double q[WS_STEER_MAX_Q] = { 0 };
+    steered_q(s, sigma, q);
+    s->m->steering_jacobian(q, s->p, D);
 }
 
 /* The wheel centre's velocity, and the twist's size that ICR_TOL scales. */

@@ -61,7 +61,7 @@ typedef struct ws_steer {
 
 /* Fill *s for model m at parameters p. Returns WS_STEER_OK, or
  * WS_STEER_BAD_INPUT when the model has no steering coordinates, lacks
- * steering_angles or wheel_geometry, exceeds the sizes above, or has a
+ * steering_angles, steering_jacobian or wheel_geometry, exceeds the sizes above, or has a
  * non-finite steerable-wheel position. */
 int ws_steer_init(ws_steer *s, const ws_model *m, const double p[]);
 
@@ -77,8 +77,7 @@ int ws_steer_solve(const ws_steer *s, const double twist[3], int mode, double si
  *   J zeta = -D twist_dot,  J_kj = (r_k . u_k) dbeta_k/dsigma_j,
  *   D_k = (n_kx, n_ky, x_k n_ky - y_k n_kx),
  * r_k the rolling direction, solved in the least-squares sense (exact for an
- * admissible motion). dbeta/dsigma is a five-point difference of
- * steering_angles (step 1e-3 rad; error ~1e-13 relative, see steer.c).
+ * admissible motion). dbeta/dsigma is the model's steering_jacobian.
  * Same statuses as ws_steer_solve; zeta is unspecified on failure. */
 int ws_steer_rate(const ws_steer *s, const double sigma[], const double twist[3],
                   const double twist_dot[3], double zeta[], int *wheel);
