@@ -192,6 +192,10 @@ void ackermann_steering_angles(const ackermann_real q[], const ackermann_params 
  *   out: dbeta[NSTEERABLE*ACKERMANN_NSTEER], row-major: d beta_k / d sigma_j at k*ACKERMANN_NSTEER + j */
 /*   40 operations */
 void ackermann_steering_jacobian(const ackermann_real q[], const ackermann_params *p, ackermann_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define ACKERMANN_STEERING_JACOBIAN_DBETA_NNZ 2
+#define ACKERMANN_STEERING_JACOBIAN_DBETA_NZ(X) \
+    X(0, 0) X(1, 0)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -244,6 +248,16 @@ void ackermann_inverse_dynamics(const ackermann_real state[], const ackermann_re
  *   out: Jtau[ACKERMANN_NX*ACKERMANN_NTAU], row-major */
 /*   1664 operations */
 void ackermann_rhs_jacobian(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real Jx[], ackermann_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define ACKERMANN_RHS_JACOBIAN_JX_NNZ 21
+#define ACKERMANN_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 8) X(1, 2) X(1, 8) X(2, 3) X(2, 8) X(3, 9) X(4, 3) X(4, 8) X(5, 3) \
+    X(5, 8) X(6, 3) X(6, 8) X(7, 3) X(7, 8) X(8, 3) X(8, 8) X(8, 9) X(9, 3) X(9, 8) \
+    X(9, 9)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define ACKERMANN_RHS_JACOBIAN_JTAU_NNZ 6
+#define ACKERMANN_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(8, 0) X(8, 1) X(8, 2) X(9, 0) X(9, 1) X(9, 2)
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
  * the params struct in its order, each field varied alone (a default that is an expression of
@@ -253,6 +267,13 @@ void ackermann_rhs_jacobian(const ackermann_real state[], const ackermann_real t
  *   out: Jp[ACKERMANN_NX*ACKERMANN_NPARAM], row-major */
 /*   2311 operations */
 void ackermann_rhs_param_jacobian(const ackermann_real state[], const ackermann_real tau[], const ackermann_params *p, ackermann_real Jp[]);
+/*   Jp: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define ACKERMANN_RHS_PARAM_JACOBIAN_JP_NNZ 33
+#define ACKERMANN_RHS_PARAM_JACOBIAN_JP_NZ(X) \
+    X(2, 3) X(4, 3) X(4, 4) X(4, 5) X(5, 3) X(5, 4) X(5, 5) X(6, 3) X(6, 4) X(6, 5) \
+    X(7, 3) X(7, 4) X(7, 5) X(8, 0) X(8, 1) X(8, 2) X(8, 3) X(8, 4) X(8, 5) X(8, 6) \
+    X(8, 7) X(8, 8) X(8, 9) X(9, 0) X(9, 1) X(9, 2) X(9, 3) X(9, 4) X(9, 5) X(9, 6) \
+    X(9, 7) X(9, 8) X(9, 9)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[ACKERMANN_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]

@@ -185,6 +185,10 @@ void ackermann_baked_steering_angles(const ackermann_baked_real q[], ackermann_b
  *   out: dbeta[NSTEERABLE*ACKERMANN_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*ACKERMANN_BAKED_NSTEER + j */
 /*   38 operations; ackermann_steering_jacobian: 40 */
 void ackermann_baked_steering_jacobian(const ackermann_baked_real q[], ackermann_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define ACKERMANN_BAKED_STEERING_JACOBIAN_DBETA_NNZ 2
+#define ACKERMANN_BAKED_STEERING_JACOBIAN_DBETA_NZ(X) \
+    X(0, 0) X(1, 0)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -237,6 +241,16 @@ void ackermann_baked_inverse_dynamics(const ackermann_baked_real state[], const 
  *   out: Jtau[ACKERMANN_BAKED_NX*ACKERMANN_BAKED_NTAU], row-major */
 /*   1078 operations; ackermann_rhs_jacobian: 1664 */
 void ackermann_baked_rhs_jacobian(const ackermann_baked_real state[], const ackermann_baked_real tau[], ackermann_baked_real Jx[], ackermann_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define ACKERMANN_BAKED_RHS_JACOBIAN_JX_NNZ 21
+#define ACKERMANN_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 8) X(1, 2) X(1, 8) X(2, 3) X(2, 8) X(3, 9) X(4, 3) X(4, 8) X(5, 3) \
+    X(5, 8) X(6, 3) X(6, 8) X(7, 3) X(7, 8) X(8, 3) X(8, 8) X(8, 9) X(9, 3) X(9, 8) \
+    X(9, 9)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define ACKERMANN_BAKED_RHS_JACOBIAN_JTAU_NNZ 6
+#define ACKERMANN_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(8, 0) X(8, 1) X(8, 2) X(9, 0) X(9, 1) X(9, 2)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[ACKERMANN_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]

@@ -190,6 +190,10 @@ void bicycle_steering_angles(const bicycle_real q[], const bicycle_params *p, bi
  *   out: dbeta[NSTEERABLE*BICYCLE_NSTEER], row-major: d beta_k / d sigma_j at k*BICYCLE_NSTEER + j */
 /*   0 operations */
 void bicycle_steering_jacobian(const bicycle_real q[], const bicycle_params *p, bicycle_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define BICYCLE_STEERING_JACOBIAN_DBETA_NNZ 1
+#define BICYCLE_STEERING_JACOBIAN_DBETA_NZ(X) \
+    X(0, 0)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -231,6 +235,15 @@ void bicycle_inverse_dynamics(const bicycle_real state[], const bicycle_real nud
  *   out: Jtau[BICYCLE_NX*BICYCLE_NTAU], row-major */
 /*   167 operations */
 void bicycle_rhs_jacobian(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real Jx[], bicycle_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define BICYCLE_RHS_JACOBIAN_JX_NNZ 16
+#define BICYCLE_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 6) X(1, 2) X(1, 6) X(2, 3) X(2, 6) X(3, 7) X(4, 6) X(5, 3) X(5, 6) \
+    X(6, 3) X(6, 6) X(6, 7) X(7, 3) X(7, 6) X(7, 7)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define BICYCLE_RHS_JACOBIAN_JTAU_NNZ 4
+#define BICYCLE_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(6, 0) X(6, 1) X(7, 0) X(7, 1)
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
  * the params struct in its order, each field varied alone (a default that is an expression of
@@ -240,6 +253,12 @@ void bicycle_rhs_jacobian(const bicycle_real state[], const bicycle_real tau[], 
  *   out: Jp[BICYCLE_NX*BICYCLE_NPARAM], row-major */
 /*   295 operations */
 void bicycle_rhs_param_jacobian(const bicycle_real state[], const bicycle_real tau[], const bicycle_params *p, bicycle_real Jp[]);
+/*   Jp: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define BICYCLE_RHS_PARAM_JACOBIAN_JP_NNZ 21
+#define BICYCLE_RHS_PARAM_JACOBIAN_JP_NZ(X) \
+    X(2, 3) X(4, 4) X(5, 4) X(6, 0) X(6, 1) X(6, 2) X(6, 3) X(6, 4) X(6, 5) X(6, 6) \
+    X(6, 7) X(6, 8) X(7, 0) X(7, 1) X(7, 2) X(7, 3) X(7, 4) X(7, 5) X(7, 6) X(7, 7) \
+    X(7, 8)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[BICYCLE_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]

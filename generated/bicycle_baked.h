@@ -183,6 +183,10 @@ void bicycle_baked_steering_angles(const bicycle_baked_real q[], bicycle_baked_r
  *   out: dbeta[NSTEERABLE*BICYCLE_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*BICYCLE_BAKED_NSTEER + j */
 /*   0 operations; bicycle_steering_jacobian: 0 */
 void bicycle_baked_steering_jacobian(const bicycle_baked_real q[], bicycle_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define BICYCLE_BAKED_STEERING_JACOBIAN_DBETA_NNZ 1
+#define BICYCLE_BAKED_STEERING_JACOBIAN_DBETA_NZ(X) \
+    X(0, 0)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -224,6 +228,15 @@ void bicycle_baked_inverse_dynamics(const bicycle_baked_real state[], const bicy
  *   out: Jtau[BICYCLE_BAKED_NX*BICYCLE_BAKED_NTAU], row-major */
 /*   128 operations; bicycle_rhs_jacobian: 167 */
 void bicycle_baked_rhs_jacobian(const bicycle_baked_real state[], const bicycle_baked_real tau[], bicycle_baked_real Jx[], bicycle_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define BICYCLE_BAKED_RHS_JACOBIAN_JX_NNZ 16
+#define BICYCLE_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 6) X(1, 2) X(1, 6) X(2, 3) X(2, 6) X(3, 7) X(4, 6) X(5, 3) X(5, 6) \
+    X(6, 3) X(6, 6) X(6, 7) X(7, 3) X(7, 6) X(7, 7)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define BICYCLE_BAKED_RHS_JACOBIAN_JTAU_NNZ 4
+#define BICYCLE_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(6, 0) X(6, 1) X(7, 0) X(7, 1)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[BICYCLE_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]

@@ -198,6 +198,9 @@ void diffdrive_steering_angles(const diffdrive_real q[], const diffdrive_params 
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void diffdrive_steering_jacobian(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define DIFFDRIVE_STEERING_JACOBIAN_DBETA_NNZ 0
+#define DIFFDRIVE_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -250,6 +253,16 @@ void diffdrive_inverse_dynamics(const diffdrive_real state[], const diffdrive_re
  *   out: Jtau[DIFFDRIVE_NX*DIFFDRIVE_NTAU], row-major */
 /*   422 operations */
 void diffdrive_rhs_jacobian(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real Jx[], diffdrive_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define DIFFDRIVE_RHS_JACOBIAN_JX_NNZ 29
+#define DIFFDRIVE_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 9) X(1, 2) X(1, 9) X(2, 10) X(3, 3) X(3, 9) X(3, 10) X(4, 4) X(4, 9) \
+    X(4, 10) X(5, 9) X(5, 10) X(6, 9) X(6, 10) X(7, 3) X(7, 9) X(7, 10) X(8, 4) X(8, 9) \
+    X(8, 10) X(9, 3) X(9, 4) X(9, 9) X(9, 10) X(10, 3) X(10, 4) X(10, 9) X(10, 10)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define DIFFDRIVE_RHS_JACOBIAN_JTAU_NNZ 4
+#define DIFFDRIVE_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(9, 0) X(9, 1) X(10, 0) X(10, 1)
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
  * the params struct in its order, each field varied alone (a default that is an expression of
@@ -259,6 +272,13 @@ void diffdrive_rhs_jacobian(const diffdrive_real state[], const diffdrive_real t
  *   out: Jp[DIFFDRIVE_NX*DIFFDRIVE_NPARAM], row-major */
 /*   953 operations */
 void diffdrive_rhs_param_jacobian(const diffdrive_real state[], const diffdrive_real tau[], const diffdrive_params *p, diffdrive_real Jp[]);
+/*   Jp: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define DIFFDRIVE_RHS_PARAM_JACOBIAN_JP_NNZ 40
+#define DIFFDRIVE_RHS_PARAM_JACOBIAN_JP_NZ(X) \
+    X(3, 8) X(3, 9) X(4, 8) X(4, 9) X(5, 3) X(5, 4) X(6, 3) X(6, 4) X(7, 8) X(7, 10) \
+    X(8, 8) X(8, 10) X(9, 0) X(9, 1) X(9, 2) X(9, 3) X(9, 4) X(9, 5) X(9, 6) X(9, 7) \
+    X(9, 8) X(9, 9) X(9, 10) X(9, 11) X(9, 12) X(9, 13) X(10, 0) X(10, 1) X(10, 2) X(10, 3) \
+    X(10, 4) X(10, 5) X(10, 6) X(10, 7) X(10, 8) X(10, 9) X(10, 10) X(10, 11) X(10, 12) X(10, 13)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[DIFFDRIVE_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]

@@ -191,6 +191,9 @@ void diffdrive_baked_steering_angles(const diffdrive_baked_real q[], diffdrive_b
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; diffdrive_steering_jacobian: 0 */
 void diffdrive_baked_steering_jacobian(const diffdrive_baked_real q[], diffdrive_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define DIFFDRIVE_BAKED_STEERING_JACOBIAN_DBETA_NNZ 0
+#define DIFFDRIVE_BAKED_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -243,6 +246,16 @@ void diffdrive_baked_inverse_dynamics(const diffdrive_baked_real state[], const 
  *   out: Jtau[DIFFDRIVE_BAKED_NX*DIFFDRIVE_BAKED_NTAU], row-major */
 /*   379 operations; diffdrive_rhs_jacobian: 422 */
 void diffdrive_baked_rhs_jacobian(const diffdrive_baked_real state[], const diffdrive_baked_real tau[], diffdrive_baked_real Jx[], diffdrive_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define DIFFDRIVE_BAKED_RHS_JACOBIAN_JX_NNZ 29
+#define DIFFDRIVE_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 9) X(1, 2) X(1, 9) X(2, 10) X(3, 3) X(3, 9) X(3, 10) X(4, 4) X(4, 9) \
+    X(4, 10) X(5, 9) X(5, 10) X(6, 9) X(6, 10) X(7, 3) X(7, 9) X(7, 10) X(8, 4) X(8, 9) \
+    X(8, 10) X(9, 3) X(9, 4) X(9, 9) X(9, 10) X(10, 3) X(10, 4) X(10, 9) X(10, 10)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define DIFFDRIVE_BAKED_RHS_JACOBIAN_JTAU_NNZ 4
+#define DIFFDRIVE_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(9, 0) X(9, 1) X(10, 0) X(10, 1)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[DIFFDRIVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]

@@ -195,6 +195,9 @@ void hilare_steering_angles(const hilare_real q[], const hilare_params *p, hilar
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void hilare_steering_jacobian(const hilare_real q[], const hilare_params *p, hilare_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define HILARE_STEERING_JACOBIAN_DBETA_NNZ 0
+#define HILARE_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -247,6 +250,16 @@ void hilare_inverse_dynamics(const hilare_real state[], const hilare_real nudot[
  *   out: Jtau[HILARE_NX*HILARE_NTAU], row-major */
 /*   278 operations */
 void hilare_rhs_jacobian(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real Jx[], hilare_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define HILARE_RHS_JACOBIAN_JX_NNZ 21
+#define HILARE_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 7) X(1, 2) X(1, 7) X(2, 8) X(3, 3) X(3, 7) X(3, 8) X(4, 7) X(4, 8) \
+    X(5, 7) X(5, 8) X(6, 3) X(6, 7) X(6, 8) X(7, 3) X(7, 7) X(7, 8) X(8, 3) X(8, 7) \
+    X(8, 8)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define HILARE_RHS_JACOBIAN_JTAU_NNZ 4
+#define HILARE_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(7, 0) X(7, 1) X(8, 0) X(8, 1)
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
  * the params struct in its order, each field varied alone (a default that is an expression of
@@ -256,6 +269,12 @@ void hilare_rhs_jacobian(const hilare_real state[], const hilare_real tau[], con
  *   out: Jp[HILARE_NX*HILARE_NPARAM], row-major */
 /*   612 operations */
 void hilare_rhs_param_jacobian(const hilare_real state[], const hilare_real tau[], const hilare_params *p, hilare_real Jp[]);
+/*   Jp: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define HILARE_RHS_PARAM_JACOBIAN_JP_NNZ 24
+#define HILARE_RHS_PARAM_JACOBIAN_JP_NZ(X) \
+    X(3, 6) X(3, 7) X(4, 5) X(4, 6) X(5, 5) X(5, 6) X(6, 5) X(6, 6) X(7, 0) X(7, 1) \
+    X(7, 2) X(7, 3) X(7, 4) X(7, 5) X(7, 6) X(7, 7) X(8, 0) X(8, 1) X(8, 2) X(8, 3) \
+    X(8, 4) X(8, 5) X(8, 6) X(8, 7)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[HILARE_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]

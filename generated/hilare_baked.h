@@ -188,6 +188,9 @@ void hilare_baked_steering_angles(const hilare_baked_real q[], hilare_baked_real
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; hilare_steering_jacobian: 0 */
 void hilare_baked_steering_jacobian(const hilare_baked_real q[], hilare_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define HILARE_BAKED_STEERING_JACOBIAN_DBETA_NNZ 0
+#define HILARE_BAKED_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -240,6 +243,16 @@ void hilare_baked_inverse_dynamics(const hilare_baked_real state[], const hilare
  *   out: Jtau[HILARE_BAKED_NX*HILARE_BAKED_NTAU], row-major */
 /*   237 operations; hilare_rhs_jacobian: 278 */
 void hilare_baked_rhs_jacobian(const hilare_baked_real state[], const hilare_baked_real tau[], hilare_baked_real Jx[], hilare_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define HILARE_BAKED_RHS_JACOBIAN_JX_NNZ 21
+#define HILARE_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 7) X(1, 2) X(1, 7) X(2, 8) X(3, 3) X(3, 7) X(3, 8) X(4, 7) X(4, 8) \
+    X(5, 7) X(5, 8) X(6, 3) X(6, 7) X(6, 8) X(7, 3) X(7, 7) X(7, 8) X(8, 3) X(8, 7) \
+    X(8, 8)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define HILARE_BAKED_RHS_JACOBIAN_JTAU_NNZ 4
+#define HILARE_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(7, 0) X(7, 1) X(8, 0) X(8, 1)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[HILARE_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]

@@ -192,6 +192,9 @@ void mecanum4_steering_angles(const mecanum4_real q[], const mecanum4_params *p,
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void mecanum4_steering_jacobian(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define MECANUM4_STEERING_JACOBIAN_DBETA_NNZ 0
+#define MECANUM4_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -244,6 +247,17 @@ void mecanum4_inverse_dynamics(const mecanum4_real state[], const mecanum4_real 
  *   out: Jtau[MECANUM4_NX*MECANUM4_NTAU], row-major */
 /*   62 operations */
 void mecanum4_rhs_jacobian(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real Jx[], mecanum4_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define MECANUM4_RHS_JACOBIAN_JX_NNZ 23
+#define MECANUM4_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 7) X(0, 8) X(1, 2) X(1, 7) X(1, 8) X(2, 9) X(3, 7) X(3, 8) X(3, 9) \
+    X(4, 7) X(4, 8) X(4, 9) X(5, 7) X(5, 8) X(5, 9) X(6, 7) X(6, 8) X(6, 9) X(7, 8) \
+    X(7, 9) X(8, 7) X(8, 9)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define MECANUM4_RHS_JACOBIAN_JTAU_NNZ 12
+#define MECANUM4_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(7, 0) X(7, 1) X(7, 2) X(7, 3) X(8, 0) X(8, 1) X(8, 2) X(8, 3) X(9, 0) X(9, 1) \
+    X(9, 2) X(9, 3)
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
  * the params struct in its order, each field varied alone (a default that is an expression of
@@ -253,6 +267,12 @@ void mecanum4_rhs_jacobian(const mecanum4_real state[], const mecanum4_real tau[
  *   out: Jp[MECANUM4_NX*MECANUM4_NPARAM], row-major */
 /*   171 operations */
 void mecanum4_rhs_param_jacobian(const mecanum4_real state[], const mecanum4_real tau[], const mecanum4_params *p, mecanum4_real Jp[]);
+/*   Jp: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define MECANUM4_RHS_PARAM_JACOBIAN_JP_NNZ 27
+#define MECANUM4_RHS_PARAM_JACOBIAN_JP_NZ(X) \
+    X(3, 2) X(3, 3) X(3, 4) X(4, 2) X(4, 3) X(4, 4) X(5, 2) X(5, 3) X(5, 4) X(6, 2) \
+    X(6, 3) X(6, 4) X(7, 0) X(7, 4) X(7, 5) X(7, 6) X(8, 0) X(8, 4) X(8, 5) X(8, 6) \
+    X(9, 1) X(9, 2) X(9, 3) X(9, 4) X(9, 5) X(9, 6) X(9, 7)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[MECANUM4_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]

@@ -185,6 +185,9 @@ void mecanum4_baked_steering_angles(const mecanum4_baked_real q[], mecanum4_bake
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; mecanum4_steering_jacobian: 0 */
 void mecanum4_baked_steering_jacobian(const mecanum4_baked_real q[], mecanum4_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define MECANUM4_BAKED_STEERING_JACOBIAN_DBETA_NNZ 0
+#define MECANUM4_BAKED_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -237,6 +240,17 @@ void mecanum4_baked_inverse_dynamics(const mecanum4_baked_real state[], const me
  *   out: Jtau[MECANUM4_BAKED_NX*MECANUM4_BAKED_NTAU], row-major */
 /*   25 operations; mecanum4_rhs_jacobian: 62 */
 void mecanum4_baked_rhs_jacobian(const mecanum4_baked_real state[], const mecanum4_baked_real tau[], mecanum4_baked_real Jx[], mecanum4_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define MECANUM4_BAKED_RHS_JACOBIAN_JX_NNZ 23
+#define MECANUM4_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 7) X(0, 8) X(1, 2) X(1, 7) X(1, 8) X(2, 9) X(3, 7) X(3, 8) X(3, 9) \
+    X(4, 7) X(4, 8) X(4, 9) X(5, 7) X(5, 8) X(5, 9) X(6, 7) X(6, 8) X(6, 9) X(7, 8) \
+    X(7, 9) X(8, 7) X(8, 9)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define MECANUM4_BAKED_RHS_JACOBIAN_JTAU_NNZ 12
+#define MECANUM4_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(7, 0) X(7, 1) X(7, 2) X(7, 3) X(8, 0) X(8, 1) X(8, 2) X(8, 3) X(9, 0) X(9, 1) \
+    X(9, 2) X(9, 3)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[MECANUM4_BAKED_NX] = [q; nu] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right, v_x, v_y, omega]

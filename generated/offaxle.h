@@ -198,6 +198,9 @@ void offaxle_steering_angles(const offaxle_real q[], const offaxle_params *p, of
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void offaxle_steering_jacobian(const offaxle_real q[], const offaxle_params *p, offaxle_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OFFAXLE_STEERING_JACOBIAN_DBETA_NNZ 0
+#define OFFAXLE_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -250,6 +253,17 @@ void offaxle_inverse_dynamics(const offaxle_real state[], const offaxle_real nud
  *   out: Jtau[OFFAXLE_NX*OFFAXLE_NTAU], row-major */
 /*   1239 operations */
 void offaxle_rhs_jacobian(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real Jx[], offaxle_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OFFAXLE_RHS_JACOBIAN_JX_NNZ 39
+#define OFFAXLE_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 11) X(0, 12) X(1, 2) X(1, 11) X(1, 12) X(2, 12) X(3, 3) X(3, 11) X(3, 12) \
+    X(4, 4) X(4, 11) X(4, 12) X(5, 5) X(5, 11) X(5, 12) X(6, 11) X(6, 12) X(7, 11) X(7, 12) \
+    X(8, 3) X(8, 11) X(8, 12) X(9, 4) X(9, 11) X(9, 12) X(10, 5) X(10, 11) X(10, 12) X(11, 3) \
+    X(11, 4) X(11, 5) X(11, 11) X(11, 12) X(12, 3) X(12, 4) X(12, 5) X(12, 11) X(12, 12)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OFFAXLE_RHS_JACOBIAN_JTAU_NNZ 4
+#define OFFAXLE_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(11, 0) X(11, 1) X(12, 0) X(12, 1)
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
  * the params struct in its order, each field varied alone (a default that is an expression of
@@ -259,6 +273,14 @@ void offaxle_rhs_jacobian(const offaxle_real state[], const offaxle_real tau[], 
  *   out: Jp[OFFAXLE_NX*OFFAXLE_NPARAM], row-major */
 /*   3229 operations */
 void offaxle_rhs_param_jacobian(const offaxle_real state[], const offaxle_real tau[], const offaxle_params *p, offaxle_real Jp[]);
+/*   Jp: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OFFAXLE_RHS_PARAM_JACOBIAN_JP_NNZ 50
+#define OFFAXLE_RHS_PARAM_JACOBIAN_JP_NZ(X) \
+    X(0, 3) X(1, 3) X(3, 8) X(3, 9) X(4, 3) X(4, 8) X(4, 9) X(5, 3) X(5, 8) X(5, 9) \
+    X(6, 3) X(6, 4) X(7, 3) X(7, 4) X(8, 8) X(8, 10) X(9, 3) X(9, 8) X(9, 10) X(10, 3) \
+    X(10, 8) X(10, 10) X(11, 0) X(11, 1) X(11, 2) X(11, 3) X(11, 4) X(11, 5) X(11, 6) X(11, 7) \
+    X(11, 8) X(11, 9) X(11, 10) X(11, 11) X(11, 12) X(11, 13) X(12, 0) X(12, 1) X(12, 2) X(12, 3) \
+    X(12, 4) X(12, 5) X(12, 6) X(12, 7) X(12, 8) X(12, 9) X(12, 10) X(12, 11) X(12, 12) X(12, 13)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[OFFAXLE_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]

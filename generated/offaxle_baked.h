@@ -191,6 +191,9 @@ void offaxle_baked_steering_angles(const offaxle_baked_real q[], offaxle_baked_r
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; offaxle_steering_jacobian: 0 */
 void offaxle_baked_steering_jacobian(const offaxle_baked_real q[], offaxle_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OFFAXLE_BAKED_STEERING_JACOBIAN_DBETA_NNZ 0
+#define OFFAXLE_BAKED_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -243,6 +246,17 @@ void offaxle_baked_inverse_dynamics(const offaxle_baked_real state[], const offa
  *   out: Jtau[OFFAXLE_BAKED_NX*OFFAXLE_BAKED_NTAU], row-major */
 /*   830 operations; offaxle_rhs_jacobian: 1239 */
 void offaxle_baked_rhs_jacobian(const offaxle_baked_real state[], const offaxle_baked_real tau[], offaxle_baked_real Jx[], offaxle_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OFFAXLE_BAKED_RHS_JACOBIAN_JX_NNZ 39
+#define OFFAXLE_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 11) X(0, 12) X(1, 2) X(1, 11) X(1, 12) X(2, 12) X(3, 3) X(3, 11) X(3, 12) \
+    X(4, 4) X(4, 11) X(4, 12) X(5, 5) X(5, 11) X(5, 12) X(6, 11) X(6, 12) X(7, 11) X(7, 12) \
+    X(8, 3) X(8, 11) X(8, 12) X(9, 4) X(9, 11) X(9, 12) X(10, 5) X(10, 11) X(10, 12) X(11, 3) \
+    X(11, 4) X(11, 5) X(11, 11) X(11, 12) X(12, 3) X(12, 4) X(12, 5) X(12, 11) X(12, 12)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OFFAXLE_BAKED_RHS_JACOBIAN_JTAU_NNZ 4
+#define OFFAXLE_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(11, 0) X(11, 1) X(12, 0) X(12, 1)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[OFFAXLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_rear_right, beta_rear_left, phi_right, phi_left, phi_front, phi_rear_right, phi_rear_left, v, omega]

@@ -191,6 +191,9 @@ void omni3_steering_angles(const omni3_real q[], const omni3_params *p, omni3_re
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void omni3_steering_jacobian(const omni3_real q[], const omni3_params *p, omni3_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OMNI3_STEERING_JACOBIAN_DBETA_NNZ 0
+#define OMNI3_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -243,6 +246,15 @@ void omni3_inverse_dynamics(const omni3_real state[], const omni3_real nudot[], 
  *   out: Jtau[OMNI3_NX*OMNI3_NTAU], row-major */
 /*   62 operations */
 void omni3_rhs_jacobian(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real Jx[], omni3_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OMNI3_RHS_JACOBIAN_JX_NNZ 19
+#define OMNI3_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 6) X(0, 7) X(1, 2) X(1, 6) X(1, 7) X(2, 8) X(3, 7) X(3, 8) X(4, 6) \
+    X(4, 7) X(4, 8) X(5, 6) X(5, 7) X(5, 8) X(6, 7) X(6, 8) X(7, 6) X(7, 8)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OMNI3_RHS_JACOBIAN_JTAU_NNZ 8
+#define OMNI3_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(6, 1) X(6, 2) X(7, 0) X(7, 1) X(7, 2) X(8, 0) X(8, 1) X(8, 2)
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
  * the params struct in its order, each field varied alone (a default that is an expression of
@@ -252,6 +264,11 @@ void omni3_rhs_jacobian(const omni3_real state[], const omni3_real tau[], const 
  *   out: Jp[OMNI3_NX*OMNI3_NPARAM], row-major */
 /*   143 operations */
 void omni3_rhs_param_jacobian(const omni3_real state[], const omni3_real tau[], const omni3_params *p, omni3_real Jp[]);
+/*   Jp: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OMNI3_RHS_PARAM_JACOBIAN_JP_NNZ 20
+#define OMNI3_RHS_PARAM_JACOBIAN_JP_NZ(X) \
+    X(3, 2) X(3, 3) X(4, 2) X(4, 3) X(5, 2) X(5, 3) X(6, 0) X(6, 3) X(6, 4) X(6, 5) \
+    X(7, 0) X(7, 3) X(7, 4) X(7, 5) X(8, 1) X(8, 2) X(8, 3) X(8, 4) X(8, 5) X(8, 6)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[OMNI3_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]

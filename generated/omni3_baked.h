@@ -184,6 +184,9 @@ void omni3_baked_steering_angles(const omni3_baked_real q[], omni3_baked_real be
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; omni3_steering_jacobian: 0 */
 void omni3_baked_steering_jacobian(const omni3_baked_real q[], omni3_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OMNI3_BAKED_STEERING_JACOBIAN_DBETA_NNZ 0
+#define OMNI3_BAKED_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -236,6 +239,15 @@ void omni3_baked_inverse_dynamics(const omni3_baked_real state[], const omni3_ba
  *   out: Jtau[OMNI3_BAKED_NX*OMNI3_BAKED_NTAU], row-major */
 /*   27 operations; omni3_rhs_jacobian: 62 */
 void omni3_baked_rhs_jacobian(const omni3_baked_real state[], const omni3_baked_real tau[], omni3_baked_real Jx[], omni3_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OMNI3_BAKED_RHS_JACOBIAN_JX_NNZ 19
+#define OMNI3_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 6) X(0, 7) X(1, 2) X(1, 6) X(1, 7) X(2, 8) X(3, 7) X(3, 8) X(4, 6) \
+    X(4, 7) X(4, 8) X(5, 6) X(5, 7) X(5, 8) X(6, 7) X(6, 8) X(7, 6) X(7, 8)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OMNI3_BAKED_RHS_JACOBIAN_JTAU_NNZ 8
+#define OMNI3_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(6, 1) X(6, 2) X(7, 0) X(7, 1) X(7, 2) X(8, 0) X(8, 1) X(8, 2)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[OMNI3_BAKED_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]

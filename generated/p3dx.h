@@ -198,6 +198,9 @@ void p3dx_steering_angles(const p3dx_real q[], const p3dx_params *p, p3dx_real b
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void p3dx_steering_jacobian(const p3dx_real q[], const p3dx_params *p, p3dx_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define P3DX_STEERING_JACOBIAN_DBETA_NNZ 0
+#define P3DX_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -250,6 +253,16 @@ void p3dx_inverse_dynamics(const p3dx_real state[], const p3dx_real nudot[], con
  *   out: Jtau[P3DX_NX*P3DX_NTAU], row-major */
 /*   295 operations */
 void p3dx_rhs_jacobian(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real Jx[], p3dx_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define P3DX_RHS_JACOBIAN_JX_NNZ 21
+#define P3DX_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 7) X(1, 2) X(1, 7) X(2, 8) X(3, 3) X(3, 7) X(3, 8) X(4, 7) X(4, 8) \
+    X(5, 7) X(5, 8) X(6, 3) X(6, 7) X(6, 8) X(7, 3) X(7, 7) X(7, 8) X(8, 3) X(8, 7) \
+    X(8, 8)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define P3DX_RHS_JACOBIAN_JTAU_NNZ 4
+#define P3DX_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(7, 0) X(7, 1) X(8, 0) X(8, 1)
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
  * the params struct in its order, each field varied alone (a default that is an expression of
@@ -259,6 +272,13 @@ void p3dx_rhs_jacobian(const p3dx_real state[], const p3dx_real tau[], const p3d
  *   out: Jp[P3DX_NX*P3DX_NPARAM], row-major */
 /*   727 operations */
 void p3dx_rhs_param_jacobian(const p3dx_real state[], const p3dx_real tau[], const p3dx_params *p, p3dx_real Jp[]);
+/*   Jp: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define P3DX_RHS_PARAM_JACOBIAN_JP_NNZ 36
+#define P3DX_RHS_PARAM_JACOBIAN_JP_NZ(X) \
+    X(3, 8) X(3, 9) X(4, 3) X(4, 4) X(5, 3) X(5, 4) X(6, 8) X(6, 10) X(7, 0) X(7, 1) \
+    X(7, 2) X(7, 3) X(7, 4) X(7, 5) X(7, 6) X(7, 7) X(7, 8) X(7, 9) X(7, 10) X(7, 11) \
+    X(7, 12) X(7, 13) X(8, 0) X(8, 1) X(8, 2) X(8, 3) X(8, 4) X(8, 5) X(8, 6) X(8, 7) \
+    X(8, 8) X(8, 9) X(8, 10) X(8, 11) X(8, 12) X(8, 13)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[P3DX_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]

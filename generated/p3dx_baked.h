@@ -191,6 +191,9 @@ void p3dx_baked_steering_angles(const p3dx_baked_real q[], p3dx_baked_real beta[
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; p3dx_steering_jacobian: 0 */
 void p3dx_baked_steering_jacobian(const p3dx_baked_real q[], p3dx_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define P3DX_BAKED_STEERING_JACOBIAN_DBETA_NNZ 0
+#define P3DX_BAKED_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -243,6 +246,16 @@ void p3dx_baked_inverse_dynamics(const p3dx_baked_real state[], const p3dx_baked
  *   out: Jtau[P3DX_BAKED_NX*P3DX_BAKED_NTAU], row-major */
 /*   231 operations; p3dx_rhs_jacobian: 295 */
 void p3dx_baked_rhs_jacobian(const p3dx_baked_real state[], const p3dx_baked_real tau[], p3dx_baked_real Jx[], p3dx_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define P3DX_BAKED_RHS_JACOBIAN_JX_NNZ 21
+#define P3DX_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 7) X(1, 2) X(1, 7) X(2, 8) X(3, 3) X(3, 7) X(3, 8) X(4, 7) X(4, 8) \
+    X(5, 7) X(5, 8) X(6, 3) X(6, 7) X(6, 8) X(7, 3) X(7, 7) X(7, 8) X(8, 3) X(8, 7) \
+    X(8, 8)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define P3DX_BAKED_RHS_JACOBIAN_JTAU_NNZ 4
+#define P3DX_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(7, 0) X(7, 1) X(8, 0) X(8, 1)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[P3DX_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor, v, omega]

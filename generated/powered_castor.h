@@ -192,6 +192,9 @@ void powered_castor_steering_angles(const powered_castor_real q[], const powered
 /*   (this model has none: the function writes nothing) */
 /*   0 operations */
 void powered_castor_steering_jacobian(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define POWERED_CASTOR_STEERING_JACOBIAN_DBETA_NNZ 0
+#define POWERED_CASTOR_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -244,6 +247,19 @@ void powered_castor_inverse_dynamics(const powered_castor_real state[], const po
  *   out: Jtau[POWERED_CASTOR_NX*POWERED_CASTOR_NTAU], row-major */
 /*   2158 operations */
 void powered_castor_rhs_jacobian(const powered_castor_real state[], const powered_castor_real tau[], const powered_castor_params *p, powered_castor_real Jx[], powered_castor_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define POWERED_CASTOR_RHS_JACOBIAN_JX_NNZ 49
+#define POWERED_CASTOR_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 9) X(0, 10) X(1, 2) X(1, 9) X(1, 10) X(2, 11) X(3, 3) X(3, 9) X(3, 10) \
+    X(3, 11) X(4, 4) X(4, 9) X(4, 10) X(4, 11) X(5, 5) X(5, 9) X(5, 10) X(5, 11) X(6, 3) \
+    X(6, 9) X(6, 10) X(6, 11) X(7, 4) X(7, 9) X(7, 10) X(7, 11) X(8, 5) X(8, 9) X(8, 10) \
+    X(8, 11) X(9, 3) X(9, 4) X(9, 5) X(9, 9) X(9, 10) X(9, 11) X(10, 3) X(10, 4) X(10, 5) \
+    X(10, 9) X(10, 10) X(10, 11) X(11, 3) X(11, 4) X(11, 5) X(11, 9) X(11, 10) X(11, 11)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define POWERED_CASTOR_RHS_JACOBIAN_JTAU_NNZ 12
+#define POWERED_CASTOR_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(9, 0) X(9, 1) X(9, 2) X(9, 3) X(10, 0) X(10, 1) X(10, 2) X(10, 3) X(11, 0) X(11, 1) \
+    X(11, 2) X(11, 3)
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
  * the params struct in its order, each field varied alone (a default that is an expression of
@@ -253,6 +269,13 @@ void powered_castor_rhs_jacobian(const powered_castor_real state[], const powere
  *   out: Jp[POWERED_CASTOR_NX*POWERED_CASTOR_NPARAM], row-major */
 /*   4171 operations */
 void powered_castor_rhs_param_jacobian(const powered_castor_real state[], const powered_castor_real tau[], const powered_castor_params *p, powered_castor_real Jp[]);
+/*   Jp: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define POWERED_CASTOR_RHS_PARAM_JACOBIAN_JP_NNZ 36
+#define POWERED_CASTOR_RHS_PARAM_JACOBIAN_JP_NZ(X) \
+    X(3, 2) X(3, 3) X(4, 2) X(4, 3) X(5, 2) X(5, 3) X(6, 2) X(6, 4) X(7, 2) X(7, 4) \
+    X(8, 2) X(8, 4) X(9, 0) X(9, 1) X(9, 2) X(9, 3) X(9, 4) X(9, 5) X(9, 6) X(9, 7) \
+    X(10, 0) X(10, 1) X(10, 2) X(10, 3) X(10, 4) X(10, 5) X(10, 6) X(10, 7) X(11, 0) X(11, 1) \
+    X(11, 2) X(11, 3) X(11, 4) X(11, 5) X(11, 6) X(11, 7)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[POWERED_CASTOR_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]

@@ -185,6 +185,9 @@ void powered_castor_baked_steering_angles(const powered_castor_baked_real q[], p
 /*   (this model has none: the function writes nothing) */
 /*   0 operations; powered_castor_steering_jacobian: 0 */
 void powered_castor_baked_steering_jacobian(const powered_castor_baked_real q[], powered_castor_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define POWERED_CASTOR_BAKED_STEERING_JACOBIAN_DBETA_NNZ 0
+#define POWERED_CASTOR_BAKED_STEERING_JACOBIAN_DBETA_NZ(X)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -237,6 +240,19 @@ void powered_castor_baked_inverse_dynamics(const powered_castor_baked_real state
  *   out: Jtau[POWERED_CASTOR_BAKED_NX*POWERED_CASTOR_BAKED_NTAU], row-major */
 /*   1984 operations; powered_castor_rhs_jacobian: 2158 */
 void powered_castor_baked_rhs_jacobian(const powered_castor_baked_real state[], const powered_castor_baked_real tau[], powered_castor_baked_real Jx[], powered_castor_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define POWERED_CASTOR_BAKED_RHS_JACOBIAN_JX_NNZ 49
+#define POWERED_CASTOR_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 9) X(0, 10) X(1, 2) X(1, 9) X(1, 10) X(2, 11) X(3, 3) X(3, 9) X(3, 10) \
+    X(3, 11) X(4, 4) X(4, 9) X(4, 10) X(4, 11) X(5, 5) X(5, 9) X(5, 10) X(5, 11) X(6, 3) \
+    X(6, 9) X(6, 10) X(6, 11) X(7, 4) X(7, 9) X(7, 10) X(7, 11) X(8, 5) X(8, 9) X(8, 10) \
+    X(8, 11) X(9, 3) X(9, 4) X(9, 5) X(9, 9) X(9, 10) X(9, 11) X(10, 3) X(10, 4) X(10, 5) \
+    X(10, 9) X(10, 10) X(10, 11) X(11, 3) X(11, 4) X(11, 5) X(11, 9) X(11, 10) X(11, 11)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define POWERED_CASTOR_BAKED_RHS_JACOBIAN_JTAU_NNZ 12
+#define POWERED_CASTOR_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(9, 0) X(9, 1) X(9, 2) X(9, 3) X(10, 0) X(10, 1) X(10, 2) X(10, 3) X(11, 0) X(11, 1) \
+    X(11, 2) X(11, 3)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[POWERED_CASTOR_BAKED_NX] = [q; nu] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3, v_x, v_y, omega]

@@ -197,6 +197,10 @@ void swerve_steering_angles(const swerve_real q[], const swerve_params *p, swerv
  *   out: dbeta[NSTEERABLE*SWERVE_NSTEER], row-major: d beta_k / d sigma_j at k*SWERVE_NSTEER + j */
 /*   0 operations */
 void swerve_steering_jacobian(const swerve_real q[], const swerve_params *p, swerve_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define SWERVE_STEERING_JACOBIAN_DBETA_NNZ 2
+#define SWERVE_STEERING_JACOBIAN_DBETA_NZ(X) \
+    X(0, 0) X(1, 1)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -249,6 +253,19 @@ void swerve_inverse_dynamics(const swerve_real state[], const swerve_real nudot[
  *   out: Jtau[SWERVE_NX*SWERVE_NTAU], row-major */
 /*   3664 operations */
 void swerve_rhs_jacobian(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real Jx[], swerve_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define SWERVE_RHS_JACOBIAN_JX_NNZ 43
+#define SWERVE_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 4) X(0, 5) X(0, 9) X(1, 2) X(1, 4) X(1, 5) X(1, 9) X(2, 4) X(2, 5) \
+    X(2, 9) X(3, 3) X(3, 4) X(3, 5) X(3, 9) X(4, 10) X(5, 11) X(6, 5) X(6, 9) X(7, 4) \
+    X(7, 9) X(8, 3) X(8, 4) X(8, 5) X(8, 9) X(9, 3) X(9, 4) X(9, 5) X(9, 9) X(9, 10) \
+    X(9, 11) X(10, 3) X(10, 4) X(10, 5) X(10, 9) X(10, 10) X(10, 11) X(11, 3) X(11, 4) X(11, 5) \
+    X(11, 9) X(11, 10) X(11, 11)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define SWERVE_RHS_JACOBIAN_JTAU_NNZ 12
+#define SWERVE_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(9, 0) X(9, 1) X(9, 2) X(9, 3) X(10, 0) X(10, 1) X(10, 2) X(10, 3) X(11, 0) X(11, 1) \
+    X(11, 2) X(11, 3)
 
 /* Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of
  * the params struct in its order, each field varied alone (a default that is an expression of
@@ -258,6 +275,16 @@ void swerve_rhs_jacobian(const swerve_real state[], const swerve_real tau[], con
  *   out: Jp[SWERVE_NX*SWERVE_NPARAM], row-major */
 /*   10767 operations */
 void swerve_rhs_param_jacobian(const swerve_real state[], const swerve_real tau[], const swerve_params *p, swerve_real Jp[]);
+/*   Jp: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define SWERVE_RHS_PARAM_JACOBIAN_JP_NNZ 61
+#define SWERVE_RHS_PARAM_JACOBIAN_JP_NZ(X) \
+    X(0, 2) X(0, 3) X(1, 2) X(1, 3) X(2, 2) X(2, 3) X(3, 2) X(3, 3) X(3, 4) X(3, 10) \
+    X(6, 5) X(7, 5) X(8, 2) X(8, 3) X(8, 4) X(8, 11) X(9, 0) X(9, 1) X(9, 2) X(9, 3) \
+    X(9, 4) X(9, 5) X(9, 6) X(9, 7) X(9, 8) X(9, 9) X(9, 10) X(9, 11) X(9, 12) X(9, 13) \
+    X(9, 14) X(10, 0) X(10, 1) X(10, 2) X(10, 3) X(10, 4) X(10, 5) X(10, 6) X(10, 7) X(10, 8) \
+    X(10, 9) X(10, 10) X(10, 11) X(10, 12) X(10, 13) X(10, 14) X(11, 0) X(11, 1) X(11, 2) X(11, 3) \
+    X(11, 4) X(11, 5) X(11, 6) X(11, 7) X(11, 8) X(11, 9) X(11, 10) X(11, 11) X(11, 12) X(11, 13) \
+    X(11, 14)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[SWERVE_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]

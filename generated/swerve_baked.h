@@ -190,6 +190,10 @@ void swerve_baked_steering_angles(const swerve_baked_real q[], swerve_baked_real
  *   out: dbeta[NSTEERABLE*SWERVE_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*SWERVE_BAKED_NSTEER + j */
 /*   0 operations; swerve_steering_jacobian: 0 */
 void swerve_baked_steering_jacobian(const swerve_baked_real q[], swerve_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define SWERVE_BAKED_STEERING_JACOBIAN_DBETA_NNZ 2
+#define SWERVE_BAKED_STEERING_JACOBIAN_DBETA_NZ(X) \
+    X(0, 0) X(1, 1)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -242,6 +246,19 @@ void swerve_baked_inverse_dynamics(const swerve_baked_real state[], const swerve
  *   out: Jtau[SWERVE_BAKED_NX*SWERVE_BAKED_NTAU], row-major */
 /*   1533 operations; swerve_rhs_jacobian: 3664 */
 void swerve_baked_rhs_jacobian(const swerve_baked_real state[], const swerve_baked_real tau[], swerve_baked_real Jx[], swerve_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define SWERVE_BAKED_RHS_JACOBIAN_JX_NNZ 43
+#define SWERVE_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 4) X(0, 5) X(0, 9) X(1, 2) X(1, 4) X(1, 5) X(1, 9) X(2, 4) X(2, 5) \
+    X(2, 9) X(3, 3) X(3, 4) X(3, 5) X(3, 9) X(4, 10) X(5, 11) X(6, 5) X(6, 9) X(7, 4) \
+    X(7, 9) X(8, 3) X(8, 4) X(8, 5) X(8, 9) X(9, 3) X(9, 4) X(9, 5) X(9, 9) X(9, 10) \
+    X(9, 11) X(10, 3) X(10, 4) X(10, 5) X(10, 9) X(10, 10) X(10, 11) X(11, 3) X(11, 4) X(11, 5) \
+    X(11, 9) X(11, 10) X(11, 11)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define SWERVE_BAKED_RHS_JACOBIAN_JTAU_NNZ 12
+#define SWERVE_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(9, 0) X(9, 1) X(9, 2) X(9, 3) X(10, 0) X(10, 1) X(10, 2) X(10, 3) X(11, 0) X(11, 1) \
+    X(11, 2) X(11, 3)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[SWERVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_castor, sigma_f, sigma_r, phi_front, phi_rear, phi_castor, v, dsigma_f, dsigma_r]

@@ -189,6 +189,10 @@ void tricycle_baked_steering_angles(const tricycle_baked_real q[], tricycle_bake
  *   out: dbeta[NSTEERABLE*TRICYCLE_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*TRICYCLE_BAKED_NSTEER + j */
 /*   0 operations; tricycle_steering_jacobian: 0 */
 void tricycle_baked_steering_jacobian(const tricycle_baked_real q[], tricycle_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define TRICYCLE_BAKED_STEERING_JACOBIAN_DBETA_NNZ 1
+#define TRICYCLE_BAKED_STEERING_JACOBIAN_DBETA_NZ(X) \
+    X(0, 0)
 
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
@@ -233,6 +237,18 @@ void tricycle_baked_normal_loads(const tricycle_baked_real state[], const tricyc
  *   out: Jtau[TRICYCLE_BAKED_NX*TRICYCLE_BAKED_NTAU], row-major */
 /*   1302 operations; tricycle_rhs_jacobian: 1570 */
 void tricycle_baked_rhs_jacobian(const tricycle_baked_real state[], const tricycle_baked_real tau[], tricycle_baked_real Jx[], tricycle_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define TRICYCLE_BAKED_RHS_JACOBIAN_JX_NNZ 46
+#define TRICYCLE_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 5) X(0, 9) X(0, 10) X(1, 2) X(1, 5) X(1, 9) X(1, 10) X(2, 10) X(3, 3) \
+    X(3, 5) X(3, 9) X(3, 10) X(4, 4) X(4, 5) X(4, 9) X(4, 10) X(5, 11) X(6, 5) X(6, 9) \
+    X(7, 3) X(7, 5) X(7, 9) X(7, 10) X(8, 4) X(8, 5) X(8, 9) X(8, 10) X(9, 3) X(9, 4) \
+    X(9, 5) X(9, 9) X(9, 10) X(9, 11) X(10, 3) X(10, 4) X(10, 5) X(10, 9) X(10, 10) X(10, 11) \
+    X(11, 3) X(11, 4) X(11, 5) X(11, 9) X(11, 10) X(11, 11)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define TRICYCLE_BAKED_RHS_JACOBIAN_JTAU_NNZ 6
+#define TRICYCLE_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(9, 0) X(9, 1) X(10, 0) X(10, 1) X(11, 0) X(11, 1)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[TRICYCLE_BAKED_NX] = [q; nu] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right, v_x, omega, ddelta]

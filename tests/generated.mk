@@ -3,6 +3,7 @@
 #   test_lagrange    eq. 2 with multipliers against the reduced eq. 3, and
 #                    the generated multipliers against its KKT solve
 #   test_firmware_api  forces, loads, inverse dynamics, Jacobians, odometry
+#   test_sparsity    each header's Jacobian nonzero patterns, every model
 #   cxx_consumer     a C++17 program against hilare.h, linked with g++
 #   generated_compile.sh   standalone C99 builds (host double/float, Cortex-M4)
 #                          and the purity rules of generated/<name>.{c,h}
@@ -65,3 +66,21 @@ $(BUILD)/tests/test_baked: tests/test_baked.c $(BUILD)/tests/baked_models.h $(BU
 
 TEST_BINS += $(BUILD)/tests/test_baked
 TESTS     += $(BUILD)/tests/test_baked
+
+# The Jacobians' nonzero patterns (<NAME>_<FUNCTION>_<OUTPUT>_NZ) of every
+# model of models/ and tests/models/, read from their headers through a list
+# the build writes, rewritten when the model list changes.
+SPARSITY_NAMES = $(MODEL_NAMES) $(TEST_MODEL_NAMES)
+
+$(BUILD)/tests/sparsity_models.h: $(TGEN)/model_names
+	@mkdir -p $(dir $@)
+	@{ for m in $(SPARSITY_NAMES); do echo "#include \"$${m}.h\""; done; \
+	   printf '#define SPARSITY_MODELS(M)'; \
+	   for m in $(SPARSITY_NAMES); do printf ' M(%s, %s)' $$m $$(echo $$m | tr '[:lower:]' '[:upper:]'); done; echo; } >$@
+
+$(BUILD)/tests/test_sparsity: tests/test_sparsity.c $(BUILD)/tests/sparsity_models.h $(BUILD)/tests/model_check.o $(TEST_MODEL_OBJS) \
+                              $(foreach m,$(MODEL_NAMES),generated/$(m).h) $(foreach m,$(TEST_MODEL_NAMES),$(TGEN)/$(m).h)
+	$(CC) $(GENTEST_CFLAGS) -I$(BUILD)/tests -I$(TGEN) tests/test_sparsity.c $(BUILD)/tests/model_check.o $(TEST_MODEL_OBJS) -o $@ $(LDFLAGS_SAN) $(GENTEST_LIBS)
+
+TEST_BINS += $(BUILD)/tests/test_sparsity
+TESTS     += $(BUILD)/tests/test_sparsity

@@ -54,7 +54,8 @@ const std::vector<FunctionEntry> &function_registry()
          "Plane angle beta of every steerable wheel, from the steering coordinates."},
         {"steering_jacobian", {}, make_steering_jacobian,
          "Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column per "
-         "steering coordinate, from the model's own beta(sigma)."},
+         "steering coordinate, from the model's own beta(sigma).",
+         nullptr, true},
         {"constraint_forces", {"rhs"}, make_constraint_forces,
          "Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu + S nudot "
          "and nudot from rhs at this state and input. Where A has dependent rows lambda is not unique: this is the "
@@ -79,12 +80,13 @@ const std::vector<FunctionEntry> &function_registry()
          "E^T (E E^T)^-1 (H nudot + h) by an LDL^T solve."},
         {"rhs_jacobian", {"rhs"}, make_rhs_jacobian,
          "Jacobians of rhs: Jx = d state_dot / d state and Jtau = d state_dot / d tau, row-major, for "
-         "linearisation: delta state_dot = Jx delta state + Jtau delta tau."},
+         "linearisation: delta state_dot = Jx delta state + Jtau delta tau.",
+         nullptr, true},
         {"rhs_param_jacobian", {"rhs"}, make_rhs_param_jacobian,
          "Sensitivity of rhs to the parameters: Jp = d state_dot / d p, row-major, one column per field of the "
          "params struct in its order, each field varied alone (a default that is an expression of other parameters "
          "is not followed).",
-         "whose parameters are what it differentiates by"},
+         "whose parameters are what it differentiates by", true},
         {"wheel_speeds", {}, make_wheel_speeds,
          "Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles."},
         {"odometry", {}, make_odometry,

@@ -32,6 +32,7 @@ struct FunctionSpec {
     std::vector<Assignment> values;  // "M[3]" = expr, or "return" = expr
     struct Output {
         std::string name, layout;
+        size_t rows = 0, cols = 0;  // its shape, row-major
     };
     std::vector<Output> extra_outputs;  // further output arrays, after `output`
     // Named intermediate values (straight_line.h), computed before the
@@ -109,6 +110,7 @@ struct FunctionEntry {
     Made (*make)(Derivation &d);          // its derivation
     const char *doc;                      // the header's doc; "{}" takes the maker's slot
     const char *no_bake = nullptr;        // why it has no baked form, if it has none
+    bool jacobian = false;                // its outputs are derivatives: the header gives their nonzeros
 };
 
 // Every function a model may get, in the header's order (a function comes

@@ -44,7 +44,7 @@ Made make_rhs_jacobian(Derivation &d)
     both.values = entries(J, 0, nx, "Jx");
     std::vector<Assignment> jtau = entries(J, nx, ntau, "Jtau");
     both.values.insert(both.values.end(), jtau.begin(), jtau.end());
-    both.extra_outputs.push_back({"Jtau", "Jtau[NX*NTAU], row-major"});
+    both.extra_outputs.push_back({"Jtau", "Jtau[NX*NTAU], row-major", nx, ntau});
     both.locals = xl.needed_by(both.values);
     return made(both);
 }

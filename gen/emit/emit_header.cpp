@@ -1,6 +1,6 @@
 // emit_header.cpp: the header of the generated C: the scalar type, the
 // sizes, the parameters struct, the name tables and every function's
-// declaration with its doc.
+// declaration with its doc, and each Jacobian's nonzero pattern.
 #include "c_text.h"
 #include "emit_parts.h"
 
@@ -68,6 +68,39 @@ void name_tables(std::ostringstream &h, const Model &m, const Mechanics &k, cons
     names("param_names", "NPARAM", paramn);
 }
 
+// The entries of output `out` (cols wide) that are not literally zero: zero
+// for every state and parameter vector, since the value is the derivation's
+// exact expression.
+std::vector<std::pair<size_t, size_t>> nonzeros(const FunctionSpec &f, const std::string &out, size_t cols)
+{
+    std::vector<std::pair<size_t, size_t>> nz;
+    std::string lead = out + "[";
+    for (auto &v : f.values)
+        if (v.target.compare(0, lead.size(), lead) == 0 && !v.value.is_zero()) {
+            size_t i = std::stoul(v.target.substr(lead.size()));
+            nz.emplace_back(i / cols, i % cols);
+        }
+    return nz;
+}
+
+// A Jacobian's nonzero patterns, one per output, as macros: a count and an
+// X-macro list, which a firmware expands into code or into its own table
+// without the header defining any data.
+void sparsity(std::ostringstream &h, const std::string &P, const FunctionSpec &f)
+{
+    std::vector<FunctionSpec::Output> outs = {{f.output, f.layout, f.rows, f.cols}};
+    outs.insert(outs.end(), f.extra_outputs.begin(), f.extra_outputs.end());
+    for (auto &o : outs) {
+        std::string name = P + "_" + upper(f.name) + "_" + upper(o.name);
+        std::vector<std::pair<size_t, size_t>> nz = nonzeros(f, o.name, o.cols);
+        h << "/*   " << o.name << ": the (row, col) of its structural nonzeros, row-major; every other entry is 0 */\n";
+        h << "#define " << name << "_NNZ " << nz.size() << "\n#define " << name << "_NZ(X)";
+        for (size_t i = 0; i < nz.size(); ++i)
+            h << (i % 10 ? " " : " \\\n    ") << "X(" << nz[i].first << ", " << nz[i].second << ")";
+        h << "\n";
+    }
+}
+
 void declarations(std::ostringstream &h, const Model &m, const std::vector<FunctionSpec> &fs, const Variant &v,
                   const std::string &P)
 {
@@ -83,6 +116,7 @@ void declarations(std::ostringstream &h, const Model &m, const std::vector<Funct
         if (!f.output.empty() && f.values.empty()) h << "/*   (this model has none: the function writes nothing) */\n";
         if (v.notes.count(f.name)) h << "/*   " << v.notes.at(f.name) << " */\n";
         h << signature(m, f, v) << ";\n";
+        if (function_entry(f.name).jacobian) sparsity(h, P, f);
         h << "\n";
     }
 }
