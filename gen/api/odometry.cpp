@@ -20,6 +20,42 @@ std::vector<symbol> wheel_rates(const Mechanics &k)
     return std::vector<symbol>(k.qdot.begin() + static_cast<long>(first_wheel(k)), k.qdot.end());
 }
 
+// The least-squares x of Se x = residual by the normal equations, on
+// locals. They square Se's condition number; one step of refinement on the
+// residual (the corrected semi-normal equations) brings the error of a
+// consistent fit back to about cond(Se) eps.
+Rows refined_fit(const Rows &Se, const exvector &residual, Locals &L)
+{
+    size_t neta = Se.empty() ? 0 : Se[0].size(), nrow = Se.size();
+    Rows K(neta, exvector(neta)), R(neta, exvector(1));
+    for (size_t i = 0; i < neta; ++i) {
+        for (size_t j = 0; j <= i; ++j) {
+            ex s = 0;
+            for (auto &row : Se) s += row[i] * row[j];
+            K[i][j] = K[j][i] = L.define(s);
+        }
+        ex s = 0;
+        for (size_t w = 0; w < nrow; ++w) s += Se[w][i] * residual[w];
+        R[i][0] = s;
+    }
+    Ldl factors = ldl_factor(K, L);
+    Rows X = ldl_solve(factors, R, L), R2(neta, exvector(1));
+    exvector left(nrow);
+    for (size_t w = 0; w < nrow; ++w) {
+        ex d = residual[w];
+        for (size_t j = 0; j < neta; ++j) d -= Se[w][j] * X[j][0];
+        left[w] = L.define(d);
+    }
+    for (size_t i = 0; i < neta; ++i) {
+        ex s = 0;
+        for (size_t w = 0; w < nrow; ++w) s += Se[w][i] * left[w];
+        R2[i][0] = s;
+    }
+    Rows dX = ldl_solve(factors, R2, L);
+    for (size_t i = 0; i < neta; ++i) X[i][0] = X[i][0] + dX[i][0];
+    return X;
+}
+
 }  // namespace
 
 Made make_wheel_speeds(Derivation &d)
@@ -75,7 +111,7 @@ Made make_odometry(Derivation &d)
     // The normal equations, solved by LDL^T on locals: a symbolic inverse
     // would multiply out the steering angles.
     Locals L;
-    Rows Se, K(neta, exvector(neta)), R(neta, exvector(1));
+    Rows Se;
     exvector residual;
     for (size_t w : used) {
         exvector row(neta);
@@ -85,34 +121,7 @@ Made make_odometry(Derivation &d)
         for (size_t z = 0; z < ns; ++z) d -= k.S(first + w, neta + z) * measured[z];
         residual.push_back(d);
     }
-    for (size_t i = 0; i < neta; ++i) {
-        for (size_t j = 0; j <= i; ++j) {
-            ex s = 0;
-            for (auto &row : Se) s += row[i] * row[j];
-            K[i][j] = K[j][i] = L.define(s);
-        }
-        ex s = 0;
-        for (size_t w = 0; w < used.size(); ++w) s += Se[w][i] * residual[w];
-        R[i][0] = s;
-    }
-    // The normal equations square S_e's condition number; one step of
-    // refinement on the residual (the corrected semi-normal equations)
-    // brings the error of a consistent fit back to about cond(S_e) eps.
-    Ldl factors = ldl_factor(K, L);
-    Rows X = ldl_solve(factors, R, L), R2(neta, exvector(1));
-    exvector left(used.size());
-    for (size_t w = 0; w < used.size(); ++w) {
-        ex d = residual[w];
-        for (size_t j = 0; j < neta; ++j) d -= Se[w][j] * X[j][0];
-        left[w] = L.define(d);
-    }
-    for (size_t i = 0; i < neta; ++i) {
-        ex s = 0;
-        for (size_t w = 0; w < used.size(); ++w) s += Se[w][i] * left[w];
-        R2[i][0] = s;
-    }
-    Rows dX = ldl_solve(factors, R2, L);
-    for (size_t i = 0; i < neta; ++i) X[i][0] = X[i][0] + dX[i][0];
+    Rows X = refined_fit(Se, residual, L);
     matrix nu(n, 1);
     for (size_t i = 0; i < neta; ++i) nu(i, 0) = X[i][0];
     for (size_t z = 0; z < ns; ++z) nu(neta + z, 0) = measured[z];

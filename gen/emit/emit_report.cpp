@@ -82,6 +82,32 @@ std::string velocity_meaning(const Model &m, const Mechanics &k, size_t i)
     return "rate of steering coordinate '" + s.name + "' [rad/s]";
 }
 
+// The coordinates, velocities and inputs, and what the rank analysis found.
+void coordinates_section(std::ostringstream &os, const Model &m, const Mechanics &k, const LatexPrinter &tex)
+{
+    os << "## Coordinates, velocities and inputs\n\n";
+    for (size_t i = 0; i < k.nq(); ++i) os << "- q" << i + 1 << " = " << k.q_names[i] << "\n";
+    if (k.velocities_chosen)
+        os << "\nThe model file gives no [[velocity]] rows: the generator chose the basis below, the first unit rows "
+              "on (v_x, v_y, omega) that span the admissible twists.\n";
+    os << "\n";
+    for (size_t i = 0; i < k.nnu(); ++i) os << "- ν" << i + 1 << " = " << k.nu[i].get_name() << ": " << velocity_meaning(m, k, i) << "\n";
+    os << "\n";
+    for (size_t i = 0; i < k.ntau(); ++i) os << "- τ" << i + 1 << " = " << k.tau[i].get_name() << ": " << k.tau_meaning[i] << "\n";
+    os << "\n";
+    if (!k.singular_where.empty()) {
+        os << "**Warning**: the velocities stop spanning the admissible motions (S is singular) where any of these vanishes:\n\n";
+        for (auto &f : k.singular_where) os << "- $" << tex.print(f) << " = 0$\n";
+        os << "\n";
+    }
+    os << "- constraint rows: " << k.nc() << " (rolling rows of every wheel, then no-slip rows)\n";
+    os << "- rank of A: " << k.rank << "\n";
+    os << "- dependent rows (1-based; each lies in the span of the others): " << rows_1based(k.dependent_rows) << "\n";
+    os << "- rows kept to derive S: " << rows_1based(k.independent_rows) << "\n";
+    os << "- generalized mobility (dimension of nu): " << k.mobility << "\n";
+    os << "- proven symbolically: A S = 0, N S = I, M and H symmetric, H and h free of theta\n\n";
+}
+
 }  // namespace
 
 std::string report_markdown(const Model &m, const Mechanics &k, const EmittedC &c,
@@ -113,27 +139,7 @@ std::string report_markdown(const Model &m, const Mechanics &k, const EmittedC &
            << " | " << p.doc << " |\n";
     }
     os << "\nDocs marked ASSUMED are values the source does not give.\n\n";
-    os << "## Coordinates, velocities and inputs\n\n";
-    for (size_t i = 0; i < k.nq(); ++i) os << "- q" << i + 1 << " = " << k.q_names[i] << "\n";
-    if (k.velocities_chosen)
-        os << "\nThe model file gives no [[velocity]] rows: the generator chose the basis below, the first unit rows "
-              "on (v_x, v_y, omega) that span the admissible twists.\n";
-    os << "\n";
-    for (size_t i = 0; i < k.nnu(); ++i) os << "- ν" << i + 1 << " = " << k.nu[i].get_name() << ": " << velocity_meaning(m, k, i) << "\n";
-    os << "\n";
-    for (size_t i = 0; i < k.ntau(); ++i) os << "- τ" << i + 1 << " = " << k.tau[i].get_name() << ": " << k.tau_meaning[i] << "\n";
-    os << "\n";
-    if (!k.singular_where.empty()) {
-        os << "**Warning**: the velocities stop spanning the admissible motions (S is singular) where any of these vanishes:\n\n";
-        for (auto &f : k.singular_where) os << "- $" << tex.print(f) << " = 0$\n";
-        os << "\n";
-    }
-    os << "- constraint rows: " << k.nc() << " (rolling rows of every wheel, then no-slip rows)\n";
-    os << "- rank of A: " << k.rank << "\n";
-    os << "- dependent rows (1-based; each lies in the span of the others): " << rows_1based(k.dependent_rows) << "\n";
-    os << "- rows kept to derive S: " << rows_1based(k.independent_rows) << "\n";
-    os << "- generalized mobility (dimension of nu): " << k.mobility << "\n";
-    os << "- proven symbolically: A S = 0, N S = I, M and H symmetric, H and h free of theta\n\n";
+    coordinates_section(os, m, k, tex);
     os << "## Operations per generated function\n\n" << op_table(c) << "\n";
     os << "Counted as printed: each binary + - * / is one operation, a negation one addition, and each "
           "call (sin, cos, sqrt, ...) one call, a call of another generated function too (contact_forces "
