@@ -74,6 +74,7 @@ typedef double ackermann_baked_real;
     X(kinetic_energy, ackermann_baked_kinetic_energy, 98, 362) \
     X(body_twist, ackermann_baked_body_twist, 5, 5) \
     X(steering_angles, ackermann_baked_steering_angles, 13, 17) \
+    X(steering_jacobian, ackermann_baked_steering_jacobian, 38, 40) \
     X(constraint_forces, ackermann_baked_constraint_forces, 1288, 1816) \
     X(contact_forces, ackermann_baked_contact_forces, 9, 9) \
     X(normal_loads, ackermann_baked_normal_loads, 0, 140) \
@@ -178,6 +179,17 @@ void ackermann_baked_body_twist(const ackermann_baked_real q[], const ackermann_
 /*   13 operations; ackermann_steering_angles: 17 */
 void ackermann_baked_steering_angles(const ackermann_baked_real q[], ackermann_baked_real beta[]);
 
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[ACKERMANN_BAKED_NQ] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left]
+ *   out: dbeta[ACKERMANN_BAKED_NSTEERABLE*ACKERMANN_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*ACKERMANN_BAKED_NSTEER + j */
+/*   38 operations; ackermann_steering_jacobian: 40 */
+void ackermann_baked_steering_jacobian(const ackermann_baked_real q[], ackermann_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define ACKERMANN_BAKED_STEERING_JACOBIAN_DBETA_NNZ 2
+#define ACKERMANN_BAKED_STEERING_JACOBIAN_DBETA_NZ(X) \
+    X(0, 0) X(1, 0)
+
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
  * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
@@ -229,6 +241,16 @@ void ackermann_baked_inverse_dynamics(const ackermann_baked_real state[], const 
  *   out: Jtau[ACKERMANN_BAKED_NX*ACKERMANN_BAKED_NTAU], row-major */
 /*   1078 operations; ackermann_rhs_jacobian: 1664 */
 void ackermann_baked_rhs_jacobian(const ackermann_baked_real state[], const ackermann_baked_real tau[], ackermann_baked_real Jx[], ackermann_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define ACKERMANN_BAKED_RHS_JACOBIAN_JX_NNZ 21
+#define ACKERMANN_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 8) X(1, 2) X(1, 8) X(2, 3) X(2, 8) X(3, 9) X(4, 3) X(4, 8) X(5, 3) \
+    X(5, 8) X(6, 3) X(6, 8) X(7, 3) X(7, 8) X(8, 3) X(8, 8) X(8, 9) X(9, 3) X(9, 8) \
+    X(9, 9)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define ACKERMANN_BAKED_RHS_JACOBIAN_JTAU_NNZ 6
+#define ACKERMANN_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(8, 0) X(8, 1) X(8, 2) X(9, 0) X(9, 1) X(9, 2)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[ACKERMANN_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear_right, phi_rear_left, phi_front_right, phi_front_left, v, ddelta]

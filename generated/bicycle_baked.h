@@ -73,6 +73,7 @@ typedef double bicycle_baked_real;
     X(kinetic_energy, bicycle_baked_kinetic_energy, 15, 49) \
     X(body_twist, bicycle_baked_body_twist, 5, 5) \
     X(steering_angles, bicycle_baked_steering_angles, 1, 1) \
+    X(steering_jacobian, bicycle_baked_steering_jacobian, 0, 0) \
     X(constraint_forces, bicycle_baked_constraint_forces, 194, 246) \
     X(contact_forces, bicycle_baked_contact_forces, 5, 5) \
     X(inverse_dynamics, bicycle_baked_inverse_dynamics, 30, 67) \
@@ -176,6 +177,17 @@ void bicycle_baked_body_twist(const bicycle_baked_real q[], const bicycle_baked_
 /*   1 operations; bicycle_steering_angles: 1 */
 void bicycle_baked_steering_angles(const bicycle_baked_real q[], bicycle_baked_real beta[]);
 
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[BICYCLE_BAKED_NQ] = [x, y, theta, delta, phi_rear, phi_front]
+ *   out: dbeta[BICYCLE_BAKED_NSTEERABLE*BICYCLE_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*BICYCLE_BAKED_NSTEER + j */
+/*   0 operations; bicycle_steering_jacobian: 0 */
+void bicycle_baked_steering_jacobian(const bicycle_baked_real q[], bicycle_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define BICYCLE_BAKED_STEERING_JACOBIAN_DBETA_NNZ 1
+#define BICYCLE_BAKED_STEERING_JACOBIAN_DBETA_NZ(X) \
+    X(0, 0)
+
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
  * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
@@ -216,6 +228,15 @@ void bicycle_baked_inverse_dynamics(const bicycle_baked_real state[], const bicy
  *   out: Jtau[BICYCLE_BAKED_NX*BICYCLE_BAKED_NTAU], row-major */
 /*   128 operations; bicycle_rhs_jacobian: 167 */
 void bicycle_baked_rhs_jacobian(const bicycle_baked_real state[], const bicycle_baked_real tau[], bicycle_baked_real Jx[], bicycle_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define BICYCLE_BAKED_RHS_JACOBIAN_JX_NNZ 16
+#define BICYCLE_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 6) X(1, 2) X(1, 6) X(2, 3) X(2, 6) X(3, 7) X(4, 6) X(5, 3) X(5, 6) \
+    X(6, 3) X(6, 6) X(6, 7) X(7, 3) X(7, 6) X(7, 7)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define BICYCLE_BAKED_RHS_JACOBIAN_JTAU_NNZ 4
+#define BICYCLE_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(6, 0) X(6, 1) X(7, 0) X(7, 1)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[BICYCLE_BAKED_NX] = [q; nu] = [x, y, theta, delta, phi_rear, phi_front, v, ddelta]

@@ -187,6 +187,13 @@ static void steering_angles(const double q[], const double v[], double beta[])
     bicycle_steering_angles(q, &p, beta);
 }
 
+static void steering_jacobian(const double q[], const double v[], double dbeta[])
+{
+    bicycle_params p;
+    unpack(v, &p);
+    bicycle_steering_jacobian(q, &p, dbeta);
+}
+
 static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
 {
     bicycle_params p;
@@ -247,10 +254,10 @@ static const char *const check_text[] = {"m_c", "I_z", "b", "0", "J_s", "0", "0"
 static const double nu_body[] = {1, 0, 0};
 static const int driven_q[] = {4, 3};
 static const int castor_q[] = {0};
-static const int check_bound[] = {1, 2, 0, 0, 2, 0, 2, 0, 1, 2, 2, 2, 0, 2, 1, 2, 2, 2};
+static const int check_bound[] = {WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE};
 static const int steer_q[] = {3};
 static const char *const wheel_names[] = {"rear", "front"};
-static const int wheel_type[] = {0, 2};
+static const int wheel_type[] = {WS_WHEEL_FIXED, WS_WHEEL_STEERABLE};
 static const int wheel_steer_q1[] = {0, 0};
 static const int wheel_steerable1[] = {0, 1};
 
@@ -300,6 +307,7 @@ const ws_model bicycle_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .steering_jacobian = steering_jacobian,
     .constraint_forces = constraint_forces,
     .contact_forces = contact_forces,
     .inverse_dynamics = inverse_dynamics,

@@ -78,6 +78,7 @@ typedef double diffdrive_baked_real;
     X(kinetic_energy, diffdrive_baked_kinetic_energy, 29, 63) \
     X(body_twist, diffdrive_baked_body_twist, 0, 0) \
     X(steering_angles, diffdrive_baked_steering_angles, 0, 0) \
+    X(steering_jacobian, diffdrive_baked_steering_jacobian, 0, 0) \
     X(constraint_forces, diffdrive_baked_constraint_forces, 1174, 1194) \
     X(contact_forces, diffdrive_baked_contact_forces, 9, 9) \
     X(normal_loads, diffdrive_baked_normal_loads, 124, 132) \
@@ -183,6 +184,17 @@ void diffdrive_baked_body_twist(const diffdrive_baked_real q[], const diffdrive_
 /*   0 operations; diffdrive_steering_angles: 0 */
 void diffdrive_baked_steering_angles(const diffdrive_baked_real q[], diffdrive_baked_real beta[]);
 
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[DIFFDRIVE_BAKED_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]
+ *   out: dbeta[DIFFDRIVE_BAKED_NSTEERABLE*DIFFDRIVE_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*DIFFDRIVE_BAKED_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations; diffdrive_steering_jacobian: 0 */
+void diffdrive_baked_steering_jacobian(const diffdrive_baked_real q[], diffdrive_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define DIFFDRIVE_BAKED_STEERING_JACOBIAN_DBETA_NNZ 0
+#define DIFFDRIVE_BAKED_STEERING_JACOBIAN_DBETA_NZ(X)
+
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
  * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
@@ -234,6 +246,16 @@ void diffdrive_baked_inverse_dynamics(const diffdrive_baked_real state[], const 
  *   out: Jtau[DIFFDRIVE_BAKED_NX*DIFFDRIVE_BAKED_NTAU], row-major */
 /*   379 operations; diffdrive_rhs_jacobian: 422 */
 void diffdrive_baked_rhs_jacobian(const diffdrive_baked_real state[], const diffdrive_baked_real tau[], diffdrive_baked_real Jx[], diffdrive_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define DIFFDRIVE_BAKED_RHS_JACOBIAN_JX_NNZ 29
+#define DIFFDRIVE_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 9) X(1, 2) X(1, 9) X(2, 10) X(3, 3) X(3, 9) X(3, 10) X(4, 4) X(4, 9) \
+    X(4, 10) X(5, 9) X(5, 10) X(6, 9) X(6, 10) X(7, 3) X(7, 9) X(7, 10) X(8, 4) X(8, 9) \
+    X(8, 10) X(9, 3) X(9, 4) X(9, 9) X(9, 10) X(10, 3) X(10, 4) X(10, 9) X(10, 10)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define DIFFDRIVE_BAKED_RHS_JACOBIAN_JTAU_NNZ 4
+#define DIFFDRIVE_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(9, 0) X(9, 1) X(10, 0) X(10, 1)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[DIFFDRIVE_BAKED_NX] = [q; nu] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back, v, omega]

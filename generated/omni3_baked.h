@@ -71,6 +71,7 @@ typedef double omni3_baked_real;
     X(kinetic_energy, omni3_baked_kinetic_energy, 8, 27) \
     X(body_twist, omni3_baked_body_twist, 0, 0) \
     X(steering_angles, omni3_baked_steering_angles, 0, 0) \
+    X(steering_jacobian, omni3_baked_steering_jacobian, 0, 0) \
     X(constraint_forces, omni3_baked_constraint_forces, 104, 164) \
     X(contact_forces, omni3_baked_contact_forces, 4, 4) \
     X(normal_loads, omni3_baked_normal_loads, 0, 5) \
@@ -176,6 +177,17 @@ void omni3_baked_body_twist(const omni3_baked_real q[], const omni3_baked_real n
 /*   0 operations; omni3_steering_angles: 0 */
 void omni3_baked_steering_angles(const omni3_baked_real q[], omni3_baked_real beta[]);
 
+/* Jacobian of steering_angles: dbeta = d beta / d sigma, one row per steerable wheel, one column
+ * per steering coordinate, from the model's own beta(sigma).
+ *   in:  q[OMNI3_BAKED_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]
+ *   out: dbeta[OMNI3_BAKED_NSTEERABLE*OMNI3_BAKED_NSTEER], row-major: d beta_k / d sigma_j at k*OMNI3_BAKED_NSTEER + j */
+/*   (this model has none: the function writes nothing) */
+/*   0 operations; omni3_steering_jacobian: 0 */
+void omni3_baked_steering_jacobian(const omni3_baked_real q[], omni3_baked_real dbeta[]);
+/*   dbeta: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OMNI3_BAKED_STEERING_JACOBIAN_DBETA_NNZ 0
+#define OMNI3_BAKED_STEERING_JACOBIAN_DBETA_NZ(X)
+
 /* Lagrange multipliers lambda of M qdd + V = B tau - A^T lambda (paper eq. 2), with qdd = Sdot nu
  * + S nudot and nudot from rhs at this state and input. Where A has dependent rows lambda is not
  * unique: this is the minimum-norm lambda, which shares a load that only dependent rows carry
@@ -227,6 +239,15 @@ void omni3_baked_inverse_dynamics(const omni3_baked_real state[], const omni3_ba
  *   out: Jtau[OMNI3_BAKED_NX*OMNI3_BAKED_NTAU], row-major */
 /*   27 operations; omni3_rhs_jacobian: 62 */
 void omni3_baked_rhs_jacobian(const omni3_baked_real state[], const omni3_baked_real tau[], omni3_baked_real Jx[], omni3_baked_real Jtau[]);
+/*   Jx: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OMNI3_BAKED_RHS_JACOBIAN_JX_NNZ 19
+#define OMNI3_BAKED_RHS_JACOBIAN_JX_NZ(X) \
+    X(0, 2) X(0, 6) X(0, 7) X(1, 2) X(1, 6) X(1, 7) X(2, 8) X(3, 7) X(3, 8) X(4, 6) \
+    X(4, 7) X(4, 8) X(5, 6) X(5, 7) X(5, 8) X(6, 7) X(6, 8) X(7, 6) X(7, 8)
+/*   Jtau: the (row, col) of its structural nonzeros, row-major; every other entry is 0 */
+#define OMNI3_BAKED_RHS_JACOBIAN_JTAU_NNZ 8
+#define OMNI3_BAKED_RHS_JACOBIAN_JTAU_NZ(X) \
+    X(6, 1) X(6, 2) X(7, 0) X(7, 1) X(7, 2) X(8, 0) X(8, 1) X(8, 2)
 
 /* Wheel rates phidot = S_phi nu: the rows of qdot = S nu for the wheel angles.
  *   in:  state[OMNI3_BAKED_NX] = [q; nu] = [x, y, theta, phi_w1, phi_w2, phi_w3, v_x, v_y, omega]

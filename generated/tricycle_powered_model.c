@@ -222,6 +222,13 @@ static void steering_angles(const double q[], const double v[], double beta[])
     tricycle_powered_steering_angles(q, &p, beta);
 }
 
+static void steering_jacobian(const double q[], const double v[], double dbeta[])
+{
+    tricycle_powered_params p;
+    unpack(v, &p);
+    tricycle_powered_steering_jacobian(q, &p, dbeta);
+}
+
 static void constraint_forces(const double state[], const double tau[], const double v[], double lambda[])
 {
     tricycle_powered_params p;
@@ -289,10 +296,10 @@ static const char *const check_text[] = {"m_c", "I_c", "b", "0", "J_s", "0", "Lw
 static const double nu_body[] = {1, 0, 0, 0, 0, 1};
 static const int driven_q[] = {6, 5, 3};
 static const int castor_q[] = {3, 4};
-static const int check_bound[] = {1, 2, 0, 0, 2, 0, 2, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2, 0, 2, 1, 1, 2, 2, 2};
+static const int check_bound[] = {WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_POSITIVE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_FINITE, WS_BOUND_NONNEGATIVE, WS_BOUND_POSITIVE, WS_BOUND_POSITIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE, WS_BOUND_NONNEGATIVE};
 static const int steer_q[] = {5};
 static const char *const wheel_names[] = {"front", "left", "right"};
-static const int wheel_type[] = {2, 1, 1};
+static const int wheel_type[] = {WS_WHEEL_STEERABLE, WS_WHEEL_CASTOR, WS_WHEEL_CASTOR};
 static const int wheel_steer_q1[] = {0, 4, 5};
 static const int wheel_steerable1[] = {1, 0, 0};
 
@@ -342,6 +349,7 @@ const ws_model tricycle_powered_model = {
     .kinetic_energy = kinetic_energy,
     .body_twist = body_twist,
     .steering_angles = steering_angles,
+    .steering_jacobian = steering_jacobian,
     .constraint_forces = constraint_forces,
     .contact_forces = contact_forces,
     .normal_loads = normal_loads,

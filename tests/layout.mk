@@ -1,2 +1,3 @@
-# The rooms of gen/ and runtime/ include only what the README allows.
-TESTS += tests/layering.sh
+# The house: rooms include only what the README allows, and files and
+# functions stay within the lengths a reader takes in.
+TESTS += tests/layering.sh tests/house_limits.sh

@@ -101,7 +101,7 @@ const std::vector<Reserved> &reserved_names()
         {"an argument name of the generated functions",
          {arg::q, arg::qdot, arg::nu, arg::state, arg::tau, arg::nudot, arg::dphi_measured, arg::params, arg::A,
           arg::S, arg::N, arg::M, arg::V, arg::H, arg::h, arg::E, arg::state_dot, arg::twist, arg::beta,
-          arg::lambda, arg::F, arg::Jx, arg::Jtau, arg::Jp, arg::dphi}},
+          arg::lambda, arg::F, arg::Jx, arg::Jtau, arg::Jp, arg::dphi, arg::dbeta}},
     };
     return table;
 }

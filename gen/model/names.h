@@ -46,7 +46,7 @@ inline constexpr const char q[] = "q", qdot[] = "qdot", nu[] = "nu", state[] = "
                             nudot[] = "nudot", dphi_measured[] = "dphi_measured";
 inline constexpr const char params[] = "p";
 inline constexpr const char A[] = "A", S[] = "S", N[] = "N", M[] = "M", V[] = "V", H[] = "H", h[] = "h", E[] = "E",
-                            state_dot[] = "state_dot", twist[] = "twist", beta[] = "beta",
+                            state_dot[] = "state_dot", twist[] = "twist", beta[] = "beta", dbeta[] = "dbeta",
                             lambda[] = "lambda", F[] = "F", Jx[] = "Jx", Jtau[] = "Jtau", Jp[] = "Jp",
                             dphi[] = "dphi";
 // The glue's: the runtime's flat parameter vector and a glue function's output.
