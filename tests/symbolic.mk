@@ -14,6 +14,8 @@ FULL_TESTS += tests/wheelgen_only.sh
 # The files of a run replace their targets as one set, even when killed.
 TESTS     += tests/atomic_writes.sh
 TESTS     += tests/reserved_names.sh
+# Text from a model file never becomes code.
+TESTS     += tests/hostile_text.sh
 
 # 50-digit reference: a probe per model and precision, and the C++
 # test that evaluates the derivation in CLN and compares.

@@ -27,6 +27,8 @@ std::string c_string_body(const std::string &text)
         if (c == '"' || c == '\\') {
             out += '\\';
             out += static_cast<char>(c);
+        } else if (c == '?' && !out.empty() && out.back() == '?') {
+            out += "\\?";  // no trigraph can start here
         } else if (c < 0x20 || c > 0x7e) {
             const char oct[] = {'\\', static_cast<char>('0' + (c >> 6)), static_cast<char>('0' + ((c >> 3) & 7)),
                                 static_cast<char>('0' + (c & 7)), 0};
@@ -34,6 +36,17 @@ std::string c_string_body(const std::string &text)
         } else {
             out += static_cast<char>(c);
         }
+    }
+    return out;
+}
+
+std::string c_comment_text(const std::string &text)
+{
+    std::string out;
+    for (char c : text) {
+        const char last = out.empty() ? '\0' : out.back();
+        if ((last == '*' && c == '/') || (last == '/' && c == '*') || (last == '?' && c == '?')) out += ' ';
+        out += c;
     }
     return out;
 }

@@ -21,6 +21,11 @@ std::string basename_of(const std::string &path);
 // anything outside printable ASCII as a three-digit octal escape.
 std::string c_string_body(const std::string &text);
 
+// Model-file text made safe inside a /* */ comment: no "*/" to close it, no
+// "/*" to nest one (-Wcomment), no "??" to start a trigraph; a space goes
+// between each such pair.
+std::string c_comment_text(const std::string &text);
+
 // The first lines of every generated file: its model file, and do not edit.
 std::string provenance(const Model &m);
 

@@ -74,7 +74,7 @@ EmittedC emit_baked_c(const Model &m, const Mechanics &k, const std::vector<Func
           << " * without their params argument, for targets whose flash or cycles are short. Every array is\n"
           << " * flat and row-major; functions are reentrant: no globals, no allocation. Folded in:\n";
     for (auto &p : m.params)
-        intro << " *   " << p.name << " = " << shortest_decimal(p.value) << " [" << p.unit << "]\n";
+        intro << " *   " << p.name << " = " << shortest_decimal(p.value) << " [" << c_comment_text(p.unit) << "]\n";
     if (m.params.empty()) intro << " *   (the model has no parameters)\n";
     for (auto &e : function_registry())
         if (e.no_bake) intro << " * Not here: " << e.name << ", " << e.no_bake << ".";

@@ -105,7 +105,7 @@ void declarations(std::ostringstream &h, const Model &m, const std::vector<Funct
                   const std::string &P)
 {
     for (auto &f : fs) {
-        h << "/* " << wrapped(f.doc, " * ") << "\n";
+        h << "/* " << wrapped(c_comment_text(f.doc), " * ") << "\n";
         for (auto &in : f.inputs) h << " *   in:  " << prefixed_sizes(in.layout, P) << "\n";
         std::vector<std::string> outs;
         if (!f.output.empty()) outs.push_back(prefixed_sizes(f.layout, P));
@@ -129,7 +129,7 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     std::ostringstream h;
     h << provenance(m);
     h << v.intro;
-    if (!m.references.source.empty()) h << "/* \"paper\" below: " << m.references.source << ". */\n";
+    if (!m.references.source.empty()) h << "/* \"paper\" below: " << c_comment_text(m.references.source) << ". */\n";
     h << "#ifndef " << P << "_H\n#define " << P << "_H\n\n";
     scalar_type(h, P, n);
     sizes(h, m, k, v, P);
@@ -137,7 +137,7 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     if (v.params) {
         h << "/* Model parameters, in the model file's order (SI units). */\n";
         h << "typedef struct " << n << "_params {\n";
-        for (auto &p : m.params) h << "    " << n << "_real " << p.name << ";  /* [" << p.unit << "] " << p.doc << " */\n";
+        for (auto &p : m.params) h << "    " << n << "_real " << p.name << ";  /* [" << c_comment_text(p.unit) << "] " << c_comment_text(p.doc) << " */\n";
         h << "} " << n << "_params;\n\n";
     }
     name_tables(h, m, k, v, P);

@@ -195,7 +195,7 @@ std::string source(const Model &m, const Mechanics &k, const std::vector<Functio
         s << "\nvoid " << m.name << "_params_default(" << m.name << "_params *p)\n{\n";
         for (auto &p : m.params) {
             s << "    p->" << p.name << " = " << pr.literal(p.value) << ";";
-            if (!is_a<numeric>(p.definition)) s << "  /* " << p.text << " */";
+            if (!is_a<numeric>(p.definition)) s << "  /* " << c_comment_text(p.text) << " */";
             s << "\n";
         }
         s << "}\n";

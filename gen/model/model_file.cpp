@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <sys/stat.h>
@@ -50,10 +51,24 @@ struct Reader {
         return *n;
     }
 
+    // Every string of a model file is one line of text: a newline or another
+    // control character could end a comment or a line of the generated C.
+    std::string one_line(const toml::node &n, const std::string &what) const
+    {
+        std::string s(*n.value<std::string_view>());
+        for (unsigned char c : s)
+            if (c < 0x20 || c == 0x7f) {
+                char hex[8];
+                std::snprintf(hex, sizeof hex, "\\x%02x", c);
+                throw gen_error(where(n), what + " holds a control character (" + hex + "): a one-line text cannot");
+            }
+        return s;
+    }
+
     std::string text(const toml::node &n, const std::string &what) const
     {
         if (!n.is_string()) throw gen_error(where(n), what + " must be a string");
-        return std::string(*n.value<std::string_view>());
+        return one_line(n, what);
     }
 
     // A number, or a string holding an expression of the parameters.
@@ -61,7 +76,7 @@ struct Reader {
     {
         std::string src;
         if (n.is_string())
-            src = std::string(*n.value<std::string_view>());
+            src = one_line(n, what);
         else if (n.is_integer())
             src = std::to_string(*n.value<int64_t>());
         else if (n.is_floating_point())
