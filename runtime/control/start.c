@@ -30,9 +30,9 @@ static int within_bounds(const ws_model *m, const double p[], const char *what,
         const char *need = NULL;
         if (!(fabs(v[k]) <= WS_MODEL_ABSURD))
             need = "must be finite and at most 1e12 in size";
-        else if (b == 1 && !(v[k] > 0.0))
+        else if (b == WS_BOUND_POSITIVE && !(v[k] > 0.0))
             need = "must be positive";
-        else if (b == 2 && !(v[k] >= 0.0))
+        else if (b == WS_BOUND_NONNEGATIVE && !(v[k] >= 0.0))
             need = "must not be negative";
         if (need) {
             int r = ws_message(err, errlen, "%s: %s (%s) %s, is %g", what, m->check_what[k],
