@@ -1,5 +1,6 @@
 // mechanics_functions.cpp: the functions printed from Mechanics itself.
 #include "mechanics_functions.h"
+#include "join.h"
 #include "names.h"
 #include "horner.h"
 
@@ -151,9 +152,7 @@ Made make_steering_angles(Derivation &d)
     f.output = arg::beta;
     f.rows = k.steering_angles.size();
     f.cols = 1;
-    std::string names;
-    for (size_t i = 0; i < k.steerable_names.size(); ++i) names += (i ? ", " : "") + k.steerable_names[i];
-    f.layout = "beta[NSTEERABLE] = [" + names + "]";
+    f.layout = "beta[NSTEERABLE] = [" + join(k.steerable_names, ", ") + "]";
     for (size_t i = 0; i < k.steering_angles.size(); ++i) f.values.push_back({element(arg::beta, i), k.steering_angles[i]});
     return made(f);
 }
