@@ -39,9 +39,13 @@ void add_geometry(GlueSpec &g, const Wheel &w)
     g.wheel_geometry.push_back(w.type == WheelType::Swedish ? w.gamma : ex(0));
 }
 
-// The castor's wheel centre W trails its axis A by d: with u the axis's
-// velocity and omega d the centre's speed about it, the angle at which W's
-// velocity lies along the rolling direction, W behind A.
+// The castor's trailing angle for a platform moving with body twist
+// (v_x, v_y, omega): the steering axis moves at u, the wheel centre sits at
+// axis + d (sin(a+b), -cos(a+b)), and its no-slip row reads
+// u . n + (omega + betadot) d = 0 with n = (cos(a+b), sin(a+b)). So beta
+// stands still where u . n = -omega d: a + b = psi - acos(-omega d / |u|),
+// psi the heading of u; the minus branch trails (at omega = 0 it is
+// atan2(-u_x, u_y)). Where |u| < |omega| d no castor can trail: NaN.
 ex trailing_angle(const GlueSpec &g, const Wheel &w)
 {
     ex px = w.l * cos(w.alpha), py = w.l * sin(w.alpha);

@@ -288,25 +288,6 @@ void reduced_equations(Mechanics &k)
     k.nudot = reduced_accelerations(k.H, k.h, k.E, k.tau);
 }
 
-// Castor trailing angles for a platform moving with body twist
-// (v_x, v_y, omega): the steering axis moves at u, the wheel centre sits
-// at axis + d (sin(a+b), -cos(a+b)), and its no-slip row reads
-// u . n + (omega + betadot) d = 0 with n = (cos(a+b), sin(a+b)). So beta
-// stands still where u . n = -omega d: a + b = psi - acos(-omega d / |u|),
-// psi the heading of u; the minus branch trails (at omega = 0 it is
-// atan2(-u_x, u_y)). Where |u| < |omega| d no castor can trail: NaN. The
-// twist is the runtime's to choose.
-void castor_trails(const Model &m, Mechanics &k)
-{
-    for (auto &w : m.wheels)
-        if (w.type == WheelType::Castor) {
-            ex px = w.l * cos(w.alpha), py = w.l * sin(w.alpha);
-            ex ux = k.twist[0] - k.twist[2] * py, uy = k.twist[1] + k.twist[2] * px;
-            ex wd = k.twist[2] * w.offset;
-            k.castor_trail.push_back(atan2(uy, ux) - atan2(sqrt(ux * ux + uy * uy - wd * wd), -wd) - w.alpha);
-        }
-}
-
 }  // namespace
 
 exvector reduced_accelerations(const matrix &H, const matrix &h, const matrix &E, const std::vector<symbol> &tau)
@@ -368,6 +349,5 @@ Mechanics derive(const Model &m)
             k.steerable_names.push_back(w.name);
         }
 
-    castor_trails(m, k);
     return k;
 }

@@ -59,12 +59,6 @@ struct Mechanics {
     GiNaC::matrix h;  // nnu x 1, S^T (M Sdot nu + V), in q and nu
     GiNaC::matrix E;  // nnu x ntau, S^T B
     GiNaC::exvector nudot;   // H^-1 (E tau - h)
-    // Steering angle of each castor trailing behind its axis, in the
-    // parameters and the body twist below; the symbols print as the glue's
-    // argument entries.
-    GiNaC::exvector castor_trail;
-    GiNaC::symbol twist[3] = {GiNaC::symbol(arg::twist + std::string("[0]")), GiNaC::symbol(arg::twist + std::string("[1]")),
-                              GiNaC::symbol(arg::twist + std::string("[2]"))};
 
     size_t rank = 0, mobility = 0;
     std::vector<size_t> dependent_rows;   // 0-based rows that lie in the span of the others
