@@ -17,6 +17,7 @@ include $(sort $(filter-out tests/build.mk,$(wildcard tests/*.mk)))
 # tests/run prints (make test, 2 cores), not one recorded at run time, since
 # CI starts from a clean tree where no recorded times would exist.
 SLOW_TESTS := tests/generated_compile.sh tests/target_cortex_m4.sh tests/wheelgen_only.sh \
+              tests/atomic_writes.sh tests/hostile_text.sh tests/reserved_names.sh \
               tests/build_follows_models.sh tests/bench_smoke.sh tests/wheelsim_plot.sh \
               tests/regeneration.sh $(BUILD)/tests/test_precision tests/wheelsim_models.sh \
               tests/wheelsim_posture.sh tests/wheelsim_footprint.sh tests/peer_simbody.sh \
