@@ -52,6 +52,10 @@ export UBSAN_OPTIONS := print_stacktrace=1 halt_on_error=1
 # (about 8 minutes for every point); there it checks memory and UB on every
 # path, which a few points exercise.
 export WS_PRECISION_POINTS := 20
+# A test that kills processes at each system call skips that loop here: a
+# SIGKILL leaves the sanitizers nothing to report, and their runtime's own
+# calls multiply the kill points a hundredfold.
+export WS_SANITIZED := 1
 endif
 # Each room of gen/ and runtime/ is on the include path: a header is named
 # by its basename, and tests/layering.sh checks which rooms may include which.

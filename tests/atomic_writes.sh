@@ -5,7 +5,9 @@
 # run into the folder has recovered, the set is wholly old or wholly new and
 # nothing staged is left. Two runs into one folder at once end with one whole
 # set. An existing file's mode is kept; a folder in a target's place is
-# refused with nothing written. The models are the two with the smallest
+# refused with nothing written. Under the sanitizers (WS_SANITIZED=1) the kill
+# loop is skipped: a SIGKILL leaves them nothing to report, and their
+# runtime's own calls multiply the kill points. The models are the two with the smallest
 # glue, for speed: the first is killed, the second is the next run.
 set -u
 cd "$(dirname "$0")/.." || exit 1
@@ -42,7 +44,12 @@ set_of() { # dir
 leftovers() { ls -A "$1" | grep -v '^[a-z0-9_]*\.\(h\|c\|md\)$' | tr '\n' ' '; }
 
 kills=0
-for call in openat write fsync rename unlink mkdir flock; do
+calls="openat write fsync rename unlink mkdir flock"
+if [ "${WS_SANITIZED:-0}" = 1 ]; then
+    echo "skip the kill loop under the sanitizers (SIGKILL leaves them nothing to report; the plain suite runs it)"
+    calls=""
+fi
+for call in $calls; do
     when=1
     while [ "$when" -le 400 ]; do
         d="$tmp/k"; rm -rf "$d"; cp -r "$tmp/old" "$d"
@@ -64,8 +71,10 @@ for call in openat write fsync rename unlink mkdir flock; do
         when=$((when + 1))
     done
 done
-if [ "$failed" -eq 0 ]; then ok "$kills kills at every file call: each target old or new, the set whole after the next run"; fi
-[ "$kills" -ge 20 ] || bad "only $kills kill points were reached: the injection did not work"
+if [ -n "$calls" ]; then
+    if [ "$failed" -eq 0 ]; then ok "$kills kills at every file call: each target old or new, the set whole after the next run"; fi
+    [ "$kills" -ge 20 ] || bad "only $kills kill points were reached: the injection did not work"
+fi
 
 # Two runs at once: the files of each are one set (compare with two real sets).
 mkdir "$tmp/two" "$tmp/baked-only"
