@@ -5,17 +5,21 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "message.h"
+
 const ws_model *ws_model_named(const char *option, const char *name)
 {
     int i;
     for (i = 0; ws_models[i]; i++)
         if (strcmp(ws_models[i]->name, name) == 0)
             return ws_models[i];
-    fprintf(stderr, "wheelsim: %s %s: unknown model; models/%s.toml is built in by the next make "
-            "(known:", option, name, name);
-    for (i = 0; ws_models[i]; i++)
-        fprintf(stderr, " %s", ws_models[i]->name);
-    fprintf(stderr, ")\n");
+    char line[1024];
+    size_t used;
+    ws_message(line, sizeof line, "%s %s: unknown model; models/%s.toml is built in by the next make "
+               "(known:", option, name, name);
+    for (i = 0; ws_models[i] && (used = strlen(line)) + 2 < sizeof line; i++)
+        snprintf(line + used, sizeof line - used, " %s", ws_models[i]->name);
+    fprintf(stderr, "wheelsim: %s)\n", line);
     return NULL;
 }
 

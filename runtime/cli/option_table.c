@@ -175,14 +175,15 @@ static int control_rate(const ws_option_given *g)
     return positive(g);
 }
 
-static int max_steps(const ws_option_given *g)
+/* --max-steps, --max-rows. */
+static int count(const ws_option_given *g)
 {
     unsigned long *n = g->at;
     char *stop;
     errno = 0;
     *n = strtoul(g->val, &stop, 10);
     if (!(*g->val >= '0' && *g->val <= '9') || *stop != '\0' || errno || *n == 0)
-        return ws_message(g->err, g->errlen, "--max-steps %s: expected a positive integer", g->val);
+        return ws_message(g->err, g->errlen, "%s %s: expected a positive integer", g->name, g->val);
     return 0;
 }
 
@@ -266,8 +267,11 @@ const ws_option ws_option_table[] = {
       "interpolated to the same tolerances)" },
     { "--control-rate", NULL, "HZ", control_rate, AT(run.control_rate),
       "sample the controller with a zero-order hold (default: continuous)" },
-    { "--max-steps", NULL, "N", max_steps, AT(max_steps),
+    { "--max-steps", NULL, "N", count, AT(max_steps),
       "fail after N accepted integration steps (default 1000000)" },
+    { "--max-rows", NULL, "N", count, AT(max_rows),
+      "refuse, before it starts, a run of more than N output rows\n"
+      "(duration / dt-out + 1; default 10000000)" },
     { "--out", NULL, "FILE", out_file, AT(out), "write the CSV to FILE (- or no --out: stdout)" },
     { "--format", NULL, "csv|npy", format, AT(npy),
       "the --out file's format (default csv); npy is a NumPy .npy\n"

@@ -133,6 +133,10 @@ static void defaults(ws_options *o)
      * 10^6 steps (about 12 s for HILARE) bound the run an absurd tolerance
      * would otherwise drag on for hours. */
     o->max_steps = 1000000;
+    /* A disk guard: 10^7 rows are more than a day at 100 Hz, and about 4 GB
+     * of CSV for a three-wheel robot (400 bytes a row); the paper run has
+     * 401. Anything longer is asked for with --max-rows. */
+    o->max_rows = 10000000;
     o->dt_out_arg = "0.01";
     ws_gains_default(&o->run.gains);
 }
@@ -171,8 +175,6 @@ static int combine(ws_options *o, char *err, size_t errlen)
     if (o->npy && !o->out)
         return ws_message(err, errlen, "--format npy: the row count is written into the header at the "
                           "end, which standard output cannot take: give --out FILE");
-    if (o->linearize_out && o->out && strcmp(o->linearize_out, o->out) == 0)
-        return ws_message(err, errlen, "--linearize-out %s: the same file as --out", o->linearize_out);
     return 0;
 }
 

@@ -33,6 +33,7 @@ typedef struct ws_options {
     double mu;                           /* --mu; 0: no slip check against a limit */
     const char *dt_out_arg;              /* as typed, for messages */
     unsigned long max_steps;             /* --max-steps */
+    unsigned long max_rows;              /* --max-rows */
     const char *out;                     /* --out; NULL: stdout */
     int npy;                             /* --format npy (else csv) */
     const char *footprint;               /* --footprint FILE; NULL: none */

@@ -1,9 +1,11 @@
 /* report.c: the row, step and probe callbacks of a run (see report.h). */
-#define _POSIX_C_SOURCE 199309L   /* clock_gettime */
+#define _POSIX_C_SOURCE 200809L   /* clock_gettime, sigaction */
 #include "report.h"
 
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
+#include <string.h>
 #include <time.h>
 
 #include "linearize.h"
@@ -14,6 +16,38 @@ double ws_wall_time(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The signal that asked the run to stop, 0 for none. */
+static volatile sig_atomic_t caught;
+
+static void on_signal(int sig)
+{
+    caught = sig;
+}
+
+void ws_report_catch_signals(void)
+{
+    static const int sig[2] = { SIGINT, SIGTERM };
+    struct sigaction sa;
+    int k;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    /* A second signal acts as if none were caught: it ends the process. */
+    sa.sa_flags = SA_RESETHAND | SA_RESTART;
+    /* A signal ignored at the start (nohup, a shell's background job)
+     * stays ignored. */
+    for (k = 0; k < 2; k++) {
+        struct sigaction was;
+        if (sigaction(sig[k], NULL, &was) == 0 && was.sa_handler != SIG_IGN)
+            sigaction(sig[k], &sa, NULL);
+    }
+}
+
+int ws_report_signal(void)
+{
+    return caught;
 }
 
 /* mu at the row into r->mu; 1 if the model has a slip check. */
@@ -80,11 +114,15 @@ static int write_row(ws_report *r, const ws_sim_row *row, int flush)
                : ws_csv_row(r->csv, r->m, r->p_plant, row, ref, mu, flush)) {
         r->write_errno = errno ? errno : EIO;
         r->write_what = "--out";
+        r->write_file = r->out_f;
+        r->write_t = row->t;
         return -1;
     }
     if (r->fp_out && ws_footprint_block(r->fp_out, &r->fp, row->t, row->x, r->rows == 0, flush)) {
         r->write_errno = errno ? errno : EIO;
         r->write_what = "--footprint";
+        r->write_file = r->fp_f;
+        r->write_t = row->t;
         return -1;
     }
     return 0;
@@ -94,6 +132,8 @@ int ws_report_row(void *ctx, const ws_sim_row *row)
 {
     ws_report *r = ctx;
     const double t_wall = ws_wall_time();
+    if (caught)
+        return -1;
     const int flush = t_wall - r->flushed >= FLUSH_S;
     if (flush)
         r->flushed = t_wall;

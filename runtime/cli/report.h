@@ -16,12 +16,15 @@
 #include "footprint.h"
 #include "npy.h"
 #include "options.h"
+#include "out_file.h"
 #include "row_file.h"
 #include "sim.h"
 #include "torque_law.h"
 #include "wheel_model.h"
 
-enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2, EXIT_MISSED = 3, EXIT_SLIP = 3 };
+/* EXIT_SIGNAL + the signal: a run stopped by SIGINT or SIGTERM, as a shell
+ * reports a process the signal ended. */
+enum { EXIT_OK = 0, EXIT_INTEGRATION = 1, EXIT_INPUT = 2, EXIT_MISSED = 3, EXIT_SLIP = 3, EXIT_SIGNAL = 128 };
 
 /* One linearization: time, x*, tau*, A, B (see linearize.h). */
 typedef struct ws_linear {
@@ -33,6 +36,9 @@ typedef struct ws_report {
     const ws_torque_law *law; /* the reference columns and the reference state */
     const double *p_plant;    /* for the residual, the slip check and the linearizations */
     /* The output files. */
+    ws_out_file file[3];      /* those given of --out, --footprint, --linearize-out */
+    int nfile;
+    ws_out_file *out_f, *fp_f, *lin_f;   /* each among them, or NULL */
     const char *out_name;     /* --out, or "stdout" */
     ws_row_file out_file;
     FILE *out;
@@ -44,6 +50,8 @@ typedef struct ws_report {
     ws_footprint fp;
     int write_errno;          /* non-zero once a write failed */
     const char *write_what;   /* the option naming the file that failed */
+    ws_out_file *write_file;  /* that file, or NULL (stdout) */
+    double write_t;           /* the time of the row it failed at */
     double flushed;           /* wall time of the latest flush of the row files */
     /* The summary's figures. */
     unsigned long rows;
@@ -66,6 +74,12 @@ typedef struct ws_report {
     int probed;               /* probe_lin holds --linearize's matrices */
     double *mem;              /* the arrays above */
 } ws_report;
+
+/* From now on SIGINT and SIGTERM stop the run at its next output row, so
+ * that ws_report_close completes the files (whole rows, the npy shape
+ * counting them); ws_report_signal then gives the signal (else 0). */
+void ws_report_catch_signals(void);
+int ws_report_signal(void);
 
 /* Monotonic wall time in s. */
 double ws_wall_time(void);

@@ -3,11 +3,13 @@
 
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
 
 #include "linearize.h"
+#include "message.h"
 #include "slip.h"
 
 static void figures(const ws_options *o, const ws_report *r, const ws_sim_stats *st, double wall)
@@ -17,7 +19,7 @@ static void figures(const ws_options *o, const ws_report *r, const ws_sim_stats 
     const double scale = r->peak_energy;
     int j;
 
-    fprintf(stderr, "wheelsim: %s, controller %s, %s (rtol %g, atol %g), %lu rows to %s\n",
+    ws_error("%s, controller %s, %s (rtol %g, atol %g), %lu rows to %s",
             m->name, o->run.controller_name, o->stepper_name, o->rtol, o->atol, r->rows, r->out_name);
     if (r->rows == 0)
         return;
@@ -120,31 +122,29 @@ static void miss_reason(const ws_options *o, const ws_report *r, char *buf, size
  * integration failed. */
 static int failure(const ws_report *r, const ws_options *o, int status, const ws_sim_stats *st)
 {
-    if (r->write_errno) {
-        fprintf(stderr, "wheelsim: %s %s: cannot write the row at t = %.17g s: %s\n", r->write_what,
-                strcmp(r->write_what, "--out") == 0 ? r->out_name : o->footprint, st->t,
-                strerror(r->write_errno));
-        return EXIT_INPUT;
+    const int sig = ws_report_signal();
+    if (sig) {
+        ws_error("stopped by %s at t = %.17g s; %lu rows kept in %s", sig == SIGINT ? "SIGINT" : "SIGTERM",
+                 st->t, r->rows, r->out_name);
+        return EXIT_SIGNAL + sig;
     }
-    if (r->lin_errno) {
-        fprintf(stderr, "wheelsim: --linearize-out %s: cannot write the row at t = %.17g s: %s\n",
-                o->linearize_out, st->t, strerror(r->lin_errno));
+    /* A failed write has its message where its file is closed. */
+    if (r->write_errno || r->lin_errno)
         return EXIT_INPUT;
-    }
     if (r->lin_status) {
-        fprintf(stderr, "wheelsim: %s: no linearization at t = %.17g s: the feedforward torque "
-                "or the Jacobian is not finite there; %lu rows kept in %s\n",
+        ws_error("%s: no linearization at t = %.17g s: the feedforward torque "
+                "or the Jacobian is not finite there; %lu rows kept in %s",
                 o->linearize_out ? "--linearize-out" : "--linearize", r->lin_t, r->rows, r->out_name);
         return EXIT_INTEGRATION;
     }
     if (status == GSL_EMAXITER) {
-        fprintf(stderr, "wheelsim: integration failed at t = %.17g s: the step limit "
-                "(--max-steps %lu) was reached; %lu rows kept in %s\n",
+        ws_error("integration failed at t = %.17g s: the step limit "
+                "(--max-steps %lu) was reached; %lu rows kept in %s",
                 st->t, o->max_steps, r->rows, r->out_name);
         return EXIT_INTEGRATION;
     }
     if (status) {
-        fprintf(stderr, "wheelsim: integration failed at t = %.17g s: %s; %lu rows kept in %s\n",
+        ws_error("integration failed at t = %.17g s: %s; %lu rows kept in %s",
                 st->t, st->what, r->rows, r->out_name);
         return EXIT_INTEGRATION;
     }
@@ -158,15 +158,15 @@ static int verdict(const ws_report *r, const ws_options *o, const ws_selection *
     const double head = fabs(ws_wrap_angle(r->pose[2] - o->run.to[2]));
     char why[256];
     if (o->mu > 0 && r->slip && r->mu_wheel >= 0 && !(r->mu_req <= o->mu)) {
-        fprintf(stderr, "wheelsim: --mu %g: the run needs mu_req %.4g at wheel %s, t = %.4g s; "
-                "%lu rows kept in %s\n", o->mu, r->mu_req, ws_wheel_name(r->m, r->mu_wheel), r->mu_t,
+        ws_error("--mu %g: the run needs mu_req %.4g at wheel %s, t = %.4g s; "
+                "%lu rows kept in %s", o->mu, r->mu_req, ws_wheel_name(r->m, r->mu_wheel), r->mu_t,
                 r->rows, r->out_name);
         return EXIT_SLIP;
     }
     if (!sel->planned || r->rows == 0 || (pos <= o->goal_tol[0] && head <= o->goal_tol[1]))
         return EXIT_OK;
     miss_reason(o, r, why, sizeof why);
-    fprintf(stderr, "wheelsim: missed the goal by %.3e m and %.3e rad (--goal-tol %g,%g): %s\n",
+    ws_error("missed the goal by %.3e m and %.3e rad (--goal-tol %g,%g): %s",
             pos, head, o->goal_tol[0], o->goal_tol[1], why);
     return EXIT_MISSED;
 }
@@ -177,18 +177,18 @@ int ws_summary(const ws_report *r, const ws_options *o, const ws_selection *sel,
     int code = failure(r, o, status, st);
     /* A failed write or linearization ends the report there; a failed
      * integration still has its summary. */
-    if (code == EXIT_INPUT || (code == EXIT_INTEGRATION && r->lin_status))
+    if (code == EXIT_INPUT || code > EXIT_SIGNAL || (code == EXIT_INTEGRATION && r->lin_status))
         return code;
     figures(o, r, st, wall);
     if (o->linearize && r->probed) {
         print_linearization(stdout, r, &r->probe_lin);
         if (fflush(stdout) == EOF || ferror(stdout)) {
-            fprintf(stderr, "wheelsim: --linearize %s: cannot write to standard output: %s\n",
+            ws_error("--linearize %s: cannot write to standard output: %s",
                     o->linearize_arg, strerror(errno ? errno : EIO));
             return EXIT_INPUT;
         }
     } else if (o->linearize && code == EXIT_INTEGRATION) {
-        fprintf(stderr, "wheelsim: --linearize %s: the run failed before it reached that time\n",
+        ws_error("--linearize %s: the run failed before it reached that time",
                 o->linearize_arg);
     }
     return code == EXIT_OK ? verdict(r, o, sel) : code;

@@ -5,11 +5,14 @@
  * 3 a planned run (track, feedforward) ended farther from its goal than
  * --goal-tol, with the reason on one line.
  * Every message goes to stderr on one line, prefixed "wheelsim: ". */
+#include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "describe.h"
+#include "message.h"
 #include "options.h"
 #include "report.h"
 #include "carve.h"
@@ -65,12 +68,25 @@ static void configure(ws_sim_config *cfg, const ws_options *o, const ws_model *m
     cfg->row_ctx = r;
 }
 
+/* Whatever went to standard output, checked: a full disk or a closed
+ * pipe is an error there as anywhere. Returns code, or EXIT_INPUT where code
+ * was EXIT_OK and the output failed. */
+static int close_stdout(int code)
+{
+    const int failed = ferror(stdout);
+    if ((fclose(stdout) == EOF || failed) && code == EXIT_OK) {
+        ws_error("standard output: cannot write: %s", strerror(errno ? errno : EIO));
+        return EXIT_INPUT;
+    }
+    return code;
+}
+
 static int usage(void)
 {
     char text[8192];
     ws_options_usage(text, sizeof text);
     fputs(text, stdout);
-    return EXIT_OK;
+    return close_stdout(EXIT_OK);
 }
 
 int main(int argc, char **argv)
@@ -97,17 +113,17 @@ int main(int argc, char **argv)
         return usage();
     if (o.list_models) {
         ws_list_models(stdout);
-        return EXIT_OK;
+        return close_stdout(EXIT_OK);
     }
     m = ws_model_named(o.describe ? "--describe" : "--model", o.describe ? o.describe : o.model);
     if (!m)
         return EXIT_INPUT;
     if (o.describe) {
         ws_describe(stdout, m);
-        return EXIT_OK;
+        return close_stdout(EXIT_OK);
     }
     if (arrays_alloc(&a, m)) {
-        fprintf(stderr, "wheelsim: out of memory\n");
+        ws_error("out of memory");
         return EXIT_INTEGRATION;
     }
     memset(&sel, 0, sizeof sel);
@@ -117,6 +133,7 @@ int main(int argc, char **argv)
         code = EXIT_INPUT;
         goto done;
     }
+    ws_report_catch_signals();
     code = ws_report_open(&r, &o, m, a.p_plant, &sel.law, sel.duration);
     if (code != EXIT_OK)
         goto done;
@@ -125,8 +142,13 @@ int main(int argc, char **argv)
     status = ws_sim_run(&cfg, &st);
     code = ws_summary(&r, &o, &sel, status, &st, ws_wall_time() - t0);
 done:
-    code = ws_report_close(&r, &o, code);
+    code = close_stdout(ws_report_close(&r, &o, code));
     ws_torque_law_free(&sel.law);
     free(a.mem);
+    if (ws_report_signal()) {
+        /* Ended by the signal, for the shell that sent it. */
+        signal(ws_report_signal(), SIG_DFL);
+        raise(ws_report_signal());
+    }
     return code;
 }

@@ -58,7 +58,7 @@ static int replay_law(const ws_select_request *rq, const ws_model *m, ws_selecti
     status = ws_replay_load(&r, m, f, rq->hold, why, sizeof why);
     fclose(f);
     if (status)
-        return ws_message(err, errlen, "--inputs %s: %s", rq->inputs, why);
+        return ws_message(err, errlen, "--inputs %s: %.400s", rq->inputs, why);
     sel->duration = rq->duration_given ? rq->duration : ws_replay_end(&r);
     if (!(sel->duration > 0.0) || sel->duration / rq->dt_out > WS_MAX_EVENTS) {
         ws_replay_free(&r);
@@ -82,7 +82,7 @@ static int plan_refused(const ws_select_request *rq, const ws_plan *plan, int st
                 a[0], a[1], a[2], b[0], b[1], b[2], rq->path_gain);
     if ((status == GSL_ERANGE || status == GSL_EDOM) && plan->why[0])
         return ws_message(err, errlen, "--from %g,%g,%g --to %g,%g,%g --path-gain %g: the planned "
-                "path cannot be steered: %s; change the poses or the gain",
+                "path cannot be steered: %.300s; change the poses or the gain",
                 a[0], a[1], a[2], b[0], b[1], b[2], rq->path_gain, plan->why);
     return ws_message(err, errlen, "--from, --to, --tf, --path-gain: the planner refused them");
 }
@@ -152,7 +152,7 @@ static int posture_plan(const ws_select_request *rq, const ws_model *m, const do
     status = ws_posture_plan_init(pl, m, p_ctrl, rq->from, rq->to, rq->tf, sigma0, &why, &where);
     if (status == GSL_ESING)
         return ws_message(err, errlen, "--from %g,%g,%g --to %g,%g,%g: the plan passes through a "
-                "steering singularity at t = %.4g s: %s%s%s%s", a[0], a[1], a[2], b[0], b[1], b[2],
+                "steering singularity at t = %.4g s: %.300s%s%s%s", a[0], a[1], a[2], b[0], b[1], b[2],
                 where, why, pl->singular_wheel >= 0 ? " (wheel " : "",
                 pl->singular_wheel >= 0 ? ws_wheel_name(m, pl->singular_wheel) : "",
                 pl->singular_wheel >= 0 ? ")" : "");
@@ -229,6 +229,6 @@ int ws_select(const ws_model *m, const ws_select_request *rq, double p_ctrl[], d
     if (ws_posture_plan_supports(m, NULL))
         return posture_law(rq, m, p_ctrl, p_plant, x0, sel, err, errlen);
     return ws_message(err, errlen, "--model %s: Campion class (%d,%d): the planner cannot plan for "
-                      "this model: %s; simulate it with --controller none --torque",
+                      "this model: %.300s; simulate it with --controller none --torque",
                       m->name, m->mobility_degree, m->steer_degree, why);
 }

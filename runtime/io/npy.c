@@ -123,3 +123,19 @@ int ws_npy_finish(FILE *out, const ws_npy *w)
         return GSL_EFAILED;
     return 0;
 }
+
+int ws_npy_repair(int fd, const ws_npy *w, unsigned long *records)
+{
+    char count[COUNT_WIDTH + 1];
+    struct stat st;
+    unsigned long n;
+    if (fstat(fd, &st) || st.st_size < w->data_at)
+        return GSL_EFAILED;
+    n = (unsigned long)((st.st_size - w->data_at) / w->record);
+    snprintf(count, sizeof count, "%*lu", COUNT_WIDTH, n);
+    if (pwrite(fd, count, COUNT_WIDTH, w->shape_at) != COUNT_WIDTH ||
+        ftruncate(fd, w->data_at + (off_t)n * w->record) != 0)
+        return GSL_EFAILED;
+    *records = n;
+    return 0;
+}

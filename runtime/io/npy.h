@@ -39,4 +39,10 @@ int ws_npy_row(FILE *out, const ws_npy *w, const ws_model *m, const double p[], 
  * even when flushing the last records failed. */
 int ws_npy_finish(FILE *out, const ws_npy *w);
 
+/* After a write error, through fd once the stream is closed: cut the file
+ * after its last whole record and rewrite the shape to count them, into
+ * *records. Returns 0, or GSL_EFAILED (errno; the header itself is not
+ * whole when the file is shorter than it). */
+int ws_npy_repair(int fd, const ws_npy *w, unsigned long *records);
+
 #endif

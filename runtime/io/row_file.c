@@ -7,8 +7,12 @@ FILE *ws_row_file_open(ws_row_file *rf, const char *path)
 {
     rf->buf = NULL;
     rf->f = fopen(path, "w");
-    if (!rf->f)
-        return NULL;
+    return rf->f ? ws_row_file_adopt(rf, rf->f) : NULL;
+}
+
+FILE *ws_row_file_adopt(ws_row_file *rf, FILE *f)
+{
+    rf->f = f;
     /* setvbuf must precede any output; stdio ignores a size without a
      * buffer, so it is allocated here and freed after fclose. */
     rf->buf = malloc(WS_ROW_FILE_BUF);

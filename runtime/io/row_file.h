@@ -27,6 +27,9 @@ typedef struct ws_row_file {
  * set when the file cannot be opened. */
 FILE *ws_row_file_open(ws_row_file *rf, const char *path);
 
+/* The same for a stream just opened, before any output; returns f. */
+FILE *ws_row_file_adopt(ws_row_file *rf, FILE *f);
+
 /* Close the stream, then free its buffer. Returns fclose's value: EOF when
  * the last write or the close failed (errno says why). */
 int ws_row_file_close(ws_row_file *rf);
