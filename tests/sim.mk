@@ -18,9 +18,8 @@ $(SIMT)/%.o: tests/%.c
 $(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
-$(SIMT)/test_control: $(SIMT)/test_control.o $(SIMT)/unicycle_model.o \
-                      $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o $(BUILD)/runtime/control.o \
-                      $(BUILD)/runtime/dynamics.o $(BUILD)/runtime/definite.o $(TEST_MODEL_OBJS)
+# The whole runtime library: the refusals of ws_select are tested too.
+$(SIMT)/test_control: $(SIMT)/test_control.o $(SIMT)/unicycle_model.o $(WS_LIB_OBJS) $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_footprint: $(SIMT)/test_footprint.o $(SIMT)/unicycle_model.o $(BUILD)/runtime/footprint.o $(WS_LINE_OBJS)
@@ -65,7 +64,7 @@ TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/tes
              tests/wheelsim_offaxle.sh tests/wheelsim_replay.sh tests/wheelsim_footprint.sh \
              tests/wheelsim_residual.sh tests/wheelsim_implicit.sh tests/wheelsim_linearize.sh \
              tests/wheelsim_columns.sh tests/wheelsim_steered.sh tests/wheelsim_dense.sh \
-             tests/wheelsim_npy.sh tests/wheelsim_outputs.sh
+             tests/wheelsim_npy.sh tests/wheelsim_outputs.sh tests/wheelsim_messages.sh
 
 # The closed-loop Jacobian of the implicit steppers, on every model with
 # rhs_jacobian (models/ and tests/models/).

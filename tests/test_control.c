@@ -8,16 +8,19 @@
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
+#include <string.h>
 #include <cmocka.h>
 #include <gsl/gsl_errno.h>
 
 #include "control.h"
 #include "plan.h"
+#include "select.h"
 
 #define PI 3.14159265358979323846
 
 extern const ws_model unicycle_model;
 extern const ws_model offset_drive_model, offset_drive_wv_model;
+extern const ws_model bicycle_passive_steer_model;
 
 static const double from[3] = { 0, 0, 0 }, to[3] = { 1.5, -0.4, 0 };
 
@@ -362,6 +365,32 @@ static void test_init_refuses_what_it_cannot_use(void **state)
     assert_int_equal(ws_control_init(&c, WS_CONTROL_TRACK, &unicycle_model, p, &pl, &g, NULL), GSL_EINVAL);
 }
 
+/* A steering coordinate no input drives, on a car with one input fewer
+ * than velocities (the passive model's front drive left out): the refusal
+ * names the coordinate, not the count of inputs. */
+static void test_a_passive_steering_coordinate_is_named(void **state)
+{
+    ws_model m = bicycle_passive_steer_model;
+    ws_select_request rq;
+    ws_selection sel;
+    double p_ctrl[64], p_plant[64], x0[64];
+    char err[512];
+    (void)state;
+    assert_true(m.nparam <= 64 && m.nq + m.nnu <= 64 && m.nsteer == 1 && m.ntau == m.nnu);
+    m.ntau = m.nnu - 1;
+    memset(&rq, 0, sizeof rq);
+    rq.controller = WS_CONTROL_TRACK;
+    rq.controller_name = "track";
+    memcpy(rq.to, to, sizeof to);
+    rq.tf = rq.duration = 4.0;
+    rq.path_gain = hypot(to[0], to[1]);
+    rq.dt_out = 0.01;
+    ws_gains_default(&rq.gains);
+    assert_int_equal(ws_select(&m, &rq, p_ctrl, p_plant, x0, &sel, err, sizeof err), -1);
+    assert_non_null(strstr(err, "is passive"));
+    assert_non_null(strstr(err, m.q_names[m.steer_q[0]]));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -377,6 +406,7 @@ int main(void)
         cmocka_unit_test(test_a_singular_input_map_is_refused),
         cmocka_unit_test(test_a_non_finite_model_value_is_refused),
         cmocka_unit_test(test_init_refuses_what_it_cannot_use),
+        cmocka_unit_test(test_a_passive_steering_coordinate_is_named),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

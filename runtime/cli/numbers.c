@@ -2,6 +2,7 @@
 #include "numbers.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -62,6 +63,11 @@ int ws_number_option(const char *opt, const char *val, double *v, int positive,
 {
     if (ws_parse_number(val, val + strlen(val), v))
         return ws_message(err, errlen, "%s %s: not a finite number", opt, val);
+    /* strtod's ERANGE on a finite result: the text underflowed to 0 or a
+     * subnormal; "must be positive" would not say why. */
+    if (errno == ERANGE && fabs(*v) < DBL_MIN)
+        return ws_message(err, errlen, "%s %s: underflows: its size is below the smallest normal "
+                          "double, %.3g", opt, val, DBL_MIN);
     if (positive ? !(*v > 0.0) : !(*v >= 0.0))
         return ws_message(err, errlen, "%s %s: must be %s", opt, val, positive ? "positive" : "non-negative");
     return 0;

@@ -12,7 +12,8 @@
 #include "message.h"
 #include "slip.h"
 
-static void figures(const ws_options *o, const ws_report *r, const ws_sim_stats *st, double wall)
+static void figures(const ws_options *o, const ws_selection *sel, const ws_report *r,
+                    const ws_sim_stats *st, double wall)
 {
     const ws_model *m = r->m;
     const double residual = fabs(r->energy - r->energy0 - r->work);
@@ -25,9 +26,12 @@ static void figures(const ws_options *o, const ws_report *r, const ws_sim_stats 
         return;
     fprintf(stderr, "  final pose:       x %.10f m, y %.10f m, theta %.10f rad at t = %g s\n",
             r->pose[0], r->pose[1], r->pose[2], r->t);
-    fprintf(stderr, "  error to goal:    position %.3e m, heading %.3e rad\n",
-            hypot(r->pose[0] - o->run.to[0], r->pose[1] - o->run.to[1]),
-            fabs(ws_wrap_angle(r->pose[2] - o->run.to[2])));
+    fprintf(stderr, "  start:            %s\n", sel->start ? sel->start : "at rest at --from");
+    /* An open-loop run never had a goal. */
+    if (sel->planned)
+        fprintf(stderr, "  error to goal:    position %.3e m, heading %.3e rad\n",
+                hypot(r->pose[0] - o->run.to[0], r->pose[1] - o->run.to[1]),
+                fabs(ws_wrap_angle(r->pose[2] - o->run.to[2])));
     fprintf(stderr, "  peak wheel speed:");
     for (j = 0; j < m->ntau; j++)
         fprintf(stderr, " |d%s| %.6g rad/s%s", m->q_names[m->driven_q[j]], r->peak_speed[j],
@@ -179,7 +183,7 @@ int ws_summary(const ws_report *r, const ws_options *o, const ws_selection *sel,
      * integration still has its summary. */
     if (code == EXIT_INPUT || code > EXIT_SIGNAL || (code == EXIT_INTEGRATION && r->lin_status))
         return code;
-    figures(o, r, st, wall);
+    figures(o, sel, r, st, wall);
     if (o->linearize && r->probed) {
         print_linearization(stdout, r, &r->probe_lin);
         if (fflush(stdout) == EOF || ferror(stdout)) {

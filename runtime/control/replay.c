@@ -9,6 +9,9 @@
 #include <string.h>
 #include <gsl/gsl_errno.h>
 
+/* Upper bound on columns: more is not a log anyone wrote by hand or tool. */
+#define MAX_COLUMNS 4096
+
 /* Split line (modified in place) at commas into at most max fields. Returns
  * the field count, or max + 1 when there are more. */
 static int split(char *line, char **field, int max)
@@ -42,24 +45,83 @@ static int finite_number(const char *s, double *v)
     return stop != s && *stop == '\0' && errno != ERANGE && isfinite(*v);
 }
 
-/* Where each needed column sits: col[0] for t, col[1 + k] for input k. */
-static int find_columns(const ws_model *m, char **name, int ncol, int *col, char *err, size_t errlen)
+/* Where column want sits among ncol, in *col (-1: absent). */
+static int find_column(const char *want, char **name, int ncol, int *col, char *err, size_t errlen)
 {
-    int k, j;
+    int j;
+    *col = -1;
+    for (j = 0; j < ncol; j++)
+        if (strcmp(name[j], want) == 0) {
+            if (*col >= 0)
+                return ws_message(err, errlen, "line 1: column '%s' appears twice", want);
+            *col = j;
+        }
+    return 0;
+}
+
+/* Where each column sits: col[0] for t, col[1 + k] for input k, then
+ * col[1 + ntau + i] for state i (-1 where absent; all or none count). */
+static int find_columns(ws_replay *r, const ws_model *m, char **name, int ncol, int *col, char *err,
+                        size_t errlen)
+{
+    const int nx = m->nq + m->nnu;
+    int k, found = 0;
     for (k = 0; k <= m->ntau; k++) {
         const char *want = k == 0 ? "t" : m->tau_names[k - 1];
-        col[k] = -1;
-        for (j = 0; j < ncol; j++)
-            if (strcmp(name[j], want) == 0) {
-                if (col[k] >= 0)
-                    return ws_message(err, errlen, "line 1: column '%s' appears twice", want);
-                col[k] = j;
-            }
+        if (find_column(want, name, ncol, &col[k], err, errlen))
+            return -1;
         if (col[k] < 0)
             return ws_message(err, errlen, "line 1: no column '%s' (needs t and one column per input of "
                         "model %s)", want, m->name);
     }
+    for (k = 0; k < nx; k++) {
+        if (find_column(k < m->nq ? m->q_names[k] : m->nu_names[k - m->nq], name, ncol,
+                        &col[1 + m->ntau + k], err, errlen))
+            return -1;
+        found += col[1 + m->ntau + k] >= 0;
+    }
+    r->has_state = found == nx;
     return 0;
+}
+
+/* Upper bound on a line: MAX_COLUMNS numbers of 30 characters each. A
+ * longer one is refused rather than read into ever more memory (/dev/zero
+ * has no newline at all). */
+#define MAX_LINE (MAX_COLUMNS * 30L)
+
+/* Line lineno of f into *line (grown as needed, *cap bytes). Returns its
+ * length, 0 at the end of the file, or -1 with the message: a read error,
+ * a NUL byte, a line too long, no memory for it. */
+static long read_line(FILE *f, char **line, size_t *cap, long lineno, char *err, size_t errlen)
+{
+    size_t n = 0;
+    int c = 0;
+    errno = 0;
+    while ((c = getc(f)) != EOF) {
+        if (c == '\0')
+            return ws_message(err, errlen, "line %ld: a NUL byte at column %lu (not a text file)", lineno,
+                              (unsigned long)n + 1);
+        if (n + 2 > *cap) {
+            const size_t want = *cap ? 2 * *cap : 256;
+            char *grown;
+            if (*cap >= (size_t)MAX_LINE + 2)
+                return ws_message(err, errlen, "line %ld: longer than %ld bytes", lineno, MAX_LINE);
+            grown = realloc(*line, want < (size_t)MAX_LINE + 2 ? want : (size_t)MAX_LINE + 2);
+            if (!grown)
+                return ws_message(err, errlen, "line %ld: out of memory after %lu bytes", lineno,
+                                  (unsigned long)n);
+            *line = grown;
+            *cap = want < (size_t)MAX_LINE + 2 ? want : (size_t)MAX_LINE + 2;
+        }
+        (*line)[n++] = (char)c;
+        if (c == '\n')
+            break;
+    }
+    if (c == EOF && ferror(f))
+        return ws_message(err, errlen, "line %ld: read error: %s", lineno, strerror(errno ? errno : EIO));
+    if (n > 0)
+        (*line)[n] = '\0';
+    return (long)n;
 }
 
 static int grow(ws_replay *r, long *cap)
@@ -78,17 +140,14 @@ static int grow(ws_replay *r, long *cap)
     return 0;
 }
 
-/* Upper bound on columns: more is not a log anyone wrote by hand or tool. */
-#define MAX_COLUMNS 4096
-
 /* The header, line 1: where t and each input are among its ncol columns. */
-static int read_header(const ws_model *m, char *line, char **field, int *ncol, int *col,
+static int read_header(ws_replay *r, const ws_model *m, char *line, char **field, int *ncol, int *col,
                        char *err, size_t errlen)
 {
     *ncol = split(line, field, MAX_COLUMNS);
     if (*ncol > MAX_COLUMNS)
         return ws_message(err, errlen, "line 1: more than %d columns", MAX_COLUMNS);
-    return find_columns(m, field, *ncol, col, err, errlen);
+    return find_columns(r, m, field, *ncol, col, err, errlen);
 }
 
 /* A row after the header, appended to *r (cap rows allocated). */
@@ -114,6 +173,10 @@ static int read_row(ws_replay *r, const ws_model *m, char *line, long lineno, ch
         else
             r->tau[r->nrow * r->ntau + k - 1] = v;
     }
+    for (k = 0; r->nrow == 0 && r->has_state && k < m->nq + m->nnu; k++)
+        if (!finite_number(field[col[1 + m->ntau + k]], &r->x0[k]))
+            return ws_message(err, errlen, "line %ld: column '%s': '%.40s' is not a finite number", lineno,
+                              k < m->nq ? m->q_names[k] : m->nu_names[k - m->nq], field[col[1 + m->ntau + k]]);
     if (r->nrow == 0 && r->t[0] != 0.0)
         return ws_message(err, errlen, "line %ld: the first time is %.17g; the history must start "
                           "at t = 0", lineno, r->t[0]);
@@ -127,30 +190,29 @@ static int read_row(ws_replay *r, const ws_model *m, char *line, long lineno, ch
 int ws_replay_load(ws_replay *r, const ws_model *m, FILE *f, int hold, char *err, size_t errlen)
 {
     char *line = NULL, **field = NULL;
-    size_t len = 0;
-    long lineno = 0, cap = 0;
+    size_t cap = 0;
+    long lineno = 0, rows_cap = 0, n;
     int *col = NULL, ncol = 0, status = -1;
 
     memset(r, 0, sizeof *r);
     r->ntau = m->ntau;
     r->hold = hold;
     field = malloc(sizeof(char *) * (MAX_COLUMNS + 1));
-    col = malloc(sizeof(int) * (size_t)(m->ntau + 1));
-    if (!field || !col) {
+    col = malloc(sizeof(int) * (size_t)(m->ntau + 1 + m->nq + m->nnu));
+    r->x0 = malloc(sizeof(double) * (size_t)(m->nq + m->nnu));
+    if (!field || !col || !r->x0) {
         ws_message(err, errlen, "out of memory");
         goto out;
     }
-    while (getline(&line, &len, f) != -1) {
+    while ((n = read_line(f, &line, &cap, lineno + 1, err, errlen)) > 0) {
         lineno++;
         chomp(line);
-        if (lineno == 1 ? read_header(m, line, field, &ncol, col, err, errlen)
-                        : read_row(r, m, line, lineno, field, ncol, col, &cap, err, errlen))
+        if (lineno == 1 ? read_header(r, m, line, field, &ncol, col, err, errlen)
+                        : read_row(r, m, line, lineno, field, ncol, col, &rows_cap, err, errlen))
             goto out;
     }
-    if (ferror(f)) {
-        ws_message(err, errlen, "read error: %s", strerror(errno ? errno : EIO));
+    if (n < 0)
         goto out;
-    }
     if (lineno == 0) {
         ws_message(err, errlen, "the file is empty (needs a header line and rows)");
         goto out;
@@ -178,7 +240,8 @@ void ws_replay_free(ws_replay *r)
 {
     free(r->t);
     free(r->tau);
-    r->t = r->tau = NULL;
+    free(r->x0);
+    r->t = r->tau = r->x0 = NULL;
     r->nrow = 0;
 }
 
@@ -238,7 +301,7 @@ static void replay_free(void *ctx)
 int ws_replay_law(ws_torque_law *law, ws_replay *r)
 {
     static const ws_torque_law none = { 0 };
-    static const ws_replay empty = { 0, 0, 0, NULL, NULL };
+    static const ws_replay empty = { 0, 0, 0, NULL, NULL, 0, NULL };
     ws_replay *own = malloc(sizeof *own);
     *law = none;
     if (!own)

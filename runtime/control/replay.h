@@ -6,7 +6,11 @@
  * further line holds one number per column. Times start at 0 and increase
  * strictly. Between rows the torque is interpolated linearly, or held from
  * the row at or before t (zero-order hold); past the last row the last
- * torques are held. */
+ * torques are held. When the header also names every state column of the
+ * model (wheelsim's own CSV does), the first row's state is the state the
+ * logged run started from. A line is read whole or refused: a read error,
+ * a NUL byte or a line beyond any log's width is an error, never an end of
+ * file. */
 #ifndef WS_REPLAY_H
 #define WS_REPLAY_H
 
@@ -23,6 +27,8 @@ typedef struct ws_replay {
     int hold;          /* 1: zero-order hold; 0: linear */
     double *t;         /* nrow */
     double *tau;       /* nrow x ntau, in the model's input order */
+    int has_state;     /* the file has every state column */
+    double *x0;        /* nq + nnu: the first row's state, if has_state */
 } ws_replay;
 
 /* Read the history for model m from f. Returns 0, or -1 with one line in

@@ -45,9 +45,11 @@ static int not_set_up(const ws_select_request *rq, const ws_model *m, char *err,
                       rq->controller_name, m->name);
 }
 
-/* --inputs: the logged history, and the run's duration from it. */
-static int replay_law(const ws_select_request *rq, const ws_model *m, ws_selection *sel,
-                      char *err, size_t errlen)
+/* --inputs: the logged history, the run's duration from it, and its start:
+ * --init, else the history's first row where it holds the state, else at
+ * rest at --from. */
+static int replay_law(const ws_select_request *rq, const ws_model *m, const double p_ctrl[],
+                      const double p_plant[], double x0[], ws_selection *sel, char *err, size_t errlen)
 {
     char why[512];
     ws_replay r;
@@ -59,6 +61,13 @@ static int replay_law(const ws_select_request *rq, const ws_model *m, ws_selecti
     fclose(f);
     if (status)
         return ws_message(err, errlen, "--inputs %s: %.400s", rq->inputs, why);
+    sel->start = rq->init ? "--init" : r.has_state ? "the first row of --inputs" : "at rest at --from";
+    if (ws_start_state(m, p_ctrl, p_plant, rq->init ? rq->init : r.has_state ? r.x0 : NULL,
+                       rq->init ? "--init" : "--inputs, line 2", rq->from, rq->setting, rq->nsettings,
+                       x0, err, errlen)) {
+        ws_replay_free(&r);
+        return -1;
+    }
     sel->duration = rq->duration_given ? rq->duration : ws_replay_end(&r);
     if (!(sel->duration > 0.0) || sel->duration / rq->dt_out > WS_MAX_EVENTS) {
         ws_replay_free(&r);
@@ -87,6 +96,15 @@ static int plan_refused(const ws_select_request *rq, const ws_plan *plan, int st
     return ws_message(err, errlen, "--from, --to, --tf, --path-gain: the planner refused them");
 }
 
+/* Steering coordinate j has no input: no controller can steer it. */
+static int passive_refused(const ws_select_request *rq, const ws_model *m, int j, char *err, size_t errlen)
+{
+    return ws_message(err, errlen, "--controller %s: model %s's steering coordinate %s is passive "
+                      "(driven = false in %s): the controller must steer it; simulate it with "
+                      "--controller none --torque", rq->controller_name, m->name,
+                      m->q_names[m->steer_q[j]], m->source);
+}
+
 /* The flat plan and its controller, for a model the flat planner supports;
  * under --controller none the plan still gives the reference. */
 static int flat_law(const ws_select_request *rq, const ws_model *m, const double p_ctrl[],
@@ -108,10 +126,7 @@ static int flat_law(const ws_select_request *rq, const ws_model *m, const double
     if (plan.ax.steered) {
         const int j = ws_control_passive_steering(m);
         if (j >= 0 && rq->controller != WS_CONTROL_NONE)
-            return ws_message(err, errlen, "--controller %s: model %s's steering coordinate %s is "
-                    "passive (driven = false in %s): the controller must steer it; simulate it "
-                    "with --controller none --torque", rq->controller_name, m->name,
-                    m->q_names[m->steer_q[j]], m->source);
+            return passive_refused(rq, m, j, err, errlen);
         if (!rq->init) {
             ws_ref r0;
             ws_plan_eval(&plan, 0.0, &r0);
@@ -211,23 +226,29 @@ static int posture_law(const ws_select_request *rq, const ws_model *m, const dou
 int ws_select(const ws_model *m, const ws_select_request *rq, double p_ctrl[], double p_plant[],
               double x0[], ws_selection *sel, char *err, size_t errlen)
 {
-    static const ws_selection none = { { 0 }, 0.0, 0 };
+    static const ws_selection none = { { 0 }, 0.0, 0, NULL };
     const char *why = "";
     ws_plan_axes axes;
     *sel = none;
     sel->duration = rq->duration;
-    if (ws_start_params(m, rq->setting, rq->nsettings, p_ctrl, p_plant, err, errlen) ||
-        ws_start_state(m, p_ctrl, p_plant, rq->init, rq->from, rq->setting, rq->nsettings, x0,
-                       err, errlen))
+    if (ws_start_params(m, rq->setting, rq->nsettings, p_ctrl, p_plant, err, errlen))
         return -1;
     if (rq->inputs)
-        return replay_law(rq, m, sel, err, errlen);
+        return replay_law(rq, m, p_ctrl, p_plant, x0, sel, err, errlen);
+    sel->start = rq->init ? "--init" : "at rest at --from";
+    if (ws_start_state(m, p_ctrl, p_plant, rq->init, "--init", rq->from, rq->setting, rq->nsettings, x0,
+                       err, errlen))
+        return -1;
     if (ws_plan_find_axes(m, p_ctrl, &axes, &why) == 0)
         return flat_law(rq, m, p_ctrl, p_plant, x0, sel, err, errlen);
     if (rq->controller == WS_CONTROL_NONE)
         return constant_law(rq, m, p_ctrl, sel, err, errlen);
     if (ws_posture_plan_supports(m, NULL))
         return posture_law(rq, m, p_ctrl, p_plant, x0, sel, err, errlen);
+    /* Named before the planner's reason: a passive steering coordinate is
+     * also one input short of the velocities. */
+    if (ws_control_passive_steering(m) >= 0)
+        return passive_refused(rq, m, ws_control_passive_steering(m), err, errlen);
     return ws_message(err, errlen, "--model %s: Campion class (%d,%d): the planner cannot plan for "
                       "this model: %.300s; simulate it with --controller none --torque",
                       m->name, m->mobility_degree, m->steer_degree, why);

@@ -54,6 +54,7 @@ typedef struct ws_selection {
     ws_torque_law law;
     double duration;   /* of the run: --duration, or the replay's last time */
     int planned;       /* a plan and a controller drive the run to --to */
+    const char *start; /* where the start state came from, for the summary */
 } ws_selection;
 
 /* The law for model m and request rq into *sel; p_ctrl, p_plant[nparam] and

@@ -141,14 +141,21 @@ static int at_rest(const ws_model *m, const double p_plant[], const double from[
 }
 
 int ws_start_state(const ws_model *m, const double p_ctrl[], const double p_plant[],
-                   const double init[], const double from[3], const ws_param_setting set[],
-                   int nset, double x0[], char *err, size_t errlen)
+                   const double init[], const char *init_from, const double from[3],
+                   const ws_param_setting set[], int nset, double x0[], char *err, size_t errlen)
 {
     char what[160];
     int i;
     if (init) {
-        for (i = 0; i < m->nq + m->nnu; i++)
+        /* Beyond the model's sane range no state is physical (1e300 rad
+         * of steering, 1e13 m/s): refused here, not found by the energy
+         * balance after the run. */
+        for (i = 0; i < m->nq + m->nnu; i++) {
             x0[i] = init[i];
+            if (!(fabs(x0[i]) <= WS_MODEL_ABSURD))
+                return ws_message(err, errlen, "%s: state %s = %g is absurd (beyond %g)", init_from,
+                                  i < m->nq ? m->q_names[i] : m->nu_names[i - m->nq], x0[i], WS_MODEL_ABSURD);
+        }
     } else if (at_rest(m, p_plant, from, x0, err, errlen)) {
         return -1;
     }

@@ -27,13 +27,15 @@ typedef struct ws_param_setting {
 int ws_start_params(const ws_model *m, const ws_param_setting set[], int nset, double p_ctrl[],
                     double p_plant[], char *err, size_t errlen);
 
-/* x0[nq + nnu]: init when not NULL, else at rest at from[3] (x, y, theta)
+/* x0[nq + nnu]: init when not NULL (refused where a component is beyond
+ * WS_MODEL_ABSURD in size, the message naming init_from and the
+ * component), else at rest at from[3] (x, y, theta)
  * with every castor trailing the first motion at p_plant and every other
  * coordinate 0. With any setting the reduced mass matrix at x0 must be
  * positive definite at both parameter vectors. Returns 0, or -1 with a
  * message in err. */
 int ws_start_state(const ws_model *m, const double p_ctrl[], const double p_plant[],
-                   const double init[], const double from[3], const ws_param_setting set[],
-                   int nset, double x0[], char *err, size_t errlen);
+                   const double init[], const char *init_from, const double from[3],
+                   const ws_param_setting set[], int nset, double x0[], char *err, size_t errlen);
 
 #endif
