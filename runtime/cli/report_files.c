@@ -34,9 +34,10 @@ static int check(ws_report *r, const ws_options *o, const ws_model *m, double du
     int status;
     const double rows = duration / o->run.dt_out + 1.0;
     if (rows > (double)o->max_rows) {
-        ws_error("%s %g s at --dt-out %s: %.3g output rows, more than --max-rows %lu (raise it "
-                 "to allow the run)", o->run.duration_given || !o->run.inputs ? "--duration" : "--inputs'",
-                 duration, o->dt_out_arg, rows, o->max_rows);
+        const int logged = o->run.inputs && !o->run.duration_given;
+        ws_error("%s%s%s %g s at --dt-out %s: %.3g output rows, more than --max-rows %lu (raise it "
+                 "to allow the run)", logged ? "--inputs " : "--duration", logged ? o->run.inputs : "",
+                 logged ? ": its history's" : "", duration, o->dt_out_arg, rows, o->max_rows);
         return EXIT_INPUT;
     }
     if (o->mu > 0 && !r->slip) {

@@ -89,39 +89,72 @@ static int find_columns(ws_replay *r, const ws_model *m, char **name, int ncol, 
  * has no newline at all). */
 #define MAX_LINE (MAX_COLUMNS * 30L)
 
-/* Line lineno of f into *line (grown as needed, *cap bytes). Returns its
- * length, 0 at the end of the file, or -1 with the message: a read error,
- * a NUL byte, a line too long, no memory for it. */
-static long read_line(FILE *f, char **line, size_t *cap, long lineno, char *err, size_t errlen)
+/* f read in blocks, each line found with memchr: a character at a time
+ * took twice the time of getline on a 500 MB log. */
+#define BLOCK 65536
+typedef struct block_reader {
+    FILE *f;
+    size_t have, at;   /* bytes in b, and the first not yet taken */
+    char b[BLOCK];
+} block_reader;
+
+/* Make room for need bytes in *line (*cap), up to MAX_LINE + 1. */
+static int room(char **line, size_t *cap, size_t need, long lineno, char *err, size_t errlen)
+{
+    size_t want = *cap ? *cap : 256;
+    char *grown;
+    if (need <= *cap)
+        return 0;
+    if (need > (size_t)MAX_LINE + 1)
+        return ws_message(err, errlen, "line %ld: longer than %ld bytes", lineno, MAX_LINE);
+    while (want < need)
+        want *= 2;
+    if (want > (size_t)MAX_LINE + 1)
+        want = (size_t)MAX_LINE + 1;
+    grown = realloc(*line, want);
+    if (!grown)
+        return ws_message(err, errlen, "line %ld: out of memory for a line of %lu bytes", lineno,
+                          (unsigned long)need);
+    *line = grown;
+    *cap = want;
+    return 0;
+}
+
+/* Line lineno into *line (grown as needed, *cap bytes), its newline kept.
+ * Returns its length, 0 at the end of the file, or -1 with the message: a
+ * read error, a NUL byte, a line too long, no memory for it. */
+static long read_line(block_reader *rd, char **line, size_t *cap, long lineno, char *err, size_t errlen)
 {
     size_t n = 0;
-    int c = 0;
-    errno = 0;
-    while ((c = getc(f)) != EOF) {
-        if (c == '\0')
-            return ws_message(err, errlen, "line %ld: a NUL byte at column %lu (not a text file)", lineno,
-                              (unsigned long)n + 1);
-        if (n + 2 > *cap) {
-            const size_t want = *cap ? 2 * *cap : 256;
-            char *grown;
-            if (*cap >= (size_t)MAX_LINE + 2)
-                return ws_message(err, errlen, "line %ld: longer than %ld bytes", lineno, MAX_LINE);
-            grown = realloc(*line, want < (size_t)MAX_LINE + 2 ? want : (size_t)MAX_LINE + 2);
-            if (!grown)
-                return ws_message(err, errlen, "line %ld: out of memory after %lu bytes", lineno,
-                                  (unsigned long)n);
-            *line = grown;
-            *cap = want < (size_t)MAX_LINE + 2 ? want : (size_t)MAX_LINE + 2;
+    for (;;) {
+        const char *from, *nl, *nul;
+        size_t take;
+        if (rd->at == rd->have) {
+            errno = 0;
+            rd->have = fread(rd->b, 1, BLOCK, rd->f);
+            rd->at = 0;
+            if (rd->have == 0 && ferror(rd->f))
+                return ws_message(err, errlen, "line %ld: read error: %s", lineno,
+                                  strerror(errno ? errno : EIO));
+            if (rd->have == 0)
+                return (long)n;   /* the end, after a last line without a newline */
         }
-        (*line)[n++] = (char)c;
-        if (c == '\n')
-            break;
-    }
-    if (c == EOF && ferror(f))
-        return ws_message(err, errlen, "line %ld: read error: %s", lineno, strerror(errno ? errno : EIO));
-    if (n > 0)
+        from = rd->b + rd->at;
+        nl = memchr(from, '\n', rd->have - rd->at);
+        take = nl ? (size_t)(nl - from) + 1 : rd->have - rd->at;
+        nul = memchr(from, '\0', take);
+        if (nul)
+            return ws_message(err, errlen, "line %ld: a NUL byte at column %lu (not a text file)", lineno,
+                              (unsigned long)(n + (size_t)(nul - from) + 1));
+        if (room(line, cap, n + take + 1, lineno, err, errlen))
+            return -1;
+        memcpy(*line + n, from, take);
+        n += take;
         (*line)[n] = '\0';
-    return (long)n;
+        rd->at += take;
+        if (nl)
+            return (long)n;
+    }
 }
 
 static int grow(ws_replay *r, long *cap)
@@ -190,6 +223,7 @@ static int read_row(ws_replay *r, const ws_model *m, char *line, long lineno, ch
 int ws_replay_load(ws_replay *r, const ws_model *m, FILE *f, int hold, char *err, size_t errlen)
 {
     char *line = NULL, **field = NULL;
+    block_reader *rd;
     size_t cap = 0;
     long lineno = 0, rows_cap = 0, n;
     int *col = NULL, ncol = 0, status = -1;
@@ -197,14 +231,17 @@ int ws_replay_load(ws_replay *r, const ws_model *m, FILE *f, int hold, char *err
     memset(r, 0, sizeof *r);
     r->ntau = m->ntau;
     r->hold = hold;
+    rd = malloc(sizeof *rd);
     field = malloc(sizeof(char *) * (MAX_COLUMNS + 1));
     col = malloc(sizeof(int) * (size_t)(m->ntau + 1 + m->nq + m->nnu));
     r->x0 = malloc(sizeof(double) * (size_t)(m->nq + m->nnu));
-    if (!field || !col || !r->x0) {
+    if (!rd || !field || !col || !r->x0) {
         ws_message(err, errlen, "out of memory");
         goto out;
     }
-    while ((n = read_line(f, &line, &cap, lineno + 1, err, errlen)) > 0) {
+    rd->f = f;
+    rd->have = rd->at = 0;
+    while ((n = read_line(rd, &line, &cap, lineno + 1, err, errlen)) > 0) {
         lineno++;
         chomp(line);
         if (lineno == 1 ? read_header(r, m, line, field, &ncol, col, err, errlen)
@@ -223,6 +260,7 @@ int ws_replay_load(ws_replay *r, const ws_model *m, FILE *f, int hold, char *err
     }
     status = 0;
 out:
+    free(rd);
     free(line);
     free(field);
     free(col);

@@ -28,6 +28,10 @@ static void put(out *o, const char *s, size_t k)
 static void echo(out *o, const char *s, size_t max, int mark)
 {
     size_t i;
+    if (!s) {
+        put(o, "(null)", 6);
+        return;
+    }
     for (i = 0; s[i] && i < max; i++) {
         const unsigned char c = (unsigned char)s[i];
         char hex[5];
