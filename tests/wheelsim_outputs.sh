@@ -148,6 +148,11 @@ for fmt in csv npy; do
     one_line "the file is removed"
     [ ! -e "$tmp/none.$fmt" ] || fail "$fmt, no room: a $(wc -c <"$tmp/none.$fmt")-byte file is left"
 done
+# A run refused at a header leaves none of the files it made.
+rm -f "$tmp/new.csv" "$tmp/new.fp"
+ws 2 --out "$tmp/new.csv" --footprint "$tmp/new.fp" --linearize-out /dev/full
+one_line "--linearize-out /dev/full: cannot write: "
+[ ! -e "$tmp/new.csv" ] && [ ! -e "$tmp/new.fp" ] || fail "a run refused at a header left the files it made"
 ok "a failed write: exit 2, one line, whole rows only (--out, --footprint, --linearize-out), or no file at all"
 
 # SIGINT and SIGTERM stop the run at its next row: whole rows, and an npy

@@ -103,10 +103,12 @@ static int header_failed(FILE **stream, ws_out_file *f)
     return EXIT_INPUT;
 }
 
+static int open_streams(ws_report *r, const ws_options *o, const ws_model *m);
+
 int ws_report_open(ws_report *r, const ws_options *o, const ws_model *m, const double p_plant[],
                    const ws_torque_law *law, double duration)
 {
-    int code;
+    int code, k;
     r->m = m;
     r->law = law;
     r->p_plant = p_plant;
@@ -119,8 +121,17 @@ int ws_report_open(ws_report *r, const ws_options *o, const ws_model *m, const d
         return EXIT_INTEGRATION;
     }
     code = check(r, o, m, duration);
-    if (code != EXIT_OK)
-        return code;
+    if (code == EXIT_OK)
+        code = open_streams(r, o, m);
+    /* A refused run leaves no file it made, whichever failed. */
+    for (k = 0; code != EXIT_OK && k < r->nfile; k++)
+        ws_out_file_discard(&r->file[k]);
+    return code;
+}
+
+/* The files' streams and headers, once check has opened them all. */
+static int open_streams(ws_report *r, const ws_options *o, const ws_model *m)
+{
     if (r->out_f) {
         FILE *s = stream(r->out_f);
         if (!s)

@@ -81,7 +81,7 @@ static const char *conversion(out *o, const char *f, va_list *ap)
 {
     char spec[64] = "%";
     size_t k = 1;
-    int prec = -1;
+    int prec = -1, star = 0;
     char length = 0;
     while (*f && strchr("-+ #0", *f) && k < 8)
         spec[k++] = *f++;
@@ -91,8 +91,8 @@ static const char *conversion(out *o, const char *f, va_list *ap)
         spec[k++] = *f++;
     if (*f == '.') {
         spec[k++] = *f++;
-        if (*f == '*')
-            prec = va_arg(*ap, int), f++;
+        if (*f == '*')   /* a run-time length, as of an echoed name: bounded too */
+            prec = va_arg(*ap, int), f++, star = 1;
         else
             for (prec = 0; *f >= '0' && *f <= '9'; f++)
                 prec = 10 * prec + (*f - '0');
@@ -107,7 +107,8 @@ static const char *conversion(out *o, const char *f, va_list *ap)
     spec[k++] = *f;
     spec[k] = '\0';
     if (*f == 's')
-        echo(o, va_arg(*ap, const char *), prec >= 0 ? (size_t)prec : WS_ECHO_MAX, prec < 0);
+        echo(o, va_arg(*ap, const char *), prec >= 0 && !(star && prec > WS_ECHO_MAX) ? (size_t)prec
+                                           : WS_ECHO_MAX, prec < 0 || (star && prec > WS_ECHO_MAX));
     else if (*f == '%')
         put(o, "%", 1);
     else

@@ -166,6 +166,12 @@ int ws_out_file_remove(const ws_out_file *f)
     return f->regular && unlink(f->path) == 0;
 }
 
+void ws_out_file_discard(const ws_out_file *f)
+{
+    if (f->made)
+        unlink(f->through_link ? f->resolved : f->path);
+}
+
 int ws_out_file_reopen(const ws_out_file *f)
 {
     return f->regular ? open(f->path, O_RDWR | O_NOCTTY | O_NONBLOCK) : -1;

@@ -44,6 +44,10 @@ int ws_out_file_open(ws_out_file out[], int n, char *err, size_t errlen);
  * set on failure; the stream then is not made, f->fd stays open. */
 FILE *ws_out_file_stream(ws_out_file *f);
 
+/* Remove f's file if ws_out_file_open made it: the run was refused after
+ * the open. */
+void ws_out_file_discard(const ws_out_file *f);
+
 /* After a failed write, once f's stream is closed. A regular file is made
  * whole again, so that whatever it holds can be read as it says:
  *   ws_out_file_trim, for text: cut after its last whole line, or removed
