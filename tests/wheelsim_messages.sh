@@ -92,6 +92,17 @@ for m in $("$WS" --list-models | awk -F'\t' '$3 !~ / 0 steering/ { print $1 }');
     init=$(sed -n 2p "$tmp/log.csv" | cut -d, -f 2-$((nxm + 1)))
     ws 0 --model "$m" --inputs "$tmp/log.csv" --hold --init "$init"
     grep -q "^  start: *--init" "$tmp/err" || fail "$m: --init: summary: $(cat "$tmp/err")"
+    # The continuous closed loop's CSV, replayed with linear interpolation,
+    # applies torques that differ from the closed loop's between its 10 ms
+    # rows (by about h^2/8 |tau''|), not by integration error; it still ends
+    # within wheelsim's own goal tolerance (1 mm) of the logged end (5e-5 m
+    # on the shipped steered models; 0.4 to 0.8 m when it started at rest).
+    "$WS" --model "$m" --out "$tmp/log.csv" 2>/dev/null
+    ws 0 --model "$m" --inputs "$tmp/log.csv"
+    set -- $(tail -1 "$tmp/log.csv" | awk -F, -v x="$(col "$tmp/log.csv" x)" -v y="$(col "$tmp/log.csv" y)" \
+        -v t="$(col "$tmp/log.csv" theta)" '{ print $x, $y, $t }')
+    set -- $(pose_error "$tmp/out.csv" "$1" "$2" "$3")
+    lt "$1" 1e-3 || fail "$m: the linear replay ends $1 m from the logged run"
     n=$((n + 1))
 done
 [ "$n" -gt 0 ] || fail "no steered model with a planner to test"
