@@ -10,6 +10,7 @@
 #   make check-generated   fail if generated/ differs from what wheelgen emits now
 #   make bench             benchmarks against SymPy and Simbody (never part of test)
 #   make fuzz              bounded libFuzzer run of the model loader
+#   make python            the shared library of `import wheeldyn` (runtime/python/)
 
 BUILD ?= build
 OUT   ?= out
@@ -70,7 +71,7 @@ LDFLAGS_SAN  = $(SAN)
 # header's removal (-MP); the .d files are read back below.
 DEPFLAGS     = -MMD -MP
 
-.PHONY: all deps run test test-bins test-suite test-full check bench fuzz fuzz-run generate check-generated clean FORCE
+.PHONY: all deps run python test test-bins test-suite test-full check bench fuzz fuzz-run generate check-generated clean FORCE
 all: $(BUILD)/wheelgen $(BUILD)/wheelsim
 
 # scripts/deps installs only what the target needs: run (build and simulate),
@@ -80,6 +81,7 @@ deps:
 
 include gen/build.mk
 include runtime/build.mk
+include runtime/python/build.mk
 include tests/build.mk
 
 MODEL ?= hilare
@@ -110,6 +112,9 @@ bench:
 	@scripts/deps bench
 	@$(MAKE) --no-print-directory all
 	scripts/bench/run
+
+python: deps
+	@$(MAKE) --no-print-directory $(PY_LIB)
 
 clean:
 	rm -rf build $(OUT)

@@ -7,7 +7,7 @@
 set -u
 cd "$(dirname "$0")/.." || exit 1
 
-rules=$(awk -F'|' '/^\| `(gen|runtime)\/[a-z_]+\/` \|/ {
+rules=$(awk -F'|' '/^\| `(gen|runtime)(\/[a-z_]+)+\/` \|/ {
     room = $2; gsub(/[ `]/, "", room); sub(/\/$/, "", room)
     may = $4; gsub(/[ `]/, "", may); gsub(/\/,/, " ", may); sub(/\/$/, "", may)
     if (may == "everyruntimeroom") may = "*runtime"
@@ -20,7 +20,7 @@ checked=0
 # Which room holds a header: the folder of the one file of that basename.
 room_of() { find gen runtime -name "$1" -printf '%h\n' | head -n 1; }
 
-for dir in $(find gen runtime -mindepth 1 -type d | sort); do
+for dir in $(find gen runtime -mindepth 1 -type d ! -name __pycache__ | sort); do
     rule=$(printf '%s\n' "$rules" | awk -F: -v r="$dir" '$1 == r { print $2; found = 1 } END { if (!found) print "?" }')
     if [ "$rule" = "?" ]; then
         echo "FAIL $dir: not in the README's room table"; failed=$((failed + 1)); continue
