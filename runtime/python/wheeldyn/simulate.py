@@ -10,6 +10,8 @@ import numpy as np
 from ._lib import Error, Output, Summary, run_lib
 from .model import Model
 
+# What the messages call --out.
+TRAJECTORY = 'the trajectory'
 # The options simulate writes itself: the trajectory comes back as an array.
 _OWN = ('out', 'format')
 
@@ -100,6 +102,9 @@ def simulate(model, **options):
         rows = np.load(path) if os.path.exists(path) and os.path.getsize(path) > 0 else None
     finally:
         shutil.rmtree(folder, ignore_errors=True)
+    # The file is gone once the rows are read: the messages name what holds them.
+    text = tuple(t.replace(path, TRAJECTORY) for t in text)
+    message = message.replace(path, TRAJECTORY)
     summary = _summary(m, s, arrays, text)
     if s.status != 0:
         raise Error(message or 'wheelsim: exit status %d' % s.status, s.status, rows, summary)

@@ -81,7 +81,8 @@ def sweep(model, table, **options):
             names = (['error_position', 'error_heading'] + ['peak_' + t for t in summary['peak_torque']]
                      + ['peak_' + s for s in summary['peak_wheel_speed']]
                      + ['mu_req', 'energy_residual', 'rhs_evals', 'steps', 'wall'])
-        records.append((status, message, _result_row(m, summary) if summary else None))
+        ran = summary is not None and summary['rows'] > 0
+        records.append((status, message, _result_row(m, summary) if ran else None))
     if names is None:
         raise Error(records[0][1] or 'wheeldyn: sweep: no row ran')
     run = cols['run'] if 'run' in cols else np.arange(n)
