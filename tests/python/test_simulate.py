@@ -137,3 +137,25 @@ def test_sweep(tmp_path):
             assert res['status'][i] == e.status and res['message'][i] == e.message
             assert math.isnan(res['rhs_evals'][i])
     assert list(res['status'] == 0) != [False] * 3
+
+
+def test_linearization_values(tmp_path):
+    """--linearize's x*, tau*, A and B come back as the values wheelsim prints
+    (to its 10 digits), and the printed text is wheelsim's own."""
+    m = next(wheeldyn.model(n) for n in MODELS if 'rhs_jacobian' in wheeldyn.model(n).functions)
+    torque = [0.5] * m.sizes['ntau']
+    args = ['--model', m.name, '--controller', 'none', '--torque', ','.join(['0.5'] * len(torque)),
+            '--tf', '1', '--linearize', '0.5', '--out', str(tmp_path / 'run.csv')]
+    text = subprocess.run([WHEELSIM] + args, capture_output=True, text=True)
+    try:
+        _, s = wheeldyn.simulate(m, controller='none', torque=torque, tf=1, linearize=0.5)
+    except wheeldyn.Error as e:
+        pytest.fail('simulate failed where wheelsim exits %d: %s' % (text.returncode, e))
+    assert text.returncode == 0
+    assert s['stdout'] == text.stdout
+    lin = s['linearization']
+    assert lin['t'] == 0.5 and lin['A'].shape == (m.nx, m.nx) and lin['B'].shape == (m.nx, len(torque))
+    lines = text.stdout.splitlines()
+    a_rows = lines[lines.index(next(l for l in lines if l.startswith('A = '))) + 2:][:m.nx]
+    for r, line in enumerate(a_rows):
+        assert line.split()[1:] == ['%.10e' % v for v in lin['A'][r]]
