@@ -90,3 +90,26 @@ def test_unknown_model():
         wheeldyn.model('no_such_model')
     assert r.returncode == e.value.status == 2
     assert e.value.message == r.stderr.strip()
+
+
+def test_out_arrays():
+    """out= writes the results into the caller's arrays, the same bits, and
+    refuses an array of another shape."""
+    m = wheeldyn.model(MODELS[0])
+    rng = np.random.default_rng(1)
+    x = rng.uniform(-1, 1, (4, m.nx))
+    tau = rng.uniform(-1, 1, m.sizes['ntau'])
+    Jx, Jtau = m.rhs_jacobian(x, tau)
+    bufs = (np.full(Jx.shape, np.nan), np.full(Jtau.shape, np.nan))
+    m.rhs_jacobian(x, tau, out=bufs)
+    assert bufs[0].tobytes() == Jx.tobytes() and bufs[1].tobytes() == Jtau.tobytes()
+    y = np.full(m.nx, np.nan)
+    m.rhs(x[0], tau, out=y)
+    assert y.tobytes() == m.rhs(x[0], tau).tobytes()
+    T = np.full(4, np.nan)
+    m.kinetic_energy(x, out=T)
+    assert T.tobytes() == m.kinetic_energy(x).tobytes()
+    with pytest.raises(wheeldyn.Error):
+        m.rhs(x, tau, out=np.empty((3, m.nx)))
+    with pytest.raises(wheeldyn.Error):
+        m.rhs(x, tau, out=np.empty((4, m.nx), dtype=np.float32))

@@ -41,7 +41,9 @@ class Function:
     Each argument is one point (shape (d,)) or a batch (n, d); p is None
     (the model's params), a dict of fields to change, or a vector (nparam,)
     or batch (n, nparam). The results have the batch axis first when any
-    argument has one, and matrices their (rows, columns)."""
+    argument has one, and matrices their (rows, columns). out= takes arrays
+    to write them into (one, or a tuple of one per output), float64,
+    C-contiguous and of the results' shapes, so that a loop reuses them."""
 
     def __init__(self, model, k):
         self.model, self.k = model, k
@@ -61,7 +63,22 @@ class Function:
     def __repr__(self):
         return '<wheeldyn function %s>' % self.__doc__
 
-    def __call__(self, *args, p=None):
+    def _outputs(self, n, out):
+        shapes = [((1 if n is None else n),) + s for s in self.out_shapes]
+        if out is None:
+            return [np.empty(s) for s in shapes]
+        outs = list(out) if isinstance(out, tuple) else [out]
+        want = [s[1:] if n is None else s for s in shapes]
+        if self.out_shapes == [(1,)]:
+            want = [w[:-1] for w in want]
+        if len(outs) != len(shapes) or any(
+                not isinstance(o, np.ndarray) or o.dtype != np.float64 or not o.flags.c_contiguous
+                or not o.flags.writeable or o.shape != w for o, w in zip(outs, want)):
+            raise Error('wheeldyn: %s: out must be %s: float64, C-contiguous, writeable'
+                        % (self.name, ', '.join(str(w) for w in want)))
+        return [o.reshape(s) for o, s in zip(outs, shapes)]
+
+    def __call__(self, *args, p=None, out=None):
         if len(args) != len(self.args):
             raise Error('wheeldyn: %s takes %d arguments (%s) besides p, not %d'
                         % (self.name, len(self.args), ', '.join(self.args), len(args)))
@@ -78,7 +95,7 @@ class Function:
                                 % (self.name, name, a.shape[0], n))
                 n = a.shape[0]
         count = 1 if n is None else n
-        outs = [np.empty((count,) + s) for s in self.out_shapes]
+        outs = self._outputs(n, out)
         ins = (_D * len(arrays))(*[a.ctypes.data_as(_D) for a in arrays])
         strides = (ctypes.c_long * len(arrays))(*[a.shape[-1] if a.ndim == 2 else 0 for a in arrays])
         ptrs = (_D * len(outs))(*[o.ctypes.data_as(_D) for o in outs])
