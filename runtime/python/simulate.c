@@ -127,7 +127,12 @@ static int run(ws_options *o, ws_report *r, wdpy_summary *s, double v[], size_t 
     if (!m)
         return EXIT_INPUT;
     s->model = model_index(m);
-    if (arrays_needed(m) > nmax || arrays_alloc(&a, m)) {
+    if (arrays_needed(m) > nmax) {
+        fprintf(stderr, "wheelsim: --model %s: the caller's arrays hold %zu values, the model's "
+                "summary needs %zu\n", m->name, nmax, arrays_needed(m));
+        return EXIT_INPUT;
+    }
+    if (arrays_alloc(&a, m)) {
         fprintf(stderr, "wheelsim: out of memory\n");
         return EXIT_INTEGRATION;
     }
