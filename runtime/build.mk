@@ -14,7 +14,7 @@
 
 # The runtime's rooms (README, Layout). Objects are named by their source's
 # basename, so basenames are unique across rooms.
-WS_ROOMS    := model sim plan control io cli
+WS_ROOMS    := model sim plan control io sweep cli
 WS_DIRS     := $(addprefix runtime/,$(WS_ROOMS))
 WS_CLI_SRCS := $(wildcard runtime/cli/*.c)
 WS_SRCS     := $(filter-out $(WS_CLI_SRCS),$(wildcard $(addsuffix /*.c,$(WS_DIRS))))

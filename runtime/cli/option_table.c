@@ -204,6 +204,48 @@ static int linearize(const ws_option_given *g)
     return 0;
 }
 
+static int path_gain(const ws_option_given *g)
+{
+    g->o->path_gain_given = 1;
+    return positive(g);
+}
+
+static int seed(const ws_option_given *g)
+{
+    unsigned long *n = g->at;
+    char *stop;
+    errno = 0;
+    *n = strtoul(g->val, &stop, 10);
+    if (!(*g->val >= '0' && *g->val <= '9') || *stop != '\0' || errno)
+        return ws_message(g->err, g->errlen, "--seed %s: expected a non-negative integer", g->val);
+    return 0;
+}
+
+/* A:B or A:, rows counted from 1; checked against the table once it is read. */
+static int rows(const ws_option_given *g)
+{
+    const char *s = g->val;
+    char *stop;
+    unsigned long first, last = 0;
+    int ok = *s >= '1' && *s <= '9';
+    errno = 0;
+    first = strtoul(s, &stop, 10);
+    ok = ok && *stop == ':';
+    if (ok && stop[1] != '\0') {
+        s = stop + 1;
+        ok = *s >= '1' && *s <= '9';
+        last = strtoul(s, &stop, 10);
+        ok = ok && *stop == '\0' && last >= first;
+    }
+    if (!ok || errno)
+        return ws_message(g->err, g->errlen, "--rows %s: expected FIRST:LAST or FIRST: (rows from 1, "
+                          "LAST >= FIRST)", g->val);
+    *(const char **)g->at = g->val;
+    g->o->row_first = first;
+    g->o->row_last = last;
+    return 0;
+}
+
 /* ---- the table -------------------------------------------------------- */
 
 /* Also the order of --help. */
@@ -250,7 +292,7 @@ const ws_option ws_option_table[] = {
       "a planned run that ends farther than P m or H rad from\n"
       "--to exits with status 3 (default 1e-3,1e-3; H defaults to P)" },
     { "--duration", NULL, "T", duration, AT(run.duration), "simulated time in s (default tf)" },
-    { "--path-gain", NULL, "K", positive, AT(run.path_gain),
+    { "--path-gain", NULL, "K", path_gain, AT(run.path_gain),
       "gain of the cubic path (m; default the start-goal distance)" },
     { "--stepper", NULL, "NAME", stepper, AT(stepper),
       WS_STEPPER_HELP },
@@ -282,6 +324,22 @@ const ws_option ws_option_table[] = {
       "CSV then needs --out FILE" },
     { "--linearize-out", NULL, "FILE", file, AT(linearize_out),
       "write the reference, A and B at every output row (CSV)" },
+    { "--table", NULL, "RUNS.csv", file, AT(table),
+      "run one simulation per row of a table: columns run, seed,\n"
+      "from_x/y/theta, to_x/y/theta, kx, ky, ktheta, kv1, kv2, ksigma,\n"
+      "a parameter (plant.NAME: the plant's only), or NAME~normal(M,SD)\n"
+      "and NAME~uniform(LO,HI) drawn per row; one result row each" },
+    { "--results", NULL, "FILE", out_file, AT(results),
+      "write --table's results to FILE, atomically (default stdout)" },
+    { "--rows", NULL, "A:B", rows, AT(rows_arg), "run rows A to B of the table only (from 1; A: to the end)" },
+    { "--trajectories", NULL, "DIR", file, AT(trajectories),
+      "write each row's CSV to DIR/<run>.csv, atomically" },
+    { "--seed", NULL, "N", seed, AT(seed),
+      "the table's seed for drawn columns (default 0; a seed column\n"
+      "overrides it per row)" },
+    { "--no-timing", NULL, NULL, flag, AT(no_timing),
+      "leave wall_s out of the results, which then are the same\n"
+      "bytes however the table is sliced" },
     { "--help", "-h", NULL, flag, AT(help), "this text" },
 };
 

@@ -137,6 +137,32 @@ static void defaults(ws_options *o)
     ws_gains_default(&o->run.gains);
 }
 
+void ws_options_retarget(ws_options *o)
+{
+    ws_select_request *rq = &o->run;
+    if (!o->path_gain_given)
+        rq->path_gain = hypot(rq->to[0] - rq->from[0], rq->to[1] - rq->from[1]);
+}
+
+/* What goes with --table, and what only with it. */
+static int table_rules(const ws_options *o, char *err, size_t errlen)
+{
+    const char *const only[] = { o->results ? "--results" : NULL, o->rows_arg ? "--rows" : NULL,
+                                 o->trajectories ? "--trajectories" : NULL };
+    const char *const not[] = { o->out ? "--out" : NULL, o->footprint ? "--footprint" : NULL,
+                                o->linearize ? "--linearize" : NULL,
+                                o->linearize_out ? "--linearize-out" : NULL, o->npy ? "--format" : NULL };
+    size_t k;
+    for (k = 0; k < sizeof only / sizeof only[0]; k++)
+        if (only[k] && !o->table)
+            return ws_message(err, errlen, "%s: only used with --table", only[k]);
+    for (k = 0; k < sizeof not / sizeof not[0]; k++)
+        if (not[k] && o->table)
+            return ws_message(err, errlen, "%s: not with --table (the results go to --results, "
+                              "each row's CSV to --trajectories DIR)", not[k]);
+    return 0;
+}
+
 /* The rules between options, once all are read. */
 static int combine(ws_options *o, char *err, size_t errlen)
 {
@@ -149,10 +175,9 @@ static int combine(ws_options *o, char *err, size_t errlen)
     if (rq->duration * rq->control_rate > WS_MAX_EVENTS)
         return ws_message(err, errlen, "--control-rate %s: more than %.0e samples over %g s",
                           rq->rate_arg, WS_MAX_EVENTS, rq->duration);
-    /* Left 0 for a turn in place: the flat planner refuses it then (its
-     * cubic needs a size), the posture planner needs none. */
-    if (rq->path_gain == 0.0)
-        rq->path_gain = hypot(rq->to[0] - rq->from[0], rq->to[1] - rq->from[1]);
+    if (table_rules(o, err, errlen))
+        return -1;
+    ws_options_retarget(o);
     if (rq->inputs && o->controller_given)
         return ws_message(err, errlen, "--inputs %s: a replay is open loop; it takes no --controller", rq->inputs);
     if (rq->inputs && o->torque)

@@ -40,12 +40,30 @@ typedef struct ws_options {
     double linearize_t;                  /* its T (s), checked against the run by the caller */
     const char *linearize_arg;           /* as typed, for messages */
     const char *linearize_out;           /* --linearize-out FILE; NULL: none */
+    int path_gain_given;                 /* --path-gain given: a table row keeps it */
+    /* A run table (--table), its results and slice. */
+    const char *table;                   /* --table FILE; NULL: one run */
+    const char *results;                 /* --results FILE; NULL: stdout */
+    const char *rows_arg;                /* --rows A:B or A:, as typed */
+    unsigned long row_first, row_last;   /* its rows, from 1; row_last 0: to the end */
+    const char *trajectories;            /* --trajectories DIR; NULL: none */
+    unsigned long seed;                  /* --seed: the table's */
+    int no_timing;                       /* --no-timing: no wall_s column */
+    /* Set by the table's driver for each row, not by an option: rows go
+     * only to --out (the row's trajectory), and nothing is printed. */
+    int table_row;
     ws_select_request run;               /* what chooses and sets up the torque law */
 } ws_options;
 
 /* Parse argv[1..argc-1] into *o, starting from the defaults. The strings
  * kept in *o point into argv. Returns 0, or -1 with a message in err. */
 int ws_options_parse(int argc, char *const argv[], ws_options *o, char *err, size_t errlen);
+
+/* After a change of --from or --to (a table's row): the path gain follows
+ * the start-goal distance unless --path-gain gave it. Left 0 for a turn in
+ * place: the flat planner refuses it then (its cubic needs a size), the
+ * posture planner needs none. */
+void ws_options_retarget(ws_options *o);
 
 /* The model-dependent part, for model m, into o->run and the arrays:
  *   the parameter and value of every --param and --plant-param;

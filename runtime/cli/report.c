@@ -74,8 +74,10 @@ void ws_report_probe(void *ctx, const ws_sim_row *row)
 static int write_row(ws_report *r, const ws_sim_row *row, int flush)
 {
     double pose[3];
-    const double *ref = ws_torque_law_pose(r->law, row->t, pose);
-    const double *mu = r->slip ? r->mu : NULL;
+    const double *ref, *mu = r->slip ? r->mu : NULL;
+    if (!r->out)
+        return 0;   /* a table's row without --trajectories */
+    ref = ws_torque_law_pose(r->law, row->t, pose);
     if (r->npy ? ws_npy_row(r->out, r->npy, r->m, r->p_plant, row, ref, mu)
                : ws_csv_row(r->csv, r->m, r->p_plant, row, ref, mu, flush)) {
         r->write_errno = errno ? errno : EIO;

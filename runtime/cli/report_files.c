@@ -91,6 +91,10 @@ int ws_report_open(ws_report *r, const ws_options *o, const ws_model *m, const d
     code = check(r, o, m, duration);
     if (code != EXIT_OK)
         return code;
+    /* A table's row without --trajectories writes no rows at all: printing
+     * them would cost more than the run. */
+    if (o->table_row && !o->out)
+        return EXIT_OK;
     r->out = o->out ? ws_row_file_open(&r->out_file, o->out) : stdout;
     if (!r->out) {
         fprintf(stderr, "wheelsim: --out %s: cannot open: %s\n", o->out, strerror(errno));

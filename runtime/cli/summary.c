@@ -117,79 +117,128 @@ static void miss_reason(const ws_options *o, const ws_report *r, char *buf, size
 }
 
 /* Why the run stopped early, if it did: a write, a linearization or the
- * integration failed. */
-static int failure(const ws_report *r, const ws_options *o, int status, const ws_sim_stats *st)
+ * integration failed; the message in res->reason. */
+static int failure(const ws_report *r, const ws_options *o, int status, const ws_sim_stats *st,
+                   ws_run_result *res)
 {
+    char *msg = res->reason;
+    const size_t n = sizeof res->reason;
     if (r->write_errno) {
-        fprintf(stderr, "wheelsim: %s %s: cannot write the row at t = %.17g s: %s\n", r->write_what,
-                strcmp(r->write_what, "--out") == 0 ? r->out_name : o->footprint, st->t,
-                strerror(r->write_errno));
+        snprintf(msg, n, "%s %s: cannot write the row at t = %.17g s: %s", r->write_what,
+                 strcmp(r->write_what, "--out") == 0 ? r->out_name : o->footprint, st->t,
+                 strerror(r->write_errno));
         return EXIT_INPUT;
     }
     if (r->lin_errno) {
-        fprintf(stderr, "wheelsim: --linearize-out %s: cannot write the row at t = %.17g s: %s\n",
-                o->linearize_out, st->t, strerror(r->lin_errno));
+        snprintf(msg, n, "--linearize-out %s: cannot write the row at t = %.17g s: %s",
+                 o->linearize_out, st->t, strerror(r->lin_errno));
         return EXIT_INPUT;
     }
     if (r->lin_status) {
-        fprintf(stderr, "wheelsim: %s: no linearization at t = %.17g s: the feedforward torque "
-                "or the Jacobian is not finite there; %lu rows kept in %s\n",
-                o->linearize_out ? "--linearize-out" : "--linearize", r->lin_t, r->rows, r->out_name);
+        snprintf(msg, n, "%s: no linearization at t = %.17g s: the feedforward torque "
+                 "or the Jacobian is not finite there; %lu rows kept in %s",
+                 o->linearize_out ? "--linearize-out" : "--linearize", r->lin_t, r->rows, r->out_name);
         return EXIT_INTEGRATION;
     }
     if (status == GSL_EMAXITER) {
-        fprintf(stderr, "wheelsim: integration failed at t = %.17g s: the step limit "
-                "(--max-steps %lu) was reached; %lu rows kept in %s\n",
-                st->t, o->max_steps, r->rows, r->out_name);
+        snprintf(msg, n, "integration failed at t = %.17g s: the step limit "
+                 "(--max-steps %lu) was reached; %lu rows kept in %s",
+                 st->t, o->max_steps, r->rows, r->out_name);
         return EXIT_INTEGRATION;
     }
     if (status) {
-        fprintf(stderr, "wheelsim: integration failed at t = %.17g s: %s; %lu rows kept in %s\n",
-                st->t, st->what, r->rows, r->out_name);
+        snprintf(msg, n, "integration failed at t = %.17g s: %s; %lu rows kept in %s",
+                 st->t, st->what, r->rows, r->out_name);
         return EXIT_INTEGRATION;
     }
     return EXIT_OK;
 }
 
-/* A whole run that needed more friction than --mu, or missed the goal. */
-static int verdict(const ws_report *r, const ws_options *o, const ws_selection *sel)
+/* A whole run that needed more friction than --mu, or missed the goal: its
+ * status, and the message in res->reason. */
+static int verdict(const ws_report *r, const ws_options *o, const ws_selection *sel, ws_run_result *res)
 {
-    const double pos = hypot(r->pose[0] - o->run.to[0], r->pose[1] - o->run.to[1]);
-    const double head = fabs(ws_wrap_angle(r->pose[2] - o->run.to[2]));
     char why[256];
+    res->status = sel->planned ? WS_RUN_REACHED : WS_RUN_DONE;
     if (o->mu > 0 && r->slip && r->mu_wheel >= 0 && !(r->mu_req <= o->mu)) {
-        fprintf(stderr, "wheelsim: --mu %g: the run needs mu_req %.4g at wheel %s, t = %.4g s; "
-                "%lu rows kept in %s\n", o->mu, r->mu_req, ws_wheel_name(r->m, r->mu_wheel), r->mu_t,
-                r->rows, r->out_name);
+        snprintf(res->reason, sizeof res->reason, "--mu %g: the run needs mu_req %.4g at wheel %s, "
+                 "t = %.4g s; %lu rows kept in %s", o->mu, r->mu_req, ws_wheel_name(r->m, r->mu_wheel),
+                 r->mu_t, r->rows, r->out_name);
+        res->status = WS_RUN_REFUSED;
         return EXIT_SLIP;
     }
-    if (!sel->planned || r->rows == 0 || (pos <= o->goal_tol[0] && head <= o->goal_tol[1]))
+    if (!sel->planned || r->rows == 0 || (res->pos_err <= o->goal_tol[0] && res->head_err <= o->goal_tol[1]))
         return EXIT_OK;
     miss_reason(o, r, why, sizeof why);
-    fprintf(stderr, "wheelsim: missed the goal by %.3e m and %.3e rad (--goal-tol %g,%g): %s\n",
-            pos, head, o->goal_tol[0], o->goal_tol[1], why);
+    snprintf(res->reason, sizeof res->reason, "missed the goal by %.3e m and %.3e rad (--goal-tol %g,%g): %s",
+             res->pos_err, res->head_err, o->goal_tol[0], o->goal_tol[1], why);
+    res->status = WS_RUN_MISSED;
     return EXIT_MISSED;
 }
 
-int ws_summary(const ws_report *r, const ws_options *o, const ws_selection *sel, int status,
-               const ws_sim_stats *st, double wall)
+/* The run's figures into res. */
+static void result_figures(ws_run_result *res, const ws_report *r, const ws_options *o,
+                           const ws_sim_stats *st, double wall)
 {
-    int code = failure(r, o, status, st);
+    const ws_model *m = r->m;
+    res->rows = r->rows;
+    res->t = r->t;
+    memcpy(res->pose, r->pose, sizeof res->pose);
+    res->pos_err = hypot(r->pose[0] - o->run.to[0], r->pose[1] - o->run.to[1]);
+    res->head_err = fabs(ws_wrap_angle(r->pose[2] - o->run.to[2]));
+    memcpy(res->peak_tau, r->peak_tau, sizeof(double) * (size_t)m->ntau);
+    memcpy(res->peak_speed, r->peak_speed, sizeof(double) * (size_t)m->ntau);
+    res->mu_wheel = r->slip ? r->mu_wheel : -1;
+    res->mu_req = r->mu_req;
+    res->mu_t = r->mu_t;
+    res->energy_residual = fabs(r->energy - r->energy0 - r->work);
+    res->rhs_evals = st->rhs_evals;
+    res->steps = st->steps;
+    res->wall = wall;
+}
+
+/* The code, with res's status for it and its message printed unless the run
+ * is a table's row. */
+static int tell(const ws_options *o, ws_run_result *res, int code)
+{
+    /* EXIT_INPUT here is an output file that failed, not the run's input. */
+    if (code == EXIT_INPUT || code == EXIT_INTEGRATION)
+        res->status = WS_RUN_FAILED;
+    res->code = code;
+    if (*res->reason && !o->table_row)
+        fprintf(stderr, "wheelsim: %s\n", res->reason);
+    return code;
+}
+
+int ws_summary(const ws_report *r, const ws_options *o, const ws_selection *sel, int status,
+               const ws_sim_stats *st, double wall, ws_run_result *res)
+{
+    int code = failure(r, o, status, st, res);
+    result_figures(res, r, o, st, wall);
     /* A failed write or linearization ends the report there; a failed
      * integration still has its summary. */
     if (code == EXIT_INPUT || (code == EXIT_INTEGRATION && r->lin_status))
-        return code;
-    figures(o, r, st, wall);
+        return tell(o, res, code);
+    if (*res->reason && !o->table_row)
+        fprintf(stderr, "wheelsim: %s\n", res->reason);
+    if (!o->table_row)
+        figures(o, r, st, wall);
     if (o->linearize && r->probed) {
         print_linearization(stdout, r, &r->probe_lin);
         if (fflush(stdout) == EOF || ferror(stdout)) {
             fprintf(stderr, "wheelsim: --linearize %s: cannot write to standard output: %s\n",
                     o->linearize_arg, strerror(errno ? errno : EIO));
-            return EXIT_INPUT;
+            return tell(o, res, EXIT_INPUT);
         }
     } else if (o->linearize && code == EXIT_INTEGRATION) {
         fprintf(stderr, "wheelsim: --linearize %s: the run failed before it reached that time\n",
                 o->linearize_arg);
     }
-    return code == EXIT_OK ? verdict(r, o, sel) : code;
+    if (code != EXIT_OK) {
+        res->status = WS_RUN_FAILED;
+        res->code = code;
+        return code;   /* its message is out */
+    }
+    *res->reason = '\0';
+    return tell(o, res, verdict(r, o, sel, res));
 }

@@ -5,13 +5,15 @@
 #define WS_SUMMARY_H
 
 #include "options.h"
+#include "run_result.h"
 #include "report.h"
 #include "select.h"
 #include "sim.h"
 
-/* The run's exit status from ws_sim_run's status and stats, every message
- * printed; wall is the run's wall time in s. */
+/* The run's exit status from ws_sim_run's status and stats, its figures,
+ * status and message in *res (whose arrays fit the model), every message
+ * printed unless o->table_row; wall is the run's wall time in s. */
 int ws_summary(const ws_report *r, const ws_options *o, const ws_selection *sel, int status,
-               const ws_sim_stats *st, double wall);
+               const ws_sim_stats *st, double wall, ws_run_result *res);
 
 #endif
