@@ -21,7 +21,8 @@ SLOW_TESTS := tests/generated_compile.sh tests/target_cortex_m4.sh tests/wheelge
               tests/build_follows_models.sh tests/bench_smoke.sh tests/wheelsim_plot.sh \
               tests/regeneration.sh $(BUILD)/tests/test_precision tests/wheelsim_models.sh \
               tests/wheelsim_posture.sh tests/wheelsim_footprint.sh tests/peer_simbody.sh \
-              tests/wheelsim_columns.sh tests/wheelsim_dense.sh tests/bad_models.sh
+              tests/wheelsim_columns.sh tests/wheelsim_dense.sh tests/bad_models.sh \
+              tests/sweep_engines.sh
 ordered = $(filter $(1),$(SLOW_TESTS)) $(filter-out $(SLOW_TESTS),$(1))
 
 # make test's precision test checks the first 20 points of each model (as

@@ -325,18 +325,20 @@ const ws_option ws_option_table[] = {
     { "--linearize-out", NULL, "FILE", file, AT(linearize_out),
       "write the reference, A and B at every output row (CSV)" },
     { "--table", NULL, "RUNS.csv", file, AT(table),
-      "run one simulation per row of a table: columns run, seed,\n"
-      "from_x/y/theta, to_x/y/theta, kx, ky, ktheta, kv1, kv2, ksigma,\n"
-      "a parameter (plant.NAME: the plant's only), or NAME~normal(M,SD)\n"
-      "and NAME~uniform(LO,HI) drawn per row; one result row each" },
+      "one run per row of a CSV table, one result row each;\n"
+      "columns: run (an id), seed, from_x/y/theta, to_x/y/theta,\n"
+      "kx, ky, ktheta, kv1, kv2, ksigma, a parameter NAME (or\n"
+      "plant.NAME: the plant's only); NAME~normal(M,SD) and\n"
+      "NAME~uniform(LO,HI) are drawn per row; the other options\n"
+      "apply to every row" },
     { "--results", NULL, "FILE", out_file, AT(results),
       "write --table's results to FILE, atomically (default stdout)" },
     { "--rows", NULL, "A:B", rows, AT(rows_arg), "run rows A to B of the table only (from 1; A: to the end)" },
     { "--trajectories", NULL, "DIR", file, AT(trajectories),
       "write each row's CSV to DIR/<run>.csv, atomically" },
     { "--seed", NULL, "N", seed, AT(seed),
-      "the table's seed for drawn columns (default 0; a seed column\n"
-      "overrides it per row)" },
+      "the table's seed for drawn columns (default 0; a seed\n"
+      "column overrides it per row)" },
     { "--no-timing", NULL, NULL, flag, AT(no_timing),
       "leave wall_s out of the results, which then are the same\n"
       "bytes however the table is sliced" },

@@ -37,9 +37,14 @@ void ws_results_header(ws_line *l, const ws_table *t, const ws_model *m, int tim
     int j;
     ws_line_str(l, "row");
     ws_line_str(l, "run");
-    for (j = 0; j < t->ncol; j++)
-        if (j != t->run_col)
-            text_field(l, t->col[j].head);
+    for (j = 0; j < t->ncol; j++) {
+        const char *head = t->col[j].head, *tilde = strchr(head, '~');
+        if (j == t->run_col)
+            continue;
+        /* A drawn column's values are its draws: it is named by what it sets. */
+        snprintf(name, sizeof name, "%.*s", tilde ? (int)(tilde - head) : (int)strlen(head), head);
+        text_field(l, name);
+    }
     for (k = 0; k < sizeof figures / sizeof figures[0]; k++)
         ws_line_str(l, figures[k]);
     for (j = 0; j < m->ntau; j++) {

@@ -1,8 +1,8 @@
 /* results.h: --table's result rows, CSV, one per table row.
  *
  * Columns: row (the table's, from 1), run (the row's id), the table's other
- * columns as named there, with the values the run used (a drawn column's
- * draw; a given cell as written); status (run_result.h's names); pos_err,
+ * columns as named there (a drawn column without its ~distribution), with
+ * the values the run used (a drawn column's draw; a given cell as written); status (run_result.h's names); pos_err,
  * head_err (to the goal); x, y, theta, t (the last row); peak_<input> and
  * peak_d<wheel coordinate> for each input; mu_req, mu_wheel, mu_t;
  * energy_residual; rhs_evals, steps; wall_s unless without timing; reason.
