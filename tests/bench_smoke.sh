@@ -30,8 +30,8 @@ fail=0
 # 2 rhs (ops and ns against two SymPy variants), 3 simulation (two runs,
 # processes, integration and its first run), 4 scaling (time, rhs alone,
 # rhs ops, constraint_forces ops, ns),
-# 5 output (CSV and npy).
-for want in "1 5" "2 4" "3 6" "4 5" "5 2"; do
+# 5 output (CSV and npy), 6 sweeps (--table vs Simbody, parallel 2 vs 1).
+for want in "1 5" "2 4" "3 6" "4 5" "5 2" "6 2"; do
     set -- $want
     got=$(grep -c "^| $1 |" "$tmp/table" || true)
     if [ "$got" -ne "$2" ]; then
@@ -43,7 +43,7 @@ done
 # reporting no tolerance reaching the target has neither and fails here. With
 # one repetition on tiny robots a growth exponent may come out negative (the
 # 4-wheel run timed faster than the 3-wheel one): that is still a measurement.
-bad=$(awk -F'|' '/^\| [1-5] \|/ && ($4 !~ /[0-9]/ || $6 !~ /^ *(n\^-?)?[0-9.]+(×)? *$/)' "$tmp/table")
+bad=$(awk -F'|' '/^\| [1-6] \|/ && ($4 !~ /[0-9]/ || $6 !~ /^ *(n\^-?)?[0-9.]+(×)? *$/)' "$tmp/table")
 if [ -n "$bad" ]; then
     echo "bench_smoke: rows without a measurement:"
     echo "$bad"
@@ -52,7 +52,7 @@ fi
 grep -q "nproc [0-9]" "$tmp/table" || { echo "bench_smoke: the machine line lacks nproc"; fail=1; }
 # The results file holds the table printed.
 if ! grep -F -x -f "$tmp/table" "$tmp/results.md" >/dev/null || \
-   [ "$(grep -c '^| [1-5] |' "$tmp/results.md")" -ne 22 ]; then
+   [ "$(grep -c '^| [1-6] |' "$tmp/results.md")" -ne 24 ]; then
     echo "bench_smoke: $tmp/results.md does not hold the printed table"
     fail=1
 fi
