@@ -107,6 +107,15 @@ check_reason 4 "rows.csv:5 (row 4): 2 cells, but the header has 4 columns"
 check_reason 5 "rows.csv:6 (row 5), column 'kx': -3: gains must be non-negative"
 ok "a value out of bounds, a word, a short row, a negative gain: bad rows, named; the others reached"
 
+# A row refused before its draws shows no draw, not the row before's.
+printf 'run,%s~uniform(%s,%s)\nfirst,\nlong,,\n' "$name" "$drawn" "$(awk -v d="$drawn" 'BEGIN { print d * 1.01 }')" >"$tmp/draw_bad.csv"
+# shellcheck disable=SC2086
+ws 2 $M --table "$tmp/draw_bad.csv" --no-timing
+[ -n "$(sed -n 2p "$tmp/out.csv" | cut -d, -f3)" ] || fail "row 1 shows no draw"
+[ -z "$(sed -n 3p "$tmp/out.csv" | cut -d, -f3)" ] ||
+    fail "the long row shows a draw it never made: $(sed -n 3p "$tmp/out.csv")"
+ok "a row refused before its draws shows none"
+
 # A miss is a row's status and the table's exit status 3: a plant half
 # again as heavy, without feedback.
 heavy=$(awk -v n="$name" '$1 == n { print 1.5 * $2; exit }' "$tmp/describe")

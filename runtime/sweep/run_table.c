@@ -334,6 +334,8 @@ int ws_table_row(ws_table *t, int row, unsigned long table_seed, double v[], cha
     int k;
     ws_table_where(t, row, where, sizeof where);
     snprintf(id, idlen, "%d", row + 1);
+    for (k = 0; k < t->ncol; k++)
+        v[k] = NAN;   /* also for a row refused before its values */
     if (t->ncells[row] < 0)
         return ws_message(err, errlen, "%s: an unterminated quote", where);
     if (t->ncells[row] != t->ncol)
@@ -345,7 +347,6 @@ int ws_table_row(ws_table *t, int row, unsigned long table_seed, double v[], cha
     for (k = 0; k < t->ncol; k++) {
         const ws_table_column *c = &t->col[k];
         const char *s = cell[k];
-        v[k] = NAN;
         if (c->kind == WS_COL_RUN || c->kind == WS_COL_SEED)
             continue;
         if (c->draw != WS_DRAW_NONE && *s)
