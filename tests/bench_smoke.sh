@@ -56,5 +56,5 @@ if ! grep -F -x -f "$tmp/table" "$tmp/results.md" >/dev/null || \
     echo "bench_smoke: $tmp/results.md does not hold the printed table"
     fail=1
 fi
-[ "$fail" -eq 0 ] && echo "bench_smoke: table complete (22 rows)"
+[ "$fail" -eq 0 ] && echo "bench_smoke: table complete (24 rows)"
 exit "$fail"

@@ -22,7 +22,9 @@ static const char usage_tail[] =
     "\n"
     "Exit status: 0 success; 1 the integration failed (rows so far are kept);\n"
     "2 bad input, including an output file that cannot be written; 3 a planned run\n"
-    "(track, feedforward) ended outside --goal-tol, with the reason.\n";
+    "(track, feedforward) ended outside --goal-tol, with the reason. --table: 0 when\n"
+    "every row reached its goal or ran to its end, else 2 if a row was bad, else 1\n"
+    "if one failed, else 3.\n";
 
 /* Appends s[0..k) to buf[n], as snprintf would: what does not fit is
  * counted in *len but left out. */
