@@ -27,6 +27,22 @@ cmp "$tmp/parallel.csv" "$tmp/serial.csv" || fail "GNU parallel's merged results
 manifest_ok "$tmp/parallel.csv"
 ok "GNU parallel, 2 jobs, 5 slices: merged results are the serial run's bytes"
 
+# A --results that is not a regular file is refused, not replaced.
+mkfifo "$tmp/pipe"
+if "$SWEEP" --table "$tmp/mc.csv" --results "$tmp/pipe" 2>"$tmp/err"; then fail "--results PIPE was taken"; fi
+[ -p "$tmp/pipe" ] && grep -q "^sweep: --results $tmp/pipe: not a regular file$" "$tmp/err" ||
+    fail "--results PIPE: $(cat "$tmp/err")"
+ok "--results naming a pipe: refused, the pipe left alone"
+
+# --sshloginfile: ":" is GNU parallel's name for this machine, so the login
+# file's path through scripts/sweep runs here, without an ssh server.
+printf '2/:\n' >"$tmp/logins"
+"$SWEEP" --engine parallel --sshloginfile "$tmp/logins" --slices 3 --wheelsim "$WS" --table "$tmp/mc.csv" \
+    --results "$tmp/logins.csv" -- --model "$SWEEP_MODEL" --no-timing || fail "scripts/sweep --sshloginfile failed"
+cmp "$tmp/logins.csv" "$tmp/serial.csv" || fail "--sshloginfile's merged results differ from the serial run's"
+grep -q -- "--sshloginfile $tmp/logins" "$tmp/logins.csv.manifest" || fail "the manifest names no --sshloginfile"
+ok "GNU parallel through --sshloginfile (this machine as ':'): the serial run's bytes"
+
 # Slurm: the daemons run as root (SlurmUser, SlurmdUser), munged as munge.
 for tool in munged slurmctld slurmd sbatch squeue; do
     command -v "$tool" >/dev/null || [ -x "/usr/sbin/$tool" ] ||

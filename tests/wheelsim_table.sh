@@ -107,6 +107,41 @@ check_reason 4 "rows.csv:5 (row 4): 2 cells, but the header has 4 columns"
 check_reason 5 "rows.csv:6 (row 5), column 'kx': -3: gains must be non-negative"
 ok "a value out of bounds, a word, a short row, a negative gain: bad rows, named; the others reached"
 
+# A spreadsheet's byte order mark before the header is no part of its name.
+printf '\357\273\277run,%s\nbom,%s\n' "$name" "$drawn" >"$tmp/bom.csv"
+# shellcheck disable=SC2086
+ws 0 $M --table "$tmp/bom.csv" --no-timing
+grep -q "^1,bom,$drawn,reached," "$tmp/out.csv" || fail "a table after a byte order mark: $(cat "$tmp/err" "$tmp/out.csv")"
+ok "a UTF-8 byte order mark before the header is skipped"
+
+# --mu is a row's refusal: status refused, exit 3.
+# shellcheck disable=SC2086
+ws 3 $M --table "$tmp/one.csv" --no-timing --mu 0.001
+grep -q ',refused,.*--mu 0.001: the run needs mu_req' "$tmp/out.csv" || fail "--mu 0.001: $(cat "$tmp/out.csv")"
+ok "a row that needs more friction than --mu is refused, exit 3"
+
+# --results cannot be opened: one line, exit 2, nothing written.
+# shellcheck disable=SC2086
+ws 2 $M --table "$tmp/one.csv" --results "$tmp/no/such/dir/r.csv"
+grep -q "^wheelsim: --results $tmp/no/such/dir/r.csv: cannot open" "$tmp/err" || fail "$(cat "$tmp/err")"
+
+# --results naming a pipe (or a device) writes into it: a rename over it
+# would replace it with a regular file.
+mkfifo "$tmp/pipe"
+cat "$tmp/pipe" >"$tmp/piped.csv" &
+reader=$!
+# shellcheck disable=SC2086
+ws 0 $M --table "$tmp/one.csv" --no-timing --results "$tmp/pipe"
+# The reader ends at the writer's close; one left waiting on a replaced pipe
+# is stopped.
+if [ ! -p "$tmp/pipe" ]; then
+    kill "$reader" 2>/dev/null || true
+    fail "--results PIPE: the pipe was replaced by a file"
+fi
+wait "$reader"
+cmp -s "$tmp/piped.csv" "$tmp/one_res.csv" || fail "--results PIPE: the pipe did not carry the results"
+ok "--results into a pipe writes through it and leaves it a pipe"
+
 # A row refused before its draws shows no draw, not the row before's.
 printf 'run,%s~uniform(%s,%s)\nfirst,\nlong,,\n' "$name" "$drawn" "$(awk -v d="$drawn" 'BEGIN { print d * 1.01 }')" >"$tmp/draw_bad.csv"
 # shellcheck disable=SC2086

@@ -135,14 +135,20 @@ static int worse(int a, int b)
     return rank[b] > rank[a] ? b : a;
 }
 
-/* The results' stream: stdout, or a temporary file beside --results that
- * is renamed over it when complete. */
+/* The results' stream: stdout; a temporary file beside --results, renamed
+ * over it when complete; or, when --results names something that exists and
+ * is not a regular file (a device, a pipe), that itself, which a rename
+ * would replace (tmp is then ""). */
 static FILE *results_open(const char *path, char *tmp, size_t n)
 {
+    struct stat sb;
     int fd;
     FILE *f;
+    tmp[0] = '\0';
     if (!path)
         return stdout;
+    if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode))
+        return fopen(path, "w");
     snprintf(tmp, n, "%s.XXXXXX", path);
     fd = mkstemp(tmp);
     if (fd < 0)
@@ -161,6 +167,8 @@ static int results_close(FILE *f, const char *path, const char *tmp, int failed)
     int bad = failed || fflush(f) == EOF || ferror(f);
     if (f == stdout)
         return bad ? -1 : 0;
+    if (!*tmp)
+        return fclose(f) == EOF || bad ? -1 : 0;
     bad = bad || fsync(fileno(f)) != 0;
     bad = fclose(f) == EOF || bad;
     /* mkstemp's file is 0600; results are as readable as any output. */

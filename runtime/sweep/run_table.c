@@ -244,6 +244,9 @@ int ws_table_read(ws_table *t, const char *path, const ws_model *m, ws_number_fn
     if (!t->text)
         return ws_message(err, errlen, "--table %s: cannot read: %s", path, strerror(errno));
     s = t->text;
+    /* A spreadsheet's UTF-8 byte order mark is not part of the first name. */
+    if (!strncmp(s, "\xEF\xBB\xBF", 3))
+        s += 3;
     while ((head = next_line(&s)) != NULL && blank(head))
         ;
     if (!head) {
