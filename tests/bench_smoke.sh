@@ -30,8 +30,9 @@ fail=0
 # 2 rhs (ops and ns against two SymPy variants), 3 simulation (two runs,
 # processes, integration and its first run), 4 scaling (time, rhs alone,
 # rhs ops, constraint_forces ops, ns),
-# 5 output (CSV and npy), 7 Python (the batch rhs).
-for want in "1 5" "2 4" "3 6" "4 5" "5 2" "7 1"; do
+# 5 output (CSV and npy), 6 sweeps (--table vs Simbody, parallel 2 vs 1),
+# 7 Python (the batch rhs).
+for want in "1 5" "2 4" "3 6" "4 5" "5 2" "6 2" "7 1"; do
     set -- $want
     got=$(grep -c "^| $1 |" "$tmp/table" || true)
     if [ "$got" -ne "$2" ]; then
@@ -52,9 +53,9 @@ fi
 grep -q "nproc [0-9]" "$tmp/table" || { echo "bench_smoke: the machine line lacks nproc"; fail=1; }
 # The results file holds the table printed.
 if ! grep -F -x -f "$tmp/table" "$tmp/results.md" >/dev/null || \
-   [ "$(grep -c '^| [1-7] |' "$tmp/results.md")" -ne 23 ]; then
+   [ "$(grep -c '^| [1-7] |' "$tmp/results.md")" -ne 25 ]; then
     echo "bench_smoke: $tmp/results.md does not hold the printed table"
     fail=1
 fi
-[ "$fail" -eq 0 ] && echo "bench_smoke: table complete (23 rows)"
+[ "$fail" -eq 0 ] && echo "bench_smoke: table complete (25 rows)"
 exit "$fail"

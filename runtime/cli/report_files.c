@@ -132,6 +132,10 @@ int ws_report_open(ws_report *r, const ws_options *o, const ws_model *m, const d
 /* The files' streams and headers, once check has opened them all. */
 static int open_streams(ws_report *r, const ws_options *o, const ws_model *m)
 {
+    /* A table's row without --trajectories writes no rows at all: printing
+     * them would cost more than the run. */
+    if (o->table_row && !o->out)
+        return EXIT_OK;
     if (r->out_f) {
         FILE *s = stream(r->out_f);
         if (!s)

@@ -1,6 +1,5 @@
-/* simulate.c: one wheelsim run in-process (see simulate.h). The steps are
- * those of wheelsim's main (runtime/cli/wheelsim.c), with the run's arrays
- * and the simulator's configuration set up as it sets them up. */
+/* simulate.c: one wheelsim run in-process (see simulate.h): wheelsim's own
+ * run (ws_run_one), observed for the summary's figures. */
 #include "simulate.h"
 
 #include <math.h>
@@ -9,57 +8,12 @@
 #include <string.h>
 
 #include "capture.h"
-#include "carve.h"
 #include "describe.h"
 #include "options.h"
 #include "plan.h"
 #include "report.h"
-#include "select.h"
 #include "sim.h"
-#include "summary.h"
-
-/* The model-sized arrays of a run, in one block. */
-typedef struct arrays {
-    double *mem, *p_ctrl, *p_plant, *torque, *limit, *init, *x0;
-} arrays;
-
-static int arrays_alloc(arrays *a, const ws_model *m)
-{
-    const size_t nx = (size_t)(m->nq + m->nnu), np = (size_t)m->nparam, nt = (size_t)m->ntau;
-    const ws_part parts[] = { { &a->p_ctrl, np }, { &a->p_plant, np }, { &a->torque, nt },
-                              { &a->limit, nt },  { &a->init, nx },    { &a->x0, nx } };
-    a->mem = ws_carve(parts, sizeof parts / sizeof parts[0]);
-    return a->mem ? 0 : -1;
-}
-
-static void configure(ws_sim_config *cfg, const ws_options *o, const ws_model *m, const arrays *a,
-                      const ws_selection *sel, ws_report *r)
-{
-    memset(cfg, 0, sizeof *cfg);
-    cfg->model = m;
-    cfg->p_plant = memcmp(a->p_plant, a->p_ctrl, sizeof(double) * (size_t)m->nparam) ? a->p_plant
-                                                                                      : a->p_ctrl;
-    cfg->torque = sel->law.torque;
-    cfg->torque_ctx = sel->law.ctx;
-    cfg->next_break = sel->law.next_break;
-    cfg->hold_between_breaks = sel->law.hold_between_breaks;
-    cfg->stepper = o->stepper;
-    cfg->rtol = o->rtol;
-    cfg->atol = o->atol;
-    cfg->duration = sel->duration;
-    cfg->dt_out = o->run.dt_out;
-    cfg->exact_output = o->exact_output;
-    cfg->control_rate = o->run.control_rate;
-    cfg->max_steps = o->max_steps;
-    cfg->x0 = a->x0;
-    cfg->torque_limit = o->torque_limit ? a->limit : NULL;
-    cfg->saturated_time = r->saturated;
-    cfg->row = ws_report_row;
-    cfg->step = ws_report_step;
-    cfg->probe = o->linearize ? ws_report_probe : NULL;
-    cfg->probe_time = o->linearize_t;
-    cfg->row_ctx = r;
-}
+#include "run_one.h"
 
 static size_t arrays_needed(const ws_model *m)
 {
@@ -113,17 +67,26 @@ static int model_index(const ws_model *m)
     return -1;
 }
 
-/* wheelsim's main from the parsed options on; the messages printed. */
-static int run(ws_options *o, ws_report *r, wdpy_summary *s, double v[], size_t nmax)
+/* What keep_figures fills, through the run's observer. */
+typedef struct keep {
+    wdpy_summary *s;
+    double *v;
+    const ws_options *o;
+} keep;
+
+static void observe(void *ctx, const ws_report *r, const ws_sim_stats *st)
 {
-    char err[1024];
-    arrays a = { NULL, NULL, NULL, NULL, NULL, NULL, NULL };
+    const keep *k = ctx;
+    keep_figures(k->s, k->v, r, k->o, st);
+}
+
+/* wheelsim's run from the parsed options on (ws_run_one); the messages printed. */
+static int run(ws_options *o, wdpy_summary *s, double v[], size_t nmax)
+{
     const ws_model *m = ws_model_named("--model", o->model);
-    ws_selection sel;
-    ws_sim_config cfg;
-    ws_sim_stats st;
-    double t0;
-    int status, code;
+    ws_run_result res;
+    keep k;
+    int code;
     if (!m)
         return EXIT_INPUT;
     s->model = model_index(m);
@@ -132,30 +95,18 @@ static int run(ws_options *o, ws_report *r, wdpy_summary *s, double v[], size_t 
                 "summary needs %zu\n", m->name, nmax, arrays_needed(m));
         return EXIT_INPUT;
     }
-    if (arrays_alloc(&a, m)) {
+    if (ws_run_result_alloc(&res, m)) {
         fprintf(stderr, "wheelsim: out of memory\n");
         return EXIT_INTEGRATION;
     }
-    memset(&sel, 0, sizeof sel);
-    if (ws_options_resolve(o, m, a.torque, a.limit, a.init, err, sizeof err) ||
-        ws_select(m, &o->run, a.p_ctrl, a.p_plant, a.x0, &sel, err, sizeof err)) {
-        fprintf(stderr, "wheelsim: %s\n", err);
-        code = EXIT_INPUT;
-        goto done;
-    }
-    code = ws_report_open(r, o, m, a.p_plant, &sel.law, sel.duration);
-    if (code != EXIT_OK)
-        goto done;
-    configure(&cfg, o, m, &a, &sel, r);
-    t0 = ws_wall_time();
-    status = ws_sim_run(&cfg, &st);
-    s->wall = ws_wall_time() - t0;
-    code = ws_summary(r, o, &sel, status, &st, s->wall);
-    keep_figures(s, v, r, o, &st);
-done:
-    code = ws_report_close(r, o, code);
-    ws_torque_law_free(&sel.law);
-    free(a.mem);
+    k.s = s;
+    k.v = v;
+    k.o = o;
+    res.observe = observe;
+    res.observe_ctx = &k;
+    code = ws_run_one(o, m, &res);
+    s->wall = res.wall;
+    ws_run_result_free(&res);
     return code;
 }
 
@@ -169,16 +120,14 @@ int wdpy_simulate(int argc, char **argv, wdpy_summary *s, double arrays[], size_
                   wdpy_output *printed)
 {
     ws_options *o = malloc(sizeof *o);
-    ws_report *r = calloc(1, sizeof *r);
     wdpy_capture c;
     char err[1024], head[256];
     memset(s, 0, sizeof *s);
     memset(printed, 0, sizeof *printed);
     s->model = -1;
     s->mu_wheel = -1;
-    if (!o || !r || wdpy_capture_begin(&c)) {
+    if (!o || wdpy_capture_begin(&c)) {
         free(o);
-        free(r);
         snprintf(printed->message, sizeof printed->message, "wheelsim: out of memory");
         return s->status = EXIT_INTEGRATION;
     }
@@ -189,7 +138,7 @@ int wdpy_simulate(int argc, char **argv, wdpy_summary *s, double arrays[], size_
         fprintf(stderr, "wheelsim: --help, --list-models and --describe run no simulation\n");
         s->status = EXIT_INPUT;
     } else {
-        s->status = run(o, r, s, arrays, nmax);
+        s->status = run(o, s, arrays, nmax);
     }
     wdpy_capture_end(&c);
     printed->err = c.err;
@@ -198,7 +147,6 @@ int wdpy_simulate(int argc, char **argv, wdpy_summary *s, double arrays[], size_
     if (s->status != EXIT_OK)
         wdpy_last_message(c.err, head, printed->message, sizeof printed->message);
     free(o);
-    free(r);
     return s->status;
 }
 
