@@ -19,6 +19,16 @@ void ackermann_params_default(ackermann_params *p)
     p->J_s = ACKERMANN_LIT(2.0);
 }
 
+void ackermann_derive_params(ackermann_params *p)
+{
+    const ackermann_real r = p->r;
+    const ackermann_real m_w = p->m_w;
+    const ackermann_real I_w = ACKERMANN_LIT(0.5)*r*r*m_w;  /* 0.5*m_w*r^2 */
+    const ackermann_real I_d = ACKERMANN_LIT(0.25)*r*r*m_w;  /* 0.25*m_w*r^2 */
+    p->I_w = I_w;
+    p->I_d = I_d;
+}
+
 void ackermann_constraint_matrix(const ackermann_real q[], const ackermann_params *p, ackermann_real A[])
 {
     const ackermann_real theta = q[2];

@@ -18,6 +18,16 @@ void bicycle_params_default(bicycle_params *p)
     p->J_s = BICYCLE_LIT(0.05);
 }
 
+void bicycle_derive_params(bicycle_params *p)
+{
+    const bicycle_real r = p->r;
+    const bicycle_real m_w = p->m_w;
+    const bicycle_real I_w = r*r*m_w;  /* m_w*r^2 */
+    const bicycle_real I_d = BICYCLE_LIT(0.5)*r*r*m_w;  /* 0.5*m_w*r^2 */
+    p->I_w = I_w;
+    p->I_d = I_d;
+}
+
 void bicycle_constraint_matrix(const bicycle_real q[], const bicycle_params *p, bicycle_real A[])
 {
     const bicycle_real theta = q[2];

@@ -96,6 +96,14 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void bicycle_params_default(bicycle_params *p);
 
+/* Recompute the derived fields of p from the others, in dependency order; call it
+ * after setting any field they read. bicycle_params_default stores each default
+ * rounded once from its exact value, so this agrees with it to rounding. Derived:
+ *   I_w = m_w*r^2
+ *   I_d = 0.5*m_w*r^2
+ */
+void bicycle_derive_params(bicycle_params *p);
+
 /* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
  * every wheel that has one.
  *   in:  q[BICYCLE_NQ] = [x, y, theta, delta, phi_rear, phi_front]

@@ -40,6 +40,15 @@ static void params_default(double v[])
     v[8] = p.J_s;
 }
 
+static void derive_params(double v[])
+{
+    bicycle_params p;
+    unpack(v, &p);
+    bicycle_derive_params(&p);
+    v[6] = p.I_w;
+    v[7] = p.I_d;
+}
+
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     (void)v;
@@ -260,6 +269,8 @@ static const char *const wheel_names[] = {"rear", "front"};
 static const int wheel_type[] = {WS_WHEEL_FIXED, WS_WHEEL_STEERABLE};
 static const int wheel_steer_q1[] = {0, 0};
 static const int wheel_steerable1[] = {0, 1};
+static const char *const param_expr[] = {"", "", "", "", "", "", "m_w*r^2", "0.5*m_w*r^2", ""};
+static const char *const param_from[] = {"", "", "", "", "", "", "r, m_w", "r, m_w", ""};
 
 const ws_model bicycle_model = {
     .name = "bicycle",
@@ -320,4 +331,7 @@ const ws_model bicycle_model = {
     .wheel_steer_q1 = wheel_steer_q1,
     .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
+    .param_expr = param_expr,
+    .param_from = param_from,
+    .derive_params = derive_params,
 };

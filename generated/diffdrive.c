@@ -23,6 +23,25 @@ void diffdrive_params_default(diffdrive_params *p)
     p->J_k = DIFFDRIVE_LIT(2.34375e-05);  /* 0.25*m_k*r_k^2 */
 }
 
+void diffdrive_derive_params(diffdrive_params *p)
+{
+    const diffdrive_real m_c = p->m_c;
+    const diffdrive_real r = p->r;
+    const diffdrive_real m_w = p->m_w;
+    const diffdrive_real r_k = p->r_k;
+    const diffdrive_real m_k = p->m_k;
+    const diffdrive_real I_c = m_c/DIFFDRIVE_LIT(48.0);  /* m_c*(0.4^2 + 0.3^2)/12 */
+    const diffdrive_real I_w = DIFFDRIVE_LIT(0.5)*r*r*m_w;  /* 0.5*m_w*r^2 */
+    const diffdrive_real I_d = DIFFDRIVE_LIT(0.25)*r*r*m_w;  /* 0.25*m_w*r^2 */
+    const diffdrive_real I_k = DIFFDRIVE_LIT(0.5)*r_k*r_k*m_k;  /* 0.5*m_k*r_k^2 */
+    const diffdrive_real J_k = DIFFDRIVE_LIT(0.25)*r_k*r_k*m_k;  /* 0.25*m_k*r_k^2 */
+    p->I_c = I_c;
+    p->I_w = I_w;
+    p->I_d = I_d;
+    p->I_k = I_k;
+    p->J_k = J_k;
+}
+
 void diffdrive_constraint_matrix(const diffdrive_real q[], const diffdrive_params *p, diffdrive_real A[])
 {
     const diffdrive_real theta = q[2];

@@ -102,6 +102,17 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void diffdrive_params_default(diffdrive_params *p);
 
+/* Recompute the derived fields of p from the others, in dependency order; call it
+ * after setting any field they read. diffdrive_params_default stores each default
+ * rounded once from its exact value, so this agrees with it to rounding. Derived:
+ *   I_c = m_c*(0.4^2 + 0.3^2)/12
+ *   I_w = 0.5*m_w*r^2
+ *   I_d = 0.25*m_w*r^2
+ *   I_k = 0.5*m_k*r_k^2
+ *   J_k = 0.25*m_k*r_k^2
+ */
+void diffdrive_derive_params(diffdrive_params *p);
+
 /* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
  * every wheel that has one.
  *   in:  q[DIFFDRIVE_NQ] = [x, y, theta, beta_front, beta_back, phi_right, phi_left, phi_front, phi_back]

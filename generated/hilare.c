@@ -17,6 +17,19 @@ void hilare_params_default(hilare_params *p)
     p->d = HILARE_LIT(0.1);
 }
 
+void hilare_derive_params(hilare_params *p)
+{
+    const hilare_real m_c = p->m_c;
+    const hilare_real m_w = p->m_w;
+    const hilare_real r = p->r;
+    const hilare_real I_c = HILARE_LIT(0.03125)*m_c;  /* 0.5*m_c*0.25^2 */
+    const hilare_real I_w = HILARE_LIT(0.5)*r*r*m_w;  /* 0.5*m_w*r^2 */
+    const hilare_real I_d = HILARE_LIT(0.25)*r*r*m_w;  /* 0.25*m_w*r^2 */
+    p->I_c = I_c;
+    p->I_w = I_w;
+    p->I_d = I_d;
+}
+
 void hilare_constraint_matrix(const hilare_real q[], const hilare_params *p, hilare_real A[])
 {
     const hilare_real theta = q[2];

@@ -97,6 +97,15 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void hilare_params_default(hilare_params *p);
 
+/* Recompute the derived fields of p from the others, in dependency order; call it
+ * after setting any field they read. hilare_params_default stores each default
+ * rounded once from its exact value, so this agrees with it to rounding. Derived:
+ *   I_c = 0.5*m_c*0.25^2
+ *   I_w = 0.5*m_w*r^2
+ *   I_d = 0.25*m_w*r^2
+ */
+void hilare_derive_params(hilare_params *p);
+
 /* Constraint matrix A(q) of A(q) qdot = 0 (paper eq. 11): the rolling row of every wheel, then the
  * no-slip row of every wheel that has one.
  *   in:  q[HILARE_NQ] = [x, y, theta, beta_castor, phi_right, phi_left, phi_castor]

@@ -38,6 +38,16 @@ static void params_default(double v[])
     v[7] = p.d;
 }
 
+static void derive_params(double v[])
+{
+    hilare_params p;
+    unpack(v, &p);
+    hilare_derive_params(&p);
+    v[1] = p.I_c;
+    v[3] = p.I_w;
+    v[4] = p.I_d;
+}
+
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double L = v[6];
@@ -278,6 +288,8 @@ static const char *const wheel_names[] = {"right", "left", "castor"};
 static const int wheel_type[] = {WS_WHEEL_FIXED, WS_WHEEL_FIXED, WS_WHEEL_CASTOR};
 static const int wheel_steer_q1[] = {0, 0, 4};
 static const int wheel_steerable1[] = {0, 0, 0};
+static const char *const param_expr[] = {"", "0.5*m_c*0.25^2", "", "0.5*m_w*r^2", "0.25*m_w*r^2", "", "", ""};
+static const char *const param_from[] = {"", "m_c", "", "m_w, r", "m_w, r", "", "", ""};
 
 const ws_model hilare_model = {
     .name = "hilare",
@@ -339,4 +351,7 @@ const ws_model hilare_model = {
     .wheel_steer_q1 = wheel_steer_q1,
     .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
+    .param_expr = param_expr,
+    .param_from = param_from,
+    .derive_params = derive_params,
 };

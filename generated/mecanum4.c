@@ -17,6 +17,19 @@ void mecanum4_params_default(mecanum4_params *p)
     p->I_d = MECANUM4_LIT(0.000375);  /* 0.25*m_w*r^2 */
 }
 
+void mecanum4_derive_params(mecanum4_params *p)
+{
+    const mecanum4_real m_c = p->m_c;
+    const mecanum4_real r = p->r;
+    const mecanum4_real m_w = p->m_w;
+    const mecanum4_real I_c = MECANUM4_LIT(41.0)*m_c/MECANUM4_LIT(1.2e+03);  /* m_c*(0.5^2 + 0.4^2)/12 */
+    const mecanum4_real I_w = MECANUM4_LIT(0.5)*r*r*m_w;  /* 0.5*m_w*r^2 */
+    const mecanum4_real I_d = MECANUM4_LIT(0.25)*r*r*m_w;  /* 0.25*m_w*r^2 */
+    p->I_c = I_c;
+    p->I_w = I_w;
+    p->I_d = I_d;
+}
+
 void mecanum4_constraint_matrix(const mecanum4_real q[], const mecanum4_params *p, mecanum4_real A[])
 {
     const mecanum4_real theta = q[2];

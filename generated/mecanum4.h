@@ -96,6 +96,15 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void mecanum4_params_default(mecanum4_params *p);
 
+/* Recompute the derived fields of p from the others, in dependency order; call it
+ * after setting any field they read. mecanum4_params_default stores each default
+ * rounded once from its exact value, so this agrees with it to rounding. Derived:
+ *   I_c = m_c*(0.5^2 + 0.4^2)/12
+ *   I_w = 0.5*m_w*r^2
+ *   I_d = 0.25*m_w*r^2
+ */
+void mecanum4_derive_params(mecanum4_params *p);
+
 /* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
  * every wheel that has one.
  *   in:  q[MECANUM4_NQ] = [x, y, theta, phi_front_left, phi_front_right, phi_rear_left, phi_rear_right]

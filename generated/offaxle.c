@@ -23,6 +23,25 @@ void offaxle_params_default(offaxle_params *p)
     p->J_k = OFFAXLE_LIT(2.34375e-05);  /* 0.25*m_k*r_k^2 */
 }
 
+void offaxle_derive_params(offaxle_params *p)
+{
+    const offaxle_real m_c = p->m_c;
+    const offaxle_real r = p->r;
+    const offaxle_real m_w = p->m_w;
+    const offaxle_real r_k = p->r_k;
+    const offaxle_real m_k = p->m_k;
+    const offaxle_real I_c = OFFAXLE_LIT(41.0)*m_c/OFFAXLE_LIT(1.2e+03);  /* m_c*(0.5^2 + 0.4^2)/12 */
+    const offaxle_real I_w = OFFAXLE_LIT(0.5)*r*r*m_w;  /* 0.5*m_w*r^2 */
+    const offaxle_real I_d = OFFAXLE_LIT(0.25)*r*r*m_w;  /* 0.25*m_w*r^2 */
+    const offaxle_real I_k = OFFAXLE_LIT(0.5)*r_k*r_k*m_k;  /* 0.5*m_k*r_k^2 */
+    const offaxle_real J_k = OFFAXLE_LIT(0.25)*r_k*r_k*m_k;  /* 0.25*m_k*r_k^2 */
+    p->I_c = I_c;
+    p->I_w = I_w;
+    p->I_d = I_d;
+    p->I_k = I_k;
+    p->J_k = J_k;
+}
+
 void offaxle_constraint_matrix(const offaxle_real q[], const offaxle_params *p, offaxle_real A[])
 {
     const offaxle_real theta = q[2];

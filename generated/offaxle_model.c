@@ -50,6 +50,18 @@ static void params_default(double v[])
     v[13] = p.J_k;
 }
 
+static void derive_params(double v[])
+{
+    offaxle_params p;
+    unpack(v, &p);
+    offaxle_derive_params(&p);
+    v[1] = p.I_c;
+    v[6] = p.I_w;
+    v[7] = p.I_d;
+    v[12] = p.I_k;
+    v[13] = p.J_k;
+}
+
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double d = v[3];
@@ -327,6 +339,8 @@ static const char *const wheel_names[] = {"right", "left", "front", "rear_right"
 static const int wheel_type[] = {WS_WHEEL_FIXED, WS_WHEEL_FIXED, WS_WHEEL_CASTOR, WS_WHEEL_CASTOR, WS_WHEEL_CASTOR};
 static const int wheel_steer_q1[] = {0, 0, 4, 5, 6};
 static const int wheel_steerable1[] = {0, 0, 0, 0, 0};
+static const char *const param_expr[] = {"", "m_c*(0.5^2 + 0.4^2)/12", "", "", "", "", "0.5*m_w*r^2", "0.25*m_w*r^2", "", "", "", "", "0.5*m_k*r_k^2", "0.25*m_k*r_k^2"};
+static const char *const param_from[] = {"", "m_c", "", "", "", "", "r, m_w", "r, m_w", "", "", "", "", "r_k, m_k", "r_k, m_k"};
 
 const ws_model offaxle_model = {
     .name = "offaxle",
@@ -388,4 +402,7 @@ const ws_model offaxle_model = {
     .wheel_steer_q1 = wheel_steer_q1,
     .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
+    .param_expr = param_expr,
+    .param_from = param_from,
+    .derive_params = derive_params,
 };

@@ -16,6 +16,19 @@ void omni3_params_default(omni3_params *p)
     p->I_d = OMNI3_LIT(0.00012);  /* 0.25*m_w*r^2 */
 }
 
+void omni3_derive_params(omni3_params *p)
+{
+    const omni3_real m_c = p->m_c;
+    const omni3_real r = p->r;
+    const omni3_real m_w = p->m_w;
+    const omni3_real I_c = m_c/OMNI3_LIT(5e+01);  /* 0.5*m_c*0.2^2 */
+    const omni3_real I_w = OMNI3_LIT(0.5)*r*r*m_w;  /* 0.5*m_w*r^2 */
+    const omni3_real I_d = OMNI3_LIT(0.25)*r*r*m_w;  /* 0.25*m_w*r^2 */
+    p->I_c = I_c;
+    p->I_w = I_w;
+    p->I_d = I_d;
+}
+
 void omni3_constraint_matrix(const omni3_real q[], const omni3_params *p, omni3_real A[])
 {
     const omni3_real theta = q[2];

@@ -95,6 +95,15 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void omni3_params_default(omni3_params *p);
 
+/* Recompute the derived fields of p from the others, in dependency order; call it
+ * after setting any field they read. omni3_params_default stores each default
+ * rounded once from its exact value, so this agrees with it to rounding. Derived:
+ *   I_c = 0.5*m_c*0.2^2
+ *   I_w = 0.5*m_w*r^2
+ *   I_d = 0.25*m_w*r^2
+ */
+void omni3_derive_params(omni3_params *p);
+
 /* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
  * every wheel that has one.
  *   in:  q[OMNI3_NQ] = [x, y, theta, phi_w1, phi_w2, phi_w3]

@@ -36,6 +36,16 @@ static void params_default(double v[])
     v[6] = p.I_d;
 }
 
+static void derive_params(double v[])
+{
+    omni3_params p;
+    unpack(v, &p);
+    omni3_derive_params(&p);
+    v[1] = p.I_c;
+    v[5] = p.I_w;
+    v[6] = p.I_d;
+}
+
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     (void)v;
@@ -277,6 +287,8 @@ static const char *const wheel_names[] = {"w1", "w2", "w3"};
 static const int wheel_type[] = {WS_WHEEL_SWEDISH, WS_WHEEL_SWEDISH, WS_WHEEL_SWEDISH};
 static const int wheel_steer_q1[] = {0, 0, 0};
 static const int wheel_steerable1[] = {0, 0, 0};
+static const char *const param_expr[] = {"", "0.5*m_c*0.2^2", "", "", "", "0.5*m_w*r^2", "0.25*m_w*r^2"};
+static const char *const param_from[] = {"", "m_c", "", "", "", "r, m_w", "r, m_w"};
 
 const ws_model omni3_model = {
     .name = "omni3",
@@ -338,4 +350,7 @@ const ws_model omni3_model = {
     .wheel_steer_q1 = wheel_steer_q1,
     .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
+    .param_expr = param_expr,
+    .param_from = param_from,
+    .derive_params = derive_params,
 };

@@ -23,6 +23,25 @@ void p3dx_params_default(p3dx_params *p)
     p->J_k = P3DX_LIT(7.03125e-05);  /* 0.25*m_k*r_k^2 */
 }
 
+void p3dx_derive_params(p3dx_params *p)
+{
+    const p3dx_real m_c = p->m_c;
+    const p3dx_real r = p->r;
+    const p3dx_real m_w = p->m_w;
+    const p3dx_real r_k = p->r_k;
+    const p3dx_real m_k = p->m_k;
+    const p3dx_real I_c = P3DX_LIT(3469.0)*m_c/P3DX_LIT(1.2e+05);  /* m_c*(0.45^2 + 0.38^2)/12 */
+    const p3dx_real I_w = P3DX_LIT(0.5)*r*r*m_w;  /* 0.5*m_w*r^2 */
+    const p3dx_real I_d = P3DX_LIT(0.25)*r*r*m_w;  /* 0.25*m_w*r^2 */
+    const p3dx_real I_k = P3DX_LIT(0.5)*r_k*r_k*m_k;  /* 0.5*m_k*r_k^2 */
+    const p3dx_real J_k = P3DX_LIT(0.25)*r_k*r_k*m_k;  /* 0.25*m_k*r_k^2 */
+    p->I_c = I_c;
+    p->I_w = I_w;
+    p->I_d = I_d;
+    p->I_k = I_k;
+    p->J_k = J_k;
+}
+
 void p3dx_constraint_matrix(const p3dx_real q[], const p3dx_params *p, p3dx_real A[])
 {
     const p3dx_real theta = q[2];

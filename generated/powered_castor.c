@@ -17,6 +17,19 @@ void powered_castor_params_default(powered_castor_params *p)
     p->I_d = POWERED_CASTOR_LIT(0.0009375000000000001);  /* 0.25*m_w*r^2 */
 }
 
+void powered_castor_derive_params(powered_castor_params *p)
+{
+    const powered_castor_real m_c = p->m_c;
+    const powered_castor_real r = p->r;
+    const powered_castor_real m_w = p->m_w;
+    const powered_castor_real I_c = POWERED_CASTOR_LIT(0.03125)*m_c;  /* 0.5*m_c*0.25^2 */
+    const powered_castor_real I_w = POWERED_CASTOR_LIT(0.5)*r*r*m_w;  /* 0.5*m_w*r^2 */
+    const powered_castor_real I_d = POWERED_CASTOR_LIT(0.25)*r*r*m_w;  /* 0.25*m_w*r^2 */
+    p->I_c = I_c;
+    p->I_w = I_w;
+    p->I_d = I_d;
+}
+
 void powered_castor_constraint_matrix(const powered_castor_real q[], const powered_castor_params *p, powered_castor_real A[])
 {
     const powered_castor_real theta = q[2];

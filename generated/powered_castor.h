@@ -96,6 +96,15 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void powered_castor_params_default(powered_castor_params *p);
 
+/* Recompute the derived fields of p from the others, in dependency order; call it
+ * after setting any field they read. powered_castor_params_default stores each default
+ * rounded once from its exact value, so this agrees with it to rounding. Derived:
+ *   I_c = 0.5*m_c*0.25^2
+ *   I_w = 0.5*m_w*r^2
+ *   I_d = 0.25*m_w*r^2
+ */
+void powered_castor_derive_params(powered_castor_params *p);
+
 /* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
  * every wheel that has one.
  *   in:  q[POWERED_CASTOR_NQ] = [x, y, theta, beta_c1, beta_c2, beta_c3, phi_c1, phi_c2, phi_c3]

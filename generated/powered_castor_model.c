@@ -38,6 +38,16 @@ static void params_default(double v[])
     v[7] = p.I_d;
 }
 
+static void derive_params(double v[])
+{
+    powered_castor_params p;
+    unpack(v, &p);
+    powered_castor_derive_params(&p);
+    v[1] = p.I_c;
+    v[6] = p.I_w;
+    v[7] = p.I_d;
+}
+
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double L = v[2];
@@ -280,6 +290,8 @@ static const char *const wheel_names[] = {"c1", "c2", "c3"};
 static const int wheel_type[] = {WS_WHEEL_CASTOR, WS_WHEEL_CASTOR, WS_WHEEL_CASTOR};
 static const int wheel_steer_q1[] = {4, 5, 6};
 static const int wheel_steerable1[] = {0, 0, 0};
+static const char *const param_expr[] = {"", "0.5*m_c*0.25^2", "", "", "", "", "0.5*m_w*r^2", "0.25*m_w*r^2"};
+static const char *const param_from[] = {"", "m_c", "", "", "", "", "r, m_w", "r, m_w"};
 
 const ws_model powered_castor_model = {
     .name = "powered_castor",
@@ -341,4 +353,7 @@ const ws_model powered_castor_model = {
     .wheel_steer_q1 = wheel_steer_q1,
     .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
+    .param_expr = param_expr,
+    .param_from = param_from,
+    .derive_params = derive_params,
 };

@@ -24,6 +24,22 @@ void swerve_params_default(swerve_params *p)
     p->J_k = SWERVE_LIT(8e-05);  /* 0.25*m_k*r_k^2 */
 }
 
+void swerve_derive_params(swerve_params *p)
+{
+    const swerve_real r = p->r;
+    const swerve_real m_w = p->m_w;
+    const swerve_real r_k = p->r_k;
+    const swerve_real m_k = p->m_k;
+    const swerve_real I_w = SWERVE_LIT(0.5)*r*r*m_w;  /* 0.5*m_w*r^2 */
+    const swerve_real I_d = SWERVE_LIT(0.25)*r*r*m_w;  /* 0.25*m_w*r^2 */
+    const swerve_real I_k = SWERVE_LIT(0.5)*r_k*r_k*m_k;  /* 0.5*m_k*r_k^2 */
+    const swerve_real J_k = SWERVE_LIT(0.25)*r_k*r_k*m_k;  /* 0.25*m_k*r_k^2 */
+    p->I_w = I_w;
+    p->I_d = I_d;
+    p->I_k = I_k;
+    p->J_k = J_k;
+}
+
 void swerve_constraint_matrix(const swerve_real q[], const swerve_params *p, swerve_real A[])
 {
     const swerve_real theta = q[2];

@@ -52,6 +52,17 @@ static void params_default(double v[])
     v[14] = p.J_k;
 }
 
+static void derive_params(double v[])
+{
+    swerve_params p;
+    unpack(v, &p);
+    swerve_derive_params(&p);
+    v[7] = p.I_w;
+    v[8] = p.I_d;
+    v[13] = p.I_k;
+    v[14] = p.J_k;
+}
+
 static void castor_trail(const double v[], const double twist[], double beta[])
 {
     const double W = v[4];
@@ -301,6 +312,8 @@ static const char *const wheel_names[] = {"front", "rear", "castor"};
 static const int wheel_type[] = {WS_WHEEL_STEERABLE, WS_WHEEL_STEERABLE, WS_WHEEL_CASTOR};
 static const int wheel_steer_q1[] = {0, 0, 4};
 static const int wheel_steerable1[] = {1, 2, 0};
+static const char *const param_expr[] = {"", "", "", "", "", "", "", "0.5*m_w*r^2", "0.25*m_w*r^2", "", "", "", "", "0.5*m_k*r_k^2", "0.25*m_k*r_k^2"};
+static const char *const param_from[] = {"", "", "", "", "", "", "", "r, m_w", "r, m_w", "", "", "", "", "r_k, m_k", "r_k, m_k"};
 
 const ws_model swerve_model = {
     .name = "swerve",
@@ -362,4 +375,7 @@ const ws_model swerve_model = {
     .wheel_steer_q1 = wheel_steer_q1,
     .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
+    .param_expr = param_expr,
+    .param_from = param_from,
+    .derive_params = derive_params,
 };

@@ -24,6 +24,22 @@ void tricycle_powered_params_default(tricycle_powered_params *p)
     p->J_k = TRICYCLE_POWERED_LIT(0.00025000000000000006);  /* 0.25*m_k*r_k^2 */
 }
 
+void tricycle_powered_derive_params(tricycle_powered_params *p)
+{
+    const tricycle_powered_real r = p->r;
+    const tricycle_powered_real m_w = p->m_w;
+    const tricycle_powered_real r_k = p->r_k;
+    const tricycle_powered_real m_k = p->m_k;
+    const tricycle_powered_real I_w = TRICYCLE_POWERED_LIT(0.5)*r*r*m_w;  /* 0.5*m_w*r^2 */
+    const tricycle_powered_real I_d = TRICYCLE_POWERED_LIT(0.25)*r*r*m_w;  /* 0.25*m_w*r^2 */
+    const tricycle_powered_real I_k = TRICYCLE_POWERED_LIT(0.5)*r_k*r_k*m_k;  /* 0.5*m_k*r_k^2 */
+    const tricycle_powered_real J_k = TRICYCLE_POWERED_LIT(0.25)*r_k*r_k*m_k;  /* 0.25*m_k*r_k^2 */
+    p->I_w = I_w;
+    p->I_d = I_d;
+    p->I_k = I_k;
+    p->J_k = J_k;
+}
+
 void tricycle_powered_constraint_matrix(const tricycle_powered_real q[], const tricycle_powered_params *p, tricycle_powered_real A[])
 {
     const tricycle_powered_real theta = q[2];

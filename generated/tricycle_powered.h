@@ -103,6 +103,16 @@ extern "C" {
 /* Fill p with the model file's default parameter values. */
 void tricycle_powered_params_default(tricycle_powered_params *p);
 
+/* Recompute the derived fields of p from the others, in dependency order; call it
+ * after setting any field they read. tricycle_powered_params_default stores each default
+ * rounded once from its exact value, so this agrees with it to rounding. Derived:
+ *   I_w = 0.5*m_w*r^2
+ *   I_d = 0.25*m_w*r^2
+ *   I_k = 0.5*m_k*r_k^2
+ *   J_k = 0.25*m_k*r_k^2
+ */
+void tricycle_powered_derive_params(tricycle_powered_params *p);
+
 /* Constraint matrix A(q) of A(q) qdot = 0: the rolling row of every wheel, then the no-slip row of
  * every wheel that has one.
  *   in:  q[TRICYCLE_POWERED_NQ] = [x, y, theta, beta_left, beta_right, delta, phi_front, phi_left, phi_right]

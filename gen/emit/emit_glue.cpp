@@ -21,6 +21,11 @@ void unpack_and_defaults(std::ostringstream &g, const Model &m)
     g << "static void params_default(double v[])\n{\n    " << n << "_params p;\n    " << n << "_params_default(&p);\n";
     for (size_t i = 0; i < m.params.size(); ++i) g << "    v[" << i << "] = p." << m.params[i].name << ";\n";
     g << "}\n\n";
+    if (m.derive_order.empty()) return;
+    g << "static void derive_params(double v[])\n{\n    " << n << "_params p;\n    unpack(v, &p);\n    " << n
+      << "_derive_params(&p);\n";
+    for (size_t k : m.derive_order) g << "    v[" << k << "] = p." << m.params[k].name << ";\n";
+    g << "}\n\n";
 }
 
 // A static function of the flat parameter vector v that sets out[i] to
@@ -93,6 +98,48 @@ void ints(std::ostringstream &g, const std::string &var, const std::vector<T> &i
     g << "};\n";
 }
 
+bool has_limits(const Model &m)
+{
+    for (auto &s : m.steering)
+        if (s.limit > 0) return true;
+    for (auto &w : m.wheels)
+        if (w.type == WheelType::Castor && w.beta_lo <= w.beta_hi) return true;
+    return false;
+}
+
+void doubles(std::ostringstream &g, const std::string &var, const std::vector<double> &items)
+{
+    g << "static const double " << var << "[] = {";
+    for (size_t i = 0; i < items.size(); ++i) g << (i ? ", " : "") << shortest_decimal(items[i]);
+    if (items.empty()) g << "0";
+    g << "};\n";
+}
+
+// Tables only some models have: a model without derived parameters or limits
+// leaves their descriptor fields NULL, and its glue is what it was.
+void optional_tables(std::ostringstream &g, const Model &m)
+{
+    if (!m.derive_order.empty()) {
+        std::vector<std::string> expr, from;
+        for (auto &p : m.params) {
+            expr.push_back(p.derived() ? c_string_body(p.text) : "");
+            from.push_back(p.derived() ? join(p.from, ", ") : "");
+        }
+        strings(g, "param_expr", expr);
+        strings(g, "param_from", from);
+    }
+    if (!has_limits(m)) return;
+    std::vector<double> limit, range;
+    for (auto &s : m.steering) limit.push_back(s.limit);
+    for (auto &w : m.wheels)
+        if (w.type == WheelType::Castor) {
+            range.push_back(w.beta_lo);
+            range.push_back(w.beta_hi);
+        }
+    doubles(g, "steer_limit", limit);
+    doubles(g, "castor_range", range);
+}
+
 void tables(std::ostringstream &g, const Model &m, const Mechanics &k, const GlueSpec &spec)
 {
     std::vector<std::string> nun, taun, pn, pu, pd, cw, ct, wn;
@@ -130,6 +177,7 @@ void tables(std::ostringstream &g, const Model &m, const Mechanics &k, const Glu
     ints(g, "wheel_type", spec.wheel_type);
     ints(g, "wheel_steer_q1", spec.wheel_steer_q1);
     ints(g, "wheel_steerable1", spec.wheel_steerable1);
+    optional_tables(g, m);
 }
 
 void descriptor(std::ostringstream &g, const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs,
@@ -152,6 +200,10 @@ void descriptor(std::ostringstream &g, const Model &m, const Mechanics &k, const
     for (auto &f : fs) g << "    ." << f.name << " = " << f.name << ",\n";
     for (const char *field : {"wheel_names", "wheel_type", "wheel_steer_q1", "wheel_steerable1", "wheel_geometry"})
         g << "    ." << field << " = " << field << ",\n";
+    if (!m.derive_order.empty())
+        for (const char *field : {"param_expr", "param_from", "derive_params"}) g << "    ." << field << " = " << field << ",\n";
+    if (has_limits(m))
+        for (const char *field : {"steer_limit", "castor_range"}) g << "    ." << field << " = " << field << ",\n";
     g << "};\n";
 }
 

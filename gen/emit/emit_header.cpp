@@ -121,6 +121,17 @@ void declarations(std::ostringstream &h, const Model &m, const std::vector<Funct
     }
 }
 
+// The derived parameters' function, with each field's definition.
+void derive_doc(std::ostringstream &h, const Model &m)
+{
+    const std::string &n = m.name;
+    h << "/* Recompute the derived fields of p from the others, in dependency order; call it\n"
+      << " * after setting any field they read. " << n << "_params_default stores each default\n"
+      << " * rounded once from its exact value, so this agrees with it to rounding. Derived:\n";
+    for (size_t k : m.derive_order) h << " *   " << m.params[k].name << " = " << c_comment_text(m.params[k].text) << "\n";
+    h << " */\nvoid " << n << "_derive_params(" << n << "_params *p);\n\n";
+}
+
 }  // namespace
 
 std::string header(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs, const Variant &v)
@@ -145,6 +156,7 @@ std::string header(const Model &m, const Mechanics &k, const std::vector<Functio
     if (v.params) {
         h << "/* Fill p with the model file's default parameter values. */\n";
         h << "void " << n << "_params_default(" << n << "_params *p);\n\n";
+        if (!m.derive_order.empty()) derive_doc(h, m);
     }
     declarations(h, m, fs, v, P);
     h << "#ifdef __cplusplus\n}\n#endif\n\n#endif\n";

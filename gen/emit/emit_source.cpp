@@ -181,6 +181,27 @@ std::string BodyPrinter::print(OpCount &ops)
     return os_.str();
 }
 
+// The derived fields from the base ones: every parameter read into a local,
+// the derived ones computed in dependency order, then stored.
+void derive_params(std::ostringstream &s, const Model &m, const CPrinter &pr)
+{
+    const std::string real = m.name + "_real";
+    s << "\nvoid " << m.name << "_derive_params(" << m.name << "_params *p)\n{\n";
+    std::set<std::string> used;
+    SymbolNames collect(used);
+    for (size_t k : m.derive_order) collect(m.params[k].definition);
+    for (auto &p : m.params)
+        if (used.count(p.name) && !p.derived()) s << "    const " << real << " " << p.name << " = p->" << p.name << ";\n";
+    for (size_t k : m.derive_order) {
+        OpCount ignored;
+        const Parameter &p = m.params[k];
+        s << "    const " << real << " " << p.name << " = " << pr.print(p.definition, ignored) << ";  /* "
+          << c_comment_text(p.text) << " */\n";
+    }
+    for (size_t k : m.derive_order) s << "    p->" << m.params[k].name << " = " << m.params[k].name << ";\n";
+    s << "}\n";
+}
+
 }  // namespace
 
 std::string source(const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs, const Variant &v,
@@ -199,6 +220,7 @@ std::string source(const Model &m, const Mechanics &k, const std::vector<Functio
             s << "\n";
         }
         s << "}\n";
+        if (!m.derive_order.empty()) derive_params(s, m, pr);
     }
     try {
         for (auto &f : fs) {

@@ -15,6 +15,10 @@ struct Parameter {
     std::string text;       // the definition as written in the model file
     double value = 0;       // the default evaluated in dependency order
     long line = 0;
+    // The parameters its definition reads, in file order: a derived parameter
+    // (non-empty) is recomputed from them whenever one of them changes.
+    std::vector<std::string> from;
+    bool derived() const { return !from.empty(); }
 };
 
 // Campion's wheel types: fixed, centred orientable (steerable), off-centred
@@ -34,6 +38,8 @@ struct Wheel {
     GiNaC::ex radius, mass, spin_inertia, yaw_inertia;
     bool driven = false;
     bool steer_driven = false;  // castors: a motor turns beta
+    // Castors: the range [lo, hi] of beta, rad, that the fork reaches; lo > hi: none.
+    double beta_lo = 1, beta_hi = 0;
     long line = 0;
 };
 
@@ -44,6 +50,7 @@ struct Steering {
     GiNaC::symbol sym;   // the coordinate in q and in the wheels' beta
     GiNaC::ex inertia;   // about the vertical axis, turning at theta dot + sigma dot
     bool driven = false;
+    double limit = 0;    // the largest |sigma| the mechanism reaches, rad; 0: none
     long line = 0;
 };
 
@@ -77,6 +84,7 @@ struct Model {
     long name_line = 0;   // line of `name` in the model file
     std::string source;   // the model file, as given on the command line
     std::vector<Parameter> params;  // in file order: the params struct's fields
+    std::vector<size_t> derive_order;  // the derived parameters, each after those it reads
     GiNaC::ex platform_mass, platform_inertia, com_x, com_y;
     // Height of the whole robot's mass centre above the ground (0: no load
     // transfer) and the gravitational acceleration; they enter only the

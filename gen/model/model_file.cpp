@@ -155,11 +155,13 @@ void read_parameters(Reader &rd, const toml::table &t, Model &m)
             if (p.definition.has(q.sym)) {
                 visit(index[q.name]);
                 values[q.sym] = q.value;
+                p.from.push_back(q.name);
             }
         path.pop_back();
         std::string where = at_line(rd.file, p.line);
         p.value = evaluate_number(p.definition.subs(values), where + ": parameter '" + p.name + "'");
         check_magnitude(p.value, where, "parameter '" + p.name + "'");
+        if (p.derived()) m.derive_order.push_back(k);
         state[k] = 2;
     };
     for (size_t k = 0; k < m.params.size(); ++k) visit(k);
@@ -247,10 +249,18 @@ void refuse_key(const Reader &rd, const toml::table &t, const char *key, const s
     if (const toml::node *n = t.get(key)) throw gen_error(rd.where(*n), owner + " " + why);
 }
 
+// An angle in rad at the defaults, within (-pi, pi]: a limit is a number of the mechanism.
+double angle_of(const Reader &rd, const Model &m, const toml::node &n, const std::string &what)
+{
+    double v = evaluate_number(rd.expression(n, what).subs(m.defaults()), rd.where(n) + ": " + what);
+    if (!(std::fabs(v) <= M_PI)) throw gen_error(rd.where(n), what + " = " + shortest_decimal(v) + " rad is beyond pi");
+    return v;
+}
+
 void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
 {
     rd.only_keys(t, {"name", "type", "alpha", "l", "beta", "gamma", "offset", "radius", "mass", "spin_inertia",
-                     "yaw_inertia", "driven", "steer_driven"},
+                     "yaw_inertia", "driven", "steer_driven", "range"},
                  "[[wheel]]");
     Wheel w;
     w.line = line;
@@ -272,6 +282,7 @@ void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
     w.alpha = checked(rd, m, t, "alpha", owner, line, Sign::Any);
     w.l = checked(rd, m, t, "l", owner, line, Sign::NonNegative);
     if (w.type != WheelType::Castor) {
+        refuse_key(rd, t, "range", owner, "is " + type + ": only a castor's beta has a 'range'");
         refuse_key(rd, t, "offset", owner, "is " + type + ": it takes 'beta', not 'offset'");
         refuse_key(rd, t, "steer_driven", owner, "is " + type + ": only a castor has a steering motor of its own");
     }
@@ -280,6 +291,13 @@ void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
         refuse_key(rd, t, "beta", owner, "is a castor: its beta is a coordinate, give 'offset'");
         w.offset = checked(rd, m, t, "offset", owner, line, Sign::Positive);
         w.steer_driven = flag(rd, t, "steer_driven", owner, line, false);
+        if (const toml::node *n = t.get("range")) {
+            const toml::array *a = n->as_array();
+            if (!a || a->size() != 2) throw gen_error(rd.where(*n), owner + " range must be an array [lo, hi] of beta");
+            w.beta_lo = angle_of(rd, m, *a->get(0), owner + " range lo");
+            w.beta_hi = angle_of(rd, m, *a->get(1), owner + " range hi");
+            if (!(w.beta_lo < w.beta_hi)) throw gen_error(rd.where(*n), owner + " range [lo, hi] needs lo < hi");
+        }
     } else if (w.type == WheelType::Steerable) {
         w.beta = steering_expression(rd, m, rd.need(t, "beta", owner, line), owner + " beta");
         bool steered = false;
@@ -307,7 +325,7 @@ void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
 
 void read_steering(const Reader &rd, const toml::table &t, long line, Model &m)
 {
-    rd.only_keys(t, {"name", "inertia", "driven", "doc", "unit"}, "[[steering]]");
+    rd.only_keys(t, {"name", "inertia", "driven", "doc", "unit", "limit"}, "[[steering]]");
     Steering s;
     s.line = line;
     s.name = rd.text(rd.need(t, "name", "steering coordinate", line), "steering name");
@@ -316,6 +334,9 @@ void read_steering(const Reader &rd, const toml::table &t, long line, Model &m)
     s.sym = symbol(s.name);
     s.inertia = t.get("inertia") ? checked(rd, m, t, "inertia", owner, line, Sign::NonNegative) : ex(0);
     s.driven = flag(rd, t, "driven", owner, line, true);
+    if (const toml::node *n = t.get("limit"))
+        if (!((s.limit = angle_of(rd, m, *n, owner + " limit")) > 0))
+            throw gen_error(rd.where(*n), owner + " limit must be positive (the largest |" + s.name + "|)");
     if (const toml::node *n = t.get("doc")) s.doc = rd.text(*n, owner + " doc");
     if (const toml::node *n = t.get("unit")) s.unit = rd.text(*n, owner + " unit");
     m.steering.push_back(s);

@@ -35,12 +35,14 @@ void ws_describe(FILE *f, const ws_model *m)
     int i;
     fprintf(f, "model %s (from %s): Campion class (%d,%d), %d velocities in nu, %d constraint rows\n",
             m->name, m->source, m->mobility_degree, m->steer_degree, m->nnu, m->nc);
-    fprintf(f, "parameters (--param NAME=VALUE; each sets that one field only):\n");
+    fprintf(f, "parameters (--param NAME=VALUE sets a base one; the derived ones follow it):\n");
     if (p)
         m->params_default(p);
-    for (i = 0; i < m->nparam; i++)
-        fprintf(f, "  %-12s %-14.10g %-10s %s\n", m->param_names[i], p ? p[i] : NAN,
-                m->param_units[i], m->param_docs[i]);
+    for (i = 0; i < m->nparam; i++) {
+        const char *expr = m->param_expr ? m->param_expr[i] : "";
+        fprintf(f, "  %-12s %-14.10g %-10s %s [%s%s]\n", m->param_names[i], p ? p[i] : NAN,
+                m->param_units[i], m->param_docs[i], expr[0] ? "derived = " : "base", expr);
+    }
     fprintf(f, "state x = [q; nu] (--init, %d values):", m->nq + m->nnu);
     for (i = 0; i < m->nq; i++)
         fprintf(f, " %s", m->q_names[i]);

@@ -246,6 +246,10 @@ static int resolve_settings(ws_select_request *rq, const ws_model *m, char *err,
                 snprintf(err + used, errlen - used, ")");
             return -1;
         }
+        if (m->param_expr && m->param_expr[s->index][0])
+            return ws_message(err, errlen, "%s %s: %s is derived from %s (%s = %s); set those instead",
+                              s->option, s->text, m->param_names[s->index], m->param_from[s->index],
+                              m->param_names[s->index], m->param_expr[s->index]);
         if (ws_parse_number(eq + 1, eq + 1 + strlen(eq + 1), &s->value))
             return ws_message(err, errlen, "%s %s: '%s' is not a finite number", s->option, s->text, eq + 1);
     }

@@ -56,6 +56,10 @@ int ws_start_params(const ws_model *m, const ws_param_setting set[], int nset, d
         p_plant[set[i].index] = set[i].value;
         if (!set[i].plant_only)
             p_ctrl[set[i].index] = set[i].value;
+        if (m->derive_params) {
+            m->derive_params(p_plant);
+            m->derive_params(p_ctrl);
+        }
         snprintf(what, sizeof what, "%s %s", set[i].option, set[i].text);
         if (within_bounds(m, p_plant, what, err, errlen) ||
             within_bounds(m, p_ctrl, what, err, errlen))

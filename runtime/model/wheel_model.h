@@ -53,6 +53,19 @@ typedef struct ws_model {
 
     /* Model defaults, p[nparam]. */
     void (*params_default)(double p[]);
+    /* Derived parameters, whose model-file value is an expression of others:
+     * param_expr[k] is that expression and param_from[k] the parameters it
+     * reads ("m_b, m_p"), both "" for a base parameter; derive_params(p)
+     * recomputes every derived entry of p from the others. All three are NULL
+     * in a model without derived parameters. */
+    const char *const *param_expr;
+    const char *const *param_from;
+    void (*derive_params)(double p[]);
+    /* Steering limits, NULL in a model without any: steer_limit[nsteer] is
+     * the largest |sigma| of each steering coordinate (0: none), and
+     * castor_range[2 * ncastor] each castor's [lo, hi] of beta (lo > hi: none). */
+    const double *steer_limit;
+    const double *castor_range;
     /* Steering angle of each castor when it trails behind its axis while the
      * platform moves with the body twist (v_x, v_y, omega): beta[ncastor]. */
     void (*castor_trail)(const double p[], const double twist[3], double beta[]);
