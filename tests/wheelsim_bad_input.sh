@@ -34,9 +34,9 @@ no parameter 'm'|--plant-param m=1
 'abc' is not a finite number|--param m_c=abc
 'nan' is not a finite number|--param m_c=nan
 'inf' is not a finite number|--param m_c=inf
-'-inf' is not a finite number|--plant-param I_c=-inf
+'-inf' is not a finite number|--plant-param m_w=-inf
 '1e999' is not a finite number|--param m_c=1e999
-'' is not a finite number|--plant-param I_c=
+'' is not a finite number|--plant-param m_w=
 --param m_c: expected NAME=VALUE|--param m_c
 --tf 0: must be positive|--tf 0
 --tf -4: must be positive|--tf -4

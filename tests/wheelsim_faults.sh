@@ -29,7 +29,7 @@ expect_failure() {
 }
 
 # NaN and infinite parameters are bad input, for plant and controller alike.
-for bad in "--param m_c=nan" "--plant-param I_c=nan" "--param r=inf" "--param L=-inf" "--param d=1e999"; do
+for bad in "--param m_c=nan" "--plant-param m_w=nan" "--param r=inf" "--param L=-inf" "--param d=1e999"; do
     # shellcheck disable=SC2086
     ws 2 $bad
     [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "not a finite number" "$tmp/err" || fail "$bad: $(cat "$tmp/err")"
@@ -39,7 +39,7 @@ ok "NaN and infinite --param values: exit 2, one line"
 # Beyond 1e12 no parameter is a physical quantity in SI units, and wheelgen
 # refuses such a model file: wheelsim refuses the same values from --param,
 # as bad input naming the parameter, before any integration.
-for bad in "--param m_c=1e150" "--plant-param I_c=1e200" "--param r=1e300"; do
+for bad in "--param m_c=1e150" "--plant-param m_w=1e200" "--param r=1e300"; do
     # shellcheck disable=SC2086
     ws 2 $bad
     name=${bad#* }; name=${name%%=*}
@@ -48,16 +48,16 @@ done
 ok "absurd --param values: exit 2, naming the parameter"
 
 # At the largest accepted size the run is physics like any other: a
-# platform of 1e12 kg follows the same plan under torques 1e12/94 times
-# larger.
-ws 0 --param m_c=1e12 --param I_c=1e12
+# platform of 1e12 kg (its yaw inertia I_c derived from it) follows the same
+# plan under torques 1e12/94 times larger.
+ws 0 --param m_c=1e12
 set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
-lt "$1" 1e-6 && lt "$2" 1e-6 || fail "m_c = I_c = 1e12: final error $1 m, $2 rad"
+lt "$1" 1e-6 && lt "$2" 1e-6 || fail "m_c = 1e12: final error $1 m, $2 rad"
 tau=$(awk -F, -v c="$(col "$tmp/out.csv" tau_right)" 'NR > 1 { a = $c < 0 ? -$c : $c; if (a > m) m = a } END { print m }' "$tmp/out.csv")
-lt 1e11 "$tau" || fail "m_c = I_c = 1e12: peak torque only $tau N m"
+lt 1e11 "$tau" || fail "m_c = 1e12: peak torque only $tau N m"
 rel=$(sed -n 's/.*J, \([^ ]*\) of the peak T.*/\1/p' "$tmp/err")
-lt "$rel" 1e-8 || fail "m_c = I_c = 1e12: energy balance $rel"
-ok "m_c = I_c = 1e12: goal reached ($1 m), peak torque $tau N m, energy balance $rel"
+lt "$rel" 1e-8 || fail "m_c = 1e12: energy balance $rel"
+ok "m_c = 1e12: goal reached ($1 m), peak torque $tau N m, energy balance $rel"
 
 # Absurd tolerances: an rtol below double precision, or of 1 and more, is
 # refused outright. An atol of 1e-300 on states that pass through 0 drives

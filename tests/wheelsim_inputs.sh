@@ -29,11 +29,6 @@ refused "--param $mass=-5: .* must be positive\|--param $mass=-5: .* must not be
 refused "--plant-param $mass=-5:" --plant-param "$mass=-5"
 refused "--param r=0: wheel .* radius (r) must be positive, is 0" --param r=0
 refused "has no parameter 'nosuch' (it has: $(awk '{ printf "%s%s", sep, $1; sep = " " }' "$tmp/params"))" --param nosuch=1
-# Every mass and inertia but the platform mass at zero: the yaw rate has no
-# inertia (the paper model has m_c, which must stay positive, at C).
-zero=$(awk '$1 ~ /^[mI]_/ && $1 != "m_c" { printf "--param %s=0 ", $1 }' "$tmp/params")
-# shellcheck disable=SC2086
-refused "has no inertia at these parameters" $zero
 refused "the sampled control cannot hold the gains" --control-rate 10
 refused "--torque-limit -1: limits must be positive" --torque-limit -1
 ok "bad --param, --control-rate and --torque-limit values refused, each naming its cause"

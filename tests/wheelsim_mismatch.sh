@@ -1,5 +1,5 @@
 #!/bin/sh
-# Model mismatch: the plant is 20 % heavier (m_c, I_c) than the controller
+# Model mismatch: the plant is 20 % heavier (m_c, and I_c, set or derived) than the controller
 # believes. The tracking feedback must still bring HILARE to within 1 cm
 # and 0.02 rad of the goal at tf.
 set -eu
@@ -8,8 +8,10 @@ paper_model
 
 # The defaults from the model itself: "NAME DEFAULT" rows of --describe.
 "$WSALL" --describe "$PAPER" | awk '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 } on { print $1, $2 }' >"$tmp/params"
-heavy=$(awk '$1 == "m_c" || $1 == "I_c" { printf "%s=%.17g ", $1, 1.2 * $2 }' "$tmp/params")
-[ "$(echo $heavy | wc -w)" -eq 2 ] || fail "--describe $PAPER lacks m_c or I_c"
+# Only base parameters are set: a derived I_c follows m_c.
+heavy=$("$WSALL" --describe "$PAPER" | awk '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 }
+    on && ($1 == "m_c" || $1 == "I_c") && !/\[derived/ { printf "%s=%.17g ", $1, 1.2 * $2 }')
+[ -n "$heavy" ] || fail "--describe $PAPER lacks m_c"
 plant=$(for s in $heavy; do printf -- '--plant-param %s ' "$s"; done)
 both=$(for s in $heavy; do printf -- '--param %s ' "$s"; done)
 

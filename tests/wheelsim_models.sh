@@ -23,7 +23,7 @@ heavy() {
     names=$(awk '/^\[/ { on = ($0 == "[platform]"); next }
         on && ($1 == "mass" || $1 == "inertia") { v = $0; sub(/^[^=]*= *"/, "", v); sub(/".*/, "", v); print v }' "$2")
     "$WS" --describe "$1" | awk -v names=" $(echo $names) " '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 }
-        on && index(names, " " $1 " ") { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }'
+        on && index(names, " " $1 " ") && !/\[derived/ { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }'
 }
 for f in "$(dirname "$0")"/../models/*.toml; do
     m=$(basename "$f" .toml)

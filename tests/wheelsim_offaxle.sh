@@ -15,7 +15,7 @@ WSBIN=$WSALL
 d=$(awk '$1 == "L" { print -$2 }' "$tmp/describe")
 lt "$d" -0.01 || fail "test set-up: the model's axle offset L = '${d#-}'"
 plant=$(awk '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 }
-    on && ($1 == "m_c" || $1 == "I_c") { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }' "$tmp/describe")
+    on && ($1 == "m_c" || $1 == "I_c") && !/\[derived/ { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }' "$tmp/describe")
 
 for goal in 1.5,-0.4,0 1.5,-0.4,1.0; do
     set -- $(echo "$goal" | tr , ' ')

@@ -14,7 +14,7 @@ set -eu
 
 heavy() {
     "$WS" --describe "$1" | awk '/^parameters/ { on = 1; next } /^[^ ]/ { on = 0 }
-        on && ($1 == "m_c" || $1 == "I_c") { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }'
+        on && ($1 == "m_c" || $1 == "I_c") && !/\[derived/ { printf "--plant-param %s=%.17g ", $1, 1.2 * $2 }'
 }
 served=0
 for f in "$(dirname "$0")"/../models/*.toml; do

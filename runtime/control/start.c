@@ -10,6 +10,11 @@
 #include "model_limits.h"
 #include "plan.h"
 
+static int derived(const ws_model *m, int k)
+{
+    return m->param_expr && m->param_expr[k][0] != '\0';
+}
+
 /* Every bound wheelgen checked at the defaults, at p. Returns 0, or -1 with
  * the failing quantity in err, after the prefix `what`. */
 static int within_bounds(const ws_model *m, const double p[], const char *what,
@@ -17,10 +22,18 @@ static int within_bounds(const ws_model *m, const double p[], const char *what,
 {
     double *v;
     int k;
+    /* The base parameters first: a derived one is only as good as they are. */
     for (k = 0; k < m->nparam; k++)
-        if (!(fabs(p[k]) <= WS_MODEL_ABSURD))
+        if (!derived(m, k) && !(fabs(p[k]) <= WS_MODEL_ABSURD))
             return ws_message(err, errlen, "%s: parameter %s = %g is absurd (beyond %g)", what,
                         m->param_names[k], p[k], WS_MODEL_ABSURD);
+    for (k = 0; k < m->nparam; k++)
+        if (derived(m, k) && !isfinite(p[k]))
+            return ws_message(err, errlen, "%s: derived parameter %s = %s is not finite (%g)", what,
+                              m->param_names[k], m->param_expr[k], p[k]);
+        else if (derived(m, k) && !(fabs(p[k]) <= WS_MODEL_ABSURD))
+            return ws_message(err, errlen, "%s: derived parameter %s = %s = %g is absurd (beyond %g)",
+                              what, m->param_names[k], m->param_expr[k], p[k], WS_MODEL_ABSURD);
     v = malloc(sizeof(double) * (size_t)(m->ncheck > 0 ? m->ncheck : 1));
     if (!v)
         return ws_message(err, errlen, "out of memory");
