@@ -15,11 +15,11 @@ $(SIMT)/%.o: tests/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -c $< -o $@
 
-$(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o
+$(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/plan_path.o $(BUILD)/runtime/steer.o
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 $(SIMT)/test_control: $(SIMT)/test_control.o $(SIMT)/unicycle_model.o \
-                      $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o $(BUILD)/runtime/control.o \
+                      $(BUILD)/runtime/plan.o $(BUILD)/runtime/plan_path.o $(BUILD)/runtime/steer.o $(BUILD)/runtime/control.o \
                       $(BUILD)/runtime/dynamics.o $(BUILD)/runtime/definite.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
@@ -91,7 +91,7 @@ TEST_BINS += $(SIMT)/test_steer
 TESTS     += $(SIMT)/test_steer
 
 # The (1,1) planner and controller on every car-like model of the registry.
-$(SIMT)/test_car: $(SIMT)/test_car.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o \
+$(SIMT)/test_car: $(SIMT)/test_car.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/plan_path.o $(BUILD)/runtime/steer.o \
                   $(BUILD)/runtime/control.o $(BUILD)/runtime/dynamics.o $(BUILD)/runtime/definite.o \
                   $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@

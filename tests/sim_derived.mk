@@ -5,4 +5,4 @@ $(SIMT)/test_derived: $(SIMT)/test_derived.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 TEST_BINS += $(SIMT)/test_derived
-TESTS     += $(SIMT)/test_derived tests/wheelsim_derived.sh
+TESTS     += $(SIMT)/test_derived tests/wheelsim_derived.sh tests/wheelsim_limits.sh

@@ -4,7 +4,7 @@
 $(SIMT)/test_posture: $(SIMT)/test_posture.o $(BUILD)/runtime/plan_posture.o \
                       $(BUILD)/runtime/control_posture.o $(BUILD)/runtime/steer.o \
                       $(BUILD)/runtime/dynamics.o $(BUILD)/runtime/definite.o \
-                      $(BUILD)/runtime/plan.o $(TEST_MODEL_OBJS)
+                      $(BUILD)/runtime/plan.o $(BUILD)/runtime/plan_path.o $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 TEST_BINS += $(SIMT)/test_posture

@@ -29,6 +29,25 @@ void ws_list_models(FILE *f)
                 ws_models[i]->mobility_degree, ws_models[i]->steer_degree);
 }
 
+/* The steering limits and castor ranges the planners respect, when the model has any. */
+static void limits(FILE *f, const ws_model *m)
+{
+    int i;
+    if (!m->steer_limit)
+        return;
+    fprintf(f, "steering limits and castor ranges (rad):");
+    for (i = 0; i < m->nsteer; i++)
+        if (m->steer_limit[i] > 0)
+            fprintf(f, " |%s| <= %g", m->q_names[m->steer_q[i]], m->steer_limit[i]);
+        else
+            fprintf(f, " %s none", m->q_names[m->steer_q[i]]);
+    for (i = 0; i < m->ncastor; i++)
+        if (m->castor_range[2 * i] <= m->castor_range[2 * i + 1])
+            fprintf(f, " %s in [%g, %g]", m->q_names[m->castor_q[i]], m->castor_range[2 * i],
+                    m->castor_range[2 * i + 1]);
+    fprintf(f, "\n");
+}
+
 void ws_describe(FILE *f, const ws_model *m)
 {
     double *p = malloc(sizeof(double) * (size_t)(m->nparam > 0 ? m->nparam : 1));
@@ -70,5 +89,6 @@ void ws_describe(FILE *f, const ws_model *m)
                 sq ? " steered by " : "", sq ? m->q_names[sq - 1] : "", i + 1 < m->nwheel ? "," : "");
     }
     fprintf(f, "\n");
+    limits(f, m);
     free(p);
 }

@@ -252,6 +252,9 @@ const ws_option ws_option_table[] = {
     { "--duration", NULL, "T", duration, AT(run.duration), "simulated time in s (default tf)" },
     { "--path-gain", NULL, "K", positive, AT(run.path_gain),
       "gain of the cubic path (m; default the start-goal distance)" },
+    { "--straight-ends", NULL, NULL, flag, AT(run.straight_ends),
+      "plan a path without curvature at its ends (a quintic): a\n"
+      "car starts and ends with its steering straight" },
     { "--stepper", NULL, "NAME", stepper, AT(stepper),
       WS_STEPPER_HELP },
     { "--rtol", NULL, "R", rtol, AT(rtol), NULL },

@@ -159,6 +159,8 @@ static int combine(ws_options *o, char *err, size_t errlen)
         return ws_message(err, errlen, "--torque %s: --inputs %s already gives the torques", o->torque, rq->inputs);
     if (rq->hold && !rq->inputs)
         return ws_message(err, errlen, "--hold: only used with --inputs");
+    if (rq->straight_ends && rq->inputs)
+        return ws_message(err, errlen, "--straight-ends: a replay has no plan (--inputs %s)", rq->inputs);
     if (rq->inputs) {
         rq->controller = WS_CONTROL_NONE;
         rq->controller_name = "replay";

@@ -13,6 +13,7 @@
 #include "plan_posture.h"
 #include "replay.h"
 #include "slip.h"
+#include "steer_limits.h"
 
 /* Whether --control-rate holds the controller's fastest first-order loop:
  * the computed torque's velocity loop kv or, for a steered model, the
@@ -71,6 +72,17 @@ static int replay_law(const ws_select_request *rq, const ws_model *m, ws_selecti
     return made(status, err, errlen);
 }
 
+/* A plan, or a start (start = 1), beyond the model's steering limits
+ * (steer_limits.h): a start that --init gave is its fault. */
+static int limited(const ws_select_request *rq, int start, const char *why, char *err, size_t errlen)
+{
+    const double *a = rq->from, *b = rq->to;
+    if (start && rq->init)
+        return ws_message(err, errlen, "--init: %s", why);
+    return ws_message(err, errlen, "--from %g,%g,%g --to %g,%g,%g: %s; change the poses or --path-gain",
+                      a[0], a[1], a[2], b[0], b[1], b[2], why);
+}
+
 /* Why the flat planner refused the poses, from ws_plan_init's status. */
 static int plan_refused(const ws_select_request *rq, const ws_plan *plan, int status,
                         char *err, size_t errlen)
@@ -92,6 +104,7 @@ static int plan_refused(const ws_select_request *rq, const ws_plan *plan, int st
 static int flat_law(const ws_select_request *rq, const ws_model *m, const double p_ctrl[],
                     const double p_plant[], double x0[], ws_selection *sel, char *err, size_t errlen)
 {
+    char why[200];
     ws_plan plan;
     ws_control c;
     int status;
@@ -102,9 +115,12 @@ static int flat_law(const ws_select_request *rq, const ws_model *m, const double
     if (!(rq->path_gain > 0.0))
         return ws_message(err, errlen, "--from and --to are at the same position: give --path-gain "
                           "to set the size of the manoeuvre");
-    status = ws_plan_init(&plan, m, p_ctrl, rq->from, rq->to, rq->tf, rq->path_gain);
+    status = ws_plan_init_ends(&plan, m, p_ctrl, rq->from, rq->to, rq->tf, rq->path_gain,
+                               rq->straight_ends);
     if (status)
         return plan_refused(rq, &plan, status, err, errlen);
+    if (ws_limits_flat(m, &plan, why, sizeof why))
+        return limited(rq, 0, why, err, errlen);
     if (plan.ax.steered) {
         const int j = ws_control_passive_steering(m);
         if (j >= 0 && rq->controller != WS_CONTROL_NONE)
@@ -118,6 +134,8 @@ static int flat_law(const ws_select_request *rq, const ws_model *m, const double
             ws_plan_model_steer(&plan, m, &r0, x0);
         }
     }
+    if (ws_limits_start(m, x0, why, sizeof why))
+        return limited(rq, 1, why, err, errlen);
     if (ws_control_init(&c, rq->controller, m, p_ctrl, &plan, &rq->gains, rq->torque))
         return not_set_up(rq, m, err, errlen);
     sel->planned = rq->controller != WS_CONTROL_NONE;
@@ -186,8 +204,13 @@ static int posture_law(const ws_select_request *rq, const ws_model *m, const dou
     ws_posture_control c;
     ws_posture_gains g;
     int miss;
+    char why[200];
     if (posture_plan(rq, m, p_ctrl, p_plant, x0, &pl, err, errlen))
         return -1;
+    if (ws_limits_posture(m, &pl, why, sizeof why))
+        return limited(rq, 0, why, err, errlen);
+    if (ws_limits_start(m, x0, why, sizeof why))
+        return limited(rq, 1, why, err, errlen);
     miss = ws_posture_unreached(m, p_ctrl, x0);
     if (miss < -1)
         return ws_message(err, errlen, "--model %s: the input map E is not finite at the start", m->name);
@@ -224,6 +247,10 @@ int ws_select(const ws_model *m, const ws_select_request *rq, double p_ctrl[], d
         return replay_law(rq, m, sel, err, errlen);
     if (ws_plan_find_axes(m, p_ctrl, &axes, &why) == 0)
         return flat_law(rq, m, p_ctrl, p_plant, x0, sel, err, errlen);
+    if (rq->straight_ends)
+        return ws_message(err, errlen, "--straight-ends: model %s (class (%d,%d)) has no flat plan: "
+                          "only the flat planner's classes (2,0) and (1,1) plan straight ends",
+                          m->name, m->mobility_degree, m->steer_degree);
     if (rq->controller == WS_CONTROL_NONE)
         return constant_law(rq, m, p_ctrl, sel, err, errlen);
     if (ws_posture_plan_supports(m, NULL))

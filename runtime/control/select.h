@@ -34,6 +34,7 @@ typedef struct ws_select_request {
     double from[3], to[3];               /* --from, --to */
     double tf;                           /* --tf */
     double path_gain;                    /* --path-gain; 0: from and to coincide */
+    int straight_ends;                   /* --straight-ends: the flat plan's quintic path */
     ws_gains gains;                      /* --kx --ky --ktheta --kv --ksigma */
     int ksigma_set;                      /* --ksigma given: it replaces the posture
                                             controller's default too */

@@ -1,5 +1,6 @@
-/* plan.c: the flat-output cubic path with a quintic timing law (see plan.h). */
+/* plan.c: the flat-output path (plan_path.h) with a quintic timing law (see plan.h). */
 #include "plan.h"
+#include "plan_path.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -141,24 +142,12 @@ static void forward_world(const double f[2], double theta, double out[2])
     out[1] = s * f[0] + c * f[1];
 }
 
-/* p(s) and its first three derivatives with respect to s, one axis. */
-static void cubic(const ws_plan *pl, int i, double s, double d[4])
-{
-    const double pf = pl->p_f[i], pi = pl->p_i[i], a = pl->a[i], b = pl->b[i];
-    const double s1 = s - 1.0;
-    d[0] = s * s * s * pf - s1 * s1 * s1 * pi + a * s * s * s1 + b * s * s1 * s1;
-    d[1] = 3.0 * s * s * pf - 3.0 * s1 * s1 * pi + a * (3.0 * s * s - 2.0 * s)
-         + b * (3.0 * s * s - 4.0 * s + 1.0);
-    d[2] = 6.0 * s * pf - 6.0 * s1 * pi + a * (6.0 * s - 2.0) + b * (6.0 * s - 4.0);
-    d[3] = 6.0 * (pf - pi + a + b);
-}
-
 /* Heading of the tangent, modulo 2 pi: the angle theta with f(theta) along p'. */
 static double tangent_heading(const ws_plan *pl, double s)
 {
-    double dx[4], dy[4];
-    cubic(pl, 0, s, dx);
-    cubic(pl, 1, s, dy);
+    double dx[5], dy[5];
+    ws_plan_path(pl, 0, s, dx);
+    ws_plan_path(pl, 1, s, dy);
     return atan2(dy[1], dx[1]) - atan2(pl->ax.f[1], pl->ax.f[0]);
 }
 
@@ -171,18 +160,19 @@ static void flat_point(const ws_plan_axes *ax, const double pose[3], double out[
 }
 
 /* The path's geometric curvature kappa = p' x p'' / |p'|^3 and its first
- * two derivatives in s (the cubic's fourth derivative is zero). */
+ * two derivatives in s. */
 static void curvature(const ws_plan *pl, double s, double k[3])
 {
-    double dx[4], dy[4];
-    cubic(pl, 0, s, dx);
-    cubic(pl, 1, s, dy);
+    double dx[5], dy[5];
+    ws_plan_path(pl, 0, s, dx);
+    ws_plan_path(pl, 1, s, dy);
     {
         const double sig2 = dx[1] * dx[1] + dy[1] * dy[1];
         const double s3 = 1.0 / (sig2 * sqrt(sig2)), s5 = s3 / sig2, s7 = s5 / sig2;
         const double cr = dx[1] * dy[2] - dy[1] * dx[2];      /* p' x p'' */
         const double cr1 = dx[1] * dy[3] - dy[1] * dx[3];     /* its s-derivative p' x p''' */
-        const double cr2 = dx[2] * dy[3] - dy[2] * dx[3];     /* and the next, p'' x p''' */
+        const double cr2 = dx[2] * dy[3] - dy[2] * dx[3]      /* and the next, p'' x p''' */
+                         + (dx[1] * dy[4] - dy[1] * dx[4]);   /* + p' x p'''' */
         const double dt = dx[1] * dx[2] + dy[1] * dy[2];      /* p' . p'', half |p'|^2's derivative */
         const double dt1 = dx[2] * dx[2] + dy[2] * dy[2] + dx[1] * dx[3] + dy[1] * dy[3];
         k[0] = cr * s3;
@@ -254,10 +244,17 @@ static int plan_steering(ws_plan *pl, const ws_model *m, const double p[])
 int ws_plan_init(ws_plan *pl, const ws_model *m, const double p[], const double from[3],
                  const double to[3], double tf, double k)
 {
+    return ws_plan_init_ends(pl, m, p, from, to, tf, k, 0);
+}
+
+int ws_plan_init_ends(ws_plan *pl, const ws_model *m, const double p[], const double from[3],
+                      const double to[3], double tf, double k, int straight_ends)
+{
     double fi[2], ff[2], ci[2], cf[2], prev;
     int i, j, status;
 
     pl->why[0] = '\0';
+    pl->straight_ends = straight_ends;
     status = ws_plan_find_axes(m, p, &pl->ax, NULL);
     if (status)
         return status;
@@ -271,12 +268,7 @@ int ws_plan_init(ws_plan *pl, const ws_model *m, const double p[], const double 
     forward_world(pl->ax.f, to[2], ff);
     flat_point(&pl->ax, from, ci);
     flat_point(&pl->ax, to, cf);
-    for (i = 0; i < 2; i++) {
-        pl->p_i[i] = ci[i];
-        pl->p_f[i] = cf[i];
-        pl->a[i] = k * ff[i] - 3.0 * cf[i];
-        pl->b[i] = k * fi[i] + 3.0 * ci[i];
-    }
+    ws_plan_path_init(pl, ci, cf, fi, ff, k);
     pl->tf = tf;
 
     /* Unwrap the heading on a grid, starting from theta_i itself. Evaluation
@@ -295,9 +287,9 @@ int ws_plan_init(ws_plan *pl, const ws_model *m, const double p[], const double 
     }
     /* A tangent that vanishes exactly on a grid point has no heading. */
     for (j = 0; j <= WS_PLAN_NHEAD; j++) {
-        double dx[4], dy[4];
-        cubic(pl, 0, (double)j / WS_PLAN_NHEAD, dx);
-        cubic(pl, 1, (double)j / WS_PLAN_NHEAD, dy);
+        double dx[5], dy[5];
+        ws_plan_path(pl, 0, (double)j / WS_PLAN_NHEAD, dx);
+        ws_plan_path(pl, 1, (double)j / WS_PLAN_NHEAD, dy);
         if (!(hypot(dx[1], dy[1]) > 1e-9 * k))
             return GSL_ESING;
     }
@@ -351,7 +343,7 @@ static void steer_ref(const ws_plan *pl, double s, double sd, double sdd, ws_ref
 
 void ws_plan_eval(const ws_plan *pl, double t, ws_ref *ref)
 {
-    double u, s, sd, sdd, dx[4], dy[4], sig2, sig, cr, dt, cr3, th1, th2, raw;
+    double u, s, sd, sdd, dx[5], dy[5], sig2, sig, cr, dt, cr3, th1, th2, raw;
     int j;
 
     if (t >= pl->tf) {
@@ -372,8 +364,8 @@ void ws_plan_eval(const ws_plan *pl, double t, ws_ref *ref)
     sd = u * u * (30.0 + u * (-60.0 + 30.0 * u)) / pl->tf;
     sdd = u * (60.0 + u * (-180.0 + 120.0 * u)) / (pl->tf * pl->tf);
 
-    cubic(pl, 0, s, dx);
-    cubic(pl, 1, s, dy);
+    ws_plan_path(pl, 0, s, dx);
+    ws_plan_path(pl, 1, s, dy);
     sig2 = dx[1] * dx[1] + dy[1] * dy[1];
     sig = sqrt(sig2);
     cr = dx[1] * dy[2] - dy[1] * dx[2];     /* p' x p'' */

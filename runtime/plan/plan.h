@@ -66,6 +66,8 @@ typedef struct ws_plan {
     ws_plan_axes ax;
     double p_i[2], p_f[2]; /* start and goal positions */
     double a[2], b[2];     /* cubic coefficients alpha, beta */
+    int straight_ends;     /* the path is the quintic with p'' = 0 at both ends (plan_path.h) */
+    double quintic[2][6];  /* its coefficients of s^0 .. s^5, per world axis */
     double tf;             /* plan duration */
     double head[WS_PLAN_NHEAD + 1]; /* continuous heading at s = j / NHEAD */
     ws_steer steer;        /* (1,1): the steerable wheels */
@@ -102,6 +104,10 @@ int ws_plan_find_axes(const ws_model *m, const double p[], ws_plan_axes *ax, con
  * On failure *plan is unspecified. */
 int ws_plan_init(ws_plan *plan, const ws_model *m, const double p[], const double from[3],
                  const double to[3], double tf, double k);
+/* The same with straight ends when straight_ends is non-zero: the path's
+ * curvature, and a car's steering, is 0 at the start and at the goal. */
+int ws_plan_init_ends(ws_plan *pl, const ws_model *m, const double p[], const double from[3],
+                      const double to[3], double tf, double k, int straight_ends);
 /* (1,1) adds, with plan->why saying where along the path and why:
  * GSL_ERANGE when the curvature needs a steering at which the velocity row
  * is singular (WS_PLAN_MIN_ROW_COS), and GSL_EDOM when no steering makes the
