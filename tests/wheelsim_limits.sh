@@ -1,6 +1,7 @@
 #!/bin/sh
 # Steering limits and straight ends, on tests/models/car_limited.toml (a
-# bicycle whose steering reaches 0.5 rad) and the castor range of
+# bicycle whose steering reaches 0.5 rad), tests/models/tricycle_limited.toml
+# (a posture-class tricycle, likewise) and the castor range of
 # tests/models/payload.toml:
 # - --describe shows the limits;
 # - a goal whose plan needs more steering than the limit is refused before
@@ -43,14 +44,15 @@ p=$(peak "$tmp/out.csv" delta)
 lt "$p" "$limit" || fail "--to 3,-0.4,0: the run steered to $p rad"
 ok "--to 3,-0.4,0 within the limit: peak |delta| $p rad, error $1 m"
 
-# Straight ends: delta starts at 0 (the plan's start, exactly) and ends
-# within the integrator's tolerance of 0, the goal reached as tightly.
+# Straight ends: delta starts at 0 (the path's p'' vanishes there to the
+# rounding of its coefficients, ~1e-16) and ends within the integrator's
+# tolerance of 0 (rtol 1e-10 over the run), the goal reached as tightly.
 ws 0 --model car_limited --to 3,-0.4,0 --straight-ends
 set -- $(pose_error "$tmp/out.csv" 3 -0.4 0)
 lt "$1" 1e-6 && lt "$2" 1e-6 || fail "--straight-ends: final error $1 m, $2 rad"
 first=$(sed -n 2p "$tmp/out.csv" | cut -d, -f"$(col "$tmp/out.csv" delta)")
 final=$(last "$tmp/out.csv" delta)
-awk -v a="$first" 'BEGIN { exit !(a == 0) }' || fail "--straight-ends: delta starts at $first"
+lt "$(awk -v a="$first" 'BEGIN { print a < 0 ? -a : a }')" 1e-12 || fail "--straight-ends: delta starts at $first"
 lt "$(awk -v a="$final" 'BEGIN { print a < 0 ? -a : a }')" 1e-6 || fail "--straight-ends: delta ends at $final"
 ok "--straight-ends: delta from $first to $final rad, peak $(peak "$tmp/out.csv" delta), error $1 m"
 
@@ -68,3 +70,15 @@ ws 2 --model mecanum4 --straight-ends
 grep -q "^wheelsim: --straight-ends: model mecanum4 (class (3,0)) has no flat plan" "$tmp/err" ||
     fail "--straight-ends on mecanum4: $(cat "$tmp/err")"
 ok "$(cat "$tmp/err")"
+
+# The posture planner (tests/models/tricycle_limited.toml, class (2,1),
+# |delta| <= 0.5): the paper's goal steers within the limit and is reached;
+# turning by 1 rad on the way needs more and is refused.
+ws 0 --model tricycle_limited
+p=$(peak "$tmp/out.csv" delta)
+lt "$p" 0.5 || fail "tricycle_limited, the paper's goal: steered to $p rad"
+ws 2 --model tricycle_limited --to 1.5,-0.4,1.0
+[ "$(wc -l <"$tmp/err")" -eq 1 ] &&
+    grep -q "^wheelsim: --from 0,0,0 --to 1.5,-0.4,1: steering coordinate delta would need -\?0\.[0-9]* rad at t = [0-9.e-]* s, beyond its limit 0.5 rad; change the poses$" "$tmp/err" ||
+    fail "tricycle_limited --to 1.5,-0.4,1.0: $(cat "$tmp/err")"
+ok "posture plan: peak $p rad reached; $(cat "$tmp/err")"

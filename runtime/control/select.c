@@ -73,14 +73,16 @@ static int replay_law(const ws_select_request *rq, const ws_model *m, ws_selecti
 }
 
 /* A plan, or a start (start = 1), beyond the model's steering limits
- * (steer_limits.h): a start that --init gave is its fault. */
-static int limited(const ws_select_request *rq, int start, const char *why, char *err, size_t errlen)
+ * (steer_limits.h): a start that --init gave is its fault; the flat plan's
+ * steering also follows --path-gain, the posture plan's the poses alone. */
+static int limited(const ws_select_request *rq, int start, int flat, const char *why, char *err,
+                   size_t errlen)
 {
     const double *a = rq->from, *b = rq->to;
     if (start && rq->init)
         return ws_message(err, errlen, "--init: %s", why);
-    return ws_message(err, errlen, "--from %g,%g,%g --to %g,%g,%g: %s; change the poses or --path-gain",
-                      a[0], a[1], a[2], b[0], b[1], b[2], why);
+    return ws_message(err, errlen, "--from %g,%g,%g --to %g,%g,%g: %s; change the poses%s",
+                      a[0], a[1], a[2], b[0], b[1], b[2], why, flat ? " or --path-gain" : "");
 }
 
 /* Why the flat planner refused the poses, from ws_plan_init's status. */
@@ -120,7 +122,7 @@ static int flat_law(const ws_select_request *rq, const ws_model *m, const double
     if (status)
         return plan_refused(rq, &plan, status, err, errlen);
     if (ws_limits_flat(m, &plan, why, sizeof why))
-        return limited(rq, 0, why, err, errlen);
+        return limited(rq, 0, 1, why, err, errlen);
     if (plan.ax.steered) {
         const int j = ws_control_passive_steering(m);
         if (j >= 0 && rq->controller != WS_CONTROL_NONE)
@@ -135,7 +137,7 @@ static int flat_law(const ws_select_request *rq, const ws_model *m, const double
         }
     }
     if (ws_limits_start(m, x0, why, sizeof why))
-        return limited(rq, 1, why, err, errlen);
+        return limited(rq, 1, 1, why, err, errlen);
     if (ws_control_init(&c, rq->controller, m, p_ctrl, &plan, &rq->gains, rq->torque))
         return not_set_up(rq, m, err, errlen);
     sel->planned = rq->controller != WS_CONTROL_NONE;
@@ -208,9 +210,9 @@ static int posture_law(const ws_select_request *rq, const ws_model *m, const dou
     if (posture_plan(rq, m, p_ctrl, p_plant, x0, &pl, err, errlen))
         return -1;
     if (ws_limits_posture(m, &pl, why, sizeof why))
-        return limited(rq, 0, why, err, errlen);
+        return limited(rq, 0, 0, why, err, errlen);
     if (ws_limits_start(m, x0, why, sizeof why))
-        return limited(rq, 1, why, err, errlen);
+        return limited(rq, 1, 0, why, err, errlen);
     miss = ws_posture_unreached(m, p_ctrl, x0);
     if (miss < -1)
         return ws_message(err, errlen, "--model %s: the input map E is not finite at the start", m->name);
