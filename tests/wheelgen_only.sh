@@ -5,7 +5,8 @@
 #  1. it writes <name>.h and <name>.c only, and they compile standalone
 #     (-std=c99 -Wall -Wextra -Werror -pedantic, double and float);
 #  2. they hold exactly the listed functions, the ones those call (read from
-#     the full file's bodies) and params_default;
+#     the full file's bodies) and the params struct's companions,
+#     params_default and (with derived parameters) derive_params;
 #  3. each function is, text for text, the full file's, and gives bitwise the
 #     results of the same function of the full files at 1000 random states and
 #     inputs, parameters at their defaults: the subset prints each function
@@ -33,6 +34,8 @@ check() { if [ "$1" -eq 0 ]; then echo "ok: $2"; else echo "FAIL: $2"; failed=$(
 defined() { sed -n "s/^[a-z0-9_]* $1_\([a-z_0-9]*\)(.*[^;]\$/\1/p" "$2" | sort; }
 # The declarations of a generated .h, sorted.
 declared() { sed -n "s/^[a-z0-9_]* $1_\([a-z_0-9]*\)(.*);\$/\1/p" "$2" | sort; }
+# The params struct's companions that the full header $2 declares, which every subset keeps.
+companions() { declared "$1" "$2" | grep -x 'params_default\|derive_params'; }
 # The functions called in the bodies of the functions $3 (comma-separated) of
 # the full file $2, transitively, with the functions themselves.
 closure() {
@@ -93,7 +96,7 @@ if params:
 print('    for (t = 0; t < 1000; ++t) {')
 for line in open(header):
     m = re.match(r'^(void|%s_real) %s_(\w+)\((.*)\);$' % (name, name), line.rstrip('\n'))
-    if not m or m.group(2) == 'params_default':
+    if not m or m.group(2) in ('params_default', 'derive_params'):
         continue
     args, decls, outs = [], [], []
     for i, a in enumerate(m.group(3).split(', ')):
@@ -160,14 +163,15 @@ for model in $models; do
             $CC -std=c99 -Wall -Wextra -Werror -pedantic $real -I"$d" -c "$d/$name.c" -o "$d/x.o" || ok=1
         done
         check $ok "$name --only $subset compiles standalone, double and float"
-        expected=$( (closure "$name" "$tmp/full/$name.c" "$subset"; echo params_default) | sort)
+        expected=$( (closure "$name" "$tmp/full/$name.c" "$subset"; companions "$name" "$tmp/full/$name.h") | sort)
+        ncomp=$(companions "$name" "$tmp/full/$name.h" | wc -l)
         [ "$(defined "$name" "$d/$name.c")" = "$expected" ] && [ "$(declared "$name" "$d/$name.h")" = "$expected" ]
         check $? "$name --only $subset holds exactly $(echo $expected | tr ' ' ,)"
         same_bodies "$name" "$d/$name.c" "$tmp/full/$name.c"
         check $? "$name --only $subset: each function's text is the full file's"
         harness "$name" "$d/$name.h" >"$d/h.c"
         run_harness "$d/h.c" "$d" "$d/only.out" "$name" && run_harness "$d/h.c" "$tmp/full" "$d/full.out" "$name" &&
-            [ "$(wc -l <"$d/only.out")" -eq $((1000 * $(echo "$expected" | wc -l) - 1000)) ] && cmp -s "$d/only.out" "$d/full.out"
+            [ "$(wc -l <"$d/only.out")" -eq $((1000 * ($(echo "$expected" | wc -l) - ncomp))) ] && cmp -s "$d/only.out" "$d/full.out"
         check $? "$name --only $subset: bitwise the full file's results at 1000 random states"
     done
     # A function the model lacks.
