@@ -30,11 +30,14 @@
 static const double from[3] = { 0, 0, 0 };
 static const double goals[2][3] = { { 1.5, -0.4, 0 }, { 1.5, -0.4, 1.0 } };
 
+/* Non-zero: plan_for plans straight ends (plan_path.h) instead of the cubic. */
+static int straight;
+
 static void plan_for(const ws_model *m, double p[], ws_plan *pl, int goal)
 {
     int status;
     m->params_default(p);
-    status = ws_plan_init(pl, m, p, from, goals[goal], TF, hypot(1.5, 0.4));
+    status = ws_plan_init_ends(pl, m, p, from, goals[goal], TF, hypot(1.5, 0.4), straight);
     if (status)
         fail_msg("%s: plan refused (%d): %s", m->name, status, pl->why);
     assert_true(pl->ax.steered);
@@ -145,6 +148,32 @@ static void test_the_steering_rests_at_the_ends(void **state)
          * steering never leaves (-pi/2, pi/2) about it on these plans. */
         assert_true(fabs(r0.sigma) < 1.5707963267948966 && fabs(r1.sigma) < 1.5707963267948966);
     }
+}
+
+/* Straight ends: the quintic path's reference passes the same checks as
+ * the cubic's (its curvature's second derivative has the p'''' term the
+ * cubic lacks), and its steering is straight ahead at both ends: kappa is
+ * 0 there to the rounding of the path's coefficients, and sigma with it. */
+static void test_straight_ends(void **state)
+{
+    const ws_model *m;
+    straight = 1;
+    test_the_reference_twist_is_the_model_s(state);
+    test_steering_rates_match_differences(state);
+    FOR_EACH_CAR(m) {
+        for (int goal = 0; goal < 2; goal++) {
+            double p[MAX_N];
+            ws_plan pl;
+            ws_ref r0, r1;
+            plan_for(m, p, &pl, goal);
+            ws_plan_eval(&pl, 0.0, &r0);
+            ws_plan_eval(&pl, TF, &r1);
+            if (!(fabs(r0.sigma) < 1e-12 && fabs(r1.sigma) < 1e-12))
+                fail_msg("%s goal %d, straight ends: sigma %.3g at the start, %.3g at the goal",
+                         m->name, goal, r0.sigma, r1.sigma);
+        }
+    }
+    straight = 0;
 }
 
 /* A goal a few centimetres away turned by 3 rad needs a curvature of tens
@@ -298,6 +327,7 @@ int main(void)
         cmocka_unit_test(test_steering_rates_match_differences),
         cmocka_unit_test(test_the_steering_rests_at_the_ends),
         cmocka_unit_test(test_a_sharp_turn_is_refused),
+        cmocka_unit_test(test_straight_ends),
         cmocka_unit_test(test_on_the_reference_track_is_the_inverse_dynamics),
         cmocka_unit_test(test_a_steering_error_is_fed_back),
         cmocka_unit_test(test_passive_steering_is_refused),
