@@ -56,8 +56,8 @@ using namespace SimTK;
 namespace {
 
 /* HILARE's parameters in model-file order, with the model's defaults. Each
- * --param sets one value; nothing is re-derived from the others, as in
- * wheelsim's flat parameter vector. */
+ * --param sets one value; nothing is re-derived from the others (wheelsim
+ * recomputes its derived ones; the test passes the peer every value). */
 enum { P_MC, P_IC, P_MW, P_IW, P_ID, P_R, P_L, P_D, NPARAM };
 
 /* An axisymmetric wheel: spin inertia I_w about its frame's z (the axle) and
