@@ -31,6 +31,8 @@ ws 0
 base_r=$(peak "$tmp/out.csv" tau_right)
 base_l=$(peak "$tmp/out.csv" tau_left)
 ws 0 --param m_p=2.4
+# Plant and controller agree: the exact-model bound of every run of the tests
+# (rtol 1e-10 over 4 s) holds.
 set -- $(pose_error "$tmp/out.csv" 1.5 -0.4 0)
 lt "$1" 1e-6 && lt "$2" 1e-6 || fail "--param m_p=2.4: final error $1 m, $2 rad"
 heavy_r=$(peak "$tmp/out.csv" tau_right)

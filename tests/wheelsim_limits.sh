@@ -36,7 +36,8 @@ lt "$limit" "$need" || fail "refused for $need rad, within the limit $limit"
 [ "$(cat "$tmp/kept.csv")" = keep ] || fail "a refused plan changed --out"
 ok "beyond the limit: $(cat "$tmp/err")"
 
-# A longer run turns less: within the limit, it is reached.
+# A longer run turns less: within the limit, it is reached, to the 1e-6 that
+# every exact-model run of the tests meets (rtol 1e-10 over 4 s).
 ws 0 --model car_limited --to 3,-0.4,0
 set -- $(pose_error "$tmp/out.csv" 3 -0.4 0)
 lt "$1" 1e-6 && lt "$2" 1e-6 || fail "--to 3,-0.4,0: final error $1 m, $2 rad"
@@ -74,11 +75,12 @@ ok "$(cat "$tmp/err")"
 # The posture planner (tests/models/tricycle_limited.toml, class (2,1),
 # |delta| <= 0.5): the paper's goal steers within the limit and is reached;
 # turning by 1 rad on the way needs more and is refused.
+tlimit=$(sed -n 's/^limit = //p' "$(dirname "$0")/models/tricycle_limited.toml")
 ws 0 --model tricycle_limited
 p=$(peak "$tmp/out.csv" delta)
-lt "$p" 0.5 || fail "tricycle_limited, the paper's goal: steered to $p rad"
+lt "$p" "$tlimit" || fail "tricycle_limited, the paper's goal: steered to $p rad"
 ws 2 --model tricycle_limited --to 1.5,-0.4,1.0
 [ "$(wc -l <"$tmp/err")" -eq 1 ] &&
-    grep -q "^wheelsim: --from 0,0,0 --to 1.5,-0.4,1: steering coordinate delta would need -\?0\.[0-9]* rad at t = [0-9.e-]* s, beyond its limit 0.5 rad; change the poses$" "$tmp/err" ||
+    grep -q "^wheelsim: --from 0,0,0 --to 1.5,-0.4,1: steering coordinate delta would need -\?0\.[0-9]* rad at t = [0-9.e-]* s, beyond its limit $tlimit rad; change the poses$" "$tmp/err" ||
     fail "tricycle_limited --to 1.5,-0.4,1.0: $(cat "$tmp/err")"
 ok "posture plan: peak $p rad reached; $(cat "$tmp/err")"
