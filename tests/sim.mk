@@ -15,7 +15,7 @@ $(SIMT)/%.o: tests/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(DEPFLAGS) $(GSL_CFLAGS) -c $< -o $@
 
-$(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o
+$(SIMT)/test_plan: $(SIMT)/test_plan.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/plan_path.o $(BUILD)/runtime/steer.o
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@
 
 # The whole runtime library: the refusals of ws_select are tested too.
@@ -90,7 +90,7 @@ TEST_BINS += $(SIMT)/test_steer
 TESTS     += $(SIMT)/test_steer
 
 # The (1,1) planner and controller on every car-like model of the registry.
-$(SIMT)/test_car: $(SIMT)/test_car.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/steer.o \
+$(SIMT)/test_car: $(SIMT)/test_car.o $(BUILD)/runtime/plan.o $(BUILD)/runtime/plan_path.o $(BUILD)/runtime/steer.o \
                   $(BUILD)/runtime/control.o $(BUILD)/runtime/dynamics.o $(BUILD)/runtime/definite.o \
                   $(TEST_MODEL_OBJS)
 	$(CC) $(LDFLAGS_SAN) $^ $(SIM_TEST_LIBS) -o $@

@@ -2,7 +2,8 @@
 # (sourced after wheelsim_lib.sh): the paper's manoeuvre (the paper's robot,
 # SWEEP_MODEL, the default) perturbed. It is built from the model's
 # --describe, so that it follows any edit of the model file: the first two
-# parameters with a non-zero default are drawn, the first within 2 % of its
+# base parameters (a derived one follows them) with a non-zero default are
+# drawn, the first within 2 % of its
 # value (normal), the second within 5 % (uniform), and the goal's x varies
 # by row.
 
@@ -14,7 +15,7 @@ mc_table() {
     awk -v rows="$2" '
         /^parameters/ { on = 1; next }
         /^[^ ]/ { on = 0 }
-        on && $2 + 0 != 0 && n < 2 { name[n + 0] = $1; v[n + 0] = $2 + 0; n++ }
+        on && /\[base\]$/ && $2 + 0 != 0 && n < 2 { name[n + 0] = $1; v[n + 0] = $2 + 0; n++ }
         END {
             if (n < 2) exit 1
             a = v[1] < 0 ? -v[1] : v[1]

@@ -33,18 +33,39 @@ void ws_list_models(FILE *f)
                 ws_models[i]->mobility_degree, ws_models[i]->steer_degree);
 }
 
+/* The steering limits and castor ranges the planners respect, when the model has any. */
+static void limits(FILE *f, const ws_model *m)
+{
+    int i;
+    if (!m->steer_limit)
+        return;
+    fprintf(f, "steering limits and castor ranges (rad):");
+    for (i = 0; i < m->nsteer; i++)
+        if (m->steer_limit[i] > 0)
+            fprintf(f, " |%s| <= %g", m->q_names[m->steer_q[i]], m->steer_limit[i]);
+        else
+            fprintf(f, " %s none", m->q_names[m->steer_q[i]]);
+    for (i = 0; i < m->ncastor; i++)
+        if (m->castor_range[2 * i] <= m->castor_range[2 * i + 1])
+            fprintf(f, " %s in [%g, %g]", m->q_names[m->castor_q[i]], m->castor_range[2 * i],
+                    m->castor_range[2 * i + 1]);
+    fprintf(f, "\n");
+}
+
 void ws_describe(FILE *f, const ws_model *m)
 {
     double *p = malloc(sizeof(double) * (size_t)(m->nparam > 0 ? m->nparam : 1));
     int i;
     fprintf(f, "model %s (from %s): Campion class (%d,%d), %d velocities in nu, %d constraint rows\n",
             m->name, m->source, m->mobility_degree, m->steer_degree, m->nnu, m->nc);
-    fprintf(f, "parameters (--param NAME=VALUE; each sets that one field only):\n");
+    fprintf(f, "parameters (--param NAME=VALUE sets a base one; the derived ones follow it):\n");
     if (p)
         m->params_default(p);
-    for (i = 0; i < m->nparam; i++)
-        fprintf(f, "  %-12s %-14.10g %-10s %s\n", m->param_names[i], p ? p[i] : NAN,
-                m->param_units[i], m->param_docs[i]);
+    for (i = 0; i < m->nparam; i++) {
+        const char *expr = m->param_expr ? m->param_expr[i] : "";
+        fprintf(f, "  %-12s %-14.10g %-10s %s [%s%s]\n", m->param_names[i], p ? p[i] : NAN,
+                m->param_units[i], m->param_docs[i], expr[0] ? "derived = " : "base", expr);
+    }
     fprintf(f, "state x = [q; nu] (--init, %d values):", m->nq + m->nnu);
     for (i = 0; i < m->nq; i++)
         fprintf(f, " %s", m->q_names[i]);
@@ -72,5 +93,6 @@ void ws_describe(FILE *f, const ws_model *m)
                 sq ? " steered by " : "", sq ? m->q_names[sq - 1] : "", i + 1 < m->nwheel ? "," : "");
     }
     fprintf(f, "\n");
+    limits(f, m);
     free(p);
 }
