@@ -1,7 +1,7 @@
 # Top-level build. Outputs go to build/ (and out/ for `make run`); both are git-ignored.
 #
-#   make run               install deps, build, simulate the paper's run, plot into out/
-#   make run MODEL=NAME    the same for models/NAME.toml (any model the planner supports)
+#   make run               install deps, build, simulate the paper's run, plot into out/hilare/
+#   make run MODEL=NAME    the same for models/NAME.toml (any model the planner supports), into out/NAME/
 #   make test              install deps, build, run every test (the per-model
 #                          matrices on a representative subset: tests/model_set.sh)
 #   make check             make test, then those matrices on every model and point
@@ -70,7 +70,7 @@ LDFLAGS_SAN  = $(SAN)
 # header's removal (-MP); the .d files are read back below.
 DEPFLAGS     = -MMD -MP
 
-.PHONY: all deps run test test-bins test-suite test-full check bench fuzz fuzz-run generate check-generated clean FORCE
+.PHONY: all deps run test test-bins test-suite test-full check bench fuzz fuzz-run generate generated-orphans check-generated clean FORCE
 all: $(BUILD)/wheelgen $(BUILD)/wheelsim
 
 # scripts/deps installs only what the target needs: run (build and simulate),
@@ -82,13 +82,21 @@ include gen/build.mk
 include runtime/build.mk
 include tests/build.mk
 
+# Each model's run has a folder of its own, emptied first, so that no figure
+# of another model or of an earlier run stays beside this run's.
 MODEL ?= hilare
+RUN_DIR = $(OUT)/$(MODEL)
+ifneq ($(filter run,$(MAKECMDGOALS)),)
+ifeq ($(filter $(MODEL),$(MODEL_NAMES)),)
+$(error make run: MODEL=$(MODEL): there is no models/$(MODEL).toml)
+endif
+endif
 run: deps
 	@$(MAKE) --no-print-directory $(BUILD)/wheelsim
-	@mkdir -p $(OUT)
-	$(BUILD)/wheelsim --model $(MODEL) --out $(OUT)/$(MODEL).csv --footprint $(OUT)/$(MODEL).footprint.csv
+	@rm -rf $(RUN_DIR) && mkdir -p $(RUN_DIR)
+	$(BUILD)/wheelsim --model $(MODEL) --out $(RUN_DIR)/$(MODEL).csv --footprint $(RUN_DIR)/$(MODEL).footprint.csv
 	scripts/plot --animate $(if $(wildcard models/$(MODEL).captions),--captions models/$(MODEL).captions) \
-	    $(OUT)/$(MODEL).csv $(OUT)/$(MODEL).footprint.csv $(OUT)
+	    $(RUN_DIR)/$(MODEL).csv $(RUN_DIR)/$(MODEL).footprint.csv $(RUN_DIR)
 
 # The test binaries are built first, on every core (TEST_JOBS, default
 # nproc), then the suite runs as many tests at a time.

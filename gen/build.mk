@@ -9,10 +9,14 @@
 #   TEST_MODEL_SRCS     the generated sources of tests/models/*.toml
 #   GEN_LIB_OBJS        the generator's objects without main(), for its tests
 #
-# generated/<name>.* follow models/<name>.toml: they are rebuilt whenever the
-# model file or wheelgen is newer, so an edited or added model needs nothing
-# but `make`. Only the models present are compiled and registered, so a
-# removed model never breaks the link; `make generate` also deletes its files.
+# generated/<name>.* follow what they were made from, not file times: each
+# records its model file's SHA-256 on its first line, and
+# generated/generator.sha256 records wheelgen's sources (scripts/generator-hash).
+# A model is regenerated when its record differs from its file now, every
+# model when the generator's does; so a fresh clone regenerates nothing, a
+# touched model nothing, an edited or added model only itself. Only the models
+# present are compiled and registered, and every build that compiles them
+# first deletes the generated files of removed models, as `make generate` does.
 
 # The generator's rooms, in pipeline order (README, Layout). Objects are
 # named by their source's basename, so basenames are unique across rooms.
@@ -31,21 +35,45 @@ $(BUILD)/wheelgen: $(BUILD)/gen/main.o $(GEN_LIB_OBJS)
 
 # The four files wheelgen writes per model, for a directory and model names,
 # and the two more of --bake, which generated/ holds for every model.
-model_files = $(foreach m,$(2),$(1)/$(m).h $(1)/$(m).c $(1)/$(m)_model.c $(1)/$(m).md)
-baked_files = $(foreach m,$(2),$(1)/$(m)_baked.h $(1)/$(m)_baked.c)
-GENERATED_FILES := $(call model_files,generated,$(MODEL_NAMES)) $(call baked_files,generated,$(MODEL_NAMES))
+MODEL_FILE_PATTERNS := %.h %.c %_model.c %.md
+BAKED_FILE_PATTERNS := %_baked.h %_baked.c
+model_files = $(foreach m,$(2),$(addprefix $(1)/,$(subst %,$(m),$(MODEL_FILE_PATTERNS))))
+baked_files = $(foreach m,$(2),$(addprefix $(1)/,$(subst %,$(m),$(BAKED_FILE_PATTERNS))))
+GENERATOR_RECORD := generated/generator.sha256
+GENERATED_FILES  := $(call model_files,generated,$(MODEL_NAMES)) $(call baked_files,generated,$(MODEL_NAMES)) \
+                    $(GENERATOR_RECORD)
 
-# One model at a time (a pattern rule's targets are made together). wheelgen
-# refuses a file whose `name` is not its basename, the stem of these targets.
-generated/%.h generated/%.c generated/%_model.c generated/%.md generated/%_baked.h generated/%_baked.c: models/%.toml $(BUILD)/wheelgen
-	$(BUILD)/wheelgen --bake -o generated $< >/dev/null
+# What is stale, read once as make starts (tens of milliseconds).
+GENERATOR_HASH := $(strip $(shell scripts/generator-hash))
+ifeq ($(GENERATOR_HASH),$(strip $(file <$(GENERATOR_RECORD))))
+STALE_MODELS := $(shell scripts/stale-models generated '$(MODEL_FILE_PATTERNS) $(BAKED_FILE_PATTERNS)' $(MODELS))
+else
+STALE_MODELS := $(MODEL_NAMES)
+# Recorded once every model is made by this generator.
+$(GENERATOR_RECORD): $(filter-out $(GENERATOR_RECORD),$(GENERATED_FILES)) FORCE
+	echo '$(GENERATOR_HASH)' >$@
+endif
+$(call model_files,generated,$(STALE_MODELS)) $(call baked_files,generated,$(STALE_MODELS)): FORCE
+
+# One model at a time (a pattern rule's targets are made together), when
+# STALE_MODELS names it: the prerequisites are order-only, since times say
+# nothing here. wheelgen refuses a file whose `name` is not its basename,
+# the stem of these targets.
+$(addprefix generated/,$(MODEL_FILE_PATTERNS) $(BAKED_FILE_PATTERNS)): | models/%.toml $(BUILD)/wheelgen
+	$(BUILD)/wheelgen --bake -o generated models/$*.toml >/dev/null
+
+# generated/ holds wheelgen's files of the models present and nothing else.
+remove_orphans = for f in generated/*; do \
+    case " $(GENERATED_FILES) " in *" $$f "*) ;; *) echo "$(1): removing $$f (no models/ file)"; rm -f "$$f" ;; esac; \
+done
+generated-orphans:
+	@$(call remove_orphans,make)
 
 # Regenerate every committed file and delete those of removed models.
 generate: $(BUILD)/wheelgen
 	$(BUILD)/wheelgen --bake -o generated $(MODELS)
-	@for f in generated/*; do \
-	    case " $(GENERATED_FILES) " in *" $$f "*) ;; *) echo "generate: removing $$f (no models/ file)"; rm -f "$$f" ;; esac; \
-	done
+	@echo '$(GENERATOR_HASH)' >$(GENERATOR_RECORD)
+	@$(call remove_orphans,generate)
 
 # The committed copy is what firmware users compile without GiNaC, and what
 # `make` would otherwise quietly regenerate: compare wheelgen's output with
@@ -55,6 +83,7 @@ GENERATED_DIR ?=
 check-generated: $(BUILD)/wheelgen
 	@rm -rf $(BUILD)/check-generated $(BUILD)/committed && mkdir -p $(BUILD)/check-generated $(BUILD)/committed
 	@$(BUILD)/wheelgen --bake -o $(BUILD)/check-generated $(MODELS) >/dev/null
+	@echo '$(GENERATOR_HASH)' >$(BUILD)/check-generated/$(notdir $(GENERATOR_RECORD))
 	@if [ -n "$(GENERATED_DIR)" ]; then ref="$(GENERATED_DIR)"; \
 	elif git rev-parse --is-inside-work-tree >/dev/null 2>&1; then \
 	    git archive HEAD generated | tar -x -C $(BUILD)/committed && ref=$(BUILD)/committed/generated; \
@@ -88,7 +117,9 @@ $(BUILD)/generated/model_names: FORCE
 $(BUILD)/generated/model_registry.c: scripts/model-registry $(BUILD)/generated/model_names
 	scripts/model-registry $(MODEL_NAMES) >$@
 
-$(BUILD)/generated/model_registry.o: $(BUILD)/generated/model_registry.c
+# Every build that compiles the models passes here: it records the generator
+# once it has regenerated them all, and drops the files of removed models.
+$(BUILD)/generated/model_registry.o: $(BUILD)/generated/model_registry.c | $(GENERATOR_RECORD) generated-orphans
 	$(CC) $(GEN_C_FLAGS) $(DEPFLAGS) -c $< -o $@
 
 # --- test models: tests/models/*.toml, generated into the build folder ------
@@ -113,7 +144,7 @@ $(TGEN)/model_names: FORCE
 $(TGEN)/model_registry.c: scripts/model-registry $(TGEN)/model_names
 	scripts/model-registry $(MODEL_NAMES) $(TEST_MODEL_NAMES) >$@
 
-$(TGEN)/model_registry.o: $(TGEN)/model_registry.c
+$(TGEN)/model_registry.o: $(TGEN)/model_registry.c | $(GENERATOR_RECORD) generated-orphans
 	$(CC) $(GEN_C_FLAGS) $(DEPFLAGS) -c $< -o $@
 
 # The generated sources are real outputs of wheelgen, not intermediates to

@@ -18,6 +18,7 @@
 #include "mechanics.h"
 #include "model_file.h"
 #include "output_files.h"
+#include "sha256.h"
 
 #include <algorithm>
 #include <chrono>
@@ -201,6 +202,7 @@ int main(int argc, char **argv)
         for (auto &path : opt.models) {
             auto start = std::chrono::steady_clock::now();
             Model m = load_model(path);
+            m.source_sha256 = file_sha256(path);
             if (!names.insert(m.name).second) throw gen_error(path, "a second model named '" + m.name + "'");
             Mechanics k = derive(m);
             check_mechanics(k, path);

@@ -1,6 +1,7 @@
 #!/bin/sh
 # Generated files are byte-stable and written all-or-nothing:
-#  1. generating gives files equal to the committed generated/;
+#  1. generating gives files equal to the committed generated/, and its
+#     record of the generator is that of the sources here;
 #  2. so does generating again from another working directory under
 #     LC_ALL=de_DE.UTF-8 (a decimal comma must not creep into printed numbers);
 #  3. make check-generated passes on generated/ and fails on a stale copy
@@ -21,8 +22,10 @@ check() { if [ "$1" -eq 0 ]; then echo "ok: $2"; else echo "FAIL: $2"; failed=$(
 models=$(ls models/*.toml)
 mkdir "$tmp/a" "$tmp/b"
 "$gen" --bake -o "$tmp/a" $models >/dev/null
-diff -r generated "$tmp/a" >/dev/null
+diff -r -x generator.sha256 generated "$tmp/a" >/dev/null
 check $? "regeneration reproduces the committed generated/ byte for byte"
+[ "$(cat generated/generator.sha256)" = "$(scripts/generator-hash)" ]
+check $? "generated/generator.sha256 records the generator's sources as they are (scripts/generator-hash)"
 
 # The second run differs in everything that must not matter at once: another
 # working directory, relative model paths and a locale with a decimal comma.
@@ -43,7 +46,7 @@ fi
 one=$(basename "$(ls -S $(ls generated/*.c | grep -v -e '_model\.c$' -e '_baked\.c$') | tail -n 1)" .c)
 mkdir "$tmp/build" "$tmp/one"
 ln -s "$gen" "$tmp/build/wheelgen"
-cp generated/"$one".* generated/"$one"_baked.* generated/"$one"_model.c "$tmp/one/"
+cp generated/"$one".* generated/"$one"_baked.* generated/"$one"_model.c generated/generator.sha256 "$tmp/one/"
 check_generated() {
     make -s --no-print-directory -o "$tmp/build/wheelgen" check-generated BUILD="$tmp/build" \
         MODELS="models/$one.toml" GENERATED_DIR="$1" >/dev/null 2>&1

@@ -76,6 +76,7 @@ struct Model {
     std::string name;     // C prefix of everything generated
     long name_line = 0;   // line of `name` in the model file
     std::string source;   // the model file, as given on the command line
+    std::string source_sha256;  // of its bytes: every generated file records it
     std::vector<Parameter> params;  // in file order: the params struct's fields
     GiNaC::ex platform_mass, platform_inertia, com_x, com_y;
     // Height of the whole robot's mass centre above the ground (0: no load
