@@ -8,6 +8,8 @@
 #                       into $(BUILD)/test-generated, never committed)
 #   TEST_MODEL_SRCS     the generated sources of tests/models/*.toml
 #   GEN_LIB_OBJS        the generator's objects without main(), for its tests
+#   MODELS_SETTLED      order-only prerequisites of any object registering the
+#                       models: generated/ complete and of this generator
 #
 # generated/<name>.* follow what they were made from, not file times: each
 # records its model file's SHA-256 on its first line, and
@@ -117,9 +119,11 @@ $(BUILD)/generated/model_names: FORCE
 $(BUILD)/generated/model_registry.c: scripts/model-registry $(BUILD)/generated/model_names
 	scripts/model-registry $(MODEL_NAMES) >$@
 
-# Every build that compiles the models passes here: it records the generator
-# once it has regenerated them all, and drops the files of removed models.
-$(BUILD)/generated/model_registry.o: $(BUILD)/generated/model_registry.c | $(GENERATOR_RECORD) generated-orphans
+# Order-only prerequisites of every registry object, so that every build
+# that compiles the models records the generator once it has regenerated
+# them all, and drops the files of removed models.
+MODELS_SETTLED := $(GENERATOR_RECORD) generated-orphans
+$(BUILD)/generated/model_registry.o: $(BUILD)/generated/model_registry.c | $(MODELS_SETTLED)
 	$(CC) $(GEN_C_FLAGS) $(DEPFLAGS) -c $< -o $@
 
 # --- test models: tests/models/*.toml, generated into the build folder ------
@@ -144,7 +148,7 @@ $(TGEN)/model_names: FORCE
 $(TGEN)/model_registry.c: scripts/model-registry $(TGEN)/model_names
 	scripts/model-registry $(MODEL_NAMES) $(TEST_MODEL_NAMES) >$@
 
-$(TGEN)/model_registry.o: $(TGEN)/model_registry.c | $(GENERATOR_RECORD) generated-orphans
+$(TGEN)/model_registry.o: $(TGEN)/model_registry.c | $(MODELS_SETTLED)
 	$(CC) $(GEN_C_FLAGS) $(DEPFLAGS) -c $< -o $@
 
 # The generated sources are real outputs of wheelgen, not intermediates to
