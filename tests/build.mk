@@ -18,7 +18,7 @@ include $(sort $(filter-out tests/build.mk,$(wildcard tests/*.mk)))
 # CI starts from a clean tree where no recorded times would exist.
 SLOW_TESTS := tests/generated_compile.sh tests/target_cortex_m4.sh tests/wheelgen_only.sh \
               tests/atomic_writes.sh tests/hostile_text.sh tests/reserved_names.sh \
-              tests/build_follows_models.sh tests/bench_smoke.sh tests/wheelsim_plot.sh \
+              tests/build_follows_models.sh tests/bench_smoke.sh tests/wheelsim_plot.sh tests/make_run.sh \
               tests/regeneration.sh $(BUILD)/tests/test_precision tests/wheelsim_models.sh \
               tests/wheelsim_posture.sh tests/wheelsim_footprint.sh tests/peer_simbody.sh \
               tests/wheelsim_columns.sh tests/wheelsim_dense.sh tests/bad_models.sh
