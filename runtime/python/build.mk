@@ -34,7 +34,7 @@ $(PIC)/generated/%.o: generated/%.c
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 $(WARN) -pedantic $(CFLAGS) -fPIC -Iruntime/model -Igenerated $(DEPFLAGS) -c $< -o $@
 
-$(PIC)/generated/model_registry.o: $(BUILD)/generated/model_registry.c
+$(PIC)/generated/model_registry.o: $(BUILD)/generated/model_registry.c | $(MODELS_SETTLED)
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 $(WARN) -pedantic $(CFLAGS) -fPIC -Iruntime/model $(DEPFLAGS) -c $< -o $@
 
