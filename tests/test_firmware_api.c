@@ -509,8 +509,16 @@ static void test_odometry_inverts_wheel_speeds(void **state)
             c.sample = i;
             mc_sample_draw(s, &rng);
             m->wheel_speeds(s->x, s->p, dphi);
-            for (int w = 0; w < nw; w++)  /* the wheel rates are the last rows of qdot = S nu */
-                mc_expect(&c, w, 0, dphi[w], s->qdot[nq - nw + w], fabs(s->qdot[nq - nw + w]) + 1e-300);
+            /* The wheel rates are the last rows of qdot = S nu, compared
+             * normwise: a rate can be a near cancellation of terms as large as
+             * the largest rate (a rear wheel's 1/r - T tan(delta)/(r Lw) at a
+             * steering near its singularity), whose rounding is relative to
+             * those terms, not to the small difference. */
+            double rates = 1e-300;
+            for (int w = 0; w < nw; w++)
+                rates = fmax(rates, fabs(s->qdot[nq - nw + w]));
+            for (int w = 0; w < nw; w++)
+                mc_expect(&c, w, 0, dphi[w], s->qdot[nq - nw + w], rates);
             for (int z = 0; z < ns; z++)
                 measured[z] = s->qdot[m->steer_q[z]];
             memcpy(measured + ns, dphi, sizeof dphi);
