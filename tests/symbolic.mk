@@ -37,3 +37,11 @@ $(BUILD)/tests/test_precision: $(BUILD)/tests/test_precision.o $(GEN_LIB_OBJS)
 TEST_BINS += $(BUILD)/tests/test_precision $(PROBES)
 TESTS     += $(BUILD)/tests/test_precision
 FULL_TESTS += $(BUILD)/tests/test_precision
+
+# Any order of the wheel blocks gives the same dynamics at the same cost.
+$(BUILD)/tests/test_wheel_order: $(BUILD)/tests/test_wheel_order.o $(GEN_LIB_OBJS)
+	$(CXX) $^ -o $@ $(LDFLAGS_SAN) $(GINAC_LIBS)
+
+TEST_BINS += $(BUILD)/tests/test_wheel_order
+TESTS     += tests/wheel_order.sh
+FULL_TESTS += tests/wheel_order.sh

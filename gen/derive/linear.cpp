@@ -2,6 +2,10 @@
 // are sparse (each rolling row owns one wheel-angle column), and choosing the
 // pivot that creates least fill-in keeps the symbolic entries small.
 #include "linear.h"
+#include "row_choice.h"
+
+#include <algorithm>
+#include <cmath>
 
 using namespace GiNaC;
 
@@ -74,19 +78,25 @@ void eliminate(Rows &a, Rows &r, const Pivot &p, const std::vector<Angle> &angle
 
 }  // namespace
 
-RowStructure row_structure(const Rows &a, const std::vector<Angle> &angles)
-{
+namespace {
+
+struct Elimination {
     struct Pivot {
         exvector row, combination;
         size_t col;
     };
+    const Rows &a;
+    const std::vector<Angle> &angles;
     std::vector<Pivot> pivots;
-    std::vector<bool> dependent(a.size(), false);
-    RowStructure out;
-    for (size_t i = 0; i < a.size(); ++i) {
+    std::vector<bool> dependent;
+
+    // Row i reduced by the pivots so far, and the combination of rows it is.
+    void reduce(size_t i, exvector &r, exvector &c) const
+    {
         Rows one{a[i]};
         clear_zeros(one, angles);
-        exvector r = one[0], c(a.size(), 0);
+        r = one[0];
+        c.assign(a.size(), 0);
         c[i] = 1;
         for (const Pivot &p : pivots) {
             if (r[p.col].is_zero()) continue;
@@ -96,23 +106,75 @@ RowStructure row_structure(const Rows &a, const std::vector<Angle> &angles)
             for (size_t j = 0; j < c.size(); ++j)
                 if (!p.combination[j].is_zero()) c[j] = trig_reduce(c[j] - f * p.combination[j], angles);
         }
-        // Pivot on a numeric entry if there is one, the last column otherwise:
-        // wheel-angle columns come last and are owned by one row each.
+    }
+
+    // The pivot column of a reduced row among the entries `usable` allows: a
+    // numeric entry if there is one, the last column otherwise (wheel-angle
+    // columns come last and are owned by one row each); r.size() if none.
+    template <class Usable> static size_t pivot_column(const exvector &r, Usable usable)
+    {
         size_t col = r.size();
         for (size_t j = r.size(); j-- > 0;) {
-            if (r[j].is_zero()) continue;
+            if (r[j].is_zero() || !usable(r[j])) continue;
             if (col == r.size() || (is_a<numeric>(r[j]) && !is_a<numeric>(r[col]))) col = j;
         }
-        if (col < r.size()) {
-            pivots.push_back({r, c, col});
-            out.kept.push_back(i);
-        } else {
-            for (size_t j = 0; j < c.size(); ++j)
-                if (!c[j].is_zero()) dependent[j] = true;
-        }
+        return col;
     }
+
+    void mark_dependent(const exvector &c)
+    {
+        for (size_t j = 0; j < c.size(); ++j)
+            if (!c[j].is_zero()) dependent[j] = true;
+    }
+};
+
+}  // namespace
+
+RowStructure row_structure(const Rows &a, const std::vector<Angle> &angles, const RowPreference *prefer)
+{
+    Elimination el{a, angles, {}, std::vector<bool>(a.size(), false)};
+    RowStructure out;
+    std::vector<size_t> order, later;
+    for (size_t i = 0; i < a.size(); ++i) order.push_back(i);
+    if (prefer) order = prefer->order;
+    auto any = [](const ex &) { return true; };
+    for (size_t i : order) {
+        exvector r, c;
+        el.reduce(i, r, c);
+        size_t col = el.pivot_column(r, any);
+        if (col == r.size()) {
+            el.mark_dependent(c);
+            continue;
+        }
+        if (prefer) {
+            // Rounding of O(1) entries at the point stays far below this.
+            double scale = 1;
+            for (const ex &e : a[i]) scale = std::max(scale, std::fabs(value_at(e, prefer->point)));
+            auto there = [&](const ex &e) { return std::fabs(value_at(e, prefer->point)) > 1e-9 * scale; };
+            col = el.pivot_column(r, there);
+            if (col == r.size()) {
+                later.push_back(i);
+                continue;
+            }
+        }
+        el.pivots.push_back({r, c, col});
+        out.kept.push_back(i);
+    }
+    for (size_t i : later) {
+        exvector r, c;
+        el.reduce(i, r, c);
+        size_t col = el.pivot_column(r, any);
+        if (col == r.size()) {
+            el.mark_dependent(c);
+            continue;
+        }
+        el.pivots.push_back({r, c, col});
+        out.kept.push_back(i);
+        out.degenerate.push_back(i);
+    }
+    std::sort(out.kept.begin(), out.kept.end());
     for (size_t i = 0; i < a.size(); ++i)
-        if (dependent[i]) out.dependent.push_back(i);
+        if (el.dependent[i]) out.dependent.push_back(i);
     return out;
 }
 

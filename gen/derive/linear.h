@@ -11,14 +11,23 @@
 
 using Rows = std::vector<GiNaC::exvector>;
 
-// Row structure of a: the rows kept greedily in order (each raises the generic
-// rank: a symbolic pivot counts as nonzero),
-// and the rows that lie in the span of the others (the union of the supports
-// of the left null space). One forward elimination, tracking row combinations.
+// Row structure of a: the rows kept greedily (each raises the generic rank: a
+// symbolic pivot counts as nonzero), ascending, and the rows that lie in the
+// span of the others (the union of the supports of the left null space). One
+// forward elimination, tracking row combinations.
 struct RowStructure {
     std::vector<size_t> kept, dependent;
+    std::vector<size_t> degenerate;  // kept rows whose pivot vanishes at the preference's point
 };
-RowStructure row_structure(const Rows &a, const std::vector<Angle> &angles);
+
+// How to choose among rows that raise the rank: in `order`, first only the
+// rows whose pivot is nonzero at `point` (the substitution of every symbol
+// by a number), then the others. Without one: in the rows' order.
+struct RowPreference {
+    std::vector<size_t> order;
+    GiNaC::exmap point;
+};
+RowStructure row_structure(const Rows &a, const std::vector<Angle> &angles, const RowPreference *prefer = nullptr);
 
 // Solve K X = R for square K; returns false if K is singular.
 bool symbolic_solve(Rows K, Rows R, const std::vector<Angle> &angles, Rows &X);

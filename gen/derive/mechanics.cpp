@@ -9,6 +9,7 @@
 #include "lagrangian.h"
 #include "linear.h"
 #include "names.h"
+#include "row_choice.h"
 #include "wheel_angles.h"
 
 #include <algorithm>
@@ -324,7 +325,8 @@ Mechanics derive(const Model &m)
     const Rows &a_body = cons.rows;
     k.rows = constraint_rows(m);
     mobility_class(m, cons, k);
-    RowStructure rs = row_structure(a_body, k.angles);
+    RowPreference prefer{row_order(a_body, k.angles), nominal_point(m, k.angles)};
+    RowStructure rs = row_structure(a_body, k.angles, &prefer);
     k.rank = rs.kept.size();
     k.independent_rows = rs.kept;
     k.dependent_rows = rs.dependent;
