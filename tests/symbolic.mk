@@ -38,10 +38,11 @@ TEST_BINS += $(BUILD)/tests/test_precision $(PROBES)
 TESTS     += $(BUILD)/tests/test_precision
 FULL_TESTS += $(BUILD)/tests/test_precision
 
-# Any order of the wheel blocks gives the same dynamics at the same cost.
-$(BUILD)/tests/test_wheel_order: $(BUILD)/tests/test_wheel_order.o $(GEN_LIB_OBJS)
+# Any order of the wheel blocks gives the same dynamics at the same cost, and
+# any form of an expression the same dynamics.
+$(BUILD)/tests/test_same_dynamics: $(BUILD)/tests/test_same_dynamics.o $(GEN_LIB_OBJS)
 	$(CXX) $^ -o $@ $(LDFLAGS_SAN) $(GINAC_LIBS)
 
-TEST_BINS += $(BUILD)/tests/test_wheel_order
-TESTS     += tests/wheel_order.sh
+TEST_BINS += $(BUILD)/tests/test_same_dynamics
+TESTS     += tests/wheel_order.sh tests/expression_forms.sh
 FULL_TESTS += tests/wheel_order.sh

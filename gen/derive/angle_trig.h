@@ -23,16 +23,18 @@ struct SteerSymbol {
 // `angles` as Angle::radical entries, one per distinct square, named sqrtN.
 
 // (cos u, sin u); also for constant u, where cos atan2(y, x) still has the
-// algebraic form and plain angles (pi/2, alpha) are left to GiNaC. Throws gen_error at `where` if u depends on a steering
-// coordinate in a way with no exact algebraic form (sigma^2, exp sigma, ...).
+// algebraic form and plain angles (pi/2, alpha) are left to GiNaC. Where u
+// has no exact algebraic form (sigma^2, exp sigma, a root of a quotient),
+// cos u and sin u as written: the derivatives go through the coordinate.
 std::pair<GiNaC::ex, GiNaC::ex> cos_sin(const GiNaC::ex &u, const std::vector<SteerSymbol> &steer,
                                         std::vector<Angle> &angles, const std::string &where);
 
 // e with every sin, cos and tan of a steering-dependent argument rewritten
-// on the symbols. Throws gen_error at `where` if a steering coordinate is
-// left outside a trigonometric function.
+// on the symbols. A steering coordinate outside a trigonometric function
+// stays as it is with `bare` (a wheel's expressions); without it (a
+// velocity's row) it is refused with gen_error at `where`.
 GiNaC::ex on_trig_symbols(const GiNaC::ex &e, const std::vector<SteerSymbol> &steer, std::vector<Angle> &angles,
-                          const std::string &where);
+                          const std::string &where, bool bare = false);
 
 // e with every square root (and its odd powers) of a polynomial written on
 // radical symbols, so that sqrt(Lw^2 + W^2/4) in a model file and the one

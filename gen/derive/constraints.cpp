@@ -34,12 +34,12 @@ Constraints body_constraints(const Model &m, Mechanics &k, const std::vector<Whe
         const Wheel &w = m.wheels[i];
         exvector roll(nq, 0), slip(nq, 0);
         if (w.type == WheelType::Swedish) {
-            auto bg = constant_angle(m, k, w, w.beta + w.gamma, "beta + gamma");
+            auto bg = constant_angle(m, k, w, w.beta + w.gamma, "beta + gamma", w.gamma_line);
             PlaneAngle abg = plane_angle(m, k, w, bg.first, bg.second);
             roll[0] = -abg.s;
             roll[1] = abg.c;
             roll[2] = (length(m, k, w) * bg.first).expand();
-            roll[first_phi + i] = (w.radius * constant_angle(m, k, w, w.gamma, "gamma").first).expand();
+            roll[first_phi + i] = (w.radius * constant_angle(m, k, w, w.gamma, "gamma", w.gamma_line).first).expand();
             out.rows.push_back(roll);
             continue;
         }
@@ -89,15 +89,28 @@ void mobility_class(const Model &m, const Constraints &c, Mechanics &k)
     Rows c1 = twist_columns(c.rows, c.c1);
     size_t rank = row_structure(c1, k.angles).kept.size();
     k.delta_m = 3 - rank;
-    if (k.delta_m == 0)
-        throw gen_error(m.source, "the wheels admit no motion (mobility 0): the no-slip rows of wheels " +
-                                      quoted_names(m, c.c1_wheel) + " leave no platform velocity");
     std::vector<size_t> fixed_rows;
     for (size_t j = 0; j < c.c1.size(); ++j)
         if (m.wheels[c.c1_wheel[j]].type == WheelType::Fixed) fixed_rows.push_back(c.c1[j]);
-    if (row_structure(twist_columns(c.rows, fixed_rows), k.angles).kept.size() > 1)
-        throw gen_error(m.source, "fixed wheels " + quoted_names(m, c.fixed_wheel) +
-                                      " do not share one axle line: the platform could only turn about a fixed point");
+    Rows fixed = twist_columns(c.rows, fixed_rows);
+    RowStructure fs = row_structure(fixed, k.angles);
+    if (fs.kept.size() == 3)
+        throw gen_error(m.source, "the fixed wheels " + quoted_names(m, c.fixed_wheel) +
+                                      " cannot all roll (mobility 0): their axles neither share one line, nor meet in one point, nor are "
+                                      "parallel, so the robot cannot move");
+    if (k.delta_m == 0)
+        throw gen_error(m.source, "the wheels admit no motion (mobility 0): the no-slip rows of wheels " +
+                                      quoted_names(m, c.c1_wheel) + " leave no platform velocity");
+    if (fs.kept.size() == 2) {
+        // The one twist both rows allow, their cross product: a turn about a
+        // point, or (no yaw) a translation across parallel axles.
+        const exvector &a = fixed[fs.kept[0]], &b = fixed[fs.kept[1]];
+        bool parallel = trig_is_zero(a[0] * b[1] - a[1] * b[0], k.angles);
+        throw gen_error(m.source, "fixed wheels " + quoted_names(m, c.fixed_wheel) + " do not share one axle line: " +
+                                      (parallel ? "on parallel axles they can all roll only while the platform moves straight "
+                                                  "across them, and it could never turn"
+                                                : "the platform could only turn about the point where their axles meet"));
+    }
     if (m.velocities.size() > k.delta_m)
         throw gen_error(at_line(m.source, m.velocities[k.delta_m].line),
                         "too many velocities: the degree of mobility is " + std::to_string(k.delta_m) + ", " +

@@ -31,6 +31,7 @@ void check_inertia(const Model &m, const Mechanics &k)
         for (size_t c = 1; c < k.angles.size(); ++c) {
             if (k.angles[c].is_radical()) continue;
             double b = sample_angle(sample, c - 1);
+            at[k.q[k.angles[c].index]] = b;  // an expression may hold the angle itself (delta^2)
             at[k.angles[c].s] = std::sin(b);
             at[k.angles[c].c] = std::cos(b);
         }

@@ -18,7 +18,7 @@ std::vector<ex> kinetic_energy_bodies(const Model &m, Mechanics &k, const std::v
     size_t castor = 0, first_phi = 3 + k.castor_q.size() + k.steer_q.size();
     for (size_t i = 0; i < m.wheels.size(); ++i) {
         const Wheel &wh = m.wheels[i];
-        auto alpha = constant_angle(m, k, wh, wh.alpha, "alpha");
+        auto alpha = constant_angle(m, k, wh, wh.alpha, "alpha", wh.alpha_line);
         ex l = length(m, k, wh);
         ex px = (l * alpha.first).expand(), py = (l * alpha.second).expand();
         ex vx = 0, vy = 0, yaw = w;

@@ -40,12 +40,38 @@ bool has_atoms(const ex &e)
 
 ex reduce_plain(const ex &p, const std::vector<Angle> &angles);
 
+// The angles with, for each sine of a constant among the atoms (sin a_f of a
+// parameter a_f), one more whose symbols are that sine's and its cosine's, so
+// that sin(a_f)^2 + cos(a_f)^2 reduces like any angle's. They live only
+// inside one reduction: their index names no coordinate.
+std::vector<Angle> with_constant_angles(Atoms &atoms, const std::vector<Angle> &angles)
+{
+    std::vector<Angle> out = angles;
+    // A radical's square enters the reduction: its atoms must be the same symbols.
+    for (Angle &a : out)
+        if (a.is_radical() && has_atoms(a.square)) a.square = atoms(a.square);
+    exmap found = atoms.to_symbol;  // a copy: cosines may be added below
+    for (auto &[e, t] : found) {
+        if (!is_a<function>(e) || ex_to<function>(e).get_name() != "sin") continue;
+        ex c = cos(e.op(0));
+        if (!is_a<function>(c)) continue;  // GiNaC evaluated it: not an atom
+        auto it = atoms.to_symbol.find(c);
+        if (it == atoms.to_symbol.end()) {
+            symbol u;
+            it = atoms.to_symbol.emplace(c, u).first;
+            atoms.back[u] = c;
+        }
+        out.push_back({Angle::radical - 1, ex_to<symbol>(t), ex_to<symbol>(it->second)});
+    }
+    return out;
+}
+
 ex reduce_polynomial(const ex &p, const std::vector<Angle> &angles)
 {
     if (!has_atoms(p)) return reduce_plain(p, angles);
     Atoms atoms;
     ex hidden = atoms(p.expand());
-    return reduce_plain(hidden, angles).subs(atoms.back);
+    return reduce_plain(hidden, with_constant_angles(atoms, angles)).subs(atoms.back);
 }
 
 // The reduction is linear, so it runs term by term: a term holds few angles,
@@ -175,7 +201,7 @@ ex trig_expand(const ex &e, const std::vector<Angle> &angles)
     Atoms atoms;
     atoms.denominators = true;
     ex hidden = atoms(x);
-    return reduce_plain(hidden, angles).subs(atoms.back);
+    return reduce_plain(hidden, with_constant_angles(atoms, angles)).subs(atoms.back);
 }
 
 bool trig_is_zero(const ex &e, const std::vector<Angle> &angles)

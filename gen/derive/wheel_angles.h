@@ -17,9 +17,9 @@ struct PlaneAngle {
 };
 
 // cos and sin of a constant wheel angle (alpha may be atan2 of a position);
-// `what` names it in errors.
+// `what` names it in errors, which point at `line`.
 std::pair<GiNaC::ex, GiNaC::ex> constant_angle(const Model &m, Mechanics &k, const Wheel &w, const GiNaC::ex &u,
-                                               const char *what);
+                                               const char *what, long line);
 
 // l, square roots on radical symbols (l = sqrt(a^2 + b^2) for a wheel at (a, b)).
 GiNaC::ex length(const Model &m, Mechanics &k, const Wheel &w);

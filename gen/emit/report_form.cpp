@@ -20,6 +20,16 @@ const size_t max_factored = 3000;
 // Entries this short read well expanded.
 const size_t min_factored = 40;
 
+bool root_of_angles(const ex &e, const std::vector<Angle> &angles)
+{
+    if (is_a<power>(e) && !(is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_integer()))
+        for (const Angle &a : angles)
+            if (e.op(0).has(a.s) || (!a.is_radical() && e.op(0).has(a.c))) return true;
+    for (const ex &o : e)
+        if (root_of_angles(o, angles)) return true;
+    return false;
+}
+
 }  // namespace
 
 size_t ReportForm::size(const ex &e) const
@@ -142,7 +152,9 @@ ex ReportForm::contract(ex e) const
 ex ReportForm::shape(const ex &entry, const lst &rates) const
 {
     ex e = trig_expand(entry, angles_);
-    if (size(e) > max_shaped) return e;
+    // A root of the angles' functions kept as written (atan of a quotient):
+    // normal() and factor() rewrite inside it, past what the proof can undo.
+    if (size(e) > max_shaped || root_of_angles(e, angles_)) return e;
     e = contract(e);
     if (size(e) >= min_factored) {
         // Collected by the monomials of the rates, each coefficient factored

@@ -35,6 +35,7 @@ struct Wheel {
     bool driven = false;
     bool steer_driven = false;  // castors: a motor turns beta
     long line = 0;
+    long alpha_line = 0, l_line = 0, beta_line = 0, gamma_line = 0;  // of those keys, for errors in their expressions
 };
 
 // One steering coordinate sigma: the angle of a steering mechanism relative to

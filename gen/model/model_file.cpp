@@ -302,6 +302,11 @@ void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
     w.spin_inertia = checked(rd, m, t, "spin_inertia", owner, line, Sign::NonNegative);
     w.yaw_inertia = checked(rd, m, t, "yaw_inertia", owner, line, Sign::NonNegative);
     w.driven = flag(rd, t, "driven", owner, line, true);
+    auto key_line = [&](const char *key) { return t.get(key) ? line_of(*t.get(key)) : line; };
+    w.alpha_line = key_line("alpha");
+    w.l_line = key_line("l");
+    w.beta_line = key_line("beta");
+    w.gamma_line = key_line("gamma");
     m.wheels.push_back(w);
 }
 

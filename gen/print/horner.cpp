@@ -110,6 +110,16 @@ void sort_by_first(Terms &t, size_t i, size_t n)
 // front of the range), the rest go on to the next level as they are, and a
 // level no term holds is skipped. A term costs a look per variable it holds,
 // not one per variable of vars (as many as the angles).
+// True if x appears in the base of a non-integer power (a root kept as it
+// stands, such as sqrt(1 + (y/x)^2)).
+bool under_root(const ex &e, const symbol &x)
+{
+    if (is_a<power>(e) && !(is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_integer()) && e.op(0).has(x)) return true;
+    for (const ex &o : e)
+        if (under_root(o, x)) return true;
+    return false;
+}
+
 ex nest(const Term *b, const Term *e, const std::vector<symbol> &vars, size_t i)
 {
     size_t n = vars.size();
@@ -124,6 +134,7 @@ ex nest(const Term *b, const Term *e, const std::vector<symbol> &vars, size_t i)
     while (rest != e && rest->first(i, n) == i) ++rest;
     std::map<int, Terms> by_degree;
     for (const Term *t = b; t != rest; ++t) {
+        if (under_root(t->e, x)) return leaf();  // GiNaC has no degree there
         int k = t->e.degree(x);
         if (k < 0 || t->e.ldegree(x) != k) return leaf();  // not a monomial in x: leave the rest as it is
         by_degree[k].push_back({k == 0 ? t->e : t->e.coeff(x, k), t->vars});
