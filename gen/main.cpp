@@ -13,11 +13,13 @@
 #include "emit_report.h"
 #include "error.h"
 #include "functions.h"
+#include "glue_spec.h"
 #include "inertia.h"
 #include "join.h"
 #include "mechanics.h"
 #include "model_file.h"
 #include "output_files.h"
+#include "singular_set.h"
 
 #include <algorithm>
 #include <chrono>
@@ -197,7 +199,7 @@ int main(int argc, char **argv)
     try {
         std::vector<OutputFile> files;
         std::set<std::string> names;
-        std::string summary;
+        std::string summary, warnings;
         for (auto &path : opt.models) {
             auto start = std::chrono::steady_clock::now();
             Model m = load_model(path);
@@ -226,6 +228,9 @@ int main(int argc, char **argv)
                 files.push_back({base + ".md", md});
             }
             summary += report_summary(m, k, c, seconds);
+            for (const GiNaC::ex &condition : singular_conditions(k))
+                warnings += "wheelgen: warning: " + path + ": the velocities stop spanning the admissible motions (S is singular) where " +
+                            condition_text(condition) + " = 0\n";
             if (opt.bake) {
                 Baked baked = bake(m, k, fs);
                 if (baked.fs.empty())
@@ -245,6 +250,7 @@ int main(int argc, char **argv)
                                                     "_baked.h and .c, the files of model '" + n + "_baked'");
         write_all(files, opt.fail_after);
         std::cout << summary;
+        std::cerr << warnings;
     } catch (const gen_error &e) {
         std::cerr << one_line(e.what()) << "\n";
         return 1;

@@ -125,6 +125,15 @@ static void wheel_geometry(const double v[], double out[])
     out[23] = ACKERMANN_LIT(0.0);
 }
 
+static void singular_values(const double v[], const double q[], double out[])
+{
+    const double Lw = v[3];
+    const double W = v[4];
+    out[0] = ACKERMANN_COS(q[3]);
+    out[1] = ACKERMANN_SQRT(-(ACKERMANN_COS(q[3])*ACKERMANN_COS(q[3])*W*W - ACKERMANN_LIT(4.0)*ACKERMANN_COS(q[3])*ACKERMANN_SIN(q[3])*Lw*W - ACKERMANN_LIT(4.0)*Lw*Lw - W*W));
+    out[2] = ACKERMANN_SQRT(-(ACKERMANN_COS(q[3])*ACKERMANN_COS(q[3])*W*W + ACKERMANN_LIT(4.0)*ACKERMANN_COS(q[3])*ACKERMANN_SIN(q[3])*Lw*W - ACKERMANN_LIT(4.0)*Lw*Lw - W*W));
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     ackermann_params p;
@@ -296,6 +305,7 @@ static const char *const wheel_names[] = {"rear_right", "rear_left", "front_righ
 static const int wheel_type[] = {WS_WHEEL_FIXED, WS_WHEEL_FIXED, WS_WHEEL_STEERABLE, WS_WHEEL_STEERABLE};
 static const int wheel_steer_q1[] = {0, 0, 0, 0};
 static const int wheel_steerable1[] = {0, 0, 1, 2};
+static const char *const singular_text[] = {"cos(delta)", "sqrt(-(cos(delta)*cos(delta)*W*W - 4*cos(delta)*sin(delta)*Lw*W - 4*Lw*Lw - W*W))", "sqrt(-(cos(delta)*cos(delta)*W*W + 4*cos(delta)*sin(delta)*Lw*W - 4*Lw*Lw - W*W))"};
 
 const ws_model ackermann_model = {
     .name = "ackermann",
@@ -357,4 +367,7 @@ const ws_model ackermann_model = {
     .wheel_steer_q1 = wheel_steer_q1,
     .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
+    .nsingular = 3,
+    .singular_text = singular_text,
+    .singular_values = singular_values,
 };

@@ -96,6 +96,12 @@ static void wheel_geometry(const double v[], double out[])
     out[11] = BICYCLE_LIT(0.0);
 }
 
+static void singular_values(const double v[], const double q[], double out[])
+{
+    (void)v;
+    out[0] = BICYCLE_COS(q[3]);
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     bicycle_params p;
@@ -260,6 +266,7 @@ static const char *const wheel_names[] = {"rear", "front"};
 static const int wheel_type[] = {WS_WHEEL_FIXED, WS_WHEEL_STEERABLE};
 static const int wheel_steer_q1[] = {0, 0};
 static const int wheel_steerable1[] = {0, 1};
+static const char *const singular_text[] = {"cos(delta)"};
 
 const ws_model bicycle_model = {
     .name = "bicycle",
@@ -320,4 +327,7 @@ const ws_model bicycle_model = {
     .wheel_steer_q1 = wheel_steer_q1,
     .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
+    .nsingular = 1,
+    .singular_text = singular_text,
+    .singular_values = singular_values,
 };

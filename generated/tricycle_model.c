@@ -131,6 +131,12 @@ static void wheel_geometry(const double v[], double out[])
     out[17] = TRICYCLE_LIT(0.0);
 }
 
+static void singular_values(const double v[], const double q[], double out[])
+{
+    (void)v;
+    out[0] = TRICYCLE_COS(q[5]);
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     tricycle_params p;
@@ -295,6 +301,7 @@ static const char *const wheel_names[] = {"front", "left", "right"};
 static const int wheel_type[] = {WS_WHEEL_STEERABLE, WS_WHEEL_CASTOR, WS_WHEEL_CASTOR};
 static const int wheel_steer_q1[] = {0, 4, 5};
 static const int wheel_steerable1[] = {1, 0, 0};
+static const char *const singular_text[] = {"cos(delta)"};
 
 const ws_model tricycle_model = {
     .name = "tricycle",
@@ -355,4 +362,7 @@ const ws_model tricycle_model = {
     .wheel_steer_q1 = wheel_steer_q1,
     .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
+    .nsingular = 1,
+    .singular_text = singular_text,
+    .singular_values = singular_values,
 };

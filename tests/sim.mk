@@ -65,7 +65,7 @@ TESTS     += $(SIMT)/test_plan $(SIMT)/test_control $(SIMT)/test_sim $(SIMT)/tes
              tests/wheelsim_offaxle.sh tests/wheelsim_replay.sh tests/wheelsim_footprint.sh \
              tests/wheelsim_residual.sh tests/wheelsim_implicit.sh tests/wheelsim_linearize.sh \
              tests/wheelsim_columns.sh tests/wheelsim_steered.sh tests/wheelsim_dense.sh \
-             tests/wheelsim_npy.sh
+             tests/wheelsim_npy.sh tests/wheelsim_singular_start.sh
 
 # The closed-loop Jacobian of the implicit steppers, on every model with
 # rhs_jacobian (models/ and tests/models/).

@@ -1,5 +1,9 @@
 // glue_spec.cpp: the runtime glue's data, from the model and its mechanics.
 #include "glue_spec.h"
+#include "c_printer.h"
+#include "singular_set.h"
+
+#include <cctype>
 
 using namespace GiNaC;
 
@@ -80,6 +84,36 @@ std::optional<std::vector<double>> constant_rows(const Mechanics &k)
 
 }  // namespace
 
+std::string condition_text(const GiNaC::ex &condition)
+{
+    CPrinter pr{"WS"};
+    OpCount ignored;
+    std::string c = pr.print(condition, ignored), out;
+    for (size_t i = 0; i < c.size();) {
+        size_t name = i + 3, open = c.find('(', name);
+        bool macro = c.compare(i, 3, "WS_") == 0 && (i == 0 || !std::isalnum(static_cast<unsigned char>(c[i - 1]))) &&
+                     open != std::string::npos;
+        for (size_t j = name; macro && j < open; ++j) macro = std::isupper(static_cast<unsigned char>(c[j]));
+        if (!macro) {
+            out += c[i++];
+            continue;
+        }
+        std::string fn = c.substr(name, open - name);
+        if (fn == "LIT") {  // WS_LIT(4.0): the number
+            size_t close = c.find(')', open);
+            std::string number = c.substr(open + 1, close - open - 1);
+            if (number.size() > 2 && number.compare(number.size() - 2, 2, ".0") == 0) number.resize(number.size() - 2);
+            out += number;
+            i = close + 1;
+            continue;
+        }
+        for (char &ch : fn) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        out += fn + "(";
+        i = open + 1;
+    }
+    return out;
+}
+
 GlueSpec glue_spec(const Model &m, const Mechanics &k)
 {
     GlueSpec g;
@@ -95,5 +129,11 @@ GlueSpec glue_spec(const Model &m, const Mechanics &k)
     g.nu_body = constant_rows(k);
     g.reduced_mass_constant = parameters_only(k.H, m);
     g.input_map_constant = parameters_only(k.E, m);
+    GiNaC::exmap on_q;
+    for (size_t i = 0; i < k.nq(); ++i) on_q[k.q[i]] = GiNaC::symbol("q[" + std::to_string(i) + "]");
+    for (const GiNaC::ex &c : singular_conditions(k)) {
+        g.singular_text.push_back(condition_text(c));
+        g.singular_value.push_back(c.subs(on_q, GiNaC::subs_options::no_pattern));
+    }
     return g;
 }

@@ -30,10 +30,19 @@ struct GlueSpec {
     std::vector<std::string> check_bound;  // per model check: WS_BOUND_POSITIVE, ...
     // The eta rows on the body twist, delta_m x 3, when they are constants.
     std::optional<std::vector<double>> nu_body;
+    // Where S is singular (singular_set.h), in the model's names and on the
+    // glue's argument q[]: the runtime refuses a start where one vanishes.
+    std::vector<std::string> singular_text;
+    GiNaC::exvector singular_value;
     // Whether H, E are built from the parameters alone (the same at every state).
     bool reduced_mass_constant = false, input_map_constant = false;
 };
 
 GlueSpec glue_spec(const Model &m, const Mechanics &k);
+
+// A condition of the singular set as one line in the model's names and
+// functions ("cos(delta)"), the same in every run: the C printer's canonical
+// text with its macros written back as the model file's functions.
+std::string condition_text(const GiNaC::ex &condition);
 
 #endif

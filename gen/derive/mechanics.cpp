@@ -10,10 +10,12 @@
 #include "linear.h"
 #include "names.h"
 #include "row_choice.h"
+#include "singular_set.h"
 #include "wheel_angles.h"
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 using namespace GiNaC;
 
@@ -151,9 +153,10 @@ bool solve_null_space(const Rows &a_body, const Mechanics &k, const std::vector<
 std::vector<ex> singular_factors(const Rows &s_body, const std::vector<Angle> &angles)
 {
     std::vector<ex> out;
-    auto varies = [&](const ex &f) {
+    // A radical varies only if its square does (sqrt(a^2 + b^2) is a constant).
+    std::function<bool(const ex &)> varies = [&](const ex &f) {
         for (auto &a : angles)
-            if (f.has(a.s) || f.has(a.c)) return true;
+            if (a.is_radical() ? f.has(a.s) && varies(a.square) : f.has(a.s) || f.has(a.c)) return true;
         return false;
     };
     auto take = [&](const ex &f) {
@@ -325,7 +328,7 @@ Mechanics derive(const Model &m)
     const Rows &a_body = cons.rows;
     k.rows = constraint_rows(m);
     mobility_class(m, cons, k);
-    RowPreference prefer{row_order(a_body, k.angles), nominal_point(m, k.angles)};
+    RowPreference prefer{row_order(a_body, k.angles), nominal_point(m, k.q, k.angles)};
     RowStructure rs = row_structure(a_body, k.angles, &prefer);
     k.rank = rs.kept.size();
     k.independent_rows = rs.kept;
@@ -334,6 +337,7 @@ Mechanics derive(const Model &m)
     Rows s_body = velocities_and_null_space(m, a_body, k);
     steerability(m, cons, s_body, k);
     k.singular_where = singular_factors(s_body, k.angles);
+    refuse_singular_start(m, k);
     k.twist_map = matrix(3, k.nnu());
     for (size_t i = 0; i < 3; ++i)
         for (size_t j = 0; j < k.nnu(); ++j) k.twist_map(i, j) = s_body[i][j];

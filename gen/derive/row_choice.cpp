@@ -7,12 +7,13 @@
 
 using namespace GiNaC;
 
-exmap nominal_point(const Model &m, const std::vector<Angle> &angles)
+exmap nominal_point(const Model &m, const std::vector<symbol> &q, const std::vector<Angle> &angles)
 {
     exmap at = m.defaults();
     // A radical's square holds only symbols made before it: one pass in order.
     for (const Angle &a : angles) {
         if (!a.is_radical()) {
+            at[q[a.index]] = 0;  // an expression may hold the angle itself (delta^2)
             at[a.s] = 0;
             at[a.c] = 1;
             continue;

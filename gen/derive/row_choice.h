@@ -14,7 +14,7 @@
 
 // The nominal point: parameters at their defaults, every angle at 0 (its
 // sine 0, its cosine 1), every radical at the square root of its square there.
-GiNaC::exmap nominal_point(const Model &m, const std::vector<Angle> &angles);
+GiNaC::exmap nominal_point(const Model &m, const std::vector<GiNaC::symbol> &q, const std::vector<Angle> &angles);
 
 // The value of e at `at`, NaN where it is undefined there.
 double value_at(const GiNaC::ex &e, const GiNaC::exmap &at);

@@ -130,6 +130,11 @@ void tables(std::ostringstream &g, const Model &m, const Mechanics &k, const Glu
     ints(g, "wheel_type", spec.wheel_type);
     ints(g, "wheel_steer_q1", spec.wheel_steer_q1);
     ints(g, "wheel_steerable1", spec.wheel_steerable1);
+    if (!spec.singular_text.empty()) {
+        std::vector<std::string> st;
+        for (auto &t : spec.singular_text) st.push_back(c_string_body(t));
+        strings(g, "singular_text", st);
+    }
 }
 
 void descriptor(std::ostringstream &g, const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs,
@@ -152,6 +157,10 @@ void descriptor(std::ostringstream &g, const Model &m, const Mechanics &k, const
     for (auto &f : fs) g << "    ." << f.name << " = " << f.name << ",\n";
     for (const char *field : {"wheel_names", "wheel_type", "wheel_steer_q1", "wheel_steerable1", "wheel_geometry"})
         g << "    ." << field << " = " << field << ",\n";
+    // Only a model with a singular set names one: the others' glue is unchanged.
+    if (!spec.singular_text.empty())
+        g << "    .nsingular = " << spec.singular_text.size() << ",\n    .singular_text = singular_text,\n"
+          << "    .singular_values = singular_values,\n";
     g << "};\n";
 }
 
@@ -176,6 +185,9 @@ std::string glue(const Model &m, const Mechanics &k, const std::vector<FunctionS
     for (auto &c : m.checks) checks.push_back(c.value);
     parameter_function(g, m, pr, "static void check_values(const double v[], double out[])", "out", checks, {"out"});
     parameter_function(g, m, pr, "static void wheel_geometry(const double v[], double out[])", "out", spec.wheel_geometry, {});
+    if (!spec.singular_value.empty())
+        parameter_function(g, m, pr, "static void singular_values(const double v[], const double q[], double out[])", "out",
+                           spec.singular_value, {});
     adapters(g, m, fs);
     tables(g, m, k, spec);
     descriptor(g, m, k, fs, spec);

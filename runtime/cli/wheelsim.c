@@ -112,7 +112,8 @@ int main(int argc, char **argv)
     }
     memset(&sel, 0, sizeof sel);
     if (ws_options_resolve(&o, m, a.torque, a.limit, a.init, err, sizeof err) ||
-        ws_select(m, &o.run, a.p_ctrl, a.p_plant, a.x0, &sel, err, sizeof err)) {
+        ws_select(m, &o.run, a.p_ctrl, a.p_plant, a.x0, &sel, err, sizeof err) ||
+        ws_start_regular(m, a.p_plant, a.x0, err, sizeof err)) {
         fprintf(stderr, "wheelsim: %s\n", err);
         code = EXIT_INPUT;
         goto done;

@@ -162,3 +162,33 @@ int ws_start_state(const ws_model *m, const double p_ctrl[], const double p_plan
     }
     return 0;
 }
+
+int ws_start_regular(const ws_model *m, const double p[], const double x0[], char *err,
+                     size_t errlen)
+{
+    double *at, *ref, *zero;
+    int k, bad = -1;
+    if (m->nsingular == 0)
+        return 0;
+    at = malloc(sizeof(double) * (size_t)(2 * m->nsingular));
+    zero = calloc((size_t)m->nq, sizeof(double));
+    if (!at || !zero) {
+        free(at);
+        free(zero);
+        return ws_message(err, errlen, "out of memory");
+    }
+    ref = at + m->nsingular;
+    m->singular_values(p, x0, at);
+    m->singular_values(p, zero, ref);
+    /* Each against its value where every angle is 0. */
+    for (k = 0; k < m->nsingular && bad < 0; k++)
+        if (!(fabs(at[k]) > WS_MODEL_SINGULAR_TOL * fabs(ref[k])))
+            bad = k;
+    if (bad >= 0)
+        ws_message(err, errlen, "the start state lies where the velocities stop spanning the "
+                   "admissible motions (S is singular): %s = 0 (%.3g there)",
+                   m->singular_text[bad], at[bad]);
+    free(at);
+    free(zero);
+    return bad >= 0 ? -1 : 0;
+}

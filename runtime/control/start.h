@@ -36,4 +36,9 @@ int ws_start_state(const ws_model *m, const double p_ctrl[], const double p_plan
                    const double init[], const double from[3], const ws_param_setting set[],
                    int nset, double x0[], char *err, size_t errlen);
 
+/* x0 must lie off the model's singular set (wheel_model.h, nsingular), at
+ * the parameters p. Returns 0, or -1 with a message naming the condition. */
+int ws_start_regular(const ws_model *m, const double p[], const double x0[], char *err,
+                     size_t errlen);
+
 #endif

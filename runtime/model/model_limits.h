@@ -14,4 +14,10 @@
  * mass matrix H must pass it to be positive definite. */
 #define WS_MODEL_PIVOT_TOL 1e-12
 
+/* A start lies on the model's singular set where a condition falls below
+ * this fraction of its value with every angle 0 (nonzero, or wheelgen
+ * refuses the model): about 1e-9 rad from the set, S's entries grow past a
+ * billion times their size. */
+#define WS_MODEL_SINGULAR_TOL 1e-9
+
 #endif

@@ -106,6 +106,14 @@ typedef struct ws_model {
     const int *wheel_steer_q1;
     const int *wheel_steerable1;
     void (*wheel_geometry)(const double p[], double out[]);
+
+    /* Where the velocities stop spanning the admissible motions (S is
+     * singular): singular_values(p, q, out) fills out[nsingular] with
+     * quantities that vanish there, singular_text[k] names each in the
+     * model's names ("cos(delta)"). None: nsingular 0. */
+    int nsingular;
+    const char *const *singular_text;
+    void (*singular_values)(const double p[], const double q[], double out[]);
 } ws_model;
 
 /* The glue names these constants (wheelgen's glue spec): the values are the
