@@ -103,7 +103,7 @@ std::vector<VelocityRow> given_velocities(const Model &m, Mechanics &k)
     std::vector<VelocityRow> out;
     for (auto &v : m.velocities) {
         VelocityRow r{v.name, v.unit, v.doc, {}};
-        std::string where = at_line(m.source, v.line) + ": velocity '" + v.name + "' body";
+        std::string where = at_line(m.source, v.body_line) + ": velocity '" + v.name + "' body";
         for (int j = 0; j < 3; ++j) r.body[j] = on_trig_symbols(v.body[j], k.steer, k.angles, where);
         out.push_back(r);
     }

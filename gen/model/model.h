@@ -53,7 +53,7 @@ struct Steering {
 struct Velocity {
     std::string name, unit, doc;
     GiNaC::ex body[3];
-    long line = 0;
+    long line = 0, body_line = 0;  // the [[velocity]] header's, and its body key's
 };
 
 // Where the model's equations are printed, for the generated docs: the source

@@ -335,6 +335,7 @@ void read_velocity(const Reader &rd, const toml::table &t, long line, Model &m)
     check_name(v.name, NameKind::Other, m.name, at_line(rd.file, line));
     std::string owner = "velocity '" + v.name + "'";
     const toml::node &body = rd.need(t, "body", owner, line);
+    v.body_line = line_of(body);
     const toml::array *a = body.as_array();
     if (!a || a->size() != 3) throw gen_error(rd.where(body), owner + " body must be an array [a, b, c] on (v_x, v_y, omega)");
     for (size_t k = 0; k < 3; ++k) v.body[k] = steering_expression(rd, m, *a->get(k), owner + " body");
