@@ -140,7 +140,8 @@ CS cos_sin(const ex &u, const std::vector<SteerSymbol> &steer, std::vector<Angle
     if (is_a<mul>(u)) {
         ex coeff = 1, rest = 1;
         for (size_t i = 0; i < u.nops(); ++i) (is_a<numeric>(u.op(i)) ? coeff : rest) *= u.op(i);
-        if (is_a<numeric>(coeff) && ex_to<numeric>(coeff).is_integer() && !coeff.is_zero()) {
+        // A coefficient of 1 leaves u as it is (g*delta): no multiple angle to expand.
+        if (is_a<numeric>(coeff) && ex_to<numeric>(coeff).is_integer() && !coeff.is_zero() && !coeff.is_equal(1)) {
             long n = ex_to<numeric>(coeff).to_long();
             CS one = cos_sin(rest, steer, angles, where);
             if (n < 0) {
