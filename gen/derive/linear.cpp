@@ -170,7 +170,6 @@ RowStructure row_structure(const Rows &a, const std::vector<Angle> &angles, cons
         }
         el.pivots.push_back({r, c, col});
         out.kept.push_back(i);
-        out.degenerate.push_back(i);
     }
     std::sort(out.kept.begin(), out.kept.end());
     for (size_t i = 0; i < a.size(); ++i)

@@ -17,12 +17,13 @@ using Rows = std::vector<GiNaC::exvector>;
 // forward elimination, tracking row combinations.
 struct RowStructure {
     std::vector<size_t> kept, dependent;
-    std::vector<size_t> degenerate;  // kept rows whose pivot vanishes at the preference's point
 };
 
 // How to choose among rows that raise the rank: in `order`, first only the
 // rows whose pivot is nonzero at `point` (the substitution of every symbol
-// by a number), then the others. Without one: in the rows' order.
+// by a number), then the others (where those are kept, the rows lose rank at
+// the point, and S's denominators vanish there: singular_set.h refuses that
+// point as a start). Without one: in the rows' order.
 struct RowPreference {
     std::vector<size_t> order;
     GiNaC::exmap point;
