@@ -105,6 +105,12 @@ static void wheel_geometry(const double v[], double out[])
     out[11] = BICYCLE_LIT(0.0);
 }
 
+static void singular_values(const double v[], const double q[], double out[])
+{
+    (void)v;
+    out[0] = BICYCLE_COS(q[3]);
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     bicycle_params p;
@@ -271,6 +277,7 @@ static const int wheel_steer_q1[] = {0, 0};
 static const int wheel_steerable1[] = {0, 1};
 static const char *const param_expr[] = {"", "", "", "", "", "", "m_w*r^2", "0.5*m_w*r^2", ""};
 static const char *const param_from[] = {"", "", "", "", "", "", "r, m_w", "r, m_w", ""};
+static const char *const singular_text[] = {"cos(delta)"};
 
 const ws_model bicycle_model = {
     .name = "bicycle",
@@ -334,4 +341,7 @@ const ws_model bicycle_model = {
     .param_expr = param_expr,
     .param_from = param_from,
     .derive_params = derive_params,
+    .nsingular = 1,
+    .singular_text = singular_text,
+    .singular_values = singular_values,
 };

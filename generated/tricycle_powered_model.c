@@ -142,6 +142,12 @@ static void wheel_geometry(const double v[], double out[])
     out[17] = TRICYCLE_POWERED_LIT(0.0);
 }
 
+static void singular_values(const double v[], const double q[], double out[])
+{
+    (void)v;
+    out[0] = TRICYCLE_POWERED_COS(q[5]);
+}
+
 static void constraint_matrix(const double q[], const double v[], double A[])
 {
     tricycle_powered_params p;
@@ -315,6 +321,7 @@ static const int wheel_steer_q1[] = {0, 4, 5};
 static const int wheel_steerable1[] = {1, 0, 0};
 static const char *const param_expr[] = {"", "", "", "", "", "", "", "0.5*m_w*r^2", "0.25*m_w*r^2", "", "", "", "", "0.5*m_k*r_k^2", "0.25*m_k*r_k^2"};
 static const char *const param_from[] = {"", "", "", "", "", "", "", "r, m_w", "r, m_w", "", "", "", "", "r_k, m_k", "r_k, m_k"};
+static const char *const singular_text[] = {"cos(delta)"};
 
 const ws_model tricycle_powered_model = {
     .name = "tricycle_powered",
@@ -379,4 +386,7 @@ const ws_model tricycle_powered_model = {
     .param_expr = param_expr,
     .param_from = param_from,
     .derive_params = derive_params,
+    .nsingular = 1,
+    .singular_text = singular_text,
+    .singular_values = singular_values,
 };

@@ -41,6 +41,7 @@ struct Wheel {
     // Castors: the range [lo, hi] of beta, rad, that the fork reaches; lo > hi: none.
     double beta_lo = 1, beta_hi = 0;
     long line = 0;
+    long alpha_line = 0, l_line = 0, beta_line = 0, gamma_line = 0;  // of those keys, for errors in their expressions
 };
 
 // One steering coordinate sigma: the angle of a steering mechanism relative to
@@ -59,7 +60,7 @@ struct Steering {
 struct Velocity {
     std::string name, unit, doc;
     GiNaC::ex body[3];
-    long line = 0;
+    long line = 0, body_line = 0;  // the [[velocity]] header's, and its body key's
 };
 
 // Where the model's equations are printed, for the generated docs: the source

@@ -320,6 +320,11 @@ void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
     w.spin_inertia = checked(rd, m, t, "spin_inertia", owner, line, Sign::NonNegative);
     w.yaw_inertia = checked(rd, m, t, "yaw_inertia", owner, line, Sign::NonNegative);
     w.driven = flag(rd, t, "driven", owner, line, true);
+    auto key_line = [&](const char *key) { return t.get(key) ? line_of(*t.get(key)) : line; };
+    w.alpha_line = key_line("alpha");
+    w.l_line = key_line("l");
+    w.beta_line = key_line("beta");
+    w.gamma_line = key_line("gamma");
     m.wheels.push_back(w);
 }
 
@@ -351,6 +356,7 @@ void read_velocity(const Reader &rd, const toml::table &t, long line, Model &m)
     check_name(v.name, NameKind::Other, m.name, at_line(rd.file, line));
     std::string owner = "velocity '" + v.name + "'";
     const toml::node &body = rd.need(t, "body", owner, line);
+    v.body_line = line_of(body);
     const toml::array *a = body.as_array();
     if (!a || a->size() != 3) throw gen_error(rd.where(body), owner + " body must be an array [a, b, c] on (v_x, v_y, omega)");
     for (size_t k = 0; k < 3; ++k) v.body[k] = steering_expression(rd, m, *a->get(k), owner + " body");

@@ -9,6 +9,7 @@
 #include "report.h"
 #include "select.h"
 #include "sim.h"
+#include "start.h"
 #include "summary.h"
 
 /* The model-sized arrays of a run, in one block. */
@@ -89,7 +90,8 @@ int ws_run_one(ws_options *o, const ws_model *m, ws_run_result *res)
         return not_started(o, res, WS_RUN_FAILED, EXIT_INTEGRATION, "out of memory");
     }
     if (ws_options_resolve(o, m, a.torque, a.limit, a.init, err, sizeof err) ||
-        ws_select(m, &o->run, a.p_ctrl, a.p_plant, a.x0, &sel, err, sizeof err)) {
+        ws_select(m, &o->run, a.p_ctrl, a.p_plant, a.x0, &sel, err, sizeof err) ||
+        ws_start_regular(m, a.p_plant, a.x0, err, sizeof err)) {
         code = not_started(o, res, WS_RUN_BAD, EXIT_INPUT, err);
         goto done;
     }
