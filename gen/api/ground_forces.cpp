@@ -80,7 +80,7 @@ exvector minimum_norm_lambda(const Mechanics &k, const exvector &r, Locals &L)
     return lambda;
 }
 
-// r_b = blockdiag(R, I) (B tau - M qdd - V) at qdot = S nu, for the given nudot.
+// r_b = blockdiag(R, I) (B tau - M qdd - V - D) at qdot = S nu, for the given nudot.
 exvector body_residual(const Mechanics &k, const exvector &nudot)
 {
     matrix qdd = generalised_acceleration(k, nudot);
@@ -90,7 +90,7 @@ exvector body_residual(const Mechanics &k, const exvector &nudot)
         for (size_t j = 0; j < k.nnu(); ++j) v += k.S(i, j) * k.nu[j];
         on_nu[k.qdot[i]] = v;
     }
-    matrix V = ex_to<matrix>(k.V.subs(on_nu));
+    matrix V = ex_to<matrix>(k.V.add(k.D).subs(on_nu));
     exvector r(k.nq());
     for (size_t i = 0; i < k.nq(); ++i) {
         ex e = -V(i, 0);

@@ -1,5 +1,6 @@
 // lagrangian.cpp: see lagrangian.h.
 #include "lagrangian.h"
+#include "drivetrain.h"
 #include "trig.h"
 
 using namespace GiNaC;
@@ -57,6 +58,7 @@ void lagrangian(const Model &m, Mechanics &k, const std::vector<WheelAngle> &ang
     size_t nq = k.nq();
     exvector qd(k.qdot.begin(), k.qdot.end());
     std::vector<ex> bodies = kinetic_energy_bodies(m, k, ang, eta);
+    for (const ex &t : rotor_energies(m, k)) bodies.push_back(t);
     // M and V summed over the bodies: each body's term holds few coordinates,
     // so its derivatives cost what its own terms cost, and the whole grows
     // linearly in the wheels. The sums are reduced once, entry by entry.
@@ -89,5 +91,6 @@ void lagrangian(const Model &m, Mechanics &k, const std::vector<WheelAngle> &ang
     k.V = matrix(nq, 1);
     for (size_t i = 0; i < nq; ++i) k.V(i, 0) = trig_reduce(V[i], k.angles);
     k.B = matrix(nq, k.ntau());
-    for (size_t j = 0; j < k.ntau(); ++j) k.B(k.driven_q[j], j) = 1;
+    for (size_t j = 0; j < k.ntau(); ++j) k.B(k.driven_q[j], j) = input_gain(m, k, j);
+    k.D = joint_forces(m, k);
 }

@@ -66,21 +66,26 @@ void set_coordinates(const Model &m, Mechanics &k)
     for (size_t i = 0; i < m.wheels.size(); ++i)
         if (m.wheels[i].driven) {
             k.driven_q.push_back(first_phi + i);
-            k.tau.push_back(symbol(torque_name(m.wheels[i].name)));
-            k.tau_meaning.push_back("torque on wheel '" + m.wheels[i].name + "' about its axle");
+            bool motor = m.wheels[i].spin.motor.present;
+            k.tau.push_back(symbol(motor ? voltage_name(m.wheels[i].name) : torque_name(m.wheels[i].name)));
+            k.tau_meaning.push_back((motor ? "voltage on the motor of wheel '" : "torque on wheel '") + m.wheels[i].name +
+                                    (motor ? "'" : "' about its axle"));
         }
     for (size_t i = 0; i < m.steering.size(); ++i)
         if (m.steering[i].driven) {
             k.driven_q.push_back(k.steer_q[i]);
-            k.tau.push_back(symbol(torque_name(m.steering[i].name)));
-            k.tau_meaning.push_back("steering torque on '" + m.steering[i].name + "'");
+            bool motor = m.steering[i].drive.motor.present;
+            k.tau.push_back(symbol(motor ? voltage_name(m.steering[i].name) : torque_name(m.steering[i].name)));
+            k.tau_meaning.push_back((motor ? "voltage on the steering motor of '" : "steering torque on '") + m.steering[i].name + "'");
         }
     for (size_t i = 0, c = 0; i < m.wheels.size(); ++i) {
         if (m.wheels[i].type != WheelType::Castor) continue;
         if (m.wheels[i].steer_driven) {
             k.driven_q.push_back(k.castor_q[c]);
-            k.tau.push_back(symbol(castor_torque_name(m.wheels[i].name)));
-            k.tau_meaning.push_back("steering torque on castor '" + m.wheels[i].name + "'");
+            bool motor = m.wheels[i].pivot.motor.present;
+            k.tau.push_back(symbol(motor ? castor_voltage_name(m.wheels[i].name) : castor_torque_name(m.wheels[i].name)));
+            k.tau_meaning.push_back((motor ? "voltage on the steering motor of castor '" : "steering torque on castor '") +
+                                    m.wheels[i].name + "'");
         }
         ++c;
     }
@@ -265,7 +270,7 @@ ex cofactor_det(const matrix &a)
     return det;
 }
 
-// H = S^T M S, h = S^T (M Sdot nu + V), E = S^T B and nudot, reduced on the angles.
+// H = S^T M S, h = S^T (M Sdot nu + V + D), E = S^T B and nudot, reduced on the angles.
 void reduced_equations(Mechanics &k)
 {
     size_t nq = k.nq(), nnu = k.nnu();
@@ -282,7 +287,7 @@ void reduced_equations(Mechanics &k)
     for (size_t i = 0; i < nq; ++i)
         for (size_t j = 0; j < nnu; ++j) Sdot(i, j) = along(k.S(i, j), k.q, k.angles, qd_nu);
     matrix nuvec = column(k.nu);
-    matrix Vnu = ex_to<matrix>(k.V.subs(on_nu, subs_options::no_pattern));  // symbols only: a lookup, not a match per entry of on_nu
+    matrix Vnu = ex_to<matrix>(k.V.add(k.D).subs(on_nu, subs_options::no_pattern));  // symbols only: a lookup, not a match per entry of on_nu
     k.h = reduced(St.mul(k.M.mul(Sdot.mul(nuvec)).add(Vnu)), k.angles);
     k.E = reduced(St.mul(k.B), k.angles);
     k.nudot = reduced_accelerations(k.H, k.h, k.E, k.tau);

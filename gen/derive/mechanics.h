@@ -55,8 +55,9 @@ struct Mechanics {
     GiNaC::matrix M;  // nq x nq
     GiNaC::matrix V;  // nq x 1, in q and qdot
     GiNaC::matrix B;  // nq x ntau
+    GiNaC::matrix D;  // nq x 1, in qdot: joint friction and motor back-EMF (drivetrain.h), zero without
     GiNaC::matrix H;  // nnu x nnu, S^T M S
-    GiNaC::matrix h;  // nnu x 1, S^T (M Sdot nu + V), in q and nu
+    GiNaC::matrix h;  // nnu x 1, S^T (M Sdot nu + V + D), in q and nu
     GiNaC::matrix E;  // nnu x ntau, S^T B
     GiNaC::exvector nudot;   // H^-1 (E tau - h)
 

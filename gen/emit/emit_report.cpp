@@ -1,5 +1,6 @@
 // emit_report.cpp: what a reader sets beside the paper.
 #include "emit_report.h"
+#include "drivetrain.h"
 #include "latex_printer.h"
 #include "report_form.h"
 
@@ -159,9 +160,18 @@ std::string report_markdown(const Model &m, const Mechanics &k, const EmittedC &
        << shaped(k.M) << "$$\n\n";
     os << "## Velocity terms V\n\nV(q, q̇) = d/dt(M) q̇ − ∂T/∂q, the Coriolis and centrifugal terms.\n\n$$V = "
        << shaped(k.V, k.qdot) << "$$\n\n";
-    os << "## Input matrix B\n\nColumn j is 1 at the coordinate input j acts on.\n\n$$B = " << tex.print(k.B) << "$$\n\n";
+    const bool drives = has_drivetrain(m);
+    if (drives)
+        os << "## Joint forces D\n\nD(q̇) on the left of M q̈ + V + D = B τ − Aᵀλ: per joint, viscous friction b q̇, "
+              "Coulomb friction c q̇ / √(q̇² + s²) and a motor's back-EMF n² k_t k_e q̇ / R. A motor's rotor adds "
+              "½ J_m (n q̇)² to T, so n² J_m to M.\n\n$$D = "
+           << shaped(k.D, k.qdot) << "$$\n\n";
+    os << "## Input matrix B\n\nColumn j is 1 at the coordinate input j acts on"
+       << (drives ? "; a motor's voltage input, with current i = (u − k_e n q̇)/R and torque n k_t i, has n k_t / R there" : "")
+       << ".\n\n$$B = " << tex.print(k.B) << "$$\n\n";
     os << "## Reduced inertia H = S^T M S\n\n$$H = " << shaped(k.H) << "$$\n\n";
-    os << "## Reduced bias h = S^T (M Sdot nu + V)\n\n$$h = " << shaped(k.h, k.nu) << "$$\n\n";
+    os << "## Reduced bias h = S^T (M Sdot nu + V" << (drives ? " + D" : "") << ")\n\n$$h = " << shaped(k.h, k.nu)
+       << "$$\n\n";
     os << "## Input map E = S^T B\n\n$$E = " << shaped(k.E) << "$$\n\n";
     os << "## State-space form" << eq(m.references.state_space) << "\n\n"
        << "$$\\dot q = S(q)\\,\\nu, \\qquad H(q)\\,\\dot\\nu + h(q, \\nu) = S^T B\\,\\tau$$\n\n"

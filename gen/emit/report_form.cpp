@@ -2,6 +2,7 @@
 #include "report_form.h"
 
 #include "error.h"
+#include "horner.h"
 
 #include <set>
 
@@ -144,7 +145,9 @@ ex ReportForm::shape(const ex &entry, const lst &rates) const
     ex e = trig_expand(entry, angles_);
     if (size(e) > max_shaped) return e;
     e = contract(e);
-    if (size(e) >= min_factored) {
+    bool rooted = false;  // regularized friction: no polynomial in that rate
+    for (const ex &r : rates) rooted = rooted || under_root(e, ex_to<symbol>(r));
+    if (size(e) >= min_factored && !rooted) {
         // Collected by the monomials of the rates, each coefficient factored
         // where that makes it smaller (numerator and denominator apart:
         // factor takes polynomials).

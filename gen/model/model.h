@@ -17,6 +17,29 @@ struct Parameter {
     long line = 0;
 };
 
+// A DC gearmotor on a joint: the rotor turns at n qdot_j; its voltage u_j is
+// the joint's input, with the current algebraic, i = (u - k_e n qdot_j) / R,
+// and the torque on the joint n k_t i.
+struct Motor {
+    bool present = false;
+    GiNaC::ex ratio, k_t, k_e, resistance, rotor_inertia;
+    long line = 0;
+};
+
+// Friction on a joint: viscous b qdot plus Coulomb c qdot / sqrt(qdot^2 + s^2),
+// smooth through zero rate at the speed scale s.
+struct Friction {
+    bool present = false;
+    GiNaC::ex viscous = 0, coulomb = 0, speed_scale = 0;
+};
+
+// What drives and brakes one joint besides an ideal torque.
+struct Drive {
+    Motor motor;
+    Friction friction;
+    bool any() const { return motor.present || friction.present; }
+};
+
 // Campion's wheel types: fixed, centred orientable (steerable), off-centred
 // orientable (castor) and Swedish (mecanum or omni, massless free rollers).
 enum class WheelType { Fixed, Castor, Steerable, Swedish };
@@ -34,6 +57,7 @@ struct Wheel {
     GiNaC::ex radius, mass, spin_inertia, yaw_inertia;
     bool driven = false;
     bool steer_driven = false;  // castors: a motor turns beta
+    Drive spin, pivot;          // on phi; on a castor's beta
     long line = 0;
 };
 
@@ -44,6 +68,7 @@ struct Steering {
     GiNaC::symbol sym;   // the coordinate in q and in the wheels' beta
     GiNaC::ex inertia;   // about the vertical axis, turning at theta dot + sigma dot
     bool driven = false;
+    Drive drive;
     long line = 0;
 };
 

@@ -2,17 +2,11 @@
 #include "model_file.h"
 #include "error.h"
 #include "expression.h"
+#include "drivetrain_file.h"
 #include "model_bounds.h"
+#include "model_reader.h"
 #include "name_clashes.h"
 #include "names.h"
-
-// toml++ 3.3 asserts that a key starts with a key character, which a
-// malformed table header such as "[ =" breaks: the parser's own code after
-// the assertion reports that input as a parse error with its line, so the
-// assertions are off (under NDEBUG toml++ would make them optimiser
-// assumptions instead). This is the only file that includes toml++.
-#define TOML_ASSERT(expr) static_assert(true)
-#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -26,75 +20,6 @@ using namespace GiNaC;
 namespace {
 
 const long max_file_bytes = 1 << 20;
-
-long line_of(const toml::node &n) { return static_cast<long>(n.source().begin.line); }
-
-struct Reader {
-    std::string file;
-    symtab params;  // name -> symbol, filled before any expression is read
-
-    std::string where(const toml::node &n) const { return at_line(file, line_of(n)); }
-
-    void only_keys(const toml::table &t, std::initializer_list<const char *> allowed, const std::string &what) const
-    {
-        for (auto &&[key, node] : t) {
-            bool ok = false;
-            for (const char *a : allowed) ok = ok || key.str() == a;
-            if (!ok) throw gen_error(where(node), "unknown key '" + std::string(key.str()) + "' in " + what);
-        }
-    }
-
-    const toml::node &need(const toml::table &t, const char *key, const std::string &what, long line) const
-    {
-        const toml::node *n = t.get(key);
-        if (!n) throw gen_error(at_line(file, line), what + " has no '" + key + "'");
-        return *n;
-    }
-
-    // Every string of a model file is one line of text: a newline or another
-    // control character could end a comment or a line of the generated C.
-    std::string one_line(const toml::node &n, const std::string &what) const
-    {
-        std::string s(*n.value<std::string_view>());
-        for (unsigned char c : s)
-            if (c < 0x20 || c == 0x7f) {
-                char hex[8];
-                std::snprintf(hex, sizeof hex, "\\x%02x", c);
-                throw gen_error(where(n), what + " holds a control character (" + hex + "): a one-line text cannot");
-            }
-        return s;
-    }
-
-    std::string text(const toml::node &n, const std::string &what) const
-    {
-        if (!n.is_string()) throw gen_error(where(n), what + " must be a string");
-        return one_line(n, what);
-    }
-
-    // A number, or a string holding an expression of the parameters.
-    ex expression(const toml::node &n, const std::string &what) const
-    {
-        std::string src;
-        if (n.is_string())
-            src = one_line(n, what);
-        else if (n.is_integer())
-            src = std::to_string(*n.value<int64_t>());
-        else if (n.is_floating_point())
-            src = shortest_decimal(*n.value<double>());
-        else
-            throw gen_error(where(n), what + " must be a number or an expression string");
-        if (n.is_floating_point() && !std::isfinite(*n.value<double>()))
-            throw gen_error(where(n), what + " is not finite");
-        return parse_expression(src, params, where(n));
-    }
-};
-
-// Refuses a model quantity of absurd magnitude (see model_bounds.h).
-void check_magnitude(double v, const std::string &where, const std::string &what)
-{
-    if (std::fabs(v) > magnitude_limit)
-        throw gen_error(where, what + " = " + shortest_decimal(v) + " is absurd (beyond " + shortest_decimal(magnitude_limit) + ")");
-}
 
 // Tables in file order: toml++ keeps keys sorted, the params struct must not.
 std::vector<std::pair<std::string, const toml::node *>> in_file_order(const toml::table &t)
@@ -165,28 +90,6 @@ void read_parameters(Reader &rd, const toml::table &t, Model &m)
     for (size_t k = 0; k < m.params.size(); ++k) visit(k);
 }
 
-// Check a model quantity at the parameter defaults, and record the check.
-enum class Sign { Positive, NonNegative, Any };
-void check_value(const Reader &rd, Model &m, const ex &e, const toml::node &n, const std::string &what, Sign sign)
-{
-    double v = evaluate_number(e.subs(m.defaults()), rd.where(n) + ": " + what);
-    check_magnitude(v, rd.where(n), what);
-    if (sign == Sign::Positive && !(v > 0)) throw gen_error(rd.where(n), what + " must be positive (is " + shortest_decimal(v) + ")");
-    if (sign == Sign::NonNegative && v < 0) throw gen_error(rd.where(n), what + " must not be negative (is " + shortest_decimal(v) + ")");
-    std::string text = n.is_string() ? std::string(*n.value<std::string_view>()) : shortest_decimal(v);
-    Bound b = sign == Sign::Positive ? Bound::Positive : sign == Sign::NonNegative ? Bound::NonNegative : Bound::Finite;
-    m.checks.push_back({what, text, e, b});
-}
-
-ex checked(const Reader &rd, Model &m, const toml::table &t, const char *key, const std::string &owner, long line, Sign sign)
-{
-    const toml::node &n = rd.need(t, key, owner, line);
-    std::string what = owner + " " + key;
-    ex e = rd.expression(n, what);
-    check_value(rd, m, e, n, what, sign);
-    return e;
-}
-
 void read_platform(const Reader &rd, const toml::table &t, long line, Model &m)
 {
     rd.only_keys(t, {"mass", "inertia", "com", "com_height", "gravity"}, "[platform]");
@@ -231,17 +134,6 @@ ex steering_expression(const Reader &rd, const Model &m, const toml::node &n, co
     return e;
 }
 
-bool flag(const Reader &rd, const toml::table &t, const char *key, const std::string &owner, long line, bool required)
-{
-    const toml::node *n = t.get(key);
-    if (!n) {
-        if (required) rd.need(t, key, owner, line);
-        return false;
-    }
-    if (!n->is_boolean()) throw gen_error(rd.where(*n), owner + " " + key + " must be true or false");
-    return *n->value<bool>();
-}
-
 void refuse_key(const Reader &rd, const toml::table &t, const char *key, const std::string &owner, const std::string &why)
 {
     if (const toml::node *n = t.get(key)) throw gen_error(rd.where(*n), owner + " " + why);
@@ -250,7 +142,7 @@ void refuse_key(const Reader &rd, const toml::table &t, const char *key, const s
 void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
 {
     rd.only_keys(t, {"name", "type", "alpha", "l", "beta", "gamma", "offset", "radius", "mass", "spin_inertia",
-                     "yaw_inertia", "driven", "steer_driven"},
+                     "yaw_inertia", "driven", "steer_driven", "motor", "friction", "steer_motor", "steer_friction"},
                  "[[wheel]]");
     Wheel w;
     w.line = line;
@@ -274,6 +166,8 @@ void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
     if (w.type != WheelType::Castor) {
         refuse_key(rd, t, "offset", owner, "is " + type + ": it takes 'beta', not 'offset'");
         refuse_key(rd, t, "steer_driven", owner, "is " + type + ": only a castor has a steering motor of its own");
+        for (const char *key : {"steer_motor", "steer_friction"})
+            refuse_key(rd, t, key, owner, "is " + type + ": only a castor has a steering joint of its own ('" + key + "')");
     }
     if (w.type != WheelType::Swedish) refuse_key(rd, t, "gamma", owner, "is " + type + ": only a Swedish wheel has a roller angle 'gamma'");
     if (w.type == WheelType::Castor) {
@@ -302,12 +196,14 @@ void read_wheel(const Reader &rd, const toml::table &t, long line, Model &m)
     w.spin_inertia = checked(rd, m, t, "spin_inertia", owner, line, Sign::NonNegative);
     w.yaw_inertia = checked(rd, m, t, "yaw_inertia", owner, line, Sign::NonNegative);
     w.driven = flag(rd, t, "driven", owner, line, true);
+    read_drive(rd, m, t, "motor", "friction", owner, w.driven, w.spin);
+    if (w.type == WheelType::Castor) read_drive(rd, m, t, "steer_motor", "steer_friction", owner, w.steer_driven, w.pivot);
     m.wheels.push_back(w);
 }
 
 void read_steering(const Reader &rd, const toml::table &t, long line, Model &m)
 {
-    rd.only_keys(t, {"name", "inertia", "driven", "doc", "unit"}, "[[steering]]");
+    rd.only_keys(t, {"name", "inertia", "driven", "doc", "unit", "motor", "friction"}, "[[steering]]");
     Steering s;
     s.line = line;
     s.name = rd.text(rd.need(t, "name", "steering coordinate", line), "steering name");
@@ -316,6 +212,7 @@ void read_steering(const Reader &rd, const toml::table &t, long line, Model &m)
     s.sym = symbol(s.name);
     s.inertia = t.get("inertia") ? checked(rd, m, t, "inertia", owner, line, Sign::NonNegative) : ex(0);
     s.driven = flag(rd, t, "driven", owner, line, true);
+    read_drive(rd, m, t, "motor", "friction", owner, s.driven, s.drive);
     if (const toml::node *n = t.get("doc")) s.doc = rd.text(*n, owner + " doc");
     if (const toml::node *n = t.get("unit")) s.unit = rd.text(*n, owner + " unit");
     m.steering.push_back(s);

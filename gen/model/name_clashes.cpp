@@ -30,13 +30,13 @@ void check_distinct_names(const std::string &file, const Model &m)
         }
         std::string phi = wheel_angle_name(w.name);
         for (const std::string &n : {phi, rate_name(phi)}) claim(n, what, w.line);
-        if (w.driven) claim(torque_name(w.name), what, w.line);
-        if (w.steer_driven) claim(castor_torque_name(w.name), what, w.line);
+        if (w.driven) claim(w.spin.motor.present ? voltage_name(w.name) : torque_name(w.name), what, w.line);
+        if (w.steer_driven) claim(w.pivot.motor.present ? castor_voltage_name(w.name) : castor_torque_name(w.name), what, w.line);
     }
     for (auto &s : m.steering) {
         std::string what = "steering coordinate '" + s.name + "'";
         for (const std::string &n : {s.name, rate_name(s.name), sine_name(s.name), cosine_name(s.name)}) claim(n, what, s.line);
-        if (s.driven) claim(torque_name(s.name), what, s.line);
+        if (s.driven) claim(s.drive.motor.present ? voltage_name(s.name) : torque_name(s.name), what, s.line);
     }
     for (auto &v : m.velocities) {
         claim(v.name, "velocity '" + v.name + "'", v.line);

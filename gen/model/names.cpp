@@ -36,6 +36,8 @@ std::string castor_angle_name(const std::string &wheel) { return "beta_" + wheel
 std::string wheel_angle_name(const std::string &wheel) { return "phi_" + wheel; }
 std::string torque_name(const std::string &driven) { return "tau_" + driven; }
 std::string castor_torque_name(const std::string &wheel) { return "tau_steer_" + wheel; }
+std::string voltage_name(const std::string &driven) { return "u_" + driven; }
+std::string castor_voltage_name(const std::string &wheel) { return "u_steer_" + wheel; }
 
 namespace {
 

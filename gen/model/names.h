@@ -32,6 +32,8 @@ std::string castor_angle_name(const std::string &wheel);  // a castor's steering
 std::string wheel_angle_name(const std::string &wheel);   // a wheel's rolling angle, in q
 std::string torque_name(const std::string &driven);       // a wheel's or steering coordinate's input
 std::string castor_torque_name(const std::string &wheel); // a castor's steering motor
+std::string voltage_name(const std::string &driven);       // the input of a joint with a motor
+std::string castor_voltage_name(const std::string &wheel); // of a castor's steering joint with one
 
 // Generated temporaries: a CSE temporary, a straight-line local, a radical
 // of the angle symbols; each numbered from 0.

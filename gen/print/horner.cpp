@@ -124,6 +124,8 @@ ex nest(const Term *b, const Term *e, const std::vector<symbol> &vars, size_t i)
     while (rest != e && rest->first(i, n) == i) ++rest;
     std::map<int, Terms> by_degree;
     for (const Term *t = b; t != rest; ++t) {
+        // x under a root (regularized friction) has no degree: no monomial either.
+        if (under_root(t->e, x)) return leaf();
         int k = t->e.degree(x);
         if (k < 0 || t->e.ldegree(x) != k) return leaf();  // not a monomial in x: leave the rest as it is
         by_degree[k].push_back({k == 0 ? t->e : t->e.coeff(x, k), t->vars});
@@ -164,6 +166,14 @@ void symbols_of(const ex &e, const std::map<ex, size_t, ex_is_less> &index, std:
 }
 
 }  // namespace
+
+bool under_root(const ex &e, const symbol &x)
+{
+    if (is_a<power>(e) && !(is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_integer())) return e.op(0).has(x);
+    for (const ex &o : e)
+        if (under_root(o, x)) return true;
+    return false;
+}
 
 ex horner(const ex &e, const std::vector<symbol> &vars)
 {

@@ -12,4 +12,8 @@
 
 GiNaC::ex horner(const GiNaC::ex &e, const std::vector<GiNaC::symbol> &vars);
 
+// Whether x occurs under a non-integer power (a root): there e has no degree
+// in x, so it is no polynomial in x to nest or collect on.
+bool under_root(const GiNaC::ex &e, const GiNaC::symbol &x);
+
 #endif
