@@ -148,7 +148,7 @@ mc_sample *mc_sample_new(const ws_model *m)
     size_t n = (size_t)m->nparam + (size_t)(nq + nnu) + (size_t)m->ntau + (size_t)nq
              + (size_t)(m->nc * nq) + 3u * (size_t)(nq * nnu) + 3u * (size_t)(nq * nq)
              + (size_t)nq + (size_t)(nnu * nnu) + (size_t)nnu + (size_t)(nnu * m->ntau)
-             + (size_t)(nq + nnu) + 4u * (size_t)nq;
+             + (size_t)(nq + nnu) + 6u * (size_t)nq;
     mc_sample *s = calloc(1, sizeof *s);
     double *buf = calloc(n, sizeof *buf);
     if (!s || !buf) {
@@ -173,6 +173,8 @@ mc_sample *mc_sample_new(const ws_model *m)
     s->E = buf;              buf += nnu * m->ntau;
     s->xdot = buf;           buf += nq + nnu;
     s->Sdot = buf;           buf += nq * nnu;
+    s->Q = buf;              buf += nq;
+    s->D = buf;              buf += nq;
     s->Sdot_err = buf;       buf += nq * nnu;
     s->Mdot = buf;           buf += nq * nq;
     s->Mdot_err = buf;       buf += nq * nq;
@@ -212,6 +214,19 @@ void mc_sample_draw(mc_sample *s, mc_rng *rng)
     m->input_map(s->q, s->p, s->E);
     m->rhs(s->x, s->tau, s->p, s->xdot);
     s->T = m->kinetic_energy(s->x, s->p);
+    memset(s->Q, 0, (size_t)nq * sizeof *s->Q);
+    memset(s->D, 0, (size_t)nq * sizeof *s->D);
+    if (m->joint_forces) {
+        double zero[m->ntau + 1];
+        memset(zero, 0, sizeof zero);
+        m->joint_forces(s->qdot, zero, s->p, s->D);
+        for (int i = 0; i < nq; i++)
+            s->D[i] = -s->D[i];
+        m->joint_forces(s->qdot, s->tau, s->p, s->Q);
+    } else {
+        for (int j = 0; j < m->ntau; j++)
+            s->Q[m->driven_q[j]] += s->tau[j];
+    }
 
     mc_rate(m, m->null_space, nq, m->nnu, s->q, s->qdot, s->p, s->Sdot, s->Sdot_err);
     mc_rate(m, m->mass_matrix, nq, nq, s->q, s->qdot, s->p, s->Mdot, s->Mdot_err);
@@ -251,8 +266,8 @@ void mc_reference_h(const mc_sample *s, double h[], double fd[], double terms[])
     mc_abs(nq * nq, s->M, Ma);
     mc_mul(nq, nq, 1, Ma, 0, Sdnu_abs, f_abs, NULL);
     for (int k = 0; k < nq; k++) {
-        f[k] += s->V[k];
-        f_abs[k] += s->Vscale[k];
+        f[k] += s->V[k] + s->D[k];
+        f_abs[k] += s->Vscale[k] + fabs(s->D[k]);
     }
     mc_mul(nnu, nq, 1, s->S, 1, f, h, NULL);
     mc_abs(nq * nnu, s->S, Sa);

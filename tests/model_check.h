@@ -107,6 +107,9 @@ typedef struct mc_sample {
     double *dTdq, *dTdq_err, *dTdq_scale;
     /* |Mdot| |qdot| + dTdq_scale: the size of the terms of V */
     double *Vscale;
+    /* nq: the joint forces Q = B tau - D of the sample's tau (joint_forces,
+     * or tau at the driven coordinates without it) and D = -Q at tau = 0 */
+    double *Q, *D;
 } mc_sample;
 
 /* NULL when out of memory. */
@@ -116,7 +119,7 @@ void mc_sample_free(mc_sample *s);
 void mc_sample_draw(mc_sample *s, mc_rng *rng);
 
 /* ---- reference values built from a sample ---------------------------- */
-/* h = S^T (M Sdot nu + V) and, per entry, two error budgets: fd, Sdot's
+/* h = S^T (M Sdot nu + V + D) and, per entry, two error budgets: fd, Sdot's
  * central-difference error carried through, |S|^T |M| Sdot_err |nu|; and
  * terms, the size of h's terms, |S|^T (|M| |Sdot| |nu| + Vscale), on which
  * rounding acts. */

@@ -45,6 +45,7 @@ typedef struct baked_api {
     void (*velocity_map)(const double q[], double N[]);
     void (*mass_matrix)(const double q[], double M[]);
     void (*bias_forces)(const double q[], const double qdot[], double V[]);
+    void (*joint_forces)(const double qdot[], const double tau[], double Q[]);
     void (*reduced_mass)(const double q[], double H[]);
     void (*reduced_bias)(const double q[], const double nu[], double h[]);
     void (*input_map)(const double q[], double E[]);
@@ -67,7 +68,7 @@ typedef struct baked_api {
  * which a function that calls another (contact_forces projects the result of
  * constraint_forces) adds the callee's. */
 typedef struct baked_ops {
-    int constraint_matrix, null_space, velocity_map, mass_matrix, bias_forces, reduced_mass, reduced_bias,
+    int constraint_matrix, null_space, velocity_map, mass_matrix, bias_forces, joint_forces, reduced_mass, reduced_bias,
         input_map, rhs, dynamics, kinetic_energy, body_twist, steering_angles, steering_jacobian, constraint_forces,
         contact_forces, normal_loads, inverse_dynamics, rhs_jacobian, wheel_speeds, odometry;
 } baked_ops;
@@ -112,8 +113,8 @@ static double condition(int r, int c, const double *a)
  * which bounds the size of its terms at every sample, also where an entry
  * cancels (h, for one, vanishes wherever nu does). */
 typedef struct check_set {
-    mc_check c[21];
-    double size[21];
+    mc_check c[22];
+    double size[22];
     int n;
 } check_set;
 
@@ -213,6 +214,7 @@ static void test_baked_equals_regular_at_the_defaults(void **state)
                 SAME(velocity_map, nnu * nq, 1, 0, m->velocity_map(q, p, r), f->velocity_map(q, g))
                 SAME(mass_matrix, nq * nq, 1, 0, m->mass_matrix(q, p, r), f->mass_matrix(q, g))
                 SAME(bias_forces, nq, 1, 0, m->bias_forces(q, qdot, p, r), f->bias_forces(q, qdot, g))
+                SAME(joint_forces, nq, 1, 0, m->joint_forces(qdot, tau, p, r), f->joint_forces(qdot, tau, g))
                 SAME(reduced_mass, nnu * nnu, 1, 0, m->reduced_mass(q, p, r), f->reduced_mass(q, g))
                 SAME(reduced_bias, nnu, 1, 0, m->reduced_bias(q, nu, p, r), f->reduced_bias(q, nu, g))
                 SAME(input_map, nnu * ntau, 1, 0, m->input_map(q, p, r), f->input_map(q, g))

@@ -1,6 +1,6 @@
 /* test_firmware_api.c: the generated firmware API of every model, at
  * MC_SAMPLES random states, parameters and inputs (model_check.h):
- *   - the multipliers satisfy A^T lambda = B tau - M qdd - V;
+ *   - the multipliers satisfy A^T lambda = Q - M qdd - V (Q = B tau - D);
  *   - the contact forces and their moments add up to the rates of the linear
  *     and the angular momentum (the force and moment balance of the robot);
  *   - the normal loads carry the weight, whatever the motion;
@@ -67,7 +67,7 @@ static void test_multipliers_balance_the_lagrangian_equations(void **state)
         mc_sample *s = mc_sample_new(m);
         assert_non_null(s);
         mc_rng_seed(&rng, SEED);
-        mc_check_begin(&c, m->name, "A^T lambda = B tau - M qdd - V", IDENTITY_TOL);
+        mc_check_begin(&c, m->name, "A^T lambda = Q - M qdd - V", IDENTITY_TOL);
         for (int i = 0; i < MC_SAMPLES; i++) {
             c.sample = i;
             mc_sample_draw(s, &rng);
@@ -86,12 +86,8 @@ static void test_multipliers_balance_the_lagrangian_equations(void **state)
             double b[nq], scale = 0;
             for (int k = 0; k < nq; k++) {
                 double sk = Al_abs[k] + Mq_abs[k] + s->Vscale[k];
-                b[k] = -Mq[k] - s->V[k];
-                for (int j = 0; j < m->ntau; j++)
-                    if (m->driven_q[j] == k) {
-                        b[k] += s->tau[j];
-                        sk += fabs(s->tau[j]);
-                    }
+                b[k] = s->Q[k] - Mq[k] - s->V[k];
+                sk += fabs(s->Q[k]);
                 scale = fmax(scale, sk);
             }
             for (int k = 0; k < nq; k++) mc_expect(&c, k, 0, Al[k], b[k], scale);

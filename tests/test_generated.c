@@ -4,7 +4,7 @@
  *
  * Each test evaluates one identity from the derivation: A S = 0,
  * N S = I, E = S^T B, M symmetric and semidefinite, H = S^T M S, the three
- * forms of the kinetic energy, V = Mdot qdot - dT/dq, h = S^T (M Sdot nu + V)
+ * forms of the kinetic energy, V = Mdot qdot - dT/dq, h = S^T (M Sdot nu + V + D)
  * and rhs = eq. 3; plus two physical facts the others rely on: nothing depends
  * on x, y or the wheel angles, and castor_trail is a stable trailing angle.
  * Rates are central differences (model_check.h derives the step and the error
@@ -189,19 +189,30 @@ static void test_N_times_S_is_identity(void **state)
     over_models(1, what, tol, check_N_times_S);
 }
 
-/* Inputs act on their own coordinates only: B[driven_q[j]][j] = 1, so
- * (S^T B)[i][j] = S[driven_q[j]][i]. The two are printed separately, so an
- * entry that cancels differs by rounding of its terms, whose size the
- * largest entry of that row of S bounds. */
+/* Inputs act on their own coordinates only: B[driven_q[j]][j] = g_j, so
+ * (S^T B)[i][j] = g_j S[driven_q[j]][i]. g_j is 1 for a torque and n k_t / R
+ * for a motor's voltage, read from joint_forces (Q = B tau - D is linear in
+ * tau: g_j = Q(e_j) + D there). The two are printed separately, so an entry
+ * that cancels differs by rounding of its terms, whose size the largest
+ * entry of that row of S bounds. */
 static void check_E(const mc_sample *s, mc_check c[])
 {
     const ws_model *m = s->m;
+    double g[m->ntau + 1], e[m->ntau + 1], Q[m->nq];
+    for (int j = 0; j < m->ntau; j++) {
+        g[j] = 1.0;
+        if (!m->joint_forces) continue;
+        memset(e, 0, sizeof e);
+        e[j] = 1.0;
+        m->joint_forces(s->qdot, e, s->p, Q);
+        g[j] = Q[m->driven_q[j]] + s->D[m->driven_q[j]];
+    }
     for (int i = 0; i < m->nnu; i++)
         for (int j = 0; j < m->ntau; j++) {
             const double *row = s->S + m->driven_q[j] * m->nnu;
-            double want = row[i], terms = 0.0;
+            double want = g[j] * row[i], terms = 0.0;
             for (int k = 0; k < m->nnu; k++)
-                terms = fmax(terms, fabs(row[k]));
+                terms = fmax(terms, fabs(g[j] * row[k]));
             mc_expect_sized(&c[0], i, j, s->E[i * m->ntau + j], want, terms, fabs(want));
         }
 }
@@ -382,7 +393,7 @@ static void check_h(const mc_sample *s, mc_check c[])
 
 static void test_h_equals_St_M_Sdot_nu_plus_V(void **state)
 {
-    static const char *const what[] = {"h = S^T (M Sdot nu + V)"};
+    static const char *const what[] = {"h = S^T (M Sdot nu + V + D)"};
     static const double tol[] = {1.0};
     (void)state;
     over_models(1, what, tol, check_h);

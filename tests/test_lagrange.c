@@ -2,7 +2,8 @@
  * same accelerations as the reduced eq. 3.
  *
  * At random states and torques we solve
- *     M qdd + V = B tau - A^T lambda,    A qdd + Adot qdot = 0
+ *     M qdd + V = Q - A^T lambda,    A qdd + Adot qdot = 0
+ * (Q = B tau - D, the inputs less the joints' friction and back-EMF)
  * for (qdd, lambda), with Adot by central differences of the generated A, and
  * compare qdd with S nudot + Sdot nu, nudot taken from the generated rhs. A has
  * dependent rows (HILARE's rows 4 and 5 are opposite), so the KKT matrix
@@ -114,9 +115,7 @@ static void lagrange_solve(const mc_sample *s, double qdd[], double lambda[], do
     mc_abs(nq, s->qdot, qd_abs);
     mc_mul(nc, nq, 1, Adot_err, 0, qd_abs, Adq_err, NULL);
     for (int i = 0; i < nq; i++)
-        b[i] = -s->V[i];
-    for (int j = 0; j < m->ntau; j++)
-        b[m->driven_q[j]] += s->tau[j];
+        b[i] = s->Q[i] - s->V[i];
     for (int r = 0; r < nc; r++)
         b[nq + r] = -Adq[r];
 

@@ -43,6 +43,10 @@ const std::vector<FunctionEntry> &function_registry()
          "Inertia matrix M(q) = d^2 T / dqdot^2 of the Lagrangian form M qdd + V = B tau - A^T lambda{}."},
         {"bias_forces", {}, make_bias_forces,
          "Coriolis and centrifugal forces V(q, qdot) = d/dt(M) qdot - dT/dq of the Lagrangian form (planar: no gravity)."},
+        {"joint_forces", {}, make_joint_forces,
+         "Generalised joint forces Q(qdot, tau) = B tau - D of M qdd + V + D = B tau - A^T lambda: the inputs (a "
+         "motor's voltage u through n k_t / R) less each joint's friction and back-EMF D, b qdot + c qdot / "
+         "sqrt(qdot^2 + s^2) + n^2 k_t k_e qdot / R. qdot . Q is the power they deliver."},
         {"reduced_mass", {}, make_reduced_mass, "Reduced inertia H(q) = S^T M S of the state-space form{}."},
         {"reduced_bias", {}, make_reduced_bias, "Reduced bias h(q, nu) = S^T (M Sdot nu + V) of H nudot + h = E tau."},
         {"input_map", {}, make_input_map, "Input matrix E = S^T B: the inputs' generalised force on nu."},
@@ -213,7 +217,7 @@ std::vector<FunctionSpec> model_functions(const Model &m, const Mechanics &k, st
         if (!based) continue;
         Made made = e.make(d);
         if (!made.f) {
-            if (omitted) omitted->push_back({e.name, made.reason});
+            if (omitted && !made.reason.empty()) omitted->push_back({e.name, made.reason});
             continue;
         }
         made.f->name = e.name;

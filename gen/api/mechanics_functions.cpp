@@ -1,5 +1,6 @@
 // mechanics_functions.cpp: the functions printed from Mechanics itself.
 #include "mechanics_functions.h"
+#include "drivetrain.h"
 #include "join.h"
 #include "names.h"
 #include "horner.h"
@@ -79,6 +80,14 @@ Made make_mass_matrix(Derivation &d)
 Made make_bias_forces(Derivation &d)
 {
     return made(matrix_function({d.in.q, d.in.qdot}, arg::V, "V[NQ]", d.k.V, d.in.rates));
+}
+
+// Only a model with a motor or friction gets it, silently: the others' Q is B tau.
+Made make_joint_forces(Derivation &d)
+{
+    if (!has_drivetrain(d.m)) return lacked("");
+    matrix Q = d.k.B.mul(column(d.k.tau)).sub(d.k.D);
+    return made(matrix_function({d.in.qdot, d.in.tau}, arg::Q, "Q[NQ]", Q, d.in.rates));
 }
 
 Made make_reduced_mass(Derivation &d)

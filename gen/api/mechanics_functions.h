@@ -12,6 +12,7 @@ Made make_null_space(Derivation &d);
 Made make_velocity_map(Derivation &d);
 Made make_mass_matrix(Derivation &d);
 Made make_bias_forces(Derivation &d);
+Made make_joint_forces(Derivation &d);
 Made make_reduced_mass(Derivation &d);
 Made make_reduced_bias(Derivation &d);
 Made make_input_map(Derivation &d);

@@ -50,7 +50,7 @@ inline constexpr const char params[] = "p";
 inline constexpr const char A[] = "A", S[] = "S", N[] = "N", M[] = "M", V[] = "V", H[] = "H", h[] = "h", E[] = "E",
                             state_dot[] = "state_dot", twist[] = "twist", beta[] = "beta", dbeta[] = "dbeta",
                             lambda[] = "lambda", F[] = "F", Jx[] = "Jx", Jtau[] = "Jtau", Jp[] = "Jp",
-                            dphi[] = "dphi";
+                            dphi[] = "dphi", Q[] = "Q";
 // The glue's: the runtime's flat parameter vector and a glue function's output.
 inline constexpr const char glue_params[] = "v", glue_out[] = "out";
 }  // namespace arg

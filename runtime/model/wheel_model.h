@@ -70,6 +70,10 @@ typedef struct ws_model {
      * cosines; NULL in a hand-written model without it. */
     void (*dynamics)(const double x[], const double p[], double H[], double h[], double E[], double qdot[]);
     double (*kinetic_energy)(const double x[], const double p[]);
+    /* Q = B tau - D (nq): the inputs less the joints' friction and motor
+     * back-EMF; NULL in a model without motors or friction, whose Q is B tau
+     * (1 at each input's coordinate). */
+    void (*joint_forces)(const double qdot[], const double tau[], const double p[], double Q[]);
     /* The firmware API. A model without one (see its report) leaves it NULL. */
     void (*constraint_forces)(const double x[], const double tau[], const double p[], double lambda[]); /* nc */
     void (*contact_forces)(const double x[], const double tau[], const double p[], double F[]);  /* 2 per wheel */

@@ -80,15 +80,29 @@ int sim_eval(sim *s, double t, const double y[], double dydt[], double tau[])
             return status;
         m->rhs(y, tau, p, dydt);
     }
-    dydt[s->nx] = 0.0;
-    for (i = 0; i < m->ntau; i++)
-        dydt[s->nx] += tau[i] * dydt[m->driven_q[i]];
+    dydt[s->nx] = sim_joint_power(s, dydt, tau);
     for (i = 0; i <= s->nx; i++)
         if (!isfinite(dydt[i])) {
             s->what = s->dyn || sim_h_definite(s, y) ? "the state derivative is not finite" : sim_h_singular;
             return GSL_EBADFUNC;
         }
     return GSL_SUCCESS;
+}
+
+double sim_joint_power(sim *s, const double qdot[], const double tau[])
+{
+    const ws_model *m = s->m;
+    double w = 0.0;
+    int i;
+    if (!m->joint_forces) {
+        for (i = 0; i < m->ntau; i++)
+            w += tau[i] * qdot[m->driven_q[i]];
+        return w;
+    }
+    m->joint_forces(qdot, tau, s->cfg->p_plant, s->Q);
+    for (i = 0; i < m->nq; i++)
+        w += qdot[i] * s->Q[i];
+    return w;
 }
 
 int sim_rhs(double t, const double y[], double dydt[], void *params)

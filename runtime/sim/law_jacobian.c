@@ -6,7 +6,9 @@
  * df/dt = Jtau dtau/dt, with Jx and Jtau the model's generated rhs_jacobian.
  * The torque law is a callback without derivatives: dtau/dx and dtau/dt are
  * central differences of it (the held sample of a zero-order hold does not
- * vary: both are zero there). Nothing depends on W: its column is zero. */
+ * vary: both are zero there). Nothing depends on W: its column is zero.
+ * With joint forces (motors, friction) W' = qdot . Q(qdot, tau), whose
+ * derivative along each direction is a central difference too. */
 #include "sim_state.h"
 
 #include <float.h>
@@ -70,6 +72,33 @@ static int law_derivatives(sim *s, double t, const double y[], const double tau0
     return GSL_SUCCESS;
 }
 
+/* d/de of sim_joint_power(qdot + e dq, tau0 + e dt) at e = 0, qdot = f0's
+ * first nq entries, the directions read at strides sq and st. The step
+ * moves no entry by more than diff_step of it. */
+static double power_slope(sim *s, const double tau0[], const double *dq, int sq, const double *dt, int st)
+{
+    const int nq = s->m->nq, nt = s->m->ntau;
+    double rate = 0.0, e, up;
+    int i;
+    for (i = 0; i < nq; i++)
+        rate = fmax(rate, fabs(dq[i * sq]) / diff_step(s->f0[i]));
+    for (i = 0; i < nt; i++)
+        rate = fmax(rate, fabs(dt[i * st]) / diff_step(tau0[i]));
+    if (rate == 0.0)
+        return 0.0;
+    e = 1.0 / rate;
+    for (i = 0; i < nq; i++)
+        s->qd_d[i] = s->f0[i] + e * dq[i * sq];
+    for (i = 0; i < nt; i++)
+        s->tau_d[i] = tau0[i] + e * dt[i * st];
+    up = sim_joint_power(s, s->qd_d, s->tau_d);
+    for (i = 0; i < nq; i++)
+        s->qd_d[i] = s->f0[i] - e * dq[i * sq];
+    for (i = 0; i < nt; i++)
+        s->tau_d[i] = tau0[i] - e * dt[i * st];
+    return (up - sim_joint_power(s, s->qd_d, s->tau_d)) / (2.0 * e);
+}
+
 /* dfdy and dfdt from the model's Jacobian at (y, tau0) and the torque
  * law's derivatives. */
 static void assemble(sim *s, const double y[], const double tau0[], double *dfdy, double dfdt[])
@@ -98,6 +127,12 @@ static void assemble(sim *s, const double y[], const double tau0[], double *dfdy
     for (j = 0; j <= nx; j++)
         row[j] = 0.0;
     dfdt[nx] = 0.0;
+    if (m->joint_forces) {
+        for (j = 0; j < nx; j++)
+            row[j] = power_slope(s, tau0, dfdy + j, ny, s->dtau_dx + j, nx);
+        dfdt[nx] = power_slope(s, tau0, dfdt, 1, s->dtau_dt, 1);
+        return;
+    }
     for (k = 0; k < nt; k++) {
         const int d = m->driven_q[k];
         const double *rd = dfdy + (size_t)d * (size_t)ny;

@@ -60,6 +60,9 @@ static size_t layout(sim *s, double *base, int run, double **cache_p, double **d
     TAKE(s->dH, nnu * nnu);
     TAKE(s->dh, nnu);
     TAKE(s->dE, nnu * nt);
+    TAKE(s->Q, (size_t)m->nq);
+    TAKE(s->qd_d, (size_t)m->nq);
+    TAKE(s->tau_d, nt);
     TAKE(*cache_p, (size_t)m->nparam);
     if (run) {
         TAKE(s->y, ny);

@@ -46,6 +46,8 @@ typedef struct sim {
      * the torque law's dtau/dx (ntau x nx) and dtau/dt (ntau), the torques
      * and the state (nx + 1) of its difference stencil, and rhs (nx). */
     double *Jx, *Jtau, *dtau_dx, *dtau_dt, *tau_p, *tau_m, *y_h, *f0;
+    /* Scratch of sim_joint_power (nq) and of its difference stencil (nq, ntau). */
+    double *Q, *qd_d, *tau_d;
     /* The run's state y (nx + 1), and a row's dydt (nx + 1) and tau (ntau). */
     double *y, *dydt, *row_tau;
     double *mem;         /* the block all the arrays above live in (sim_init) */
@@ -70,6 +72,11 @@ void sim_free(sim *s);
 /* closed_loop.c */
 
 extern const char sim_h_singular[];
+
+/* The power of the inputs and the joints' friction and back-EMF,
+ * qdot . (B tau - D): tau . qdot at the driven coordinates in a model
+ * without joint_forces. Its integral is the work W. */
+double sim_joint_power(sim *s, const double qdot[], const double tau[]);
 
 /* The text of a torque law's failure status. */
 const char *sim_control_failure(int status);
