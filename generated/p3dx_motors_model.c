@@ -339,6 +339,7 @@ static const char *const wheel_names[] = {"right", "left", "castor"};
 static const int wheel_type[] = {WS_WHEEL_FIXED, WS_WHEEL_FIXED, WS_WHEEL_CASTOR};
 static const int wheel_steer_q1[] = {0, 0, 4};
 static const int wheel_steerable1[] = {0, 0, 0};
+static const char *const tau_units[] = {"V", "V"};
 
 const ws_model p3dx_motors_model = {
     .name = "p3dx_motors",
@@ -401,4 +402,5 @@ const ws_model p3dx_motors_model = {
     .wheel_steer_q1 = wheel_steer_q1,
     .wheel_steerable1 = wheel_steerable1,
     .wheel_geometry = wheel_geometry,
+    .tau_units = tau_units,
 };

@@ -35,13 +35,17 @@ std::vector<ex> rotor_energies(const Model &m, const Mechanics &k)
     return T;
 }
 
+const Motor *input_motor(const Model &m, const Mechanics &k, size_t input)
+{
+    for (const DriveJoint &j : drive_joints(m, k))
+        if (j.q == k.driven_q[input] && j.drive->motor.present) return &j.drive->motor;
+    return nullptr;
+}
+
 ex input_gain(const Model &m, const Mechanics &k, size_t input)
 {
-    for (const DriveJoint &j : drive_joints(m, k)) {
-        const Motor &mo = j.drive->motor;
-        if (j.q == k.driven_q[input] && mo.present) return mo.ratio * mo.k_t / mo.resistance;
-    }
-    return 1;
+    const Motor *mo = input_motor(m, k, input);
+    return mo ? mo->ratio * mo->k_t / mo->resistance : ex(1);
 }
 
 matrix joint_forces(const Model &m, const Mechanics &k)

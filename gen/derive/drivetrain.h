@@ -28,6 +28,9 @@ bool has_drivetrain(const Model &m);
 // The rotors' kinetic energies, one term per motor.
 std::vector<GiNaC::ex> rotor_energies(const Model &m, const Mechanics &k);
 
+// The motor on input's joint, or nullptr (a torque input).
+const Motor *input_motor(const Model &m, const Mechanics &k, size_t input);
+
 // The entry of B of an input on its joint: n k_t / R with a motor, else 1.
 GiNaC::ex input_gain(const Model &m, const Mechanics &k, size_t input);
 

@@ -2,6 +2,7 @@
 // glue spec (glue_spec.h) and one adapter per generated function; it
 // computes nothing of its own.
 #include "c_text.h"
+#include "drivetrain.h"
 #include "emit_parts.h"
 #include "expression.h"
 #include "glue_spec.h"
@@ -130,6 +131,11 @@ void tables(std::ostringstream &g, const Model &m, const Mechanics &k, const Glu
     ints(g, "wheel_type", spec.wheel_type);
     ints(g, "wheel_steer_q1", spec.wheel_steer_q1);
     ints(g, "wheel_steerable1", spec.wheel_steerable1);
+    if (has_drivetrain(m)) {
+        std::vector<std::string> units;
+        for (size_t j = 0; j < k.ntau(); ++j) units.push_back(input_motor(m, k, j) ? "V" : "N m");
+        strings(g, "tau_units", units);
+    }
 }
 
 void descriptor(std::ostringstream &g, const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs,
@@ -152,6 +158,7 @@ void descriptor(std::ostringstream &g, const Model &m, const Mechanics &k, const
     for (auto &f : fs) g << "    ." << f.name << " = " << f.name << ",\n";
     for (const char *field : {"wheel_names", "wheel_type", "wheel_steer_q1", "wheel_steerable1", "wheel_geometry"})
         g << "    ." << field << " = " << field << ",\n";
+    if (has_drivetrain(m)) g << "    .tau_units = tau_units,\n";
     g << "};\n";
 }
 

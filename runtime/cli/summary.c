@@ -32,7 +32,7 @@ static void figures(const ws_options *o, const ws_report *r, const ws_sim_stats 
                 j + 1 < m->ntau ? "," : "\n");
     fprintf(stderr, "  peak torque:     ");
     for (j = 0; j < m->ntau; j++)
-        fprintf(stderr, " |%s| %.6g N m%s", m->tau_names[j], r->peak_tau[j],
+        fprintf(stderr, " |%s| %.6g %s%s", m->tau_names[j], r->peak_tau[j], m->tau_units ? m->tau_units[j] : "N m",
                 j + 1 < m->ntau ? "," : "\n");
     if (o->torque_limit) {
         fprintf(stderr, "  saturated:       ");

@@ -24,6 +24,7 @@ typedef struct ws_model {
     const char *const *q_names;      /* nq:     "x", "y", "theta", "beta_castor", "phi_right", ... */
     const char *const *nu_names;     /* nnu:    "v", "omega" */
     const char *const *tau_names;    /* ntau:   "tau_right", "tau_left" */
+    const char *const *tau_units;    /* ntau:   "N m", or "V" for a motor's voltage; NULL: all "N m" */
     const char *const *param_names;  /* nparam: in model-file order */
     const char *const *param_units;  /* nparam */
     const double *nu_body;     /* delta_m x 3: row k of eta on the body twist (v_x, v_y, omega),
