@@ -13,6 +13,10 @@
 #     integrated by the check from the model's parameters alone.
 #  3. Planted error: the same model with the rotors dropped from M (rotor
 #     inertia 0) while the balance still counts their energy must fail 2.
+#  4. wheelsim on every model of models/ with a voltage input: --voltage-limit
+#     clips those inputs (and the summary says V), a generous one lets the
+#     plan reach its goal; on a model without motors the option is refused
+#     in one line.
 set -u
 BUILD=${BUILD:-build}
 CC=${CC:-cc}
@@ -66,5 +70,39 @@ build "$tmp/planted" "$tmp/motor_drive.toml" || fail "wheelgen or cc on the plan
 e=$(get energy_residual "$tmp/planted.out")
 lt 1e-3 "$e" && ok "planted error (rotors out of M, in the energy) breaks the balance by $e" ||
     fail "planted error not seen: residual $e"
+
+WS="$BUILD/wheelsim"
+motors=0
+for f in models/*.toml; do
+    m=$(basename "$f" .toml)
+    inputs=$("$WS" --describe "$m" | sed -n 's/^inputs tau ([^)]*): //p')
+    case " $inputs" in
+    *" u_"*) ;;
+    *)
+        [ -n "${plain:-}" ] || plain=$m
+        continue ;;
+    esac
+    motors=$((motors + 1))
+    "$WS" --model "$m" --out "$tmp/free.csv" 2>"$tmp/free" || { fail "$m: the plain run failed"; continue; }
+    peak=$(sed -n 's/^  peak torque: *//p' "$tmp/free" | tr -d '|,' | awk '{ for (i = 2; i <= NF; i += 3) if ($i > p) p = $i } END { print p }')
+    # Half the unclipped peak must clip; twice it must not, and reach the goal.
+    half=$(awk -v p="$peak" 'BEGIN { print p / 2 }')
+    "$WS" --model "$m" --voltage-limit "$half" --out "$tmp/half.csv" 2>"$tmp/half"
+    grep -q "saturated at --voltage-limit" "$tmp/half" && ok "$m: --voltage-limit $half V (half the peak) saturates" ||
+        fail "$m: --voltage-limit $half did not saturate: $(cat "$tmp/half")"
+    top=$(sed -n 's/^  peak torque: *//p' "$tmp/half" | tr -d '|,' | awk '{ for (i = 2; i <= NF; i += 3) if ($i > p) p = $i } END { print p }')
+    lt "$(awk -v t="$top" -v h="$half" 'BEGIN { print t - h }')" 1e-12 && ok "$m: peak input $top V within $half V" ||
+        fail "$m: peak input $top V beyond --voltage-limit $half"
+    grep -q "^  peak torque: .* V" "$tmp/half" || fail "$m: the summary does not give the voltages in V"
+    "$WS" --model "$m" --voltage-limit "$(awk -v p="$peak" 'BEGIN { print 2 * p }')" --out "$tmp/twice.csv" 2>"$tmp/twice" &&
+        ok "$m: --voltage-limit twice the peak ($peak V) reaches the goal" || fail "$m: $(tail -n 1 "$tmp/twice")"
+done
+[ "$motors" -gt 0 ] || fail "no model in models/ has a motor"
+if [ -n "${plain:-}" ]; then
+    "$WS" --model "$plain" --voltage-limit 12 --out "$tmp/plain.csv" 2>"$tmp/plain"
+    rc=$?
+    [ "$rc" -eq 2 ] && [ "$(wc -l <"$tmp/plain")" -eq 1 ] && grep -q "^wheelsim: --voltage-limit: model $plain has no motor" "$tmp/plain" &&
+        ok "--voltage-limit on $plain (no motor) refused in one line" || fail "--voltage-limit on $plain: exit $rc, $(cat "$tmp/plain")"
+fi
 
 [ "$failed" -eq 0 ]

@@ -226,6 +226,9 @@ const ws_option ws_option_table[] = {
     { "--torque-limit", NULL, "L[,L2,...]", text, AT(torque_limit),
       "saturate each input at +-L (N m; one value for all);\n"
       "the summary reports how long each input was saturated" },
+    { "--voltage-limit", NULL, "V", text, AT(voltage_limit),
+      "saturate each motor's voltage input at +-V (V), over\n"
+      "--torque-limit there" },
     { "--kx", NULL, "K", non_negative, AT(run.gains.kx), NULL },
     { "--ky", NULL, "K", non_negative, AT(run.gains.ky), NULL },
     { "--ktheta", NULL, "K", non_negative, AT(run.gains.kth),

@@ -273,6 +273,25 @@ static int torque_limit(const ws_options *o, const ws_model *m, double limit[], 
     return 0;
 }
 
+/* --voltage-limit: one value, for each input that is a motor's voltage. */
+static int voltage_limit(const ws_options *o, const ws_model *m, double limit[], char *err, size_t errlen)
+{
+    double v;
+    int i, any = 0;
+    if (!o->voltage_limit)
+        return 0;
+    if (ws_parse_vector(o->voltage_limit, &v, 1) != 1 || !(v > 0.0))
+        return ws_message(err, errlen, "--voltage-limit %s: the limit must be one positive number (V)", o->voltage_limit);
+    for (i = 0; i < m->ntau; i++)
+        if (m->tau_units && strcmp(m->tau_units[i], "V") == 0) {
+            limit[i] = v;
+            any = 1;
+        }
+    if (!any)
+        return ws_message(err, errlen, "--voltage-limit: model %s has no motor (its inputs are torques)", m->name);
+    return 0;
+}
+
 int ws_options_resolve(ws_options *o, const ws_model *m, double torque[], double limit[],
                        double init[], char *err, size_t errlen)
 {
@@ -292,7 +311,7 @@ int ws_options_resolve(ws_options *o, const ws_model *m, double torque[], double
         if (ws_vector_option("--torque", o->torque, torque, m->ntau, err, errlen))
             return -1;
     }
-    if (torque_limit(o, m, limit, err, errlen))
+    if (torque_limit(o, m, limit, err, errlen) || voltage_limit(o, m, limit, err, errlen))
         return -1;
     rq->init = NULL;
     if (o->init) {

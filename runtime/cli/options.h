@@ -22,6 +22,7 @@ typedef struct ws_options {
     const char *model;                   /* --model, default "hilare" */
     const char *describe;                /* --describe: the model to describe */
     const char *torque_limit;            /* --torque-limit L or L1,L2,... (unparsed) */
+    const char *voltage_limit;           /* --voltage-limit V (unparsed): each motor's voltage */
     const char *torque;                  /* --torque T1,T2,... (unparsed) */
     const char *init;                    /* --init x0,... (unparsed) */
     int controller_given;

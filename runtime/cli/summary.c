@@ -34,7 +34,7 @@ static void figures(const ws_options *o, const ws_report *r, const ws_sim_stats 
     for (j = 0; j < m->ntau; j++)
         fprintf(stderr, " |%s| %.6g %s%s", m->tau_names[j], r->peak_tau[j], m->tau_units ? m->tau_units[j] : "N m",
                 j + 1 < m->ntau ? "," : "\n");
-    if (o->torque_limit) {
+    if (o->torque_limit || o->voltage_limit) {
         fprintf(stderr, "  saturated:       ");
         for (j = 0; j < m->ntau; j++)
             fprintf(stderr, " %s %.4g s%s", m->tau_names[j], r->saturated[j],
@@ -106,8 +106,10 @@ static void miss_reason(const ws_options *o, const ws_report *r, char *buf, size
     if (r->t < o->run.tf)
         snprintf(buf, n, "the run ends at t = %g s, before the plan does (--tf %g)", r->t, o->run.tf);
     else if (worst >= 0)
-        snprintf(buf, n, "input %s was saturated at --torque-limit for %.4g s, so the "
-                 "controller could not follow the plan", m->tau_names[worst], r->saturated[worst]);
+        snprintf(buf, n, "input %s was saturated at %s for %.4g s, so the controller could not follow the plan",
+                 m->tau_names[worst],
+                 o->voltage_limit && m->tau_units && strcmp(m->tau_units[worst], "V") == 0 ? "--voltage-limit" : "--torque-limit",
+                 r->saturated[worst]);
     else if (o->run.controller == WS_CONTROL_FEEDFORWARD)
         snprintf(buf, n, "feedforward has no pose feedback, so the plant's deviation from the "
                  "controller's model is never corrected (use --controller track)");

@@ -56,7 +56,7 @@ static void configure(ws_sim_config *cfg, const ws_options *o, const ws_model *m
     cfg->control_rate = o->run.control_rate;
     cfg->max_steps = o->max_steps;
     cfg->x0 = a->x0;
-    cfg->torque_limit = o->torque_limit ? a->limit : NULL;
+    cfg->torque_limit = o->torque_limit || o->voltage_limit ? a->limit : NULL;
     cfg->saturated_time = r->saturated;
     cfg->row = ws_report_row;
     cfg->step = ws_report_step;
