@@ -15,6 +15,10 @@ struct Parameter {
     std::string text;       // the definition as written in the model file
     double value = 0;       // the default evaluated in dependency order
     long line = 0;
+    // The parameters its definition reads, in file order: a derived parameter
+    // (non-empty) is recomputed from them whenever one of them changes.
+    std::vector<std::string> from;
+    bool derived() const { return !from.empty(); }
 };
 
 // A DC gearmotor on a joint: the rotor turns at n qdot_j; its voltage u_j is
@@ -58,6 +62,8 @@ struct Wheel {
     bool driven = false;
     bool steer_driven = false;  // castors: a motor turns beta
     Drive spin, pivot;          // on phi; on a castor's beta
+    // Castors: the range [lo, hi] of beta, rad, that the fork reaches; lo > hi: none.
+    double beta_lo = 1, beta_hi = 0;
     long line = 0;
 };
 
@@ -69,6 +75,7 @@ struct Steering {
     GiNaC::ex inertia;   // about the vertical axis, turning at theta dot + sigma dot
     bool driven = false;
     Drive drive;
+    double limit = 0;    // the largest |sigma| the mechanism reaches, rad; 0: none
     long line = 0;
 };
 
@@ -101,7 +108,9 @@ struct Model {
     std::string name;     // C prefix of everything generated
     long name_line = 0;   // line of `name` in the model file
     std::string source;   // the model file, as given on the command line
+    std::string source_sha256;  // of its bytes: every generated file records it
     std::vector<Parameter> params;  // in file order: the params struct's fields
+    std::vector<size_t> derive_order;  // the derived parameters, each after those it reads
     GiNaC::ex platform_mass, platform_inertia, com_x, com_y;
     // Height of the whole robot's mass centre above the ground (0: no load
     // transfer) and the gravitational acceleration; they enter only the

@@ -175,14 +175,15 @@ static int control_rate(const ws_option_given *g)
     return positive(g);
 }
 
-static int max_steps(const ws_option_given *g)
+/* --max-steps, --max-rows. */
+static int count(const ws_option_given *g)
 {
     unsigned long *n = g->at;
     char *stop;
     errno = 0;
     *n = strtoul(g->val, &stop, 10);
     if (!(*g->val >= '0' && *g->val <= '9') || *stop != '\0' || errno || *n == 0)
-        return ws_message(g->err, g->errlen, "--max-steps %s: expected a positive integer", g->val);
+        return ws_message(g->err, g->errlen, "%s %s: expected a positive integer", g->name, g->val);
     return 0;
 }
 
@@ -201,6 +202,48 @@ static int linearize(const ws_option_given *g)
         return ws_message(g->err, g->errlen, "--linearize %s: not a finite number (a time in s)", g->val);
     g->o->linearize = 1;
     g->o->linearize_arg = g->val;
+    return 0;
+}
+
+static int path_gain(const ws_option_given *g)
+{
+    g->o->path_gain_given = 1;
+    return positive(g);
+}
+
+static int seed(const ws_option_given *g)
+{
+    unsigned long *n = g->at;
+    char *stop;
+    errno = 0;
+    *n = strtoul(g->val, &stop, 10);
+    if (!(*g->val >= '0' && *g->val <= '9') || *stop != '\0' || errno)
+        return ws_message(g->err, g->errlen, "--seed %s: expected a non-negative integer", g->val);
+    return 0;
+}
+
+/* A:B or A:, rows counted from 1; checked against the table once it is read. */
+static int rows(const ws_option_given *g)
+{
+    const char *s = g->val;
+    char *stop;
+    unsigned long first, last = 0;
+    int ok = *s >= '1' && *s <= '9';
+    errno = 0;
+    first = strtoul(s, &stop, 10);
+    ok = ok && *stop == ':';
+    if (ok && stop[1] != '\0') {
+        s = stop + 1;
+        ok = *s >= '1' && *s <= '9';
+        last = strtoul(s, &stop, 10);
+        ok = ok && *stop == '\0' && last >= first;
+    }
+    if (!ok || errno)
+        return ws_message(g->err, g->errlen, "--rows %s: expected FIRST:LAST or FIRST: (rows from 1, "
+                          "LAST >= FIRST)", g->val);
+    *(const char **)g->at = g->val;
+    g->o->row_first = first;
+    g->o->row_last = last;
     return 0;
 }
 
@@ -253,8 +296,11 @@ const ws_option ws_option_table[] = {
       "a planned run that ends farther than P m or H rad from\n"
       "--to exits with status 3 (default 1e-3,1e-3; H defaults to P)" },
     { "--duration", NULL, "T", duration, AT(run.duration), "simulated time in s (default tf)" },
-    { "--path-gain", NULL, "K", positive, AT(run.path_gain),
+    { "--path-gain", NULL, "K", path_gain, AT(run.path_gain),
       "gain of the cubic path (m; default the start-goal distance)" },
+    { "--straight-ends", NULL, NULL, flag, AT(run.straight_ends),
+      "plan a path without curvature at its ends (a quintic): a\n"
+      "car starts and ends with its steering straight" },
     { "--stepper", NULL, "NAME", stepper, AT(stepper),
       WS_STEPPER_HELP },
     { "--rtol", NULL, "R", rtol, AT(rtol), NULL },
@@ -269,8 +315,11 @@ const ws_option ws_option_table[] = {
       "interpolated to the same tolerances)" },
     { "--control-rate", NULL, "HZ", control_rate, AT(run.control_rate),
       "sample the controller with a zero-order hold (default: continuous)" },
-    { "--max-steps", NULL, "N", max_steps, AT(max_steps),
+    { "--max-steps", NULL, "N", count, AT(max_steps),
       "fail after N accepted integration steps (default 1000000)" },
+    { "--max-rows", NULL, "N", count, AT(max_rows),
+      "refuse, before it starts, a run of more than N output rows\n"
+      "(duration / dt-out + 1; default 10000000)" },
     { "--out", NULL, "FILE", out_file, AT(out), "write the CSV to FILE (- or no --out: stdout)" },
     { "--format", NULL, "csv|npy", format, AT(npy),
       "the --out file's format (default csv); npy is a NumPy .npy\n"
@@ -285,6 +334,24 @@ const ws_option ws_option_table[] = {
       "CSV then needs --out FILE" },
     { "--linearize-out", NULL, "FILE", file, AT(linearize_out),
       "write the reference, A and B at every output row (CSV)" },
+    { "--table", NULL, "RUNS.csv", file, AT(table),
+      "one run per row of a CSV table, one result row each;\n"
+      "columns: run (an id), seed, from_x/y/theta, to_x/y/theta,\n"
+      "kx, ky, ktheta, kv1, kv2, ksigma, a parameter NAME (or\n"
+      "plant.NAME: the plant's only); NAME~normal(M,SD) and\n"
+      "NAME~uniform(LO,HI) are drawn per row; the other options\n"
+      "apply to every row" },
+    { "--results", NULL, "FILE", out_file, AT(results),
+      "write --table's results to FILE, atomically (default stdout)" },
+    { "--rows", NULL, "A:B", rows, AT(rows_arg), "run rows A to B of the table only (from 1; A: to the end)" },
+    { "--trajectories", NULL, "DIR", file, AT(trajectories),
+      "write each row's CSV to DIR/<run>.csv, atomically" },
+    { "--seed", NULL, "N", seed, AT(seed),
+      "the table's seed for drawn columns (default 0; a seed\n"
+      "column overrides it per row)" },
+    { "--no-timing", NULL, NULL, flag, AT(no_timing),
+      "leave wall_s out of the results, which then are the same\n"
+      "bytes however the table is sliced" },
     { "--help", "-h", NULL, flag, AT(help), "this text" },
 };
 

@@ -34,6 +34,7 @@ typedef struct ws_select_request {
     double from[3], to[3];               /* --from, --to */
     double tf;                           /* --tf */
     double path_gain;                    /* --path-gain; 0: from and to coincide */
+    int straight_ends;                   /* --straight-ends: the flat plan's quintic path */
     ws_gains gains;                      /* --kx --ky --ktheta --kv --ksigma */
     int ksigma_set;                      /* --ksigma given: it replaces the posture
                                             controller's default too */
@@ -54,6 +55,7 @@ typedef struct ws_selection {
     ws_torque_law law;
     double duration;   /* of the run: --duration, or the replay's last time */
     int planned;       /* a plan and a controller drive the run to --to */
+    const char *start; /* where the start state came from, for the summary */
 } ws_selection;
 
 /* The law for model m and request rq into *sel; p_ctrl, p_plant[nparam] and

@@ -10,6 +10,11 @@
 #include "model_limits.h"
 #include "plan.h"
 
+static int derived(const ws_model *m, int k)
+{
+    return m->param_expr && m->param_expr[k][0] != '\0';
+}
+
 /* Every bound wheelgen checked at the defaults, at p. Returns 0, or -1 with
  * the failing quantity in err, after the prefix `what`. */
 static int within_bounds(const ws_model *m, const double p[], const char *what,
@@ -17,10 +22,18 @@ static int within_bounds(const ws_model *m, const double p[], const char *what,
 {
     double *v;
     int k;
+    /* The base parameters first: a derived one is only as good as they are. */
     for (k = 0; k < m->nparam; k++)
-        if (!(fabs(p[k]) <= WS_MODEL_ABSURD))
+        if (!derived(m, k) && !(fabs(p[k]) <= WS_MODEL_ABSURD))
             return ws_message(err, errlen, "%s: parameter %s = %g is absurd (beyond %g)", what,
                         m->param_names[k], p[k], WS_MODEL_ABSURD);
+    for (k = 0; k < m->nparam; k++)
+        if (derived(m, k) && !isfinite(p[k]))
+            return ws_message(err, errlen, "%s: derived parameter %s = %s is not finite (%g)", what,
+                              m->param_names[k], m->param_expr[k], p[k]);
+        else if (derived(m, k) && !(fabs(p[k]) <= WS_MODEL_ABSURD))
+            return ws_message(err, errlen, "%s: derived parameter %s = %s = %g is absurd (beyond %g)",
+                              what, m->param_names[k], m->param_expr[k], p[k], WS_MODEL_ABSURD);
     v = malloc(sizeof(double) * (size_t)(m->ncheck > 0 ? m->ncheck : 1));
     if (!v)
         return ws_message(err, errlen, "out of memory");
@@ -56,6 +69,10 @@ int ws_start_params(const ws_model *m, const ws_param_setting set[], int nset, d
         p_plant[set[i].index] = set[i].value;
         if (!set[i].plant_only)
             p_ctrl[set[i].index] = set[i].value;
+        if (m->derive_params) {
+            m->derive_params(p_plant);
+            m->derive_params(p_ctrl);
+        }
         snprintf(what, sizeof what, "%s %s", set[i].option, set[i].text);
         if (within_bounds(m, p_plant, what, err, errlen) ||
             within_bounds(m, p_ctrl, what, err, errlen))
@@ -141,14 +158,21 @@ static int at_rest(const ws_model *m, const double p_plant[], const double from[
 }
 
 int ws_start_state(const ws_model *m, const double p_ctrl[], const double p_plant[],
-                   const double init[], const double from[3], const ws_param_setting set[],
-                   int nset, double x0[], char *err, size_t errlen)
+                   const double init[], const char *init_from, const double from[3],
+                   const ws_param_setting set[], int nset, double x0[], char *err, size_t errlen)
 {
     char what[160];
     int i;
     if (init) {
-        for (i = 0; i < m->nq + m->nnu; i++)
+        /* Beyond the model's sane range no state is physical (1e300 rad
+         * of steering, 1e13 m/s): refused here, not found by the energy
+         * balance after the run. */
+        for (i = 0; i < m->nq + m->nnu; i++) {
             x0[i] = init[i];
+            if (!(fabs(x0[i]) <= WS_MODEL_ABSURD))
+                return ws_message(err, errlen, "%s: state %s = %g is absurd (beyond %g)", init_from,
+                                  i < m->nq ? m->q_names[i] : m->nu_names[i - m->nq], x0[i], WS_MODEL_ABSURD);
+        }
     } else if (at_rest(m, p_plant, from, x0, err, errlen)) {
         return -1;
     }
