@@ -2,6 +2,7 @@
 // glue spec (glue_spec.h) and one adapter per generated function; it
 // computes nothing of its own.
 #include "c_text.h"
+#include "drivetrain.h"
 #include "emit_parts.h"
 #include "expression.h"
 #include "glue_spec.h"
@@ -183,6 +184,11 @@ void tables(std::ostringstream &g, const Model &m, const Mechanics &k, const Glu
         for (auto &t : spec.singular_text) st.push_back(c_string_body(t));
         strings(g, "singular_text", st);
     }
+    if (has_drivetrain(m)) {
+        std::vector<std::string> units;
+        for (size_t j = 0; j < k.ntau(); ++j) units.push_back(input_motor(m, k, j) ? "V" : "N m");
+        strings(g, "tau_units", units);
+    }
 }
 
 void descriptor(std::ostringstream &g, const Model &m, const Mechanics &k, const std::vector<FunctionSpec> &fs,
@@ -213,6 +219,7 @@ void descriptor(std::ostringstream &g, const Model &m, const Mechanics &k, const
     if (!spec.singular_text.empty())
         g << "    .nsingular = " << spec.singular_text.size() << ",\n    .singular_text = singular_text,\n"
           << "    .singular_values = singular_values,\n";
+    if (has_drivetrain(m)) g << "    .tau_units = tau_units,\n";
     g << "};\n";
 }
 

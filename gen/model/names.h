@@ -32,6 +32,8 @@ std::string castor_angle_name(const std::string &wheel);  // a castor's steering
 std::string wheel_angle_name(const std::string &wheel);   // a wheel's rolling angle, in q
 std::string torque_name(const std::string &driven);       // a wheel's or steering coordinate's input
 std::string castor_torque_name(const std::string &wheel); // a castor's steering motor
+std::string voltage_name(const std::string &driven);       // the input of a joint with a motor
+std::string castor_voltage_name(const std::string &wheel); // of a castor's steering joint with one
 
 // Generated temporaries: a CSE temporary, a straight-line local, a radical
 // of the angle symbols; each numbered from 0.
@@ -48,7 +50,7 @@ inline constexpr const char params[] = "p";
 inline constexpr const char A[] = "A", S[] = "S", N[] = "N", M[] = "M", V[] = "V", H[] = "H", h[] = "h", E[] = "E",
                             state_dot[] = "state_dot", twist[] = "twist", beta[] = "beta", dbeta[] = "dbeta",
                             lambda[] = "lambda", F[] = "F", Jx[] = "Jx", Jtau[] = "Jtau", Jp[] = "Jp",
-                            dphi[] = "dphi";
+                            dphi[] = "dphi", Q[] = "Q";
 // The glue's: the runtime's flat parameter vector and a glue function's output.
 inline constexpr const char glue_params[] = "v", glue_out[] = "out";
 }  // namespace arg

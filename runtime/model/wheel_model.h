@@ -24,6 +24,7 @@ typedef struct ws_model {
     const char *const *q_names;      /* nq:     "x", "y", "theta", "beta_castor", "phi_right", ... */
     const char *const *nu_names;     /* nnu:    "v", "omega" */
     const char *const *tau_names;    /* ntau:   "tau_right", "tau_left" */
+    const char *const *tau_units;    /* ntau:   "N m", or "V" for a motor's voltage; NULL: all "N m" */
     const char *const *param_names;  /* nparam: in model-file order */
     const char *const *param_units;  /* nparam */
     const double *nu_body;     /* delta_m x 3: row k of eta on the body twist (v_x, v_y, omega),
@@ -83,6 +84,10 @@ typedef struct ws_model {
      * cosines; NULL in a hand-written model without it. */
     void (*dynamics)(const double x[], const double p[], double H[], double h[], double E[], double qdot[]);
     double (*kinetic_energy)(const double x[], const double p[]);
+    /* Q = B tau - D (nq): the inputs less the joints' friction and motor
+     * back-EMF; NULL in a model without motors or friction, whose Q is B tau
+     * (1 at each input's coordinate). */
+    void (*joint_forces)(const double qdot[], const double tau[], const double p[], double Q[]);
     /* The firmware API. A model without one (see its report) leaves it NULL. */
     void (*constraint_forces)(const double x[], const double tau[], const double p[], double lambda[]); /* nc */
     void (*contact_forces)(const double x[], const double tau[], const double p[], double F[]);  /* 2 per wheel */
