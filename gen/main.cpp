@@ -17,6 +17,7 @@
 #include "join.h"
 #include "mechanics.h"
 #include "model_file.h"
+#include "names.h"
 #include "output_files.h"
 
 #include <algorithm>
@@ -158,7 +159,7 @@ std::string baked_summary(const Model &m, const EmittedC &regular, const Emitted
                 if (name == "rhs") regular_rhs = rops.total();
             }
     }
-    return "  baked " + m.name + "_baked: rhs " + std::to_string(rhs) + " ops (regular " + std::to_string(regular_rhs) +
+    return "  baked " + m.name + baked_suffix + ": rhs " + std::to_string(rhs) + " ops (regular " + std::to_string(regular_rhs) +
            "), its " + std::to_string(baked.ops.size()) + " functions " + std::to_string(total) + " ops (regular " +
            std::to_string(regular_total) + ")\n";
 }
@@ -232,17 +233,11 @@ int main(int argc, char **argv)
                     throw gen_error("wheelgen", "--bake with --only " + join(opt.only_names, ",") +
                                                     ": no function to bake (" + unbaked() + " no baked form)");
                 EmittedC b = emit_baked_c(m, baked.k, baked.fs, c.ops);
-                files.push_back({base + "_baked.h", b.header});
-                files.push_back({base + "_baked.c", b.source});
+                files.push_back({base + baked_suffix + ".h", b.header});
+                files.push_back({base + baked_suffix + ".c", b.source});
                 summary += baked_summary(m, c, b);
             }
         }
-        // A model named <other>_baked would be overwritten by other's baked files.
-        if (opt.bake)
-            for (auto &n : names)
-                if (names.count(n + "_baked"))
-                    throw gen_error("wheelgen", "--bake: model '" + n + "' would write " + n +
-                                                    "_baked.h and .c, the files of model '" + n + "_baked'");
         write_all(files, opt.fail_after);
         std::cout << summary;
     } catch (const gen_error &e) {

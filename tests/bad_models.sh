@@ -19,9 +19,23 @@ big="$tmp/huge.toml"
 echo '# expect: larger than 1 MiB' >"$big"
 awk 'BEGIN { for (i = 0; i < 160000; i++) printf "# padding padding padding padding padding padding pad\n" }' >>"$big"
 
+# One wheel and one parameter more than the generator's limits (model_bounds.h),
+# each refused before the derivation (a 200-wheel robot took 3 GB).
+limit() { sed -n "s/^constexpr size_t $1 = \([0-9]*\);/\1/p" gen/model/model_bounds.h; }
+wheels="$tmp/too_many_wheels.toml"
+params="$tmp/too_many_parameters.toml"
+echo "# expect: [[wheel]]: too many ($(($(limit max_wheels) + 1))), at most $(limit max_wheels)" >"$wheels"
+echo "# expect: [parameters]: too many ($(($(limit max_parameters) + 1))), at most $(limit max_parameters)" >"$params"
+sed 1d tests/bad_models/number_out_of_range.toml | sed 's/value = "1e400"/value = "94"/' | tee -a "$params" | awk -v n="$(limit max_wheels)" '
+    { print } /^\[\[wheel\]\]/ { w = 1; one = "" } w && /^$/ { w = 0 }
+    w { one = one $0 "\n" }
+    END { for (i = 0; i < n - 2; i++) { s = one; gsub(/name = "castor"/, "name = \"castor" i "\"", s); printf "\n%s", s } }' >>"$wheels"
+awk -v n="$(limit max_parameters)" '/^\[parameters\]/ { print; for (i = 0; i < n - 7; i++) printf "p%d = { value = \"1\", unit = \"\", doc = \"\" }\n", i; next } { print }' \
+    "$params" >"$params.new" && mv "$params.new" "$params"
+
 tried=0
 failed=0
-for f in tests/bad_models/*.toml "$big"; do
+for f in tests/bad_models/*.toml "$big" "$wheels" "$params"; do
     tried=$((tried + 1))
     want=$(head -n 1 "$f" | sed -n 's/^# expect: //p')
     if [ -z "$want" ]; then

@@ -89,12 +89,14 @@ name=$(basename "$src" .toml)
 mkdir "$tmp/clash"
 cp "$src" "$tmp/clash/$name.toml"
 sed "0,/^name = \".*\"/s//name = \"${name}_baked\"/" "$src" >"$tmp/clash/${name}_baked.toml"
-"$gen" -o "$tmp/bad" "$tmp/clash/$name.toml" "$tmp/clash/${name}_baked.toml" >/dev/null 2>&1
-check $? "test set-up: without --bake, the model and its copy named ${name}_baked generate"
-rm -f "$tmp/bad"/*
-"$gen" --bake -o "$tmp/bad" "$tmp/clash/$name.toml" "$tmp/clash/${name}_baked.toml" >/dev/null 2>"$tmp/err"
-rc=$?
-[ "$rc" -eq 1 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "${name}_baked" "$tmp/err" && [ -z "$(ls "$tmp/bad")" ]
-check $? "--bake with models '$name' and '${name}_baked' is refused in one line (exit 1), nothing written"
+# Its files and names would be the model's baked variant's (and wheelsim,
+# which links every model, fails to link): refused with or without --bake.
+for bake in "" --bake; do
+    "$gen" $bake -o "$tmp/bad" "$tmp/clash/$name.toml" "$tmp/clash/${name}_baked.toml" >/dev/null 2>"$tmp/err"
+    rc=$?
+    [ "$rc" -eq 1 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^$tmp/clash/${name}_baked.toml:[0-9]*: model name '${name}_baked' ends in _baked" "$tmp/err" &&
+        [ -z "$(ls "$tmp/bad")" ]
+    check $? "${bake:-without --bake}: a model '${name}_baked' beside '$name' is refused in one line (exit 1), nothing written"
+done
 
 [ "$failed" -eq 0 ]

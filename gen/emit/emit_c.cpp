@@ -64,7 +64,7 @@ EmittedC emit_baked_c(const Model &m, const Mechanics &k, const std::vector<Func
     // The baked files are those of a model named <name>_baked without
     // parameters: their own prefix, so that both variants link together.
     Model b = m;
-    b.name = m.name + "_baked";
+    b.name = m.name + baked_suffix;
     std::string P = upper(b.name);
     Variant v;
     v.params = false;

@@ -1,6 +1,8 @@
 // expression.cpp: model-file expressions -> exact GiNaC expressions.
 #include "expression.h"
 #include "error.h"
+#include "expression_limits.h"
+#include "model_bounds.h"
 #include "names.h"
 
 #include <cctype>
@@ -12,12 +14,6 @@
 using namespace GiNaC;
 
 namespace {
-
-// Limits that keep hostile input away from GiNaC's recursive-descent parser
-// (deep nesting overflows its stack) and from huge exact numbers.
-const size_t max_length = 4096;
-const int max_depth = 64;
-const int max_exponent = 300;
 
 // GiNaC's messages carry a second line naming its own source, and its parser
 // reports every position as "line 0, column 0": keep only what helps.
@@ -71,7 +67,7 @@ std::string exact_literals(const std::string &text, const std::string &where)
                 long e = 0;
                 while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) {
                     e = e * 10 + (text[j++] - '0');
-                    if (e > max_exponent) throw gen_error(where, "number out of range in '" + text + "'");
+                    if (e > number_max_digits) throw gen_error(where, "number out of range in '" + text + "'");
                 }
                 scale += static_cast<int>(sign * e);
                 decimal = true;
@@ -94,16 +90,16 @@ std::string exact_literals(const std::string &text, const std::string &where)
 
 void check_shape(const std::string &text, const std::string &where)
 {
-    if (text.size() > max_length)
-        throw gen_error(where, "expression longer than " + std::to_string(max_length) + " characters");
+    if (text.size() > expression_max_length)
+        throw gen_error(where, "expression longer than " + std::to_string(expression_max_length) + " characters");
     int depth = 0;
     for (char c : text) {
         if (static_cast<unsigned char>(c) >= 0x80 || (std::iscntrl(static_cast<unsigned char>(c)) && c != ' '))
             throw gen_error(where, "expression contains a character outside printable ASCII");
         if (c == '(') depth++;
         if (c == ')') depth--;
-        if (depth > max_depth)
-            throw gen_error(where, "expression nested deeper than " + std::to_string(max_depth) + " levels");
+        if (depth > expression_max_depth)
+            throw gen_error(where, "expression nested deeper than " + std::to_string(expression_max_depth) + " levels");
     }
 }
 
@@ -132,6 +128,7 @@ ex parse_expression(const std::string &text, const symtab &known, const std::str
     if (text.find_first_not_of(" \t") == std::string::npos)
         throw gen_error(where, "empty expression");
     std::string exact = exact_literals(text, where);
+    check_expression_limits(exact, text, where);
     symtab table = known;
     table["pi"] = Pi;
     parser reader(table, true);

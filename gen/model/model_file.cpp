@@ -85,7 +85,7 @@ struct Reader {
             throw gen_error(where(n), what + " must be a number or an expression string");
         if (n.is_floating_point() && !std::isfinite(*n.value<double>()))
             throw gen_error(where(n), what + " is not finite");
-        return parse_expression(src, params, where(n));
+        return parse_expression(src, params, where(n) + ": " + what);
     }
 };
 
@@ -111,6 +111,9 @@ std::vector<std::pair<std::string, const toml::node *>> in_file_order(const toml
 void read_parameters(Reader &rd, const toml::table &t, Model &m)
 {
     auto items = in_file_order(t);
+    if (items.size() > max_parameters)
+        throw gen_error(rd.where(*items[max_parameters].second), "[parameters]: too many (" + std::to_string(items.size()) + "), at most " +
+                                                                     std::to_string(max_parameters));
     for (auto &[name, node] : items) {
         std::string where = rd.where(*node);
         check_name(name, NameKind::Parameter, m.name, where);
@@ -355,14 +358,18 @@ void read_references(const Reader &rd, const toml::node &n, Model &m)
     get("state_space", r.state_space);
 }
 
+// Each table of the array `key`, refused beyond `most` of them before any is read.
 template <class F>
-void each_table(const Reader &rd, const toml::table &top, const char *key, F &&read)
+void each_table(const Reader &rd, const toml::table &top, const char *key, size_t most, F &&read)
 {
     const toml::node *n = top.get(key);
     if (!n) return;
     const toml::array *a = n->as_array();
     if (!a || !a->is_array_of_tables())
         throw gen_error(rd.where(*n), std::string("'") + key + "' must be an array of tables ([[" + key + "]])");
+    if (a->size() > most)
+        throw gen_error(rd.where(*a->get(most)), std::string("[[") + key + "]]: too many (" + std::to_string(a->size()) +
+                                                    "), at most " + std::to_string(most));
     for (const toml::node &e : *a) read(*e.as_table(), line_of(e));
 }
 
@@ -399,7 +406,7 @@ Model load_model(const std::string &path)
     if (!name) throw gen_error(path, "the model has no 'name'");
     m.name = rd.text(*name, "name");
     m.name_line = line_of(*name);
-    check_name(m.name, NameKind::Other, "", rd.where(*name));
+    check_model_name(m.name, rd.where(*name));
     for (char c : m.name)
         if (std::isupper(static_cast<unsigned char>(c)))
             throw gen_error(rd.where(*name), "model name '" + m.name + "' must be lower case (it is the C prefix)");
@@ -413,9 +420,9 @@ Model load_model(const std::string &path)
     read_platform(rd, *platform->as_table(), line_of(*platform), m);
 
     if (const toml::node *n = top.get("references")) read_references(rd, *n, m);
-    each_table(rd, top, "steering", [&](const toml::table &t, long line) { read_steering(rd, t, line, m); });
-    each_table(rd, top, "wheel", [&](const toml::table &t, long line) { read_wheel(rd, t, line, m); });
-    each_table(rd, top, "velocity", [&](const toml::table &t, long line) { read_velocity(rd, t, line, m); });
+    each_table(rd, top, "steering", max_steering, [&](const toml::table &t, long line) { read_steering(rd, t, line, m); });
+    each_table(rd, top, "wheel", max_wheels, [&](const toml::table &t, long line) { read_wheel(rd, t, line, m); });
+    each_table(rd, top, "velocity", max_velocities, [&](const toml::table &t, long line) { read_velocity(rd, t, line, m); });
     if (m.wheels.empty()) throw gen_error(path, "the model has no [[wheel]]");
     for (auto &s : m.steering)
         if (std::none_of(m.wheels.begin(), m.wheels.end(), [&](const Wheel &w) { return w.type == WheelType::Steerable && w.beta.has(s.sym); }))

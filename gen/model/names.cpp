@@ -61,6 +61,7 @@ const std::vector<std::string> &size_names()
 }
 
 const char *const runtime_prefix = "ws_";
+const char *const baked_suffix = "_baked";
 
 namespace {
 
@@ -156,4 +157,15 @@ void check_name(const std::string &name, NameKind kind, const std::string &model
         throw gen_error(where, "'" + name + "' is reserved: the runtime's names begin with " + runtime + " or " + upper(runtime));
     if (!model.empty() && (starts_with(name, model + "_") || starts_with(name, upper(model) + "_")))
         throw gen_error(where, "'" + name + "' is reserved: the generated names begin with " + model + "_ or " + upper(model) + "_");
+}
+
+void check_model_name(const std::string &name, const std::string &where)
+{
+    check_name(name, NameKind::Other, "", where);
+    std::string baked = baked_suffix;
+    if (name.size() >= baked.size() && name.compare(name.size() - baked.size(), baked.size(), baked) == 0)
+        throw gen_error(where, "model name '" + name + "' ends in " + baked + ": it would be the baked variant of model '" +
+                                   name.substr(0, name.size() - baked.size()) + "' (its files and its names)");
+    if (name + "_" == runtime_prefix)
+        throw gen_error(where, "model name '" + name + "' is reserved: its prefix " + name + "_ is the runtime's");
 }

@@ -60,6 +60,10 @@ const std::vector<std::string> &size_names();
 // The runtime's prefix: every name of wheel_model.h and of libwheelsim.
 extern const char *const runtime_prefix;
 
+// What the baked variant adds to the model's name: the files <name>_baked.h
+// and .c, the prefix <name>_baked_ of their functions.
+extern const char *const baked_suffix;
+
 // Throws gen_error at `where` unless `name` can be a C identifier that the
 // generated code of the model `model` (its C prefix; "" for the model's own
 // name) does not already use: not a C or C++ keyword, a name of a header the
@@ -69,5 +73,11 @@ extern const char *const runtime_prefix;
 // either, whose functions load the parameters.
 enum class NameKind { Parameter, Other };
 void check_name(const std::string &name, NameKind kind, const std::string &model, const std::string &where);
+
+// check_name for a model's own name, which is also the prefix of everything
+// generated and the basename of its files: besides, it must not end in the
+// baked suffix (p3dx_baked would be p3dx's baked variant, in files and
+// symbols) nor make the runtime's prefix (ws gives ws_model, the runtime's type).
+void check_model_name(const std::string &name, const std::string &where);
 
 #endif
