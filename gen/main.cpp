@@ -18,6 +18,7 @@
 #include "mechanics.h"
 #include "model_file.h"
 #include "names.h"
+#include "out_of_memory.h"
 #include "output_files.h"
 
 #include <algorithm>
@@ -188,6 +189,7 @@ void missing_functions(const Model &m, const std::vector<FunctionSpec> &fs, cons
 
 int main(int argc, char **argv)
 {
+    install_allocators();
     Options opt;
     try {
         opt = parse_options(argc, argv);
@@ -195,12 +197,14 @@ int main(int argc, char **argv)
         std::cerr << e.what() << "\n";
         return 2;
     }
+    std::string working_on = opt.dir;  // the model file, then the output folder: what an allocation failure names
     try {
         std::vector<OutputFile> files;
         std::set<std::string> names;
         std::string summary;
         for (auto &path : opt.models) {
             auto start = std::chrono::steady_clock::now();
+            working_on = path;
             Model m = load_model(path);
             if (!names.insert(m.name).second) throw gen_error(path, "a second model named '" + m.name + "'");
             Mechanics k = derive(m);
@@ -238,10 +242,14 @@ int main(int argc, char **argv)
                 summary += baked_summary(m, c, b);
             }
         }
+        working_on = opt.dir;
         write_all(files, opt.fail_after);
         std::cout << summary;
     } catch (const gen_error &e) {
         std::cerr << one_line(e.what()) << "\n";
+        return 1;
+    } catch (const std::bad_alloc &) {
+        std::cerr << "wheelgen: " << working_on << ": out of memory (an allocation failed: the process's memory limit is too low for this model)\n";
         return 1;
     } catch (const std::exception &e) {
         // GiNaC and CLN report faults as standard exceptions: still one line, still 1.

@@ -16,6 +16,8 @@ TESTS     += tests/atomic_writes.sh
 TESTS     += tests/reserved_names.sh
 # Text from a model file never becomes code.
 TESTS     += tests/hostile_text.sh
+# An allocation failure names the model file.
+TESTS     += tests/out_of_memory.sh
 
 # 50-digit reference: a probe per model and precision, and the C++
 # test that evaluates the derivation in CLN and compares.
