@@ -2,7 +2,9 @@
 # model loader and derivation front end, seeded with every model file we have.
 # Not part of TESTS; .ci/run runs it for FUZZ_SECONDS. A crash, leak, OOM or a
 # unit over -timeout fails the run; libFuzzer's slow-unit reports (over 10 s)
-# are listed but do not fail it. -timeout is a hang detector: the slowest
+# are listed but do not fail it. The harness's temporary file goes to a
+# TMPDIR of the run's own, which must be empty at the end, even after a unit
+# that timed out. -timeout is a hang detector: the slowest
 # committed model derives in 25-40 s under this instrumented build (ASan and
 # UBSan at -O1, about 13 times the plain build's time, on the 2-core build
 # machine), so 90 s leaves room for its mutations and catches a hang.
@@ -18,11 +20,14 @@ $(FUZZ_DIR)/fuzz_model: tests/fuzz_model.cpp $(FUZZ_SRCS) $(wildcard $(addsuffix
 fuzz-run: $(FUZZ_DIR)/fuzz_model
 	@rm -rf $(FUZZ_DIR)/corpus $(FUZZ_DIR)/crashes && mkdir -p $(FUZZ_DIR)/corpus $(FUZZ_DIR)/crashes
 	@cp models/*.toml tests/models/*.toml tests/bad_models/*.toml $(FUZZ_DIR)/corpus/
-	@LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp $(FUZZ_DIR)/fuzz_model \
+	@rm -rf $(FUZZ_DIR)/tmp && mkdir -p $(FUZZ_DIR)/tmp
+	@TMPDIR=$(CURDIR)/$(FUZZ_DIR)/tmp LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp $(FUZZ_DIR)/fuzz_model \
 	    -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -timeout=90 -rss_limit_mb=4096 \
 	    -artifact_prefix=$(FUZZ_DIR)/crashes/ -print_final_stats=1 $(FUZZ_DIR)/corpus >$(FUZZ_DIR)/log 2>&1; \
 	    status=$$?; grep -E 'ERROR|SUMMARY|Test unit|stat::(number_of_executed_units|new_units_added|peak_rss)' $(FUZZ_DIR)/log; \
 	    slow=$$(ls $(FUZZ_DIR)/crashes | grep -c '^slow-unit-'); \
+	    left=$$(ls -A $(FUZZ_DIR)/tmp); \
+	    [ -z "$$left" ] || { echo "fuzz: FAILED: the harness left $$left"; status=1; }; \
 	    [ "$$slow" -eq 0 ] || echo "fuzz: $$slow unit(s) slower than 10 s (kept in $(FUZZ_DIR)/crashes; not failures below -timeout)"; \
 	    if [ $$status -ne 0 ] || [ -n "$$(ls $(FUZZ_DIR)/crashes | grep -v '^slow-unit-')" ]; then \
 	        echo "fuzz: FAILED (exit $$status; see $(FUZZ_DIR)/log and $(FUZZ_DIR)/crashes)"; exit 1; fi; \

@@ -12,7 +12,7 @@
 #include "model_file.h"
 
 #include <cstdint>
-#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <unistd.h>
 
@@ -21,17 +21,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     // The derivation's cost grows with the number of wheels; a larger file
     // adds nothing the loader's own tests do not cover and only slows the run.
     if (size > 8192) return 0;
-    static const std::string path = "/tmp/wheelgen-fuzz-" + std::to_string(getpid()) + ".toml";
-    FILE *f = std::fopen(path.c_str(), "wb");
-    if (!f) return 0;
-    std::fwrite(data, 1, size, f);
-    std::fclose(f);
-    // Each input's file goes with it, on every return: a run leaves nothing
-    // in /tmp (a crash input is saved by libFuzzer itself).
-    struct Remove {
-        const std::string &p;
-        ~Remove() { unlink(p.c_str()); }
-    } remove{path};
+    // The input's file has no name from the start: made, unlinked at once and
+    // read through /proc/self/fd, so that nothing is left in TMPDIR even when
+    // libFuzzer's timeout, crash or OOM handler ends the process without
+    // unwinding (a name removed on return would survive those).
+    static int fd = -1;
+    static std::string path;
+    if (fd < 0) {
+        const char *dir = std::getenv("TMPDIR");
+        std::string name = std::string(dir && *dir ? dir : "/tmp") + "/wheelgen-fuzz-XXXXXX";
+        fd = mkstemp(&name[0]);
+        if (fd < 0) return 0;
+        unlink(name.c_str());
+        path = "/proc/self/fd/" + std::to_string(fd);
+    }
+    if (ftruncate(fd, 0) != 0 || pwrite(fd, data, size, 0) != static_cast<ssize_t>(size)) return 0;
     try {
         Model m = load_model(path);
         if (m.wheels.size() > 5) return 0;
