@@ -18,15 +18,15 @@ constexpr double definiteness_threshold = WS_MODEL_PIVOT_TOL;
 
 // One expression's text. Its length and nesting keep GiNaC's recursive-descent
 // parser off the end of its stack; the shipped models' longest expression has
-// 30 characters, 2 levels and 9 nodes (numbers, names, operators, calls).
+// 76 characters, 2 levels and about 26 nodes (numbers, names, operators, calls).
 constexpr size_t expression_max_length = 4096;
 constexpr int expression_max_depth = 64;
 constexpr int expression_max_nodes = 256;
 
-// An exact number (a literal, or a power of one) has at most this many
-// decimal digits in its numerator and its denominator: 1e300 is far beyond
-// any quantity, and 2^(3^(4^5)) or 10^(10^10) would be multiplied out digit
-// by digit, without bound.
+// An exact number (a literal, or a power of one) is at most 10^this in its
+// numerator and its denominator: 1e300 is far beyond any quantity, and
+// 2^(3^(4^5)) or 10^(10^10) would be multiplied out digit by digit, without
+// bound.
 constexpr int number_max_digits = 300;
 
 // The exponent of a power of anything but a number: the shipped models square
@@ -45,8 +45,8 @@ constexpr double expansion_max_terms = 100;
 // synthetic robot has 48 (7 s and 9.5 MB of C; cost grows faster than n,
 // 60 wheels took 43 s and 822 MB, 200 passed 3 GB). A steering coordinate
 // turns a wheel, so there are no more of them than wheels; the body twist
-// has 3 components, so at most 3 independent velocities; 256 parameters is
-// ten times what the largest shipped model names.
+// has 3 components, so at most 3 independent velocities; the largest shipped
+// model names 15 parameters.
 constexpr size_t max_wheels = 48;
 constexpr size_t max_steering = max_wheels;
 constexpr size_t max_velocities = 3;
