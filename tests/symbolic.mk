@@ -16,8 +16,12 @@ TESTS     += tests/atomic_writes.sh
 TESTS     += tests/reserved_names.sh
 # Text from a model file never becomes code.
 TESTS     += tests/hostile_text.sh
-# An allocation failure names the model file.
+# An allocation failure names the model file; CLN and GMP throw, not abort.
 TESTS     += tests/out_of_memory.sh
+$(BUILD)/tests/test_allocators: $(BUILD)/tests/test_allocators.o $(BUILD)/gen/out_of_memory.o
+	$(CXX) $^ -o $@ $(LDFLAGS_SAN) $(GINAC_LIBS) $(CMOCKA_LIBS)
+TEST_BINS += $(BUILD)/tests/test_allocators
+TESTS     += $(BUILD)/tests/test_allocators
 
 # 50-digit reference: a probe per model and precision, and the C++
 # test that evaluates the derivation in CLN and compares.
