@@ -53,9 +53,8 @@ public:
 
     void check()
     {
-        Size e = sum();
+        sum();
         if (peek() != '\0') throw Unparsed{};
-        (void)e;
     }
 
 private:
