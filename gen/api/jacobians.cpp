@@ -7,6 +7,7 @@
 #include "firmware_api.h"
 #include "names.h"
 #include "straight_line.h"
+#include "trig.h"
 
 #include <functional>
 
@@ -59,9 +60,9 @@ Made make_rhs_param_jacobian(Derivation &d)
     // cosines, whose coefficients may be parameters) is a symbol of its own:
     // d sqrt(u) / dp = (du / dp) / (2 sqrt(u)).
     std::function<ex(const ex &, const symbol &)> by_param = [&](const ex &e, const symbol &p) {
-        ex dp = e.diff(p);
+        ex dp = e.has(p) ? derivative(e, p) : ex(0);
         for (const Angle &a : k.angles)
-            if (a.is_radical() && e.has(a.s)) dp += e.diff(a.s) * by_param(a.square, p) / (2 * a.s);
+            if (a.is_radical() && e.has(a.s)) dp += derivative(e, a.s) * by_param(a.square, p) / (2 * a.s);
         return dp;
     };
     Locals pl;

@@ -2,7 +2,9 @@
 // them, and an LDL^T solve written as locals.
 #include "straight_line.h"
 #include "names.h"
+#include "trig.h"
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 
@@ -121,13 +123,19 @@ matrix forward_derivatives(const exvector &outputs, size_t first_local, size_t n
     auto derivative = [&](const ex &e) {
         std::set<size_t> reads;
         locals_in(e, locals, first_local, reads);
+        // d e / d local once per local that varies, not once per variable:
+        // a local can be a sum of thousands of terms.
+        std::vector<std::pair<ex, const exvector *>> chain;
+        for (size_t m : reads) {
+            const exvector &dm = D[m];
+            if (std::any_of(dm.begin(), dm.end(), [](const ex &x) { return !x.is_zero(); }))
+                chain.emplace_back(::derivative(e, locals.symbol_of(m)), &dm);
+        }
         exvector d(nvar);
         for (size_t j = 0; j < nvar; ++j) {
             ex s = direct(e, j);
-            for (size_t m : reads) {
-                const ex &dm = D[m][j];
-                if (!dm.is_zero()) s += e.diff(locals.symbol_of(m)) * dm;
-            }
+            for (auto &[de, dm] : chain)
+                if (!(*dm)[j].is_zero()) s += de * (*dm)[j];
             d[j] = s;
         }
         return d;
