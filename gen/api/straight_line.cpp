@@ -125,11 +125,18 @@ matrix forward_derivatives(const exvector &outputs, size_t first_local, size_t n
         locals_in(e, locals, first_local, reads);
         // d e / d local once per local that varies, not once per variable:
         // a local can be a sum of thousands of terms.
+        std::vector<size_t> varying;
+        Symbols xs;
+        for (size_t m : reads)
+            if (std::any_of(D[m].begin(), D[m].end(), [](const ex &x) { return !x.is_zero(); })) {
+                varying.push_back(m);
+                xs.insert(locals.symbol_of(m));
+            }
+        Gradient g = derivatives(e, xs);
         std::vector<std::pair<ex, const exvector *>> chain;
-        for (size_t m : reads) {
-            const exvector &dm = D[m];
-            if (std::any_of(dm.begin(), dm.end(), [](const ex &x) { return !x.is_zero(); }))
-                chain.emplace_back(::derivative(e, locals.symbol_of(m)), &dm);
+        for (size_t m : varying) {
+            auto it = g.find(locals.symbol_of(m));
+            chain.emplace_back(it == g.end() ? ex(0) : it->second, &D[m]);
         }
         exvector d(nvar);
         for (size_t j = 0; j < nvar; ++j) {

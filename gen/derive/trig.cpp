@@ -212,6 +212,44 @@ ex derivative(const ex &e, const symbol &x)
     return e.diff(x);
 }
 
+Gradient derivatives(const ex &e, const Symbols &xs)
+{
+    Gradient out;
+    if (is_a<add>(e)) {
+        std::map<ex, exvector, ex_is_less> terms;
+        for (const expair &p : pairs_of(ex_to<expairseq>(e)))
+            for (auto &[x, d] : derivatives(p.rest, xs)) terms[x].push_back(d * p.coeff);
+        for (auto &[x, t] : terms) out[x] = add(t);
+        return out;
+    }
+    if (is_a<mul>(e)) {
+        exvector factors(e.begin(), e.end());
+        std::vector<Gradient> g(factors.size());
+        std::map<ex, std::vector<size_t>, ex_is_less> holders;
+        for (size_t i = 0; i < factors.size(); ++i) {
+            g[i] = derivatives(factors[i], xs);
+            for (auto &[x, d] : g[i]) holders[x].push_back(i);
+        }
+        for (auto &[x, at] : holders) {
+            if (at.size() > 1) {  // as derivative(): the product rule
+                out[x] = e.diff(ex_to<symbol>(x));
+                continue;
+            }
+            exvector f = factors;
+            f[at[0]] = g[at[0]][x];
+            out[x] = mul(f);
+        }
+        return out;
+    }
+    if (is_a<symbol>(e)) {
+        if (xs.count(e)) out[e] = 1;
+        return out;
+    }
+    for (const ex &x : symbols_in(e))
+        if (xs.count(x)) out[x] = e.diff(ex_to<symbol>(x));
+    return out;
+}
+
 // Derivatives are the costly part of a derivation: skip the symbols e lacks.
 ex partial(const ex &e, size_t k, const std::vector<symbol> &q, const std::vector<Angle> &angles)
 {

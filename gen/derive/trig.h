@@ -5,6 +5,7 @@
 #define GEN_TRIG_H
 
 #include <ginac/ginac.h>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -54,6 +55,12 @@ inline const GiNaC::epvector &pairs_of(const GiNaC::expairseq &s) { return Pairs
 // d e / d x, the value of e.diff(x), differentiating only the terms and
 // factors that hold x.
 GiNaC::ex derivative(const GiNaC::ex &e, const GiNaC::symbol &x);
+
+// derivative(e, x) for each x of xs that e holds, in one walk of e rather
+// than one per symbol: the locals of a straight-line program read dozens of
+// others, and a local can be a sum of thousands of terms.
+using Gradient = std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less>;
+Gradient derivatives(const GiNaC::ex &e, const Symbols &xs);
 
 // The partial derivative with respect to coordinate q_k, angles by the chain
 // rule: d/dtheta = c d/ds - s d/dc.
