@@ -18,6 +18,8 @@
 #include "join.h"
 #include "mechanics.h"
 #include "model_file.h"
+#include "names.h"
+#include "out_of_memory.h"
 #include "output_files.h"
 #include "sha256.h"
 #include "singular_set.h"
@@ -161,7 +163,7 @@ std::string baked_summary(const Model &m, const EmittedC &regular, const Emitted
                 if (name == "rhs") regular_rhs = rops.total();
             }
     }
-    return "  baked " + m.name + "_baked: rhs " + std::to_string(rhs) + " ops (regular " + std::to_string(regular_rhs) +
+    return "  baked " + m.name + baked_suffix + ": rhs " + std::to_string(rhs) + " ops (regular " + std::to_string(regular_rhs) +
            "), its " + std::to_string(baked.ops.size()) + " functions " + std::to_string(total) + " ops (regular " +
            std::to_string(regular_total) + ")\n";
 }
@@ -190,6 +192,7 @@ void missing_functions(const Model &m, const std::vector<FunctionSpec> &fs, cons
 
 int main(int argc, char **argv)
 {
+    install_allocators();
     Options opt;
     try {
         opt = parse_options(argc, argv);
@@ -197,12 +200,14 @@ int main(int argc, char **argv)
         std::cerr << e.what() << "\n";
         return 2;
     }
+    std::string working_on = opt.dir;  // the model file, then the output folder: what an allocation failure names
     try {
         std::vector<OutputFile> files;
         std::set<std::string> names;
         std::string summary, warnings;
         for (auto &path : opt.models) {
             auto start = std::chrono::steady_clock::now();
+            working_on = path;
             Model m = load_model(path);
             m.source_sha256 = file_sha256(path);
             if (!names.insert(m.name).second) throw gen_error(path, "a second model named '" + m.name + "'");
@@ -239,22 +244,20 @@ int main(int argc, char **argv)
                     throw gen_error("wheelgen", "--bake with --only " + join(opt.only_names, ",") +
                                                     ": no function to bake (" + unbaked() + " no baked form)");
                 EmittedC b = emit_baked_c(m, baked.k, baked.fs, c.ops);
-                files.push_back({base + "_baked.h", b.header});
-                files.push_back({base + "_baked.c", b.source});
+                files.push_back({base + baked_suffix + ".h", b.header});
+                files.push_back({base + baked_suffix + ".c", b.source});
                 summary += baked_summary(m, c, b);
             }
         }
-        // A model named <other>_baked would be overwritten by other's baked files.
-        if (opt.bake)
-            for (auto &n : names)
-                if (names.count(n + "_baked"))
-                    throw gen_error("wheelgen", "--bake: model '" + n + "' would write " + n +
-                                                    "_baked.h and .c, the files of model '" + n + "_baked'");
+        working_on = opt.dir;
         write_all(files, opt.fail_after);
         std::cout << summary;
         std::cerr << warnings;
     } catch (const gen_error &e) {
         std::cerr << one_line(e.what()) << "\n";
+        return 1;
+    } catch (const std::bad_alloc &) {
+        std::cerr << "wheelgen: " << working_on << ": out of memory (an allocation failed: the process's memory limit is too low for this model)\n";
         return 1;
     } catch (const std::exception &e) {
         // GiNaC and CLN report faults as standard exceptions: still one line, still 1.

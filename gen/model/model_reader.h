@@ -77,7 +77,7 @@ struct Reader {
             throw gen_error(where(n), what + " must be a number or an expression string");
         if (n.is_floating_point() && !std::isfinite(*n.value<double>()))
             throw gen_error(where(n), what + " is not finite");
-        return parse_expression(src, params, where(n));
+        return parse_expression(src, params, where(n) + ": " + what);
     }
 };
 
