@@ -137,7 +137,8 @@ Options parse_options(int argc, char **argv)
     }
     if (o.models.empty()) throw gen_error("wheelgen", "no model file given (see --help)");
     struct stat st;
-    if (stat(o.dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) throw gen_error(o.dir, "output folder does not exist");
+    if (stat(o.dir.c_str(), &st) != 0) throw gen_error(o.dir, "output folder does not exist");
+    if (!S_ISDIR(st.st_mode)) throw gen_error(o.dir, "-o takes a folder, and this is not one");
     return o;
 }
 

@@ -58,4 +58,16 @@ for f in tests/bad_models/*.toml "$big" "$wheels" "$params"; do
     fi
 done
 echo "bad models: $tried tried, $((tried - failed)) refused cleanly"
+
+# -o names a folder: a regular file there is refused as not a folder, a
+# missing path as missing, each in one line and exit 2 (a bad command line).
+: >"$tmp/plain"
+for case in "$tmp/plain:is not one" "$tmp/missing:does not exist"; do
+    dir=${case%%:*} want=${case#*:}
+    msg=$("$gen" -o "$dir" tests/models/hilare_paper.toml 2>&1 >/dev/null)
+    rc=$?
+    if [ "$rc" -ne 2 ] || [ "$(printf '%s\n' "$msg" | wc -l)" -ne 1 ] || case "$msg" in *"$want"*) false ;; *) true ;; esac; then
+        echo "FAIL -o $dir: exit $rc, want 2 and one line with '$want': $msg"; failed=$((failed + 1))
+    fi
+done
 [ "$failed" -eq 0 ]
