@@ -138,14 +138,18 @@ RowStructure row_structure(const Rows &a, const std::vector<Angle> &angles, cons
     for (size_t i = 0; i < a.size(); ++i) order.push_back(i);
     if (prefer) order = prefer->order;
     auto any = [](const ex &) { return true; };
-    for (size_t i : order) {
-        exvector r, c;
+    // Row i reduced by the pivots so far: its pivot column, or r.size() for a
+    // row that depends on them (marked so).
+    auto reduced = [&](size_t i, exvector &r, exvector &c) {
         el.reduce(i, r, c);
         size_t col = el.pivot_column(r, any);
-        if (col == r.size()) {
-            el.mark_dependent(c);
-            continue;
-        }
+        if (col == r.size()) el.mark_dependent(c);
+        return col;
+    };
+    for (size_t i : order) {
+        exvector r, c;
+        size_t col = reduced(i, r, c);
+        if (col == r.size()) continue;
         if (prefer) {
             // Rounding of O(1) entries at the point stays far below this.
             double scale = 1;
@@ -162,12 +166,8 @@ RowStructure row_structure(const Rows &a, const std::vector<Angle> &angles, cons
     }
     for (size_t i : later) {
         exvector r, c;
-        el.reduce(i, r, c);
-        size_t col = el.pivot_column(r, any);
-        if (col == r.size()) {
-            el.mark_dependent(c);
-            continue;
-        }
+        size_t col = reduced(i, r, c);
+        if (col == r.size()) continue;
         el.pivots.push_back({r, c, col});
         out.kept.push_back(i);
     }
