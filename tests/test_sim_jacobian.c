@@ -64,6 +64,12 @@ static void closed_loop(const ws_model *m, const double p[], const law *l, doubl
     affine((void *)l, t, y, NULL, tau);
     m->rhs(y, tau, p, f);
     f[nx] = 0;
+    if (m->joint_forces) {   /* motors or friction: W' = qdot . Q(qdot, tau) */
+        double Q[MAX_NX];
+        m->joint_forces(f, tau, p, Q);
+        for (int i = 0; i < m->nq; i++) f[nx] += f[i] * Q[i];
+        return;
+    }
     for (int k = 0; k < m->ntau; k++) f[nx] += tau[k] * f[m->driven_q[k]];
 }
 
@@ -88,6 +94,29 @@ static int no_row(void *ctx, const ws_sim_row *row)
     (void)ctx;
     (void)row;
     return 0;
+}
+
+/* With joint forces the simulator takes W's row as a central difference of
+ * the power qdot . Q along the column's direction, its step e the largest that
+ * moves no qdot_i or tau_k by more than cbrt(eps) of its size (law_jacobian.c).
+ * Its rounding is (nq + 2) eps sum |qdot_i Q_i| / e; at that step the
+ * truncation is of the same order (the step balances the two), hence twice it. */
+static double power_slope_error(const ws_model *m, const double p[], const law *l, const double f0[],
+                                const double tau0[], const double J[], const double dfdt[], int j)
+{
+    const int nx = m->nq + m->nnu, ny = nx + 1;
+    double Q[MAX_NX], rate = 0, size = 0;
+    for (int i = 0; i < m->nq; i++) {
+        const double dq = j < ny ? J[i * ny + j] : dfdt[i];
+        rate = fmax(rate, fabs(dq) / (cbrt(DBL_EPSILON) * fmax(fabs(f0[i]), 1)));
+    }
+    for (int k = 0; k < m->ntau; k++) {
+        const double dt = j < nx ? l->K[k * nx + j] : l->c[k];
+        rate = fmax(rate, fabs(dt) / (cbrt(DBL_EPSILON) * fmax(fabs(tau0[k]), 1)));
+    }
+    m->joint_forces(f0, tau0, p, Q);
+    for (int i = 0; i < m->nq; i++) size += fabs(f0[i] * Q[i]);
+    return 2 * (m->nq + 2) * DBL_EPSILON * size * rate;
 }
 
 /* The worst ratio |J - D| / bound over the entries of dfdy and dfdt, with D
@@ -150,6 +179,8 @@ static double worst_ratio(const ws_model *m, const double p[], const law *l, dou
                     for (int k = 0; k < nt; k++)
                         terms += fabs(tau0[k]) * fabs(j < ny ? J[m->driven_q[k] * ny + j] : dfdt[m->driven_q[k]]);
             }
+            if (i == nx && m->joint_forces && (j < nx || j == ny))
+                sim_err += power_slope_error(m, p, l, f0, tau0, J, dfdt, j);
             const double bound = fabs(d1 - d2) + MC_FD_ULPS * DBL_EPSILON * fmax_ / h + sim_err + 1e-12 * terms;
             const double err = fabs(got - d1);
             const double r = bound > 0 ? err / bound : (err > 0 ? INFINITY : 0);
