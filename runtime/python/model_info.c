@@ -26,6 +26,8 @@ static const struct { const char *list; size_t offset, count; } lists[] = {
     { "param", AT(param_names), AT(nparam) }, { "param_unit", AT(param_units), AT(nparam) },
     { "param_doc", AT(param_docs), AT(nparam) }, { "wheel", AT(wheel_names), AT(nwheel) },
     { "check", AT(check_what), AT(ncheck) },
+    /* Only a model with motors or friction names its inputs' units. */
+    { "tau_unit", AT(tau_units), AT(ntau) },
 };
 #undef AT
 

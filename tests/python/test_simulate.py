@@ -88,8 +88,9 @@ def test_options(name, tmp_path):
     assert summary['rows'] == rows.size
     assert summary['pose'] == (rows['x'][-1], rows['y'][-1], rows['theta'][-1])
     line = next(l for l in stderr.splitlines() if l.startswith('  peak torque:'))
+    units = m.list('tau_unit') or ['N m'] * m.sizes['ntau']
     assert line == '  peak torque:     ' + ','.join(
-        ' |%s| %.6g N m' % (t, v) for t, v in summary['peak_torque'].items())
+        ' |%s| %.6g %s' % (t, v, u) for (t, v), u in zip(summary['peak_torque'].items(), units))
     line = next(l for l in stderr.splitlines() if l.startswith('  rhs evaluations:'))
     assert line.startswith('  rhs evaluations:  %d (%d steps' % (summary['rhs_evals'], summary['steps']))
     for k, t in enumerate(m.list('tau')):

@@ -141,7 +141,8 @@ class Model:
         return '<wheeldyn model %s from %s>' % (self.name, self.source)
 
     def list(self, which):
-        """Names of one list: q, nu, tau, param, param_unit, param_doc, wheel, check."""
+        """Names of one list: q, nu, tau, param, param_unit, param_doc, wheel, check, tau_unit
+        (empty for a model whose inputs are all torques in N m)."""
         out, i = [], 0
         while True:
             s = lib.wdpy_name(self._ptr, which.encode(), i)
