@@ -42,11 +42,16 @@ awk -v h="$header" -v z="$zeros" 'BEGIN {
     }
 }' >"$tmp/huge.csv"
 refused "line 8: longer than" --model "$first" --inputs "$tmp/huge.csv"
-set +e
-(ulimit -v 200000; exec "$WS" --model "$first" --inputs "$tmp/huge.csv") >/dev/null 2>"$tmp/err"
-got=$?
-set -e
-[ "$got" -eq 2 ] && grep -q "line 8: " "$tmp/err" || fail "huge line under ulimit -v: exit $got, $(cat "$tmp/err")"
+# Under an address-space limit too. Not under the sanitizers (WS_SANITIZED=1):
+# AddressSanitizer maps its shadow memory at start, which no such limit
+# admits; the plain suite runs this check.
+if [ "${WS_SANITIZED:-0}" != 1 ]; then
+    set +e
+    (ulimit -v 200000; exec "$WS" --model "$first" --inputs "$tmp/huge.csv") >/dev/null 2>"$tmp/err"
+    got=$?
+    set -e
+    [ "$got" -eq 2 ] && grep -q "line 8: " "$tmp/err" || fail "huge line under ulimit -v: exit $got, $(cat "$tmp/err")"
+fi
 ok "--inputs: /dev/zero, a folder, a NUL byte and a huge line are errors naming the line, never an end of file"
 
 # ---- echoed text ------------------------------------------------------------

@@ -50,8 +50,13 @@ int main(int argc, char **argv)
     x = malloc(sizeof(double) * (size_t)(n * nx));
     xdot = malloc(sizeof(double) * (size_t)(n * nx));
     p = malloc(sizeof(double) * (size_t)(m->nparam + 1));
-    if (!x || !xdot || !p || fread(x, sizeof(double), (size_t)(n * nx), f) != (size_t)(n * nx))
+    if (!x || !xdot || !p || fread(x, sizeof(double), (size_t)(n * nx), f) != (size_t)(n * nx)) {
+        free(x);
+        free(xdot);
+        free(p);
+        fclose(f);
         return 2;
+    }
     fclose(f);
     for (s = argv[3], j = 0; j < m->ntau; j++, s = strchr(s, ',') ? strchr(s, ',') + 1 : s)
         tau[j] = strtod(s, NULL);
@@ -66,5 +71,8 @@ int main(int argc, char **argv)
         sum += xdot[k];
     qsort(t + 1, (size_t)reps, sizeof t[0], cmp);
     printf("ns_per_state %.6g\nchecksum %.17g\n", 1e9 * t[1 + reps / 2], sum);
+    free(x);
+    free(xdot);
+    free(p);
     return 0;
 }
